@@ -1,0 +1,71 @@
+package volvis.app;
+
+import java.io.PrintWriter;
+import java.util.Arrays;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import volvis.render.RaycastRenderer;
+import volvis.render.RenderResult;
+import volvis.render.RenderSettings;
+import volvis.render.Scene;
+
+@Command(name = "bench", description = "Render F frames turning 360/F degrees each after one warm-up; print the median time.")
+final class BenchCommand implements Callable<Integer> {
+    @Mixin
+    RenderOptions options;
+
+    @Option(names = "--frames", defaultValue = "12", description = "Frames to time (default: ${DEFAULT-VALUE}).")
+    int frames;
+
+    @Option(names = "--interactive", description = "Measure interactive mode (resolution jumps).")
+    boolean interactive;
+
+    @Option(names = "--jump", defaultValue = "3", description = "The k of interactive mode (default: ${DEFAULT-VALUE}).")
+    int jump;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        RenderSettings s;
+        try {
+            s = options.settings();
+            if (frames < 1) {
+                throw new RenderOptions.UsageException("--frames must be at least 1: " + frames);
+            }
+            if (jump < 1) {
+                throw new RenderOptions.UsageException("--jump must be at least 1: " + jump);
+            }
+        } catch (RenderOptions.UsageException e) {
+            spec.commandLine().getErr().println("volvis: " + e.getMessage());
+            return 2;
+        }
+        s = s.withInteractive(interactive).withJump(jump);
+        Scene scene = options.scene(s);
+        PrintWriter out = spec.commandLine().getOut();
+        double[] ms = new double[frames];
+        try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
+            int n = options.size;
+            renderer.render(scene, options.camera(scene.volume(), 0), n, n, s);
+            for (int k = 0; k < frames; k++) {
+                RenderResult r = renderer.render(scene, options.camera(scene.volume(), (k + 1) * 360.0 / frames), n, n, s);
+                ms[k] = r.millis();
+                out.printf(Locale.ROOT, "frame %d azimuth %.1f: %.1f ms%n", k + 1, options.azimuth + (k + 1) * 360.0 / frames, ms[k]);
+            }
+            double[] sorted = ms.clone();
+            Arrays.sort(sorted);
+            out.printf(Locale.ROOT, "%s %dx%dx%d size=%d mode=%s shading=%s interactive=%s%n", options.file.getFileName(),
+                    scene.volume().nx(), scene.volume().ny(), scene.volume().nz(), n, s.mode().label(), s.shading(), interactive);
+            out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%n", sorted[frames / 2], sorted[0],
+                    frames, renderer.threads());
+        }
+        out.flush();
+        return 0;
+    }
+}

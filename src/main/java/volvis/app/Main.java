@@ -1,0 +1,45 @@
+package volvis.app;
+
+import java.io.PrintWriter;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** The entry point: no arguments open the window; subcommands render without one. */
+@Command(name = "volvis", mixinStandardHelpOptions = true, version = "VolVis 0.1",
+        description = "A volume ray-caster for CT, MRI and simulation volumes.",
+        subcommands = {ViewCommand.class, InfoCommand.class, RenderCommand.class, BenchCommand.class,
+            GenerateCommand.class})
+public final class Main implements Runnable {
+    public static void main(String[] args) {
+        if (args.length == 0) {
+            ViewCommand.open(null);
+            return;
+        }
+        int code = run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
+        if (code != 0 || !ViewCommand.windowOpen()) {
+            System.exit(code);
+        }
+    }
+
+    /** Runs a command line with these streams and returns the exit status (0, 1 for failures, 2 for bad arguments). */
+    public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(new Main());
+        cl.setOut(out);
+        cl.setErr(err);
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+            commandLine.getErr().println("volvis: " + Errors.oneLine(ex));
+            return 1;
+        });
+        cl.setParameterExceptionHandler((ex, args1) -> {
+            ex.getCommandLine().getErr().println("volvis: " + ex.getMessage());
+            ex.getCommandLine().getErr().println("(see 'volvis " + ex.getCommandLine().getCommandName() + " --help')");
+            return 2;
+        });
+        return cl.execute(args);
+    }
+
+    @Override
+    public void run() {
+        ViewCommand.open(null);
+    }
+}

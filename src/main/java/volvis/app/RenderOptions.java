@@ -1,0 +1,133 @@
+package volvis.app;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import volvis.io.PresetIO;
+import volvis.io.VolumeIO;
+import volvis.render.Camera;
+import volvis.render.Interpolation;
+import volvis.render.Phong;
+import volvis.render.RenderMode;
+import volvis.render.RenderSettings;
+import volvis.render.Scene;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.volume.GradientVolume;
+import volvis.volume.Volume;
+
+/** The options `render` and `bench` share: what to load and how to trace it. */
+final class RenderOptions {
+    @Parameters(index = "0", paramLabel = "FILE", description = "Volume file (.fld).")
+    Path file;
+
+    @Option(names = "--mode", defaultValue = "composite", description = "slicer, mip, composite or tf2d (default: ${DEFAULT-VALUE}).")
+    String mode;
+
+    @Option(names = "--tf", paramLabel = "PRESET.json", description = "1D transfer function, ParaView preset layout.")
+    Path tf;
+
+    @Option(names = "--tf2d", paramLabel = "WIDGETS.json", description = "2D transfer function (volvis-tf2d layout).")
+    Path tf2d;
+
+    @Option(names = "--shading", description = "Phong shading (ambient 0.1, diffuse 0.7, specular 0.2, shininess 10).")
+    boolean shading;
+
+    @Option(names = "--size", defaultValue = "512", description = "Image width and height in pixels (default: ${DEFAULT-VALUE}).")
+    int size;
+
+    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
+    double step;
+
+    @Option(names = "--azimuth", defaultValue = "0", description = "Camera azimuth in degrees.")
+    double azimuth;
+
+    @Option(names = "--elevation", defaultValue = "0", description = "Camera elevation in degrees.")
+    double elevation;
+
+    @Option(names = "--field", description = "Field to render (a .fld file has one).")
+    String field;
+
+    @Option(names = "--time", defaultValue = "0", description = "Time step (a .fld file has one, step 0).")
+    int time;
+
+    @Option(names = "--interpolation", defaultValue = "trilinear", description = "nearest or trilinear (default: ${DEFAULT-VALUE}).")
+    String interpolation;
+
+    @Option(names = "--jitter", defaultValue = "0", description = "Jitter each ray's start by up to this fraction of a step (0 to 1).")
+    double jitter;
+
+    @Option(names = "--colour", description = "Slicer and MIP through the transfer function's colours instead of grey.")
+    boolean colour;
+
+    @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
+    int threads;
+
+    /** Checks the options that picocli cannot, and turns them into settings. */
+    RenderSettings settings() {
+        RenderMode m;
+        try {
+            m = RenderMode.fromLabel(mode);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+        Interpolation interp = switch (interpolation) {
+            case "nearest" -> Interpolation.NEAREST;
+            case "trilinear" -> Interpolation.TRILINEAR;
+            default -> throw new UsageException("unknown interpolation '" + interpolation + "' (nearest, trilinear)");
+        };
+        if (size < 1 || size > 16384) {
+            throw new UsageException("--size must lie in 1..16384: " + size);
+        }
+        if (!(step >= 0)) {
+            throw new UsageException("--step must be positive: " + step);
+        }
+        if (!(jitter >= 0 && jitter <= 1)) {
+            throw new UsageException("--jitter must lie in [0, 1]: " + jitter);
+        }
+        if (threads < 0) {
+            throw new UsageException("--threads must be positive: " + threads);
+        }
+        return RenderSettings.defaults().withMode(m).withInterpolation(interp).withStep(step).withShading(shading)
+                .withPhong(Phong.DEFAULT).withJitter(jitter).withColourSlicerAndMip(colour);
+    }
+
+    int threadCount() {
+        return threads > 0 ? threads : Runtime.getRuntime().availableProcessors();
+    }
+
+    /** Loads the volume and the transfer functions, and the gradient if {@code settings} need it. */
+    Scene scene(RenderSettings settings) throws IOException {
+        Volume v = VolumeIO.read(file);
+        if (field != null && !field.equals(v.name())) {
+            throw new IOException(file + ": no field '" + field + "' (fields: " + v.name() + ")");
+        }
+        if (time != 0) {
+            throw new IOException(file + ": no time step " + time + " (the file has one, step 0)");
+        }
+        TransferFunction t = tf != null ? PresetIO.read1D(tf) : TransferFunction.defaultFor(v);
+        boolean needGradient = settings.needsGradient();
+        GradientVolume g = needGradient ? GradientVolume.of(v) : null;
+        TransferFunction2D t2;
+        if (tf2d != null) {
+            t2 = new TransferFunction2D(PresetIO.read2D(tf2d));
+        } else if (g != null) {
+            t2 = TransferFunction2D.defaultFor(g);
+        } else {
+            t2 = new TransferFunction2D(java.util.List.of());
+        }
+        return new Scene(v, g, t, t2);
+    }
+
+    Camera camera(Volume v, double extraAzimuth) {
+        return Camera.resetFor(v, azimuth + extraAzimuth, elevation, 1.0);
+    }
+
+    /** A bad argument found after parsing: exit status 2. */
+    static final class UsageException extends RuntimeException {
+        UsageException(String message) {
+            super(message);
+        }
+    }
+}

@@ -1,0 +1,242 @@
+package volvis.io;
+
+import com.google.gson.Gson;
+import com.google.gson.GsonBuilder;
+import com.google.gson.JsonArray;
+import com.google.gson.JsonElement;
+import com.google.gson.JsonObject;
+import com.google.gson.JsonParseException;
+import com.google.gson.JsonParser;
+import java.io.IOException;
+import java.io.Reader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.TreeSet;
+import volvis.tf.ControlPoint;
+import volvis.tf.TFColor;
+import volvis.tf.TransferFunction;
+import volvis.tf.TriangleWidget;
+
+/**
+ * Transfer-function files.
+ *
+ * <p>1D: ParaView's JSON preset layout, a list of objects with {@code Name}, {@code RGBPoints} (flat
+ * value, r, g, b quadruples) and {@code Points} (flat value, opacity, midpoint, sharpness quadruples).
+ * The first preset of the list is read. Our model keeps colour and opacity on the same points, so the
+ * points are the union of both lists' values, each list evaluated piecewise linearly there (exact for
+ * linear segments). Midpoint and sharpness other than 0.5 and 0 are read as linear.
+ *
+ * <p>2D: our own layout, {@code {"format": "volvis-tf2d", "version": 1, "widgets": [{"baseIntensity": f,
+ * "radius": r, "opacity": a, "color": [r, g, b]}, ...]}}.
+ */
+public final class PresetIO {
+    static final String TF2D_FORMAT = "volvis-tf2d";
+
+    private PresetIO() {
+    }
+
+    public static TransferFunction read1D(Path file) throws IOException {
+        JsonElement root = parse(file);
+        JsonObject preset;
+        if (root.isJsonArray() && root.getAsJsonArray().size() > 0 && root.getAsJsonArray().get(0).isJsonObject()) {
+            preset = root.getAsJsonArray().get(0).getAsJsonObject();
+        } else if (root.isJsonObject()) {
+            preset = root.getAsJsonObject();
+        } else {
+            throw new FileFormatException(file, "not a transfer-function preset (expected a list of objects with RGBPoints and Points)");
+        }
+        double[] rgb = numbers(file, preset, "RGBPoints", 4);
+        double[] pts = preset.has("Points") ? numbers(file, preset, "Points", 4) : new double[] {rgb[0], 1, 0.5, 0, rgb[rgb.length - 4], 1, 0.5, 0};
+        TreeSet<Double> values = new TreeSet<>();
+        for (int i = 0; i < rgb.length; i += 4) {
+            values.add(rgb[i]);
+        }
+        for (int i = 0; i < pts.length; i += 4) {
+            values.add(pts[i]);
+        }
+        List<ControlPoint> points = new ArrayList<>();
+        try {
+            for (double v : values) {
+                double r = piecewise(rgb, v, 1);
+                double g = piecewise(rgb, v, 2);
+                double b = piecewise(rgb, v, 3);
+                double a = piecewise(pts, v, 1);
+                points.add(new ControlPoint(v, new TFColor(r, g, b, a)));
+            }
+        } catch (IllegalArgumentException e) {
+            throw new FileFormatException(file, e.getMessage());
+        }
+        return new TransferFunction(points);
+    }
+
+    /** Piecewise-linear interpolation of component {@code c} of a flat quadruple list at {@code v}. */
+    private static double piecewise(double[] quads, double v, int c) {
+        int n = quads.length / 4;
+        if (v <= quads[0]) {
+            return quads[c];
+        }
+        for (int i = 1; i < n; i++) {
+            double x1 = quads[4 * i];
+            if (v <= x1) {
+                double x0 = quads[4 * (i - 1)];
+                double y0 = quads[4 * (i - 1) + c];
+                double y1 = quads[4 * i + c];
+                return x1 > x0 ? y0 + (v - x0) / (x1 - x0) * (y1 - y0) : y1;
+            }
+        }
+        return quads[4 * (n - 1) + c];
+    }
+
+    private static double[] numbers(Path file, JsonObject o, String key, int group) throws FileFormatException {
+        JsonElement e = o.get(key);
+        if (e == null || !e.isJsonArray()) {
+            throw new FileFormatException(file, "preset has no " + key + " list");
+        }
+        JsonArray arr = e.getAsJsonArray();
+        if (arr.size() == 0 || arr.size() % group != 0) {
+            throw new FileFormatException(file, key + " must hold a non-empty multiple of " + group + " numbers, has " + arr.size());
+        }
+        double[] out = new double[arr.size()];
+        for (int i = 0; i < out.length; i++) {
+            JsonElement x = arr.get(i);
+            if (!x.isJsonPrimitive() || !x.getAsJsonPrimitive().isNumber()) {
+                throw new FileFormatException(file, key + " entry " + i + " is not a number: " + x);
+            }
+            out[i] = x.getAsDouble();
+            if (!Double.isFinite(out[i])) {
+                throw new FileFormatException(file, key + " entry " + i + " is not finite");
+            }
+        }
+        for (int i = group; i < out.length; i += group) {
+            if (out[i] < out[i - group]) {
+                throw new FileFormatException(file, key + " values must not decrease (" + out[i - group] + " then " + out[i] + ")");
+            }
+        }
+        return out;
+    }
+
+    public static void write1D(TransferFunction tf, String name, Path file) throws IOException {
+        JsonArray rgb = new JsonArray();
+        JsonArray pts = new JsonArray();
+        for (ControlPoint p : tf.points()) {
+            rgb.add(p.value());
+            rgb.add(p.color().r());
+            rgb.add(p.color().g());
+            rgb.add(p.color().b());
+            pts.add(p.value());
+            pts.add(p.color().a());
+            pts.add(0.5);
+            pts.add(0.0);
+        }
+        JsonObject preset = new JsonObject();
+        preset.addProperty("Name", name);
+        preset.addProperty("ColorSpace", "RGB");
+        preset.add("RGBPoints", rgb);
+        preset.add("Points", pts);
+        JsonArray root = new JsonArray();
+        root.add(preset);
+        Files.writeString(file, gson().toJson(root) + "\n", StandardCharsets.UTF_8);
+    }
+
+    public static List<TriangleWidget> read2D(Path file) throws IOException {
+        JsonElement root = parse(file);
+        if (!root.isJsonObject() || !root.getAsJsonObject().has("widgets")
+                || !TF2D_FORMAT.equals(string(root.getAsJsonObject(), "format"))) {
+            throw new FileFormatException(file, "not a 2D transfer function (expected {\"format\": \"" + TF2D_FORMAT + "\", \"widgets\": [...]})");
+        }
+        JsonElement ws = root.getAsJsonObject().get("widgets");
+        if (!ws.isJsonArray()) {
+            throw new FileFormatException(file, "widgets must be a list");
+        }
+        List<TriangleWidget> out = new ArrayList<>();
+        int i = 0;
+        for (JsonElement e : ws.getAsJsonArray()) {
+            if (!e.isJsonObject()) {
+                throw new FileFormatException(file, "widget " + i + " is not an object");
+            }
+            JsonObject w = e.getAsJsonObject();
+            try {
+                double base = number(w, "baseIntensity");
+                double radius = number(w, "radius");
+                double opacity = number(w, "opacity");
+                double[] c = colour(w);
+                out.add(new TriangleWidget(base, radius, opacity, c[0], c[1], c[2]));
+            } catch (IllegalArgumentException ex) {
+                throw new FileFormatException(file, "widget " + i + ": " + ex.getMessage());
+            }
+            i++;
+        }
+        return out;
+    }
+
+    public static void write2D(List<TriangleWidget> widgets, Path file) throws IOException {
+        JsonObject root = new JsonObject();
+        root.addProperty("format", TF2D_FORMAT);
+        root.addProperty("version", 1);
+        JsonArray arr = new JsonArray();
+        for (TriangleWidget w : widgets) {
+            JsonObject o = new JsonObject();
+            o.addProperty("baseIntensity", w.baseIntensity());
+            o.addProperty("radius", w.radius());
+            o.addProperty("opacity", w.opacity());
+            JsonArray c = new JsonArray();
+            c.add(w.r());
+            c.add(w.g());
+            c.add(w.b());
+            o.add("color", c);
+            arr.add(o);
+        }
+        root.add("widgets", arr);
+        Files.writeString(file, gson().toJson(root) + "\n", StandardCharsets.UTF_8);
+    }
+
+    private static double number(JsonObject o, String key) {
+        JsonElement e = o.get(key);
+        if (e == null || !e.isJsonPrimitive() || !e.getAsJsonPrimitive().isNumber()) {
+            throw new IllegalArgumentException("'" + key + "' must be a number");
+        }
+        return e.getAsDouble();
+    }
+
+    private static double[] colour(JsonObject o) {
+        JsonElement e = o.get("color");
+        if (e == null || !e.isJsonArray() || e.getAsJsonArray().size() != 3) {
+            throw new IllegalArgumentException("'color' must be a list of three numbers");
+        }
+        double[] c = new double[3];
+        for (int i = 0; i < 3; i++) {
+            JsonElement x = e.getAsJsonArray().get(i);
+            if (!x.isJsonPrimitive() || !x.getAsJsonPrimitive().isNumber()) {
+                throw new IllegalArgumentException("'color' must be a list of three numbers");
+            }
+            c[i] = x.getAsDouble();
+        }
+        return c;
+    }
+
+    private static String string(JsonObject o, String key) {
+        JsonElement e = o.get(key);
+        return e != null && e.isJsonPrimitive() ? e.getAsString() : null;
+    }
+
+    private static JsonElement parse(Path file) throws IOException {
+        try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            return JsonParser.parseReader(r);
+        } catch (NoSuchFileException e) {
+            throw new FileFormatException(file, "no such file", e);
+        } catch (JsonParseException e) {
+            String msg = e.getCause() != null ? e.getCause().getMessage() : e.getMessage();
+            throw new FileFormatException(file, "not valid JSON: " + msg, e);
+        } catch (java.nio.charset.MalformedInputException e) {
+            throw new FileFormatException(file, "not a UTF-8 text file", e);
+        }
+    }
+
+    private static Gson gson() {
+        return new GsonBuilder().setPrettyPrinting().create();
+    }
+}

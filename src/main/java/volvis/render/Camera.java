@@ -1,0 +1,194 @@
+package volvis.render;
+
+import volvis.volume.Volume;
+
+/**
+ * A perspective pinhole camera. Pixel (x, y) of a W x H image looks through
+ * ((2(x + 0.5)/W − 1) tan(fov_x / 2), (1 − 2(y + 0.5)/H) tan(fov_y / 2), −1) in camera space, which
+ * {@link #worldFromCamera} turns into world space; y grows downwards in the image.
+ *
+ * <p>{@link #resetFor} places it as VTK's ResetCamera does (DESIGN.md), so that our frames and the VTK
+ * anchor's cover the same pixels; {@link #fromGl} builds it from the window's OpenGL matrices, so
+ * that the ray-cast image lines up with geometry drawn by OpenGL.
+ */
+public final class Camera {
+    /** The vertical field of view of {@code render}, {@code bench} and the window, in degrees. */
+    public static final double DEFAULT_FOV_Y = 30;
+
+    private final double[] eye;
+    private final double[] right;
+    private final double[] up;
+    private final double[] back;
+    private final double tanHalfX;
+    private final double tanHalfY;
+
+    private Camera(double[] eye, double[] right, double[] up, double[] back, double tanHalfX, double tanHalfY) {
+        this.eye = eye;
+        this.right = right;
+        this.up = up;
+        this.back = back;
+        this.tanHalfX = tanHalfX;
+        this.tanHalfY = tanHalfY;
+    }
+
+    /**
+     * A camera at {@code eye} looking at {@code centre}, with {@code upHint} projected to be
+     * perpendicular to the view direction, vertical field of view {@code fovYDeg} and aspect ratio
+     * width / height.
+     */
+    public static Camera lookAt(double[] eye, double[] centre, double[] upHint, double fovYDeg, double aspect) {
+        double[] back = normalize(sub(eye, centre));
+        double[] right = normalize(cross(upHint, back));
+        double[] up = cross(back, right);
+        double t = Math.tan(Math.toRadians(fovYDeg) / 2);
+        return new Camera(eye.clone(), right, up, back, t * aspect, t);
+    }
+
+    /** The distance at which a sphere of {@code radius} just fits a vertical field of view {@code fovYDeg}. */
+    public static double fitDistance(double radius, double fovYDeg) {
+        return radius / Math.sin(Math.toRadians(fovYDeg) / 2);
+    }
+
+    /** Radius of the volume's bounding sphere: half the diagonal of its bounding box, in world units. */
+    public static double boundingRadius(Volume v) {
+        double[] e = v.extent();
+        return 0.5 * Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    }
+
+    /**
+     * VTK's ResetCamera, then Azimuth(θ) and Elevation(φ): the eye at
+     * centre + d (cos φ sin θ, sin φ, cos φ cos θ), d = radius / sin(15°), looking at the centre with +y up.
+     */
+    public static Camera resetFor(Volume v, double azimuthDeg, double elevationDeg, double aspect) {
+        double[] c = v.centre();
+        double d = fitDistance(boundingRadius(v), DEFAULT_FOV_Y);
+        double th = Math.toRadians(azimuthDeg);
+        double ph = Math.toRadians(elevationDeg);
+        double[] eye = {
+            c[0] + d * Math.cos(ph) * Math.sin(th),
+            c[1] + d * Math.sin(ph),
+            c[2] + d * Math.cos(ph) * Math.cos(th),
+        };
+        double[] upHint = Math.abs(Math.cos(ph)) < 1e-9 ? new double[] {0, 0, -Math.signum(Math.sin(ph))} : new double[] {0, 1, 0};
+        return lookAt(eye, c, upHint, DEFAULT_FOV_Y, aspect);
+    }
+
+    /**
+     * The camera that sees what OpenGL shows with these column-major matrices: {@code modelview}
+     * (camera from world, a rigid transform) and a perspective {@code projection} (as gluPerspective
+     * or glFrustum with a centred frustum make).
+     */
+    public static Camera fromGl(double[] modelview, double[] projection) {
+        // rows of the rotation part are the camera axes in world coordinates
+        double[] right = {modelview[0], modelview[4], modelview[8]};
+        double[] up = {modelview[1], modelview[5], modelview[9]};
+        double[] back = {modelview[2], modelview[6], modelview[10]};
+        double[] t = {modelview[12], modelview[13], modelview[14]};
+        // eye = −Rᵀ t
+        double[] eye = {
+            -(right[0] * t[0] + up[0] * t[1] + back[0] * t[2]),
+            -(right[1] * t[0] + up[1] * t[1] + back[1] * t[2]),
+            -(right[2] * t[0] + up[2] * t[1] + back[2] * t[2]),
+        };
+        return new Camera(eye, right, up, back, 1 / projection[0], 1 / projection[5]);
+    }
+
+    /** Column-major OpenGL modelview matrix (camera from world). */
+    public double[] glModelview() {
+        double[] m = new double[16];
+        for (int a = 0; a < 3; a++) {
+            m[4 * a] = right[a];
+            m[4 * a + 1] = up[a];
+            m[4 * a + 2] = back[a];
+        }
+        m[12] = -dot(right, eye);
+        m[13] = -dot(up, eye);
+        m[14] = -dot(back, eye);
+        m[15] = 1;
+        return m;
+    }
+
+    /** Column-major OpenGL projection matrix with these clip planes. */
+    public double[] glProjection(double near, double far) {
+        double[] p = new double[16];
+        p[0] = 1 / tanHalfX;
+        p[5] = 1 / tanHalfY;
+        p[10] = -(far + near) / (far - near);
+        p[11] = -1;
+        p[14] = -2 * far * near / (far - near);
+        return p;
+    }
+
+    /**
+     * The unit direction in world space of the ray through pixel (x, y) of a width x height image,
+     * written into {@code dest}.
+     */
+    public void rayDirection(double x, double y, int width, int height, double[] dest) {
+        double u = (2 * (x + 0.5) / width - 1) * tanHalfX;
+        double v = (1 - 2 * (y + 0.5) / height) * tanHalfY;
+        double dx = u * right[0] + v * up[0] - back[0];
+        double dy = u * right[1] + v * up[1] - back[1];
+        double dz = u * right[2] + v * up[2] - back[2];
+        double inv = 1 / Math.sqrt(dx * dx + dy * dy + dz * dz);
+        dest[0] = dx * inv;
+        dest[1] = dy * inv;
+        dest[2] = dz * inv;
+    }
+
+    /**
+     * The image position (x, y), in pixels with (0, 0) the top-left corner of the top-left pixel, at
+     * which world point {@code p} appears; {@code null} if it is behind the camera.
+     */
+    public double[] project(double[] p, int width, int height) {
+        double[] d = sub(p, eye);
+        double zc = -dot(d, back);
+        if (zc <= 0) {
+            return null;
+        }
+        double u = dot(d, right) / zc / tanHalfX;
+        double v = dot(d, up) / zc / tanHalfY;
+        return new double[] {(u + 1) * width / 2, (1 - v) * height / 2};
+    }
+
+    public double[] eye() {
+        return eye.clone();
+    }
+
+    /** Unit view direction (from the eye into the scene). */
+    public double[] forward() {
+        return new double[] {-back[0], -back[1], -back[2]};
+    }
+
+    public double[] up() {
+        return up.clone();
+    }
+
+    public double[] right() {
+        return right.clone();
+    }
+
+    public double tanHalfFovX() {
+        return tanHalfX;
+    }
+
+    public double tanHalfFovY() {
+        return tanHalfY;
+    }
+
+    static double[] sub(double[] a, double[] b) {
+        return new double[] {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    }
+
+    static double dot(double[] a, double[] b) {
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    }
+
+    static double[] cross(double[] a, double[] b) {
+        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    }
+
+    static double[] normalize(double[] a) {
+        double n = Math.sqrt(dot(a, a));
+        return new double[] {a[0] / n, a[1] / n, a[2] / n};
+    }
+}

@@ -1,0 +1,78 @@
+package volvis.render;
+
+import volvis.volume.GradientVolume;
+import volvis.volume.Volume;
+
+/**
+ * Compositing through the 1D transfer function, front to back:
+ * C += (1 − A) α_i c_i, A += (1 − A) α_i, which equals the back-to-front recursion
+ * C_i = α_i c_i + (1 − α_i) C_{i−1}; stops once A reaches the early-termination threshold.
+ * Opacity is corrected for the step; with shading, c_i is lit by {@link Phong}.
+ */
+final class CompositeFunction implements RayFunction {
+    private final Frame f;
+    private final Volume volume;
+    private final GradientVolume gradient;
+    private final float[] grad = new float[3];
+    private final float[] light = new float[2];
+
+    CompositeFunction(Frame f) {
+        this.f = f;
+        this.volume = f.volume;
+        this.gradient = f.gradient;
+    }
+
+    @Override
+    public int trace(Ray ray) {
+        final Frame fr = f;
+        final Volume vol = volume;
+        final boolean trilinear = fr.trilinear;
+        final boolean shading = fr.shading;
+        final float[] lr = fr.lutR;
+        final float[] lg = fr.lutG;
+        final float[] lb = fr.lutB;
+        final float[] la = fr.lutAlpha;
+        final float stop = fr.earlyTermination;
+        final float dirX = (float) ray.dirX;
+        final float dirY = (float) ray.dirY;
+        final float dirZ = (float) ray.dirZ;
+        float r = 0;
+        float g = 0;
+        float b = 0;
+        float a = 0;
+        for (int s = 0; s < ray.samples; s++) {
+            float x = ray.x0 + s * ray.dx;
+            float y = ray.y0 + s * ray.dy;
+            float z = ray.z0 + s * ray.dz;
+            float v = trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+            int i = fr.lutIndex(v);
+            float alpha = la[i];
+            if (alpha <= 0f) {
+                continue;
+            }
+            float cr = lr[i];
+            float cg = lg[i];
+            float cb = lb[i];
+            if (shading) {
+                if (trilinear) {
+                    gradient.sampleTrilinearVoxel(x, y, z, grad);
+                } else {
+                    gradient.sampleNearestVoxel(x, y, z, grad);
+                }
+                fr.lighting(grad[0], grad[1], grad[2], dirX, dirY, dirZ, light);
+                cr = cr * light[0] + light[1];
+                cg = cg * light[0] + light[1];
+                cb = cb * light[0] + light[1];
+            }
+            float w = (1f - a) * alpha;
+            r += w * cr;
+            g += w * cg;
+            b += w * cb;
+            a += w;
+            if (a >= stop) {
+                break;
+            }
+        }
+        return Pixels.argb(r, g, b);
+    }
+}

@@ -1,0 +1,107 @@
+package volvis.render;
+
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.volume.GradientVolume;
+import volvis.volume.Volume;
+
+/**
+ * The per-frame state shared by all threads of one render: the scene reduced to arrays (lookup
+ * tables with opacity already corrected for the step, packed 2D widgets), the camera and settings.
+ * Immutable once built.
+ */
+public final class Frame {
+    static final int SPECULAR_TABLE_SIZE = 1024;
+
+    final Volume volume;
+    final GradientVolume gradient;
+    final Camera camera;
+    final RenderSettings settings;
+    final int width;
+    final int height;
+    final double step;
+    final boolean trilinear;
+    final boolean shading;
+    final float lutLo;
+    final float lutScale;
+    final int lutMax;
+    final float[] lutR;
+    final float[] lutG;
+    final float[] lutB;
+    /** Opacity per table entry, corrected for {@link #step}. */
+    final float[] lutAlpha;
+    /** Opacity per table entry, uncorrected (the slicer shows one sample). */
+    final float[] lutAlphaRaw;
+    final TransferFunction2D.Packed widgets;
+    final float ambient;
+    final float diffuse;
+    final float specular;
+    final float[] specularTable;
+    /** Gradient magnitudes below this are too weak to give a normal: such samples are left unshaded. */
+    final float minGradient;
+    final float earlyTermination;
+    /** Exponent that corrects a 2D-classified opacity for the step: a' = 1 − (1 − a)^step. */
+    final float opacityExponent;
+
+    Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height) {
+        this.volume = scene.volume();
+        this.gradient = scene.gradient();
+        this.camera = camera;
+        this.settings = settings;
+        this.width = width;
+        this.height = height;
+        double[] s = volume.spacing();
+        double base = settings.step() > 0 ? settings.step() : 0.5 * Math.min(s[0], Math.min(s[1], s[2]));
+        this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
+        this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
+        this.shading = settings.shading();
+        TransferFunction.Table t = scene.transferFunction().table();
+        this.lutLo = t.lo;
+        this.lutScale = t.scale;
+        this.lutMax = t.r.length - 1;
+        this.lutR = t.r;
+        this.lutG = t.g;
+        this.lutB = t.b;
+        this.lutAlphaRaw = t.a;
+        this.lutAlpha = t.opacityForStep(step);
+        this.widgets = scene.transferFunction2D().pack();
+        Phong p = settings.phong();
+        this.ambient = (float) p.ambient();
+        this.diffuse = (float) p.diffuse();
+        this.specular = (float) p.specular();
+        this.specularTable = p.specularTable(SPECULAR_TABLE_SIZE);
+        this.minGradient = gradient != null ? 1e-3f * gradient.maxMagnitude() : 0f;
+        this.earlyTermination = (float) settings.earlyTermination();
+        this.opacityExponent = (float) step;
+        if (settings.needsGradient() && gradient == null) {
+            throw new IllegalArgumentException("this frame needs the gradient volume, and the scene has none");
+        }
+    }
+
+    /** Index into the 1D lookup table for value {@code v}. */
+    int lutIndex(float v) {
+        int i = (int) ((v - lutLo) * lutScale + 0.5f);
+        return i < 0 ? 0 : (i > lutMax ? lutMax : i);
+    }
+
+    /**
+     * Shades colour channel weights for a sample with gradient (gx, gy, gz) seen along unit world
+     * direction (dirX, dirY, dirZ): writes {diffuse factor, specular term} into {@code dest}, or
+     * {1, 0} where the gradient is too weak for a normal.
+     */
+    void lighting(float gx, float gy, float gz, float dirX, float dirY, float dirZ, float[] dest) {
+        float m2 = gx * gx + gy * gy + gz * gz;
+        if (m2 <= minGradient * minGradient) {
+            dest[0] = 1f;
+            dest[1] = 0f;
+            return;
+        }
+        float nDotL = Math.abs(gx * dirX + gy * dirY + gz * dirZ) / (float) Math.sqrt(m2);
+        if (nDotL > 1f) {
+            nDotL = 1f;
+        }
+        float vr = 2 * nDotL * nDotL - 1;
+        dest[0] = ambient + diffuse * nDotL;
+        dest[1] = vr > 0 ? specular * specularTable[(int) (vr * (SPECULAR_TABLE_SIZE - 1) + 0.5f)] : 0f;
+    }
+}

@@ -1,0 +1,23 @@
+package volvis.render;
+
+/**
+ * One ray, clipped to the volume, in the form the ray functions step through: the first sample at
+ * voxel coordinates (x0, y0, z0), each next one (dx, dy, dz) further, {@code samples} in all. The world
+ * direction (unit) and eye are kept for shading and for the slicer. Mutable, one per thread, reused.
+ */
+public final class Ray {
+    public float x0;
+    public float y0;
+    public float z0;
+    public float dx;
+    public float dy;
+    public float dz;
+    public int samples;
+    /** Unit direction in world space. */
+    public double dirX;
+    public double dirY;
+    public double dirZ;
+    /** World distance from the eye of the volume's entry and exit points. */
+    public double tEnter;
+    public double tExit;
+}

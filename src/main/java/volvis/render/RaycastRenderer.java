@@ -1,0 +1,247 @@
+package volvis.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+import volvis.volume.Volume;
+
+/**
+ * Casts one ray per pixel (or per k-th pixel in interactive mode) through a {@link Scene}, on a fixed
+ * pool of threads that take 32 x 32 tiles from a shared counter, so that both cores finish together.
+ * Each pixel depends only on its own ray, so the image is the same for any number of threads.
+ *
+ * <p>Each call to {@link #render} supersedes the one before: a render still running when a new one
+ * starts, or when {@link #cancel} is called, stops at its next tile and throws
+ * {@link CancellationException}.
+ *
+ * <p>Limits: scalar volumes only; one light, at the eye; no shadows or scattering; the image is
+ * composited over black.
+ */
+public final class RaycastRenderer implements AutoCloseable {
+    static final int TILE = 32;
+
+    private final int threads;
+    private final ExecutorService pool;
+    private final AtomicLong generation = new AtomicLong();
+
+    /** A renderer on {@code threads} worker threads (at least 1). */
+    public RaycastRenderer(int threads) {
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1: " + threads);
+        }
+        this.threads = threads;
+        AtomicInteger n = new AtomicInteger();
+        this.pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "volvis-render-" + n.incrementAndGet());
+            t.setDaemon(true);
+            return t;
+        });
+    }
+
+    /** A renderer on all cores. */
+    public RaycastRenderer() {
+        this(Runtime.getRuntime().availableProcessors());
+    }
+
+    public int threads() {
+        return threads;
+    }
+
+    /** Stops the render in progress, if any. */
+    public void cancel() {
+        generation.incrementAndGet();
+    }
+
+    /**
+     * Renders a {@code width} x {@code height} frame, blocking until it is done.
+     *
+     * @throws CancellationException if the render was cancelled or superseded
+     */
+    public RenderResult render(Scene scene, Camera camera, int width, int height, RenderSettings settings) {
+        if (width < 1 || height < 1) {
+            throw new IllegalArgumentException("image size must be positive: " + width + " x " + height);
+        }
+        long start = System.nanoTime();
+        final long myGeneration = generation.incrementAndGet();
+        Frame frame = new Frame(scene, camera, settings, width, height);
+        int[] image = new int[width * height];
+        int jump = settings.interactive() ? settings.jump() : 1;
+        int tilesX = (width + TILE - 1) / TILE;
+        int tilesY = (height + TILE - 1) / TILE;
+        int tileCount = tilesX * tilesY;
+        AtomicInteger next = new AtomicInteger();
+        List<Future<?>> work = new ArrayList<>(threads);
+        for (int t = 0; t < threads; t++) {
+            work.add(pool.submit(() -> {
+                TileTracer tracer = new TileTracer(frame, image, jump);
+                int tile;
+                while ((tile = next.getAndIncrement()) < tileCount) {
+                    if (generation.get() != myGeneration) {
+                        return;
+                    }
+                    int x0 = (tile % tilesX) * TILE;
+                    int y0 = (tile / tilesX) * TILE;
+                    tracer.trace(x0, y0, Math.min(x0 + TILE, width), Math.min(y0 + TILE, height));
+                }
+            }));
+        }
+        for (Future<?> f : work) {
+            try {
+                f.get();
+            } catch (InterruptedException e) {
+                generation.incrementAndGet();
+                Thread.currentThread().interrupt();
+                throw new CancellationException("render interrupted");
+            } catch (ExecutionException e) {
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException re) {
+                    throw re;
+                }
+                if (c instanceof Error err) {
+                    throw err;
+                }
+                throw new IllegalStateException(c);
+            }
+        }
+        if (generation.get() != myGeneration) {
+            throw new CancellationException("render superseded or cancelled");
+        }
+        if (jump > 1) {
+            Upsampler.fill(image, width, height, jump);
+        }
+        return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, threads);
+    }
+
+    @Override
+    public void close() {
+        cancel();
+        pool.shutdownNow();
+    }
+
+    /** One thread's ray set-up: clips each pixel's ray to the volume and hands it to the ray function. */
+    private static final class TileTracer {
+        private final Frame f;
+        private final int[] image;
+        private final int jump;
+        private final RayFunction function;
+        private final Ray ray = new Ray();
+        private final double[] dir = new double[3];
+        private final double[] eye;
+        private final double ex;
+        private final double ey;
+        private final double ez;
+        private final double isx;
+        private final double isy;
+        private final double isz;
+        private final float xMax;
+        private final float yMax;
+        private final float zMax;
+
+        TileTracer(Frame f, int[] image, int jump) {
+            this.f = f;
+            this.image = image;
+            this.jump = jump;
+            this.function = f.settings.mode().create(f);
+            Volume v = f.volume;
+            double[] o = v.origin();
+            double[] s = v.spacing();
+            this.eye = f.camera.eye();
+            this.isx = 1 / s[0];
+            this.isy = 1 / s[1];
+            this.isz = 1 / s[2];
+            // the eye in voxel coordinates
+            this.ex = (eye[0] - o[0]) * isx;
+            this.ey = (eye[1] - o[1]) * isy;
+            this.ez = (eye[2] - o[2]) * isz;
+            this.xMax = v.nx() - 1;
+            this.yMax = v.ny() - 1;
+            this.zMax = v.nz() - 1;
+        }
+
+        void trace(int x0, int y0, int x1, int y1) {
+            int w = f.width;
+            int startY = (y0 + jump - 1) / jump * jump;
+            int startX = (x0 + jump - 1) / jump * jump;
+            for (int y = startY; y < y1; y += jump) {
+                for (int x = startX; x < x1; x += jump) {
+                    image[y * w + x] = tracePixel(x, y);
+                }
+            }
+        }
+
+        private int tracePixel(int px, int py) {
+            f.camera.rayDirection(px, py, f.width, f.height, dir);
+            // direction in voxel units per world unit of travel
+            double vx = dir[0] * isx;
+            double vy = dir[1] * isy;
+            double vz = dir[2] * isz;
+            double tNear = 0;
+            double tFar = Double.POSITIVE_INFINITY;
+            // slab test against [0, n − 1] on each axis, in voxel coordinates
+            double t0;
+            double t1;
+            // x
+            if (vx != 0) {
+                t0 = (0 - ex) / vx;
+                t1 = (xMax - ex) / vx;
+                tNear = Math.max(tNear, Math.min(t0, t1));
+                tFar = Math.min(tFar, Math.max(t0, t1));
+            } else if (ex < 0 || ex > xMax) {
+                return Pixels.argb(0, 0, 0);
+            }
+            if (vy != 0) {
+                t0 = (0 - ey) / vy;
+                t1 = (yMax - ey) / vy;
+                tNear = Math.max(tNear, Math.min(t0, t1));
+                tFar = Math.min(tFar, Math.max(t0, t1));
+            } else if (ey < 0 || ey > yMax) {
+                return Pixels.argb(0, 0, 0);
+            }
+            if (vz != 0) {
+                t0 = (0 - ez) / vz;
+                t1 = (zMax - ez) / vz;
+                tNear = Math.max(tNear, Math.min(t0, t1));
+                tFar = Math.min(tFar, Math.max(t0, t1));
+            } else if (ez < 0 || ez > zMax) {
+                return Pixels.argb(0, 0, 0);
+            }
+            if (!(tFar >= tNear)) {
+                return Pixels.argb(0, 0, 0);
+            }
+            double step = f.step;
+            double tStart = tNear;
+            if (f.settings.jitter() > 0) {
+                tStart += f.settings.jitter() * step * jitterFraction(px, py, f.settings.seed());
+            }
+            Ray r = ray;
+            r.tEnter = tNear;
+            r.tExit = tFar;
+            r.dirX = dir[0];
+            r.dirY = dir[1];
+            r.dirZ = dir[2];
+            r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
+            r.x0 = (float) (ex + tStart * vx);
+            r.y0 = (float) (ey + tStart * vy);
+            r.z0 = (float) (ez + tStart * vz);
+            r.dx = (float) (step * vx);
+            r.dy = (float) (step * vy);
+            r.dz = (float) (step * vz);
+            return function.trace(r);
+        }
+    }
+
+    /** A fixed hash of (x, y, seed) mapped to [0, 1): reproducible, independent of thread order. */
+    static double jitterFraction(int x, int y, long seed) {
+        long h = seed * 0x9E3779B97F4A7C15L + x * 0xBF58476D1CE4E5B9L + y * 0x94D049BB133111EBL;
+        h ^= h >>> 31;
+        h *= 0xD6E8FEB86659FD93L;
+        h ^= h >>> 32;
+        return (h >>> 11) * 0x1.0p-53;
+    }
+}

@@ -1,0 +1,224 @@
+package volvis.tf;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.Comparator;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import volvis.volume.Histogram;
+import volvis.volume.Volume;
+
+/**
+ * A 1D transfer function: control points value → colour and opacity, joined piecewise linearly,
+ * constant beyond the first and last point. A lookup table of {@link #TABLE_SIZE} entries over the
+ * points' range is derived from the points and rebuilt on the first lookup after a change; listeners
+ * hear of every change. Not thread-safe for writers: change it on one thread (the GUI's), and hand
+ * renderers the immutable {@link #table()}.
+ */
+public final class TransferFunction {
+    public static final int TABLE_SIZE = 4096;
+
+    /** Hears that a transfer function changed. */
+    @FunctionalInterface
+    public interface Listener {
+        void changed(TransferFunction tf);
+    }
+
+    /**
+     * An immutable lookup table: entry i holds the function at lo + i / scale. Colours are not
+     * premultiplied.
+     */
+    public static final class Table {
+        public final float lo;
+        public final float scale;
+        public final float[] r;
+        public final float[] g;
+        public final float[] b;
+        public final float[] a;
+
+        Table(float lo, float scale, float[] r, float[] g, float[] b, float[] a) {
+            this.lo = lo;
+            this.scale = scale;
+            this.r = r;
+            this.g = g;
+            this.b = b;
+            this.a = a;
+        }
+
+        /** The table index for {@code v}, clamped to the table. */
+        public int index(float v) {
+            int i = (int) ((v - lo) * scale + 0.5f);
+            return i < 0 ? 0 : (i >= r.length ? r.length - 1 : i);
+        }
+
+        /**
+         * The opacities corrected for a sample step: a' = 1 − (1 − a)^(step / 1), so that opacity
+         * means "per world unit" whatever the step.
+         */
+        public float[] opacityForStep(double step) {
+            float[] out = new float[a.length];
+            for (int i = 0; i < a.length; i++) {
+                out[i] = (float) (1 - Math.pow(1 - a[i], step));
+            }
+            return out;
+        }
+    }
+
+    private final List<ControlPoint> points = new ArrayList<>();
+    private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+    private volatile Table table;
+
+    /** A function through {@code points} (at least one), sorted by value. */
+    public TransferFunction(List<ControlPoint> points) {
+        setPoints(points);
+    }
+
+    /**
+     * A default for {@code v} that shows something at once: transparent up to just above the most
+     * common value (usually the background), then a warm ramp to opaque white at the maximum.
+     */
+    public static TransferFunction defaultFor(Volume v) {
+        Histogram h = v.histogram();
+        int mode = 0;
+        for (int b = 1; b < h.bins(); b++) {
+            if (h.count(b) > h.count(mode)) {
+                mode = b;
+            }
+        }
+        double lo = v.min();
+        double hi = v.max();
+        double range = hi > lo ? hi - lo : 1;
+        double start = Math.min(hi - 0.5 * range, Math.max(lo, h.binCentre(mode)) + 0.1 * range);
+        List<ControlPoint> pts = new ArrayList<>();
+        pts.add(new ControlPoint(lo, new TFColor(0, 0, 0, 0)));
+        pts.add(new ControlPoint(start, new TFColor(0.6, 0.25, 0.15, 0)));
+        pts.add(new ControlPoint(start + 0.5 * (hi - start), new TFColor(0.95, 0.75, 0.55, 0.15)));
+        pts.add(new ControlPoint(hi, new TFColor(1, 1, 1, 0.6)));
+        return new TransferFunction(pts);
+    }
+
+    /** A grey ramp from transparent black at {@code lo} to opaque white at {@code hi}. */
+    public static TransferFunction greyRamp(double lo, double hi) {
+        return new TransferFunction(List.of(new ControlPoint(lo, new TFColor(0, 0, 0, 0)),
+                new ControlPoint(hi, new TFColor(1, 1, 1, 1))));
+    }
+
+    public List<ControlPoint> points() {
+        return Collections.unmodifiableList(points);
+    }
+
+    public int size() {
+        return points.size();
+    }
+
+    public ControlPoint point(int i) {
+        return points.get(i);
+    }
+
+    /** Replaces all points. */
+    public void setPoints(List<ControlPoint> newPoints) {
+        if (newPoints.isEmpty()) {
+            throw new IllegalArgumentException("a transfer function needs at least one control point");
+        }
+        points.clear();
+        points.addAll(newPoints);
+        points.sort(Comparator.comparingDouble(ControlPoint::value));
+        changed();
+    }
+
+    /** Adds a point and returns its index. */
+    public int add(ControlPoint p) {
+        int i = 0;
+        while (i < points.size() && points.get(i).value() <= p.value()) {
+            i++;
+        }
+        points.add(i, p);
+        changed();
+        return i;
+    }
+
+    /** Replaces point {@code i}; its value is clamped between its neighbours so the order holds. */
+    public void set(int i, ControlPoint p) {
+        double v = p.value();
+        if (i > 0) {
+            v = Math.max(v, points.get(i - 1).value());
+        }
+        if (i < points.size() - 1) {
+            v = Math.min(v, points.get(i + 1).value());
+        }
+        points.set(i, new ControlPoint(v, p.color()));
+        changed();
+    }
+
+    /** Removes point {@code i}, unless it is the last one left. */
+    public void remove(int i) {
+        if (points.size() > 1) {
+            points.remove(i);
+            changed();
+        }
+    }
+
+    public void addListener(Listener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(Listener l) {
+        listeners.remove(l);
+    }
+
+    private void changed() {
+        table = null;
+        for (Listener l : listeners) {
+            l.changed(this);
+        }
+    }
+
+    /** The colour and opacity at {@code value}, by linear interpolation between the points. */
+    public TFColor evaluate(double value) {
+        ControlPoint first = points.get(0);
+        if (value <= first.value()) {
+            return first.color();
+        }
+        for (int i = 1; i < points.size(); i++) {
+            ControlPoint b = points.get(i);
+            if (value <= b.value()) {
+                ControlPoint a = points.get(i - 1);
+                double span = b.value() - a.value();
+                return span > 0 ? a.color().lerp(b.color(), (value - a.value()) / span) : b.color();
+            }
+        }
+        return points.get(points.size() - 1).color();
+    }
+
+    /** The lookup table, rebuilt from the points if they changed since the last call. */
+    public Table table() {
+        Table t = table;
+        if (t == null) {
+            t = buildTable();
+            table = t;
+        }
+        return t;
+    }
+
+    private Table buildTable() {
+        double lo = points.get(0).value();
+        double hi = points.get(points.size() - 1).value();
+        if (!(hi > lo)) {
+            hi = lo + 1;
+        }
+        int n = TABLE_SIZE;
+        float[] r = new float[n];
+        float[] g = new float[n];
+        float[] b = new float[n];
+        float[] a = new float[n];
+        double step = (hi - lo) / (n - 1);
+        for (int i = 0; i < n; i++) {
+            TFColor c = evaluate(lo + i * step);
+            r[i] = (float) c.r();
+            g[i] = (float) c.g();
+            b[i] = (float) c.b();
+            a[i] = (float) c.a();
+        }
+        return new Table((float) lo, (float) (1 / step), r, g, b, a);
+    }
+}

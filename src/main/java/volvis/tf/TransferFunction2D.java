@@ -1,0 +1,171 @@
+package volvis.tf;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import volvis.volume.GradientVolume;
+
+/**
+ * A gradient-based 2D transfer function: a list of {@link TriangleWidget}s combined as Levoy does,
+ * α = 1 − Π (1 − α_n), with colour the opacity-weighted mean Σ α_n c_n / Σ α_n of the widgets' colours.
+ */
+public final class TransferFunction2D {
+    @FunctionalInterface
+    public interface Listener {
+        void changed(TransferFunction2D tf);
+    }
+
+    private final List<TriangleWidget> widgets = new ArrayList<>();
+    private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+
+    public TransferFunction2D(List<TriangleWidget> widgets) {
+        this.widgets.addAll(widgets);
+    }
+
+    /** One widget at the middle of the value range, reaching a quarter of the range at the largest gradient. */
+    public static TransferFunction2D defaultFor(GradientVolume g) {
+        double lo = g.volume().min();
+        double hi = g.volume().max();
+        double maxGrad = g.maxMagnitude() > 0 ? g.maxMagnitude() : 1;
+        double radius = 0.25 * (hi - lo) / maxGrad;
+        return new TransferFunction2D(List.of(new TriangleWidget(lo + 0.5 * (hi - lo), radius, 0.6, 0.9, 0.75, 0.5)));
+    }
+
+    public List<TriangleWidget> widgets() {
+        return Collections.unmodifiableList(widgets);
+    }
+
+    public int size() {
+        return widgets.size();
+    }
+
+    public TriangleWidget widget(int i) {
+        return widgets.get(i);
+    }
+
+    public int add(TriangleWidget w) {
+        widgets.add(w);
+        changed();
+        return widgets.size() - 1;
+    }
+
+    public void set(int i, TriangleWidget w) {
+        widgets.set(i, w);
+        changed();
+    }
+
+    public void remove(int i) {
+        widgets.remove(i);
+        changed();
+    }
+
+    public void setWidgets(List<TriangleWidget> ws) {
+        widgets.clear();
+        widgets.addAll(ws);
+        changed();
+    }
+
+    public void addListener(Listener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(Listener l) {
+        listeners.remove(l);
+    }
+
+    private void changed() {
+        for (Listener l : listeners) {
+            l.changed(this);
+        }
+    }
+
+    /** Combined opacity at (f, |∇f|): 1 − Π (1 − α_n). */
+    public double opacity(double f, double gradMagnitude) {
+        double transparency = 1;
+        for (TriangleWidget w : widgets) {
+            transparency *= 1 - w.opacityAt(f, gradMagnitude);
+        }
+        return 1 - transparency;
+    }
+
+    /** The widgets packed into primitive arrays for the renderer's inner loop. */
+    public Packed pack() {
+        int n = widgets.size();
+        Packed p = new Packed(n);
+        for (int i = 0; i < n; i++) {
+            TriangleWidget w = widgets.get(i);
+            p.base[i] = (float) w.baseIntensity();
+            p.radius[i] = (float) w.radius();
+            p.alpha[i] = (float) w.opacity();
+            p.r[i] = (float) w.r();
+            p.g[i] = (float) w.g();
+            p.b[i] = (float) w.b();
+        }
+        return p;
+    }
+
+    /** Immutable arrays of the widgets' parameters, one entry per widget. */
+    public static final class Packed {
+        public final float[] base;
+        public final float[] radius;
+        public final float[] alpha;
+        public final float[] r;
+        public final float[] g;
+        public final float[] b;
+
+        Packed(int n) {
+            base = new float[n];
+            radius = new float[n];
+            alpha = new float[n];
+            r = new float[n];
+            g = new float[n];
+            b = new float[n];
+        }
+
+        public int size() {
+            return base.length;
+        }
+
+        /**
+         * Writes the combined colour (not premultiplied) and opacity at (f, |∇f|) into
+         * {@code dest} = {r, g, b, a}; returns the opacity.
+         */
+        public float classify(float f, float gradMagnitude, float[] dest) {
+            float transparency = 1f;
+            float sr = 0;
+            float sg = 0;
+            float sb = 0;
+            float sa = 0;
+            for (int i = 0; i < base.length; i++) {
+                float d = Math.abs(base[i] - f);
+                float a;
+                if (gradMagnitude > 0) {
+                    float band = radius[i] * gradMagnitude;
+                    a = d <= band ? alpha[i] * (1 - d / band) : 0f;
+                } else {
+                    a = d == 0 ? alpha[i] : 0f;
+                }
+                if (a > 0) {
+                    transparency *= 1 - a;
+                    sr += a * r[i];
+                    sg += a * g[i];
+                    sb += a * b[i];
+                    sa += a;
+                }
+            }
+            float alphaOut = 1 - transparency;
+            if (sa > 0) {
+                dest[0] = sr / sa;
+                dest[1] = sg / sa;
+                dest[2] = sb / sa;
+            } else {
+                dest[0] = 0;
+                dest[1] = 0;
+                dest[2] = 0;
+            }
+            dest[3] = alphaOut;
+            return alphaOut;
+        }
+    }
+}

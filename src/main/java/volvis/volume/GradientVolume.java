@@ -1,0 +1,191 @@
+package volvis.volume;
+
+import java.util.stream.IntStream;
+
+/**
+ * The gradient of a {@link Volume} by central differences (Levoy 1988, eq. 1):
+ * ∇f(i, j, k) ≈ ( (f(i+1,j,k) − f(i−1,j,k)) / 2sx, (f(i,j+1,k) − f(i,j−1,k)) / 2sy, (f(i,j,k+1) − f(i,j,k−1)) / 2sz ),
+ * in value units per world unit. At a border the one-sided difference is used instead, so that a
+ * linear ramp has its exact slope everywhere.
+ *
+ * <p>Storage: the three components of each voxel are quantised to 16-bit integers against the largest
+ * component magnitude in the volume, interleaved (x, y, z) per voxel: 6 bytes per voxel, a quarter of
+ * what three floats and a magnitude would cost, with a relative error under 2^-15 of the largest
+ * component, far below what shading or a transfer function can show. Computed on all cores.
+ */
+public final class GradientVolume {
+    private final Volume volume;
+    private final short[] components;
+    private final float scale;
+    private final float maxMagnitude;
+
+    private GradientVolume(Volume volume, short[] components, float scale, float maxMagnitude) {
+        this.volume = volume;
+        this.components = components;
+        this.scale = scale;
+        this.maxMagnitude = maxMagnitude;
+    }
+
+    /** Bytes per voxel this class stores. */
+    public static final int BYTES_PER_VOXEL = 6;
+
+    /** Computes the gradient of {@code v} on all cores. Throws if the heap cannot hold it. */
+    public static GradientVolume of(Volume v) {
+        long n = v.voxelCount();
+        if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
+            throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
+        }
+        String refusal = MemoryBudget.refusal(BYTES_PER_VOXEL * n);
+        if (refusal != null) {
+            throw new OutOfMemoryError("gradient " + refusal);
+        }
+        final int nx = v.nx();
+        final int ny = v.ny();
+        final int nz = v.nz();
+        // pass 1: the largest component magnitude, for the quantisation scale
+        double maxComponent = IntStream.range(0, nz).parallel()
+                .mapToDouble(k -> {
+                    float[] g = new float[3];
+                    double m = 0;
+                    for (int j = 0; j < ny; j++) {
+                        for (int i = 0; i < nx; i++) {
+                            centralDifference(v, i, j, k, g);
+                            m = Math.max(m, Math.max(Math.abs(g[0]), Math.max(Math.abs(g[1]), Math.abs(g[2]))));
+                        }
+                    }
+                    return m;
+                }).max().orElse(0);
+        float scale = maxComponent > 0 ? (float) (maxComponent / Short.MAX_VALUE) : 1f;
+        float inv = 1f / scale;
+        short[] comps = new short[(int) (3 * n)];
+        // pass 2: quantise, and the largest magnitude of the stored gradients
+        double maxMag = IntStream.range(0, nz).parallel()
+                .mapToDouble(k -> {
+                    float[] g = new float[3];
+                    double m = 0;
+                    for (int j = 0; j < ny; j++) {
+                        int p = 3 * v.index(0, j, k);
+                        for (int i = 0; i < nx; i++, p += 3) {
+                            centralDifference(v, i, j, k, g);
+                            short qx = (short) Math.round(g[0] * inv);
+                            short qy = (short) Math.round(g[1] * inv);
+                            short qz = (short) Math.round(g[2] * inv);
+                            comps[p] = qx;
+                            comps[p + 1] = qy;
+                            comps[p + 2] = qz;
+                            m = Math.max(m, Math.sqrt((double) qx * qx + (double) qy * qy + (double) qz * qz));
+                        }
+                    }
+                    return m;
+                }).max().orElse(0);
+        return new GradientVolume(v, comps, scale, (float) (maxMag * scale));
+    }
+
+    /** The unquantised central (or one-sided) difference at voxel (i, j, k), written into {@code dest}. */
+    static void centralDifference(Volume v, int i, int j, int k, float[] dest) {
+        double[] s = v.spacing();
+        dest[0] = difference(v, i, j, k, 0, v.nx(), s[0]);
+        dest[1] = difference(v, i, j, k, 1, v.ny(), s[1]);
+        dest[2] = difference(v, i, j, k, 2, v.nz(), s[2]);
+    }
+
+    private static float difference(Volume v, int i, int j, int k, int axis, int n, double spacing) {
+        if (n < 2) {
+            return 0f;
+        }
+        int c = axis == 0 ? i : axis == 1 ? j : k;
+        int lo = Math.max(0, c - 1);
+        int hi = Math.min(n - 1, c + 1);
+        float fLo = axis == 0 ? v.voxel(lo, j, k) : axis == 1 ? v.voxel(i, lo, k) : v.voxel(i, j, lo);
+        float fHi = axis == 0 ? v.voxel(hi, j, k) : axis == 1 ? v.voxel(i, hi, k) : v.voxel(i, j, hi);
+        return (float) ((fHi - fLo) / ((hi - lo) * spacing));
+    }
+
+    public Volume volume() {
+        return volume;
+    }
+
+    /** Largest gradient magnitude over all voxels. */
+    public float maxMagnitude() {
+        return maxMagnitude;
+    }
+
+    /** The gradient at voxel (i, j, k), written into {@code dest} (length 3). */
+    public void voxelGradient(int i, int j, int k, float[] dest) {
+        int p = 3 * volume.index(i, j, k);
+        dest[0] = components[p] * scale;
+        dest[1] = components[p + 1] * scale;
+        dest[2] = components[p + 2] * scale;
+    }
+
+    /** The gradient magnitude at voxel (i, j, k). */
+    public float voxelMagnitude(int i, int j, int k) {
+        int p = 3 * volume.index(i, j, k);
+        float x = components[p];
+        float y = components[p + 1];
+        float z = components[p + 2];
+        return (float) Math.sqrt(x * x + y * y + z * z) * scale;
+    }
+
+    /** Gradient magnitude at flat voxel index {@code index}. */
+    public float magnitudeAt(int index) {
+        int p = 3 * index;
+        float x = components[p];
+        float y = components[p + 1];
+        float z = components[p + 2];
+        return (float) Math.sqrt(x * x + y * y + z * z) * scale;
+    }
+
+    /**
+     * The trilinearly interpolated gradient at voxel coordinates (x, y, z), written into {@code dest};
+     * zero outside the volume.
+     */
+    public void sampleTrilinearVoxel(float x, float y, float z, float[] dest) {
+        Volume v = volume;
+        int nx = v.nx();
+        int ny = v.ny();
+        int nz = v.nz();
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= nx - 1 && y <= ny - 1 && z <= nz - 1)) {
+            dest[0] = 0f;
+            dest[1] = 0f;
+            dest[2] = 0f;
+            return;
+        }
+        int i = Math.min((int) x, Math.max(0, nx - 2));
+        int j = Math.min((int) y, Math.max(0, ny - 2));
+        int k = Math.min((int) z, Math.max(0, nz - 2));
+        float fx = x - i;
+        float fy = y - j;
+        float fz = z - k;
+        int dx = nx > 1 ? 3 : 0;
+        int dy = ny > 1 ? 3 * nx : 0;
+        int dz = nz > 1 ? 3 * nx * ny : 0;
+        int p = 3 * (i + nx * (j + ny * k));
+        short[] g = components;
+        float w000 = (1 - fx) * (1 - fy) * (1 - fz);
+        float w100 = fx * (1 - fy) * (1 - fz);
+        float w010 = (1 - fx) * fy * (1 - fz);
+        float w110 = fx * fy * (1 - fz);
+        float w001 = (1 - fx) * (1 - fy) * fz;
+        float w101 = fx * (1 - fy) * fz;
+        float w011 = (1 - fx) * fy * fz;
+        float w111 = fx * fy * fz;
+        for (int c = 0; c < 3; c++) {
+            int q = p + c;
+            dest[c] = scale * (w000 * g[q] + w100 * g[q + dx] + w010 * g[q + dy] + w110 * g[q + dx + dy]
+                    + w001 * g[q + dz] + w101 * g[q + dx + dz] + w011 * g[q + dy + dz] + w111 * g[q + dx + dy + dz]);
+        }
+    }
+
+    /** Nearest-voxel gradient at voxel coordinates (x, y, z), written into {@code dest}; zero outside. */
+    public void sampleNearestVoxel(float x, float y, float z, float[] dest) {
+        Volume v = volume;
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= v.nx() - 1 && y <= v.ny() - 1 && z <= v.nz() - 1)) {
+            dest[0] = 0f;
+            dest[1] = 0f;
+            dest[2] = 0f;
+            return;
+        }
+        voxelGradient((int) (x + 0.5f), (int) (y + 0.5f), (int) (z + 0.5f), dest);
+    }
+}

@@ -1,0 +1,85 @@
+package volvis.volume;
+
+/**
+ * Counts of values in equal-width bins over [min, max]. Works for negative and fractional values:
+ * bin b covers [min + b w, min + (b + 1) w) with w = (max - min) / bins, and max falls in the last bin.
+ */
+public final class Histogram {
+    private final double min;
+    private final double max;
+    private final long[] counts;
+    private final long maxCount;
+
+    private Histogram(double min, double max, long[] counts) {
+        this.min = min;
+        this.max = max;
+        this.counts = counts;
+        long m = 0;
+        for (long c : counts) {
+            m = Math.max(m, c);
+        }
+        this.maxCount = m;
+    }
+
+    /** A histogram of {@code values} over [min, max] with {@code bins} bins. */
+    public static Histogram of(float[] values, double min, double max, int bins) {
+        if (bins < 1) {
+            throw new IllegalArgumentException("bins must be positive: " + bins);
+        }
+        long[] counts = new long[bins];
+        double range = max - min;
+        double scale = range > 0 ? bins / range : 0;
+        for (float v : values) {
+            int b = (int) ((v - min) * scale);
+            counts[b < 0 ? 0 : (b >= bins ? bins - 1 : b)]++;
+        }
+        return new Histogram(min, max, counts);
+    }
+
+    /**
+     * A sensible bin count for a value range: one bin per integer for integral data up to 4096
+     * distinct values, otherwise 256.
+     */
+    public static int defaultBins(DataType type, double min, double max) {
+        if (type.isIntegral()) {
+            double n = Math.floor(max) - Math.ceil(min) + 1;
+            if (n >= 1 && n <= 4096) {
+                return (int) n;
+            }
+        }
+        return 256;
+    }
+
+    public int bins() {
+        return counts.length;
+    }
+
+    public long count(int bin) {
+        return counts[bin];
+    }
+
+    public long maxCount() {
+        return maxCount;
+    }
+
+    public double min() {
+        return min;
+    }
+
+    public double max() {
+        return max;
+    }
+
+    /** The value at the centre of {@code bin}. */
+    public double binCentre(int bin) {
+        return min + (bin + 0.5) * (max - min) / counts.length;
+    }
+
+    public long total() {
+        long t = 0;
+        for (long c : counts) {
+            t += c;
+        }
+        return t;
+    }
+}

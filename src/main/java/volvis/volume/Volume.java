@@ -1,0 +1,234 @@
+package volvis.volume;
+
+import java.util.Objects;
+
+/**
+ * A scalar field on a regular grid: voxel (i, j, k) sits at world position
+ * origin + (i sx, j sy, k sz), and {@link #values()} holds the samples x fastest, then y, then z.
+ *
+ * <p>Storage: one {@code float} per voxel (4 bytes), whatever the file's type. A single flat array
+ * samples fast (one code path, no per-type dispatch in the ray caster's inner loop) and holds every
+ * type exactly (byte, short, ushort and float values are all representable; int values beyond 2^24
+ * lose their lowest bits). A 512^3 volume costs 512 MB, which leaves room for gradients in a 4 GB heap.
+ *
+ * <p>Sampling is offered in voxel coordinates (the hot path of the renderer) and in world
+ * coordinates. The volume is defined on [0, n - 1] along each axis; outside it a sample is 0.
+ */
+public final class Volume {
+    private final String name;
+    private final DataType type;
+    private final int nx;
+    private final int ny;
+    private final int nz;
+    private final double sx;
+    private final double sy;
+    private final double sz;
+    private final double ox;
+    private final double oy;
+    private final double oz;
+    private final float[] values;
+    private final float min;
+    private final float max;
+    // strides to the +1 neighbour along each axis; 0 along an axis of size 1
+    private final int dx1;
+    private final int dy1;
+    private final int dz1;
+    private final int ixMax;
+    private final int iyMax;
+    private final int izMax;
+    private final float xMax;
+    private final float yMax;
+    private final float zMax;
+    private volatile Histogram histogram;
+
+    /**
+     * @param dims    grid size (nx, ny, nz), each at least 1
+     * @param spacing voxel size in world units, each positive
+     * @param origin  world position of voxel (0, 0, 0)
+     * @param values  nx ny nz samples, x fastest; the array is kept, not copied
+     */
+    public Volume(String name, DataType type, int[] dims, double[] spacing, double[] origin, float[] values) {
+        this.name = Objects.requireNonNull(name);
+        this.type = Objects.requireNonNull(type);
+        if (dims.length != 3 || spacing.length != 3 || origin.length != 3) {
+            throw new IllegalArgumentException("dims, spacing and origin need three components");
+        }
+        for (int a = 0; a < 3; a++) {
+            if (dims[a] < 1) {
+                throw new IllegalArgumentException("dimension " + (a + 1) + " must be positive: " + dims[a]);
+            }
+            if (!(spacing[a] > 0) || Double.isInfinite(spacing[a])) {
+                throw new IllegalArgumentException("spacing " + (a + 1) + " must be positive: " + spacing[a]);
+            }
+        }
+        long n = (long) dims[0] * dims[1] * dims[2];
+        if (values.length != n) {
+            throw new IllegalArgumentException("expected " + n + " values, got " + values.length);
+        }
+        this.nx = dims[0];
+        this.ny = dims[1];
+        this.nz = dims[2];
+        this.sx = spacing[0];
+        this.sy = spacing[1];
+        this.sz = spacing[2];
+        this.ox = origin[0];
+        this.oy = origin[1];
+        this.oz = origin[2];
+        this.values = values;
+        float lo = Float.POSITIVE_INFINITY;
+        float hi = Float.NEGATIVE_INFINITY;
+        for (float v : values) {
+            if (v < lo) {
+                lo = v;
+            }
+            if (v > hi) {
+                hi = v;
+            }
+        }
+        this.min = lo;
+        this.max = hi;
+        this.dx1 = nx > 1 ? 1 : 0;
+        this.dy1 = ny > 1 ? nx : 0;
+        this.dz1 = nz > 1 ? nx * ny : 0;
+        this.ixMax = Math.max(0, nx - 2);
+        this.iyMax = Math.max(0, ny - 2);
+        this.izMax = Math.max(0, nz - 2);
+        this.xMax = nx - 1;
+        this.yMax = ny - 1;
+        this.zMax = nz - 1;
+    }
+
+    public String name() {
+        return name;
+    }
+
+    public DataType type() {
+        return type;
+    }
+
+    public int nx() {
+        return nx;
+    }
+
+    public int ny() {
+        return ny;
+    }
+
+    public int nz() {
+        return nz;
+    }
+
+    public int[] dims() {
+        return new int[] {nx, ny, nz};
+    }
+
+    public double[] spacing() {
+        return new double[] {sx, sy, sz};
+    }
+
+    public double[] origin() {
+        return new double[] {ox, oy, oz};
+    }
+
+    public long voxelCount() {
+        return (long) nx * ny * nz;
+    }
+
+    /** The samples, x fastest. Shared, not copied: callers must not write to it. */
+    public float[] values() {
+        return values;
+    }
+
+    public float min() {
+        return min;
+    }
+
+    public float max() {
+        return max;
+    }
+
+    /** World extent of the grid along each axis: (n - 1) times the spacing. */
+    public double[] extent() {
+        return new double[] {(nx - 1) * sx, (ny - 1) * sy, (nz - 1) * sz};
+    }
+
+    /** World position of the centre of the bounding box. */
+    public double[] centre() {
+        double[] e = extent();
+        return new double[] {ox + e[0] / 2, oy + e[1] / 2, oz + e[2] / 2};
+    }
+
+    public int index(int i, int j, int k) {
+        return i + nx * (j + ny * k);
+    }
+
+    public float voxel(int i, int j, int k) {
+        return values[i + nx * (j + ny * k)];
+    }
+
+    /** Histogram over [min, max], built on first use. */
+    public Histogram histogram() {
+        Histogram h = histogram;
+        if (h == null) {
+            h = Histogram.of(values, min, max, Histogram.defaultBins(type, min, max));
+            histogram = h;
+        }
+        return h;
+    }
+
+    /** Nearest-neighbour sample at voxel coordinates (x, y, z); 0 outside [0, n - 1]. */
+    public float sampleNearestVoxel(float x, float y, float z) {
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+            return 0f;
+        }
+        int i = (int) (x + 0.5f);
+        int j = (int) (y + 0.5f);
+        int k = (int) (z + 0.5f);
+        return values[i + nx * (j + ny * k)];
+    }
+
+    /**
+     * Trilinear sample at voxel coordinates (x, y, z): the eight voxels around the point weighted
+     * by (1 - fx or fx)(1 - fy or fy)(1 - fz or fz), with f the fractional offsets. 0 outside
+     * [0, n - 1]; a point on a far face is interpolated within the last cell.
+     */
+    public float sampleTrilinearVoxel(float x, float y, float z) {
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+            return 0f;
+        }
+        int i = (int) x;
+        int j = (int) y;
+        int k = (int) z;
+        if (i > ixMax) {
+            i = ixMax;
+        }
+        if (j > iyMax) {
+            j = iyMax;
+        }
+        if (k > izMax) {
+            k = izMax;
+        }
+        float fx = x - i;
+        float fy = y - j;
+        float fz = z - k;
+        int p = i + nx * (j + ny * k);
+        float[] v = values;
+        float c00 = v[p] + fx * (v[p + dx1] - v[p]);
+        float c10 = v[p + dy1] + fx * (v[p + dy1 + dx1] - v[p + dy1]);
+        float c01 = v[p + dz1] + fx * (v[p + dz1 + dx1] - v[p + dz1]);
+        float c11 = v[p + dz1 + dy1] + fx * (v[p + dz1 + dy1 + dx1] - v[p + dz1 + dy1]);
+        float c0 = c00 + fy * (c10 - c00);
+        float c1 = c01 + fy * (c11 - c01);
+        return c0 + fz * (c1 - c0);
+    }
+
+    /** Nearest-neighbour sample at a world position; 0 outside the volume. */
+    public float sampleNearest(double wx, double wy, double wz) {
+        return sampleNearestVoxel((float) ((wx - ox) / sx), (float) ((wy - oy) / sy), (float) ((wz - oz) / sz));
+    }
+
+    /** Trilinear sample at a world position; 0 outside the volume. */
+    public float sampleTrilinear(double wx, double wy, double wz) {
+        return sampleTrilinearVoxel((float) ((wx - ox) / sx), (float) ((wy - oy) / sy), (float) ((wz - oz) / sz));
+    }
+}

@@ -1,0 +1,235 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.google.gson.JsonArray;
+import com.google.gson.JsonObject;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.volume.DataType;
+import volvis.volume.Phantoms;
+import volvis.volume.Volume;
+
+class AvsReaderTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void everySharedFldMatchesWhatVtkRead() throws IOException {
+        Path dir = TestData.dataset("fld");
+        JsonObject expected = TestData.expected();
+        int checked = 0;
+        try (Stream<Path> files = Files.list(dir)) {
+            for (Path f : files.filter(p -> p.toString().endsWith(".fld")).sorted().toList()) {
+                JsonObject e = expected.getAsJsonObject("fld/" + f.getFileName());
+                Volume v = VolumeIO.read(f);
+                JsonArray dims = e.getAsJsonArray("dims");
+                assertArrayEquals(new int[] {dims.get(0).getAsInt(), dims.get(1).getAsInt(), dims.get(2).getAsInt()}, v.dims(), f.toString());
+                JsonArray sp = e.getAsJsonArray("spacing");
+                for (int a = 0; a < 3; a++) {
+                    assertEquals(sp.get(a).getAsDouble(), v.spacing()[a], 1e-9, f + " spacing " + a);
+                }
+                Map.Entry<String, com.google.gson.JsonElement> field = e.getAsJsonObject("fields").entrySet().iterator().next();
+                JsonObject fe = field.getValue().getAsJsonObject();
+                assertEquals(fe.get("min").getAsDouble(), v.min(), 1e-6, f + " min");
+                assertEquals(fe.get("max").getAsDouble(), v.max(), 1e-6, f + " max");
+                assertEquals(fe.get("type").getAsString(), v.type().label(), f + " type");
+                double sum = 0;
+                long nonzero = 0;
+                for (float x : v.values()) {
+                    sum += x;
+                    if (x != 0) {
+                        nonzero++;
+                    }
+                }
+                assertEquals(fe.get("mean").getAsDouble(), sum / v.voxelCount(), 1e-5 * Math.max(1, fe.get("mean").getAsDouble()), f + " mean");
+                assertEquals(fe.get("nonzero_fraction").getAsDouble(), nonzero / (double) v.voxelCount(), 1e-5, f + " nonzero");
+                checked++;
+            }
+        }
+        assertEquals(6, checked, "all six shared .fld files");
+    }
+
+    @Test
+    void writerAndReaderRoundTripEveryType() throws IOException {
+        for (DataType t : DataType.values()) {
+            float[] vals = new float[3 * 4 * 2];
+            for (int i = 0; i < vals.length; i++) {
+                vals[i] = t == DataType.FLOAT ? i * 0.25f - 2 : (t == DataType.SHORT || t == DataType.INT ? i * 3 - 20 : i * 7);
+            }
+            Volume v = new Volume("rt", t, new int[] {3, 4, 2}, new double[] {0.5, 2, 1.5}, new double[] {1, -2, 3}, vals);
+            Path f = tmp.resolve("rt-" + t.label() + ".fld");
+            AvsWriter.write(v, f, "round trip");
+            Volume back = VolumeIO.read(f);
+            assertEquals(t, back.type());
+            assertArrayEquals(vals, back.values(), t.label());
+            assertArrayEquals(v.spacing(), back.spacing(), 1e-12);
+            assertArrayEquals(v.origin(), back.origin(), 1e-12);
+        }
+    }
+
+    @Test
+    void generatedDatasetsInTheRepositoryAreTheGeneratorsOutput() throws IOException {
+        Volume head = VolumeIO.read(Path.of("datasets/shepp-logan-128.fld"));
+        assertArrayEquals(Phantoms.sheppLoganHead(128).values(), head.values());
+        Volume ml = VolumeIO.read(Path.of("datasets/marschner-lobb-41.fld"));
+        assertArrayEquals(Phantoms.marschnerLobb(41).values(), ml.values());
+    }
+
+    private Path avs(String header, byte[] data) throws IOException {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        out.write(header.getBytes(StandardCharsets.US_ASCII));
+        out.write(data);
+        Path f = Files.createTempFile(tmp, "bad", ".fld");
+        Files.write(f, out.toByteArray());
+        return f;
+    }
+
+    private static String header(String... lines) {
+        return "# AVS field file\n" + String.join("\n", lines) + "\n\f\f";
+    }
+
+    /** The lines of {@code base}, then {@code extra} (a later key overrides an earlier one). */
+    private static String header(String[] base, String... extra) {
+        return header(Stream.concat(Stream.of(base), Stream.of(extra)).toArray(String[]::new));
+    }
+
+    private static final String[] GOOD = {"ndim=3", "dim1=2", "dim2=2", "dim3=2", "nspace=3", "veclen=1", "data=byte", "field=uniform"};
+
+    private static String[] with(String key, String line) {
+        return Stream.of(GOOD).map(l -> l.startsWith(key + "=") ? line : l).filter(l -> !l.isEmpty()).toArray(String[]::new);
+    }
+
+    private String message(Path f) {
+        FileFormatException e = assertThrows(FileFormatException.class, () -> VolumeIO.read(f));
+        String m = e.getMessage();
+        assertTrue(m.startsWith(f.toString() + ": "), "names the file: " + m);
+        assertEquals(-1, m.indexOf('\n'), "one line: " + m);
+        return m.substring(f.toString().length() + 2);
+    }
+
+    @Test
+    void goodHeaderReads() throws IOException {
+        Volume v = VolumeIO.read(avs(header(GOOD), new byte[] {1, 2, 3, 4, 5, 6, 7, 8}));
+        assertEquals(8, v.max());
+        assertEquals(5, v.voxel(0, 0, 1));
+    }
+
+    @Test
+    void notAnAvsFile() throws IOException {
+        assertEquals("not an AVS field file (the first line must be '# AVS field file')",
+                message(avs("ndim=3\n\f\f", new byte[8])));
+    }
+
+    @Test
+    void emptyFile() throws IOException {
+        assertEquals("empty file", message(avs("", new byte[0])));
+    }
+
+    @Test
+    void missingDim() throws IOException {
+        assertEquals("missing dim2", message(avs(header(with("dim2", "")), new byte[8])));
+    }
+
+    @Test
+    void nonNumericDim() throws IOException {
+        assertEquals("dim1=two is not a whole number", message(avs(header(with("dim1", "dim1=two")), new byte[8])));
+    }
+
+    @Test
+    void nonPositiveDim() throws IOException {
+        assertEquals("dim3=0 must be positive", message(avs(header(with("dim3", "dim3=0")), new byte[8])));
+        assertEquals("dim1=-4 must be positive", message(avs(header(with("dim1", "dim1=-4")), new byte[8])));
+    }
+
+    @Test
+    void dimsWhoseProductOverflows() throws IOException {
+        String m = message(avs(header(with("dim1", "dim1=2000000000"), "dim2=2000000000", "dim3=2000000000"), new byte[8]));
+        assertTrue(m.startsWith("dims 2000000000 x 2000000000 x 2000000000 give more voxels than a volume can hold"), m);
+    }
+
+    @Test
+    void dimsTheHeapCannotHoldAreRefusedBeforeAllocating() throws IOException {
+        // 1.9e9 voxels fit an array but not the test heap; a sparse file holds the bytes they claim
+        Path f = avs(header("ndim=3", "dim1=1300", "dim2=1200", "dim3=1200", "veclen=1", "data=byte"), new byte[0]);
+        try (var ch = java.nio.channels.FileChannel.open(f, java.nio.file.StandardOpenOption.WRITE)) {
+            ch.write(ByteBuffer.wrap(new byte[] {0}), 1300L * 1200 * 1200 + 200);
+        }
+        String m = message(f);
+        assertTrue(m.startsWith("1300 x 1200 x 1200 voxels needs 7.0 GB but the heap has"), m);
+    }
+
+    @Test
+    void ndimOtherThanThree() throws IOException {
+        assertEquals("ndim=2 is not supported (only 3)", message(avs(header(with("ndim", "ndim=2")), new byte[8])));
+    }
+
+    @Test
+    void veclenOtherThanOne() throws IOException {
+        assertEquals("veclen=3 is not supported (only scalar fields, veclen=1)",
+                message(avs(header(with("veclen", "veclen=3")), new byte[8])));
+    }
+
+    @Test
+    void unknownDataType() throws IOException {
+        assertEquals("unknown data type 'double' (known: byte, short, ushort, int, float)",
+                message(avs(header(with("data", "data=double")), new byte[64])));
+    }
+
+    @Test
+    void noFormFeeds() throws IOException {
+        String text = "# AVS field file\n" + String.join("\n", GOOD) + "\n";
+        String m = message(avs(text, new byte[] {1, 2, 3, 4, 5, 6, 7, 8}));
+        assertTrue(m.startsWith("no form feeds (0x0C 0x0C) end the header"), m);
+    }
+
+    @Test
+    void truncatedDataSaysHowManyBytesWereExpectedAndFound() throws IOException {
+        assertEquals("truncated data: 2 x 2 x 2 short samples need 16 bytes, found 5",
+                message(avs(header(with("data", "data=short")), new byte[5])));
+    }
+
+    @Test
+    void extentsGiveSpacingAndOrigin() throws IOException {
+        Volume v = VolumeIO.read(avs(header(with("field", "field=uniform"), "min_ext=1 2 3", "max_ext=2 6 3.5"), new byte[8]));
+        assertArrayEquals(new double[] {1, 4, 0.5}, v.spacing(), 1e-12);
+        assertArrayEquals(new double[] {1, 2, 3}, v.origin(), 1e-12);
+    }
+
+    @Test
+    void unsupportedExtensionAndMissingFile() throws IOException {
+        Path txt = Files.writeString(tmp.resolve("notes.txt"), "hello");
+        assertEquals("unsupported file type '.txt' (VolVis reads: .fld)", message(txt));
+        assertEquals("no such file", message(tmp.resolve("absent.fld")));
+    }
+
+    @Test
+    void littleEndianSamplesOfEachWidth() throws IOException {
+        ByteBuffer b = ByteBuffer.allocate(32).order(ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < 8; i++) {
+            b.putFloat(i - 3.5f);
+        }
+        Volume v = VolumeIO.read(avs(header(with("data", "data=float")), b.array()));
+        assertEquals(-3.5f, v.min());
+        assertEquals(3.5f, v.max());
+        ByteBuffer u = ByteBuffer.allocate(16).order(ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < 8; i++) {
+            u.putShort((short) (60000 + i));
+        }
+        Volume us = VolumeIO.read(avs(header(with("data", "data=ushort")), u.array()));
+        assertEquals(60007f, us.max());
+    }
+}

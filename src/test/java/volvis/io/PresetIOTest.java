@@ -1,0 +1,63 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.tf.TransferFunction;
+import volvis.tf.TriangleWidget;
+
+class PresetIOTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void readsTheSharedParaViewPreset() throws IOException {
+        Path p = TestData.datasets().resolve("../bench/tf-mni-brain.json").normalize();
+        TransferFunction tf = PresetIO.read1D(p);
+        // RGBPoints at 0, 40, 90, 255 and Points at 0, 35, 60, 120, 255: the union has seven values
+        assertEquals(7, tf.size());
+        assertEquals(0.08, tf.evaluate(60).a(), 1e-12);
+        assertEquals(0.55, tf.evaluate(40).r(), 1e-12);
+        assertEquals(0.08 + (0.35 - 0.08) * 30 / 60.0, tf.evaluate(90).a(), 1e-12);
+        assertEquals(0.9, tf.evaluate(255).a(), 1e-12);
+        assertEquals((0.55 + 0.95) / 2, tf.evaluate(65).r(), 1e-12);
+    }
+
+    @Test
+    void writesWhatItReads() throws IOException {
+        TransferFunction tf = TransferFunction.greyRamp(-5, 300);
+        Path f = tmp.resolve("t.json");
+        PresetIO.write1D(tf, "ramp", f);
+        TransferFunction back = PresetIO.read1D(f);
+        assertEquals(tf.points(), back.points());
+        List<TriangleWidget> ws = List.of(new TriangleWidget(10, 0.5, 0.7, 1, 0.5, 0), new TriangleWidget(-3, 2, 0.1, 0, 0, 1));
+        Path g = tmp.resolve("w.json");
+        PresetIO.write2D(ws, g);
+        assertEquals(ws, PresetIO.read2D(g));
+    }
+
+    @Test
+    void badPresetsGiveOneLineNamingTheFile() throws IOException {
+        Path notJson = Files.writeString(tmp.resolve("a.json"), "[{ RGBPoints: [0, 1, ");
+        assertEquals(notJson + ": not valid JSON", assertThrows(FileFormatException.class, () -> PresetIO.read1D(notJson))
+                .getMessage().substring(0, notJson.toString().length() + 16));
+        Path odd = Files.writeString(tmp.resolve("b.json"), "[{\"RGBPoints\": [0, 1, 1]}]");
+        assertEquals(odd + ": RGBPoints must hold a non-empty multiple of 4 numbers, has 3",
+                assertThrows(FileFormatException.class, () -> PresetIO.read1D(odd)).getMessage());
+        Path range = Files.writeString(tmp.resolve("c.json"), "[{\"RGBPoints\": [0, 1, 1, 2], \"Points\": [0, 0.5, 0.5, 0]}]");
+        assertEquals(range + ": colour components must lie in [0, 1]: 1.0, 1.0, 2.0, 0.5",
+                assertThrows(FileFormatException.class, () -> PresetIO.read1D(range)).getMessage());
+        Path w = Files.writeString(tmp.resolve("d.json"), "{\"format\": \"volvis-tf2d\", \"widgets\": [{\"baseIntensity\": 1}]}");
+        assertEquals(w + ": widget 0: 'radius' must be a number",
+                assertThrows(FileFormatException.class, () -> PresetIO.read2D(w)).getMessage());
+        Path missing = tmp.resolve("none.json");
+        assertEquals(missing + ": no such file", assertThrows(FileFormatException.class, () -> PresetIO.read1D(missing)).getMessage());
+    }
+}

@@ -1,0 +1,193 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import volvis.tf.TransferFunction;
+import volvis.volume.DataType;
+import volvis.volume.Phantoms;
+import volvis.volume.Volume;
+
+class RendererTest {
+    private static final Volume HEAD = Phantoms.sheppLoganHead(48);
+
+    @Test
+    void mipOfASingleBrightVoxelShowsItsValueWhereTheCameraProjectsIt() {
+        int n = 21;
+        float[] vals = new float[n * n * n];
+        int bi = 13;
+        int bj = 7;
+        int bk = 10;
+        vals[bi + n * (bj + n * bk)] = 180;
+        Volume v = new Volume("dot", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, vals);
+        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 255), false);
+        RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP).withInterpolation(Interpolation.NEAREST)
+                .withColourSlicerAndMip(true).withStep(0.25);
+        for (double az : new double[] {0, 35, 120}) {
+            Camera cam = Camera.resetFor(v, az, 15, 1);
+            try (RaycastRenderer r = new RaycastRenderer(2)) {
+                int size = 101;
+                RenderResult img = r.render(scene, cam, size, size, s);
+                int best = -1;
+                int bx = -1;
+                int by = -1;
+                for (int y = 0; y < size; y++) {
+                    for (int x = 0; x < size; x++) {
+                        int g = Pixels.green(img.pixel(x, y));
+                        if (g > best) {
+                            best = g;
+                            bx = x;
+                            by = y;
+                        }
+                    }
+                }
+                assertEquals(180, best, "brightest pixel at azimuth " + az);
+                double[] p = cam.project(new double[] {bi, bj, bk}, size, size);
+                // the brightest pixels form the voxel's footprint (one voxel wide); its centre is the projection
+                double sx = 0;
+                double sy = 0;
+                int count = 0;
+                for (int y = 0; y < size; y++) {
+                    for (int x = 0; x < size; x++) {
+                        if (Pixels.green(img.pixel(x, y)) == 180) {
+                            sx += x + 0.5;
+                            sy += y + 0.5;
+                            count++;
+                        }
+                    }
+                }
+                assertEquals(p[0], sx / count, 1.0, "x at azimuth " + az);
+                assertEquals(p[1], sy / count, 1.0, "y at azimuth " + az);
+                assertTrue(Math.abs(bx + 0.5 - p[0]) < 4 && Math.abs(by + 0.5 - p[1]) < 4);
+            }
+        }
+    }
+
+    @Test
+    void multiThreadedEqualsSingleThreadedPixelForPixelInEveryMode() {
+        Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), true);
+        try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer three = new RaycastRenderer(3)) {
+            for (RenderMode m : RenderMode.values()) {
+                RenderSettings s = RenderSettings.defaults().withMode(m).withShading(true).withJitter(0.5);
+                Camera cam = Camera.resetFor(HEAD, 40, 25, 1.5);
+                RenderResult a = one.render(scene, cam, 90, 60, s);
+                RenderResult b = three.render(scene, cam, 90, 60, s);
+                assertArrayEquals(a.argb(), b.argb(), m.label());
+                assertTrue(distinctColours(a.argb()) > 10, m.label() + " shows something");
+            }
+        }
+    }
+
+    private static long distinctColours(int[] px) {
+        return java.util.Arrays.stream(px).distinct().count();
+    }
+
+    @Test
+    void everyModeGivesADifferentImage() {
+        Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), true);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(HEAD, 0, 0, 1);
+            RenderResult[] imgs = new RenderResult[RenderMode.values().length];
+            for (RenderMode m : RenderMode.values()) {
+                imgs[m.ordinal()] = r.render(scene, cam, 48, 48, RenderSettings.defaults().withMode(m));
+            }
+            for (int i = 0; i < imgs.length; i++) {
+                for (int j = i + 1; j < imgs.length; j++) {
+                    assertFalse(java.util.Arrays.equals(imgs[i].argb(), imgs[j].argb()), i + " vs " + j);
+                }
+            }
+        }
+    }
+
+    @Test
+    void jitterIsReproducibleAndChangesTheImage() {
+        Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(HEAD, 10, 10, 1);
+            RenderSettings s = RenderSettings.defaults().withStep(1.0);
+            RenderResult plain = r.render(scene, cam, 64, 64, s);
+            RenderResult j1 = r.render(scene, cam, 64, 64, s.withJitter(1));
+            RenderResult j2 = r.render(scene, cam, 64, 64, s.withJitter(1));
+            assertArrayEquals(j1.argb(), j2.argb());
+            assertFalse(java.util.Arrays.equals(plain.argb(), j1.argb()));
+        }
+        for (int i = 0; i < 1000; i++) {
+            double f = RaycastRenderer.jitterFraction(i % 37, i / 37, 1);
+            assertTrue(f >= 0 && f < 1);
+        }
+        assertNotEquals(RaycastRenderer.jitterFraction(3, 4, 1), RaycastRenderer.jitterFraction(4, 3, 1));
+    }
+
+    @Test
+    void interactiveModeTracesEveryKthPixelAndInterpolatesTheRest() {
+        Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(HEAD, 0, 0, 1);
+            RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP);
+            RenderResult full = r.render(scene, cam, 70, 70, s);
+            RenderResult k1 = r.render(scene, cam, 70, 70, s.withInteractive(true).withJump(1));
+            assertArrayEquals(full.argb(), k1.argb(), "k = 1 is full quality");
+            int k = 3;
+            RenderResult fast = r.render(scene, cam, 70, 70, s.withInteractive(true).withJump(k));
+            assertTrue(fast.interactive());
+            int off = 0;
+            for (int y = 0; y < 70; y++) {
+                for (int x = 0; x < 70; x++) {
+                    if (x % k == 0 && y % k == 0) {
+                        assertEquals(full.pixel(x, y), fast.pixel(x, y), "traced pixel " + x + ", " + y);
+                    } else if (full.pixel(x, y) != fast.pixel(x, y)) {
+                        off++;
+                    }
+                }
+            }
+            assertTrue(off > 0, "interpolated pixels differ somewhere from traced ones");
+            // between two traced pixels of a row, an interpolated pixel lies between their values
+            int a = Pixels.green(fast.pixel(33, 33));
+            int b = Pixels.green(fast.pixel(36, 33));
+            int mid = Pixels.green(fast.pixel(34, 33));
+            assertTrue(mid >= Math.min(a, b) && mid <= Math.max(a, b));
+        }
+    }
+
+    @Test
+    void aCancelledRenderStopsAndANewOneSupersedesTheOld() throws Exception {
+        Volume big = Phantoms.sheppLoganHead(96);
+        Scene scene = RenderTestSupport.scene(big, TransferFunction.defaultFor(big), true);
+        RenderSettings slow = RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(true).withStep(0.05).withEarlyTermination(1.0);
+        ExecutorService ex = Executors.newSingleThreadExecutor();
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            CountDownLatch started = new CountDownLatch(1);
+            Future<RenderResult> f = ex.submit(() -> {
+                started.countDown();
+                return r.render(scene, Camera.resetFor(big, 0, 0, 1), 1024, 1024, slow);
+            });
+            started.await();
+            Thread.sleep(200);
+            r.cancel();
+            java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
+                    () -> f.get(60, TimeUnit.SECONDS));
+            assertTrue(e.getCause() instanceof CancellationException, String.valueOf(e.getCause()));
+            // superseding: a second render started while the first runs makes the first throw
+            Future<RenderResult> first = ex.submit(() -> r.render(scene, Camera.resetFor(big, 0, 0, 1), 1024, 1024, slow));
+            Thread.sleep(200);
+            RenderResult second = r.render(scene, Camera.resetFor(big, 0, 0, 1), 32, 32, RenderSettings.defaults());
+            assertEquals(32, second.width());
+            java.util.concurrent.ExecutionException e2 = assertThrows(java.util.concurrent.ExecutionException.class,
+                    () -> first.get(60, TimeUnit.SECONDS));
+            assertTrue(e2.getCause() instanceof CancellationException);
+        } finally {
+            ex.shutdownNow();
+        }
+    }
+}

@@ -1,0 +1,96 @@
+package volvis.tf;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.junit.jupiter.api.Test;
+import volvis.volume.Phantoms;
+
+class TransferFunctionTest {
+    @Test
+    void interpolatesLinearlyBetweenPointsAndClampsOutside() {
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(10, new TFColor(0, 0, 0, 0)),
+                new ControlPoint(20, new TFColor(1, 0.5, 0, 1))));
+        assertEquals(0.5, tf.evaluate(15).r(), 1e-12);
+        assertEquals(0.25, tf.evaluate(15).g(), 1e-12);
+        assertEquals(0, tf.evaluate(-100).a());
+        assertEquals(1, tf.evaluate(1e6).a());
+        TransferFunction.Table t = tf.table();
+        assertEquals(0.5, t.a[t.index(15f)], 1e-3);
+        assertEquals(0.0, t.a[t.index(5f)]);
+        assertEquals(1.0, t.a[t.index(25f)]);
+    }
+
+    @Test
+    void theTableIsRebuiltAfterAChangeAndListenersHearIt() {
+        TransferFunction tf = TransferFunction.greyRamp(0, 100);
+        AtomicInteger heard = new AtomicInteger();
+        tf.addListener(f -> heard.incrementAndGet());
+        TransferFunction.Table before = tf.table();
+        assertSame(before, tf.table());
+        int i = tf.add(new ControlPoint(50, new TFColor(1, 0, 0, 0.9)));
+        assertEquals(1, i);
+        assertEquals(1, heard.get());
+        TransferFunction.Table after = tf.table();
+        assertNotSame(before, after);
+        assertEquals(0.9, after.a[after.index(50f)], 1e-3);
+        tf.set(1, new ControlPoint(500, new TFColor(1, 0, 0, 0.9)));
+        assertEquals(100, tf.point(1).value(), "kept between its neighbours");
+        tf.remove(1);
+        assertEquals(3, heard.get());
+        assertEquals(2, tf.size());
+    }
+
+    @Test
+    void opacityCorrectionForTheStep() {
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(0, new TFColor(1, 1, 1, 0.5))));
+        float[] a = tf.table().opacityForStep(0.5);
+        assertEquals(1 - Math.sqrt(0.5), a[0], 1e-6);
+        assertEquals(0.5, tf.table().opacityForStep(1)[7], 1e-6);
+    }
+
+    @Test
+    void theDefaultShowsSomethingAboveTheBackground() {
+        var v = Phantoms.sheppLoganHead(32);
+        TransferFunction tf = TransferFunction.defaultFor(v);
+        assertEquals(0, tf.evaluate(v.min()).a());
+        assertTrue(tf.evaluate(v.max()).a() > 0.3);
+    }
+
+    @Test
+    void levoyOpacityAtTheIsovalueAtTheBandEdgeAndOutside() {
+        double fv = 100;
+        double r = 2;
+        double av = 0.8;
+        assertEquals(av, TriangleWidget.opacity(100, 0, fv, r, av), 1e-12, "f = f_v, |∇f| = 0");
+        assertEquals(0, TriangleWidget.opacity(100.01, 0, fv, r, av), 1e-12, "off the isovalue with no gradient");
+        assertEquals(av, TriangleWidget.opacity(100, 7, fv, r, av), 1e-12, "f = f_v with a gradient");
+        assertEquals(av * (1 - 5 / (2.0 * 5)), TriangleWidget.opacity(105, 5, fv, r, av), 1e-12, "inside the band");
+        assertEquals(0, TriangleWidget.opacity(110, 5, fv, r, av), 1e-12, "at the edge |f_v − f| = r |∇f|");
+        assertEquals(0, TriangleWidget.opacity(111, 5, fv, r, av), 1e-12, "outside");
+        assertEquals(0, TriangleWidget.opacity(89, 5, fv, r, av), 1e-12, "outside, below");
+    }
+
+    @Test
+    void twoWidgetsCombineAsOneMinusTheProductOfTransparencies() {
+        TriangleWidget a = new TriangleWidget(100, 2, 0.5, 1, 0, 0);
+        TriangleWidget b = new TriangleWidget(104, 2, 0.6, 0, 0, 1);
+        TransferFunction2D tf = new TransferFunction2D(List.of(a, b));
+        double f = 102;
+        double g = 2;
+        double aa = a.opacityAt(f, g);
+        double ab = b.opacityAt(f, g);
+        assertEquals(0.25, aa, 1e-12);
+        assertEquals(0.3, ab, 1e-12);
+        assertEquals(1 - (1 - aa) * (1 - ab), tf.opacity(f, g), 1e-12);
+        float[] rgba = new float[4];
+        tf.pack().classify((float) f, (float) g, rgba);
+        assertEquals(1 - (1 - aa) * (1 - ab), rgba[3], 1e-6);
+        assertEquals(aa / (aa + ab), rgba[0], 1e-6, "colour weighted by each widget's opacity");
+        assertEquals(ab / (aa + ab), rgba[2], 1e-6);
+    }
+}
