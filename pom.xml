@@ -43,10 +43,24 @@
       <version>2.13.2</version>
     </dependency>
 
+    <!-- A modern Swing look and feel (light and dark themes, HiDPI); the JOGL panel draws under it. -->
+    <dependency>
+      <groupId>com.formdev</groupId>
+      <artifactId>flatlaf</artifactId>
+      <version>3.6</version>
+    </dependency>
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- Drives the real window in GUI tests: robot clicks and drags, fixtures that find components by name. -->
+    <dependency>
+      <groupId>org.assertj</groupId>
+      <artifactId>assertj-swing</artifactId>
+      <version>3.17.1</version>
       <scope>test</scope>
     </dependency>
   </dependencies>
@@ -71,7 +85,7 @@
             <volvis.datasets>${volvis.datasets}</volvis.datasets>
             <volvis.target>${project.build.directory}</volvis.target>
           </systemPropertyVariables>
-          <argLine>-Xmx3g</argLine>
+          <argLine>-Xmx3g --add-opens java.base/java.util=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED</argLine>
         </configuration>
       </plugin>
       <plugin>

@@ -8,6 +8,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import volvis.io.Png;
 import volvis.render.RaycastRenderer;
 import volvis.render.RenderResult;
 import volvis.render.RenderSettings;

@@ -35,12 +35,12 @@ public final class Phantoms {
     /**
      * The head phantom on an n^3 grid, values scaled by 1000 and stored as short. The phantom's
      * vertical axis (its z) runs along +y of the volume, so the default camera sees the head from the
-     * front. Each ellipsoid's edge is smoothed over about one voxel (a linear ramp of the normalised
+     * front. Each ellipsoid's edge is smoothed over about two and a half voxels (a linear ramp of the normalised
      * radius), so that surfaces have gradients to shade instead of staircases.
      */
     public static Volume sheppLoganHead(int n) {
         float[] values = new float[n * n * n];
-        double edge = 2.0 / Math.max(1, n - 1);
+        double edge = 2.5 * 2.0 / Math.max(1, n - 1);
         IntStream.range(0, n).parallel().forEach(k -> {
             double py = -coordinate(k, n);
             for (int j = 0; j < n; j++) {

@@ -1,4 +1,4 @@
-package volvis.app;
+package volvis.io;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;

@@ -1,0 +1,124 @@
+package volvis.gui;
+
+import java.awt.BorderLayout;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import javax.swing.BorderFactory;
+import javax.swing.DefaultListModel;
+import javax.swing.JButton;
+import javax.swing.JLabel;
+import javax.swing.JList;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JScrollPane;
+import javax.swing.ListSelectionModel;
+import volvis.volume.Volume;
+
+/** Opening files (button, recent files), the progress of a load, and what the dataset is. */
+final class LoadPanel extends JPanel {
+    private final JLabel name = new JLabel();
+    private final JLabel dims = new JLabel();
+    private final JLabel spacing = new JLabel();
+    private final JLabel origin = new JLabel();
+    private final JLabel type = new JLabel();
+    private final JLabel range = new JLabel();
+    private final JLabel memory = new JLabel();
+    final JProgressBar progress = new JProgressBar(0, 1000);
+    final JButton cancel = new JButton("Cancel");
+    private final DefaultListModel<Path> recentModel = new DefaultListModel<>();
+    private final JList<Path> recent = new JList<>(recentModel);
+
+    LoadPanel(ViewerState state, Runnable openDialog, java.util.function.Consumer<Path> open) {
+        super(new BorderLayout());
+        setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        JPanel top = new JPanel(new GridBagLayout());
+        GridBagConstraints c = new GridBagConstraints();
+        c.gridx = 0;
+        c.gridy = 0;
+        c.anchor = GridBagConstraints.WEST;
+        c.fill = GridBagConstraints.HORIZONTAL;
+        c.insets = new Insets(2, 2, 2, 2);
+        c.gridwidth = 2;
+        JButton openButton = new JButton("Open volume...");
+        openButton.setName("open");
+        openButton.addActionListener(e -> openDialog.run());
+        top.add(openButton, c);
+        c.gridy++;
+        JPanel bar = new JPanel(new BorderLayout(4, 0));
+        progress.setStringPainted(true);
+        progress.setString("");
+        progress.setName("progress");
+        cancel.setEnabled(false);
+        cancel.setName("cancel-load");
+        bar.add(progress, BorderLayout.CENTER);
+        bar.add(cancel, BorderLayout.EAST);
+        top.add(bar, c);
+        c.gridwidth = 1;
+        row(top, c, "Dataset", name);
+        row(top, c, "Dimensions", dims);
+        row(top, c, "Spacing", spacing);
+        row(top, c, "Origin", origin);
+        row(top, c, "Type", type);
+        row(top, c, "Value range", range);
+        row(top, c, "Memory", memory);
+        name.setName("dataset-name");
+        dims.setName("dataset-dims");
+        add(top, BorderLayout.NORTH);
+        JPanel rec = new JPanel(new BorderLayout());
+        rec.setBorder(BorderFactory.createTitledBorder("Recent files (double click to open)"));
+        recent.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        recent.addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mouseClicked(java.awt.event.MouseEvent e) {
+                if (e.getClickCount() == 2 && recent.getSelectedValue() != null) {
+                    open.accept(recent.getSelectedValue());
+                }
+            }
+        });
+        rec.add(new JScrollPane(recent), BorderLayout.CENTER);
+        add(rec, BorderLayout.CENTER);
+        JLabel hint = new JLabel("<html>Reads AVS field files (.fld). Drop a file onto the window to open it.</html>");
+        hint.setBorder(BorderFactory.createEmptyBorder(6, 2, 0, 2));
+        add(hint, BorderLayout.SOUTH);
+        state.addListener(ch -> {
+            if (ch == ViewerState.Change.DATASET) {
+                show(state.dataset());
+            }
+        });
+    }
+
+    private static void row(JPanel p, GridBagConstraints c, String label, JLabel value) {
+        c.gridy++;
+        c.gridx = 0;
+        c.weightx = 0;
+        p.add(new JLabel(label + ":"), c);
+        c.gridx = 1;
+        c.weightx = 1;
+        p.add(value, c);
+        c.gridx = 0;
+    }
+
+    void setRecent(List<Path> files) {
+        recentModel.clear();
+        files.forEach(recentModel::addElement);
+    }
+
+    private void show(Dataset d) {
+        Volume v = d.volume();
+        double[] s = v.spacing();
+        double[] o = v.origin();
+        name.setText(d.title());
+        name.setToolTipText(d.file() != null ? d.file().toString() : null);
+        dims.setText(v.nx() + " x " + v.ny() + " x " + v.nz());
+        spacing.setText(String.format(Locale.ROOT, "%.4g  %.4g  %.4g", s[0], s[1], s[2]));
+        origin.setText(String.format(Locale.ROOT, "%.4g  %.4g  %.4g", o[0], o[1], o[2]));
+        type.setText(v.type().label());
+        range.setText(String.format(Locale.ROOT, "%.6g .. %.6g", v.min(), v.max()));
+        long bytes = v.voxelCount() * (4 + volvis.volume.GradientVolume.BYTES_PER_VOXEL);
+        memory.setText(volvis.volume.MemoryBudget.formatBytes(bytes) + " (volume + gradient)");
+    }
+}

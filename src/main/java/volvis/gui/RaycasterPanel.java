@@ -1,0 +1,192 @@
+package volvis.gui;
+
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import javax.swing.BorderFactory;
+import javax.swing.ButtonGroup;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JRadioButton;
+import javax.swing.JSlider;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import volvis.render.Interpolation;
+import volvis.render.Phong;
+import volvis.render.RenderMode;
+import volvis.render.RenderSettings;
+
+/** Mode, shading and sampling controls; every change goes straight into the {@link ViewerState}. */
+final class RaycasterPanel extends JPanel {
+    private static final String[] MODE_NAMES = {"Slicer", "MIP", "Compositing", "2D transfer function"};
+
+    private final ViewerState state;
+    private final JRadioButton[] modes = new JRadioButton[RenderMode.values().length];
+    private final JCheckBox shading = new JCheckBox("Phong shading");
+    private final JSpinner ambient = spinner(Phong.DEFAULT.ambient(), 0, 1, 0.05);
+    private final JSpinner diffuse = spinner(Phong.DEFAULT.diffuse(), 0, 1, 0.05);
+    private final JSpinner specular = spinner(Phong.DEFAULT.specular(), 0, 1, 0.05);
+    private final JSpinner shininess = spinner(Phong.DEFAULT.shininess(), 1, 200, 1);
+    private final JSpinner jump = new JSpinner(new SpinnerNumberModel(3, 1, 16, 1));
+    private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
+    private final JCheckBox autoStep = new JCheckBox("half the smallest voxel spacing", true);
+    private final JComboBox<String> interpolation = new JComboBox<>(new String[] {"Trilinear", "Nearest"});
+    private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
+    private final JSlider termination = new JSlider(50, 100, 99);
+    private final JCheckBox colour = new JCheckBox("Slicer and MIP in transfer-function colours");
+    private boolean updating;
+
+    RaycasterPanel(ViewerState state) {
+        super(new GridBagLayout());
+        this.state = state;
+        setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        GridBagConstraints c = new GridBagConstraints();
+        c.gridx = 0;
+        c.gridy = 0;
+        c.anchor = GridBagConstraints.WEST;
+        c.fill = GridBagConstraints.HORIZONTAL;
+        c.insets = new Insets(2, 2, 2, 2);
+        c.gridwidth = 2;
+        add(section("Mode"), c);
+        ButtonGroup group = new ButtonGroup();
+        for (RenderMode m : RenderMode.values()) {
+            JRadioButton b = new JRadioButton(MODE_NAMES[m.ordinal()] + "   (" + (m.ordinal() + 1) + ")");
+            b.setName("mode-" + m.label());
+            b.addActionListener(e -> apply());
+            group.add(b);
+            modes[m.ordinal()] = b;
+            c.gridy++;
+            add(b, c);
+        }
+        c.gridy++;
+        add(colour, c);
+        c.gridy++;
+        add(section("Shading"), c);
+        c.gridy++;
+        shading.setName("shading");
+        add(shading, c);
+        c.gridwidth = 1;
+        row(c, "Ambient", ambient);
+        row(c, "Diffuse", diffuse);
+        row(c, "Specular", specular);
+        row(c, "Shininess", shininess);
+        c.gridwidth = 2;
+        c.gridy++;
+        add(section("Sampling"), c);
+        c.gridwidth = 1;
+        jump.setName("jump");
+        row(c, "Resolution jumps (k)", jump);
+        jump.setToolTipText("While you drag, trace every k-th pixel in x and y and interpolate the rest");
+        row(c, "Sample step (world units)", step);
+        c.gridy++;
+        c.gridx = 1;
+        add(autoStep, c);
+        c.gridx = 0;
+        row(c, "Interpolation", interpolation);
+        termination.setMajorTickSpacing(10);
+        termination.setPaintTicks(true);
+        row(c, "Early termination (%)", termination);
+        c.gridwidth = 2;
+        c.gridy++;
+        add(jitter, c);
+        c.gridy++;
+        c.weighty = 1;
+        add(new JPanel(), c);
+        for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, jump, step}) {
+            s.addChangeListener(e -> apply());
+        }
+        shading.addActionListener(e -> apply());
+        autoStep.addActionListener(e -> apply());
+        interpolation.addActionListener(e -> apply());
+        jitter.addActionListener(e -> apply());
+        colour.addActionListener(e -> apply());
+        termination.addChangeListener(e -> {
+            if (termination.getValueIsAdjusting() != state.isAdjusting()) {
+                state.setAdjusting(termination.getValueIsAdjusting());
+            }
+            apply();
+        });
+        state.addListener(ch -> {
+            if (ch == ViewerState.Change.SETTINGS) {
+                show(state.settings());
+            }
+        });
+        show(state.settings());
+    }
+
+    private static JLabel section(String text) {
+        JLabel l = new JLabel(text);
+        l.setFont(l.getFont().deriveFont(java.awt.Font.BOLD));
+        l.setBorder(BorderFactory.createEmptyBorder(8, 0, 2, 0));
+        return l;
+    }
+
+    private void row(GridBagConstraints c, String label, JComponent field) {
+        c.gridy++;
+        c.gridx = 0;
+        c.weightx = 0;
+        add(new JLabel(label), c);
+        c.gridx = 1;
+        c.weightx = 1;
+        add(field, c);
+        c.gridx = 0;
+        c.weightx = 0;
+    }
+
+    private static JSpinner spinner(double value, double min, double max, double stepSize) {
+        return new JSpinner(new SpinnerNumberModel(value, min, max, stepSize));
+    }
+
+    private static double value(JSpinner s) {
+        return ((Number) s.getValue()).doubleValue();
+    }
+
+    private void show(RenderSettings s) {
+        updating = true;
+        try {
+            modes[s.mode().ordinal()].setSelected(true);
+            shading.setSelected(s.shading());
+            ambient.setValue(s.phong().ambient());
+            diffuse.setValue(s.phong().diffuse());
+            specular.setValue(s.phong().specular());
+            shininess.setValue(s.phong().shininess());
+            jump.setValue(s.jump());
+            autoStep.setSelected(s.step() == 0);
+            step.setEnabled(s.step() != 0);
+            if (s.step() != 0) {
+                step.setValue(s.step());
+            }
+            interpolation.setSelectedIndex(s.interpolation() == Interpolation.TRILINEAR ? 0 : 1);
+            jitter.setSelected(s.jitter() > 0);
+            termination.setValue((int) Math.round(100 * s.earlyTermination()));
+            colour.setSelected(s.colourSlicerAndMip());
+        } finally {
+            updating = false;
+        }
+    }
+
+    private void apply() {
+        if (updating) {
+            return;
+        }
+        RenderMode mode = state.settings().mode();
+        for (RenderMode m : RenderMode.values()) {
+            if (modes[m.ordinal()].isSelected()) {
+                mode = m;
+            }
+        }
+        step.setEnabled(!autoStep.isSelected());
+        RenderSettings s = state.settings().withMode(mode).withShading(shading.isSelected())
+                .withPhong(new Phong(value(ambient), value(diffuse), value(specular), value(shininess)))
+                .withJump(((Number) jump.getValue()).intValue())
+                .withStep(autoStep.isSelected() ? 0 : value(step))
+                .withInterpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
+                .withJitter(jitter.isSelected() ? 1 : 0)
+                .withEarlyTermination(Math.max(0.5, termination.getValue() / 100.0))
+                .withColourSlicerAndMip(colour.isSelected());
+        state.setSettings(s);
+    }
+}

@@ -1,0 +1,130 @@
+package volvis.gui;
+
+import volvis.render.Camera;
+import volvis.volume.Volume;
+
+/**
+ * The window's camera: the volume turned by a rotation about its centre, seen from a distance along
+ * +z of camera space, shifted by a pan. The OpenGL matrices are built here, and the ray caster's
+ * {@link Camera} is made from those same matrices, so the image and the box drawn by OpenGL line up.
+ * The reset view is DESIGN.md's camera (VTK's ResetCamera).
+ */
+final class ViewCamera {
+    static final double NEAR_FRACTION = 0.01;
+
+    /** Camera from world rotation, row-major: row r is camera axis r in world coordinates. */
+    private final double[] rotation = new double[9];
+    private double[] centre = {0, 0, 0};
+    private double distance = 1;
+    private double panX;
+    private double panY;
+    private double fitDistance = 1;
+
+    void reset(Volume v) {
+        centre = v.centre();
+        fitDistance = Camera.fitDistance(Camera.boundingRadius(v), Camera.DEFAULT_FOV_Y);
+        reset();
+    }
+
+    void reset() {
+        java.util.Arrays.fill(rotation, 0);
+        rotation[0] = 1;
+        rotation[4] = 1;
+        rotation[8] = 1;
+        distance = fitDistance;
+        panX = 0;
+        panY = 0;
+    }
+
+    /** Turns the volume by {@code angle} radians about {@code axis}, given in camera coordinates. */
+    void rotate(double[] axis, double angle) {
+        double n = Math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+        if (n == 0 || angle == 0) {
+            return;
+        }
+        double x = axis[0] / n;
+        double y = axis[1] / n;
+        double z = axis[2] / n;
+        double c = Math.cos(angle);
+        double s = Math.sin(angle);
+        double t = 1 - c;
+        double[] r = {
+            t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+            t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+            t * x * z - s * y, t * y * z + s * x, t * z * z + c,
+        };
+        double[] out = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[3 * i + j] = r[3 * i] * rotation[j] + r[3 * i + 1] * rotation[3 + j] + r[3 * i + 2] * rotation[6 + j];
+            }
+        }
+        orthonormalize(out);
+        System.arraycopy(out, 0, rotation, 0, 9);
+    }
+
+    /** Moves the eye closer (factor below 1) or farther. */
+    void zoom(double factor) {
+        distance = Math.max(fitDistance * 0.05, Math.min(fitDistance * 20, distance * factor));
+    }
+
+    /** Shifts the view by (dx, dy) pixels of a viewport {@code height} pixels high. */
+    void pan(double dx, double dy, int height) {
+        double worldPerPixel = 2 * distance * Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.max(1, height);
+        panX -= dx * worldPerPixel;
+        panY += dy * worldPerPixel;
+    }
+
+    /** Column-major modelview: translate(−pan, −distance) · rotation · translate(−centre). */
+    double[] modelview() {
+        double[] m = new double[16];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                m[4 * j + i] = rotation[3 * i + j];
+            }
+        }
+        double[] rc = new double[3];
+        for (int i = 0; i < 3; i++) {
+            rc[i] = rotation[3 * i] * centre[0] + rotation[3 * i + 1] * centre[1] + rotation[3 * i + 2] * centre[2];
+        }
+        m[12] = -rc[0] - panX;
+        m[13] = -rc[1] - panY;
+        m[14] = -rc[2] - distance;
+        m[15] = 1;
+        return m;
+    }
+
+    /** Column-major perspective projection for a viewport of this aspect ratio (width / height). */
+    double[] projection(double aspect) {
+        double f = 1 / Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
+        double near = Math.max(1e-3, distance * NEAR_FRACTION);
+        double far = distance + 4 * fitDistance;
+        double[] p = new double[16];
+        p[0] = f / aspect;
+        p[5] = f;
+        p[10] = -(far + near) / (far - near);
+        p[11] = -1;
+        p[14] = -2 * far * near / (far - near);
+        return p;
+    }
+
+    Camera camera(double aspect) {
+        return Camera.fromGl(modelview(), projection(aspect));
+    }
+
+    private static void orthonormalize(double[] m) {
+        // Gram-Schmidt on the rows, so rounding does not shear the view over many drags
+        for (int r = 0; r < 3; r++) {
+            for (int q = 0; q < r; q++) {
+                double d = m[3 * r] * m[3 * q] + m[3 * r + 1] * m[3 * q + 1] + m[3 * r + 2] * m[3 * q + 2];
+                for (int k = 0; k < 3; k++) {
+                    m[3 * r + k] -= d * m[3 * q + k];
+                }
+            }
+            double n = Math.sqrt(m[3 * r] * m[3 * r] + m[3 * r + 1] * m[3 * r + 1] + m[3 * r + 2] * m[3 * r + 2]);
+            for (int k = 0; k < 3; k++) {
+                m[3 * r + k] /= n;
+            }
+        }
+    }
+}

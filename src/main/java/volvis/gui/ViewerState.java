@@ -1,0 +1,78 @@
+package volvis.gui;
+
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import volvis.render.RenderSettings;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+
+/**
+ * What the window shows: the dataset with its transfer functions, and the render settings. Lives on
+ * the Swing event thread; listeners hear what changed. {@link #isAdjusting()} is true while the user
+ * drags a slider, a control point or the view, so that frames are rendered at interactive quality.
+ */
+final class ViewerState {
+    enum Change { DATASET, TRANSFER_FUNCTION, TRANSFER_FUNCTION_2D, SETTINGS, ADJUSTING }
+
+    @FunctionalInterface
+    interface Listener {
+        void stateChanged(Change change);
+    }
+
+    private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+    private final TransferFunction.Listener tfListener = tf -> fire(Change.TRANSFER_FUNCTION);
+    private final TransferFunction2D.Listener tf2Listener = tf -> fire(Change.TRANSFER_FUNCTION_2D);
+    private Dataset dataset;
+    // the window starts with shading and jitter on: the look users expect, without wood-grain rings
+    private RenderSettings settings = RenderSettings.defaults().withShading(true).withJitter(1);
+    private int adjusting;
+
+    Dataset dataset() {
+        return dataset;
+    }
+
+    void setDataset(Dataset d) {
+        if (dataset != null) {
+            dataset.transferFunction().removeListener(tfListener);
+            dataset.transferFunction2D().removeListener(tf2Listener);
+        }
+        dataset = d;
+        d.transferFunction().addListener(tfListener);
+        d.transferFunction2D().addListener(tf2Listener);
+        fire(Change.DATASET);
+    }
+
+    RenderSettings settings() {
+        return settings;
+    }
+
+    void setSettings(RenderSettings s) {
+        if (!s.equals(settings)) {
+            settings = s;
+            fire(Change.SETTINGS);
+        }
+    }
+
+    boolean isAdjusting() {
+        return adjusting > 0;
+    }
+
+    /** Marks the start (true) or end (false) of a drag; nested drags are counted. */
+    void setAdjusting(boolean on) {
+        boolean before = isAdjusting();
+        adjusting = Math.max(0, adjusting + (on ? 1 : -1));
+        if (before != isAdjusting()) {
+            fire(Change.ADJUSTING);
+        }
+    }
+
+    void addListener(Listener l) {
+        listeners.add(l);
+    }
+
+    private void fire(Change c) {
+        for (Listener l : listeners) {
+            l.stateChanged(c);
+        }
+    }
+}

@@ -1,0 +1,269 @@
+package volvis.gui;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2;
+import com.jogamp.opengl.GLAutoDrawable;
+import com.jogamp.opengl.GLCapabilities;
+import com.jogamp.opengl.GLEventListener;
+import com.jogamp.opengl.GLProfile;
+import com.jogamp.opengl.awt.GLJPanel;
+import java.awt.Dimension;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.nio.IntBuffer;
+import volvis.render.Camera;
+import volvis.render.RenderResult;
+import volvis.volume.Volume;
+
+/**
+ * The 3D view: shows the latest ray-cast frame as a texture and draws the volume's bounding box over
+ * it with OpenGL, using the matrices the frame was rendered with, so the two always line up. Left drag
+ * turns the volume (a virtual trackball), the wheel zooms, right or middle drag pans.
+ *
+ * <p>Frames arrive from the render thread through {@link #showFrame}; drawing happens on the event
+ * thread and does no more than upload a texture.
+ */
+final class VolumeView extends GLJPanel implements GLEventListener {
+    /** Hears that the camera moved; {@code interacting} is true while a drag is going on. */
+    interface CameraListener {
+        void cameraChanged(boolean interacting);
+    }
+
+    /** A frame with the matrices it was rendered with. */
+    record ShownFrame(RenderResult result, double[] modelview, double[] projection) {
+    }
+
+    private final ViewCamera camera = new ViewCamera();
+    private CameraListener listener = interacting -> { };
+    private volatile ShownFrame frame;
+    private ShownFrame uploaded;
+    private volatile double[][] box;
+    private volatile int framesShown;
+    private int texture;
+
+    VolumeView() {
+        super(capabilities());
+        setPreferredSize(new Dimension(720, 640));
+        setMinimumSize(new Dimension(200, 200));
+        addGLEventListener(this);
+        setFocusable(true);
+        MouseAdapter mouse = new MouseAdapter() {
+            private int lastX;
+            private int lastY;
+            private boolean dragging;
+
+            @Override
+            public void mousePressed(MouseEvent e) {
+                requestFocusInWindow();
+                lastX = e.getX();
+                lastY = e.getY();
+                dragging = true;
+                listener.cameraChanged(true);
+            }
+
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                if (!dragging) {
+                    return;
+                }
+                int x = e.getX();
+                int y = e.getY();
+                if (javax.swing.SwingUtilities.isLeftMouseButton(e)) {
+                    trackball(lastX, lastY, x, y);
+                } else {
+                    camera.pan(x - lastX, y - lastY, getHeight());
+                }
+                lastX = x;
+                lastY = y;
+                listener.cameraChanged(true);
+            }
+
+            @Override
+            public void mouseReleased(MouseEvent e) {
+                if (dragging) {
+                    dragging = false;
+                    listener.cameraChanged(false);
+                }
+            }
+
+            @Override
+            public void mouseWheelMoved(MouseWheelEvent e) {
+                camera.zoom(Math.pow(1.1, e.getPreciseWheelRotation()));
+                listener.cameraChanged(false);
+            }
+        };
+        addMouseListener(mouse);
+        addMouseMotionListener(mouse);
+        addMouseWheelListener(mouse);
+    }
+
+    private static GLCapabilities capabilities() {
+        GLCapabilities caps = new GLCapabilities(GLProfile.getMaxFixedFunc(true));
+        caps.setDoubleBuffered(true);
+        return caps;
+    }
+
+    void setCameraListener(CameraListener l) {
+        listener = l;
+    }
+
+    /** Puts the camera back to the default view of {@code v} and forgets the old frame's box. */
+    void resetCamera(Volume v) {
+        camera.reset(v);
+        double[] o = v.origin();
+        double[] e = v.extent();
+        box = new double[][] {o, {o[0] + e[0], o[1] + e[1], o[2] + e[2]}};
+    }
+
+    void resetView() {
+        camera.reset();
+        listener.cameraChanged(false);
+    }
+
+    /** The camera for a frame of the current size, with its matrices. */
+    ShownFrame cameraForFrame(int width, int height) {
+        double aspect = width / (double) height;
+        return new ShownFrame(null, camera.modelview(), camera.projection(aspect));
+    }
+
+    static Camera cameraOf(ShownFrame f) {
+        return Camera.fromGl(f.modelview(), f.projection());
+    }
+
+    /** Size in pixels that a frame should have to fill the view. */
+    Dimension frameSize() {
+        int w = Math.max(1, getSurfaceWidth() > 0 ? getSurfaceWidth() : getWidth());
+        int h = Math.max(1, getSurfaceHeight() > 0 ? getSurfaceHeight() : getHeight());
+        return new Dimension(w, h);
+    }
+
+    /** Called from any thread with a finished frame. */
+    void showFrame(RenderResult r, double[] modelview, double[] projection) {
+        frame = new ShownFrame(r, modelview, projection);
+        framesShown++;
+        repaint();
+    }
+
+    ShownFrame currentFrame() {
+        return frame;
+    }
+
+    int framesShown() {
+        return framesShown;
+    }
+
+    private void trackball(int x0, int y0, int x1, int y1) {
+        double[] a = sphere(x0, y0);
+        double[] b = sphere(x1, y1);
+        double[] axis = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        double dot = Math.max(-1, Math.min(1, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]));
+        camera.rotate(axis, 2 * Math.acos(dot));
+    }
+
+    /** Shoemake's virtual sphere: a point of the view mapped onto the unit sphere in camera space. */
+    private double[] sphere(int x, int y) {
+        double r = Math.min(getWidth(), getHeight()) / 2.0;
+        double px = (x - getWidth() / 2.0) / r;
+        double py = (getHeight() / 2.0 - y) / r;
+        double d2 = px * px + py * py;
+        if (d2 <= 1) {
+            return new double[] {px, py, Math.sqrt(1 - d2)};
+        }
+        double n = Math.sqrt(d2);
+        return new double[] {px / n, py / n, 0};
+    }
+
+    @Override
+    public void init(GLAutoDrawable drawable) {
+        GL2 gl = drawable.getGL().getGL2();
+        gl.glClearColor(0, 0, 0, 1);
+        int[] t = new int[1];
+        gl.glGenTextures(1, t, 0);
+        texture = t[0];
+        uploaded = null;
+    }
+
+    @Override
+    public void dispose(GLAutoDrawable drawable) {
+        drawable.getGL().glDeleteTextures(1, new int[] {texture}, 0);
+    }
+
+    @Override
+    public void reshape(GLAutoDrawable drawable, int x, int y, int width, int height) {
+        listener.cameraChanged(false);
+    }
+
+    @Override
+    public void display(GLAutoDrawable drawable) {
+        GL2 gl = drawable.getGL().getGL2();
+        gl.glViewport(0, 0, drawable.getSurfaceWidth(), drawable.getSurfaceHeight());
+        gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
+        ShownFrame f = frame;
+        if (f == null) {
+            return;
+        }
+        RenderResult r = f.result();
+        gl.glBindTexture(GL.GL_TEXTURE_2D, texture);
+        if (f != uploaded) {
+            gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+            // ARGB ints are B, G, R, A bytes in little-endian memory: BGRA with 8_8_8_8_REV reads them on any host
+            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, r.width(), r.height(), 0, GL.GL_BGRA,
+                    GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(r.argb()));
+            uploaded = f;
+        }
+        gl.glMatrixMode(GL2.GL_PROJECTION);
+        gl.glLoadIdentity();
+        gl.glMatrixMode(GL2.GL_MODELVIEW);
+        gl.glLoadIdentity();
+        gl.glDisable(GL.GL_DEPTH_TEST);
+        gl.glEnable(GL.GL_TEXTURE_2D);
+        gl.glColor4f(1, 1, 1, 1);
+        gl.glBegin(GL2.GL_QUADS);
+        // image row 0 is the top of the picture
+        gl.glTexCoord2f(0, 1);
+        gl.glVertex2f(-1, -1);
+        gl.glTexCoord2f(1, 1);
+        gl.glVertex2f(1, -1);
+        gl.glTexCoord2f(1, 0);
+        gl.glVertex2f(1, 1);
+        gl.glTexCoord2f(0, 0);
+        gl.glVertex2f(-1, 1);
+        gl.glEnd();
+        gl.glDisable(GL.GL_TEXTURE_2D);
+        double[][] b = box;
+        if (b != null) {
+            gl.glMatrixMode(GL2.GL_PROJECTION);
+            gl.glLoadMatrixd(f.projection(), 0);
+            gl.glMatrixMode(GL2.GL_MODELVIEW);
+            gl.glLoadMatrixd(f.modelview(), 0);
+            gl.glEnable(GL.GL_BLEND);
+            gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
+            gl.glLineWidth(1.5f);
+            gl.glColor4f(0.95f, 0.75f, 0.25f, 0.8f);
+            gl.glBegin(GL.GL_LINES);
+            double[] lo = b[0];
+            double[] hi = b[1];
+            for (int a = 0; a < 3; a++) {
+                int u = (a + 1) % 3;
+                int w = (a + 2) % 3;
+                for (int k = 0; k < 4; k++) {
+                    double[] p = new double[3];
+                    double[] q = new double[3];
+                    p[a] = lo[a];
+                    q[a] = hi[a];
+                    p[u] = q[u] = (k & 1) == 0 ? lo[u] : hi[u];
+                    p[w] = q[w] = (k & 2) == 0 ? lo[w] : hi[w];
+                    gl.glVertex3d(p[0], p[1], p[2]);
+                    gl.glVertex3d(q[0], q[1], q[2]);
+                }
+            }
+            gl.glEnd();
+            gl.glDisable(GL.GL_BLEND);
+        }
+    }
+}

@@ -1,0 +1,217 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicLong;
+import javax.imageio.ImageIO;
+import javax.swing.SwingUtilities;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.MouseButton;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.fixture.JOptionPaneFixture;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.render.RenderMode;
+import volvis.render.RenderResult;
+import volvis.tf.ControlPoint;
+import volvis.tf.TriangleWidget;
+
+class MainWindowTest {
+    private Robot robot;
+    private FrameFixture fixture;
+    private MainWindow window;
+
+    @TempDir
+    Path tmp;
+
+    @BeforeEach
+    void open() {
+        GuiTestSupport.requireDisplay();
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        window = GuiActionRunner.execute(() -> MainWindow.create(null));
+        fixture = new FrameFixture(robot, window);
+        fixture.show();
+        awaitFullFrame();
+    }
+
+    @AfterEach
+    void close() {
+        if (fixture != null) {
+            fixture.cleanUp();
+        }
+    }
+
+    /** Waits until the view shows a full-quality frame of the latest state. */
+    private RenderResult awaitFullFrame() {
+        GuiTestSupport.waitFor("a full-quality frame", 120, () -> {
+            VolumeView.ShownFrame f = window.view.currentFrame();
+            return window.state.dataset() != null && window.controller.isIdle() && f != null && !f.result().interactive()
+                    && onEdt(() -> window.controller.isIdle());
+        });
+        return window.view.currentFrame().result();
+    }
+
+    private static boolean onEdt(java.util.function.BooleanSupplier s) {
+        return GuiActionRunner.execute(s::getAsBoolean);
+    }
+
+    private void screenshot(String name) throws Exception {
+        robot.waitForIdle();
+        Rectangle r = GuiActionRunner.execute(() -> window.getBounds());
+        BufferedImage img = new java.awt.Robot().createScreenCapture(r);
+        ImageIO.write(img, "png", TestData.output("screenshots").resolve(name + ".png").toFile());
+    }
+
+    private static long nonBlack(RenderResult r) {
+        return Arrays.stream(r.argb()).filter(p -> (p & 0xFFFFFF) != 0).count();
+    }
+
+    @Test
+    void opensOnTheDefaultDatasetAndShowsIt() throws Exception {
+        assertEquals("VolVis", window.getTitle());
+        fixture.label("dataset-name").requireText("built-in head phantom");
+        fixture.label("dataset-dims").requireText("128 x 128 x 128");
+        RenderResult r = window.view.currentFrame().result();
+        assertTrue(nonBlack(r) > r.argb().length / 20, "the phantom covers part of the view");
+        java.awt.Dimension size = GuiActionRunner.execute(() -> window.view.frameSize());
+        assertEquals(size.width, r.width(), "the frame fills the view");
+        assertEquals(size.height, r.height());
+        fixture.label("timing").requireText(java.util.regex.Pattern.compile(".*\\d+ ms.*fps.*full quality"));
+        screenshot("window-default");
+    }
+
+    @Test
+    void switchingEachModeChangesTheImage() throws Exception {
+        fixture.tabbedPane().selectTab("Raycaster");
+        List<int[]> images = new ArrayList<>();
+        for (RenderMode m : RenderMode.values()) {
+            fixture.radioButton("mode-" + m.label()).click();
+            GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
+            RenderResult r = awaitFullFrame();
+            for (int[] before : images) {
+                assertFalse(Arrays.equals(before, r.argb()), m + " looks like an earlier mode");
+            }
+            images.add(r.argb());
+            screenshot("window-" + m.label());
+        }
+    }
+
+    @Test
+    void addingAndDraggingAControlPointChangesTheImage() {
+        fixture.tabbedPane().selectTab("Transfer function");
+        int[] before = awaitFullFrame().argb();
+        TransferFunctionView editor = window.tfPanel.view;
+        int count = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().size());
+        Point at = GuiActionRunner.execute(() -> new Point(editor.xOf(600), editor.yOf(0.3)));
+        robot.click(editor, at);
+        GuiTestSupport.waitFor("a new point", 10, () -> onEdt(() -> window.state.dataset().transferFunction().size() == count + 1));
+        int[] added = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(before, added), "adding a point changes the image");
+        int index = GuiActionRunner.execute(() -> editor.selected());
+        ControlPoint p0 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().point(index));
+        Point to = GuiActionRunner.execute(() -> new Point(editor.xOf(700), editor.yOf(0.9)));
+        robot.pressMouse(editor, at, MouseButton.LEFT_BUTTON);
+        robot.moveMouse(editor, new Point((at.x + to.x) / 2, (at.y + to.y) / 2));
+        robot.moveMouse(editor, to);
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        ControlPoint p1 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().point(index));
+        assertTrue(p1.value() > p0.value() + 50 && p1.color().a() > 0.8, "the point followed the drag: " + p1);
+        int[] dragged = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(added, dragged), "dragging the point changes the image");
+    }
+
+    @Test
+    void draggingA2DWidgetChangesTheImage() {
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
+        fixture.tabbedPane().selectTab("2D transfer function");
+        int[] before = awaitFullFrame().argb();
+        TransferFunction2DView editor = window.tf2dPanel.view;
+        TriangleWidget w0 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
+        Point base = GuiActionRunner.execute(() -> new Point(editor.xOf(w0.baseIntensity()), editor.bottom() - 2));
+        Point to = GuiActionRunner.execute(() -> new Point(editor.xOf(w0.baseIntensity() - 250), editor.bottom() - 2));
+        robot.pressMouse(editor, base, MouseButton.LEFT_BUTTON);
+        robot.moveMouse(editor, new Point((base.x + to.x) / 2, base.y));
+        robot.moveMouse(editor, to);
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        TriangleWidget w1 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
+        assertTrue(w1.baseIntensity() < w0.baseIntensity() - 150, "the base followed the drag: " + w1);
+        int[] after = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(before, after));
+    }
+
+    @Test
+    void aBadFileShowsTheErrorAndKeepsTheOldVolume() throws IOException {
+        Path bad = Files.writeString(tmp.resolve("broken.fld"), "# AVS field file\nndim=3\ndim1=4\ndim2=4\ndim3=4\ndata=byte\n\f\fxx");
+        var before = window.state.dataset();
+        GuiActionRunner.execute(() -> window.load(bad));
+        JOptionPaneFixture dialog = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        dialog.requireErrorMessage();
+        dialog.requireMessage(bad + ": truncated data: 4 x 4 x 4 byte samples need 64 bytes, found 2");
+        dialog.okButton().click();
+        assertTrue(before == window.state.dataset(), "the previous dataset stays");
+        fixture.label("dataset-name").requireText("built-in head phantom");
+    }
+
+    @Test
+    void aDragInTheViewRendersAtLowResolutionAndTheFrameAfterReleaseIsFull() {
+        int shown = window.view.framesShown();
+        VolumeView v = window.view;
+        java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
+        Point start = new Point(d.width / 2, d.height / 2);
+        boolean[] sawInteractive = {false};
+        robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
+        for (int i = 1; i <= 20; i++) {
+            robot.moveMouse(v, new Point(start.x + 6 * i, start.y + 2 * i));
+            VolumeView.ShownFrame f = v.currentFrame();
+            if (f != null && f.result().interactive()) {
+                sawInteractive[0] = true;
+            }
+        }
+        GuiTestSupport.waitFor("an interactive frame during the drag", 30, () -> {
+            VolumeView.ShownFrame f = v.currentFrame();
+            return f != null && f.result().interactive();
+        });
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        RenderResult after = awaitFullFrame();
+        assertFalse(after.interactive());
+        assertTrue(v.framesShown() > shown + 1);
+    }
+
+    @Test
+    void theEventThreadStaysResponsiveWhileAFullFrameOfTheBrainRenders() throws Exception {
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> window.load(brain));
+        GuiTestSupport.waitFor("the brain", 60, () -> onEdt(() -> window.state.dataset().file() != null));
+        awaitFullFrame();
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
+        // while the full frame renders, time how late small tasks posted to the event thread run
+        AtomicLong worst = new AtomicLong();
+        long end = System.nanoTime() + 2_000_000_000L;
+        int probes = 0;
+        while (System.nanoTime() < end) {
+            long posted = System.nanoTime();
+            SwingUtilities.invokeAndWait(() -> worst.accumulateAndGet(System.nanoTime() - posted, Math::max));
+            probes++;
+            Thread.sleep(10);
+        }
+        assertTrue(probes > 50);
+        assertTrue(worst.get() < 100_000_000L, "event thread latency " + worst.get() / 1e6 + " ms");
+        awaitFullFrame();
+    }
+}
