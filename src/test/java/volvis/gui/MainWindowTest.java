@@ -67,6 +67,11 @@ class MainWindowTest {
         return window.view.currentFrame().result();
     }
 
+    private void selectTab(String title) {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab(title)));
+        robot.waitForIdle();
+    }
+
     private static boolean onEdt(java.util.function.BooleanSupplier s) {
         return GuiActionRunner.execute(s::getAsBoolean);
     }
@@ -98,7 +103,7 @@ class MainWindowTest {
 
     @Test
     void switchingEachModeChangesTheImage() throws Exception {
-        fixture.tabbedPane().selectTab("Raycaster");
+        selectTab("Raycaster");
         List<int[]> images = new ArrayList<>();
         for (RenderMode m : RenderMode.values()) {
             fixture.radioButton("mode-" + m.label()).click();
@@ -113,8 +118,8 @@ class MainWindowTest {
     }
 
     @Test
-    void addingAndDraggingAControlPointChangesTheImage() {
-        fixture.tabbedPane().selectTab("Transfer function");
+    void addingAndDraggingAControlPointChangesTheImage() throws Exception {
+        selectTab("Transfer function");
         int[] before = awaitFullFrame().argb();
         TransferFunctionView editor = window.tfPanel.view;
         int count = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().size());
@@ -134,12 +139,13 @@ class MainWindowTest {
         assertTrue(p1.value() > p0.value() + 50 && p1.color().a() > 0.8, "the point followed the drag: " + p1);
         int[] dragged = awaitFullFrame().argb();
         assertFalse(Arrays.equals(added, dragged), "dragging the point changes the image");
+        screenshot("window-tf-editor");
     }
 
     @Test
-    void draggingA2DWidgetChangesTheImage() {
+    void draggingA2DWidgetChangesTheImage() throws Exception {
         GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
-        fixture.tabbedPane().selectTab("2D transfer function");
+        selectTab("2D transfer function");
         int[] before = awaitFullFrame().argb();
         TransferFunction2DView editor = window.tf2dPanel.view;
         TriangleWidget w0 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
@@ -153,6 +159,7 @@ class MainWindowTest {
         assertTrue(w1.baseIntensity() < w0.baseIntensity() - 150, "the base followed the drag: " + w1);
         int[] after = awaitFullFrame().argb();
         assertFalse(Arrays.equals(before, after));
+        screenshot("window-tf2d-editor");
     }
 
     @Test
