@@ -8,7 +8,7 @@ import picocli.CommandLine.Command;
 @Command(name = "volvis", mixinStandardHelpOptions = true, version = "VolVis 0.1",
         description = "A volume ray-caster for CT, MRI and simulation volumes.",
         subcommands = {ViewCommand.class, InfoCommand.class, RenderCommand.class, BenchCommand.class,
-            GenerateCommand.class})
+            GenerateCommand.class, FigureCommand.class})
 public final class Main implements Runnable {
     public static void main(String[] args) {
         if (args.length == 0) {

@@ -99,6 +99,11 @@ final class RenderOptions {
 
     /** Loads the volume and the transfer functions, and the gradient if {@code settings} need it. */
     Scene scene(RenderSettings settings) throws IOException {
+        return loadScene(file, field, time, tf, tf2d, settings);
+    }
+
+    /** The scene for {@code file}: its volume, the given or default transfer functions, and the gradient if needed. */
+    static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Volume v = VolumeIO.read(file);
         if (field != null && !field.equals(v.name())) {
             throw new IOException(file + ": no field '" + field + "' (fields: " + v.name() + ")");
@@ -107,8 +112,7 @@ final class RenderOptions {
             throw new IOException(file + ": no time step " + time + " (the file has one, step 0)");
         }
         TransferFunction t = tf != null ? PresetIO.read1D(tf) : TransferFunction.defaultFor(v);
-        boolean needGradient = settings.needsGradient();
-        GradientVolume g = needGradient ? GradientVolume.of(v) : null;
+        GradientVolume g = settings.needsGradient() ? GradientVolume.of(v) : null;
         TransferFunction2D t2;
         if (tf2d != null) {
             t2 = new TransferFunction2D(PresetIO.read2D(tf2d));

@@ -91,6 +91,14 @@ final class LoadPanel extends JPanel {
         });
     }
 
+    /** A number as a person writes it: no trailing zeros, at most six significant digits. */
+    static String num(double d) {
+        if (d == Math.rint(d) && Math.abs(d) < 1e9) {
+            return Long.toString((long) d);
+        }
+        return new java.math.BigDecimal(String.format(Locale.ROOT, "%.6g", d)).stripTrailingZeros().toPlainString();
+    }
+
     private static void row(JPanel p, GridBagConstraints c, String label, JLabel value) {
         c.gridy++;
         c.gridx = 0;
@@ -114,10 +122,10 @@ final class LoadPanel extends JPanel {
         name.setText(d.title());
         name.setToolTipText(d.file() != null ? d.file().toString() : null);
         dims.setText(v.nx() + " x " + v.ny() + " x " + v.nz());
-        spacing.setText(String.format(Locale.ROOT, "%.4g  %.4g  %.4g", s[0], s[1], s[2]));
-        origin.setText(String.format(Locale.ROOT, "%.4g  %.4g  %.4g", o[0], o[1], o[2]));
+        spacing.setText(num(s[0]) + "  " + num(s[1]) + "  " + num(s[2]));
+        origin.setText(num(o[0]) + "  " + num(o[1]) + "  " + num(o[2]));
         type.setText(v.type().label());
-        range.setText(String.format(Locale.ROOT, "%.6g .. %.6g", v.min(), v.max()));
+        range.setText(num(v.min()) + " .. " + num(v.max()));
         long bytes = v.voxelCount() * (4 + volvis.volume.GradientVolume.BYTES_PER_VOXEL);
         memory.setText(volvis.volume.MemoryBudget.formatBytes(bytes) + " (volume + gradient)");
     }

@@ -32,6 +32,7 @@ final class RaycasterPanel extends JPanel {
     private final JSpinner shininess = spinner(Phong.DEFAULT.shininess(), 1, 200, 1);
     private final JSpinner jump = new JSpinner(new SpinnerNumberModel(3, 1, 16, 1));
     private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
+    private final JSpinner interactiveStep = spinner(1, 1, 8, 0.5);
     private final JCheckBox autoStep = new JCheckBox("half the smallest voxel spacing", true);
     private final JComboBox<String> interpolation = new JComboBox<>(new String[] {"Trilinear", "Nearest"});
     private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
@@ -80,6 +81,8 @@ final class RaycasterPanel extends JPanel {
         jump.setName("jump");
         row(c, "Resolution jumps (k)", jump);
         jump.setToolTipText("While you drag, trace every k-th pixel in x and y and interpolate the rest");
+        row(c, "Step while dragging (x)", interactiveStep);
+        interactiveStep.setToolTipText("While you drag, multiply the sample step by this as well (1 keeps full depth quality)");
         row(c, "Sample step (world units)", step);
         c.gridy++;
         c.gridx = 1;
@@ -95,7 +98,7 @@ final class RaycasterPanel extends JPanel {
         c.gridy++;
         c.weighty = 1;
         add(new JPanel(), c);
-        for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, jump, step}) {
+        for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, jump, step, interactiveStep}) {
             s.addChangeListener(e -> apply());
         }
         shading.addActionListener(e -> apply());
@@ -154,6 +157,7 @@ final class RaycasterPanel extends JPanel {
             specular.setValue(s.phong().specular());
             shininess.setValue(s.phong().shininess());
             jump.setValue(s.jump());
+            interactiveStep.setValue(s.interactiveStepFactor());
             autoStep.setSelected(s.step() == 0);
             step.setEnabled(s.step() != 0);
             if (s.step() != 0) {
@@ -182,6 +186,7 @@ final class RaycasterPanel extends JPanel {
         RenderSettings s = state.settings().withMode(mode).withShading(shading.isSelected())
                 .withPhong(new Phong(value(ambient), value(diffuse), value(specular), value(shininess)))
                 .withJump(((Number) jump.getValue()).intValue())
+                .withInteractiveStepFactor(value(interactiveStep))
                 .withStep(autoStep.isSelected() ? 0 : value(step))
                 .withInterpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
                 .withJitter(jitter.isSelected() ? 1 : 0)

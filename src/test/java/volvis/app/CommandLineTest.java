@@ -93,4 +93,19 @@ class CommandLineTest {
         String[] lines = r.out().strip().split("\n");
         assertTrue(lines[lines.length - 1].matches("median_ms=\\d+\\.\\d min_ms=\\d+\\.\\d frames=3 threads=2"), lines[lines.length - 1]);
     }
+
+    @Test
+    void figureLaysOutOneRowPerFileAndOneColumnPerMode() throws Exception {
+        Path png = tmp.resolve("grid.png");
+        Run r = run("figure", "datasets/shepp-logan-128.fld", "datasets/marschner-lobb-41.fld", "--modes", "slicer,mip,composite",
+                "--size", "64", "--out", png.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage img = ImageIO.read(png.toFile());
+        int label = 18;
+        assertEquals(label * 8 + 3 * 64, img.getWidth());
+        assertEquals(label + 2 * 64, img.getHeight());
+        // the MIP cell of the phantom row shows the bright core at its centre
+        assertTrue((img.getRGB(label * 8 + 64 + 32, label + 32) & 0xFF) > 100);
+        assertEquals(2, run("figure", "datasets/shepp-logan-128.fld", "--modes", "xray", "--out", png.toString()).code());
+    }
 }
