@@ -35,7 +35,12 @@ public final class Main implements Runnable {
             ex.getCommandLine().getErr().println("(see 'volvis " + ex.getCommandLine().getCommandName() + " --help')");
             return 2;
         });
-        return cl.execute(args);
+        try {
+            return cl.execute(args);
+        } catch (OutOfMemoryError e) {
+            err.println("volvis: out of memory (raise -Xmx): " + e.getMessage());
+            return 1;
+        }
     }
 
     @Override

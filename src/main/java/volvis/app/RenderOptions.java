@@ -112,7 +112,12 @@ final class RenderOptions {
             throw new IOException(file + ": no time step " + time + " (the file has one, step 0)");
         }
         TransferFunction t = tf != null ? PresetIO.read1D(tf) : TransferFunction.defaultFor(v);
-        GradientVolume g = settings.needsGradient() ? GradientVolume.of(v) : null;
+        GradientVolume g;
+        try {
+            g = settings.needsGradient() ? GradientVolume.of(v) : null;
+        } catch (volvis.volume.NotEnoughMemoryException e) {
+            throw new IOException(file + ": " + e.getMessage(), e);
+        }
         TransferFunction2D t2;
         if (tf2d != null) {
             t2 = new TransferFunction2D(PresetIO.read2D(tf2d));

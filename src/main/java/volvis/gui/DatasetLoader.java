@@ -26,7 +26,11 @@ final class DatasetLoader {
 
     static Dataset load(Path file, DoubleConsumer progress) throws IOException {
         Volume v = VolumeIO.read(file, f -> progress.accept(0.7 * f));
-        return derive(file, v, TransferFunction.defaultFor(v), null, progress);
+        try {
+            return derive(file, v, TransferFunction.defaultFor(v), null, progress);
+        } catch (volvis.volume.NotEnoughMemoryException e) {
+            throw new IOException(file + ": " + e.getMessage(), e);
+        }
     }
 
     /** The built-in head phantom with transfer functions made for it. */

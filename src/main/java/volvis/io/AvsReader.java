@@ -66,7 +66,14 @@ public final class AvsReader {
                 throw new FileFormatException(file, String.format(Locale.ROOT,
                         "%d x %d x %d voxels %s", h.dims[0], h.dims[1], h.dims[2], refusal));
             }
-            float[] values = new float[(int) n];
+            float[] values;
+            try {
+                values = new float[(int) n];
+            } catch (OutOfMemoryError e) {
+                // the check above counts free bytes, but the heap may still lack one contiguous block that large
+                throw new FileFormatException(file, String.format(Locale.ROOT, "%d x %d x %d voxels need %s, more than the heap can give in one block (raise -Xmx)",
+                        h.dims[0], h.dims[1], h.dims[2], MemoryBudget.formatBytes(4 * n)));
+            }
             ch.position(cut + 2);
             long got = SampleDecoder.decode(ch, h.type, ByteOrder.LITTLE_ENDIAN, values, progress);
             if (got < expected) {

@@ -37,7 +37,7 @@ public final class GradientVolume {
         }
         String refusal = MemoryBudget.refusal(BYTES_PER_VOXEL * n);
         if (refusal != null) {
-            throw new OutOfMemoryError("gradient " + refusal);
+            throw new NotEnoughMemoryException("the gradient " + refusal);
         }
         final int nx = v.nx();
         final int ny = v.ny();
@@ -57,7 +57,14 @@ public final class GradientVolume {
                 }).max().orElse(0);
         float scale = maxComponent > 0 ? (float) (maxComponent / Short.MAX_VALUE) : 1f;
         float inv = 1f / scale;
-        short[] comps = new short[(int) (3 * n)];
+        short[] comps;
+        try {
+            comps = new short[(int) (3 * n)];
+        } catch (OutOfMemoryError e) {
+            // free bytes were counted above, but the heap may lack one contiguous block that large
+            throw new NotEnoughMemoryException("the gradient needs " + MemoryBudget.formatBytes(BYTES_PER_VOXEL * n)
+                    + ", more than the heap can give in one block (raise -Xmx)");
+        }
         // pass 2: quantise, and the largest magnitude of the stored gradients
         double maxMag = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {

@@ -1,0 +1,72 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import org.junit.jupiter.api.Test;
+import volvis.render.Camera;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+class ViewCameraTest {
+    private static final Volume V = new Volume("v", DataType.BYTE, new int[] {20, 30, 10}, new double[] {1, 0.5, 2},
+            new double[] {5, 5, -3}, new float[20 * 30 * 10]);
+
+    private static void assertSameRays(Camera a, Camera b, int w, int h) {
+        double[] da = new double[3];
+        double[] db = new double[3];
+        assertArrayEquals(a.eye(), b.eye(), 1e-9);
+        for (int y = 0; y < h; y += 13) {
+            for (int x = 0; x < w; x += 11) {
+                a.rayDirection(x, y, w, h, da);
+                b.rayDirection(x, y, w, h, db);
+                assertArrayEquals(da, db, 1e-9);
+            }
+        }
+    }
+
+    @Test
+    void theResetViewIsDesignsCamera() {
+        ViewCamera c = new ViewCamera();
+        c.reset(V);
+        assertSameRays(Camera.resetFor(V, 0, 0, 1.5), c.camera(1.5), 120, 80);
+    }
+
+    @Test
+    void turningTheVolumeAboutUpIsTheOppositeAzimuth() {
+        ViewCamera c = new ViewCamera();
+        c.reset(V);
+        c.rotate(new double[] {0, 1, 0}, Math.toRadians(-40));
+        assertSameRays(Camera.resetFor(V, 40, 0, 1), c.camera(1), 64, 64);
+    }
+
+    @Test
+    void zoomAndPanMoveTheEyeAndKeepTheViewDirection() {
+        ViewCamera c = new ViewCamera();
+        c.reset(V);
+        double d0 = c.camera(1).eye()[2] - V.centre()[2];
+        c.zoom(0.5);
+        assertEquals(d0 / 2, c.camera(1).eye()[2] - V.centre()[2], 1e-9);
+        c.pan(100, 0, 200);
+        Camera moved = c.camera(1);
+        // dragging right by half the view height moves the volume right: the eye goes left
+        double halfHeight = (d0 / 2) * Math.tan(Math.toRadians(15));
+        assertEquals(V.centre()[0] - halfHeight, moved.eye()[0], 1e-9);
+        assertArrayEquals(new double[] {0, 0, -1}, moved.forward(), 1e-12);
+    }
+
+    @Test
+    void manyRotationsStayRigid() {
+        ViewCamera c = new ViewCamera();
+        c.reset(V);
+        for (int i = 0; i < 5000; i++) {
+            c.rotate(new double[] {Math.sin(i), 1, Math.cos(i * 0.7)}, 0.01);
+        }
+        double[] m = c.modelview();
+        for (int a = 0; a < 3; a++) {
+            double n = m[a] * m[a] + m[4 + a] * m[4 + a] + m[8 + a] * m[8 + a];
+            assertEquals(1, n, 1e-12);
+        }
+        assertEquals(0, m[0] * m[1] + m[4] * m[5] + m[8] * m[9], 1e-12);
+    }
+}
