@@ -8,13 +8,11 @@ import java.nio.file.Path;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JColorChooser;
-import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import volvis.io.PresetIO;
 import volvis.tf.TransferFunction2D;
 import volvis.tf.TriangleWidget;
@@ -155,19 +153,13 @@ final class TransferFunction2DPanel extends JPanel {
         }
     }
 
-    private JFileChooser chooser() {
-        JFileChooser fc = new JFileChooser(MainWindow.lastFolder());
-        fc.setFileFilter(new FileNameExtensionFilter("2D transfer functions (*.json)", "json"));
-        return fc;
-    }
-
     private void load() {
-        JFileChooser fc = chooser();
-        if (fc.showOpenDialog(this) != JFileChooser.APPROVE_OPTION || state.dataset() == null) {
+        Path f = JsonFileDialog.open(this, "2D transfer functions");
+        if (f == null || state.dataset() == null) {
             return;
         }
         try {
-            tf().setWidgets(PresetIO.read2D(fc.getSelectedFile().toPath()));
+            tf().setWidgets(PresetIO.read2D(f));
             view.select(tf().size() > 0 ? 0 : -1);
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load 2D transfer function", ex.getMessage());
@@ -175,13 +167,9 @@ final class TransferFunction2DPanel extends JPanel {
     }
 
     private void save() {
-        JFileChooser fc = chooser();
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION || state.dataset() == null) {
+        Path f = JsonFileDialog.save(this, "2D transfer functions");
+        if (f == null || state.dataset() == null) {
             return;
-        }
-        Path f = fc.getSelectedFile().toPath();
-        if (!f.getFileName().toString().toLowerCase().endsWith(".json")) {
-            f = f.resolveSibling(f.getFileName() + ".json");
         }
         try {
             PresetIO.write2D(tf().widgets(), f);
@@ -189,4 +177,5 @@ final class TransferFunction2DPanel extends JPanel {
             MainWindow.reportError(this, "Cannot save 2D transfer function", f + ": " + ex.getMessage());
         }
     }
+
 }

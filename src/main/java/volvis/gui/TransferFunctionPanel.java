@@ -8,12 +8,10 @@ import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
-import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import volvis.io.PresetIO;
 import volvis.tf.ControlPoint;
 import volvis.tf.Presets;
@@ -125,34 +123,22 @@ final class TransferFunctionPanel extends JPanel {
         showSelection(i);
     }
 
-    private JFileChooser chooser() {
-        JFileChooser fc = new JFileChooser(MainWindow.lastFolder());
-        fc.setFileFilter(new FileNameExtensionFilter("Transfer-function presets (*.json)", "json"));
-        return fc;
-    }
-
     private void loadPreset() {
-        JFileChooser fc = chooser();
-        if (fc.showOpenDialog(this) != JFileChooser.APPROVE_OPTION || state.dataset() == null) {
+        Path f = JsonFileDialog.open(this, "Transfer-function presets");
+        if (f == null || state.dataset() == null) {
             return;
         }
-        Path f = fc.getSelectedFile().toPath();
         try {
-            TransferFunction p = PresetIO.read1D(f);
-            state.dataset().transferFunction().setPoints(p.points());
+            state.dataset().transferFunction().setPoints(PresetIO.read1D(f).points());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load preset", ex.getMessage());
         }
     }
 
     private void savePreset() {
-        JFileChooser fc = chooser();
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION || state.dataset() == null) {
+        Path f = JsonFileDialog.save(this, "Transfer-function presets");
+        if (f == null || state.dataset() == null) {
             return;
-        }
-        Path f = fc.getSelectedFile().toPath();
-        if (!f.getFileName().toString().toLowerCase().endsWith(".json")) {
-            f = f.resolveSibling(f.getFileName() + ".json");
         }
         try {
             String name = f.getFileName().toString().replaceFirst("\\.json$", "");
@@ -161,4 +147,5 @@ final class TransferFunctionPanel extends JPanel {
             MainWindow.reportError(this, "Cannot save preset", f + ": " + ex.getMessage());
         }
     }
+
 }

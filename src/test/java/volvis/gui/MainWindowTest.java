@@ -221,4 +221,24 @@ class MainWindowTest {
         assertTrue(worst.get() < 100_000_000L, "event thread latency " + worst.get() / 1e6 + " ms");
         awaitFullFrame();
     }
+
+    @Test
+    void keysInTheViewSwitchModesAndResetTheView() {
+        robot.click(window.view);
+        for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.SLICER, RenderMode.TF2D, RenderMode.COMPOSITE}) {
+            robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_1 + m.ordinal());
+            GuiTestSupport.waitFor("mode " + m + " from its key", 10, () -> onEdt(() -> window.state.settings().mode() == m));
+        }
+        double[] reset = GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview());
+        java.awt.Dimension d = GuiActionRunner.execute(() -> window.view.getSize());
+        robot.pressMouse(window.view, new Point(d.width / 2, d.height / 2), MouseButton.LEFT_BUTTON);
+        robot.moveMouse(window.view, new Point(d.width / 2 + 80, d.height / 2 + 10));
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        double[] turned = GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview());
+        assertFalse(Arrays.equals(reset, turned), "the drag turned the view");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_R);
+        GuiTestSupport.waitFor("the reset view", 10,
+                () -> Arrays.equals(reset, GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview())));
+        awaitFullFrame();
+    }
 }
