@@ -176,7 +176,7 @@ class MainWindowTest {
     }
 
     @Test
-    void aDragInTheViewRendersAtLowResolutionAndTheFrameAfterReleaseIsFull() {
+    void aDragInTheViewRendersAtLowResolutionAndTheFrameAfterReleaseIsFull() throws Exception {
         int shown = window.view.framesShown();
         VolumeView v = window.view;
         java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
@@ -198,6 +198,7 @@ class MainWindowTest {
         RenderResult after = awaitFullFrame();
         assertFalse(after.interactive());
         assertTrue(v.framesShown() > shown + 1);
+        screenshot("window-rotated");
     }
 
     @Test
