@@ -229,8 +229,9 @@ public final class PresetIO {
         } catch (NoSuchFileException e) {
             throw new FileFormatException(file, "no such file", e);
         } catch (JsonParseException e) {
-            String msg = e.getCause() != null ? e.getCause().getMessage() : e.getMessage();
-            throw new FileFormatException(file, "not valid JSON: " + msg, e);
+            String msg = String.valueOf(e.getCause() != null ? e.getCause().getMessage() : e.getMessage());
+            java.util.regex.Matcher where = java.util.regex.Pattern.compile("line (\\d+) column (\\d+)").matcher(msg);
+            throw new FileFormatException(file, "not valid JSON" + (where.find() ? " (line " + where.group(1) + ", column " + where.group(2) + ")" : ""), e);
         } catch (java.nio.charset.MalformedInputException e) {
             throw new FileFormatException(file, "not a UTF-8 text file", e);
         }
