@@ -391,11 +391,19 @@ public final class MainWindow extends JFrame {
         Path out0 = fc.getSelectedFile().toPath();
         Path out = out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
                 : out0.resolveSibling(out0.getFileName() + ".png");
+        saveImage(out, w, h);
+    }
+
+    /** Writes the current view as a {@code w} x {@code h} PNG in the background; returns the worker. */
+    SwingWorker<Void, Void> saveImage(Path out, int w, int h) {
+        VolumeView.ShownFrame shown = view.currentFrame();
+        Dataset d = state.dataset();
+        RenderResult r = shown.result();
         VolumeView.ShownFrame cam = new VolumeView.ShownFrame(null, shown.modelview(),
                 rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
         var settings = state.settings();
         status.setText("Saving " + out.getFileName() + "...");
-        new SwingWorker<Void, Void>() {
+        SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
                 RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
@@ -415,7 +423,9 @@ public final class MainWindow extends JFrame {
                     reportError(MainWindow.this, "Save image", c.getMessage());
                 }
             }
-        }.execute();
+        };
+        worker.execute();
+        return worker;
     }
 
     /** The projection for another aspect ratio, same vertical field of view. */

@@ -242,4 +242,37 @@ class MainWindowTest {
                 () -> Arrays.equals(reset, GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview())));
         awaitFullFrame();
     }
+
+    @Test
+    void saveImageWritesTheViewAtTheWindowSizeOrAnother() throws Exception {
+        RenderResult shown = awaitFullFrame();
+        Path same = tmp.resolve("same.png");
+        GuiActionRunner.execute(() -> window.saveImage(same, shown.width(), shown.height())).get();
+        BufferedImage a = ImageIO.read(same.toFile());
+        assertEquals(shown.width(), a.getWidth());
+        assertEquals(shown.argb()[shown.width() * (shown.height() / 2) + shown.width() / 2] | 0xFF000000,
+                a.getRGB(shown.width() / 2, shown.height() / 2) | 0xFF000000, "the file is the frame on screen");
+        Path other = tmp.resolve("other.png");
+        GuiActionRunner.execute(() -> window.saveImage(other, 300, 200)).get();
+        BufferedImage b = ImageIO.read(other.toFile());
+        assertEquals(300, b.getWidth());
+        assertEquals(200, b.getHeight());
+        assertTrue((b.getRGB(150, 100) & 0xFFFFFF) != 0, "the volume is in the middle of the saved image");
+        GuiTestSupport.waitFor("the status to say so", 10,
+                () -> GuiActionRunner.execute(() -> fixture.label("status").text()).equals("Saved " + other));
+    }
+
+    @Test
+    void aCancelledLoadKeepsTheCurrentVolume() throws Exception {
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        var before = window.state.dataset();
+        GuiActionRunner.execute(() -> {
+            window.load(brain);
+            window.loadPanel.cancel.doClick();
+        });
+        GuiTestSupport.waitFor("the cancelled load to end", 30,
+                () -> onEdt(() -> !window.loadPanel.cancel.isEnabled()));
+        assertTrue(before == window.state.dataset());
+        fixture.label("status").requireText("Loading cancelled; built-in head phantom stays");
+    }
 }
