@@ -139,7 +139,12 @@ public final class MainWindow extends JFrame {
 
     /** Opens the window on {@code file}, or on the built-in phantom when it is null. */
     public static void open(Path file) {
-        SwingUtilities.invokeLater(() -> create(file).setVisible(true));
+        SwingUtilities.invokeLater(() -> {
+            MainWindow w = create(file);
+            // the application ends with its window, whatever threads OpenGL or the renderer keep
+            w.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
+            w.setVisible(true);
+        });
     }
 
     /** Creates (but does not show) a window and starts loading; event thread only. */
@@ -181,7 +186,8 @@ public final class MainWindow extends JFrame {
         file.add(recentMenu);
         file.add(item("Save image...", KeyStroke.getKeyStroke(KeyEvent.VK_S, mod), this::saveImage));
         file.addSeparator();
-        file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod), this::dispose));
+        file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod),
+                () -> dispatchEvent(new java.awt.event.WindowEvent(this, java.awt.event.WindowEvent.WINDOW_CLOSING))));
         bar.add(file);
         JMenu viewMenu = new JMenu("View");
         viewMenu.setMnemonic(KeyEvent.VK_V);
