@@ -40,6 +40,7 @@ public final class Volume {
     private final float yMax;
     private final float zMax;
     private volatile Histogram histogram;
+    private volatile BlockBounds blockBounds;
 
     /**
      * @param dims    grid size (nx, ny, nz), each at least 1
@@ -174,6 +175,24 @@ public final class Volume {
             histogram = h;
         }
         return h;
+    }
+
+    /**
+     * Per-block bounds on the samples, for empty-space skipping; built on first use (all cores) and
+     * kept, as the values never change.
+     */
+    public BlockBounds blockBounds() {
+        BlockBounds b = blockBounds;
+        if (b == null) {
+            synchronized (this) {
+                b = blockBounds;
+                if (b == null) {
+                    b = BlockBounds.of(this);
+                    blockBounds = b;
+                }
+            }
+        }
+        return b;
     }
 
     /** Nearest-neighbour sample at voxel coordinates (x, y, z); 0 outside [0, n - 1]. */
