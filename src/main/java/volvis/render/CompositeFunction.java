@@ -7,7 +7,9 @@ import volvis.volume.Volume;
  * Compositing through the 1D transfer function, front to back:
  * C += (1 − A) α_i c_i, A += (1 − A) α_i, which equals the back-to-front recursion
  * C_i = α_i c_i + (1 − α_i) C_{i−1}; stops once A reaches the early-termination threshold.
- * Opacity is corrected for the step; with shading, c_i is lit by {@link Phong}.
+ * Opacity is corrected for the step; with shading, c_i is lit by {@link Phong}. With skipping on,
+ * runs of samples in blocks that the transfer function leaves transparent ({@link EmptyBlocks}) are
+ * passed over: their α_i are all 0, so the sums are unchanged.
  */
 final class CompositeFunction implements RayFunction {
     private final Frame f;
@@ -15,11 +17,14 @@ final class CompositeFunction implements RayFunction {
     private final GradientVolume gradient;
     private final float[] grad = new float[3];
     private final float[] light = new float[2];
+    /** Null when the frame does not skip. */
+    private final BlockWalker walker;
 
     CompositeFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.gradient = f.gradient;
+        this.walker = f.emptyBlocks != null ? new BlockWalker(f.volume, f.emptyBlocks) : null;
     }
 
     @Override
@@ -40,37 +45,55 @@ final class CompositeFunction implements RayFunction {
         float g = 0;
         float b = 0;
         float a = 0;
-        for (int s = 0; s < ray.samples; s++) {
-            float x = ray.x0 + s * ray.dx;
-            float y = ray.y0 + s * ray.dy;
-            float z = ray.z0 + s * ray.dz;
-            float v = trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
-            int i = fr.lutIndex(v);
-            float alpha = la[i];
-            if (alpha <= 0f) {
-                continue;
-            }
-            float cr = lr[i];
-            float cg = lg[i];
-            float cb = lb[i];
-            if (shading) {
-                if (trilinear) {
-                    gradient.sampleTrilinearVoxel(x, y, z, grad);
-                } else {
-                    gradient.sampleNearestVoxel(x, y, z, grad);
+        final BlockWalker w = walker;
+        final int samples = ray.samples;
+        if (w != null) {
+            w.start(ray);
+        }
+        int s = 0;
+        march:
+        while (s < samples) {
+            int end = samples - 1;
+            if (w != null) {
+                w.next();
+                if (w.empty) {
+                    s = w.last + 1;
+                    continue;
                 }
-                fr.lighting(grad[0], grad[1], grad[2], dirX, dirY, dirZ, light);
-                cr = cr * light[0] + light[1];
-                cg = cg * light[0] + light[1];
-                cb = cb * light[0] + light[1];
+                end = w.last;
             }
-            float w = (1f - a) * alpha;
-            r += w * cr;
-            g += w * cg;
-            b += w * cb;
-            a += w;
-            if (a >= stop) {
-                break;
+            for (; s <= end; s++) {
+                float x = ray.x0 + s * ray.dx;
+                float y = ray.y0 + s * ray.dy;
+                float z = ray.z0 + s * ray.dz;
+                float v = trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+                int i = fr.lutIndex(v);
+                float alpha = la[i];
+                if (alpha <= 0f) {
+                    continue;
+                }
+                float cr = lr[i];
+                float cg = lg[i];
+                float cb = lb[i];
+                if (shading) {
+                    if (trilinear) {
+                        gradient.sampleTrilinearVoxel(x, y, z, grad);
+                    } else {
+                        gradient.sampleNearestVoxel(x, y, z, grad);
+                    }
+                    fr.lighting(grad[0], grad[1], grad[2], dirX, dirY, dirZ, light);
+                    cr = cr * light[0] + light[1];
+                    cg = cg * light[0] + light[1];
+                    cb = cb * light[0] + light[1];
+                }
+                float weight = (1f - a) * alpha;
+                r += weight * cr;
+                g += weight * cg;
+                b += weight * cb;
+                a += weight;
+                if (a >= stop) {
+                    break march;
+                }
             }
         }
         return Pixels.argb(r, g, b);

@@ -42,8 +42,25 @@ public final class Frame {
     final float earlyTermination;
     /** Exponent that corrects a 2D-classified opacity for the step: a' = 1 − (1 − a)^step. */
     final float opacityExponent;
+    /** Whether ray functions may pass over blocks that cannot change the pixel. */
+    final boolean skipping;
+    /**
+     * Blocks the 1D transfer function leaves transparent (compositing with skipping on), else null.
+     * Held with its key, so the next frame can reuse it.
+     */
+    final EmptyBlocks emptyBlocks;
 
+    /** A frame that skips no blocks. */
     Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height) {
+        this(scene, camera, settings, width, height, false, null);
+    }
+
+    /**
+     * A frame that, with {@code skipping}, passes over blocks that cannot contribute; {@code previous}
+     * (may be null) is the last frame's {@link EmptyBlocks}, reused if it still applies.
+     */
+    Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height, boolean skipping,
+          EmptyBlocks previous) {
         this.volume = scene.volume();
         this.gradient = scene.gradient();
         this.camera = camera;
@@ -73,6 +90,14 @@ public final class Frame {
         this.minGradient = gradient != null ? 1e-3f * gradient.maxMagnitude() : 0f;
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityExponent = (float) step;
+        this.skipping = skipping;
+        if (skipping && settings.mode() == RenderMode.COMPOSITE) {
+            var bounds = volume.blockBounds();
+            this.emptyBlocks = previous != null && previous.isFor(bounds, t, step)
+                    ? previous : EmptyBlocks.of(bounds, t, step, lutAlpha);
+        } else {
+            this.emptyBlocks = null;
+        }
         if (settings.needsGradient() && gradient == null) {
             throw new IllegalArgumentException("this frame needs the gradient volume, and the scene has none");
         }

@@ -29,6 +29,10 @@ public final class RaycastRenderer implements AutoCloseable {
     private final int threads;
     private final ExecutorService pool;
     private final AtomicLong generation = new AtomicLong();
+    /** Package-private switch for tests that compare skipping against plain marching. */
+    private volatile boolean skipping = true;
+    /** The last frame's empty-block flags: a new frame with the same volume, table and step reuses them. */
+    private volatile EmptyBlocks lastEmptyBlocks;
 
     /** A renderer on {@code threads} worker threads (at least 1). */
     public RaycastRenderer(int threads) {
@@ -53,6 +57,11 @@ public final class RaycastRenderer implements AutoCloseable {
         return threads;
     }
 
+    /** Turns empty-space skipping on or off (on by default); the image is the same either way. */
+    void setSkipping(boolean on) {
+        skipping = on;
+    }
+
     /** Stops the render in progress, if any. */
     public void cancel() {
         generation.incrementAndGet();
@@ -69,7 +78,10 @@ public final class RaycastRenderer implements AutoCloseable {
         }
         long start = System.nanoTime();
         final long myGeneration = generation.incrementAndGet();
-        Frame frame = new Frame(scene, camera, settings, width, height);
+        Frame frame = new Frame(scene, camera, settings, width, height, skipping, lastEmptyBlocks);
+        if (frame.emptyBlocks != null) {
+            lastEmptyBlocks = frame.emptyBlocks;
+        }
         int[] image = new int[width * height];
         int jump = settings.interactive() ? settings.jump() : 1;
         int tilesX = (width + TILE - 1) / TILE;

@@ -1,0 +1,171 @@
+package volvis.render;
+
+import volvis.volume.BlockBounds;
+import volvis.volume.Volume;
+
+/**
+ * Cuts a ray's samples into runs, so that a ray function can pass over a whole run at once when it
+ * cannot contribute. A run is [{@link #first}, {@link #last}] in sample indices. Without clearances a
+ * run lies in one block of {@link BlockBounds}, {@link #block}. With clearances ({@link EmptyBlocks}),
+ * a run that starts in an empty block b of clearance c extends through the cube of blocks within
+ * Chebyshev distance c − 1 of b, all of them empty, and {@link #empty} says so; this is what lets a ray
+ * cross a large empty region in one step. {@link #block} is −1 for a lone sample that rounding put
+ * just outside the volume; the caller must sample it.
+ *
+ * <p>Exactness: runs hold the very positions the ray function samples, fl(x0 + fl(s·dx)) per axis,
+ * because the walker computes them with the same float expression. That expression is monotone in s,
+ * so if a run's first and last samples have their cells inside an axis-aligned box of blocks, every
+ * sample between does too. The walker estimates the last sample from the box's exit plane, then checks
+ * it and backs off if rounding put it outside the box. So an empty run holds only samples whose cells
+ * lie in empty blocks, and the samples stay on the ray's regular grid.
+ *
+ * <p>One per thread and ray function; {@link #next} allocates nothing.
+ */
+final class BlockWalker {
+    private static final int SHIFT = BlockBounds.SHIFT;
+
+    private final byte[] clearance;
+    private final int blocksX;
+    private final int blocksY;
+    private final float xMax;
+    private final float yMax;
+    private final float zMax;
+    private final int ixMax;
+    private final int iyMax;
+    private final int izMax;
+
+    private float x0;
+    private float y0;
+    private float z0;
+    private float dx;
+    private float dy;
+    private float dz;
+    private float invDx;
+    private float invDy;
+    private float invDz;
+    private int samples;
+    private int nextSample;
+    // block coordinates of the sample blockOf last looked at
+    private int bx;
+    private int by;
+    private int bz;
+
+    /** The current run: samples first..last (inclusive). */
+    int first;
+    int last;
+    /** The block of the run's first sample, or −1 (see the class comment). */
+    int block;
+    /** True if every sample of the run lies in a block the transfer function leaves transparent. */
+    boolean empty;
+
+    /** A walker over single blocks, for ray functions that judge each block themselves. */
+    BlockWalker(Volume v) {
+        this(v, null);
+    }
+
+    /** A walker that joins empty blocks by their {@code clearance} (may be null: single blocks). */
+    BlockWalker(Volume v, EmptyBlocks clearance) {
+        BlockBounds b = v.blockBounds();
+        this.clearance = clearance != null ? clearance.clearance : null;
+        this.blocksX = b.blocksX();
+        this.blocksY = b.blocksY();
+        this.xMax = v.nx() - 1;
+        this.yMax = v.ny() - 1;
+        this.zMax = v.nz() - 1;
+        this.ixMax = Math.max(0, v.nx() - 2);
+        this.iyMax = Math.max(0, v.ny() - 2);
+        this.izMax = Math.max(0, v.nz() - 2);
+    }
+
+    void start(Ray r) {
+        x0 = r.x0;
+        y0 = r.y0;
+        z0 = r.z0;
+        dx = r.dx;
+        dy = r.dy;
+        dz = r.dz;
+        invDx = 1f / dx;
+        invDy = 1f / dy;
+        invDz = 1f / dz;
+        samples = r.samples;
+        nextSample = 0;
+    }
+
+    /** Moves to the next run; false once the ray's samples are used up. */
+    boolean next() {
+        int s = nextSample;
+        if (s >= samples) {
+            return false;
+        }
+        first = s;
+        int b = blockOf(s);
+        block = b;
+        if (b < 0) {
+            empty = false;
+            last = s;
+            nextSample = s + 1;
+            return true;
+        }
+        // the run's box of blocks: [b − r, b + r] on each axis, r = clearance − 1 for an empty block
+        int c = clearance != null ? clearance[b] : 0;
+        empty = c > 0;
+        int r = c > 0 ? c - 1 : 0;
+        int cx = bx;
+        int cy = by;
+        int cz = bz;
+        // the box's exit plane on each axis in sample units; a run ends before the first sample past it
+        float exit = Float.POSITIVE_INFINITY;
+        if (dx > 0) {
+            exit = Math.min(exit, (((cx + r + 1) << SHIFT) - x0) * invDx);
+        } else if (dx < 0) {
+            exit = Math.min(exit, (((cx - r) << SHIFT) - x0) * invDx);
+        }
+        if (dy > 0) {
+            exit = Math.min(exit, (((cy + r + 1) << SHIFT) - y0) * invDy);
+        } else if (dy < 0) {
+            exit = Math.min(exit, (((cy - r) << SHIFT) - y0) * invDy);
+        }
+        if (dz > 0) {
+            exit = Math.min(exit, (((cz + r + 1) << SHIFT) - z0) * invDz);
+        } else if (dz < 0) {
+            exit = Math.min(exit, (((cz - r) << SHIFT) - z0) * invDz);
+        }
+        int end = samples - 1;
+        if (exit <= end) {
+            // the last sample before the plane: ⌈exit⌉ − 1
+            int e = (int) exit;
+            end = Math.max(s, e == exit ? e - 1 : e);
+        }
+        // the estimate may be off by one either way through rounding; check the run's last sample
+        if (end > s && !inBox(end, cx, cy, cz, r)) {
+            end--;
+            if (end > s && !inBox(end, cx, cy, cz, r)) {
+                end = s;
+            }
+        }
+        last = end;
+        nextSample = end + 1;
+        return true;
+    }
+
+    private boolean inBox(int s, int cx, int cy, int cz, int r) {
+        return blockOf(s) >= 0 && Math.abs(bx - cx) <= r && Math.abs(by - cy) <= r && Math.abs(bz - cz) <= r;
+    }
+
+    /** The block of sample s's cell, as the samplers choose the cell; −1 outside the volume. */
+    private int blockOf(int s) {
+        float x = x0 + s * dx;
+        float y = y0 + s * dy;
+        float z = z0 + s * dz;
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+            return -1;
+        }
+        int i = Math.min((int) x, ixMax);
+        int j = Math.min((int) y, iyMax);
+        int k = Math.min((int) z, izMax);
+        bx = i >> SHIFT;
+        by = j >> SHIFT;
+        bz = k >> SHIFT;
+        return bx + blocksX * (by + blocksY * bz);
+    }
+}

@@ -1,0 +1,151 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import volvis.tf.ControlPoint;
+import volvis.tf.TFColor;
+import volvis.tf.TransferFunction;
+import volvis.volume.BlockBounds;
+import volvis.volume.DataType;
+import volvis.volume.Phantoms;
+import volvis.volume.Volume;
+
+/** Empty-space skipping is an optimisation only: two code paths, the same pixels. */
+class SkippingTest {
+    /** Sparse blobs in zero, on an odd grid with unequal spacing, so blocks are partial at the far faces. */
+    private static Volume blobs() {
+        int nx = 45;
+        int ny = 38;
+        int nz = 51;
+        float[] v = new float[nx * ny * nz];
+        Random rnd = new Random(11);
+        for (int b = 0; b < 6; b++) {
+            int cx = rnd.nextInt(nx);
+            int cy = rnd.nextInt(ny);
+            int cz = rnd.nextInt(nz);
+            double rad = 2 + rnd.nextInt(6);
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++) {
+                        double d = Math.sqrt((i - cx) * (i - cx) + (j - cy) * (j - cy) + (k - cz) * (k - cz));
+                        if (d < rad) {
+                            v[i + nx * (j + ny * k)] += (float) (200 * (1 - d / rad) + 20 * rnd.nextFloat());
+                        }
+                    }
+                }
+            }
+        }
+        return new Volume("blobs", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 0.8, 1.3}, new double[] {-4, 2, 0}, v);
+    }
+
+    /** Transparent below {@code threshold}, a ramp above. */
+    private static TransferFunction threshold(double threshold) {
+        return new TransferFunction(List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)),
+                new ControlPoint(threshold, new TFColor(0.8, 0.4, 0.2, 0)),
+                new ControlPoint(threshold + 30, new TFColor(0.9, 0.7, 0.5, 0.4)),
+                new ControlPoint(255, new TFColor(1, 1, 1, 0.9))));
+    }
+
+    private static void assertSameImages(Scene scene, RenderSettings s, int w, int h) {
+        double[][] views = {{0, 0}, {90, 0}, {0, 90}, {37, 21}, {180, -45}, {123, 64}, {270, 5}};
+        try (RaycastRenderer skip = new RaycastRenderer(2); RaycastRenderer plain = new RaycastRenderer(2)) {
+            plain.setSkipping(false);
+            for (double[] view : views) {
+                Camera cam = Camera.resetFor(scene.volume(), view[0], view[1], (double) w / h);
+                RenderResult a = skip.render(scene, cam, w, h, s);
+                RenderResult b = plain.render(scene, cam, w, h, s);
+                assertArrayEquals(b.argb(), a.argb(), s.mode().label() + " at azimuth " + view[0] + ", elevation " + view[1]);
+            }
+        }
+    }
+
+    @Test
+    void compositingWithSkippingGivesTheImageWithout() {
+        Volume v = blobs();
+        for (boolean shading : new boolean[] {false, true}) {
+            for (Interpolation interp : Interpolation.values()) {
+                Scene scene = RenderTestSupport.scene(v, threshold(60), true);
+                RenderSettings s = RenderSettings.defaults().withShading(shading).withInterpolation(interp).withStep(0.37);
+                assertSameImages(scene, s, 61, 47);
+            }
+        }
+        Volume head = Phantoms.sheppLoganHead(64);
+        Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
+        assertSameImages(scene, RenderSettings.defaults().withShading(true).withJitter(1), 64, 64);
+        assertSameImages(scene, RenderSettings.defaults().withInteractive(true).withJump(3), 64, 64);
+    }
+
+    @Test
+    void mipWithSkippingGivesTheImageWithout() {
+        Volume v = blobs();
+        for (Interpolation interp : Interpolation.values()) {
+            Scene scene = RenderTestSupport.scene(v, threshold(60), false);
+            assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.MIP).withInterpolation(interp).withStep(0.45), 61, 47);
+        }
+        Volume head = Phantoms.sheppLoganHead(64);
+        Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), false);
+        assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.MIP).withColourSlicerAndMip(true), 64, 64);
+    }
+
+    @Test
+    void everySampleLiesWithinItsBlocksBounds() {
+        Volume v = blobs();
+        BlockBounds bb = v.blockBounds();
+        Random rnd = new Random(5);
+        for (int n = 0; n < 200_000; n++) {
+            float x = rnd.nextFloat() * (v.nx() - 1);
+            float y = rnd.nextFloat() * (v.ny() - 1);
+            float z = rnd.nextFloat() * (v.nz() - 1);
+            int i = Math.min((int) x, v.nx() - 2) >> BlockBounds.SHIFT;
+            int j = Math.min((int) y, v.ny() - 2) >> BlockBounds.SHIFT;
+            int k = Math.min((int) z, v.nz() - 2) >> BlockBounds.SHIFT;
+            int b = i + bb.blocksX() * (j + bb.blocksY() * k);
+            for (float s : new float[] {v.sampleTrilinearVoxel(x, y, z), v.sampleNearestVoxel(x, y, z)}) {
+                assertTrue(s >= bb.lower()[b] && s <= bb.upper()[b], "sample " + s + " at " + x + ", " + y + ", " + z);
+            }
+        }
+    }
+
+    @Test
+    void clearanceIsTheChebyshevDistanceToTheNearestNonEmptyBlock() {
+        Volume v = blobs();
+        TransferFunction tf = threshold(60);
+        BlockBounds bb = v.blockBounds();
+        TransferFunction.Table t = tf.table();
+        EmptyBlocks e = EmptyBlocks.of(bb, t, 0.5, t.opacityForStep(0.5));
+        int nx = bb.blocksX();
+        int ny = bb.blocksY();
+        int nz = bb.blocksZ();
+        boolean[] opaque = new boolean[bb.blockCount()];
+        int empties = 0;
+        for (int b = 0; b < opaque.length; b++) {
+            // brute force: does any table entry in the block's range have opacity?
+            for (int i = t.index(bb.lower()[b]); i <= t.index(bb.upper()[b]); i++) {
+                opaque[b] |= t.a[i] > 0;
+            }
+            empties += opaque[b] ? 0 : 1;
+        }
+        assertTrue(empties > opaque.length / 2 && empties < opaque.length, "a mix of empty and non-empty blocks");
+        for (int k = 0; k < nz; k++) {
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++) {
+                    int d = EmptyBlocks.MAX_CLEARANCE;
+                    for (int c = 0; c < opaque.length; c++) {
+                        if (opaque[c]) {
+                            int ci = c % nx;
+                            int cj = (c / nx) % ny;
+                            int ck = c / (nx * ny);
+                            d = Math.min(d, Math.max(Math.abs(ci - i), Math.max(Math.abs(cj - j), Math.abs(ck - k))));
+                        }
+                    }
+                    assertEquals(d, e.clearance[i + nx * (j + ny * k)], "block " + i + ", " + j + ", " + k);
+                }
+            }
+        }
+    }
+}
