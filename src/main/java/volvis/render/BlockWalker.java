@@ -45,10 +45,10 @@ final class BlockWalker {
     private float invDz;
     private int samples;
     private int nextSample;
-    // block coordinates of the sample blockOf last looked at
-    private int bx;
-    private int by;
-    private int bz;
+    /** Block coordinates of the sample last located (or checked). */
+    int bx;
+    int by;
+    int bz;
 
     /** The current run: samples first..last (inclusive). */
     int first;
@@ -91,44 +91,81 @@ final class BlockWalker {
         nextSample = 0;
     }
 
-    /** Moves to the next run; false once the ray's samples are used up. */
+    /** True while samples remain. */
+    boolean hasNext() {
+        return nextSample < samples;
+    }
+
+    /**
+     * Starts the next run at the first sample not yet covered and returns that sample's block (also
+     * in {@link #block}), or −1 if rounding put it outside the volume; then call one of the run methods.
+     */
+    int locate() {
+        first = nextSample;
+        block = blockOf(first);
+        return block;
+    }
+
+    /** Ends the run at its first sample. */
+    void single() {
+        end(first);
+    }
+
+    /** Ends the run before it leaves the cube of blocks within Chebyshev distance r of the located block. */
+    void runInCube(int r) {
+        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r);
+    }
+
+    /** Ends the run before it leaves the aligned box of 2^level blocks per axis around the located block. */
+    void runInLevel(int level) {
+        int x = (bx >> level) << level;
+        int y = (by >> level) << level;
+        int z = (bz >> level) << level;
+        int e = (1 << level) - 1;
+        runInBox(x, x + e, y, y + e, z, z + e);
+    }
+
+    /**
+     * Moves to the next run of a walker with clearances: a lone sample outside the volume, or the run
+     * through the located block (or, for an empty block, its cube of empty blocks). False once the ray's
+     * samples are used up.
+     */
     boolean next() {
-        int s = nextSample;
-        if (s >= samples) {
+        if (nextSample >= samples) {
             return false;
         }
-        first = s;
-        int b = blockOf(s);
-        block = b;
+        int b = locate();
         if (b < 0) {
             empty = false;
-            last = s;
-            nextSample = s + 1;
+            single();
             return true;
         }
-        // the run's box of blocks: [b − r, b + r] on each axis, r = clearance − 1 for an empty block
+        // an empty block of clearance c heads a cube of radius c − 1 of empty blocks
         int c = clearance != null ? clearance[b] : 0;
         empty = c > 0;
-        int r = c > 0 ? c - 1 : 0;
-        int cx = bx;
-        int cy = by;
-        int cz = bz;
+        runInCube(c > 0 ? c - 1 : 0);
+        return true;
+    }
+
+    /** Ends the run started at {@link #first} before it leaves blocks [lx, hx] x [ly, hy] x [lz, hz]. */
+    private void runInBox(int lx, int hx, int ly, int hy, int lz, int hz) {
+        int s = first;
         // the box's exit plane on each axis in sample units; a run ends before the first sample past it
         float exit = Float.POSITIVE_INFINITY;
         if (dx > 0) {
-            exit = Math.min(exit, (((cx + r + 1) << SHIFT) - x0) * invDx);
+            exit = Math.min(exit, (((hx + 1) << SHIFT) - x0) * invDx);
         } else if (dx < 0) {
-            exit = Math.min(exit, (((cx - r) << SHIFT) - x0) * invDx);
+            exit = Math.min(exit, ((lx << SHIFT) - x0) * invDx);
         }
         if (dy > 0) {
-            exit = Math.min(exit, (((cy + r + 1) << SHIFT) - y0) * invDy);
+            exit = Math.min(exit, (((hy + 1) << SHIFT) - y0) * invDy);
         } else if (dy < 0) {
-            exit = Math.min(exit, (((cy - r) << SHIFT) - y0) * invDy);
+            exit = Math.min(exit, ((ly << SHIFT) - y0) * invDy);
         }
         if (dz > 0) {
-            exit = Math.min(exit, (((cz + r + 1) << SHIFT) - z0) * invDz);
+            exit = Math.min(exit, (((hz + 1) << SHIFT) - z0) * invDz);
         } else if (dz < 0) {
-            exit = Math.min(exit, (((cz - r) << SHIFT) - z0) * invDz);
+            exit = Math.min(exit, ((lz << SHIFT) - z0) * invDz);
         }
         int end = samples - 1;
         if (exit <= end) {
@@ -137,19 +174,23 @@ final class BlockWalker {
             end = Math.max(s, e == exit ? e - 1 : e);
         }
         // the estimate may be off by one either way through rounding; check the run's last sample
-        if (end > s && !inBox(end, cx, cy, cz, r)) {
+        if (end > s && !inBox(end, lx, hx, ly, hy, lz, hz)) {
             end--;
-            if (end > s && !inBox(end, cx, cy, cz, r)) {
+            if (end > s && !inBox(end, lx, hx, ly, hy, lz, hz)) {
                 end = s;
             }
         }
-        last = end;
-        nextSample = end + 1;
-        return true;
+        end(end);
     }
 
-    private boolean inBox(int s, int cx, int cy, int cz, int r) {
-        return blockOf(s) >= 0 && Math.abs(bx - cx) <= r && Math.abs(by - cy) <= r && Math.abs(bz - cz) <= r;
+    private void end(int end) {
+        last = end;
+        nextSample = end + 1;
+    }
+
+    private boolean inBox(int s, int lx, int hx, int ly, int hy, int lz, int hz) {
+        // blockOf overwrites the located block's coordinates; the run needs them no more
+        return blockOf(s) >= 0 && bx >= lx && bx <= hx && by >= ly && by <= hy && bz >= lz && bz <= hz;
     }
 
     /** The block of sample s's cell, as the samplers choose the cell; −1 outside the volume. */

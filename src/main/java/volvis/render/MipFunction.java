@@ -1,12 +1,14 @@
 package volvis.render;
 
+import volvis.volume.BlockBounds;
 import volvis.volume.Volume;
 
 /**
  * Maximum intensity projection: the largest sample along the ray, shown as grey over the volume's
  * range, or through the transfer function's colour at that value. With skipping on, a run of samples
- * in a block whose upper bound ({@link volvis.volume.BlockBounds}) does not exceed the maximum so far is
- * passed over: none of its samples could raise the maximum.
+ * in a box of blocks whose upper bound ({@link BlockBounds#upper(int)}) does not exceed the maximum so
+ * far is passed over, none of its samples could raise the maximum; the coarsest such box of the pyramid
+ * is taken, so that a ray crosses a large region below its maximum in one run.
  */
 final class MipFunction implements RayFunction {
     private final Frame f;
@@ -15,13 +17,31 @@ final class MipFunction implements RayFunction {
     private final float inv;
     /** Null when the frame does not skip. */
     private final BlockWalker walker;
-    private final float[] upper;
+    /** The pyramid of upper bounds, and each level's boxes along x and y. */
+    private final float[][] upper;
+    private final int[] levelX;
+    private final int[] levelY;
 
     MipFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.walker = f.skipping ? new BlockWalker(volume) : null;
-        this.upper = f.skipping ? volume.blockBounds().upper() : null;
+        if (f.skipping) {
+            BlockBounds bb = volume.blockBounds();
+            int levels = bb.levels();
+            this.upper = new float[levels][];
+            this.levelX = new int[levels];
+            this.levelY = new int[levels];
+            for (int l = 0; l < levels; l++) {
+                upper[l] = bb.upper(l);
+                levelX[l] = bb.levelBlocksX(l);
+                levelY[l] = bb.levelBlocksY(l);
+            }
+        } else {
+            this.upper = null;
+            this.levelX = null;
+            this.levelY = null;
+        }
         this.lo = volume.min();
         this.inv = volume.max() > volume.min() ? 1f / (volume.max() - volume.min()) : 0f;
     }
@@ -32,7 +52,9 @@ final class MipFunction implements RayFunction {
         final boolean trilinear = f.trilinear;
         final float ceiling = vol.max();
         final BlockWalker w = walker;
-        final float[] hi = upper;
+        final float[][] up = upper;
+        final float[] hi = up != null ? up[0] : null;
+        final int levels = up != null ? up.length : 0;
         final int samples = ray.samples;
         float max = Float.NEGATIVE_INFINITY;
         if (w != null) {
@@ -43,8 +65,19 @@ final class MipFunction implements RayFunction {
         while (s < samples) {
             int end = samples - 1;
             if (w != null) {
-                w.next();
-                if (w.block >= 0 && hi[w.block] <= max) {
+                int blk = w.locate();
+                if (blk < 0) {
+                    w.single();
+                } else if (hi[blk] > max) {
+                    w.runInLevel(0);
+                } else {
+                    // the coarsest box around the block that stays below the maximum
+                    int l = 1;
+                    while (l < levels
+                            && up[l][(w.bx >> l) + levelX[l] * ((w.by >> l) + levelY[l] * (w.bz >> l))] <= max) {
+                        l++;
+                    }
+                    w.runInLevel(l - 1);
                     s = w.last + 1;
                     continue;
                 }

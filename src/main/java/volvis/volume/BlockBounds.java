@@ -17,12 +17,14 @@ import java.util.stream.IntStream;
  * {@code lo[b] <= sample <= hi[b]} for every sample whose cell lies in block b.
  *
  * <p>Built once per volume ({@link Volume#blockBounds}), since the values never change; a transfer
- * function change only re-derives which blocks are empty from these bounds. Memory: two floats per
- * block, 8 / 64 = 0.125 bytes per voxel.
+ * function change only re-derives which blocks are empty from these bounds. For MIP the upper bounds
+ * also come as a pyramid of coarser boxes ({@link #upper(int)}), so that a ray passes over a large
+ * region below its maximum in one step. Memory: two floats per block and the pyramid's 1/7 more upper
+ * bounds, (8 + 4/7) / 64 ≈ 0.13 bytes per voxel.
  */
 public final class BlockBounds {
     /** log2 of the block edge in cells. */
-    public static final int SHIFT = 3;
+    public static final int SHIFT = 2;
     /** Block edge in cells. */
     public static final int SIZE = 1 << SHIFT;
 
@@ -31,6 +33,10 @@ public final class BlockBounds {
     private final int bz;
     private final float[] lo;
     private final float[] hi;
+    /** upper[l] bounds aligned boxes of 2^l blocks per axis; upper[0] is {@link #hi}. */
+    private final float[][] upper;
+    private final int[] levelX;
+    private final int[] levelY;
 
     private BlockBounds(int bx, int by, int bz, float[] lo, float[] hi) {
         this.bx = bx;
@@ -38,6 +44,42 @@ public final class BlockBounds {
         this.bz = bz;
         this.lo = lo;
         this.hi = hi;
+        // coarser levels until one box covers the grid
+        int levels = 1;
+        while ((Math.max(bx, Math.max(by, bz)) - 1) >> (levels - 1) > 0) {
+            levels++;
+        }
+        upper = new float[levels][];
+        levelX = new int[levels];
+        levelY = new int[levels];
+        upper[0] = hi;
+        levelX[0] = bx;
+        levelY[0] = by;
+        int nx = bx;
+        int ny = by;
+        int nz = bz;
+        for (int l = 1; l < levels; l++) {
+            int mx = (nx + 1) >> 1;
+            int my = (ny + 1) >> 1;
+            int mz = (nz + 1) >> 1;
+            float[] fine = upper[l - 1];
+            float[] coarse = new float[mx * my * mz];
+            java.util.Arrays.fill(coarse, Float.NEGATIVE_INFINITY);
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++) {
+                        int c = (i >> 1) + mx * ((j >> 1) + my * (k >> 1));
+                        coarse[c] = Math.max(coarse[c], fine[i + nx * (j + ny * k)]);
+                    }
+                }
+            }
+            upper[l] = coarse;
+            levelX[l] = mx;
+            levelY[l] = my;
+            nx = mx;
+            ny = my;
+            nz = mz;
+        }
     }
 
     /** Computes the bounds of {@code v}, on all cores. */
@@ -118,8 +160,38 @@ public final class BlockBounds {
         return hi;
     }
 
+    /**
+     * Number of levels of {@link #upper(int)}: level l bounds aligned boxes of 2^l blocks per axis, and
+     * the last level has a single box.
+     */
+    public int levels() {
+        return upper.length;
+    }
+
+    /**
+     * Upper bounds of level l, x fastest: entry (i, j, k) bounds blocks i·2^l .. (i + 1)·2^l − 1 and so
+     * on. Level 0 is {@link #upper()}. Shared, not copied.
+     */
+    public float[] upper(int level) {
+        return upper[level];
+    }
+
+    /** Boxes along x at level l. */
+    public int levelBlocksX(int level) {
+        return levelX[level];
+    }
+
+    /** Boxes along y at level l. */
+    public int levelBlocksY(int level) {
+        return levelY[level];
+    }
+
     /** Bytes this structure holds. */
     public long bytes() {
-        return 8L * lo.length;
+        long n = 4L * lo.length;
+        for (float[] u : upper) {
+            n += 4L * u.length;
+        }
+        return n;
     }
 }

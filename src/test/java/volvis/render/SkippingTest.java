@@ -112,6 +112,29 @@ class SkippingTest {
     }
 
     @Test
+    void eachPyramidLevelIsTheMaximumOfTheBlocksItCovers() {
+        BlockBounds bb = blobs().blockBounds();
+        int nx = bb.blocksX();
+        int ny = bb.blocksY();
+        int nz = bb.blocksZ();
+        assertEquals(1, bb.upper(bb.levels() - 1).length, "the top level is one box");
+        for (int l = 0; l < bb.levels(); l++) {
+            float[] up = bb.upper(l);
+            float[] expected = new float[up.length];
+            java.util.Arrays.fill(expected, Float.NEGATIVE_INFINITY);
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++) {
+                        int c = (i >> l) + bb.levelBlocksX(l) * ((j >> l) + bb.levelBlocksY(l) * (k >> l));
+                        expected[c] = Math.max(expected[c], bb.upper()[i + nx * (j + ny * k)]);
+                    }
+                }
+            }
+            assertArrayEquals(expected, up, "level " + l);
+        }
+    }
+
+    @Test
     void clearanceIsTheChebyshevDistanceToTheNearestNonEmptyBlock() {
         Volume v = blobs();
         TransferFunction tf = threshold(60);
