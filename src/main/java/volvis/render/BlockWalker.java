@@ -43,6 +43,10 @@ final class BlockWalker {
     private float invDx;
     private float invDy;
     private float invDz;
+    /** 1 where the ray moves towards +axis (sign bit clear), else 0: which side of a box it leaves by. */
+    private int farX;
+    private int farY;
+    private int farZ;
     private int samples;
     private int nextSample;
     /** Block coordinates of the sample last located (or checked). */
@@ -87,6 +91,9 @@ final class BlockWalker {
         invDx = 1f / dx;
         invDy = 1f / dy;
         invDz = 1f / dz;
+        farX = (Float.floatToRawIntBits(dx) >>> 31) ^ 1;
+        farY = (Float.floatToRawIntBits(dy) >>> 31) ^ 1;
+        farZ = (Float.floatToRawIntBits(dz) >>> 31) ^ 1;
         samples = r.samples;
         nextSample = 0;
     }
@@ -150,23 +157,16 @@ final class BlockWalker {
     /** Ends the run started at {@link #first} before it leaves blocks [lx, hx] x [ly, hy] x [lz, hz]. */
     private void runInBox(int lx, int hx, int ly, int hy, int lz, int hz) {
         int s = first;
-        // the box's exit plane on each axis in sample units; a run ends before the first sample past it
-        float exit = Float.POSITIVE_INFINITY;
-        if (dx > 0) {
-            exit = Math.min(exit, (((hx + 1) << SHIFT) - x0) * invDx);
-        } else if (dx < 0) {
-            exit = Math.min(exit, ((lx << SHIFT) - x0) * invDx);
-        }
-        if (dy > 0) {
-            exit = Math.min(exit, (((hy + 1) << SHIFT) - y0) * invDy);
-        } else if (dy < 0) {
-            exit = Math.min(exit, ((ly << SHIFT) - y0) * invDy);
-        }
-        if (dz > 0) {
-            exit = Math.min(exit, (((hz + 1) << SHIFT) - z0) * invDz);
-        } else if (dz < 0) {
-            exit = Math.min(exit, ((lz << SHIFT) - z0) * invDz);
-        }
+        // the box's exit plane on each axis in sample units: its far side along the ray; a run ends
+        // before the first sample past it. The side comes from the sign bit, not a branch, so that the
+        // compiled loop does not deoptimise when a new view turns a sign. On an axis the ray does not
+        // move along, the plane is ∞ away (1/0 = ∞); only a start exactly on the plane gives
+        // 0·∞ = NaN, which makes the estimate fail and the run a single sample.
+        float ex = (((lx + farX * (hx + 1 - lx)) << SHIFT) - x0) * invDx;
+        float ey = (((ly + farY * (hy + 1 - ly)) << SHIFT) - y0) * invDy;
+        float ez = (((lz + farZ * (hz + 1 - lz)) << SHIFT) - z0) * invDz;
+        float exit = ex < ey ? ex : ey;
+        exit = exit < ez ? exit : ez;
         int end = samples - 1;
         if (exit <= end) {
             // the last sample before the plane: ⌈exit⌉ − 1
@@ -190,7 +190,8 @@ final class BlockWalker {
 
     private boolean inBox(int s, int lx, int hx, int ly, int hy, int lz, int hz) {
         // blockOf overwrites the located block's coordinates; the run needs them no more
-        return blockOf(s) >= 0 && bx >= lx && bx <= hx && by >= ly && by <= hy && bz >= lz && bz <= hz;
+        // all six differences non-negative, tested at once through their sign bits
+        return (blockOf(s) | (bx - lx) | (hx - bx) | (by - ly) | (hy - by) | (bz - lz) | (hz - bz)) >= 0;
     }
 
     /** The block of sample s's cell, as the samplers choose the cell; −1 outside the volume. */

@@ -1,5 +1,6 @@
 package volvis.render;
 
+import volvis.volume.Cell;
 import volvis.volume.GradientVolume;
 import volvis.volume.Volume;
 
@@ -17,6 +18,7 @@ final class CompositeFunction implements RayFunction {
     private final GradientVolume gradient;
     private final float[] grad = new float[3];
     private final float[] light = new float[2];
+    private final Cell cell = new Cell();
     /** Null when the frame does not skip. */
     private final BlockWalker walker;
 
@@ -46,6 +48,7 @@ final class CompositeFunction implements RayFunction {
         float b = 0;
         float a = 0;
         final BlockWalker w = walker;
+        final Cell c = cell;
         final int samples = ray.samples;
         if (w != null) {
             w.start(ray);
@@ -66,7 +69,15 @@ final class CompositeFunction implements RayFunction {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;
-                float v = trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+                // trilinear: the cell is found once, for the value and (if shaded) the gradient
+                boolean inside = false;
+                float v;
+                if (trilinear) {
+                    inside = vol.locate(x, y, z, c);
+                    v = inside ? vol.interpolate(c) : 0f;
+                } else {
+                    v = vol.sampleNearestVoxel(x, y, z);
+                }
                 int i = fr.lutIndex(v);
                 float alpha = la[i];
                 if (alpha <= 0f) {
@@ -76,7 +87,9 @@ final class CompositeFunction implements RayFunction {
                 float cg = lg[i];
                 float cb = lb[i];
                 if (shading) {
-                    if (trilinear) {
+                    if (inside) {
+                        gradient.interpolate(c, grad);
+                    } else if (trilinear) {
                         gradient.sampleTrilinearVoxel(x, y, z, grad);
                     } else {
                         gradient.sampleNearestVoxel(x, y, z, grad);

@@ -19,11 +19,19 @@ public final class GradientVolume {
     private final float scale;
     private final float maxMagnitude;
 
+    // offsets in components to the +1 neighbour along each axis; 0 along an axis of size 1
+    private final int strideX;
+    private final int strideY;
+    private final int strideZ;
+
     private GradientVolume(Volume volume, short[] components, float scale, float maxMagnitude) {
         this.volume = volume;
         this.components = components;
         this.scale = scale;
         this.maxMagnitude = maxMagnitude;
+        this.strideX = volume.nx() > 1 ? 3 : 0;
+        this.strideY = volume.ny() > 1 ? 3 * volume.nx() : 0;
+        this.strideZ = volume.nz() > 1 ? 3 * volume.nx() * volume.ny() : 0;
     }
 
     /** Bytes per voxel this class stores. */
@@ -154,26 +162,34 @@ public final class GradientVolume {
         int i = Math.min((int) x, Math.max(0, nx - 2));
         int j = Math.min((int) y, Math.max(0, ny - 2));
         int k = Math.min((int) z, Math.max(0, nz - 2));
-        float fx = x - i;
-        float fy = y - j;
-        float fz = z - k;
-        int dx = nx > 1 ? 3 : 0;
-        int dy = ny > 1 ? 3 * nx : 0;
-        int dz = nz > 1 ? 3 * nx * ny : 0;
-        int p = 3 * (i + nx * (j + ny * k));
+        interpolate(i + nx * (j + ny * k), x - i, y - j, z - k, dest);
+    }
+
+    /**
+     * The trilinearly interpolated gradient in cell {@code c} (found by {@link Volume#locate} on this
+     * gradient's volume), written into {@code dest}: what {@link #sampleTrilinearVoxel} gives at its point.
+     */
+    public void interpolate(Cell c, float[] dest) {
+        interpolate(c.index, c.fx, c.fy, c.fz, dest);
+    }
+
+    // kept small (under the JIT's inlining limit for hot methods), so that it inlines into ray loops
+    private void interpolate(int voxel, float fx, float fy, float fz, float[] dest) {
         short[] g = components;
-        float w000 = (1 - fx) * (1 - fy) * (1 - fz);
-        float w100 = fx * (1 - fy) * (1 - fz);
-        float w010 = (1 - fx) * fy * (1 - fz);
-        float w110 = fx * fy * (1 - fz);
-        float w001 = (1 - fx) * (1 - fy) * fz;
-        float w101 = fx * (1 - fy) * fz;
-        float w011 = (1 - fx) * fy * fz;
-        float w111 = fx * fy * fz;
-        for (int c = 0; c < 3; c++) {
-            int q = p + c;
-            dest[c] = scale * (w000 * g[q] + w100 * g[q + dx] + w010 * g[q + dy] + w110 * g[q + dx + dy]
-                    + w001 * g[q + dz] + w101 * g[q + dx + dz] + w011 * g[q + dy + dz] + w111 * g[q + dx + dy + dz]);
+        int x1 = strideX;
+        int y1 = strideY;
+        int z1 = strideZ;
+        float w00 = (1 - fy) * (1 - fz);
+        float w10 = fy * (1 - fz);
+        float w01 = (1 - fy) * fz;
+        float w11 = fy * fz;
+        for (int c = 0, q = 3 * voxel; c < 3; c++, q++) {
+            // along x first, then the four edges weighted in (y, z)
+            float e00 = g[q] + fx * (g[q + x1] - g[q]);
+            float e10 = g[q + y1] + fx * (g[q + y1 + x1] - g[q + y1]);
+            float e01 = g[q + z1] + fx * (g[q + z1 + x1] - g[q + z1]);
+            float e11 = g[q + y1 + z1] + fx * (g[q + y1 + z1 + x1] - g[q + y1 + z1]);
+            dest[c] = scale * (w00 * e00 + w10 * e10 + w01 * e01 + w11 * e11);
         }
     }
 

@@ -215,27 +215,50 @@ public final class Volume {
         if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
             return 0f;
         }
-        int i = (int) x;
-        int j = (int) y;
-        int k = (int) z;
-        if (i > ixMax) {
-            i = ixMax;
+        // clamped without branches: a far face is rare, and a branch first taken late deoptimises the caller
+        int i = Math.min((int) x, ixMax);
+        int j = Math.min((int) y, iyMax);
+        int k = Math.min((int) z, izMax);
+        return interpolate(i + nx * (j + ny * k), x - i, y - j, z - k);
+    }
+
+    /**
+     * Finds the cell of a trilinear sample at voxel coordinates (x, y, z), as
+     * {@link #sampleTrilinearVoxel} does, and writes it into {@code dest}; false (and {@code dest}
+     * unchanged) outside [0, n − 1], where the sample is 0.
+     */
+    public boolean locate(float x, float y, float z, Cell dest) {
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+            return false;
         }
-        if (j > iyMax) {
-            j = iyMax;
-        }
-        if (k > izMax) {
-            k = izMax;
-        }
-        float fx = x - i;
-        float fy = y - j;
-        float fz = z - k;
-        int p = i + nx * (j + ny * k);
+        int i = Math.min((int) x, ixMax);
+        int j = Math.min((int) y, iyMax);
+        int k = Math.min((int) z, izMax);
+        dest.index = i + nx * (j + ny * k);
+        dest.fx = x - i;
+        dest.fy = y - j;
+        dest.fz = z - k;
+        return true;
+    }
+
+    /** The trilinear sample in cell {@code c}: the same value {@link #sampleTrilinearVoxel} gives at its point. */
+    public float interpolate(Cell c) {
+        return interpolate(c.index, c.fx, c.fy, c.fz);
+    }
+
+    // kept small (well under the JIT's inlining limit for hot methods), so that it inlines into ray loops
+    private float interpolate(int p, float fx, float fy, float fz) {
         float[] v = values;
-        float c00 = v[p] + fx * (v[p + dx1] - v[p]);
-        float c10 = v[p + dy1] + fx * (v[p + dy1 + dx1] - v[p + dy1]);
-        float c01 = v[p + dz1] + fx * (v[p + dz1 + dx1] - v[p + dz1]);
-        float c11 = v[p + dz1 + dy1] + fx * (v[p + dz1 + dy1 + dx1] - v[p + dz1 + dy1]);
+        int x1 = dx1;
+        int y1 = dy1;
+        int z1 = dz1;
+        float c00 = v[p] + fx * (v[p + x1] - v[p]);
+        p += y1;
+        float c10 = v[p] + fx * (v[p + x1] - v[p]);
+        p += z1;
+        float c11 = v[p] + fx * (v[p + x1] - v[p]);
+        p -= y1;
+        float c01 = v[p] + fx * (v[p + x1] - v[p]);
         float c0 = c00 + fy * (c10 - c00);
         float c1 = c01 + fy * (c11 - c01);
         return c0 + fz * (c1 - c0);
