@@ -147,10 +147,11 @@ final class BlockWalker {
             single();
             return true;
         }
-        // an empty block of clearance c heads a cube of radius c − 1 of empty blocks
+        // a block of clearance ±c heads a cube of radius c − 1 of blocks that are all empty (+) or all
+        // not empty (−)
         int c = clearance != null ? clearance[b] : 0;
         empty = c > 0;
-        runInCube(c > 0 ? c - 1 : 0);
+        runInCube(Math.max(0, Math.abs(c) - 1));
         return true;
     }
 

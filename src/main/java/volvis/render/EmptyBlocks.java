@@ -10,10 +10,12 @@ import volvis.volume.BlockBounds;
  * every sample of the block maps into that range, and skipping the block's samples leaves the image
  * unchanged.
  *
- * <p>{@link #clearance}[b] is the Chebyshev distance, in blocks, from b to the nearest non-empty block,
- * capped at {@link #MAX_CLEARANCE}: 0 for a non-empty block, and c > 0 means every block within distance
- * c − 1 of b is empty, so a ray may cross that whole cube of blocks at once ({@link BlockWalker}).
- * Blocks beyond the grid count as empty: no sample lies there.
+ * <p>{@link #clearance}[b] is, for an empty block, the Chebyshev distance c > 0 in blocks to the nearest
+ * non-empty block, capped at {@link #MAX_CLEARANCE}: every block within distance c − 1 of b is empty, so
+ * a ray may pass over that whole cube of blocks at once ({@link BlockWalker}). For a non-empty block it
+ * is −c, c the distance to the nearest empty block: the ray samples the whole cube of radius c − 1 in
+ * one run, with no block look-ups on the way. Blocks beyond the grid count as neither: no sample lies
+ * there.
  *
  * <p>Derived from the volume's {@link BlockBounds} (kept with the volume) and the transfer function's
  * table; the renderer keeps the last one and re-derives it only when the volume, the table or the step
@@ -49,27 +51,40 @@ final class EmptyBlocks {
         int nx = bounds.blocksX();
         int ny = bounds.blocksY();
         int nz = bounds.blocksZ();
-        byte[] d = new byte[lo.length];
-        // along x: the distance to the nearest non-empty block in the row, by a sweep each way
+        boolean[] empty = new boolean[lo.length];
+        boolean[] full = new boolean[lo.length];
+        for (int b = 0; b < lo.length; b++) {
+            empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
+            full[b] = !empty[b];
+        }
+        byte[] toFull = distances(full, nx, ny, nz);
+        byte[] toEmpty = distances(empty, nx, ny, nz);
+        byte[] clearance = new byte[lo.length];
+        for (int b = 0; b < lo.length; b++) {
+            clearance[b] = empty[b] ? toFull[b] : (byte) -toEmpty[b];
+        }
+        return new EmptyBlocks(bounds, table, step, clearance);
+    }
+
+    /** The L∞ distance in blocks from each block to the nearest {@code feature} block, capped. */
+    private static byte[] distances(boolean[] feature, int nx, int ny, int nz) {
+        byte[] d = new byte[feature.length];
+        // along x: the distance to the nearest feature in the row, by a sweep each way
         for (int row = 0; row < ny * nz; row++) {
             int p0 = row * nx;
             int run = MAX_CLEARANCE;
             for (int i = 0; i < nx; i++) {
-                int b = p0 + i;
-                boolean empty = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
-                run = empty ? Math.min(MAX_CLEARANCE, run + 1) : 0;
-                d[b] = (byte) run;
+                run = feature[p0 + i] ? 0 : Math.min(MAX_CLEARANCE, run + 1);
+                d[p0 + i] = (byte) run;
             }
             run = MAX_CLEARANCE;
             for (int i = nx - 1; i >= 0; i--) {
-                int b = p0 + i;
-                run = d[b] == 0 ? 0 : Math.min(MAX_CLEARANCE, run + 1);
-                d[b] = (byte) Math.min(d[b], run);
+                run = feature[p0 + i] ? 0 : Math.min(MAX_CLEARANCE, run + 1);
+                d[p0 + i] = (byte) Math.min(d[p0 + i], run);
             }
         }
         d = minMaxPass(d, nx, ny, nz, nx, ny);
-        d = minMaxPass(d, nx, ny, nz, nx * ny, nz);
-        return new EmptyBlocks(bounds, table, step, d);
+        return minMaxPass(d, nx, ny, nz, nx * ny, nz);
     }
 
     /** out(p) = min over |δ| < cap of max(|δ|, in(p + δ·stride)), along an axis of {@code n} blocks. */

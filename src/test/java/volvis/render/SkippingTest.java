@@ -135,7 +135,7 @@ class SkippingTest {
     }
 
     @Test
-    void clearanceIsTheChebyshevDistanceToTheNearestNonEmptyBlock() {
+    void clearanceIsTheChebyshevDistanceToTheNearestBlockOfTheOtherKind() {
         Volume v = blobs();
         TransferFunction tf = threshold(60);
         BlockBounds bb = v.blockBounds();
@@ -158,15 +158,17 @@ class SkippingTest {
             for (int j = 0; j < ny; j++) {
                 for (int i = 0; i < nx; i++) {
                     int d = EmptyBlocks.MAX_CLEARANCE;
+                    boolean self = opaque[i + nx * (j + ny * k)];
                     for (int c = 0; c < opaque.length; c++) {
-                        if (opaque[c]) {
+                        // an empty block counts the distance to the nearest non-empty one, and vice versa
+                        if (opaque[c] != self) {
                             int ci = c % nx;
                             int cj = (c / nx) % ny;
                             int ck = c / (nx * ny);
                             d = Math.min(d, Math.max(Math.abs(ci - i), Math.max(Math.abs(cj - j), Math.abs(ck - k))));
                         }
                     }
-                    assertEquals(d, e.clearance[i + nx * (j + ny * k)], "block " + i + ", " + j + ", " + k);
+                    assertEquals(self ? -d : d, e.clearance[i + nx * (j + ny * k)], "block " + i + ", " + j + ", " + k);
                 }
             }
         }
