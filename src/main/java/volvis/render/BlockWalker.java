@@ -1,0 +1,214 @@
+package volvis.render;
+
+import volvis.volume.BlockBounds;
+import volvis.volume.Volume;
+
+/**
+ * Cuts a ray's samples into runs, so that a ray function can pass over a whole run at once when it
+ * cannot contribute. A run is [{@link #first}, {@link #last}] in sample indices. Without clearances a
+ * run lies in one block of {@link BlockBounds}, {@link #block}. With clearances ({@link EmptyBlocks}),
+ * a run that starts in an empty block b of clearance c extends through the cube of blocks within
+ * Chebyshev distance c − 1 of b, all of them empty, and {@link #empty} says so; this is what lets a ray
+ * cross a large empty region in one step. {@link #block} is −1 for a lone sample that rounding put
+ * just outside the volume; the caller must sample it.
+ *
+ * <p>Exactness: runs hold the very positions the ray function samples, fl(x0 + fl(s·dx)) per axis,
+ * because the walker computes them with the same float expression. That expression is monotone in s,
+ * so if a run's first and last samples have their cells inside an axis-aligned box of blocks, every
+ * sample between does too. The walker estimates the last sample from the box's exit plane, then checks
+ * it and backs off if rounding put it outside the box. So an empty run holds only samples whose cells
+ * lie in empty blocks, and the samples stay on the ray's regular grid.
+ *
+ * <p>One per thread and ray function; {@link #next} allocates nothing.
+ */
+final class BlockWalker {
+    private static final int SHIFT = BlockBounds.SHIFT;
+
+    private final byte[] clearance;
+    private final int blocksX;
+    private final int blocksY;
+    private final float xMax;
+    private final float yMax;
+    private final float zMax;
+    private final int ixMax;
+    private final int iyMax;
+    private final int izMax;
+
+    private float x0;
+    private float y0;
+    private float z0;
+    private float dx;
+    private float dy;
+    private float dz;
+    private float invDx;
+    private float invDy;
+    private float invDz;
+    /** 1 where the ray moves towards +axis (sign bit clear), else 0: which side of a box it leaves by. */
+    private int farX;
+    private int farY;
+    private int farZ;
+    private int samples;
+    private int nextSample;
+    /** Block coordinates of the sample last located (or checked). */
+    int bx;
+    int by;
+    int bz;
+
+    /** The current run: samples first..last (inclusive). */
+    int first;
+    int last;
+    /** The block of the run's first sample, or −1 (see the class comment). */
+    int block;
+    /** True if every sample of the run lies in a block the transfer function leaves transparent. */
+    boolean empty;
+
+    /** A walker over single blocks, for ray functions that judge each block themselves. */
+    BlockWalker(Volume v) {
+        this(v, null);
+    }
+
+    /** A walker that joins empty blocks by their {@code clearance} (may be null: single blocks). */
+    BlockWalker(Volume v, EmptyBlocks clearance) {
+        BlockBounds b = v.blockBounds();
+        this.clearance = clearance != null ? clearance.clearance : null;
+        this.blocksX = b.blocksX();
+        this.blocksY = b.blocksY();
+        this.xMax = v.nx() - 1;
+        this.yMax = v.ny() - 1;
+        this.zMax = v.nz() - 1;
+        this.ixMax = Math.max(0, v.nx() - 2);
+        this.iyMax = Math.max(0, v.ny() - 2);
+        this.izMax = Math.max(0, v.nz() - 2);
+    }
+
+    void start(Ray r) {
+        x0 = r.x0;
+        y0 = r.y0;
+        z0 = r.z0;
+        dx = r.dx;
+        dy = r.dy;
+        dz = r.dz;
+        invDx = 1f / dx;
+        invDy = 1f / dy;
+        invDz = 1f / dz;
+        farX = (Float.floatToRawIntBits(dx) >>> 31) ^ 1;
+        farY = (Float.floatToRawIntBits(dy) >>> 31) ^ 1;
+        farZ = (Float.floatToRawIntBits(dz) >>> 31) ^ 1;
+        samples = r.samples;
+        nextSample = 0;
+    }
+
+    /** True while samples remain. */
+    boolean hasNext() {
+        return nextSample < samples;
+    }
+
+    /**
+     * Starts the next run at the first sample not yet covered and returns that sample's block (also
+     * in {@link #block}), or −1 if rounding put it outside the volume; then call one of the run methods.
+     */
+    int locate() {
+        first = nextSample;
+        block = blockOf(first);
+        return block;
+    }
+
+    /** Ends the run at its first sample. */
+    void single() {
+        end(first);
+    }
+
+    /** Ends the run before it leaves the cube of blocks within Chebyshev distance r of the located block. */
+    void runInCube(int r) {
+        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r);
+    }
+
+    /** Ends the run before it leaves the aligned box of 2^level blocks per axis around the located block. */
+    void runInLevel(int level) {
+        int x = (bx >> level) << level;
+        int y = (by >> level) << level;
+        int z = (bz >> level) << level;
+        int e = (1 << level) - 1;
+        runInBox(x, x + e, y, y + e, z, z + e);
+    }
+
+    /**
+     * Moves to the next run of a walker with clearances: a lone sample outside the volume, or the run
+     * through the located block (or, for an empty block, its cube of empty blocks). False once the ray's
+     * samples are used up.
+     */
+    boolean next() {
+        if (nextSample >= samples) {
+            return false;
+        }
+        int b = locate();
+        if (b < 0) {
+            empty = false;
+            single();
+            return true;
+        }
+        // a block of clearance ±c heads a cube of radius c − 1 of blocks that are all empty (+) or all
+        // not empty (−)
+        int c = clearance != null ? clearance[b] : 0;
+        empty = c > 0;
+        runInCube(Math.max(0, Math.abs(c) - 1));
+        return true;
+    }
+
+    /** Ends the run started at {@link #first} before it leaves blocks [lx, hx] x [ly, hy] x [lz, hz]. */
+    private void runInBox(int lx, int hx, int ly, int hy, int lz, int hz) {
+        int s = first;
+        // the box's exit plane on each axis in sample units: its far side along the ray; a run ends
+        // before the first sample past it. The side comes from the sign bit, not a branch, so that the
+        // compiled loop does not deoptimise when a new view turns a sign. On an axis the ray does not
+        // move along, the plane is ∞ away (1/0 = ∞); only a start exactly on the plane gives
+        // 0·∞ = NaN, which makes the estimate fail and the run a single sample.
+        float ex = (((lx + farX * (hx + 1 - lx)) << SHIFT) - x0) * invDx;
+        float ey = (((ly + farY * (hy + 1 - ly)) << SHIFT) - y0) * invDy;
+        float ez = (((lz + farZ * (hz + 1 - lz)) << SHIFT) - z0) * invDz;
+        float exit = ex < ey ? ex : ey;
+        exit = exit < ez ? exit : ez;
+        int end = samples - 1;
+        if (exit <= end) {
+            // the last sample before the plane: ⌈exit⌉ − 1
+            int e = (int) exit;
+            end = Math.max(s, e == exit ? e - 1 : e);
+        }
+        // the estimate may be off by one either way through rounding; check the run's last sample
+        if (end > s && !inBox(end, lx, hx, ly, hy, lz, hz)) {
+            end--;
+            if (end > s && !inBox(end, lx, hx, ly, hy, lz, hz)) {
+                end = s;
+            }
+        }
+        end(end);
+    }
+
+    private void end(int end) {
+        last = end;
+        nextSample = end + 1;
+    }
+
+    private boolean inBox(int s, int lx, int hx, int ly, int hy, int lz, int hz) {
+        // blockOf overwrites the located block's coordinates; the run needs them no more
+        // all six differences non-negative, tested at once through their sign bits
+        return (blockOf(s) | (bx - lx) | (hx - bx) | (by - ly) | (hy - by) | (bz - lz) | (hz - bz)) >= 0;
+    }
+
+    /** The block of sample s's cell, as the samplers choose the cell; −1 outside the volume. */
+    private int blockOf(int s) {
+        float x = x0 + s * dx;
+        float y = y0 + s * dy;
+        float z = z0 + s * dz;
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+            return -1;
+        }
+        int i = Math.min((int) x, ixMax);
+        int j = Math.min((int) y, iyMax);
+        int k = Math.min((int) z, izMax);
+        bx = i >> SHIFT;
+        by = j >> SHIFT;
+        bz = k >> SHIFT;
+        return bx + blocksX * (by + blocksY * bz);
+    }
+}

@@ -1,0 +1,197 @@
+package volvis.volume;
+
+import java.util.stream.IntStream;
+
+/**
+ * Bounds on every value a sample can take inside each block of cells, the structure behind exact
+ * empty-space skipping. The grid of cells (cell (i, j, k) spans voxels i..i+1, j..j+1, k..k+1) is cut
+ * into blocks of {@link #SIZE}³ cells; block (bx, by, bz) holds cells bx·B .. bx·B + B − 1 on each axis,
+ * and so its bounds range over voxels bx·B .. bx·B + B: one voxel past the block on the far side, the
+ * footprint of a trilinear sample (pbrt-v4's majorant grid widens its bounds the same way). A
+ * nearest-neighbour sample in the cell reads one of the cell's corners, so the same bounds hold for it.
+ *
+ * <p>A sample's cell is the one {@link Volume#sampleTrilinearVoxel} uses: (⌊x⌋, ⌊y⌋, ⌊z⌋) clamped to
+ * n − 2 (0 on a flat axis); its block is the cell index shifted right by {@link #SHIFT}. The bounds are widened by a few float ulps of the block's magnitude,
+ * so that they also hold for the rounded result of the float interpolation, not only for its exact
+ * value (a constant block needs no widening: its samples are exact), so that
+ * {@code lo[b] <= sample <= hi[b]} for every sample whose cell lies in block b.
+ *
+ * <p>Built once per volume ({@link Volume#blockBounds}), since the values never change; a transfer
+ * function change only re-derives which blocks are empty from these bounds. For MIP the upper bounds
+ * also come as a pyramid of coarser boxes ({@link #upper(int)}), so that a ray passes over a large
+ * region below its maximum in one step. Memory: two floats per block and the pyramid's 1/7 more upper
+ * bounds, (8 + 4/7) / 64 ≈ 0.13 bytes per voxel.
+ */
+public final class BlockBounds {
+    /** log2 of the block edge in cells. */
+    public static final int SHIFT = 2;
+    /** Block edge in cells. */
+    public static final int SIZE = 1 << SHIFT;
+
+    private final int bx;
+    private final int by;
+    private final int bz;
+    private final float[] lo;
+    private final float[] hi;
+    /** upper[l] bounds aligned boxes of 2^l blocks per axis; upper[0] is {@link #hi}. */
+    private final float[][] upper;
+    private final int[] levelX;
+    private final int[] levelY;
+
+    private BlockBounds(int bx, int by, int bz, float[] lo, float[] hi) {
+        this.bx = bx;
+        this.by = by;
+        this.bz = bz;
+        this.lo = lo;
+        this.hi = hi;
+        // coarser levels until one box covers the grid
+        int levels = 1;
+        while ((Math.max(bx, Math.max(by, bz)) - 1) >> (levels - 1) > 0) {
+            levels++;
+        }
+        upper = new float[levels][];
+        levelX = new int[levels];
+        levelY = new int[levels];
+        upper[0] = hi;
+        levelX[0] = bx;
+        levelY[0] = by;
+        int nx = bx;
+        int ny = by;
+        int nz = bz;
+        for (int l = 1; l < levels; l++) {
+            int mx = (nx + 1) >> 1;
+            int my = (ny + 1) >> 1;
+            int mz = (nz + 1) >> 1;
+            float[] fine = upper[l - 1];
+            float[] coarse = new float[mx * my * mz];
+            java.util.Arrays.fill(coarse, Float.NEGATIVE_INFINITY);
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++) {
+                        int c = (i >> 1) + mx * ((j >> 1) + my * (k >> 1));
+                        coarse[c] = Math.max(coarse[c], fine[i + nx * (j + ny * k)]);
+                    }
+                }
+            }
+            upper[l] = coarse;
+            levelX[l] = mx;
+            levelY[l] = my;
+            nx = mx;
+            ny = my;
+            nz = mz;
+        }
+    }
+
+    /** Computes the bounds of {@code v}, on all cores. */
+    static BlockBounds of(Volume v) {
+        final int nx = v.nx();
+        final int ny = v.ny();
+        final int nz = v.nz();
+        // cells per axis: n − 1, but at least one so that a flat axis still has a block
+        final int bx = blocks(nx);
+        final int by = blocks(ny);
+        final int bz = blocks(nz);
+        final float[] lo = new float[bx * by * bz];
+        final float[] hi = new float[bx * by * bz];
+        final float[] values = v.values();
+        IntStream.range(0, bz).parallel().forEach(kb -> {
+            int k0 = kb << SHIFT;
+            int k1 = Math.min(nz - 1, k0 + SIZE);
+            for (int jb = 0; jb < by; jb++) {
+                int j0 = jb << SHIFT;
+                int j1 = Math.min(ny - 1, j0 + SIZE);
+                for (int ib = 0; ib < bx; ib++) {
+                    int i0 = ib << SHIFT;
+                    int i1 = Math.min(nx - 1, i0 + SIZE);
+                    float mn = Float.POSITIVE_INFINITY;
+                    float mx = Float.NEGATIVE_INFINITY;
+                    for (int k = k0; k <= k1; k++) {
+                        for (int j = j0; j <= j1; j++) {
+                            int p = nx * (j + ny * k);
+                            for (int i = i0; i <= i1; i++) {
+                                float x = values[p + i];
+                                mn = Math.min(mn, x);
+                                mx = Math.max(mx, x);
+                            }
+                        }
+                    }
+                    // the float interpolation's rounding error is a few ulps of the largest magnitude
+                    // involved; a constant block interpolates exactly (a + f·0 = a), so it needs none,
+                    // which lets MIP pass over a uniform background at the background's value
+                    float slack = mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
+                    int b = ib + bx * (jb + by * kb);
+                    lo[b] = mn - slack;
+                    hi[b] = mx + slack;
+                }
+            }
+        });
+        return new BlockBounds(bx, by, bz, lo, hi);
+    }
+
+    private static int blocks(int n) {
+        int cells = Math.max(1, n - 1);
+        return (cells + SIZE - 1) >> SHIFT;
+    }
+
+    /** Blocks along x. */
+    public int blocksX() {
+        return bx;
+    }
+
+    public int blocksY() {
+        return by;
+    }
+
+    public int blocksZ() {
+        return bz;
+    }
+
+    public int blockCount() {
+        return lo.length;
+    }
+
+    /** Lower bounds per block, x fastest. Shared, not copied: callers must not write to it. */
+    public float[] lower() {
+        return lo;
+    }
+
+    /** Upper bounds per block, x fastest. Shared, not copied: callers must not write to it. */
+    public float[] upper() {
+        return hi;
+    }
+
+    /**
+     * Number of levels of {@link #upper(int)}: level l bounds aligned boxes of 2^l blocks per axis, and
+     * the last level has a single box.
+     */
+    public int levels() {
+        return upper.length;
+    }
+
+    /**
+     * Upper bounds of level l, x fastest: entry (i, j, k) bounds blocks i·2^l .. (i + 1)·2^l − 1 and so
+     * on. Level 0 is {@link #upper()}. Shared, not copied.
+     */
+    public float[] upper(int level) {
+        return upper[level];
+    }
+
+    /** Boxes along x at level l. */
+    public int levelBlocksX(int level) {
+        return levelX[level];
+    }
+
+    /** Boxes along y at level l. */
+    public int levelBlocksY(int level) {
+        return levelY[level];
+    }
+
+    /** Bytes this structure holds. */
+    public long bytes() {
+        long n = 4L * lo.length;
+        for (float[] u : upper) {
+            n += 4L * u.length;
+        }
+        return n;
+    }
+}
