@@ -202,24 +202,42 @@ public final class RaycastRenderer implements AutoCloseable {
             if (vx != 0) {
                 t0 = (0 - ex) / vx;
                 t1 = (xMax - ex) / vx;
-                tNear = Math.max(tNear, Math.min(t0, t1));
-                tFar = Math.min(tFar, Math.max(t0, t1));
+                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
+                if (t0 > t1) {
+                    double t = t0;
+                    t0 = t1;
+                    t1 = t;
+                }
+                tNear = t0 > tNear ? t0 : tNear;
+                tFar = t1 < tFar ? t1 : tFar;
             } else if (ex < 0 || ex > xMax) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vy != 0) {
                 t0 = (0 - ey) / vy;
                 t1 = (yMax - ey) / vy;
-                tNear = Math.max(tNear, Math.min(t0, t1));
-                tFar = Math.min(tFar, Math.max(t0, t1));
+                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
+                if (t0 > t1) {
+                    double t = t0;
+                    t0 = t1;
+                    t1 = t;
+                }
+                tNear = t0 > tNear ? t0 : tNear;
+                tFar = t1 < tFar ? t1 : tFar;
             } else if (ey < 0 || ey > yMax) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vz != 0) {
                 t0 = (0 - ez) / vz;
                 t1 = (zMax - ez) / vz;
-                tNear = Math.max(tNear, Math.min(t0, t1));
-                tFar = Math.min(tFar, Math.max(t0, t1));
+                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
+                if (t0 > t1) {
+                    double t = t0;
+                    t0 = t1;
+                    t1 = t;
+                }
+                tNear = t0 > tNear ? t0 : tNear;
+                tFar = t1 < tFar ? t1 : tFar;
             } else if (ez < 0 || ez > zMax) {
                 return Pixels.argb(0, 0, 0);
             }
