@@ -18,8 +18,6 @@ class AnisotropicTest {
         Arrays.fill(vals, 1f);
         Volume v = new Volume("ones", DataType.FLOAT, dims, spacing, origin, vals);
         Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 1), false);
-        double[] lo = v.origin();
-        double[] e = v.extent();
         for (double az : new double[] {0, 33, 90, 200}) {
             Camera cam = Camera.resetFor(v, az, 25, 1);
             int size = 80;
@@ -34,14 +32,9 @@ class AnisotropicTest {
             for (int y = 0; y < size; y++) {
                 for (int x = 0; x < size; x++) {
                     cam.rayDirection(x, y, size, size, dir);
-                    double tNear = 0;
-                    double tFar = Double.POSITIVE_INFINITY;
-                    for (int a = 0; a < 3; a++) {
-                        double t0 = (lo[a] - eye[a]) / dir[a];
-                        double t1 = (lo[a] + e[a] - eye[a]) / dir[a];
-                        tNear = Math.max(tNear, Math.min(t0, t1));
-                        tFar = Math.min(tFar, Math.max(t0, t1));
-                    }
+                    double[] t = RenderTestSupport.clip(v, eye, dir);
+                    double tNear = t[0];
+                    double tFar = t[1];
                     // a ray that grazes an edge by less than a sample may or may not find a sample inside
                     boolean hit = tFar - tNear > 0.5 * 1.5;
                     boolean miss = !(tFar >= tNear);

@@ -64,19 +64,12 @@ class CompositingTest {
             RenderResult img = r.render(scene, cam, size, size, s);
             double[] dir = new double[3];
             double[] eye = cam.eye();
-            double[] lo = v.origin();
-            double[] e = v.extent();
             for (int y = 0; y < size; y++) {
                 for (int x = 0; x < size; x++) {
                     cam.rayDirection(x, y, size, size, dir);
-                    double tNear = 0;
-                    double tFar = Double.POSITIVE_INFINITY;
-                    for (int a = 0; a < 3; a++) {
-                        double t0 = (lo[a] - eye[a]) / dir[a];
-                        double t1 = (lo[a] + e[a] - eye[a]) / dir[a];
-                        tNear = Math.max(tNear, Math.min(t0, t1));
-                        tFar = Math.min(tFar, Math.max(t0, t1));
-                    }
+                    double[] t = RenderTestSupport.clip(v, eye, dir);
+                    double tNear = t[0];
+                    double tFar = t[1];
                     double cr = 0;
                     double transparency = 1;
                     if (tFar >= tNear) {

@@ -29,4 +29,23 @@ final class RenderTestSupport {
         TransferFunction2D t2 = g != null ? TransferFunction2D.defaultFor(g) : new TransferFunction2D(List.of());
         return new Scene(v, g, tf, t2);
     }
+
+    /**
+     * The world distances {tNear, tFar} at which the ray from {@code eye} along unit {@code dir} enters
+     * and leaves the volume's box, computed in world space independently of the renderer; tFar < tNear
+     * for a miss.
+     */
+    static double[] clip(Volume v, double[] eye, double[] dir) {
+        double[] lo = v.origin();
+        double[] e = v.extent();
+        double tNear = 0;
+        double tFar = Double.POSITIVE_INFINITY;
+        for (int a = 0; a < 3; a++) {
+            double t0 = (lo[a] - eye[a]) / dir[a];
+            double t1 = (lo[a] + e[a] - eye[a]) / dir[a];
+            tNear = Math.max(tNear, Math.min(t0, t1));
+            tFar = Math.min(tFar, Math.max(t0, t1));
+        }
+        return new double[] {tNear, tFar};
+    }
 }
