@@ -32,9 +32,9 @@ class AnisotropicTest {
             for (int y = 0; y < size; y++) {
                 for (int x = 0; x < size; x++) {
                     cam.rayDirection(x, y, size, size, dir);
-                    double[] t = RenderTestSupport.clip(v, eye, dir);
-                    double tNear = t[0];
-                    double tFar = t[1];
+                    double[] span = RenderTestSupport.clip(v, eye, dir);
+                    double tNear = span[0];
+                    double tFar = span[1];
                     // a ray that grazes an edge by less than a sample may or may not find a sample inside
                     boolean hit = tFar - tNear > 0.5 * 1.5;
                     boolean miss = !(tFar >= tNear);

@@ -67,9 +67,9 @@ class CompositingTest {
             for (int y = 0; y < size; y++) {
                 for (int x = 0; x < size; x++) {
                     cam.rayDirection(x, y, size, size, dir);
-                    double[] t = RenderTestSupport.clip(v, eye, dir);
-                    double tNear = t[0];
-                    double tFar = t[1];
+                    double[] span = RenderTestSupport.clip(v, eye, dir);
+                    double tNear = span[0];
+                    double tFar = span[1];
                     double cr = 0;
                     double transparency = 1;
                     if (tFar >= tNear) {
