@@ -1,10 +1,12 @@
 package volvis.render;
 
+import java.util.Arrays;
 import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
 import volvis.volume.BlockBounds;
 
 /**
- * Which blocks of a volume the 1D transfer function leaves fully transparent, and how far each empty
+ * Which blocks of a volume the transfer function (1D, or Levoy's 2D widgets) leaves fully transparent, and how far each empty
  * block is from the nearest one that is not. Block b is empty when the step-corrected opacity is 0 at
  * every table entry from index(lo[b]) to index(hi[b]): the table index is monotone in the value, so
  * every sample of the block maps into that range, and skipping the block's samples leaves the image
@@ -28,19 +30,21 @@ final class EmptyBlocks {
     static final int MAX_CLEARANCE = 12;
 
     private final BlockBounds bounds;
-    private final TransferFunction.Table table;
-    private final double step;
+    /** The gradient bounds the flags used (2D transfer function), or null (1D). */
+    private final float[] gradientBounds;
+    /** What the flags were derived from, compared by content: the step-corrected opacities (1D) or the widgets (2D). */
+    private final float[] key;
     final byte[] clearance;
 
-    private EmptyBlocks(BlockBounds bounds, TransferFunction.Table table, double step, byte[] clearance) {
+    private EmptyBlocks(BlockBounds bounds, float[] gradientBounds, float[] key, byte[] clearance) {
         this.bounds = bounds;
-        this.table = table;
-        this.step = step;
+        this.gradientBounds = gradientBounds;
+        this.key = key;
         this.clearance = clearance;
     }
 
     /** The clearances for {@code bounds} under {@code table}, whose step-corrected opacities are {@code alpha}. */
-    static EmptyBlocks of(BlockBounds bounds, TransferFunction.Table table, double step, float[] alpha) {
+    static EmptyBlocks of(BlockBounds bounds, TransferFunction.Table table, float[] alpha) {
         // opaque[i] = number of entries below i with non-zero opacity
         int[] opaque = new int[alpha.length + 1];
         for (int i = 0; i < alpha.length; i++) {
@@ -48,22 +52,71 @@ final class EmptyBlocks {
         }
         float[] lo = bounds.lower();
         float[] hi = bounds.upper();
+        boolean[] empty = new boolean[lo.length];
+        for (int b = 0; b < lo.length; b++) {
+            empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
+        }
+        return new EmptyBlocks(bounds, null, alpha.clone(), clearances(bounds, empty));
+    }
+
+    /**
+     * The clearances for {@code bounds} under Levoy's widgets, with {@code gradientBounds} the largest
+     * gradient magnitude per block ({@link volvis.volume.GradientVolume#blockMaxMagnitude}). A widget is
+     * non-zero only where |f − f_v| ≤ r |∇f| (eq. 3), so it cannot touch a block whose value range
+     * [lo, hi] misses [f_v − r g, f_v + r g], g the block's largest magnitude; a block no widget can
+     * touch is empty.
+     */
+    static EmptyBlocks of2D(BlockBounds bounds, float[] gradientBounds, TransferFunction2D.Packed widgets) {
+        float[] lo = bounds.lower();
+        float[] hi = bounds.upper();
+        boolean[] empty = new boolean[lo.length];
+        for (int b = 0; b < lo.length; b++) {
+            boolean touched = false;
+            for (int w = 0; w < widgets.size() && !touched; w++) {
+                float reach = widgets.radius[w] * gradientBounds[b];
+                touched = widgets.alpha[w] > 0f && widgets.base[w] + reach >= lo[b] && widgets.base[w] - reach <= hi[b];
+            }
+            empty[b] = !touched;
+        }
+        return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty));
+    }
+
+    /** True if these clearances were derived from the same bounds and opacities. */
+    boolean isFor(BlockBounds b, float[] alpha) {
+        return bounds == b && gradientBounds == null && Arrays.equals(key, alpha);
+    }
+
+    /** True if these clearances were derived from the same bounds, gradient bounds and widgets. */
+    boolean isFor2D(BlockBounds b, float[] g, TransferFunction2D.Packed widgets) {
+        return bounds == b && gradientBounds == g && Arrays.equals(key, key2D(widgets));
+    }
+
+    private static float[] key2D(TransferFunction2D.Packed widgets) {
+        int n = widgets.size();
+        float[] k = new float[3 * n];
+        for (int w = 0; w < n; w++) {
+            k[3 * w] = widgets.base[w];
+            k[3 * w + 1] = widgets.radius[w];
+            k[3 * w + 2] = widgets.alpha[w];
+        }
+        return k;
+    }
+
+    private static byte[] clearances(BlockBounds bounds, boolean[] empty) {
         int nx = bounds.blocksX();
         int ny = bounds.blocksY();
         int nz = bounds.blocksZ();
-        boolean[] empty = new boolean[lo.length];
-        boolean[] full = new boolean[lo.length];
-        for (int b = 0; b < lo.length; b++) {
-            empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
+        boolean[] full = new boolean[empty.length];
+        for (int b = 0; b < empty.length; b++) {
             full[b] = !empty[b];
         }
         byte[] toFull = distances(full, nx, ny, nz);
         byte[] toEmpty = distances(empty, nx, ny, nz);
-        byte[] clearance = new byte[lo.length];
-        for (int b = 0; b < lo.length; b++) {
+        byte[] clearance = new byte[empty.length];
+        for (int b = 0; b < empty.length; b++) {
             clearance[b] = empty[b] ? toFull[b] : (byte) -toEmpty[b];
         }
-        return new EmptyBlocks(bounds, table, step, clearance);
+        return clearance;
     }
 
     /** The L∞ distance in blocks from each block to the nearest {@code feature} block, capped. */
@@ -104,9 +157,5 @@ final class EmptyBlocks {
             out[p] = (byte) best;
         }
         return out;
-    }
-
-    boolean isFor(BlockBounds b, TransferFunction.Table t, double s) {
-        return bounds == b && table == t && step == s;
     }
 }

@@ -42,6 +42,13 @@ public final class Frame {
     final float earlyTermination;
     /** Exponent that corrects a 2D-classified opacity for the step: a' = 1 − (1 − a)^step. */
     final float opacityExponent;
+    /**
+     * a' = 1 − (1 − a)^step at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
+     * more, so that linear interpolation between entries needs no end test): the 2D mode's opacity
+     * correction without a power per sample.
+     */
+    final float[] opacityTable;
+    static final int OPACITY_TABLE_STEPS = 4096;
     /** Whether ray functions may pass over blocks that cannot change the pixel. */
     final boolean skipping;
     /**
@@ -90,17 +97,34 @@ public final class Frame {
         this.minGradient = gradient != null ? 1e-3f * gradient.maxMagnitude() : 0f;
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityExponent = (float) step;
+        this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
+        for (int i = 0; i < opacityTable.length; i++) {
+            opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), step));
+        }
         this.skipping = skipping;
         if (skipping && settings.mode() == RenderMode.COMPOSITE) {
             var bounds = volume.blockBounds();
-            this.emptyBlocks = previous != null && previous.isFor(bounds, t, step)
-                    ? previous : EmptyBlocks.of(bounds, t, step, lutAlpha);
+            this.emptyBlocks = previous != null && previous.isFor(bounds, lutAlpha)
+                    ? previous : EmptyBlocks.of(bounds, t, lutAlpha);
+        } else if (skipping && settings.mode() == RenderMode.TF2D && gradient != null) {
+            var bounds = volume.blockBounds();
+            float[] g = gradient.blockMaxMagnitude();
+            this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)
+                    ? previous : EmptyBlocks.of2D(bounds, g, widgets);
         } else {
             this.emptyBlocks = null;
         }
         if (settings.needsGradient() && gradient == null) {
             throw new IllegalArgumentException("this frame needs the gradient volume, and the scene has none");
         }
+    }
+
+    /** The step-corrected opacity for a 2D-classified opacity {@code a} in [0, 1], interpolated in {@link #opacityTable}. */
+    float correctOpacity(float a) {
+        float x = a * OPACITY_TABLE_STEPS;
+        int i = (int) x;
+        float lo = opacityTable[i];
+        return lo + (x - i) * (opacityTable[i + 1] - lo);
     }
 
     /** Index into the 1D lookup table for value {@code v}. */

@@ -128,7 +128,7 @@ public final class BlockBounds {
         return new BlockBounds(bx, by, bz, lo, hi);
     }
 
-    private static int blocks(int n) {
+    static int blocks(int n) {
         int cells = Math.max(1, n - 1);
         return (cells + SIZE - 1) >> SHIFT;
     }

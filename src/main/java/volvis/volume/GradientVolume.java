@@ -34,6 +34,8 @@ public final class GradientVolume {
         this.strideZ = volume.nz() > 1 ? 3 * volume.nx() * volume.ny() : 0;
     }
 
+    private volatile float[] blockMaxMagnitude;
+
     /** Bytes per voxel this class stores. */
     public static final int BYTES_PER_VOXEL = 6;
 
@@ -123,6 +125,62 @@ public final class GradientVolume {
     /** Largest gradient magnitude over all voxels. */
     public float maxMagnitude() {
         return maxMagnitude;
+    }
+
+    /**
+     * For each block of {@link Volume#blockBounds()} (same layout, cells of 4³ voxels plus one on the
+     * far side), an upper bound of the trilinearly interpolated gradient's magnitude at any point of
+     * the block: the largest corner magnitude, since a norm is convex and the interpolation is a convex
+     * combination of the corners, widened a little for float rounding. Built on first use, on all cores.
+     * Lets the 2D transfer function pass over blocks it cannot see.
+     */
+    public float[] blockMaxMagnitude() {
+        float[] m = blockMaxMagnitude;
+        if (m == null) {
+            synchronized (this) {
+                m = blockMaxMagnitude;
+                if (m == null) {
+                    m = computeBlockMaxMagnitude();
+                    blockMaxMagnitude = m;
+                }
+            }
+        }
+        return m;
+    }
+
+    private float[] computeBlockMaxMagnitude() {
+        final Volume v = volume;
+        final int nx = v.nx();
+        final int ny = v.ny();
+        final int nz = v.nz();
+        final int bx = BlockBounds.blocks(nx);
+        final int by = BlockBounds.blocks(ny);
+        final int bz = BlockBounds.blocks(nz);
+        final int size = BlockBounds.SIZE;
+        final int shift = BlockBounds.SHIFT;
+        final float[] out = new float[bx * by * bz];
+        IntStream.range(0, bz).parallel().forEach(kb -> {
+            int k0 = kb << shift;
+            int k1 = Math.min(nz - 1, k0 + size);
+            for (int jb = 0; jb < by; jb++) {
+                int j0 = jb << shift;
+                int j1 = Math.min(ny - 1, j0 + size);
+                for (int ib = 0; ib < bx; ib++) {
+                    int i0 = ib << shift;
+                    int i1 = Math.min(nx - 1, i0 + size);
+                    float mx = 0f;
+                    for (int k = k0; k <= k1; k++) {
+                        for (int j = j0; j <= j1; j++) {
+                            for (int i = i0; i <= i1; i++) {
+                                mx = Math.max(mx, voxelMagnitude(i, j, k));
+                            }
+                        }
+                    }
+                    out[ib + bx * (jb + by * kb)] = mx * (1 + 1e-5f) + Float.MIN_NORMAL;
+                }
+            }
+        });
+        return out;
     }
 
     /** The gradient at voxel (i, j, k), written into {@code dest} (length 3). */

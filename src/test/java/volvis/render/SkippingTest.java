@@ -10,6 +10,8 @@ import org.junit.jupiter.api.Test;
 import volvis.tf.ControlPoint;
 import volvis.tf.TFColor;
 import volvis.tf.TransferFunction;
+import volvis.tf.TriangleWidget;
+import volvis.tf.TransferFunction2D;
 import volvis.volume.BlockBounds;
 import volvis.volume.DataType;
 import volvis.volume.Phantoms;
@@ -81,6 +83,46 @@ class SkippingTest {
     }
 
     @Test
+    void the2DTransferFunctionWithSkippingGivesTheImageWithout() {
+        Volume v = blobs();
+        for (boolean shading : new boolean[] {false, true}) {
+            for (Interpolation interp : Interpolation.values()) {
+                Scene base = RenderTestSupport.scene(v, threshold(60), true);
+                // one narrow widget on the blobs' boundaries and one wide, faint one
+                Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
+                        new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3), new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))));
+                RenderSettings s = RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(shading)
+                        .withInterpolation(interp).withStep(0.41);
+                assertSameImages(scene, s, 61, 47);
+            }
+        }
+        Volume head = Phantoms.sheppLoganHead(64);
+        Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
+        assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(true).withJitter(1), 64, 64);
+    }
+
+    @Test
+    void blockGradientBoundsHoldEveryInterpolatedMagnitude() {
+        Volume v = blobs();
+        volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
+        float[] bound = g.blockMaxMagnitude();
+        BlockBounds bb = v.blockBounds();
+        assertEquals(bb.blockCount(), bound.length);
+        Random rnd = new Random(5);
+        float[] d = new float[3];
+        for (int n = 0; n < 20000; n++) {
+            float x = rnd.nextFloat() * (v.nx() - 1);
+            float y = rnd.nextFloat() * (v.ny() - 1);
+            float z = rnd.nextFloat() * (v.nz() - 1);
+            g.sampleTrilinearVoxel(x, y, z, d);
+            int b = Math.min((int) x, v.nx() - 2) / 4 + bb.blocksX() * (Math.min((int) y, v.ny() - 2) / 4
+                    + bb.blocksY() * (Math.min((int) z, v.nz() - 2) / 4));
+            float m = (float) Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            assertTrue(m <= bound[b], "magnitude " + m + " above its block's bound " + bound[b]);
+        }
+    }
+
+    @Test
     void mipWithSkippingGivesTheImageWithout() {
         Volume v = blobs();
         for (Interpolation interp : Interpolation.values()) {
@@ -140,7 +182,7 @@ class SkippingTest {
         TransferFunction tf = threshold(60);
         BlockBounds bb = v.blockBounds();
         TransferFunction.Table t = tf.table();
-        EmptyBlocks e = EmptyBlocks.of(bb, t, 0.5, t.opacityForStep(0.5));
+        EmptyBlocks e = EmptyBlocks.of(bb, t, t.opacityForStep(0.5));
         int nx = bb.blocksX();
         int ny = bb.blocksY();
         int nz = bb.blocksZ();
