@@ -79,8 +79,12 @@ public final class AvsReader {
             if (got < expected) {
                 throw new FileFormatException(file, "truncated data: expected " + expected + " bytes, found " + got);
             }
-            String name = h.label != null ? h.label : baseName(file);
-            return new Volume(name, h.type, h.dims, h.spacing, h.origin, values);
+            String name = h.label != null && !h.label.isBlank() ? h.label : baseName(file);
+            try {
+                return new Volume(name, h.type, h.dims, h.spacing, h.origin, values);
+            } catch (IllegalArgumentException e) {
+                throw new FileFormatException(file, e.getMessage(), e);
+            }
         }
     }
 
@@ -189,8 +193,9 @@ public final class AvsReader {
                 origin[a] = lo[a];
                 if (dims[a] > 1) {
                     spacing[a] = (hi[a] - lo[a]) / (dims[a] - 1);
-                    if (!(spacing[a] > 0)) {
-                        throw new FileFormatException(file, "max_ext must exceed min_ext along axis " + (a + 1));
+                    if (!(spacing[a] > 0) || Double.isInfinite(spacing[a])) {
+                        throw new FileFormatException(file, "max_ext must exceed min_ext along axis " + (a + 1)
+                                + " by a finite amount");
                     }
                 }
             }

@@ -210,6 +210,12 @@ class AvsReaderTest {
     }
 
     @Test
+    void extentsThatOverflowAreRefused() throws IOException {
+        assertEquals("max_ext must exceed min_ext along axis 1 by a finite amount",
+                message(avs(header(GOOD, "min_ext=-1e308 0 0", "max_ext=1e308 1 1"), new byte[8])));
+    }
+
+    @Test
     void unsupportedExtensionAndMissingFile() throws IOException {
         Path txt = Files.writeString(tmp.resolve("notes.txt"), "hello");
         assertEquals("unsupported file type '.txt' (VolVis reads: .fld)", message(txt));
@@ -231,5 +237,38 @@ class AvsReaderTest {
         }
         Volume us = VolumeIO.read(avs(header(with("data", "data=ushort")), u.array()));
         assertEquals(60007f, us.max());
+    }
+
+    @Test
+    void mangledFilesGiveOneLineErrorsNeverACrash() throws IOException {
+        // a valid file, then thousands of damaged copies: bytes changed in the header, the body cut
+        byte[] good = Files.readAllBytes(avs(header(GOOD[0], GOOD[1], GOOD[2], GOOD[3], "dim3=3", GOOD[5], "data=short",
+                "min_ext=0 0 0", "max_ext=1 1 2"), new byte[2 * 2 * 2 * 3 * 2]));
+        java.util.Random rnd = new java.util.Random(2026);
+        String alphabet = "0123456789=-+.eE #\n\f\u0000xyz";
+        int failures = 0;
+        for (int trial = 0; trial < 3000; trial++) {
+            byte[] b = good.clone();
+            int edits = 1 + rnd.nextInt(4);
+            for (int e = 0; e < edits; e++) {
+                int at = rnd.nextInt(Math.min(b.length, 140));
+                b[at] = (byte) alphabet.charAt(rnd.nextInt(alphabet.length()));
+            }
+            if (rnd.nextInt(4) == 0) {
+                b = java.util.Arrays.copyOf(b, rnd.nextInt(b.length + 1));
+            }
+            Path f = tmp.resolve("m" + trial + ".fld");
+            Files.write(f, b);
+            try {
+                Volume v = VolumeIO.read(f);
+                assertEquals(v.voxelCount(), v.values().length);
+            } catch (FileFormatException e) {
+                failures++;
+                assertTrue(e.getMessage().startsWith(f + ": "), e.getMessage());
+                assertEquals(-1, e.getMessage().indexOf('\n'), e.getMessage());
+            }
+            Files.delete(f);
+        }
+        assertTrue(failures > 500, "most damaged files are refused: " + failures);
     }
 }
