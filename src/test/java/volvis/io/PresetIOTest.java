@@ -60,4 +60,32 @@ class PresetIOTest {
         Path missing = tmp.resolve("none.json");
         assertEquals(missing + ": no such file", assertThrows(FileFormatException.class, () -> PresetIO.read1D(missing)).getMessage());
     }
+
+    @Test
+    void mangledPresetsGiveOneLineErrorsNeverACrash() throws IOException {
+        String good1 = "[{\"Name\": \"x\", \"RGBPoints\": [0, 0, 0, 0, 40, 0.5, 0.2, 0.1, 255, 1, 1, 1],"
+                + " \"Points\": [0, 0, 0.5, 0, 60, 0.1, 0.5, 0, 255, 0.9, 0.5, 0]}]";
+        String good2 = "{\"format\": \"volvis-tf2d\", \"version\": 1, \"widgets\": [{\"baseIntensity\": 100,"
+                + " \"radius\": 2, \"opacity\": 0.5, \"color\": [1, 0.5, 0]}]}";
+        java.util.Random rnd = new java.util.Random(7);
+        String alphabet = "0123456789-.,:[]{}\"e aZ";
+        for (int trial = 0; trial < 2000; trial++) {
+            boolean twoD = trial % 2 == 1;
+            char[] c = (twoD ? good2 : good1).toCharArray();
+            for (int e = 0; e < 1 + rnd.nextInt(3); e++) {
+                c[rnd.nextInt(c.length)] = alphabet.charAt(rnd.nextInt(alphabet.length()));
+            }
+            Path f = Files.writeString(tmp.resolve("p" + trial + ".json"), new String(c));
+            try {
+                if (twoD) {
+                    PresetIO.read2D(f);
+                } else {
+                    PresetIO.read1D(f);
+                }
+            } catch (FileFormatException e) {
+                assertEquals(-1, e.getMessage().indexOf('\n'), e.getMessage());
+                org.junit.jupiter.api.Assertions.assertTrue(e.getMessage().startsWith(f + ": "), e.getMessage());
+            }
+        }
+    }
 }
