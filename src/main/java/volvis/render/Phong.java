@@ -29,6 +29,8 @@ public record Phong(double ambient, double diffuse, double specular, double shin
         for (int i = 0; i < n; i++) {
             t[i] = (float) Math.pow(i / (double) (n - 1), shininess);
         }
+        // V·R ≤ 0 gives no highlight, whatever the shininess (0^0 would be 1)
+        t[0] = 0f;
         return t;
     }
 }

@@ -25,6 +25,13 @@ import volvis.volume.Volume;
  */
 public final class RaycastRenderer implements AutoCloseable {
     static final int TILE = 32;
+    /**
+     * Rays are clipped to the volume shrunk by this many voxels on each side, far more than the float
+     * rounding of sample positions (about 1e-5 voxel), so that no sample rounds to outside the volume:
+     * that case would be a branch the JIT first meets late and recompiles the ray loop for, and the
+     * samples lost are within a thousandth of a voxel of a face.
+     */
+    static final double INSET = 1e-3;
 
     private final int threads;
     private final ExecutorService pool;
@@ -154,6 +161,13 @@ public final class RaycastRenderer implements AutoCloseable {
         private final float xMax;
         private final float yMax;
         private final float zMax;
+        /** The clipping box: [0, n − 1] shrunk by {@link #INSET} on each axis longer than one voxel. */
+        private final double loX;
+        private final double loY;
+        private final double loZ;
+        private final double hiX;
+        private final double hiY;
+        private final double hiZ;
 
         TileTracer(Frame f, int[] image, int jump) {
             this.f = f;
@@ -174,6 +188,12 @@ public final class RaycastRenderer implements AutoCloseable {
             this.xMax = v.nx() - 1;
             this.yMax = v.ny() - 1;
             this.zMax = v.nz() - 1;
+            this.loX = xMax > 0 ? INSET : 0;
+            this.loY = yMax > 0 ? INSET : 0;
+            this.loZ = zMax > 0 ? INSET : 0;
+            this.hiX = xMax > 0 ? xMax - INSET : 0;
+            this.hiY = yMax > 0 ? yMax - INSET : 0;
+            this.hiZ = zMax > 0 ? zMax - INSET : 0;
         }
 
         void trace(int x0, int y0, int x1, int y1) {
@@ -200,8 +220,8 @@ public final class RaycastRenderer implements AutoCloseable {
             double t1;
             // x
             if (vx != 0) {
-                t0 = (0 - ex) / vx;
-                t1 = (xMax - ex) / vx;
+                t0 = (loX - ex) / vx;
+                t1 = (hiX - ex) / vx;
                 // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
                 if (t0 > t1) {
                     double t = t0;
@@ -214,8 +234,8 @@ public final class RaycastRenderer implements AutoCloseable {
                 return Pixels.argb(0, 0, 0);
             }
             if (vy != 0) {
-                t0 = (0 - ey) / vy;
-                t1 = (yMax - ey) / vy;
+                t0 = (loY - ey) / vy;
+                t1 = (hiY - ey) / vy;
                 // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
                 if (t0 > t1) {
                     double t = t0;
@@ -228,8 +248,8 @@ public final class RaycastRenderer implements AutoCloseable {
                 return Pixels.argb(0, 0, 0);
             }
             if (vz != 0) {
-                t0 = (0 - ez) / vz;
-                t1 = (zMax - ez) / vz;
+                t0 = (loZ - ez) / vz;
+                t1 = (hiZ - ez) / vz;
                 // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
                 if (t0 > t1) {
                     double t = t0;

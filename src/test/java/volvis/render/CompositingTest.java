@@ -67,7 +67,8 @@ class CompositingTest {
             for (int y = 0; y < size; y++) {
                 for (int x = 0; x < size; x++) {
                     cam.rayDirection(x, y, size, size, dir);
-                    double[] span = RenderTestSupport.clip(v, eye, dir);
+                    // the renderer's ray runs through the box shrunk by RaycastRenderer.INSET voxels
+                    double[] span = RenderTestSupport.clip(v, eye, dir, RaycastRenderer.INSET);
                     double tNear = span[0];
                     double tFar = span[1];
                     double cr = 0;

@@ -36,13 +36,19 @@ final class RenderTestSupport {
      * for a miss.
      */
     static double[] clip(Volume v, double[] eye, double[] dir) {
+        return clip(v, eye, dir, 0);
+    }
+
+    /** As {@link #clip(Volume, double[], double[])}, for the box shrunk by {@code inset} voxels on each side. */
+    static double[] clip(Volume v, double[] eye, double[] dir, double inset) {
         double[] lo = v.origin();
         double[] e = v.extent();
+        double[] s = v.spacing();
         double tNear = 0;
         double tFar = Double.POSITIVE_INFINITY;
         for (int a = 0; a < 3; a++) {
-            double t0 = (lo[a] - eye[a]) / dir[a];
-            double t1 = (lo[a] + e[a] - eye[a]) / dir[a];
+            double t0 = (lo[a] + inset * s[a] - eye[a]) / dir[a];
+            double t1 = (lo[a] + e[a] - inset * s[a] - eye[a]) / dir[a];
             tNear = Math.max(tNear, Math.min(t0, t1));
             tFar = Math.min(tFar, Math.max(t0, t1));
         }
