@@ -140,14 +140,19 @@ public final class Frame {
      */
     void lighting(float gx, float gy, float gz, float dirX, float dirY, float dirZ, float[] dest) {
         float m2 = gx * gx + gy * gy + gz * gz;
-        // no branches (weak gradients and grazing normals are rare in some views, and a rare branch
-        // first taken late makes the JIT recompile the ray loop): lit is 1 where the gradient gives a
-        // normal, else 0, from a sign bit; V·R ≤ 0 reads table entry 0, which is 0
-        float lit = Float.floatToRawIntBits(minGradient * minGradient - m2) >>> 31;
-        float nDotL = Math.abs(gx * dirX + gy * dirY + gz * dirZ) / (float) Math.sqrt(m2 + Float.MIN_NORMAL);
+        // a weak gradient gives no normal: leave the sample unshaded. In uniform regions this is the
+        // common case and the test is cheap; elsewhere the JIT has seen it by the end of a first frame
+        if (m2 <= minGradient * minGradient) {
+            dest[0] = 1f;
+            dest[1] = 0f;
+            return;
+        }
+        float nDotL = Math.abs(gx * dirX + gy * dirY + gz * dirZ) / (float) Math.sqrt(m2);
+        // V·R ≤ 0 reads table entry 0, which is 0: an integer clamp, not a branch that grazing normals
+        // would take only in some views (and make the JIT recompile the ray loop late)
         float vr = 2 * nDotL * nDotL - 1;
         int entry = Math.max(0, Math.min((int) (vr * (SPECULAR_TABLE_SIZE - 1) + 0.5f), SPECULAR_TABLE_SIZE - 1));
-        dest[0] = 1f + lit * (ambient + diffuse * nDotL - 1f);
-        dest[1] = lit * specular * specularTable[entry];
+        dest[0] = ambient + diffuse * nDotL;
+        dest[1] = specular * specularTable[entry];
     }
 }
