@@ -124,14 +124,26 @@ final class RenderController implements AutoCloseable {
         }
     }
 
+    /**
+     * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
+     * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
+     */
     private Stats stats(RenderResult r) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
             recent[recentCount % recent.length] = now;
             recentCount++;
-            int n = Math.min(recentCount, recent.length);
-            long oldest = recent[(recentCount - n) % recent.length];
+            int n = 1;
+            long oldest = now;
+            while (n < Math.min(recentCount, recent.length)) {
+                long t = recent[(recentCount - 1 - n) % recent.length];
+                if (now - t > 1_000_000_000L) {
+                    break;
+                }
+                oldest = t;
+                n++;
+            }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
         return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height());
