@@ -22,9 +22,8 @@ public final class Frame {
     final double step;
     final boolean trilinear;
     final boolean shading;
-    final float lutLo;
-    final float lutScale;
-    final int lutMax;
+    /** The 1D transfer function's table; its index maps a value to an entry of the lut arrays. */
+    final TransferFunction.Table table;
     final float[] lutR;
     final float[] lutG;
     final float[] lutB;
@@ -40,10 +39,8 @@ public final class Frame {
     /** Gradient magnitudes below this are too weak to give a normal: such samples are left unshaded. */
     final float minGradient;
     final float earlyTermination;
-    /** Exponent that corrects a 2D-classified opacity for the step: a' = 1 − (1 − a)^step. */
-    final float opacityExponent;
     /**
-     * a' = 1 − (1 − a)^step at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
+     * a' = 1 − (1 − a)^step (opacity per world unit) at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
      * more, so that linear interpolation between entries needs no end test): the 2D mode's opacity
      * correction without a power per sample.
      */
@@ -80,9 +77,7 @@ public final class Frame {
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
         this.shading = settings.shading();
         TransferFunction.Table t = scene.transferFunction().table();
-        this.lutLo = t.lo;
-        this.lutScale = t.scale;
-        this.lutMax = t.r.length - 1;
+        this.table = t;
         this.lutR = t.r;
         this.lutG = t.g;
         this.lutB = t.b;
@@ -96,7 +91,6 @@ public final class Frame {
         this.specularTable = p.specularTable(SPECULAR_TABLE_SIZE);
         this.minGradient = gradient != null ? 1e-3f * gradient.maxMagnitude() : 0f;
         this.earlyTermination = (float) settings.earlyTermination();
-        this.opacityExponent = (float) step;
         this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
         for (int i = 0; i < opacityTable.length; i++) {
             opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), step));
@@ -129,8 +123,7 @@ public final class Frame {
 
     /** Index into the 1D lookup table for value {@code v}. */
     int lutIndex(float v) {
-        int i = (int) ((v - lutLo) * lutScale + 0.5f);
-        return i < 0 ? 0 : (i > lutMax ? lutMax : i);
+        return table.index(v);
     }
 
     /**
