@@ -403,7 +403,8 @@ public final class MainWindow extends JFrame {
     /** Writes the current view as a {@code w} x {@code h} PNG in the background; returns the worker. */
     SwingWorker<Void, Void> saveImage(Path out, int w, int h) {
         VolumeView.ShownFrame shown = view.currentFrame();
-        Dataset d = state.dataset();
+        // the transfer functions are copied here, on the event thread, not read by the worker
+        var scene = RenderController.snapshot(state.dataset());
         RenderResult r = shown.result();
         VolumeView.ShownFrame cam = new VolumeView.ShownFrame(null, shown.modelview(),
                 rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
@@ -413,7 +414,7 @@ public final class MainWindow extends JFrame {
             @Override
             protected Void doInBackground() throws Exception {
                 RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
-                        : controller.renderStill(d, settings, cam, w, h);
+                        : controller.renderStill(scene, settings, cam, w, h);
                 Png.write(still, out);
                 return null;
             }

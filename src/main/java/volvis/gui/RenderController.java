@@ -62,8 +62,7 @@ final class RenderController implements AutoCloseable {
             return;
         }
         Dimension size = view.frameSize();
-        Scene scene = new Scene(d.volume(), d.gradient(), new TransferFunction(d.transferFunction().points()),
-                new TransferFunction2D(d.transferFunction2D().widgets()));
+        Scene scene = snapshot(d);
         RenderSettings s = state.settings().withInteractive(interactive);
         Request r = new Request(scene, view.cameraForFrame(size.width, size.height), size.width, size.height, s);
         synchronized (lock) {
@@ -156,10 +155,17 @@ final class RenderController implements AutoCloseable {
         }
     }
 
-    /** Renders a frame of the current view at another size, on the calling (background) thread. */
-    RenderResult renderStill(Dataset d, RenderSettings s, VolumeView.ShownFrame cam, int width, int height) {
-        Scene scene = new Scene(d.volume(), d.gradient(), new TransferFunction(d.transferFunction().points()),
+    /**
+     * The scene of {@code d} with copies of its transfer functions, which the event thread may go on
+     * editing while a render thread reads the copies. Event thread only.
+     */
+    static Scene snapshot(Dataset d) {
+        return new Scene(d.volume(), d.gradient(), new TransferFunction(d.transferFunction().points()),
                 new TransferFunction2D(d.transferFunction2D().widgets()));
+    }
+
+    /** Renders {@code scene} (a {@link #snapshot}) from a view at another size, on the calling (background) thread. */
+    RenderResult renderStill(Scene scene, RenderSettings s, VolumeView.ShownFrame cam, int width, int height) {
         try (RaycastRenderer still = new RaycastRenderer()) {
             return still.render(scene, VolumeView.cameraOf(cam), width, height, s.withInteractive(false));
         }
