@@ -43,6 +43,25 @@
       <version>2.13.2</version>
     </dependency>
 
+    <!-- Decompressors for the block compressors VTK writes (vtkLZ4DataCompressor, vtkLZMADataCompressor)
+         and NRRD's bzip2 encoding; zlib and gzip come with the JDK. Well-kept libraries instead of
+         decoders of our own. at.yawk.lz4 is the maintained continuation of org.lz4:lz4-java. -->
+    <dependency>
+      <groupId>at.yawk.lz4</groupId>
+      <artifactId>lz4-java</artifactId>
+      <version>1.14.1</version>
+    </dependency>
+    <dependency>
+      <groupId>org.tukaani</groupId>
+      <artifactId>xz</artifactId>
+      <version>1.12</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-compress</artifactId>
+      <version>1.28.0</version>
+    </dependency>
+
     <!-- A modern Swing look and feel (light and dark themes, HiDPI); the JOGL panel draws under it. -->
     <dependency>
       <groupId>com.formdev</groupId>

@@ -111,9 +111,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     /** Puts the camera back to the default view of {@code v} and forgets the old frame's box. */
     void resetCamera(Volume v) {
         camera.reset(v);
-        double[] o = v.origin();
-        double[] e = v.extent();
-        box = new double[][] {o, {o[0] + e[0], o[1] + e[1], o[2] + e[2]}};
+        box = v.grid().worldCorners();
     }
 
     void resetView() {
@@ -246,20 +244,15 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             gl.glLineWidth(1.5f);
             gl.glColor4f(0.95f, 0.75f, 0.25f, 0.8f);
             gl.glBegin(GL.GL_LINES);
-            double[] lo = b[0];
-            double[] hi = b[1];
-            for (int a = 0; a < 3; a++) {
-                int u = (a + 1) % 3;
-                int w = (a + 2) % 3;
-                for (int k = 0; k < 4; k++) {
-                    double[] p = new double[3];
-                    double[] q = new double[3];
-                    p[a] = lo[a];
-                    q[a] = hi[a];
-                    p[u] = q[u] = (k & 1) == 0 ? lo[u] : hi[u];
-                    p[w] = q[w] = (k & 2) == 0 ? lo[w] : hi[w];
-                    gl.glVertex3d(p[0], p[1], p[2]);
-                    gl.glVertex3d(q[0], q[1], q[2]);
+            // the twelve edges join corners that differ in one bit (one grid axis)
+            for (int c = 0; c < 8; c++) {
+                for (int bit = 1; bit < 8; bit <<= 1) {
+                    if ((c & bit) == 0) {
+                        double[] p = b[c];
+                        double[] q = b[c | bit];
+                        gl.glVertex3d(p[0], p[1], p[2]);
+                        gl.glVertex3d(q[0], q[1], q[2]);
+                    }
                 }
             }
             gl.glEnd();

@@ -8,9 +8,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import volvis.volume.DataType;
+import volvis.volume.Grid;
 import volvis.volume.MemoryBudget;
 import volvis.volume.Volume;
 
@@ -33,26 +35,87 @@ public final class AvsReader {
                 .equals(MAGIC);
     }
 
+    /** Opens {@code file}, reading its header only: a dataset of one field and one step. */
+    public static Dataset open(Path file) throws IOException {
+        Header h;
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+            h = header(file, ch);
+        }
+        Grid grid;
+        try {
+            grid = Grid.of(h.dims, h.spacing, h.origin);
+        } catch (IllegalArgumentException e) {
+            throw new FileFormatException(file, e.getMessage(), e);
+        }
+        String name = name(file, h);
+        List<FieldInfo> fields = List.of(FieldInfo.scalar(name, h.type));
+        return new Dataset() {
+            @Override
+            public Path file() {
+                return file;
+            }
+
+            @Override
+            public String format() {
+                return "avs";
+            }
+
+            @Override
+            public Grid grid() {
+                return grid;
+            }
+
+            @Override
+            public List<FieldInfo> fields() {
+                return fields;
+            }
+
+            @Override
+            public double[] times() {
+                return new double[] {0};
+            }
+
+            @Override
+            public Volume read(String field, int step, LoadProgress progress) throws IOException {
+                if (!name.equals(field) || step != 0) {
+                    throw new FileFormatException(file, "has one field '" + name + "' and one step, not '" + field + "' at step " + step);
+                }
+                return AvsReader.read(file, progress);
+            }
+        };
+    }
+
+    private static String name(Path file, Header h) {
+        return h.label != null && !h.label.isBlank() ? h.label : baseName(file);
+    }
+
+    private static Header header(Path file, FileChannel ch) throws IOException {
+        long size = ch.size();
+        if (size == 0) {
+            throw new FileFormatException(file, "empty file");
+        }
+        byte[] head = new byte[(int) Math.min(size, MAX_HEADER_BYTES)];
+        java.nio.ByteBuffer hb = java.nio.ByteBuffer.wrap(head);
+        while (hb.hasRemaining() && ch.read(hb) >= 0) {
+            // fill the header buffer
+        }
+        if (!looksLikeAvs(head)) {
+            throw new FileFormatException(file, "not an AVS field file (the first line must be '# AVS field file')");
+        }
+        int cut = indexOfFormFeeds(head, hb.position());
+        if (cut < 0) {
+            throw new FileFormatException(file, "no form feeds (0x0C 0x0C) end the header within the first "
+                    + Math.min(size, MAX_HEADER_BYTES) + " bytes");
+        }
+        Header h = parseHeader(file, new String(head, 0, cut, StandardCharsets.ISO_8859_1));
+        return new Header(h.dims, h.type, h.spacing, h.origin, h.label, cut + 2);
+    }
+
     public static Volume read(Path file, LoadProgress progress) throws IOException {
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             long size = ch.size();
-            if (size == 0) {
-                throw new FileFormatException(file, "empty file");
-            }
-            byte[] head = new byte[(int) Math.min(size, MAX_HEADER_BYTES)];
-            java.nio.ByteBuffer hb = java.nio.ByteBuffer.wrap(head);
-            while (hb.hasRemaining() && ch.read(hb) >= 0) {
-                // fill the header buffer
-            }
-            if (!looksLikeAvs(head)) {
-                throw new FileFormatException(file, "not an AVS field file (the first line must be '# AVS field file')");
-            }
-            int cut = indexOfFormFeeds(head, hb.position());
-            if (cut < 0) {
-                throw new FileFormatException(file, "no form feeds (0x0C 0x0C) end the header within the first "
-                        + Math.min(size, MAX_HEADER_BYTES) + " bytes");
-            }
-            Header h = parseHeader(file, new String(head, 0, cut, StandardCharsets.ISO_8859_1));
+            Header h = header(file, ch);
+            long cut = h.dataStart - 2;
             long n = (long) h.dims[0] * h.dims[1] * h.dims[2];
             long expected = n * h.type.bytesPerSample();
             long found = size - (cut + 2);
@@ -79,7 +142,7 @@ public final class AvsReader {
             if (got < expected) {
                 throw new FileFormatException(file, "truncated data: expected " + expected + " bytes, found " + got);
             }
-            String name = h.label != null && !h.label.isBlank() ? h.label : baseName(file);
+            String name = name(file, h);
             try {
                 return new Volume(name, h.type, h.dims, h.spacing, h.origin, values);
             } catch (IllegalArgumentException e) {
@@ -103,7 +166,7 @@ public final class AvsReader {
         return -1;
     }
 
-    private record Header(int[] dims, DataType type, double[] spacing, double[] origin, String label) {
+    private record Header(int[] dims, DataType type, double[] spacing, double[] origin, String label, long dataStart) {
     }
 
     private static Header parseHeader(Path file, String text) throws FileFormatException {
@@ -200,7 +263,7 @@ public final class AvsReader {
                 }
             }
         }
-        return new Header(dims, type, spacing, origin, kv.get("label"));
+        return new Header(dims, type, spacing, origin, kv.get("label"), -1);
     }
 
     private static double[] parseTriple(Path file, String key, String s) throws FileFormatException {

@@ -2,6 +2,7 @@ package volvis.io;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.InterruptedIOException;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -10,33 +11,45 @@ import java.util.List;
 import java.util.Locale;
 import volvis.volume.Volume;
 
-/** Opens a volume file with the reader its extension, or failing that its first bytes, call for. */
+/**
+ * Opens volume files with the reader their extension, or failing that their first bytes, call for,
+ * as {@link Dataset}s (headers read at once, values on demand, through a {@link CachedDataset}).
+ */
 public final class VolumeIO {
-    /** Extensions this build reads, for file dialogs. */
+    /** Extensions this build reads, for file dialogs ("nii.gz" as one). */
     public static final List<String> EXTENSIONS = List.of("fld");
 
     private VolumeIO() {
     }
 
+    /** The default field of the first step of {@code file}. */
     public static Volume read(Path file) throws IOException {
         return read(file, LoadProgress.NONE);
     }
 
-    /**
-     * Reads {@code file}. Every problem is a {@link FileFormatException} whose message is one line
-     * naming the file; a cancelled load (interrupted thread) is an {@link java.io.InterruptedIOException}.
-     */
     public static Volume read(Path file, LoadProgress progress) throws IOException {
-        if (Files.isDirectory(file)) {
-            throw new FileFormatException(file, "is a folder, not a volume file");
-        }
+        return open(file).readDefault(progress);
+    }
+
+    /**
+     * Opens {@code file}. Every problem is a {@link FileFormatException} whose message is one line
+     * naming the file; a cancelled load (interrupted thread) is an {@link InterruptedIOException}.
+     */
+    public static Dataset open(Path file) throws IOException {
+        return new CachedDataset(openUncached(file));
+    }
+
+    static Dataset openUncached(Path file) throws IOException {
         if (!Files.exists(file)) {
             throw new FileFormatException(file, "no such file");
         }
         String ext = extension(file);
         byte[] head;
+        if (Files.isDirectory(file)) {
+            throw new FileFormatException(file, "is a folder, not a volume file");
+        }
         try (InputStream in = Files.newInputStream(file)) {
-            head = in.readNBytes(16);
+            head = in.readNBytes(512);
         } catch (NoSuchFileException e) {
             throw new FileFormatException(file, "no such file", e);
         } catch (AccessDeniedException e) {
@@ -44,20 +57,35 @@ public final class VolumeIO {
         }
         try {
             if (ext.equals("fld") || AvsReader.looksLikeAvs(head)) {
-                return AvsReader.read(file, progress);
+                return AvsReader.open(file);
             }
-        } catch (FileFormatException | java.io.InterruptedIOException e) {
+        } catch (FileFormatException | InterruptedIOException e) {
             throw e;
-        } catch (IOException e) {
-            throw new FileFormatException(file, "cannot read: " + e.getMessage(), e);
+        } catch (IOException | RuntimeException e) {
+            throw new FileFormatException(file, "cannot read: " + oneLine(e), e);
         }
         throw new FileFormatException(file, "unsupported file type '" + (ext.isEmpty() ? "(none)" : "." + ext)
                 + "' (VolVis reads: " + String.join(", ", EXTENSIONS.stream().map(x -> "." + x).toList()) + ")");
     }
 
+    /** An exception's message on one line, or its class name if it has none. */
+    static String oneLine(Throwable e) {
+        String m = e.getMessage();
+        if (m == null || m.isBlank()) {
+            return e.getClass().getSimpleName();
+        }
+        return m.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim();
+    }
+
+    /** The extension, lower case, with ".gz" kept with the one before it ("nii.gz"). */
     static String extension(Path file) {
-        String s = file.getFileName().toString();
+        String s = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (s.endsWith(".gz")) {
+            String inner = s.substring(0, s.length() - 3);
+            int dot = inner.lastIndexOf('.');
+            return dot > 0 ? inner.substring(dot + 1) + ".gz" : "gz";
+        }
         int dot = s.lastIndexOf('.');
-        return dot > 0 ? s.substring(dot + 1).toLowerCase(Locale.ROOT) : "";
+        return dot > 0 ? s.substring(dot + 1) : "";
     }
 }

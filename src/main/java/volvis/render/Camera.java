@@ -1,5 +1,6 @@
 package volvis.render;
 
+import volvis.volume.Grid;
 import volvis.volume.Volume;
 
 /**
@@ -49,10 +50,28 @@ public final class Camera {
         return radius / Math.sin(Math.toRadians(fovYDeg) / 2);
     }
 
-    /** Radius of the volume's bounding sphere: half the diagonal of its bounding box, in world units. */
+    /**
+     * Radius of the volume's bounding sphere: half the diagonal of its world-axis-aligned bounding
+     * box (VTK's bounds, so an oblique grid is framed as VTK frames it), in world units.
+     */
     public static double boundingRadius(Volume v) {
-        double[] e = v.extent();
-        return 0.5 * Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        double[] b = v.grid().worldBounds();
+        double ex = b[1] - b[0];
+        double ey = b[3] - b[2];
+        double ez = b[5] - b[4];
+        return 0.5 * Math.sqrt(ex * ex + ey * ey + ez * ez);
+    }
+
+    /**
+     * This camera seen from the frame of {@code grid} ({@link Grid#localFromWorld}): the same rays,
+     * expressed where the grid is axis aligned. {@code this} for an axis-aligned grid.
+     */
+    public Camera inFrameOf(Grid grid) {
+        if (grid.isAxisAligned()) {
+            return this;
+        }
+        return new Camera(grid.localFromWorld(eye), grid.localFromWorldDirection(right), grid.localFromWorldDirection(up),
+                grid.localFromWorldDirection(back), tanHalfX, tanHalfY);
     }
 
     /**

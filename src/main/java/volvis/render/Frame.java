@@ -67,7 +67,8 @@ public final class Frame {
           EmptyBlocks previous) {
         this.volume = scene.volume();
         this.gradient = scene.gradient();
-        this.camera = camera;
+        // rays march in the grid's own frame, where it is axis aligned (a rigid motion: lengths and shading unchanged)
+        this.camera = camera.inFrameOf(volume.grid());
         this.settings = settings;
         this.width = width;
         this.height = height;

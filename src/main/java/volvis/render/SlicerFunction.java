@@ -22,7 +22,7 @@ final class SlicerFunction implements RayFunction {
         this.volume = f.volume;
         this.eye = f.camera.eye();
         this.forward = f.camera.forward();
-        double[] c = volume.centre();
+        double[] c = volume.localCentre();
         this.planeDistance = Camera.dot(Camera.sub(c, eye), forward);
         this.origin = volume.origin();
         this.spacing = volume.spacing();

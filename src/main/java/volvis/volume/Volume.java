@@ -4,7 +4,15 @@ import java.util.Objects;
 
 /**
  * A scalar field on a regular grid: voxel (i, j, k) sits at world position
- * origin + (i sx, j sy, k sz), and {@link #values()} holds the samples x fastest, then y, then z.
+ * origin + D (i sx, j sy, k sz) ({@link Grid}; D is the identity for most files), and
+ * {@link #values()} holds the samples x fastest, then y, then z. Sampling, extents and block
+ * bounds work in the grid's own frame ({@link Grid#localFromWorld}), where the grid is axis aligned;
+ * the renderer brings its rays into that frame.
+ *
+ * <p>Values that are not finite (NaN, ±infinity: masked or failed cells of a simulation) are replaced
+ * on construction, in the given array, by the smallest finite value (0 if there is none), so that no
+ * minimum, maximum, histogram, gradient or block bound sees them and they draw as the field's
+ * background; {@link #nonFiniteCount()} says how many there were.
  *
  * <p>Storage: one {@code float} per voxel (4 bytes), whatever the file's type. A single flat array
  * samples fast (one code path, no per-type dispatch in the ray caster's inner loop) and holds every
@@ -27,6 +35,8 @@ public final class Volume {
     private final double oy;
     private final double oz;
     private final float[] values;
+    private final Grid grid;
+    private final long nonFinite;
     private final float min;
     private final float max;
     // strides to the +1 neighbour along each axis; 0 along an axis of size 1
@@ -49,20 +59,18 @@ public final class Volume {
      * @param values  nx ny nz samples, x fastest; the array is kept, not copied
      */
     public Volume(String name, DataType type, int[] dims, double[] spacing, double[] origin, float[] values) {
+        this(name, type, Grid.of(dims, spacing, origin), values);
+    }
+
+    /** A volume on {@code grid}; {@code values} (nx ny nz samples, x fastest) are kept, not copied. */
+    public Volume(String name, DataType type, Grid grid, float[] values) {
         this.name = Objects.requireNonNull(name);
         this.type = Objects.requireNonNull(type);
-        if (dims.length != 3 || spacing.length != 3 || origin.length != 3) {
-            throw new IllegalArgumentException("dims, spacing and origin need three components");
-        }
-        for (int a = 0; a < 3; a++) {
-            if (dims[a] < 1) {
-                throw new IllegalArgumentException("dimension " + (a + 1) + " must be positive: " + dims[a]);
-            }
-            if (!(spacing[a] > 0) || Double.isInfinite(spacing[a])) {
-                throw new IllegalArgumentException("spacing " + (a + 1) + " must be positive: " + spacing[a]);
-            }
-        }
-        long n = (long) dims[0] * dims[1] * dims[2];
+        this.grid = Objects.requireNonNull(grid);
+        int[] dims = grid.dims();
+        double[] spacing = grid.spacing();
+        double[] origin = grid.origin();
+        long n = grid.voxelCount();
         if (values.length != n) {
             throw new IllegalArgumentException("expected " + n + " values, got " + values.length);
         }
@@ -78,6 +86,7 @@ public final class Volume {
         this.values = values;
         float lo = Float.POSITIVE_INFINITY;
         float hi = Float.NEGATIVE_INFINITY;
+        long bad = 0;
         for (float v : values) {
             if (v < lo) {
                 lo = v;
@@ -85,7 +94,31 @@ public final class Volume {
             if (v > hi) {
                 hi = v;
             }
+            // NaN fails both comparisons above; infinities pass them, so they are counted here too
+            if (!(v - v == 0)) {
+                bad++;
+            }
         }
+        if (bad > 0) {
+            lo = Float.POSITIVE_INFINITY;
+            hi = Float.NEGATIVE_INFINITY;
+            for (float v : values) {
+                if (Float.isFinite(v)) {
+                    lo = Math.min(lo, v);
+                    hi = Math.max(hi, v);
+                }
+            }
+            if (lo > hi) {
+                lo = 0;
+                hi = 0;
+            }
+            for (int i = 0; i < values.length; i++) {
+                if (!Float.isFinite(values[i])) {
+                    values[i] = lo;
+                }
+            }
+        }
+        this.nonFinite = bad;
         this.min = lo;
         this.max = hi;
         this.dx1 = nx > 1 ? 1 : 0;
@@ -117,6 +150,21 @@ public final class Volume {
 
     public int nz() {
         return nz;
+    }
+
+    /** Where the volume sits in the world: dims, spacing, origin and direction. */
+    public Grid grid() {
+        return grid;
+    }
+
+    /** The direction cosines, row major (the identity for an axis-aligned grid). */
+    public double[] direction() {
+        return grid.direction();
+    }
+
+    /** How many samples were NaN or infinite in the data given (they now hold {@link #min()}). */
+    public long nonFiniteCount() {
+        return nonFinite;
     }
 
     public int[] dims() {
@@ -155,6 +203,11 @@ public final class Volume {
 
     /** World position of the centre of the bounding box. */
     public double[] centre() {
+        return grid.worldFromVoxel((nx - 1) / 2.0, (ny - 1) / 2.0, (nz - 1) / 2.0);
+    }
+
+    /** The centre of the bounding box in the grid's own frame ({@link Grid#localFromWorld}). */
+    public double[] localCentre() {
         double[] e = extent();
         return new double[] {ox + e[0] / 2, oy + e[1] / 2, oz + e[2] / 2};
     }
@@ -266,11 +319,13 @@ public final class Volume {
 
     /** Nearest-neighbour sample at a world position; 0 outside the volume. */
     public float sampleNearest(double wx, double wy, double wz) {
-        return sampleNearestVoxel((float) ((wx - ox) / sx), (float) ((wy - oy) / sy), (float) ((wz - oz) / sz));
+        double[] p = grid.localFromWorld(new double[] {wx, wy, wz});
+        return sampleNearestVoxel((float) ((p[0] - ox) / sx), (float) ((p[1] - oy) / sy), (float) ((p[2] - oz) / sz));
     }
 
     /** Trilinear sample at a world position; 0 outside the volume. */
     public float sampleTrilinear(double wx, double wy, double wz) {
-        return sampleTrilinearVoxel((float) ((wx - ox) / sx), (float) ((wy - oy) / sy), (float) ((wz - oz) / sz));
+        double[] p = grid.localFromWorld(new double[] {wx, wy, wz});
+        return sampleTrilinearVoxel((float) ((p[0] - ox) / sx), (float) ((p[1] - oy) / sy), (float) ((p[2] - oz) / sz));
     }
 }

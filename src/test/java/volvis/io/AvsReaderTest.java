@@ -65,7 +65,7 @@ class AvsReaderTest {
 
     @Test
     void writerAndReaderRoundTripEveryType() throws IOException {
-        for (DataType t : DataType.values()) {
+        for (DataType t : java.util.Arrays.stream(DataType.values()).filter(DataType::isAvs).toList()) {
             float[] vals = new float[3 * 4 * 2];
             for (int i = 0; i < vals.length; i++) {
                 vals[i] = t == DataType.FLOAT ? i * 0.25f - 2 : (t == DataType.SHORT || t == DataType.INT ? i * 3 - 20 : i * 7);

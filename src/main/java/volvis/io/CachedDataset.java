@@ -1,0 +1,117 @@
+package volvis.io;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import volvis.volume.Grid;
+import volvis.volume.Volume;
+
+/**
+ * A dataset that keeps the volumes it read most recently, so that stepping back and forth through a
+ * series, or switching between fields, does not read the same file twice.
+ *
+ * <p>Memory: a field of a step costs 4 bytes a voxel (a 300³ float field of the contest runs is
+ * 108 MB), plus what the window derives from it (gradient, histograms), which the window keeps
+ * itself. The cache holds at most {@link #MAX_ENTRIES} volumes and at most a byte budget, by default
+ * a sixth of the heap (the contest field: four steps in a 3 GB heap); the least recently used goes
+ * first. A volume larger than the budget is read and handed out but not kept.
+ */
+public final class CachedDataset implements Dataset {
+    static final int MAX_ENTRIES = 8;
+
+    private final Dataset source;
+    private final long budgetBytes;
+    private final LinkedHashMap<String, Volume> cache = new LinkedHashMap<>(16, 0.75f, true);
+    private long heldBytes;
+
+    public CachedDataset(Dataset source) {
+        this(source, Runtime.getRuntime().maxMemory() / 6);
+    }
+
+    public CachedDataset(Dataset source, long budgetBytes) {
+        this.source = source;
+        this.budgetBytes = budgetBytes;
+    }
+
+    @Override
+    public Path file() {
+        return source.file();
+    }
+
+    @Override
+    public String format() {
+        return source.format();
+    }
+
+    @Override
+    public Grid grid() {
+        return source.grid();
+    }
+
+    @Override
+    public List<FieldInfo> fields() {
+        return source.fields();
+    }
+
+    @Override
+    public double[] times() {
+        return source.times();
+    }
+
+    @Override
+    public String defaultField() {
+        return source.defaultField();
+    }
+
+    /** True if field {@code field} of step {@code step} is held, so that {@link #read} returns at once. */
+    public synchronized boolean isCached(String field, int step) {
+        return cache.containsKey(key(field, step));
+    }
+
+    @Override
+    public Volume read(String field, int step, LoadProgress progress) throws IOException {
+        String k = key(field, step);
+        synchronized (this) {
+            Volume v = cache.get(k);
+            if (v != null) {
+                progress.update(1);
+                return v;
+            }
+        }
+        if (field(field) == null) {
+            throw new FileFormatException(file(), "no field '" + field + "' (fields: "
+                    + String.join(", ", fields().stream().map(FieldInfo::name).toList()) + ")");
+        }
+        if (step < 0 || step >= steps()) {
+            throw new FileFormatException(file(), "no time step " + step + " (steps 0 to " + (steps() - 1) + ")");
+        }
+        Volume v = source.read(field, step, progress);
+        put(k, v);
+        return v;
+    }
+
+    private synchronized void put(String k, Volume v) {
+        long bytes = 4 * v.voxelCount();
+        if (bytes > budgetBytes || cache.containsKey(k)) {
+            return;
+        }
+        cache.put(k, v);
+        heldBytes += bytes;
+        Iterator<Map.Entry<String, Volume>> it = cache.entrySet().iterator();
+        while ((heldBytes > budgetBytes || cache.size() > MAX_ENTRIES) && it.hasNext()) {
+            Map.Entry<String, Volume> e = it.next();
+            if (e.getKey().equals(k)) {
+                continue;
+            }
+            heldBytes -= 4 * e.getValue().voxelCount();
+            it.remove();
+        }
+    }
+
+    private static String key(String field, int step) {
+        return step + "\u0000" + field;
+    }
+}

@@ -1,0 +1,67 @@
+package volvis.io;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import volvis.volume.Grid;
+import volvis.volume.Volume;
+
+/**
+ * A file, or a series of files, opened for reading: one grid carrying named fields over time steps.
+ * Opening reads headers only; {@link #read} reads one field of one step when it is asked for, so a
+ * run that does not fit in memory can still be explored step by step.
+ *
+ * <p>Contract: {@link #fields()} is not empty, {@link #times()} has one value per step (at least
+ * one), increasing; {@link #read} gives a volume on {@link #grid()} (or throws a
+ * {@link FileFormatException} naming the file that is wrong) and may be called from any thread.
+ */
+public interface Dataset {
+    /** The file the user opened (the .pvd, the folder, the header...). */
+    Path file();
+
+    /** The format's short name: avs, vti, pvd, series, nrrd, metaimage, nifti. */
+    String format();
+
+    Grid grid();
+
+    /**
+     * The fields a user can choose, in the file's order: one per scalar array; a vector array of c
+     * components is offered as {@code name:0} .. {@code name:c-1} and {@code name:magnitude}.
+     */
+    List<FieldInfo> fields();
+
+    /** The time value of each step (the step index where the files give none). */
+    double[] times();
+
+    default int steps() {
+        return times().length;
+    }
+
+    /** The field to show first: the first that is not bookkeeping (VTK's ghost and valid-point masks). */
+    default String defaultField() {
+        for (FieldInfo f : fields()) {
+            if (!f.bookkeeping()) {
+                return f.name();
+            }
+        }
+        return fields().get(0).name();
+    }
+
+    /** The field named {@code name}, or null. */
+    default FieldInfo field(String name) {
+        for (FieldInfo f : fields()) {
+            if (f.name().equals(name)) {
+                return f;
+            }
+        }
+        return null;
+    }
+
+    /** Reads field {@code field} of step {@code step} (0-based). */
+    Volume read(String field, int step, LoadProgress progress) throws IOException;
+
+    /** Reads the default field of the first step. */
+    default Volume readDefault(LoadProgress progress) throws IOException {
+        return read(defaultField(), 0, progress);
+    }
+}
