@@ -47,6 +47,12 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--shading", description = "Phong shading in the composite and 2D columns.")
     boolean shading;
 
+    @Option(names = "--field", description = "Field to render in every row (default: each file's first).")
+    String field;
+
+    @Option(names = "--time", defaultValue = "0", description = "Time step, from 0 (default: ${DEFAULT-VALUE}).")
+    int time;
+
     @Option(names = "--azimuth", defaultValue = "0")
     double azimuth;
 
@@ -94,7 +100,7 @@ final class FigureCommand implements Callable<Integer> {
                 Path f = files.get(r);
                 RenderSettings base = RenderSettings.defaults().withJitter(jitter);
                 RenderSettings needs = base.withMode(RenderMode.TF2D);
-                Scene scene = RenderOptions.loadScene(f, null, 0, pick(tfs, r), pick(tf2ds, r), cols.contains(RenderMode.TF2D) || shading ? needs : base);
+                Scene scene = RenderOptions.loadScene(f, field, time, pick(tfs, r), pick(tf2ds, r), cols.contains(RenderMode.TF2D) || shading ? needs : base);
                 String name = f.getFileName().toString();
                 g.setColor(Color.WHITE);
                 g.drawString(name, 6, label + r * size + size / 2);

@@ -12,15 +12,24 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import volvis.io.Dataset;
+import volvis.io.FieldInfo;
+import volvis.io.LoadProgress;
 import volvis.io.VolumeIO;
+import volvis.volume.Grid;
 import volvis.volume.Volume;
 
-@Command(name = "info", description = "Print dims, spacing, origin and fields (type, min, max) of a volume file.")
+/**
+ * Facts about a dataset. A field's min and max are over every step: info reads each field of each
+ * step once (a long series takes as long as reading it whole, one step in memory at a time).
+ */
+@Command(name = "info", mixinStandardHelpOptions = true, version = "VolVis 0.1",
+        description = "Print dims, spacing, origin, direction, fields (type, min, max over all steps) and time steps of a dataset.")
 final class InfoCommand implements Callable<Integer> {
-    @Parameters(index = "0", paramLabel = "FILE")
+    @Parameters(index = "0", paramLabel = "FILE", description = "A volume file, a .pvd collection, or a folder or glob of numbered files.")
     Path file;
 
-    @Option(names = "--json", description = "One JSON object: dims, spacing, origin, fields.")
+    @Option(names = "--json", description = "One JSON object: dims, spacing, origin, direction, format, fields, timeSteps, times.")
     boolean json;
 
     @Spec
@@ -28,40 +37,83 @@ final class InfoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        Volume v = VolumeIO.read(file);
+        Dataset d = VolumeIO.open(file);
+        Grid g = d.grid();
+        int n = d.fields().size();
+        double[] min = new double[n];
+        double[] max = new double[n];
+        for (int i = 0; i < n; i++) {
+            min[i] = Double.POSITIVE_INFINITY;
+            max[i] = Double.NEGATIVE_INFINITY;
+            for (int s = 0; s < d.steps(); s++) {
+                Volume v = d.read(d.fields().get(i).name(), s, LoadProgress.NONE);
+                min[i] = Math.min(min[i], v.min());
+                max[i] = Math.max(max[i], v.max());
+            }
+        }
         PrintWriter out = spec.commandLine().getOut();
         if (json) {
             JsonObject o = new JsonObject();
-            o.add("dims", array(v.nx(), v.ny(), v.nz()));
-            o.add("spacing", array(v.spacing()));
-            o.add("origin", array(v.origin()));
+            o.addProperty("format", d.format());
+            o.add("dims", array(g.nx(), g.ny(), g.nz()));
+            o.add("spacing", array(g.spacing()));
+            o.add("origin", array(g.origin()));
+            o.add("direction", array(g.direction()));
             JsonArray fields = new JsonArray();
-            JsonObject f = new JsonObject();
-            f.addProperty("name", v.name());
-            f.addProperty("type", v.type().label());
-            f.addProperty("min", v.min());
-            f.addProperty("max", v.max());
-            fields.add(f);
+            for (int i = 0; i < n; i++) {
+                FieldInfo fi = d.fields().get(i);
+                JsonObject f = new JsonObject();
+                f.addProperty("name", fi.name());
+                f.addProperty("type", fi.type().label());
+                f.addProperty("min", min[i]);
+                f.addProperty("max", max[i]);
+                fields.add(f);
+            }
             o.add("fields", fields);
-            o.addProperty("timeSteps", 1);
+            o.addProperty("timeSteps", d.steps());
+            o.add("times", array(d.times()));
             out.println(new GsonBuilder().setPrettyPrinting().create().toJson(o));
         } else {
-            double[] s = v.spacing();
-            double[] or = v.origin();
             out.printf(Locale.ROOT, "file:       %s%n", file);
-            out.printf(Locale.ROOT, "dims:       %d x %d x %d%n", v.nx(), v.ny(), v.nz());
-            out.printf(Locale.ROOT, "spacing:    %s %s %s%n", num(s[0]), num(s[1]), num(s[2]));
-            out.printf(Locale.ROOT, "origin:     %s %s %s%n", num(or[0]), num(or[1]), num(or[2]));
-            out.printf(Locale.ROOT, "time steps: 1%n");
-            out.printf(Locale.ROOT, "fields:%n");
-            out.printf(Locale.ROOT, "  %s: %s, min %s, max %s%n", v.name(), v.type().label(), num(v.min()), num(v.max()));
+            out.printf(Locale.ROOT, "format:     %s%n", d.format());
+            out.printf(Locale.ROOT, "dims:       %d x %d x %d%n", g.nx(), g.ny(), g.nz());
+            out.printf(Locale.ROOT, "spacing:    %s%n", nums(g.spacing()));
+            out.printf(Locale.ROOT, "origin:     %s%n", nums(g.origin()));
+            out.printf(Locale.ROOT, "direction:  %s%n", g.isAxisAligned() ? "axis aligned (identity)" : nums(g.direction()));
+            out.printf(Locale.ROOT, "time steps: %d%n", d.steps());
+            if (d.steps() > 1) {
+                double[] t = d.times();
+                for (int s = 0; s < t.length; s++) {
+                    out.printf(Locale.ROOT, "  step %d: time %s%n", s, num(t[s]));
+                }
+            }
+            out.printf(Locale.ROOT, "fields%s:%n", d.steps() > 1 ? " (min and max over all steps)" : "");
+            for (int i = 0; i < n; i++) {
+                FieldInfo fi = d.fields().get(i);
+                out.printf(Locale.ROOT, "  %s: %s, min %s, max %s%n", fi.name(), fi.type().label(), num(min[i]), num(max[i]));
+            }
         }
         out.flush();
         return 0;
     }
 
-    private static String num(double d) {
-        return d == Math.rint(d) && Math.abs(d) < 1e15 ? Long.toString((long) d) : String.format(Locale.ROOT, "%.6g", d);
+    /** Whole numbers without a decimal point, others in the shortest form that reads back the same. */
+    static String num(double d) {
+        if (d == Math.rint(d) && Math.abs(d) < 1e15) {
+            return Long.toString((long) d);
+        }
+        return Double.toString(d);
+    }
+
+    private static String nums(double[] v) {
+        StringBuilder b = new StringBuilder();
+        for (double d : v) {
+            if (b.length() > 0) {
+                b.append(' ');
+            }
+            b.append(num(d));
+        }
+        return b.toString();
     }
 
     private static JsonArray array(int... xs) {

@@ -4,6 +4,8 @@ import java.io.IOException;
 import java.nio.file.Path;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import volvis.io.Dataset;
+import volvis.io.LoadProgress;
 import volvis.io.PresetIO;
 import volvis.io.VolumeIO;
 import volvis.render.Camera;
@@ -19,7 +21,7 @@ import volvis.volume.Volume;
 
 /** The options `render` and `bench` share: what to load and how to trace it. */
 final class RenderOptions {
-    @Parameters(index = "0", paramLabel = "FILE", description = "Volume file (.fld).")
+    @Parameters(index = "0", paramLabel = "FILE", description = "A volume file, a .pvd collection, or a folder or glob of numbered files.")
     Path file;
 
     @Option(names = "--mode", defaultValue = "composite", description = "slicer, mip, composite or tf2d (default: ${DEFAULT-VALUE}).")
@@ -46,10 +48,10 @@ final class RenderOptions {
     @Option(names = "--elevation", defaultValue = "0", description = "Camera elevation in degrees.")
     double elevation;
 
-    @Option(names = "--field", description = "Field to render (a .fld file has one).")
+    @Option(names = "--field", description = "Field to render (default: the first; info lists them).")
     String field;
 
-    @Option(names = "--time", defaultValue = "0", description = "Time step (a .fld file has one, step 0).")
+    @Option(names = "--time", defaultValue = "0", description = "Time step, from 0 (default: ${DEFAULT-VALUE}).")
     int time;
 
     @Option(names = "--interpolation", defaultValue = "trilinear", description = "nearest or trilinear (default: ${DEFAULT-VALUE}).")
@@ -104,13 +106,8 @@ final class RenderOptions {
 
     /** The scene for {@code file}: its volume, the given or default transfer functions, and the gradient if needed. */
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
-        Volume v = VolumeIO.read(file);
-        if (field != null && !field.equals(v.name())) {
-            throw new IOException(file + ": no field '" + field + "' (fields: " + v.name() + ")");
-        }
-        if (time != 0) {
-            throw new IOException(file + ": no time step " + time + " (the file has one, step 0)");
-        }
+        Dataset d = VolumeIO.open(file);
+        Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);
         TransferFunction t = tf != null ? PresetIO.read1D(tf) : TransferFunction.defaultFor(v);
         GradientVolume g;
         try {

@@ -44,6 +44,14 @@ public final class FieldDecoder {
         return n;
     }
 
+    /** Refuses, with a one-line message naming the file, {@code bytes} the heap cannot hold now. */
+    public static void checkFits(Path file, Grid grid, long bytes) throws FileFormatException {
+        String refusal = MemoryBudget.refusal(bytes);
+        if (refusal != null) {
+            throw new FileFormatException(file, String.format(Locale.ROOT, "%d x %d x %d voxels %s", grid.nx(), grid.ny(), grid.nz(), refusal));
+        }
+    }
+
     /** A float array for a volume on {@code grid}, refused with a one-line message if the heap cannot hold it. */
     public static float[] allocate(Path file, Grid grid) throws FileFormatException {
         return allocate(file, grid, 0);

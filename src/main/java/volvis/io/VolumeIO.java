@@ -17,7 +17,7 @@ import volvis.volume.Volume;
  */
 public final class VolumeIO {
     /** Extensions this build reads, for file dialogs ("nii.gz" as one). */
-    public static final List<String> EXTENSIONS = List.of("fld");
+    public static final List<String> EXTENSIONS = List.of("fld", "vti", "pvd");
 
     private VolumeIO() {
     }
@@ -41,13 +41,16 @@ public final class VolumeIO {
 
     static Dataset openUncached(Path file) throws IOException {
         if (!Files.exists(file)) {
+            if (SeriesReader.isGlob(file)) {
+                return SeriesReader.openNumbered(file);
+            }
             throw new FileFormatException(file, "no such file");
+        }
+        if (Files.isDirectory(file)) {
+            return SeriesReader.openNumbered(file);
         }
         String ext = extension(file);
         byte[] head;
-        if (Files.isDirectory(file)) {
-            throw new FileFormatException(file, "is a folder, not a volume file");
-        }
         try (InputStream in = Files.newInputStream(file)) {
             head = in.readNBytes(512);
         } catch (NoSuchFileException e) {
@@ -56,8 +59,24 @@ public final class VolumeIO {
             throw new FileFormatException(file, "permission denied", e);
         }
         try {
-            if (ext.equals("fld") || AvsReader.looksLikeAvs(head)) {
+            if (ext.equals("fld")) {
                 return AvsReader.open(file);
+            }
+            if (ext.equals("vti")) {
+                return VtiReader.open(file);
+            }
+            if (ext.equals("pvd")) {
+                return SeriesReader.openPvd(file);
+            }
+            // a name that says nothing: the first bytes decide
+            if (AvsReader.looksLikeAvs(head)) {
+                return AvsReader.open(file);
+            }
+            if (SeriesReader.looksLikePvd(head)) {
+                return SeriesReader.openPvd(file);
+            }
+            if (VtiReader.looksLikeVtkXml(head)) {
+                return VtiReader.open(file);
             }
         } catch (FileFormatException | InterruptedIOException e) {
             throw e;
