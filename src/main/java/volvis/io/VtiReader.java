@@ -562,14 +562,15 @@ public final class VtiReader {
         long count = 0;
         int n;
         while ((n = text.read(buf)) >= 0 && count < needed) {
-            for (int i = 0; i <= n && count < needed; i++) {
-                char c = i < n ? buf[i] : ' ';
+            // a number may run on into the next chunk: only whitespace ends it
+            for (int i = 0; i < n && count < needed; i++) {
+                char c = buf[i];
                 if (c == ' ' || c == '\n' || c == '\r' || c == '\t') {
                     if (token.length() > 0) {
                         tuples[(int) count++] = number(file, a, token);
                         token.setLength(0);
                     }
-                } else if (i < n) {
+                } else {
                     if (token.length() > 64) {
                         throw new FileFormatException(file, "array '" + a.name + "' has a value longer than 64 characters");
                     }

@@ -1,0 +1,334 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.google.gson.JsonArray;
+import com.google.gson.JsonElement;
+import com.google.gson.JsonObject;
+import java.io.IOException;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.volume.DataType;
+import volvis.volume.Grid;
+import volvis.volume.Volume;
+
+class VtiReaderTest {
+    @TempDir
+    Path tmp;
+
+    /** Checks a dataset against an entry of expected.json (read by VTK), field by field. */
+    static void assertMatchesExpected(String key, Dataset d, JsonObject e, boolean statistics) throws IOException {
+        JsonArray dims = e.getAsJsonArray("dims");
+        assertArrayEquals(new int[] {dims.get(0).getAsInt(), dims.get(1).getAsInt(), dims.get(2).getAsInt()}, d.grid().dims(), key);
+        for (int a = 0; a < 3; a++) {
+            assertEquals(e.getAsJsonArray("spacing").get(a).getAsDouble(), d.grid().spacing()[a], 1e-9, key + " spacing");
+            if (e.has("origin")) {
+                assertEquals(e.getAsJsonArray("origin").get(a).getAsDouble(), d.grid().origin()[a], 1e-6, key + " origin");
+            }
+        }
+        for (Map.Entry<String, JsonElement> fe : e.getAsJsonObject("fields").entrySet()) {
+            JsonObject f = fe.getValue().getAsJsonObject();
+            FieldInfo info = d.field(fe.getKey());
+            assertNotNull(info, key + " has field " + fe.getKey());
+            Volume v = d.read(fe.getKey(), 0, LoadProgress.NONE);
+            if (statistics) {
+                assertEquals(f.get("type").getAsString(), info.type().cName(), key + " " + fe.getKey() + " type");
+                assertEquals(f.get("min").getAsDouble(), v.min(), 1e-6 * Math.max(1, Math.abs(f.get("min").getAsDouble())), key + " min");
+                assertEquals(f.get("max").getAsDouble(), v.max(), 1e-6 * Math.max(1, Math.abs(f.get("max").getAsDouble())), key + " max");
+                double sum = 0;
+                long nonzero = 0;
+                for (float x : v.values()) {
+                    sum += x;
+                    nonzero += x != 0 ? 1 : 0;
+                }
+                double mean = f.get("mean").getAsDouble();
+                assertEquals(mean, sum / v.voxelCount(), 1e-5 * Math.max(1, Math.abs(mean)), key + " " + fe.getKey() + " mean");
+                assertEquals(f.get("nonzero_fraction").getAsDouble(), nonzero / (double) v.voxelCount(), 1e-5, key + " nonzero");
+            }
+        }
+    }
+
+    @Test
+    void everySharedVtiMatchesWhatVtkRead() throws IOException {
+        JsonObject expected = TestData.expected();
+        int checked = 0;
+        for (String key : expected.keySet()) {
+            if (!key.endsWith(".vti")) {
+                continue;
+            }
+            Dataset d = VolumeIO.open(TestData.dataset(key));
+            assertEquals("vti", d.format(), key);
+            assertEquals(1, d.steps());
+            assertMatchesExpected(key, d, expected.getAsJsonObject(key), true);
+            checked++;
+        }
+        assertEquals(18, checked, "8 files in vti/ and 10 steps of the two series");
+    }
+
+    @Test
+    void fourStentEncodingsDecodeToTheFldValues() throws IOException {
+        float[] fld = AvsReader.read(TestData.dataset("fld/stent-ct.fld"), LoadProgress.NONE).values();
+        for (String f : List.of("stent-appended-raw", "stent-appended-base64-zlib", "stent-inline-base64", "stent-inline-zlib-uint64")) {
+            Volume v = VolumeIO.read(TestData.dataset("vti/" + f + ".vti"));
+            assertArrayEquals(fld, v.values(), f);
+        }
+        Volume ascii = VolumeIO.read(TestData.dataset("vti/headsq-ascii.vti"));
+        assertArrayEquals(AvsReader.read(TestData.dataset("fld/headsq-ct.fld"), LoadProgress.NONE).values(), ascii.values(), "headsq ascii");
+    }
+
+    @Test
+    void multiFieldFileOffersEachArrayAndSkipsTheMasksForTheDefault() throws IOException {
+        Dataset d = VolumeIO.open(TestData.dataset("vti/mni-tissues.vti"));
+        assertEquals(List.of("t1", "gm", "wm"), d.fields().stream().map(FieldInfo::name).toList());
+        assertEquals("t1", d.defaultField());
+        Dataset step = VolumeIO.open(TestData.dataset("series/impact-a/pv_insitu_64x64x64_14533.vti"));
+        assertEquals("prs", step.defaultField());
+        assertTrue(step.field("vtkGhostType").bookkeeping());
+    }
+
+    private static double[] ramp(int n, double scale, double offset) {
+        double[] v = new double[n];
+        for (int i = 0; i < n; i++) {
+            v[i] = Math.floor((i * 37 % 101) * scale + offset);
+        }
+        return v;
+    }
+
+    @Test
+    void everyEncodingCompressorHeaderAndByteOrderRoundTrips() throws IOException {
+        int nx = 7;
+        int ny = 5;
+        int nz = 3;
+        int n = nx * ny * nz;
+        double[] shorts = ramp(n, 300, -15000);
+        double[] floats = new double[n];
+        for (int i = 0; i < n; i++) {
+            floats[i] = Math.sin(i * 0.37) * 1e-3 + i;
+        }
+        double[] vec = new double[3 * n];
+        for (int i = 0; i < vec.length; i++) {
+            vec[i] = (i % 3 == 0 ? 3 : i % 3 == 1 ? 4 : 12) * (1 + i / 3);
+        }
+        int files = 0;
+        for (VtiWriter.Encoding enc : VtiWriter.Encoding.values()) {
+            for (VtiWriter.Compressor comp : VtiWriter.Compressor.values()) {
+                if (enc == VtiWriter.Encoding.ASCII && comp != VtiWriter.Compressor.NONE) {
+                    continue;
+                }
+                for (boolean u64 : new boolean[] {false, true}) {
+                    for (ByteOrder order : new ByteOrder[] {ByteOrder.LITTLE_ENDIAN, ByteOrder.BIG_ENDIAN}) {
+                        VtiWriter w = new VtiWriter().dims(nx, ny, nz);
+                        w.encoding = enc;
+                        w.compressor = comp;
+                        w.uint64 = u64;
+                        w.order = order;
+                        w.blockSize = 64; // several blocks and a short last one
+                        w.add("s", DataType.SHORT, 1, shorts).add("f", DataType.DOUBLE, 1, floats).add("v", DataType.FLOAT, 3, vec);
+                        String label = enc + " " + comp + " " + (u64 ? "UInt64" : "UInt32") + " " + order;
+                        Path f = w.write(tmp.resolve("rt" + files++ + ".vti"));
+                        Dataset d = VolumeIO.open(f);
+                        assertEquals(List.of("s", "f", "v:0", "v:1", "v:2", "v:magnitude"),
+                                d.fields().stream().map(FieldInfo::name).toList(), label);
+                        assertArrayEquals(floats(shorts), d.read("s", 0, LoadProgress.NONE).values(), label);
+                        assertArrayEquals(floats(floats), d.read("f", 0, LoadProgress.NONE).values(), label);
+                        float[] y = d.read("v:1", 0, LoadProgress.NONE).values();
+                        float[] mag = d.read("v:magnitude", 0, LoadProgress.NONE).values();
+                        for (int i = 0; i < n; i++) {
+                            assertEquals(4f * (1 + i), y[i], label);
+                            assertEquals(13f * (1 + i), mag[i], 1e-3f * (1 + i), label);
+                        }
+                    }
+                }
+            }
+        }
+        assertEquals(4 * 2 * 2 + 3 * 4 * 2 * 2, files);
+    }
+
+    @Test
+    void everyScalarTypeDecodes() throws IOException {
+        for (DataType t : DataType.values()) {
+            double[] v = switch (t) {
+                case CHAR -> new double[] {-128, -1, 0, 127};
+                case BYTE -> new double[] {0, 1, 200, 255};
+                case SHORT -> new double[] {-32768, -1, 7, 32767};
+                case USHORT -> new double[] {0, 1, 40000, 65535};
+                case INT -> new double[] {-2000000, -1, 7, 16777216};
+                case UINT -> new double[] {0, 1, 3000000000.0, 4294967295.0};
+                case LONG -> new double[] {-4096, -1, 7, 1L << 40};
+                case ULONG -> new double[] {0, 1, 7, 1L << 50};
+                case FLOAT -> new double[] {-1.5, 0, 0.25, 3e30};
+                case DOUBLE -> new double[] {-1e-3, 0, 0.5, 1e20};
+            };
+            VtiWriter w = new VtiWriter().dims(2, 2, 1).add("a", t, 1, v);
+            w.order = ByteOrder.BIG_ENDIAN;
+            Volume back = VolumeIO.read(w.write(tmp.resolve("t-" + t + ".vti")));
+            assertEquals(t, back.type(), t.name());
+            for (int i = 0; i < 4; i++) {
+                assertEquals((float) v[i], back.values()[i], Math.ulp((float) v[i]), t + " value " + i);
+            }
+        }
+    }
+
+    @Test
+    void extentNotAtZeroAndDirectionPlaceTheGrid() throws IOException {
+        VtiWriter w = new VtiWriter();
+        w.extent = new long[] {2, 4, -1, 0, 5, 5};
+        w.origin = new double[] {10, 20, 30};
+        w.spacing = new double[] {0.5, 2, 3};
+        // axes permuted: grid x runs along world y, grid y along world -x, grid z along world z
+        w.direction = new double[] {0, -1, 0, 1, 0, 0, 0, 0, 1};
+        w.add("a", DataType.BYTE, 1, ramp(6, 1, 0));
+        Dataset d = VolumeIO.open(w.write(tmp.resolve("ext.vti")));
+        Grid g = d.grid();
+        assertArrayEquals(new int[] {3, 2, 1}, g.dims());
+        // VTK's origin is index (0, 0, 0): the first point (2, -1, 5) lies at origin + D (2 * 0.5, -1 * 2, 5 * 3)
+        assertArrayEquals(new double[] {10 + 2, 20 + 1, 30 + 15}, g.origin(), 1e-12);
+        assertArrayEquals(w.direction, g.direction(), 0);
+        assertArrayEquals(new double[] {10 + 2 - 2, 20 + 1 + 0.5 * 2, 45}, g.worldFromVoxel(2, 1, 0), 1e-12);
+    }
+
+    private static float[] floats(double[] d) {
+        float[] f = new float[d.length];
+        for (int i = 0; i < d.length; i++) {
+            f[i] = (float) d[i];
+        }
+        return f;
+    }
+
+    // ---- faults: one line naming the file and the problem
+
+    private FileFormatException fails(Path f) {
+        FileFormatException e = assertThrows(FileFormatException.class, () -> VolumeIO.open(f).readDefault(LoadProgress.NONE));
+        assertTrue(e.getMessage().startsWith(f.toString()), e.getMessage());
+        assertFalse(e.getMessage().contains("\n"), e.getMessage());
+        return e;
+    }
+
+    private Path write(String name, byte[] bytes) throws IOException {
+        return Files.write(tmp.resolve(name), bytes);
+    }
+
+    private static VtiWriter small() {
+        return new VtiWriter().dims(4, 4, 4).add("a", DataType.SHORT, 1, ramp(64, 10, 0));
+    }
+
+    private static String text(VtiWriter w) throws IOException {
+        return new String(w.bytes(), StandardCharsets.ISO_8859_1);
+    }
+
+    @Test
+    void anotherDatasetTypeIsNamed() throws IOException {
+        VtiWriter w = small();
+        w.vtkType = "PolyData";
+        assertTrue(fails(w.write(tmp.resolve("poly.vti"))).getMessage().contains("is VTK PolyData, not ImageData"));
+    }
+
+    @Test
+    void unknownCompressorTypeAndEncodingAreNamed() throws IOException {
+        VtiWriter w = small();
+        w.compressor = VtiWriter.Compressor.ZLIB;
+        String s = text(w);
+        assertTrue(fails(write("c.vti", s.replace("vtkZLibDataCompressor", "vtkZstdDataCompressor").getBytes(StandardCharsets.ISO_8859_1)))
+                .getMessage().contains("unknown compressor 'vtkZstdDataCompressor'"));
+        String plain = text(small());
+        assertTrue(fails(write("t.vti", plain.replace("\"Int16\"", "\"Int12\"").getBytes(StandardCharsets.ISO_8859_1)))
+                .getMessage().contains("unknown type 'Int12'"));
+        assertTrue(fails(write("e.vti", plain.replace("encoding=\"raw\"", "encoding=\"hex\"").getBytes(StandardCharsets.ISO_8859_1)))
+                .getMessage().contains("unknown appended data encoding"));
+        assertTrue(fails(write("h.vti", plain.replace("\"UInt32\"", "\"UInt16\"").getBytes(StandardCharsets.ISO_8859_1)))
+                .getMessage().contains("unknown header_type 'UInt16'"));
+    }
+
+    @Test
+    void truncatedAppendedDataGivesExpectedAndFoundBytes() throws IOException {
+        byte[] b = small().bytes();
+        String s = new String(b, StandardCharsets.ISO_8859_1);
+        int start = s.indexOf('_', s.indexOf("<AppendedData")) + 1;
+        byte[] cut = Arrays.copyOf(b, start + 4 + 50);
+        String m = fails(write("cut.vti", cut)).getMessage();
+        assertTrue(m.contains("truncated data") && m.contains("128"), m);
+    }
+
+    @Test
+    void arrayShorterThanItsExtent() throws IOException {
+        VtiWriter w = new VtiWriter().dims(4, 4, 4).add("a", DataType.SHORT, 1, ramp(60, 10, 0));
+        assertTrue(fails(w.write(tmp.resolve("short.vti"))).getMessage().contains("holds 120 bytes, shorter than the 128 its extent needs"));
+        VtiWriter z = new VtiWriter().dims(4, 4, 4).add("a", DataType.SHORT, 1, ramp(60, 10, 0));
+        z.compressor = VtiWriter.Compressor.LZ4;
+        assertTrue(fails(z.write(tmp.resolve("shortz.vti"))).getMessage().contains("shorter than the 128 its extent needs"));
+        VtiWriter a = new VtiWriter().dims(4, 4, 4).add("a", DataType.SHORT, 1, ramp(60, 10, 0));
+        a.encoding = VtiWriter.Encoding.ASCII;
+        assertTrue(fails(a.write(tmp.resolve("shorta.vti"))).getMessage().contains("has 60 values, shorter than the 64"));
+    }
+
+    @Test
+    void corruptCompressedBlocksAreReportedForEachCompressor() throws IOException {
+        for (VtiWriter.Compressor c : List.of(VtiWriter.Compressor.ZLIB, VtiWriter.Compressor.LZ4, VtiWriter.Compressor.LZMA)) {
+            VtiWriter w = small();
+            w.compressor = c;
+            byte[] b = w.bytes();
+            String s = new String(b, StandardCharsets.ISO_8859_1);
+            int data = s.indexOf('_', s.indexOf("<AppendedData")) + 1 + 4 * 4; // past the header of one block
+            for (int i = data; i < data + 12; i++) {
+                b[i] ^= (byte) 0x5A;
+            }
+            String m = fails(write("bad-" + c + ".vti", b)).getMessage();
+            assertTrue(m.contains("corrupt " + c.name().toLowerCase() + " block 0 of array 'a'"), m);
+        }
+    }
+
+    @Test
+    void blockSizesBeyondTheFileAreRefusedBeforeReading() throws IOException {
+        VtiWriter w = small();
+        w.compressor = VtiWriter.Compressor.ZLIB;
+        byte[] b = w.bytes();
+        int at = new String(b, StandardCharsets.ISO_8859_1).indexOf('_', s.indexOf("<AppendedData")) + 1;
+        // the compressed size of block 0 claims a gigabyte
+        java.nio.ByteBuffer.wrap(b, at + 12, 4).order(ByteOrder.LITTLE_ENDIAN).putInt(1 << 30);
+        String m = fails(write("big.vti", b)).getMessage();
+        assertTrue(m.contains("claims") || m.contains("the file has"), m);
+        java.nio.ByteBuffer.wrap(b, at, 4).order(ByteOrder.LITTLE_ENDIAN).putInt(Integer.MAX_VALUE);
+        assertTrue(fails(write("blocks.vti", b)).getMessage().contains("compressed blocks, more than the file can hold"));
+    }
+
+    @Test
+    void dimsThatOverflowAreRefusedBeforeAllocating() throws IOException {
+        String s = text(small()).replace("0 3 0 3 0 3", "0 2000000 0 2000000 0 2000000");
+        assertTrue(fails(write("huge.vti", s.getBytes(StandardCharsets.ISO_8859_1))).getMessage().contains("more voxels than a volume can hold"));
+        String t = text(small()).replace("0 3 0 3 0 3", "0 1999 0 1999 0 499");
+        assertTrue(fails(write("heap.vti", t.getBytes(StandardCharsets.ISO_8859_1))).getMessage().contains("needs"));
+    }
+
+    @Test
+    void entityExpansionIsRefusedAtOnce() throws IOException {
+        String bomb = "<?xml version=\"1.0\"?>\n<!DOCTYPE VTKFile [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\">"
+                + "<!ENTITY c \"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\"><!ENTITY d \"&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;\">]>\n"
+                + "<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><Piece Extent=\"0 0 0 0 0 0\">"
+                + "<PointData><DataArray type=\"UInt8\" Name=\"&d;\" format=\"ascii\">1</DataArray></PointData></Piece></ImageData></VTKFile>";
+        long t0 = System.nanoTime();
+        String m = fails(write("bomb.vti", bomb.getBytes(StandardCharsets.US_ASCII))).getMessage();
+        assertTrue(m.contains("DOCTYPE") || m.contains("entity"), m);
+        assertTrue(System.nanoTime() - t0 < 5_000_000_000L, "refused at once, not expanded");
+    }
+
+    @Test
+    void notXmlAndOnePieceOnly() throws IOException {
+        assertTrue(fails(write("junk.vti", "<VTKFile type=\"ImageData\"><ImageData".getBytes(StandardCharsets.US_ASCII)))
+                .getMessage().contains("not well-formed XML"));
+        String two = text(small()).replace("</Piece>", "</Piece><Piece Extent=\"0 3 0 3 0 3\"></Piece>");
+        assertTrue(fails(write("two.vti", two.getBytes(StandardCharsets.ISO_8859_1))).getMessage().contains("2 pieces"));
+    }
+}
