@@ -154,7 +154,7 @@ class VtiReaderTest {
                 }
             }
         }
-        assertEquals(4 * 2 * 2 + 3 * 4 * 2 * 2, files);
+        assertEquals(2 * 2 + 3 * 4 * 2 * 2, files, "ascii uncompressed, the three binary encodings with each compressor, each header type and byte order");
     }
 
     @Test
@@ -295,7 +295,8 @@ class VtiReaderTest {
         VtiWriter w = small();
         w.compressor = VtiWriter.Compressor.ZLIB;
         byte[] b = w.bytes();
-        int at = new String(b, StandardCharsets.ISO_8859_1).indexOf('_', s.indexOf("<AppendedData")) + 1;
+        String s = new String(b, StandardCharsets.ISO_8859_1);
+        int at = s.indexOf('_', s.indexOf("<AppendedData")) + 1;
         // the compressed size of block 0 claims a gigabyte
         java.nio.ByteBuffer.wrap(b, at + 12, 4).order(ByteOrder.LITTLE_ENDIAN).putInt(1 << 30);
         String m = fails(write("big.vti", b)).getMessage();
