@@ -25,9 +25,11 @@ final class DatasetLoader {
     }
 
     static Dataset load(Path file, DoubleConsumer progress) throws IOException {
-        Volume v = VolumeIO.read(file, f -> progress.accept(0.7 * f));
+        volvis.io.Dataset source = VolumeIO.open(file);
+        String field = source.defaultField();
+        Volume v = source.read(field, 0, f -> progress.accept(0.7 * f));
         try {
-            return derive(file, v, TransferFunction.defaultFor(v), null, progress);
+            return derive(file, source, field, 0, v, TransferFunction.defaultFor(v), null, progress);
         } catch (volvis.volume.NotEnoughMemoryException e) {
             throw new IOException(file + ": " + e.getMessage(), e);
         }
@@ -55,10 +57,10 @@ final class DatasetLoader {
                 new TriangleWidget(600, 1.0, 0.15, 0.95, 0.9, 0.8),
                 new TriangleWidget(1050, 1.0, 0.7, 1.0, 0.8, 0.2),
                 new TriangleWidget(1300, 1.0, 1.0, 1.0, 0.2, 0.1)));
-        return derive(null, v, tf, tf2, p -> progress.accept(0.5 + 0.5 * p));
+        return derive(null, null, v.name(), 0, v, tf, tf2, p -> progress.accept(0.5 + 0.5 * p));
     }
 
-    private static Dataset derive(Path file, Volume v, TransferFunction tf, TransferFunction2D tf2, DoubleConsumer progress)
+    private static Dataset derive(Path file, volvis.io.Dataset source, String field, int step, Volume v, TransferFunction tf, TransferFunction2D tf2, DoubleConsumer progress)
             throws IOException {
         checkCancelled();
         v.histogram();
@@ -67,7 +69,7 @@ final class DatasetLoader {
         checkCancelled();
         JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
         progress.accept(1.0);
-        return new Dataset(file, v, g, jh, tf, tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
+        return new Dataset(file, source, field, step, v, g, jh, tf, tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
     }
 
     private static void checkCancelled() throws InterruptedIOException {

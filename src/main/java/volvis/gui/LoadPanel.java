@@ -21,6 +21,9 @@ import volvis.volume.Volume;
 /** Opening files (button, recent files), the progress of a load, and what the dataset is. */
 final class LoadPanel extends JPanel {
     private final JLabel name = new JLabel();
+    private final JLabel format = new JLabel();
+    private final JLabel fields = new JLabel();
+    private final JLabel steps = new JLabel();
     private final JLabel dims = new JLabel();
     private final JLabel spacing = new JLabel();
     private final JLabel origin = new JLabel();
@@ -59,6 +62,9 @@ final class LoadPanel extends JPanel {
         top.add(bar, c);
         c.gridwidth = 1;
         row(top, c, "Dataset", name);
+        row(top, c, "Format", format);
+        row(top, c, "Fields", fields);
+        row(top, c, "Time steps", steps);
         row(top, c, "Dimensions", dims);
         row(top, c, "Spacing", spacing);
         row(top, c, "Origin", origin);
@@ -67,6 +73,9 @@ final class LoadPanel extends JPanel {
         row(top, c, "Memory", memory);
         name.setName("dataset-name");
         dims.setName("dataset-dims");
+        format.setName("dataset-format");
+        fields.setName("dataset-fields");
+        steps.setName("dataset-steps");
         add(top, BorderLayout.NORTH);
         JPanel rec = new JPanel(new BorderLayout());
         rec.setBorder(BorderFactory.createTitledBorder("Recent files (double click to open)"));
@@ -81,7 +90,7 @@ final class LoadPanel extends JPanel {
         });
         rec.add(new JScrollPane(recent), BorderLayout.CENTER);
         add(rec, BorderLayout.CENTER);
-        JLabel hint = new JLabel("<html>Reads AVS field files (.fld). Drop a file onto the window to open it.</html>");
+        JLabel hint = new JLabel("<html>Reads VTK image data (.vti), ParaView collections (.pvd) and folders of numbered files, NRRD, MetaImage, NIfTI and AVS fields (.fld). Drop a file or folder onto the window to open it.</html>");
         hint.setBorder(BorderFactory.createEmptyBorder(6, 2, 0, 2));
         add(hint, BorderLayout.SOUTH);
         state.addListener(ch -> {
@@ -121,6 +130,17 @@ final class LoadPanel extends JPanel {
         double[] o = v.origin();
         name.setText(d.title());
         name.setToolTipText(d.file() != null ? d.file().toString() : null);
+        format.setText(d.formatName());
+        if (d.source() != null) {
+            List<String> names = d.source().fields().stream().map(volvis.io.FieldInfo::name).toList();
+            fields.setText(names.size() == 1 ? names.get(0) : d.field() + " (of " + names.size() + ": " + String.join(", ", names) + ")");
+            fields.setToolTipText(String.join(", ", names));
+            double[] t = d.source().times();
+            steps.setText(t.length == 1 ? "1" : t.length + " (step " + d.step() + ", time " + num(t[d.step()]) + ")");
+        } else {
+            fields.setText(v.name());
+            steps.setText("1");
+        }
         dims.setText(v.nx() + " x " + v.ny() + " x " + v.nz());
         spacing.setText(num(s[0]) + "  " + num(s[1]) + "  " + num(s[2]));
         origin.setText(num(o[0]) + "  " + num(o[1]) + "  " + num(o[2]));

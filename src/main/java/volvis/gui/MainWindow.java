@@ -35,9 +35,9 @@ import javax.swing.JTabbedPane;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
+import javax.swing.filechooser.FileNameExtensionFilter;
 import javax.swing.Timer;
 import javax.swing.TransferHandler;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import volvis.io.Png;
 import volvis.io.VolumeIO;
 import volvis.render.RenderMode;
@@ -310,8 +310,21 @@ public final class MainWindow extends JFrame {
     private void showOpenDialog() {
         JFileChooser fc = new JFileChooser(lastFolder());
         List<String> exts = VolumeIO.EXTENSIONS;
-        fc.setFileFilter(new FileNameExtensionFilter("Volumes (" + String.join(", ", exts.stream().map(x -> "*." + x).toList()) + ")",
-                exts.toArray(String[]::new)));
+        String description = "Volumes and series (" + String.join(", ", exts.stream().map(x -> "*." + x).toList()) + ", folders)";
+        fc.setFileFilter(new javax.swing.filechooser.FileFilter() {
+            @Override
+            public boolean accept(java.io.File f) {
+                // the extension as VolumeIO sees it, so that "head.nii.gz" counts as .nii.gz
+                return f.isDirectory() || exts.contains(VolumeIO.extension(f.toPath()));
+            }
+
+            @Override
+            public String getDescription() {
+                return description;
+            }
+        });
+        // a folder of numbered files opens as a series
+        fc.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
         if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
             load(fc.getSelectedFile().toPath());
         }

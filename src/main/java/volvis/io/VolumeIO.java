@@ -97,7 +97,7 @@ public final class VolumeIO {
     }
 
     /** The extension, lower case, with ".gz" kept with the one before it ("nii.gz"). */
-    static String extension(Path file) {
+    public static String extension(Path file) {
         String s = file.getFileName().toString().toLowerCase(Locale.ROOT);
         if (s.endsWith(".gz")) {
             String inner = s.substring(0, s.length() - 3);

@@ -31,30 +31,65 @@ class CommandLineTest {
         return new Run(code, out.toString(), err.toString());
     }
 
+    /**
+     * {@code info --json} for every file of the shared datasets against expected.json (VTK's readers),
+     * field by field. VTK's NIfTI reader keeps the sform apart and reports origin 0; we put the sform
+     * into the grid, so NIfTI origins are checked by the reader's own test instead.
+     */
     @Test
-    void infoJsonIsRightForEverySharedFld() throws Exception {
-        Path dir = TestData.dataset("fld");
+    void infoJsonIsRightForEverySharedFile() throws Exception {
         JsonObject expected = TestData.expected();
-        try (Stream<Path> files = Files.list(dir)) {
-            for (Path f : files.filter(p -> p.toString().endsWith(".fld")).sorted().toList()) {
-                Run r = run("info", f.toString(), "--json");
-                assertEquals(0, r.code(), r.err());
-                JsonObject o = JsonParser.parseString(r.out()).getAsJsonObject();
-                JsonObject e = expected.getAsJsonObject("fld/" + f.getFileName());
-                assertEquals(e.get("dims"), o.get("dims"), f.toString());
-                JsonArray sp = o.getAsJsonArray("spacing");
-                for (int a = 0; a < 3; a++) {
-                    assertEquals(e.getAsJsonArray("spacing").get(a).getAsDouble(), sp.get(a).getAsDouble(), 1e-9);
+        int checked = 0;
+        for (String key : expected.keySet()) {
+            Path f = TestData.dataset(key);
+            Run r = run("info", f.toString(), "--json");
+            assertEquals(0, r.code(), key + ": " + r.err());
+            JsonObject o = JsonParser.parseString(r.out()).getAsJsonObject();
+            JsonObject e = expected.getAsJsonObject(key);
+            assertEquals(e.get("format").getAsString(), o.get("format").getAsString(), key);
+            assertEquals(e.get("dims"), o.get("dims"), key);
+            for (int a = 0; a < 3; a++) {
+                assertEquals(e.getAsJsonArray("spacing").get(a).getAsDouble(), o.getAsJsonArray("spacing").get(a).getAsDouble(), 1e-9, key);
+                if (e.has("origin") && !key.startsWith("nifti/")) {
+                    assertEquals(e.getAsJsonArray("origin").get(a).getAsDouble(), o.getAsJsonArray("origin").get(a).getAsDouble(), 1e-6, key);
                 }
-                JsonObject field = o.getAsJsonArray("fields").get(0).getAsJsonObject();
-                JsonObject ef = e.getAsJsonObject("fields").getAsJsonObject("(single)");
-                assertEquals(ef.get("type").getAsString(), field.get("type").getAsString());
-                assertEquals(ef.get("min").getAsDouble(), field.get("min").getAsDouble(), 1e-6);
-                assertEquals(ef.get("max").getAsDouble(), field.get("max").getAsDouble(), 1e-6);
-                assertTrue(field.has("name"));
-                assertEquals(3, o.getAsJsonArray("origin").size());
             }
+            assertEquals(9, o.getAsJsonArray("direction").size(), key);
+            int steps = e.has("steps") ? e.get("steps").getAsInt() : 1;
+            assertEquals(steps, o.get("timeSteps").getAsInt(), key);
+            assertEquals(steps, o.getAsJsonArray("times").size(), key);
+            if (e.has("times")) {
+                for (int s = 0; s < steps; s++) {
+                    assertEquals(e.getAsJsonArray("times").get(s).getAsDouble(), o.getAsJsonArray("times").get(s).getAsDouble(), 0, key);
+                }
+            }
+            JsonArray fields = o.getAsJsonArray("fields");
+            for (var fe : e.getAsJsonObject("fields").entrySet()) {
+                JsonObject ef = fe.getValue().getAsJsonObject();
+                JsonObject field = null;
+                for (var x : fields) {
+                    if (fe.getKey().equals("(single)") || x.getAsJsonObject().get("name").getAsString().equals(fe.getKey())) {
+                        field = x.getAsJsonObject();
+                        break;
+                    }
+                }
+                assertTrue(field != null, key + " lists field " + fe.getKey());
+                String type = field.get("type").getAsString();
+                volvis.volume.DataType t = java.util.Arrays.stream(volvis.volume.DataType.values())
+                        .filter(d -> d.label().equals(type)).findFirst().orElseThrow();
+                String want = ef.get("type").getAsString();
+                // a series' entry gives the types as float for every field; its steps' entries give them exactly
+                if (!key.endsWith(".pvd")) {
+                    assertEquals(want, key.startsWith("fld/") ? t.label() : t.cName(), key + " " + fe.getKey() + " type");
+                }
+                double min = ef.get("min").getAsDouble();
+                double max = ef.get("max").getAsDouble();
+                assertEquals(min, field.get("min").getAsDouble(), 1e-6 * Math.max(1, Math.abs(min)), key + " " + fe.getKey() + " min");
+                assertEquals(max, field.get("max").getAsDouble(), 1e-6 * Math.max(1, Math.abs(max)), key + " " + fe.getKey() + " max");
+            }
+            checked++;
         }
+        assertEquals(31, checked, "every file of expected.json");
     }
 
     @Test
