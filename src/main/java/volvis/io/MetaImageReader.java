@@ -55,6 +55,8 @@ public final class MetaImageReader {
     static final int MAX_HEADER_BYTES = 4 << 20;
     static final int MAX_CHANNELS = 1 << 10;
     static final long MAX_STEPS = 1 << 20;
+    /** A slice pattern naming more files than this is corrupt (the names alone would fill the heap). */
+    static final long MAX_SLICE_FILES = 1 << 20;
 
     private static final Set<String> KEYS = Set.of("objecttype", "objectsubtype", "ndims", "comment", "name", "id",
             "parentid", "transformtype", "compresseddata", "compresseddatasize", "binarydata", "binarydatabyteordermsb",
@@ -184,12 +186,13 @@ public final class MetaImageReader {
         if (binary != null && !bool(file, "BinaryData", binary)) {
             throw new FileFormatException(file, "BinaryData = False (samples as text) is not supported");
         }
-        int nd = (int) integer(file, "NDims", required(file, k, "ndims", "NDims"));
+        long ndims = integer(file, "NDims", required(file, k, "ndims", "NDims"));
+        int nd = (int) Math.max(-1, Math.min(ndims, 99));
         if (nd < 3) {
-            throw new FileFormatException(file, "NDims = " + nd + ": " + nd + "D images are not supported (3D, or 4D for time steps)");
+            throw new FileFormatException(file, "NDims = " + ndims + ": " + ndims + "D images are not supported (3D, or 4D for time steps)");
         }
         if (nd > 4) {
-            throw new FileFormatException(file, "NDims = " + nd + " is not supported (3D, or 4D for time steps)");
+            throw new FileFormatException(file, "NDims = " + ndims + " is not supported (3D, or 4D for time steps)");
         }
         long[] size = integers(file, "DimSize", required(file, k, "dimsize", "DimSize"), nd);
         for (int a = 0; a < nd; a++) {
@@ -330,6 +333,9 @@ public final class MetaImageReader {
             long min = integer(file, "ElementDataFile min", tok[last - 2]);
             long max = integer(file, "ElementDataFile max", tok[last - 1]);
             long step = integer(file, "ElementDataFile step", tok[last]);
+            if (count > MAX_SLICE_FILES) {
+                throw new FileFormatException(file, "ElementDataFile pattern would name " + count + " files, more than " + MAX_SLICE_FILES);
+            }
             if (step == 0 || (max - min) / step + 1 != count || (max - min) % step != 0) {
                 throw new FileFormatException(file, "ElementDataFile pattern " + min + " to " + max + " by " + step
                         + " does not name the " + count + " files the image needs");

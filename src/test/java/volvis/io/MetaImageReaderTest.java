@@ -412,6 +412,10 @@ class MetaImageReaderTest {
                 "p.mhd", "missing data file 'gone01.raw'");
         assertHas(fault(write("two.mha", ascii("NDims = 2\nDimSize = 4 3\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), new byte[48])),
                 "two.mha", "2D images are not supported");
+        assertHas(fault(write("wrap.mha", ascii("NDims = 4294967299\nDimSize = 4 3 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"),
+                new byte[96])), "wrap.mha", "NDims = 4294967299 is not supported");
+        assertHas(fault(write("many.mhd", ascii("NDims = 3\nDimSize = 1 1 2000000000\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = s%d.raw 1 2000000000 1\n"))), "many.mhd", "would name 2000000000 files");
         assertHas(fault(write("nd.mha", ascii("DimSize = 4 3 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), new byte[96])),
                 "nd.mha", "missing NDims");
         assertHas(fault(write("ds.mha", ascii("NDims = 3\nDimSize = 4 3\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), new byte[96])),
