@@ -1,0 +1,585 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.google.gson.JsonArray;
+import com.google.gson.JsonObject;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.zip.GZIPOutputStream;
+import org.apache.commons.compress.compressors.bzip2.BZip2CompressorOutputStream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.volume.DataType;
+import volvis.volume.Grid;
+import volvis.volume.Volume;
+
+class NrrdReaderTest {
+    @TempDir
+    Path tmp;
+
+    // ---------------------------------------------------------------------------------------------
+    // shared data, against what VTK read
+
+    @Test
+    void sharedHeadsqFilesMatchWhatVtkReadAndTheAvsCopy() throws IOException {
+        JsonObject expected = TestData.expected();
+        Volume avs = AvsReader.read(TestData.dataset("fld/headsq-ct.fld"), LoadProgress.NONE);
+        for (String name : List.of("nrrd/headsq.nhdr", "nrrd/headsq-gzip.nrrd")) {
+            Path f = TestData.dataset(name);
+            JsonObject e = expected.getAsJsonObject(name);
+            Dataset d = NrrdReader.open(f);
+            assertEquals("nrrd", d.format());
+            assertEquals(e.get("format").getAsString(), d.format());
+            JsonArray dims = e.getAsJsonArray("dims");
+            assertArrayEquals(new int[] {dims.get(0).getAsInt(), dims.get(1).getAsInt(), dims.get(2).getAsInt()}, d.grid().dims(), name);
+            for (int a = 0; a < 3; a++) {
+                assertEquals(e.getAsJsonArray("spacing").get(a).getAsDouble(), d.grid().spacing()[a], 1e-9, name + " spacing " + a);
+                assertEquals(e.getAsJsonArray("origin").get(a).getAsDouble(), d.grid().origin()[a], 1e-9, name + " origin " + a);
+            }
+            assertArrayEquals(Grid.IDENTITY, d.grid().direction(), 0, name);
+            Map.Entry<String, com.google.gson.JsonElement> field = e.getAsJsonObject("fields").entrySet().iterator().next();
+            JsonObject fe = field.getValue().getAsJsonObject();
+            assertEquals(1, d.fields().size(), name);
+            assertEquals(field.getKey(), d.fields().get(0).name(), name);
+            assertEquals(fe.get("components").getAsInt(), d.fields().get(0).components(), name);
+            assertEquals(1, d.steps());
+            Volume v = d.read(field.getKey(), 0, LoadProgress.NONE);
+            assertEquals(fe.get("type").getAsString(), v.type().cName(), name);
+            assertEquals(fe.get("min").getAsDouble(), v.min(), 1e-6, name + " min");
+            assertEquals(fe.get("max").getAsDouble(), v.max(), 1e-6, name + " max");
+            double sum = 0;
+            long nonzero = 0;
+            for (float x : v.values()) {
+                sum += x;
+                nonzero += x != 0 ? 1 : 0;
+            }
+            assertEquals(fe.get("mean").getAsDouble(), sum / v.voxelCount(), 1e-5 * fe.get("mean").getAsDouble(), name + " mean");
+            assertEquals(fe.get("nonzero_fraction").getAsDouble(), nonzero / (double) v.voxelCount(), 1e-5, name + " nonzero");
+            assertArrayEquals(avs.values(), v.values(), name + " against fld/headsq-ct.fld");
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // encodings, skips, byte order
+
+    @Test
+    void readsBzip2AttachedData() throws IOException {
+        float[] v = ramp(24, -5);
+        Path f = attached("b.nrrd", header("short", "bzip2", "little", "2 3 4"), bzip2(samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, v)));
+        Dataset d = NrrdReader.open(f);
+        assertEquals("ImageScalars", d.defaultField());
+        Volume vol = d.readDefault(LoadProgress.NONE);
+        assertArrayEquals(v, vol.values());
+        assertEquals(DataType.SHORT, vol.type());
+        assertArrayEquals(new int[] {2, 3, 4}, vol.dims());
+    }
+
+    @Test
+    void byteSkipMinusOneTakesTheLastBytesAndLineSkipSkipsLines() throws IOException {
+        float[] v = ramp(8, 1);
+        byte[] data = samples(DataType.USHORT, ByteOrder.BIG_ENDIAN, v);
+        // junk of a length the header does not state, before the data
+        Files.write(tmp.resolve("tail.raw"), concat("some preamble of any length\u0001\u0002".getBytes(StandardCharsets.ISO_8859_1), data));
+        Path h1 = text("tail.nhdr", header("ushort", "raw", "big", "2 2 2") + "byte skip: -1\ndata file: tail.raw\n");
+        assertArrayEquals(v, NrrdReader.open(h1).readDefault(LoadProgress.NONE).values());
+
+        Files.write(tmp.resolve("lines.raw"), concat("P5\n# two text lines\n".getBytes(StandardCharsets.ISO_8859_1), data));
+        Path h2 = text("lines.nhdr", header("ushort", "raw", "big", "2 2 2") + "line skip: 2\ndata file: ./lines.raw\n");
+        assertArrayEquals(v, NrrdReader.open(h2).readDefault(LoadProgress.NONE).values());
+
+        // attached raw: byte skip -1 also counts from the end, after whatever follows the header
+        Path h3 = attached("a.nrrd", header("ushort", "raw", "big", "2 2 2") + "byte skip: -1\n", concat(new byte[] {9, 9, 9}, data));
+        assertArrayEquals(v, NrrdReader.open(h3).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void compressedDataSkipLinesBeforeAndBytesAfterDecompressing() throws IOException {
+        float[] v = ramp(8, 3);
+        byte[] decoded = concat(new byte[] {7, 7, 7, 7, 7}, samples(DataType.INT, ByteOrder.LITTLE_ENDIAN, v));
+        Files.write(tmp.resolve("skip.gz"), concat("line one\nline two\n".getBytes(StandardCharsets.ISO_8859_1), gzip(decoded)));
+        Path g = text("g.nhdr", header("int", "gz", "little", "2 2 2") + "line skip: 2\nbyte skip: 5\ndata file: skip.gz\n");
+        assertArrayEquals(v, NrrdReader.open(g).readDefault(LoadProgress.NONE).values());
+
+        Files.write(tmp.resolve("skip.bz2"), concat("x\n".getBytes(StandardCharsets.ISO_8859_1), bzip2(decoded)));
+        Path b = text("b.nhdr", header("int", "bz2", "little", "2 2 2") + "lineskip: 1\nbyteskip: 5\ndatafile: skip.bz2\n");
+        assertArrayEquals(v, NrrdReader.open(b).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void readsAsciiAndHex() throws IOException {
+        Path a = attached("a.nrrd", header("float", "ascii", null, "2 2 2"),
+                "1.5 -2\n3e2,\t4\n  nan 0.25\n-7 8\n".getBytes(StandardCharsets.ISO_8859_1));
+        Volume va = NrrdReader.open(a).readDefault(LoadProgress.NONE);
+        // the NaN is replaced by the minimum, as every Volume does
+        assertArrayEquals(new float[] {1.5f, -2, 300, 4, -7, 0.25f, -7, 8}, va.values());
+
+        Path t = attached("t.nrrd", header("uint8", "text", null, "2 2 2") + "line skip: 1\n",
+                "skipped line 99 99\n0 1 2 3 4 5 6 255".getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {0, 1, 2, 3, 4, 5, 6, 255}, NrrdReader.open(t).readDefault(LoadProgress.NONE).values());
+
+        Path h = attached("h.nrrd", header("short", "hex", "big", "2 2 2"),
+                "0001 FFFF\n00 02 7fff\n8000 0003\n0004 0005".getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {1, -1, 2, 32767, -32768, 3, 4, 5}, NrrdReader.open(h).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void bigEndianShortFloatAndDouble() throws IOException {
+        float[] v = {-1.5f, 2.25f, 1e6f, -3, 0, 7.125f, -1e-3f, 42};
+        for (DataType t : List.of(DataType.SHORT, DataType.FLOAT, DataType.DOUBLE)) {
+            float[] want = t == DataType.SHORT ? new float[] {-1, 2, 30000, -3, 0, 7, -300, 42} : v;
+            Path f = attached("be-" + t.label() + ".nrrd", header(t.cName(), "raw", "big", "2 2 2"), samples(t, ByteOrder.BIG_ENDIAN, want));
+            Volume vol = NrrdReader.open(f).readDefault(LoadProgress.NONE);
+            assertEquals(t, vol.type());
+            assertArrayEquals(want, vol.values(), t.label());
+        }
+    }
+
+    @Test
+    void everyTypeNameOfTheSpecDecodesAsItsType() throws IOException {
+        Map<DataType, List<String>> names = Map.of(
+                DataType.CHAR, List.of("signed char", "int8", "int8_t"),
+                DataType.BYTE, List.of("uchar", "unsigned char", "uint8", "uint8_t"),
+                DataType.SHORT, List.of("short", "short int", "signed short", "signed short int", "int16", "int16_t"),
+                DataType.USHORT, List.of("ushort", "unsigned short", "unsigned short int", "uint16", "uint16_t"),
+                DataType.INT, List.of("int", "signed int", "int32", "int32_t"),
+                DataType.UINT, List.of("uint", "unsigned int", "uint32", "uint32_t"),
+                DataType.LONG, List.of("longlong", "long long", "long long int", "signed long long", "signed long long int", "int64", "int64_t"),
+                DataType.ULONG, List.of("ulonglong", "unsigned long long", "unsigned long long int", "uint64", "uint64_t"),
+                DataType.FLOAT, List.of("float"),
+                DataType.DOUBLE, List.of("double"));
+        Map<String, DataType> all = new HashMap<>();
+        names.forEach((t, ns) -> ns.forEach(n -> all.put(n, t)));
+        assertEquals(all, NrrdReader.typeNames(), "the reader knows exactly the spec's names");
+        for (Map.Entry<String, DataType> e : all.entrySet()) {
+            DataType t = e.getValue();
+            // the all-ones pattern in the last sample tells signed from unsigned and the width
+            byte[] data = new byte[8 * t.bytesPerSample()];
+            ByteBuffer b = ByteBuffer.wrap(data).order(ByteOrder.LITTLE_ENDIAN);
+            for (int i = 0; i < 7; i++) {
+                put(b, t, i + 1);
+            }
+            for (int k = 0; k < t.bytesPerSample(); k++) {
+                b.put((byte) (t.isIntegral() ? 0xFF : 0));
+            }
+            float last = !t.isIntegral() ? 0 : switch (t) {
+                case CHAR, SHORT, INT, LONG -> -1;
+                case BYTE -> 255;
+                case USHORT -> 65535;
+                case UINT -> 4294967295f;
+                default -> 18446744073709551615f;
+            };
+            Path f = attached("t.nrrd", header(e.getKey().toUpperCase(), "raw", "little", "2 2 2"), data);
+            Volume v = NrrdReader.open(f).readDefault(LoadProgress.NONE);
+            assertEquals(t, v.type(), e.getKey());
+            assertArrayEquals(new float[] {1, 2, 3, 4, 5, 6, 7, last}, v.values(), e.getKey());
+        }
+    }
+
+    @Test
+    void fieldIsNamedByContent() throws IOException {
+        Path f = attached("c.nrrd", header("uchar", "raw", null, "2 2 2") + "content: bonsai tree\n", new byte[8]);
+        assertEquals(List.of("bonsai tree"), NrrdReader.open(f).fields().stream().map(FieldInfo::name).toList());
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // several data files
+
+    @Test
+    void listOfSliceFilesAndFormatPattern() throws IOException {
+        float[] v = ramp(2 * 2 * 3, 10);
+        for (int z = 0; z < 3; z++) {
+            byte[] slice = samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, java.util.Arrays.copyOfRange(v, 4 * z, 4 * z + 4));
+            Files.createDirectories(tmp.resolve("sub"));
+            Files.write(tmp.resolve("sub/slice" + String.format("%03d", 2 * z + 1) + ".raw"), slice);
+            Files.write(tmp.resolve("l" + z + ".raw"), slice);
+        }
+        Path list = text("list.nhdr", header("short", "raw", "little", "2 2 3") + "data file: LIST\nl0.raw\nl1.raw\n" + tmp.resolve("l2.raw") + "\n");
+        assertArrayEquals(v, NrrdReader.open(list).readDefault(LoadProgress.NONE).values());
+        Path pattern = text("pattern.nhdr", header("short", "raw", "little", "2 2 3") + "data file: sub/slice%03d.raw 1 5 2\n");
+        assertArrayEquals(v, NrrdReader.open(pattern).readDefault(LoadProgress.NONE).values());
+        Path down = text("down.nhdr", header("short", "raw", "little", "2 2 3") + "data file: sub/slice%03d.raw 5 1 -2 2\n");
+        float[] reversed = new float[12];
+        for (int z = 0; z < 3; z++) {
+            System.arraycopy(v, 4 * (2 - z), reversed, 4 * z, 4);
+        }
+        assertArrayEquals(reversed, NrrdReader.open(down).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void listOfGzipVolumesOneFilePerTimeStep() throws IOException {
+        // subdimension 3: each file holds a whole volume, the 4th axis is time
+        for (int t = 0; t < 3; t++) {
+            Files.write(tmp.resolve("t" + t + ".gz"), gzip(samples(DataType.FLOAT, ByteOrder.LITTLE_ENDIAN, ramp(8, 100 * t))));
+        }
+        Path f = text("series.nhdr", header("float", "gzip", "little", "2 2 2 3", 4) + "kinds: domain domain domain time\n"
+                + "data file: LIST 3\nt0.gz\nt1.gz\nt2.gz\n");
+        Dataset d = NrrdReader.open(f);
+        assertEquals(3, d.steps());
+        assertArrayEquals(ramp(8, 200), d.read("ImageFile", 2, LoadProgress.NONE).values());
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // 4D
+
+    @Test
+    void vectorsOnTheFirstAxisGiveComponentsAndMagnitude() throws IOException {
+        float[] v = new float[3 * 8];
+        for (int i = 0; i < 8; i++) {
+            v[3 * i] = i;
+            v[3 * i + 1] = -2 * i;
+            v[3 * i + 2] = 2;
+        }
+        Path f = attached("vec.nrrd", header("float", "raw", "little", "3 2 2 2", 4) + "content: flow\nkinds: 3-vector domain domain domain\n"
+                + "spacings: nan 0.5 0.5 2\n", samples(DataType.FLOAT, ByteOrder.LITTLE_ENDIAN, v));
+        Dataset d = NrrdReader.open(f);
+        assertEquals(List.of("flow:0", "flow:1", "flow:2", "flow:magnitude"), d.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new int[] {2, 2, 2}, d.grid().dims());
+        assertArrayEquals(new double[] {0.5, 0.5, 2}, d.grid().spacing(), 0);
+        assertEquals(1, d.steps());
+        Volume c1 = d.read("flow:1", 0, LoadProgress.NONE);
+        assertEquals("flow:1", c1.name());
+        for (int i = 0; i < 8; i++) {
+            assertEquals(-2 * i, c1.values()[i], 0);
+        }
+        Volume m = d.read("flow:magnitude", 0, LoadProgress.NONE);
+        assertEquals(DataType.FLOAT, m.type());
+        for (int i = 0; i < 8; i++) {
+            assertEquals(Math.sqrt(5.0 * i * i + 4), m.values()[i], 1e-5);
+        }
+    }
+
+    @Test
+    void noneSpaceDirectionMarksTheComponentAxisAndAListOnTheLastAxisIsComponentsToo() throws IOException {
+        byte[] first = samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, new float[] {3, 4, 6, 8, 0, 0, 1, 0, -3, 4, 9, 12, 5, 0, 0, 5});
+        Path a = attached("none.nrrd", header("short", "raw", "little", "2 2 2 2", 4) + "space: RAS\n"
+                + "space directions: none (1,0,0) (0,1,0) (0,0,1)\n", first);
+        Dataset da = NrrdReader.open(a);
+        assertEquals(3, da.fields().size());
+        assertArrayEquals(new float[] {5, 10, 0, 1, 5, 15, 5, 5}, da.read("ImageScalars:magnitude", 0, LoadProgress.NONE).values(), 1e-6f);
+        assertArrayEquals(new float[] {4, 8, 0, 0, 4, 12, 0, 5}, da.read("ImageScalars:1", 0, LoadProgress.NONE).values());
+
+        // the same numbers with the two-component axis last: each component a whole volume
+        float[] c0 = {3, 6, 0, 1, -3, 9, 5, 0};
+        float[] c1 = {4, 8, 0, 0, 4, 12, 0, 5};
+        float[] last = concatFloats(c0, c1);
+        Path b = attached("last.nrrd", header("short", "gzip", "little", "2 2 2 2", 4) + "kinds: space space space list\n",
+                gzip(samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, last)));
+        Dataset db = NrrdReader.open(b);
+        assertEquals(1, db.steps());
+        assertArrayEquals(c0, db.read("ImageScalars:0", 0, LoadProgress.NONE).values());
+        assertArrayEquals(c1, db.read("ImageScalars:1", 0, LoadProgress.NONE).values());
+        assertArrayEquals(new float[] {5, 10, 0, 1, 5, 15, 5, 5}, db.read("ImageScalars:magnitude", 0, LoadProgress.NONE).values(), 1e-6f);
+    }
+
+    @Test
+    void timeAxisGivesStepsAndReadsOnlyTheStepAsked() throws IOException {
+        float[] all = new float[8 * 4];
+        for (int i = 0; i < all.length; i++) {
+            all[i] = i;
+        }
+        byte[] data = samples(DataType.USHORT, ByteOrder.LITTLE_ENDIAN, all);
+        // the gzip stream holds only three of the four steps: step 2 reads, step 3 is truncated
+        byte[] threeSteps = gzip(java.util.Arrays.copyOf(data, 3 * 16));
+        Path f = attached("time.nrrd", header("ushort", "gzip", "little", "2 2 2 4", 4) + "kinds: space space space time\n"
+                + "axis mins: 0 0 0 10\nspacings: 1 1 1 0.5\n", threeSteps);
+        Dataset d = NrrdReader.open(f);
+        assertEquals(List.of("ImageScalars"), d.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new double[] {10, 10.5, 11, 11.5}, d.times(), 1e-12);
+        assertArrayEquals(java.util.Arrays.copyOfRange(all, 16, 24), d.read("ImageScalars", 2, LoadProgress.NONE).values());
+        FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("ImageScalars", 3, LoadProgress.NONE));
+        assertMessage(e, f, "truncated");
+
+        // a last axis that space directions mark 'none' and no kind names: time steps, indexed
+        Path g = attached("time2.nrrd", header("ushort", "raw", "little", "2 2 2 4", 4)
+                + "space dimension: 3\nspace directions: (2,0,0) (0,2,0) (0,0,2) none\n", data);
+        Dataset dg = NrrdReader.open(g);
+        assertArrayEquals(new double[] {0, 1, 2, 3}, dg.times(), 0);
+        assertArrayEquals(java.util.Arrays.copyOfRange(all, 24, 32), dg.read("ImageScalars", 3, LoadProgress.NONE).values());
+        assertArrayEquals(new double[] {2, 2, 2}, dg.grid().spacing(), 0);
+
+        // time on the first axis: each voxel's samples over time are interleaved
+        Path h = attached("time3.nrrd", header("ushort", "raw", "little", "4 2 2 2", 4) + "kinds: time space space space\n", data);
+        Dataset dh = NrrdReader.open(h);
+        assertEquals(4, dh.steps());
+        assertEquals(1, dh.fields().size());
+        float[] s1 = dh.read("ImageScalars", 1, LoadProgress.NONE).values();
+        for (int i = 0; i < 8; i++) {
+            assertEquals(4 * i + 1, s1[i], 0);
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // geometry
+
+    @Test
+    void spaceDirectionsThatFlipAndPermuteAxes() throws IOException {
+        Path f = attached("dir.nrrd", header("uchar", "raw", null, "2 3 4") + "space: left-posterior-superior\n"
+                + "space directions: (0,2,0) (-3,0,0) (0, 0, -1.5)\nspace origin: (10,20,30)\n", new byte[24]);
+        Grid g = NrrdReader.open(f).grid();
+        assertArrayEquals(new int[] {2, 3, 4}, g.dims());
+        assertArrayEquals(new double[] {2, 3, 1.5}, g.spacing(), 1e-12);
+        assertArrayEquals(new double[] {10, 20, 30}, g.origin(), 0);
+        assertArrayEquals(new double[] {0, -1, 0, 1, 0, 0, 0, 0, -1}, g.direction(), 1e-12);
+        assertArrayEquals(new double[] {10 - 3 * 2, 20 + 2 * 1, 30 - 1.5 * 3}, g.worldFromVoxel(1, 2, 3), 1e-12);
+    }
+
+    @Test
+    void spacingsAndAxisMinsWithoutSpace() throws IOException {
+        Path f = attached("sp.nrrd", header("uchar", "raw", null, "2 3 4") + "spacings: 0.5 NaN -2\naxis mins: 1 2 3\n", new byte[24]);
+        Grid g = NrrdReader.open(f).grid();
+        assertArrayEquals(new double[] {0.5, 1, 2}, g.spacing(), 0);
+        assertArrayEquals(new double[] {1, 2, 3}, g.origin(), 0);
+        assertArrayEquals(new double[] {1, 2 + 1, 3 - 2 * 2}, g.worldFromVoxel(0, 1, 2), 1e-12);
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // faults
+
+    @Test
+    void magic() {
+        assertTrue(NrrdReader.looksLikeNrrd("NRRD0004\n".getBytes(StandardCharsets.ISO_8859_1)));
+        assertTrue(NrrdReader.looksLikeNrrd("NRRD0001".getBytes(StandardCharsets.ISO_8859_1)));
+        assertFalse(NrrdReader.looksLikeNrrd("NRRD000".getBytes(StandardCharsets.ISO_8859_1)));
+        assertFalse(NrrdReader.looksLikeNrrd("NRRD00x4".getBytes(StandardCharsets.ISO_8859_1)));
+        assertFalse(NrrdReader.looksLikeNrrd("# AVS field file".getBytes(StandardCharsets.ISO_8859_1)));
+    }
+
+    @Test
+    void headerFaultsAreOneLineMessagesNamingTheFile() throws IOException {
+        String ok = "dimension: 3\ntype: uchar\nsizes: 2 2 2\nencoding: raw\n";
+        faultAttached("# AVS field file\n", "not a NRRD file");
+        faultRaw("NRRD0009\n" + ok + "\n", "NRRD0009");
+        faultAttached(ok.replace("sizes: 2 2 2\n", ""), "missing sizes");
+        faultAttached(ok.replace("type: uchar\n", ""), "missing type");
+        faultAttached(ok.replace("encoding: raw\n", ""), "missing encoding");
+        faultAttached(ok.replace("dimension: 3\n", ""), "missing dimension");
+        faultAttached(ok.replace("uchar", "complex64"), "unknown type 'complex64'");
+        faultAttached(ok.replace("uchar", "block") + "block size: 4\n", "type block is not supported");
+        faultAttached(ok.replace("raw", "zstd"), "unknown encoding 'zstd'");
+        faultAttached(ok.replace("uchar", "short"), "missing endian");
+        faultAttached(ok.replace("sizes: 2 2 2", "sizes: 2 2"), "has 2 numbers");
+        faultAttached(ok.replace("sizes: 2 2 2", "sizes: 2 0 2"), "sizes 0 is out of range");
+        faultAttached(ok.replace("sizes: 2 2 2", "sizes: 100000 100000 100000"), "more voxels than a volume can hold");
+        faultAttached(ok.replace("sizes: 2 2 2", "sizes: 4611686018427387904 4611686018427387904 4"), "more voxels than a volume can hold");
+        faultAttached(ok.replace("dimension: 3", "dimension: 1").replace("sizes: 2 2 2", "sizes: 8"), "dimension 1 is not supported");
+        faultAttached(ok.replace("dimension: 3", "dimension: 2").replace("sizes: 2 2 2", "sizes: 2 4"), "dimension 2 is not supported");
+        faultAttached(ok.replace("dimension: 3", "dimension: 5").replace("sizes: 2 2 2", "sizes: 2 2 2 2 2"), "dimension 5 is not supported");
+        faultAttached(ok.replace("dimension: 3", "dimension: 4").replace("sizes: 2 2 2", "sizes: 2 2 2 2")
+                + "kinds: space list space space\n", "axis 2 is not spatial");
+        faultAttached(ok.replace("dimension: 3", "dimension: 4").replace("sizes: 2 2 2", "sizes: 2 2 2 2")
+                + "kinds: vector space space time\n", "both non-spatial");
+        faultAttached(ok + "kinds: RGB-color space space\n", "2D image");
+        faultAttached(ok + "space: RAS\nspace directions: (1,0,0) (0,1,0)\n", "space directions has 2 entries");
+        faultAttached(ok + "space: RAS\nspace directions: (1,0,0) (0,1,0) (0,0)\n", "needs 3 numbers");
+        faultAttached(ok + "space: RAS\nspace directions: (1,0,0) (2,0,0) (0,0,1)\n", "singular");
+        faultAttached(ok + "space: RAST\n", "space dimension 4 is not supported");
+        faultAttached(ok + "space: up-down-sideways\n", "unknown space");
+        faultAttached(ok + "byte skip: -2\n", "byte skip -2 is out of range");
+        faultAttached(ok.replace("raw", "gzip") + "byte skip: -1\n", "byte skip -1 is only defined for raw");
+        faultAttached(ok + "this line has no colon\n", "neither 'field: value' nor 'key:=value'");
+        faultAttached(ok + "sizes: 3 3 3\n", "given twice");
+        faultRaw("NRRD0004\n" + ok, "no data");
+    }
+
+    @Test
+    void keyValuePairsAndCommentsAreIgnored() throws IOException {
+        Path f = attached("kv.nrrd", "# a comment\ndimension: 3\nmy key:=value: with colons\ntype: uchar\nsizes: 2 2 2\n"
+                + "# sizes: 9 9 9\nencoding: raw\nunknown field: whatever\n", new byte[] {1, 2, 3, 4, 5, 6, 7, 8});
+        assertArrayEquals(new float[] {1, 2, 3, 4, 5, 6, 7, 8}, NrrdReader.open(f).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void headerWithoutEndIsRefusedWithinItsBound() throws IOException {
+        StringBuilder sb = new StringBuilder("NRRD0004\n");
+        while (sb.length() < NrrdReader.MAX_HEADER_BYTES + 100) {
+            sb.append("# a comment line that goes on and on\n");
+        }
+        faultRaw(sb.toString(), "no blank line ends the header");
+    }
+
+    @Test
+    void dataFaultsAreFoundAndNamed() throws IOException {
+        String h = "NRRD0005\ndimension: 3\ntype: short\nendian: little\nsizes: 4 4 4\n";
+        // raw too short: found from the size at open, before anything is allocated
+        Path shortRaw = attached("short.nrrd", h.substring(9) + "encoding: raw\n", new byte[100]);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(shortRaw)), shortRaw, "expected 128 bytes, found 100");
+        Files.write(tmp.resolve("short.raw"), new byte[127]);
+        Path shortDetached = text("short.nhdr", h + "encoding: raw\nbyte skip: 1\ndata file: short.raw\n");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(shortDetached)), shortDetached,
+                "truncated data in short.raw: expected 128 bytes, found 126");
+
+        Path missing = text("missing.nhdr", h + "encoding: raw\ndata file: nowhere.raw\n");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(missing)), missing, "data file 'nowhere.raw' not found");
+        Path missingInList = text("missing-list.nhdr", h + "encoding: raw\ndata file: LIST\nshort.raw\n");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(missingInList)), missingInList, "names 1 file");
+        Path badPattern = text("pattern.nhdr", h + "encoding: raw\ndata file: s%03d.raw 0 3 0\n");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(badPattern)), badPattern, "step 0");
+
+        // compressed data too short: found when read, with the numbers
+        Path shortGz = attached("short-gz.nrrd", h.substring(9) + "encoding: gzip\n", gzip(new byte[100]));
+        Dataset d = NrrdReader.open(shortGz);
+        assertMessage(assertThrows(FileFormatException.class, () -> d.readDefault(LoadProgress.NONE)), shortGz,
+                "truncated data in short-gz.nrrd: expected 128 bytes, found 100");
+
+        byte[] gz = gzip(new byte[128]);
+        byte[] cut = java.util.Arrays.copyOf(gz, gz.length / 2);
+        Path cutGz = attached("cut.nrrd", h.substring(9) + "encoding: gzip\n", cut);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(cutGz).readDefault(LoadProgress.NONE)), cutGz,
+                "corrupt gzip data in cut.nrrd");
+        byte[] flipped = gz.clone();
+        for (int i = 10; i < flipped.length - 8; i++) {
+            flipped[i] ^= 0x5A;
+        }
+        Path badGz = attached("bad.nrrd", h.substring(9) + "encoding: gzip\n", flipped);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(badGz).readDefault(LoadProgress.NONE)), badGz,
+                "corrupt gzip data");
+        Path notGz = attached("not.nrrd", h.substring(9) + "encoding: gzip\n", new byte[200]);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(notGz).readDefault(LoadProgress.NONE)), notGz,
+                "corrupt gzip data");
+
+        byte[] bz = bzip2(samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, ramp(64, 0)));
+        byte[] badBz = bz.clone();
+        for (int i = 12; i < badBz.length - 4; i++) {
+            badBz[i] ^= 0x33;
+        }
+        Path corruptBz = attached("bad-bz.nrrd", h.substring(9) + "encoding: bzip2\n", badBz);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(corruptBz).readDefault(LoadProgress.NONE)), corruptBz,
+                "corrupt bzip2 data in bad-bz.nrrd");
+        Path notBz = attached("not-bz.nrrd", h.substring(9) + "encoding: bzip2\n", "hello there".getBytes(StandardCharsets.ISO_8859_1));
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(notBz).readDefault(LoadProgress.NONE)), notBz,
+                "corrupt bzip2 data");
+
+        Path badAscii = attached("bad-ascii.nrrd", "dimension: 3\ntype: float\nsizes: 2 1 1\nencoding: ascii\n",
+                "1.0 one".getBytes(StandardCharsets.ISO_8859_1));
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(badAscii).readDefault(LoadProgress.NONE)), badAscii,
+                "'one' is not a number");
+        Path shortAscii = attached("short-ascii.nrrd", "dimension: 3\ntype: float\nsizes: 2 2 1\nencoding: ascii\n",
+                "1 2 3".getBytes(StandardCharsets.ISO_8859_1));
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(shortAscii).readDefault(LoadProgress.NONE)), shortAscii,
+                "expected 4 values, found 3");
+    }
+
+    @Test
+    void readRefusesAFieldOrStepItDoesNotHave() throws IOException {
+        Path f = attached("one.nrrd", header("uchar", "raw", null, "2 2 2"), new byte[8]);
+        Dataset d = NrrdReader.open(f);
+        assertMessage(assertThrows(FileFormatException.class, () -> d.read("other", 0, LoadProgress.NONE)), f, "no field 'other'");
+        assertMessage(assertThrows(FileFormatException.class, () -> d.read("ImageScalars", 1, LoadProgress.NONE)), f, "not step 1");
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // helpers
+
+    private static String header(String type, String encoding, String endian, String sizes) {
+        return header(type, encoding, endian, sizes, 3);
+    }
+
+    private static String header(String type, String encoding, String endian, String sizes, int dimension) {
+        return "dimension: " + dimension + "\ntype: " + type + "\nsizes: " + sizes + "\nencoding: " + encoding + "\n"
+                + (endian == null ? "" : "endian: " + endian + "\n");
+    }
+
+    /** A .nrrd with magic, the given fields, the blank line and the data. */
+    private Path attached(String name, String fields, byte[] data) throws IOException {
+        Path f = tmp.resolve(name);
+        Files.write(f, concat(("NRRD0004\n" + fields + "\n").getBytes(StandardCharsets.ISO_8859_1), data));
+        return f;
+    }
+
+    private Path text(String name, String s) throws IOException {
+        Path f = tmp.resolve(name);
+        Files.writeString(f, s.startsWith("NRRD") ? s : "NRRD0004\n" + s, StandardCharsets.ISO_8859_1);
+        return f;
+    }
+
+    private void faultAttached(String fields, String phrase) throws IOException {
+        Path f = attached("fault.nrrd", fields, new byte[64]);
+        if (fields.startsWith("#")) {
+            Files.write(f, concat(fields.getBytes(StandardCharsets.ISO_8859_1), new byte[64]));
+        }
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
+    }
+
+    private void faultRaw(String content, String phrase) throws IOException {
+        Path f = tmp.resolve("fault-raw.nrrd");
+        Files.writeString(f, content, StandardCharsets.ISO_8859_1);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
+    }
+
+    private static void assertMessage(Exception e, Path file, String phrase) {
+        String m = e.getMessage();
+        assertTrue(m.startsWith(file.toString()), "names the file: " + m);
+        assertTrue(m.contains(phrase), "says '" + phrase + "': " + m);
+        assertFalse(m.contains("\n"), "one line: " + m);
+    }
+
+    private static float[] ramp(int n, float first) {
+        float[] v = new float[n];
+        for (int i = 0; i < n; i++) {
+            v[i] = first + i;
+        }
+        return v;
+    }
+
+    private static byte[] samples(DataType t, ByteOrder order, float[] v) {
+        ByteBuffer b = ByteBuffer.allocate(v.length * t.bytesPerSample()).order(order);
+        for (float x : v) {
+            put(b, t, x);
+        }
+        return b.array();
+    }
+
+    private static void put(ByteBuffer b, DataType t, double x) {
+        switch (t) {
+            case BYTE, CHAR -> b.put((byte) x);
+            case SHORT, USHORT -> b.putShort((short) x);
+            case INT, UINT -> b.putInt((int) x);
+            case LONG, ULONG -> b.putLong((long) x);
+            case FLOAT -> b.putFloat((float) x);
+            case DOUBLE -> b.putDouble(x);
+        }
+    }
+
+    private static byte[] concat(byte[] a, byte[] b) {
+        byte[] r = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, r, a.length, b.length);
+        return r;
+    }
+
+    private static float[] concatFloats(float[] a, float[] b) {
+        float[] r = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, r, a.length, b.length);
+        return r;
+    }
+
+    private static byte[] gzip(byte[] data) throws IOException {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try (OutputStream z = new GZIPOutputStream(out)) {
+            z.write(data);
+        }
+        return out.toByteArray();
+    }
+
+    private static byte[] bzip2(byte[] data) throws IOException {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try (OutputStream z = new BZip2CompressorOutputStream(out)) {
+            z.write(data);
+        }
+        return out.toByteArray();
+    }
+}
