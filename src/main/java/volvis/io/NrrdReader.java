@@ -85,9 +85,21 @@ public final class NrrdReader {
 
     /** Opens {@code file}, reading its header (and checking that the data files exist): no samples are read. */
     public static Dataset open(Path file) throws IOException {
-        RawHeader raw = readHeader(file);
-        Layout layout = Layout.parse(file, raw);
-        return new NrrdDataset(file, layout);
+        try {
+            RawHeader raw = readHeader(file);
+            Layout layout = Layout.parse(file, raw);
+            return new NrrdDataset(file, layout);
+        } catch (FileFormatException | InterruptedIOException e) {
+            throw e;
+        } catch (IOException | RuntimeException e) {
+            // a missing or unreadable header, a data file name that is no path on this system
+            throw new FileFormatException(file, "cannot read: " + oneLine(e), e);
+        }
+    }
+
+    private static String oneLine(Exception e) {
+        String m = e.getMessage() == null ? e.getClass().getSimpleName() : e.getClass().getSimpleName() + " " + e.getMessage();
+        return m.replace('\n', ' ').replace('\r', ' ');
     }
 
     // ---------------------------------------------------------------------------------------------
@@ -275,9 +287,9 @@ public final class NrrdReader {
                 throw new FileFormatException(file, "unknown type '" + typeName + "'");
             }
             Encoding encoding = NrrdReader.encoding(file, required(file, f, "encoding"));
-            ByteOrder order = ByteOrder.BIG_ENDIAN;
+            ByteOrder order = ByteOrder.BIG_ENDIAN; // what the ascii decoder writes
             if (!encoding.binaryOrder()) {
-                order = ByteOrder.BIG_ENDIAN; // the ascii decoder writes big-endian samples
+                // the text gives numbers, not bytes: endian does not apply
             } else if (f.containsKey("endian")) {
                 String e = f.get("endian").trim().toLowerCase(Locale.ROOT);
                 order = switch (e) {
@@ -780,7 +792,7 @@ public final class NrrdReader {
             } catch (FileFormatException | InterruptedIOException e) {
                 throw e;
             } catch (IOException | RuntimeException e) {
-                throw new FileFormatException(file, "cannot read the data: " + e, e);
+                throw new FileFormatException(file, "cannot read the data: " + oneLine(e), e);
             }
         }
 
@@ -834,10 +846,14 @@ public final class NrrdReader {
         }
     }
 
+    /** Skips n bytes, in bounded steps so that a long skip through a compressed stream can be cancelled. */
     private static void skipFully(InputStream in, long n) throws IOException {
         long left = n;
         while (left > 0) {
-            long s = in.skip(left);
+            if (Thread.currentThread().isInterrupted()) {
+                throw new InterruptedIOException("load cancelled");
+            }
+            long s = in.skip(Math.min(left, 1 << 20));
             if (s <= 0) {
                 if (in.read() < 0) {
                     throw new EOFException("ended " + left + " bytes before the requested data");
@@ -899,10 +915,10 @@ public final class NrrdReader {
                     if (from < p.start()) {
                         throw truncated(p.path(), size - p.start());
                     }
-                    skipOrTruncated(in, from, p.path(), size);
+                    skipOrTruncated(in, from, p.path());
                     return in;
                 }
-                skipOrTruncated(in, p.start(), p.path(), p.start());
+                skipOrTruncated(in, p.start(), p.path());
                 for (long l = 0; l < layout.lineSkip(); l++) {
                     int b;
                     do {
@@ -944,7 +960,7 @@ public final class NrrdReader {
             }
         }
 
-        private void skipOrTruncated(InputStream in, long n, Path path, long size) throws IOException {
+        private void skipOrTruncated(InputStream in, long n, Path path) throws IOException {
             try {
                 skipFully(in, n);
             } catch (EOFException e) {
@@ -1062,8 +1078,7 @@ public final class NrrdReader {
         }
 
         private FileFormatException corrupt(String what, Path path, Exception e) {
-            String m = e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
-            return new FileFormatException(file, "corrupt " + what + " data in " + path.getFileName() + ": " + m.replace('\n', ' '), e);
+            return new FileFormatException(file, "corrupt " + what + " data in " + path.getFileName() + ": " + oneLine(e), e);
         }
     }
 

@@ -404,6 +404,16 @@ class NrrdReaderTest {
     }
 
     @Test
+    void headerWithWindowsLineEnds() throws IOException {
+        Path f = tmp.resolve("crlf.nrrd");
+        String h = "NRRD0004\r\ntype: int8\r\ndimension: 3\r\nsizes: 2 2 1\r\nencoding: raw\r\ncontent: crlf\r\n\r\n";
+        Files.write(f, concat(h.getBytes(StandardCharsets.ISO_8859_1), new byte[] {-1, 2, -3, 4}));
+        Dataset d = NrrdReader.open(f);
+        assertEquals("crlf", d.defaultField());
+        assertArrayEquals(new float[] {-1, 2, -3, 4}, d.readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
     void headerWithoutEndIsRefusedWithinItsBound() throws IOException {
         StringBuilder sb = new StringBuilder("NRRD0004\n");
         while (sb.length() < NrrdReader.MAX_HEADER_BYTES + 100) {
@@ -480,6 +490,27 @@ class NrrdReaderTest {
         Dataset d = NrrdReader.open(f);
         assertMessage(assertThrows(FileFormatException.class, () -> d.read("other", 0, LoadProgress.NONE)), f, "no field 'other'");
         assertMessage(assertThrows(FileFormatException.class, () -> d.read("ImageScalars", 1, LoadProgress.NONE)), f, "not step 1");
+    }
+
+    @Test
+    void missingHeaderAndUnusableDataFileNameAreFileFormatExceptions() throws IOException {
+        Path none = tmp.resolve("absent.nrrd");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(none)), none, "cannot read");
+        Path nul = text("nul.nhdr", header("uchar", "raw", null, "2 2 2") + "data file: bad\u0000name.raw\n");
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(nul)), nul, "cannot read");
+    }
+
+    @Test
+    void cancelledLoadEndsInInterruptedIoException() throws IOException {
+        Path f = attached("big.nrrd", header("float", "gzip", "little", "64 64 64 3", 4) + "kinds: space space space time\n",
+                gzip(new byte[64 * 64 * 64 * 4 * 3]));
+        Dataset d = NrrdReader.open(f);
+        Thread.currentThread().interrupt();
+        try {
+            assertThrows(java.io.InterruptedIOException.class, () -> d.read("ImageScalars", 2, LoadProgress.NONE));
+        } finally {
+            Thread.interrupted();
+        }
     }
 
     // ---------------------------------------------------------------------------------------------
