@@ -145,7 +145,7 @@ public final class SeriesReader {
                     continue;
                 }
                 String e = VolumeIO.extension(p);
-                if (!VolumeIO.EXTENSIONS.contains(e) || e.equals("pvd") || e.equals("raw") || e.equals("img")) {
+                if (!VolumeIO.EXTENSIONS.contains(e) || e.equals("pvd") || e.equals("img") || e.equals("img.gz") || e.equals("raw")) {
                     continue;
                 }
                 Matcher m = LAST_NUMBER.matcher(p.getFileName().toString());

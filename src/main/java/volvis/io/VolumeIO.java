@@ -7,7 +7,9 @@ import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Locale;
 import volvis.volume.Volume;
 
@@ -16,8 +18,49 @@ import volvis.volume.Volume;
  * as {@link Dataset}s (headers read at once, values on demand, through a {@link CachedDataset}).
  */
 public final class VolumeIO {
+    @FunctionalInterface
+    private interface Opener {
+        Dataset open(Path file) throws IOException;
+    }
+
+    @FunctionalInterface
+    private interface Magic {
+        boolean matches(byte[] head);
+    }
+
+    private record Probe(Magic test, Opener opener) {
+    }
+
+    /** The reader each extension calls for, in the order file dialogs list them. */
+    private static final Map<String, Opener> BY_EXTENSION = new LinkedHashMap<>();
+
+    static {
+        BY_EXTENSION.put("vti", VtiReader::open);
+        BY_EXTENSION.put("pvd", SeriesReader::openPvd);
+        BY_EXTENSION.put("nrrd", NrrdReader::open);
+        BY_EXTENSION.put("nhdr", NrrdReader::open);
+        BY_EXTENSION.put("nii", NiftiReader::open);
+        BY_EXTENSION.put("nii.gz", NiftiReader::open);
+        BY_EXTENSION.put("hdr", NiftiReader::open);
+        BY_EXTENSION.put("hdr.gz", NiftiReader::open);
+        BY_EXTENSION.put("img", NiftiReader::open);
+        BY_EXTENSION.put("img.gz", NiftiReader::open);
+        BY_EXTENSION.put("mha", MetaImageReader::open);
+        BY_EXTENSION.put("mhd", MetaImageReader::open);
+        BY_EXTENSION.put("fld", AvsReader::open);
+    }
+
+    /** Readers tried by their magic bytes when the extension is unknown; the most specific first. */
+    private static final List<Probe> PROBES = List.of(
+            new Probe(AvsReader::looksLikeAvs, AvsReader::open),
+            new Probe(SeriesReader::looksLikePvd, SeriesReader::openPvd),
+            new Probe(VtiReader::looksLikeVtkXml, VtiReader::open),
+            new Probe(NrrdReader::looksLikeNrrd, NrrdReader::open),
+            new Probe(NiftiReader::looksLikeNifti, NiftiReader::open),
+            new Probe(MetaImageReader::looksLikeMetaImage, MetaImageReader::open));
+
     /** Extensions this build reads, for file dialogs ("nii.gz" as one). */
-    public static final List<String> EXTENSIONS = List.of("fld", "vti", "pvd");
+    public static final List<String> EXTENSIONS = List.copyOf(BY_EXTENSION.keySet());
 
     private VolumeIO() {
     }
@@ -59,24 +102,15 @@ public final class VolumeIO {
             throw new FileFormatException(file, "permission denied", e);
         }
         try {
-            if (ext.equals("fld")) {
-                return AvsReader.open(file);
-            }
-            if (ext.equals("vti")) {
-                return VtiReader.open(file);
-            }
-            if (ext.equals("pvd")) {
-                return SeriesReader.openPvd(file);
+            Opener byName = BY_EXTENSION.get(ext);
+            if (byName != null) {
+                return byName.open(file);
             }
             // a name that says nothing: the first bytes decide
-            if (AvsReader.looksLikeAvs(head)) {
-                return AvsReader.open(file);
-            }
-            if (SeriesReader.looksLikePvd(head)) {
-                return SeriesReader.openPvd(file);
-            }
-            if (VtiReader.looksLikeVtkXml(head)) {
-                return VtiReader.open(file);
+            for (Probe p : PROBES) {
+                if (p.test.matches(head)) {
+                    return p.opener.open(file);
+                }
             }
         } catch (FileFormatException | InterruptedIOException e) {
             throw e;

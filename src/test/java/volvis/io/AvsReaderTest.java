@@ -218,7 +218,7 @@ class AvsReaderTest {
     @Test
     void unsupportedExtensionAndMissingFile() throws IOException {
         Path txt = Files.writeString(tmp.resolve("notes.txt"), "hello");
-        assertEquals("unsupported file type '.txt' (VolVis reads: .fld)", message(txt));
+        assertEquals("unsupported file type '.txt' (VolVis reads: " + String.join(", ", VolumeIO.EXTENSIONS.stream().map(x -> "." + x).toList()) + ")", message(txt));
         assertEquals("no such file", message(tmp.resolve("absent.fld")));
     }
 
