@@ -87,6 +87,36 @@ class MainWindowTest {
         return Arrays.stream(r.argb()).filter(p -> (p & 0xFFFFFF) != 0).count();
     }
 
+    /** One file of every format the readers know opens in the window, shows its facts and draws something. */
+    @Test
+    void opensEveryFormatAndShowsItsFormatFieldsAndSteps() throws Exception {
+        String[][] files = {
+            {"vti/mni-tissues.vti", "VTK image data (.vti)", "t1 (of 3: t1, gm, wm)", "1", "197 x 233 x 189"},
+            {"series/impact-a.pvd", "ParaView collection (.pvd)", "prs (of 7: prs, rho, tev, v02, v03, vtkValidPointMask, vtkGhostType)",
+                "5 (step 0, time 14533)", "64 x 64 x 64"},
+            {"series/impact-b", "numbered files", null, "5 (step 0, time 14533)", "64 x 64 x 64"},
+            {"nrrd/headsq.nhdr", "NRRD", "ImageFile", "1", "64 x 64 x 93"},
+            {"mhd/HeadMRVolume.mhd", "MetaImage", "MetaImage", "1", "48 x 62 x 42"},
+            {"nifti/avg152T1_RL.nii.gz", "NIfTI", "NIFTI", "1", "91 x 109 x 91"},
+            {"fld/stent-ct.fld", "AVS field (.fld)", "stent-ct", "1", "128 x 128 x 256"},
+        };
+        for (String[] f : files) {
+            Path file = TestData.dataset(f[0]);
+            GuiActionRunner.execute(() -> window.load(file));
+            GuiTestSupport.waitFor(f[0] + " loaded", 120, () -> onEdt(() -> window.state.dataset() != null
+                    && file.equals(window.state.dataset().file())));
+            RenderResult r = awaitFullFrame();
+            fixture.label("dataset-format").requireText(f[1]);
+            if (f[2] != null) {
+                fixture.label("dataset-fields").requireText(f[2]);
+            }
+            fixture.label("dataset-steps").requireText(f[3]);
+            fixture.label("dataset-dims").requireText(f[4]);
+            assertTrue(nonBlack(r) > 100, f[0] + " draws something");
+            screenshot("format-" + file.getFileName().toString().replace('.', '-'));
+        }
+    }
+
     @Test
     void opensOnTheDefaultDatasetAndShowsIt() throws Exception {
         assertEquals("VolVis", window.getTitle());
