@@ -6,52 +6,88 @@ import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import volvis.io.Dataset;
+import volvis.io.FieldInfo;
+import volvis.io.LoadProgress;
+import volvis.io.PresetIO;
 import volvis.io.Png;
+import volvis.io.VolumeIO;
 import volvis.render.Camera;
 import volvis.render.RaycastRenderer;
 import volvis.render.RenderMode;
 import volvis.render.RenderResult;
 import volvis.render.RenderSettings;
 import volvis.render.Scene;
+import volvis.tf.DefaultTransferFunctions;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.volume.GradientVolume;
+import volvis.volume.Histogram;
+import volvis.volume.JointHistogram;
+import volvis.volume.Volume;
 
-@Command(name = "figure", description = "A labelled grid of images: one row per file, one column per mode.")
+/**
+ * A labelled grid of images along any two of four axes: fields, modes, times and inputs. What is on
+ * neither axis is fixed by its flag. Default transfer functions are chosen per input and field from
+ * the histogram over every step the grid shows, so that one function serves a whole row of times.
+ */
+@Command(name = "figure", mixinStandardHelpOptions = true, version = "VolVis 0.1",
+        description = "A labelled grid of images: --rows and --cols each one of fields, modes, times, inputs.")
 final class FigureCommand implements Callable<Integer> {
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "Volume files, one row each.")
-    List<Path> files;
+    enum Axis { FIELDS, MODES, TIMES, INPUTS }
 
-    @Option(names = "--modes", split = ",", defaultValue = "slicer,mip,composite,tf2d", description = "Columns (default: ${DEFAULT-VALUE}).")
-    List<String> modes;
+    @Parameters(arity = "1..*", paramLabel = "INPUT", description = "Datasets (files, .pvd collections, folders of numbered files).")
+    List<Path> files;
 
     @Option(names = "--out", required = true, paramLabel = "PNG")
     Path out;
 
+    @Option(names = "--rows", defaultValue = "inputs", description = "Axis down the grid: fields, modes, times or inputs (default: ${DEFAULT-VALUE}).")
+    String rows;
+
+    @Option(names = "--cols", defaultValue = "modes", description = "Axis across the grid (default: ${DEFAULT-VALUE}).")
+    String cols;
+
+    @Option(names = "--modes", split = ",", defaultValue = "slicer,mip,composite,tf2d",
+            description = "Modes, each optionally +shading (composite+shading); the first is used when modes are on no axis (default: ${DEFAULT-VALUE}).")
+    List<String> modes;
+
+    @Option(names = "--fields", split = ",", description = "Fields when fields are an axis (default: every field but VTK's masks).")
+    List<String> fields;
+
+    @Option(names = "--times", description = "Steps when times are an axis: i,j,... or all (default: all).")
+    String times;
+
+    @Option(names = "--field", description = "The field when fields are on no axis (default: each input's first).")
+    String field;
+
+    @Option(names = "--time", defaultValue = "0", description = "The step when times are on no axis (default: ${DEFAULT-VALUE}).")
+    int time;
+
     @Option(names = "--size", defaultValue = "256", description = "Size of each image (default: ${DEFAULT-VALUE}).")
     int size;
 
-    @Option(names = "--tf", paramLabel = "PRESET.json", split = ",", description = "1D transfer functions, one per file in order (or one for all); - for the default.")
+    @Option(names = "--tf", paramLabel = "PRESET.json", split = ",", description = "1D transfer functions, one per row (or one for all); - for the default.")
     List<Path> tfs;
 
-    @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per file in order (or one for all); - for the default.")
+    @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per row (or one for all); - for the default.")
     List<Path> tf2ds;
 
-    @Option(names = "--shading", description = "Phong shading in the composite and 2D columns.")
+    @Option(names = "--shading", description = "Phong shading in every composite and 2D cell.")
     boolean shading;
-
-    @Option(names = "--field", description = "Field to render in every row (default: each file's first).")
-    String field;
-
-    @Option(names = "--time", defaultValue = "0", description = "Time step, from 0 (default: ${DEFAULT-VALUE}).")
-    int time;
 
     @Option(names = "--azimuth", defaultValue = "0")
     double azimuth;
@@ -65,63 +101,254 @@ final class FigureCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    /** A mode with its shading. */
+    record Look(RenderMode mode, boolean shading) {
+        String label() {
+            return mode.label() + (shading ? " + shading" : "");
+        }
+    }
+
+    /** What one cell shows. */
+    record Cell(int input, String field, Look look, int step) {
+    }
+
+    private final List<Dataset> datasets = new ArrayList<>();
+
     @Override
     public Integer call() throws Exception {
-        List<RenderMode> cols = new ArrayList<>();
         try {
+            return draw();
+        } catch (RenderOptions.UsageException e) {
+            spec.commandLine().getErr().println("volvis: " + e.getMessage());
+            return 2;
+        }
+    }
+
+    private int draw() throws Exception {
+        Axis rowAxis;
+        Axis colAxis;
+        List<Look> looks = new ArrayList<>();
+        try {
+            rowAxis = axis("--rows", rows);
+            colAxis = axis("--cols", cols);
+            if (rowAxis == colAxis) {
+                throw new IllegalArgumentException("--rows and --cols must differ (both " + rows + ")");
+            }
             for (String m : modes) {
-                cols.add(RenderMode.fromLabel(m.trim()));
+                String t = m.trim();
+                boolean shaded = shading;
+                if (t.endsWith("+shading")) {
+                    shaded = true;
+                    t = t.substring(0, t.length() - "+shading".length());
+                }
+                RenderMode mode = RenderMode.fromLabel(t);
+                looks.add(new Look(mode, shaded && (mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D)));
             }
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
-            checkCount("--tf", tfs);
-            checkCount("--tf2d", tf2ds);
+            if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
+                throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
+            }
         } catch (IllegalArgumentException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
         }
+        for (Path f : files) {
+            datasets.add(VolumeIO.open(f));
+        }
+        List<String> fieldList = fields != null ? fields : datasets.get(0).fields().stream()
+                .filter(fi -> !fi.bookkeeping()).map(FieldInfo::name).toList();
+        List<Integer> stepList = steps(datasets.get(0));
+        int nRows = count(rowAxis, fieldList, looks, stepList);
+        int nCols = count(colAxis, fieldList, looks, stepList);
+        checkCount("--tf", tfs, nRows);
+        checkCount("--tf2d", tf2ds, nRows);
+
+        Cell[][] cells = new Cell[nRows][nCols];
+        for (int r = 0; r < nRows; r++) {
+            for (int c = 0; c < nCols; c++) {
+                int input = pickIndex(Axis.INPUTS, rowAxis, r, colAxis, c, 0);
+                String f = rowAxis == Axis.FIELDS ? fieldList.get(r) : colAxis == Axis.FIELDS ? fieldList.get(c)
+                        : field != null ? field : datasets.get(input).defaultField();
+                Look look = looks.get(pickIndex(Axis.MODES, rowAxis, r, colAxis, c, 0));
+                int step = rowAxis == Axis.TIMES ? stepList.get(r) : colAxis == Axis.TIMES ? stepList.get(c) : time;
+                cells[r][c] = new Cell(input, f, look, step);
+            }
+        }
+        List<String> rowLabels = labels(rowAxis, nRows, fieldList, looks, stepList);
+        List<String> colLabels = labels(colAxis, nCols, fieldList, looks, stepList);
+
         int label = Math.max(18, size / 12);
-        int rowLabel = label * 8;
-        BufferedImage grid = new BufferedImage(rowLabel + cols.size() * size, label + files.size() * size, BufferedImage.TYPE_INT_RGB);
+        Font font = new Font(Font.SANS_SERIF, Font.PLAIN, (int) (label * 0.6));
+        BufferedImage probe = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
+        Graphics2D pg = probe.createGraphics();
+        FontMetrics pfm = pg.getFontMetrics(font);
+        int rowLabel = 12;
+        for (String s : rowLabels) {
+            rowLabel = Math.max(rowLabel, pfm.stringWidth(s) + 16);
+        }
+        pg.dispose();
+        BufferedImage grid = new BufferedImage(rowLabel + nCols * size, label + nRows * size, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = grid.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setColor(new Color(0x18, 0x18, 0x1c));
         g.fillRect(0, 0, grid.getWidth(), grid.getHeight());
-        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, (int) (label * 0.6)));
-        g.setColor(Color.WHITE);
+        g.setFont(font);
         FontMetrics fm = g.getFontMetrics();
-        for (int c = 0; c < cols.size(); c++) {
-            String text = cols.get(c).label() + (shading && (cols.get(c) == RenderMode.COMPOSITE || cols.get(c) == RenderMode.TF2D) ? " + shading" : "");
+        g.setColor(Color.WHITE);
+        for (int c = 0; c < nCols; c++) {
+            String text = fit(colLabels.get(c), fm, size - 4);
             g.drawString(text, rowLabel + c * size + (size - fm.stringWidth(text)) / 2, label - fm.getDescent() - 2);
         }
+        for (int r = 0; r < nRows; r++) {
+            g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
+        }
+        Volume first = null;
         try (RaycastRenderer renderer = new RaycastRenderer()) {
-            for (int r = 0; r < files.size(); r++) {
-                Path f = files.get(r);
-                RenderSettings base = RenderSettings.defaults().withJitter(jitter);
-                RenderSettings needs = base.withMode(RenderMode.TF2D);
-                Scene scene = RenderOptions.loadScene(f, field, time, pick(tfs, r), pick(tf2ds, r), cols.contains(RenderMode.TF2D) || shading ? needs : base);
-                String name = f.getFileName().toString();
-                g.setColor(Color.WHITE);
-                g.drawString(name, 6, label + r * size + size / 2);
-                for (int c = 0; c < cols.size(); c++) {
-                    RenderMode m = cols.get(c);
-                    RenderSettings s = base.withMode(m).withShading(shading && (m == RenderMode.COMPOSITE || m == RenderMode.TF2D));
-                    RenderResult img = renderer.render(scene, Camera.resetFor(scene.volume(), azimuth, elevation, 1), size, size, s);
-                    g.drawImage(Png.image(img), rowLabel + c * size, label + r * size, null);
+            for (int r = 0; r < nRows; r++) {
+                for (int c = 0; c < nCols; c++) {
+                    Cell cell = cells[r][c];
+                    int x = rowLabel + c * size;
+                    int y = label + r * size;
+                    try {
+                        Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
+                        if (first == null) {
+                            first = scene.volume();
+                        }
+                        RenderSettings s = RenderSettings.defaults().withJitter(jitter).withMode(cell.look.mode).withShading(cell.look.shading);
+                        // every cell shares one camera: the first cell's volume's
+                        RenderResult img = renderer.render(scene, Camera.resetFor(first, azimuth, elevation, 1), size, size, s);
+                        g.drawImage(Png.image(img), x, y, null);
+                    } catch (IOException | RuntimeException e) {
+                        // a cell that cannot be rendered says why, and the grid goes on
+                        g.setColor(new Color(0xE0, 0x70, 0x60));
+                        drawWrapped(g, Errors.oneLine(e), x + 6, y + fm.getHeight(), size - 12);
+                        g.setColor(Color.WHITE);
+                    }
                 }
             }
         }
         g.dispose();
         Png.write(grid, out);
-        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d: %d files x %d modes)%n", out, grid.getWidth(), grid.getHeight(),
-                files.size(), cols.size());
+        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d: %d rows of %s x %d columns of %s)%n", out, grid.getWidth(),
+                grid.getHeight(), nRows, rowAxis.name().toLowerCase(Locale.ROOT), nCols, colAxis.name().toLowerCase(Locale.ROOT));
         return 0;
     }
 
-    private void checkCount(String option, List<Path> list) {
-        if (list != null && list.size() != 1 && list.size() != files.size()) {
-            throw new IllegalArgumentException(option + " needs one file, or one per volume (" + files.size() + "), not " + list.size());
+    private static Axis axis(String option, String s) {
+        try {
+            return Axis.valueOf(s.trim().toUpperCase(Locale.ROOT));
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException(option + " must be fields, modes, times or inputs, not '" + s + "'");
+        }
+    }
+
+    private List<Integer> steps(Dataset d) {
+        List<Integer> out = new ArrayList<>();
+        if (times == null || times.trim().equals("all")) {
+            for (int s = 0; s < d.steps(); s++) {
+                out.add(s);
+            }
+            return out;
+        }
+        for (String t : times.split(",")) {
+            try {
+                out.add(Integer.parseInt(t.trim()));
+            } catch (NumberFormatException e) {
+                throw new RenderOptions.UsageException("--times takes step numbers or all, not '" + t.trim() + "'");
+            }
+        }
+        return out;
+    }
+
+    private int count(Axis a, List<String> fieldList, List<Look> looks, List<Integer> stepList) {
+        return switch (a) {
+            case FIELDS -> fieldList.size();
+            case MODES -> looks.size();
+            case TIMES -> stepList.size();
+            case INPUTS -> files.size();
+        };
+    }
+
+    private static int pickIndex(Axis want, Axis rowAxis, int r, Axis colAxis, int c, int fixed) {
+        return rowAxis == want ? r : colAxis == want ? c : fixed;
+    }
+
+    private List<String> labels(Axis a, int n, List<String> fieldList, List<Look> looks, List<Integer> stepList) {
+        List<String> out = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            out.add(switch (a) {
+                case FIELDS -> fieldList.get(i);
+                case MODES -> looks.get(i).label();
+                case TIMES -> {
+                    int s = stepList.get(i);
+                    double[] t = datasets.get(0).times();
+                    yield "step " + s + (s >= 0 && s < t.length ? " (t = " + InfoCommand.num(t[s]) + ")" : "");
+                }
+                case INPUTS -> files.get(i).getFileName().toString();
+            });
+        }
+        return out;
+    }
+
+    private final Map<String, Scene> scenes = new HashMap<>();
+    private final Map<String, TransferFunction[]> defaults = new HashMap<>();
+
+    /** The scene of a cell: its volume, the row's transfer functions or the field's defaults, and the gradient. */
+    private Scene scene(Cell cell, int row, List<Integer> stepList, boolean timesOnAxis) throws IOException {
+        Dataset d = datasets.get(cell.input);
+        String key = cell.input + "\u0000" + cell.field + "\u0000" + cell.step + "\u0000" + row;
+        Scene s = scenes.get(key);
+        if (s != null) {
+            return s;
+        }
+        Volume v = d.read(cell.field, cell.step, LoadProgress.NONE);
+        GradientVolume gr = GradientVolume.of(v);
+        Path tfPath = pick(tfs, row);
+        Path tf2Path = pick(tf2ds, row);
+        TransferFunction t1 = tfPath != null ? PresetIO.read1D(tfPath) : null;
+        TransferFunction2D t2 = tf2Path != null ? new TransferFunction2D(PresetIO.read2D(tf2Path)) : null;
+        if (t1 == null || t2 == null) {
+            // the field's defaults, over the steps the grid shows, so that a row of times shares them
+            List<Integer> over = timesOnAxis ? stepList : List.of(cell.step);
+            Histogram h = histogramOver(d, cell.field, over, v);
+            double[] sp = v.spacing();
+            double voxel = Math.min(sp[0], Math.min(sp[1], sp[2]));
+            if (t1 == null) {
+                t1 = DefaultTransferFunctions.oneD(h);
+            }
+            if (t2 == null) {
+                t2 = DefaultTransferFunctions.twoD(gr, JointHistogram.of(gr, 256, 128), h, voxel);
+            }
+        }
+        s = new Scene(v, gr, t1, t2);
+        scenes.put(key, s);
+        return s;
+    }
+
+    private Histogram histogramOver(Dataset d, String f, List<Integer> steps, Volume current) throws IOException {
+        if (steps.size() == 1) {
+            return current.histogram();
+        }
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        List<Volume> vs = new ArrayList<>();
+        for (int s : steps) {
+            if (s < 0 || s >= d.steps()) {
+                continue;
+            }
+            Volume v = d.read(f, s, LoadProgress.NONE);
+            vs.add(v);
+            lo = Math.min(lo, v.min());
+            hi = Math.max(hi, v.max());
+        }
+        return Histogram.combined(vs, lo, hi, 256);
+    }
+
+    private void checkCount(String option, List<Path> list, int nRows) {
+        if (list != null && list.size() != 1 && list.size() != nRows) {
+            throw new RenderOptions.UsageException(option + " needs one file, or one per row (" + nRows + "), not " + list.size());
         }
     }
 
@@ -131,5 +358,30 @@ final class FigureCommand implements Callable<Integer> {
         }
         Path p = list.size() == 1 ? list.get(0) : list.get(i);
         return p.toString().equals("-") ? null : p;
+    }
+
+    private static String fit(String s, FontMetrics fm, int width) {
+        if (fm.stringWidth(s) <= width) {
+            return s;
+        }
+        String t = s;
+        while (t.length() > 1 && fm.stringWidth(t + "…") > width) {
+            t = t.substring(0, t.length() - 1);
+        }
+        return t + "…";
+    }
+
+    private static void drawWrapped(Graphics2D g, String text, int x, int y, int width) {
+        FontMetrics fm = g.getFontMetrics();
+        StringBuilder line = new StringBuilder();
+        for (String word : text.split(" ")) {
+            if (line.length() > 0 && fm.stringWidth(line + " " + word) > width) {
+                g.drawString(line.toString(), x, y);
+                y += fm.getHeight();
+                line.setLength(0);
+            }
+            line.append(line.length() > 0 ? " " : "").append(word);
+        }
+        g.drawString(line.toString(), x, y);
     }
 }

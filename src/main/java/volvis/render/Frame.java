@@ -83,7 +83,9 @@ public final class Frame {
         this.lutG = t.g;
         this.lutB = t.b;
         this.lutAlphaRaw = t.a;
-        this.lutAlpha = t.opacityForStep(step);
+        // opacities are per unit distance (DESIGN.md); the scene says how long a unit is
+        double steps = step / scene.opacityUnit();
+        this.lutAlpha = t.opacityForStep(steps);
         this.widgets = scene.transferFunction2D().pack();
         Phong p = settings.phong();
         this.ambient = (float) p.ambient();
@@ -94,7 +96,7 @@ public final class Frame {
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
         for (int i = 0; i < opacityTable.length; i++) {
-            opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), step));
+            opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), steps));
         }
         this.skipping = skipping;
         if (skipping && settings.mode() == RenderMode.COMPOSITE) {

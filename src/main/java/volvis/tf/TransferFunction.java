@@ -73,28 +73,9 @@ public final class TransferFunction {
         setPoints(points);
     }
 
-    /**
-     * A default for {@code v} that shows something at once: transparent up to just above the most
-     * common value (usually the background), then a warm ramp to opaque white at the maximum.
-     */
+    /** The data-driven default of {@link DefaultTransferFunctions#oneD} over the volume's histogram. */
     public static TransferFunction defaultFor(Volume v) {
-        Histogram h = v.histogram();
-        int mode = 0;
-        for (int b = 1; b < h.bins(); b++) {
-            if (h.count(b) > h.count(mode)) {
-                mode = b;
-            }
-        }
-        double lo = v.min();
-        double hi = v.max();
-        double range = hi > lo ? hi - lo : 1;
-        double start = Math.min(hi - 0.5 * range, Math.max(lo, h.binCentre(mode)) + 0.1 * range);
-        List<ControlPoint> pts = new ArrayList<>();
-        pts.add(new ControlPoint(lo, new TFColor(0, 0, 0, 0)));
-        pts.add(new ControlPoint(start, new TFColor(0.6, 0.25, 0.15, 0)));
-        pts.add(new ControlPoint(start + 0.5 * (hi - start), new TFColor(0.95, 0.75, 0.55, 0.15)));
-        pts.add(new ControlPoint(hi, new TFColor(1, 1, 1, 0.6)));
-        return new TransferFunction(pts);
+        return DefaultTransferFunctions.oneD(v.histogram());
     }
 
     /** A grey ramp from transparent black at {@code lo} to opaque white at {@code hi}. */

@@ -5,6 +5,7 @@ import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import volvis.volume.GradientVolume;
+import volvis.volume.JointHistogram;
 
 /**
  * A gradient-based 2D transfer function: a list of {@link TriangleWidget}s combined as Levoy does,
@@ -23,13 +24,11 @@ public final class TransferFunction2D {
         this.widgets.addAll(widgets);
     }
 
-    /** One widget at the middle of the value range, reaching a quarter of the range at the largest gradient. */
+    /** The data-driven default of {@link DefaultTransferFunctions#twoD}: a widget on the sharpest boundary. */
     public static TransferFunction2D defaultFor(GradientVolume g) {
-        double lo = g.volume().min();
-        double hi = g.volume().max();
-        double maxGrad = g.maxMagnitude() > 0 ? g.maxMagnitude() : 1;
-        double radius = 0.25 * (hi - lo) / maxGrad;
-        return new TransferFunction2D(List.of(new TriangleWidget(lo + 0.5 * (hi - lo), radius, 0.6, 0.9, 0.75, 0.5)));
+        double[] s = g.volume().spacing();
+        return DefaultTransferFunctions.twoD(g, JointHistogram.of(g, 256, 128), g.volume().histogram(),
+                Math.min(s[0], Math.min(s[1], s[2])));
     }
 
     public List<TriangleWidget> widgets() {

@@ -36,6 +36,18 @@ public final class Histogram {
         return new Histogram(min, max, counts);
     }
 
+    /** One histogram of the values of several volumes (the steps of a field) over [min, max]. */
+    public static Histogram combined(java.util.List<Volume> volumes, double min, double max, int bins) {
+        long[] counts = new long[bins];
+        for (Volume v : volumes) {
+            Histogram h = of(v.values(), min, max, bins);
+            for (int b = 0; b < bins; b++) {
+                counts[b] += h.counts[b];
+            }
+        }
+        return new Histogram(min, max, counts);
+    }
+
     /**
      * A sensible bin count for a value range: one bin per integer for integral data up to 4096
      * distinct values, otherwise 256.

@@ -1,0 +1,131 @@
+package volvis.tf;
+
+import java.util.ArrayList;
+import java.util.List;
+import volvis.volume.GradientVolume;
+import volvis.volume.Histogram;
+import volvis.volume.JointHistogram;
+
+/**
+ * First transfer functions chosen from the data, so that a field shows its structure without hand
+ * tuning whatever its units (pressures of 10^8 beside volume fractions in [0, 1]).
+ *
+ * <p>1D: the histogram's spikes, bins holding more than {@link #SPIKE_SHARE} of the voxels
+ * (background, a constant medium, the 0 and 1 of a volume fraction), are set aside; the ramp runs
+ * between the 2nd and the 99.5th percentile of the other values, transparent below, through warm
+ * colours to a light, half-opaque top (per unit distance: {@code Scene.opacityUnit}). A field without
+ * such values (a constant, or two spikes only) ramps over its whole range.
+ *
+ * <p>2D (Levoy's isovalue contours): one widget at the value, inside that ramp, whose voxels have the
+ * largest mean gradient magnitude in the joint histogram (the sharpest boundary), with a radius of two
+ * voxels (so that the band is at least two sample steps thick and does not ring).
+ */
+public final class DefaultTransferFunctions {
+    /** A bin holding more than this share of the voxels is background, not structure. */
+    static final double SPIKE_SHARE = 0.1;
+    static final double LOW_PERCENTILE = 0.02;
+    static final double HIGH_PERCENTILE = 0.995;
+
+    private DefaultTransferFunctions() {
+    }
+
+    /** The value range worth seeing: {lo, hi} between the percentiles of the values outside the spikes. */
+    public static double[] interestingRange(Histogram h) {
+        long total = h.total();
+        long rest = 0;
+        boolean[] spike = new boolean[h.bins()];
+        for (int b = 0; b < h.bins(); b++) {
+            spike[b] = h.count(b) > SPIKE_SHARE * total;
+            rest += spike[b] ? 0 : h.count(b);
+        }
+        double lo = h.min();
+        double hi = h.max();
+        if (!(hi > lo)) {
+            return new double[] {lo - 1, hi};
+        }
+        if (rest < 0.001 * total || rest == 0) {
+            return new double[] {lo, hi};
+        }
+        double width = (hi - lo) / h.bins();
+        long seen = 0;
+        double a = Double.NaN;
+        double z = Double.NaN;
+        for (int b = 0; b < h.bins(); b++) {
+            if (spike[b]) {
+                continue;
+            }
+            long before = seen;
+            seen += h.count(b);
+            if (Double.isNaN(a) && seen >= LOW_PERCENTILE * rest) {
+                a = lo + (b + fraction(before, h.count(b), LOW_PERCENTILE * rest)) * width;
+            }
+            if (Double.isNaN(z) && seen >= HIGH_PERCENTILE * rest) {
+                z = lo + (b + fraction(before, h.count(b), HIGH_PERCENTILE * rest)) * width;
+            }
+        }
+        if (Double.isNaN(z)) {
+            z = hi;
+        }
+        if (!(z > a)) {
+            z = Math.min(hi, a + width);
+            a = Math.max(lo, z - 2 * width);
+        }
+        return new double[] {a, z};
+    }
+
+    private static double fraction(long before, long count, double target) {
+        return count == 0 ? 0 : Math.max(0, Math.min(1, (target - before) / count));
+    }
+
+    /** The 1D default over {@code h}, a histogram of one step or of all steps of a field. */
+    public static TransferFunction oneD(Histogram h) {
+        double[] r = interestingRange(h);
+        double lo = r[0];
+        double hi = r[1];
+        double span = hi - lo;
+        List<ControlPoint> pts = new ArrayList<>();
+        if (h.min() < lo) {
+            pts.add(new ControlPoint(h.min(), new TFColor(0, 0, 0, 0)));
+        }
+        pts.add(new ControlPoint(lo, new TFColor(0.55, 0.2, 0.1, 0)));
+        pts.add(new ControlPoint(lo + 0.35 * span, new TFColor(0.9, 0.45, 0.2, 0.05)));
+        pts.add(new ControlPoint(lo + 0.7 * span, new TFColor(1.0, 0.8, 0.45, 0.2)));
+        pts.add(new ControlPoint(hi, new TFColor(1, 1, 0.9, 0.5)));
+        if (h.max() > hi) {
+            pts.add(new ControlPoint(h.max(), new TFColor(1, 1, 0.9, 0.5)));
+        }
+        return new TransferFunction(pts);
+    }
+
+    /**
+     * The 2D default: a widget on the sharpest boundary within the 1D default's range, from the joint
+     * histogram of {@code g}; {@code voxel} is the grid's smallest spacing.
+     */
+    public static TransferFunction2D twoD(GradientVolume g, JointHistogram jh, Histogram h, double voxel) {
+        double[] r = interestingRange(h);
+        int best = -1;
+        double bestMean = -1;
+        double width = (jh.maxValue() - jh.minValue()) / jh.valueBins();
+        double gWidth = jh.maxGradient() / jh.gradientBins();
+        for (int a = 0; a < jh.valueBins(); a++) {
+            double value = jh.minValue() + (a + 0.5) * width;
+            if (value < r[0] || value > r[1]) {
+                continue;
+            }
+            long n = 0;
+            double sum = 0;
+            for (int b = 0; b < jh.gradientBins(); b++) {
+                long c = jh.count(a, b);
+                n += c;
+                sum += c * (b + 0.5) * gWidth;
+            }
+            // a few voxels with a large gradient are noise, not a boundary
+            if (n > 0 && n >= 1e-4 * h.total() && sum / n > bestMean) {
+                bestMean = sum / n;
+                best = a;
+            }
+        }
+        double fv = best >= 0 ? jh.minValue() + (best + 0.5) * width : 0.5 * (r[0] + r[1]);
+        return new TransferFunction2D(List.of(new TriangleWidget(fv, 2 * voxel, 0.7, 0.95, 0.8, 0.55)));
+    }
+}
