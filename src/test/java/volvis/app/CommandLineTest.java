@@ -137,10 +137,117 @@ class CommandLineTest {
         assertEquals(0, r.code(), r.err());
         BufferedImage img = ImageIO.read(png.toFile());
         int label = 18;
-        assertEquals(label * 8 + 3 * 64, img.getWidth());
+        int rowLabel = img.getWidth() - 3 * 64;
+        assertTrue(rowLabel > 40, "room for the file names");
         assertEquals(label + 2 * 64, img.getHeight());
         // the MIP cell of the phantom row shows the bright core at its centre
-        assertTrue((img.getRGB(label * 8 + 64 + 32, label + 32) & 0xFF) > 100);
+        assertTrue((img.getRGB(rowLabel + 64 + 32, label + 32) & 0xFF) > 100);
         assertEquals(2, run("figure", "datasets/shepp-logan-128.fld", "--modes", "xray", "--out", png.toString()).code());
+        assertEquals(2, run("figure", "datasets/shepp-logan-128.fld", "--rows", "modes", "--cols", "modes", "--out", png.toString()).code());
+        assertEquals(2, run("figure", "datasets/shepp-logan-128.fld", "--rows", "colours", "--out", png.toString()).code());
+        assertEquals(2, run("figure", "datasets/shepp-logan-128.fld", "datasets/marschner-lobb-41.fld", "--rows", "fields",
+                "--cols", "modes", "--out", png.toString()).code(), "two inputs need the inputs axis");
     }
+
+    /** The cells of a grid: {@code rows} x {@code cols} images of {@code size}, below a label row, right of the row labels. */
+    private static int[][] cellMeans(BufferedImage img, int rows, int cols, int size) {
+        int label = Math.max(18, size / 12);
+        int rowLabel = img.getWidth() - cols * size;
+        assertEquals(label + rows * size, img.getHeight(), "height: the label row and one row of cells per row");
+        int[][] means = new int[rows][cols];
+        for (int r = 0; r < rows; r++) {
+            for (int c = 0; c < cols; c++) {
+                long sum = 0;
+                for (int y = 0; y < size; y++) {
+                    for (int x = 0; x < size; x++) {
+                        int p = img.getRGB(rowLabel + c * size + x, label + r * size + y);
+                        sum += (p >> 16 & 0xFF) + (p >> 8 & 0xFF) + (p & 0xFF);
+                    }
+                }
+                means[r][c] = (int) (sum / (size * size));
+            }
+        }
+        return means;
+    }
+
+    private static boolean hasText(BufferedImage img, int x0, int y0, int x1, int y1) {
+        for (int y = y0; y < y1; y++) {
+            for (int x = x0; x < x1; x++) {
+                if ((img.getRGB(x, y) & 0xFF) > 200) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    @Test
+    void theReportsThreeTablesAreOneCommandEach() throws Exception {
+        String a = TestData.dataset("series/impact-a.pvd").toString();
+        String b = TestData.dataset("series/impact-b.pvd").toString();
+        int size = 48;
+        Path t1 = tmp.resolve("table1.png");
+        Run r = run("figure", a, "--rows", "fields", "--fields", "tev,v02,v03,prs", "--cols", "modes",
+                "--modes", "slicer,mip,composite,tf2d,tf2d+shading", "--time", "4", "--size", "" + size, "--out", t1.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage img1 = ImageIO.read(t1.toFile());
+        int[][] m1 = cellMeans(img1, 4, 5, size);
+        // every field shows something in compositing, and the fields differ from one another
+        java.util.Set<Integer> distinct = new java.util.HashSet<>();
+        for (int f = 0; f < 4; f++) {
+            assertTrue(m1[f][2] > 0, "composite of field " + f + " is not empty");
+            distinct.add(m1[f][2]);
+        }
+        assertEquals(4, distinct.size(), "four different fields, four different images");
+        int rowLabel = img1.getWidth() - 5 * size;
+        for (int f = 0; f < 4; f++) {
+            assertTrue(hasText(img1, 0, 18 + f * size, rowLabel, 18 + (f + 1) * size), "row label " + f);
+        }
+        for (int c = 0; c < 5; c++) {
+            assertTrue(hasText(img1, rowLabel + c * size, 0, rowLabel + (c + 1) * size, 18), "column label " + c);
+        }
+
+        Path t2 = tmp.resolve("table2.png");
+        r = run("figure", a, "--rows", "fields", "--cols", "times", "--times", "all", "--modes", "composite",
+                "--size", "" + size, "--out", t2.toString());
+        assertEquals(0, r.code(), r.err());
+        int[][] m2 = cellMeans(ImageIO.read(t2.toFile()), 5, 5, size);
+        // tev (third of prs, rho, tev, v02, v03) heats up: its image brightens over the run
+        assertTrue(m2[2][4] > m2[2][0], "tev at the last step is brighter than at the first: " + m2[2][0] + " -> " + m2[2][4]);
+
+        Path t3 = tmp.resolve("table3.png");
+        r = run("figure", a, b, "--rows", "fields", "--cols", "inputs", "--time", "1", "--modes", "composite",
+                "--size", "" + size, "--out", t3.toString());
+        assertEquals(0, r.code(), r.err());
+        int[][] m3 = cellMeans(ImageIO.read(t3.toFile()), 5, 2, size);
+        boolean differ = false;
+        for (int f = 0; f < 5; f++) {
+            differ |= m3[f][0] != m3[f][1];
+        }
+        assertTrue(differ, "the two runs differ at step 1 (run b bursts in the air)");
+    }
+
+    @Test
+    void aCellThatCannotBeRenderedSaysWhyAndTheGridGoesOn() throws Exception {
+        Path png = tmp.resolve("bad.png");
+        Run r = run("figure", TestData.dataset("series/impact-a.pvd").toString(), "--rows", "fields", "--fields", "tev,nosuch",
+                "--cols", "times", "--times", "0,9", "--modes", "mip", "--size", "64", "--out", png.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage img = ImageIO.read(png.toFile());
+        int[][] m = cellMeans(img, 2, 2, 64);
+        assertTrue(m[0][0] > 0, "tev at step 0 renders");
+        int rowLabel = img.getWidth() - 2 * 64;
+        // the others hold a message in red
+        for (int[] cell : new int[][] {{0, 1}, {1, 0}, {1, 1}}) {
+            boolean red = false;
+            for (int y = 0; y < 64 && !red; y++) {
+                for (int x = 0; x < 64 && !red; x++) {
+                    int p = img.getRGB(rowLabel + cell[1] * 64 + x, 18 + cell[0] * 64 + y);
+                    red = (p >> 16 & 0xFF) > 180 && (p & 0xFF) < 140;
+                }
+            }
+            assertTrue(red, "cell " + cell[0] + "," + cell[1] + " says why");
+        }
+    }
+
 }
