@@ -4,17 +4,42 @@ import java.nio.file.Path;
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.volume.GradientVolume;
+import volvis.volume.Histogram;
 import volvis.volume.JointHistogram;
 import volvis.volume.Volume;
 
 /**
  * A loaded dataset with everything derived from it that the window needs, built in the background
  * so that the window swaps it in at once: the field {@code field} of step {@code step} of
- * {@code source} (the opened file, for its other fields and steps). {@code file} and {@code source}
+ * {@code source} (the opened file, for its other fields and steps). {@code histogram} is what the 1D
+ * editor shows: the step's, or the field's over all steps. {@code file} and {@code source}
  * are null for the built-in default.
  */
 record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volume volume, GradientVolume gradient,
-               JointHistogram jointHistogram, TransferFunction transferFunction, TransferFunction2D transferFunction2D) {
+               JointHistogram jointHistogram, Histogram histogram, TransferFunction transferFunction,
+               TransferFunction2D transferFunction2D) {
+    /** The same step with other transfer functions (shared with another pane, or copies). */
+    Dataset withTransferFunctions(TransferFunction tf, TransferFunction2D tf2) {
+        return new Dataset(file, source, field, step, volume, gradient, jointHistogram, histogram, tf, tf2);
+    }
+
+    /** The time value of the step shown (the step index for a file without times). */
+    double time() {
+        return source != null ? source.times()[step] : step;
+    }
+
+    /** "impact-a.pvd · tev · step 3 (t = 33648)", for a pane's corner. */
+    String label() {
+        StringBuilder b = new StringBuilder(title());
+        if (source != null && source.fields().size() > 1) {
+            b.append("  ·  ").append(field);
+        }
+        if (source != null && source.steps() > 1) {
+            b.append("  ·  step ").append(step).append(" (t = ").append(LoadPanel.num(time())).append(')');
+        }
+        return b.toString();
+    }
+
     String title() {
         return file != null ? file.getFileName().toString() : "built-in head phantom";
     }

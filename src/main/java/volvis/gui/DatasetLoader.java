@@ -7,11 +7,13 @@ import java.util.List;
 import java.util.function.DoubleConsumer;
 import volvis.io.VolumeIO;
 import volvis.tf.ControlPoint;
+import volvis.tf.DefaultTransferFunctions;
 import volvis.tf.TFColor;
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.tf.TriangleWidget;
 import volvis.volume.GradientVolume;
+import volvis.volume.Histogram;
 import volvis.volume.JointHistogram;
 import volvis.volume.Phantoms;
 import volvis.volume.Volume;
@@ -26,13 +28,55 @@ final class DatasetLoader {
 
     static Dataset load(Path file, DoubleConsumer progress) throws IOException {
         volvis.io.Dataset source = VolumeIO.open(file);
-        String field = source.defaultField();
-        Volume v = source.read(field, 0, f -> progress.accept(0.7 * f));
+        return forStep(source, source.defaultField(), 0, null, null, null, progress);
+    }
+
+    /**
+     * Field {@code field} of step {@code step} of {@code source} with what the window derives from it;
+     * {@code tf} and {@code tf2} (the field's, when it was shown before) or, if null, the data's
+     * defaults over {@code allSteps} (the field's histogram over the run) or the step's histogram.
+     */
+    static Dataset forStep(volvis.io.Dataset source, String field, int step, TransferFunction tf, TransferFunction2D tf2,
+                           Histogram allSteps, DoubleConsumer progress) throws IOException {
+        Volume v = source.read(field, step, f -> progress.accept(0.7 * f));
+        Histogram h = allSteps != null ? allSteps : v.histogram();
         try {
-            return derive(file, source, field, 0, v, TransferFunction.defaultFor(v), null, progress);
+            checkCancelled();
+            GradientVolume g = GradientVolume.of(v);
+            progress.accept(0.9);
+            checkCancelled();
+            JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
+            progress.accept(1.0);
+            double[] s = v.spacing();
+            TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.oneD(h);
+            TransferFunction2D t2 = tf2 != null ? tf2 : DefaultTransferFunctions.twoD(g, jh, h, Math.min(s[0], Math.min(s[1], s[2])));
+            return new Dataset(source.file(), source, field, step, v, g, jh, h, t1, t2);
         } catch (volvis.volume.NotEnoughMemoryException e) {
-            throw new IOException(file + ": " + e.getMessage(), e);
+            throw new IOException(source.file() + ": " + e.getMessage(), e);
         }
+    }
+
+    /** The histogram of {@code field} over every step of {@code source}, read one step at a time. */
+    static Histogram histogramOverSteps(volvis.io.Dataset source, String field, DoubleConsumer progress) throws IOException {
+        int n = source.steps();
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        // two passes keep one step in memory at a time: the range, then the counts
+        for (int s = 0; s < n; s++) {
+            Volume v = source.read(field, s, volvis.io.LoadProgress.NONE);
+            lo = Math.min(lo, v.min());
+            hi = Math.max(hi, v.max());
+            progress.accept(0.5 * (s + 1) / n);
+            checkCancelled();
+        }
+        Histogram total = null;
+        for (int s = 0; s < n; s++) {
+            Histogram h = Histogram.combined(List.of(source.read(field, s, volvis.io.LoadProgress.NONE)), lo, hi, 256);
+            total = total == null ? h : total.plus(h);
+            progress.accept(0.5 + 0.5 * (s + 1) / n);
+            checkCancelled();
+        }
+        return total;
     }
 
     /** The built-in head phantom with transfer functions made for it. */
@@ -57,10 +101,10 @@ final class DatasetLoader {
                 new TriangleWidget(600, 1.0, 0.15, 0.95, 0.9, 0.8),
                 new TriangleWidget(1050, 1.0, 0.7, 1.0, 0.8, 0.2),
                 new TriangleWidget(1300, 1.0, 1.0, 1.0, 0.2, 0.1)));
-        return derive(null, null, v.name(), 0, v, tf, tf2, p -> progress.accept(0.5 + 0.5 * p));
+        return derive(v, tf, tf2, p -> progress.accept(0.5 + 0.5 * p));
     }
 
-    private static Dataset derive(Path file, volvis.io.Dataset source, String field, int step, Volume v, TransferFunction tf, TransferFunction2D tf2, DoubleConsumer progress)
+    private static Dataset derive(Volume v, TransferFunction tf, TransferFunction2D tf2, DoubleConsumer progress)
             throws IOException {
         checkCancelled();
         v.histogram();
@@ -69,7 +113,7 @@ final class DatasetLoader {
         checkCancelled();
         JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
         progress.accept(1.0);
-        return new Dataset(file, source, field, step, v, g, jh, tf, tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
+        return new Dataset(null, null, v.name(), 0, v, g, jh, v.histogram(), tf, tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
     }
 
     private static void checkCancelled() throws InterruptedIOException {

@@ -10,6 +10,7 @@ import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.io.File;
+import java.io.IOException;
 import java.io.InterruptedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -52,35 +53,61 @@ public final class MainWindow extends JFrame {
     private static final int MAX_RECENT = 8;
     private static volatile Path lastFolder;
 
-    final ViewerState state = new ViewerState();
-    final VolumeView view = new VolumeView();
-    final RenderController controller = new RenderController(state, view);
+    /** One render thread for all panes, so that they take turns (the dragged pane first). */
+    final FrameScheduler scheduler = new FrameScheduler();
+    final List<Pane> panes = new ArrayList<>();
+    private Pane selected;
+    /** The selected pane's state: what the panels edit. */
+    final SelectedState state;
+    /** The first pane's view and controller (the only ones in a single view). */
+    final VolumeView view;
+    final RenderController controller;
     final LoadPanel loadPanel;
     final RaycasterPanel raycasterPanel;
     final TransferFunctionPanel tfPanel;
     final TransferFunction2DPanel tf2dPanel;
+    final ExplorePanel explorePanel;
     final JTabbedPane tabs = new JTabbedPane();
+    private final JPanel paneGrid = new JPanel(new java.awt.GridLayout(1, 1, 2, 2));
     private final JLabel status = new JLabel("Starting...");
     private final JLabel timing = new JLabel(" ");
     private final JMenu recentMenu = new JMenu("Open recent");
-    private final Timer settle = new Timer(250, e -> controller.requestFrame(false));
+    private final Timer settle = new Timer(250, e -> forLinked(selectedOrFirst(), p -> p.controller.requestFrame(false)));
+    private final Timer player = new Timer(250, e -> playTick());
+    private final java.util.concurrent.ExecutorService readAhead = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "volvis-read-ahead");
+        t.setDaemon(true);
+        return t;
+    });
     private SwingWorker<Dataset, Void> loading;
-    private boolean viewDragging;
+    private boolean linkCameras = true;
+    private ExplorePanel.TimeLink linkTime = ExplorePanel.TimeLink.OFF;
+    private boolean linkTransferFunctions;
+    private boolean playing;
 
     private MainWindow() {
         super("VolVis");
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
+        Pane first = new Pane(scheduler, 0);
+        panes.add(first);
+        selected = first;
+        state = new SelectedState(first.state);
+        view = first.view;
+        controller = first.controller;
+        paneGrid.add(first.component);
         loadPanel = new LoadPanel(state, this::showOpenDialog, this::load);
         raycasterPanel = new RaycasterPanel(state);
         tfPanel = new TransferFunctionPanel(state);
         tf2dPanel = new TransferFunction2DPanel(state);
+        explorePanel = new ExplorePanel(state, new Explorer());
         tabs.setTabLayoutPolicy(JTabbedPane.SCROLL_TAB_LAYOUT);
         tabs.addTab("Load", loadPanel);
+        tabs.addTab("Explore", new JScrollPane(explorePanel));
         tabs.addTab("Raycaster", new JScrollPane(raycasterPanel));
         tabs.addTab("Transfer function", tfPanel);
         tabs.addTab("2D transfer function", tf2dPanel);
         tabs.setPreferredSize(new Dimension(430, 640));
-        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, view, tabs);
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, paneGrid, tabs);
         split.setResizeWeight(1.0);
         split.setContinuousLayout(true);
         JPanel statusBar = new JPanel(new BorderLayout());
@@ -92,49 +119,490 @@ public final class MainWindow extends JFrame {
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(statusBar, BorderLayout.SOUTH);
         setJMenuBar(menus());
-        installKeys();
         setTransferHandler(new FileDrop());
         settle.setRepeats(false);
-
-        state.addListener(change -> {
-            switch (change) {
-                case DATASET -> {
-                    view.resetCamera(state.dataset().volume());
-                    controller.requestFrame(false);
-                }
-                case ADJUSTING -> controller.requestFrame(state.isAdjusting());
-                default -> controller.requestFrame();
-            }
-        });
-        view.setCameraListener(interacting -> {
-            if (interacting && !viewDragging) {
-                viewDragging = true;
-                state.setAdjusting(true);
-            } else if (!interacting && viewDragging) {
-                viewDragging = false;
-                state.setAdjusting(false);
-                return;
-            }
-            if (interacting) {
-                controller.requestFrame(true);
-            } else {
-                controller.requestFrame(true);
-                settle.restart();
-            }
-        });
-        controller.setStatsListener(s -> {
-            if (s == null) {
-                timing.setText("render failed");
-                return;
-            }
-            timing.setText(String.format(Locale.ROOT, "%d x %d  ·  %.0f ms  ·  %.1f fps  ·  %s", s.width(), s.height(),
-                    s.millis(), s.framesPerSecond(), s.interactive() ? "interactive (k = " + state.settings().jump() + ")" : "full quality"));
-        });
+        wire(first);
         updateRecentMenu();
         pack();
         setSize(new Dimension(1240, 780));
         split.setDividerLocation(1240 - 450);
         setLocationByPlatform(true);
+    }
+
+    /** Listens to a pane: its state, its camera, its frames' timing, clicks that select it, its keys. */
+    private void wire(Pane p) {
+        p.state.addListener(change -> {
+            switch (change) {
+                case DATASET -> {
+                    Dataset d = p.state.dataset();
+                    p.remember(d);
+                    if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
+                        // a new dataset: its default view (another field or step of the same one keeps the camera)
+                        p.view.resetCamera(d.volume());
+                        p.everShown = true;
+                        p.lastFile = d.file();
+                        if (linkCameras) {
+                            forLinked(p, q -> q.controller.requestFrame(false));
+                        }
+                    } else {
+                        p.view.showBox(d.volume());
+                    }
+                    p.controller.requestFrame(false);
+                    if (p == selected) {
+                        updateTitle();
+                    }
+                }
+                case ADJUSTING -> p.controller.requestFrame(p.state.isAdjusting());
+                default -> p.controller.requestFrame();
+            }
+        });
+        p.view.setCameraListener(interacting -> cameraMoved(p, interacting));
+        p.view.addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mousePressed(java.awt.event.MouseEvent e) {
+                select(p);
+            }
+        });
+        p.controller.setStatsListener(s -> {
+            if (p != selected) {
+                return;
+            }
+            if (s == null) {
+                timing.setText("render failed");
+                return;
+            }
+            timing.setText(String.format(Locale.ROOT, "%d x %d  ·  %.0f ms  ·  %.1f fps  ·  %s", s.width(), s.height(),
+                    s.millis(), s.framesPerSecond(), s.interactive() ? "interactive (k = " + p.state.settings().jump() + ")" : "full quality"));
+        });
+        installKeys(p.view);
+    }
+
+    private Pane selectedOrFirst() {
+        return selected != null ? selected : panes.get(0);
+    }
+
+    /** Runs {@code action} for {@code p} and, with linked cameras, for every other pane. */
+    private void forLinked(Pane p, java.util.function.Consumer<Pane> action) {
+        if (linkCameras) {
+            for (Pane q : new ArrayList<>(panes)) {
+                action.accept(q);
+            }
+        } else {
+            action.accept(p);
+        }
+    }
+
+    private void cameraMoved(Pane p, boolean interacting) {
+        if (interacting && !p.viewDragging) {
+            p.viewDragging = true;
+            p.controller.setPriority(true);
+            forLinked(p, q -> q.state.setAdjusting(true));
+        } else if (!interacting && p.viewDragging) {
+            p.viewDragging = false;
+            p.controller.setPriority(false);
+            forLinked(p, q -> q.state.setAdjusting(false));
+            return;
+        }
+        forLinked(p, q -> q.controller.requestFrame(true));
+        if (!interacting) {
+            settle.restart();
+        }
+    }
+
+    /** Makes {@code p} the pane the panels edit and files open into. */
+    void select(Pane p) {
+        if (p == selected) {
+            return;
+        }
+        selected.setSelected(false);
+        selected = p;
+        p.setSelected(panes.size() > 1);
+        state.select(p.state);
+        updateTitle();
+    }
+
+    Pane selectedPane() {
+        return selected;
+    }
+
+    private void updateTitle() {
+        Dataset d = selected.state.dataset();
+        setTitle(d == null || d.file() == null ? "VolVis" : d.title() + " — VolVis");
+    }
+
+    /** Shows one, two (side by side) or four (2 x 2) panes; new panes start with the selected pane's dataset. */
+    void setPaneCount(int n) {
+        if (n != 1 && n != 2 && n != 4) {
+            throw new IllegalArgumentException("1, 2 or 4 panes: " + n);
+        }
+        while (panes.size() > n) {
+            Pane gone = panes.remove(panes.size() - 1);
+            if (gone == selected) {
+                select(panes.get(0));
+            }
+            if (gone.stepLoading != null) {
+                gone.stepLoading.cancel(true);
+            }
+            paneGrid.remove(gone.component);
+        }
+        Dataset template = selected.state.dataset();
+        while (panes.size() < n) {
+            Pane p = new Pane(scheduler, panes.size());
+            panes.add(p);
+            wire(p);
+            if (linkCameras) {
+                p.view.useCamera(selected.view.camera());
+            }
+            p.state.setSettings(selected.state.settings());
+            if (template != null) {
+                // the same step, with transfer functions of its own unless they are linked
+                p.lastFile = template.file();
+                p.everShown = true;
+                if (!linkCameras) {
+                    p.view.useCamera(selected.view.camera().copy());
+                }
+                p.view.showBox(template.volume());
+                p.state.setDataset(linkTransferFunctions ? template
+                        : template.withTransferFunctions(new volvis.tf.TransferFunction(template.transferFunction().points()),
+                                new volvis.tf.TransferFunction2D(template.transferFunction2D().widgets())));
+            }
+            paneGrid.add(p.component);
+        }
+        ((java.awt.GridLayout) paneGrid.getLayout()).setRows(n == 4 ? 2 : 1);
+        ((java.awt.GridLayout) paneGrid.getLayout()).setColumns(n == 1 ? 1 : 2);
+        for (Pane p : panes) {
+            p.setSelected(n > 1 && p == selected);
+        }
+        explorePanel.showLayout(n);
+        paneGrid.revalidate();
+        paneGrid.repaint();
+        // the panes changed size: new frames for all
+        SwingUtilities.invokeLater(() -> panes.forEach(p -> p.controller.requestFrame(false)));
+    }
+
+    void setLinkCameras(boolean on) {
+        linkCameras = on;
+        ViewCamera shared = selected.view.camera();
+        for (Pane p : panes) {
+            if (p != selected) {
+                p.view.useCamera(on ? shared : shared.copy());
+                p.controller.requestFrame(false);
+            }
+        }
+    }
+
+    boolean camerasLinked() {
+        return linkCameras;
+    }
+
+    void setLinkTime(ExplorePanel.TimeLink link) {
+        linkTime = link;
+        Dataset d = selected.state.dataset();
+        if (d != null) {
+            followTime(d.step());
+        }
+    }
+
+    void setLinkTransferFunctions(boolean on) {
+        linkTransferFunctions = on;
+        Dataset d = selected.state.dataset();
+        if (d == null) {
+            return;
+        }
+        for (Pane p : panes) {
+            Dataset q = p.state.dataset();
+            if (p == selected || q == null || !q.field().equals(d.field())) {
+                continue;
+            }
+            if (on) {
+                p.state.setDataset(q.withTransferFunctions(d.transferFunction(), d.transferFunction2D()));
+            } else if (q.transferFunction() == d.transferFunction()) {
+                p.state.setDataset(q.withTransferFunctions(new volvis.tf.TransferFunction(d.transferFunction().points()),
+                        new volvis.tf.TransferFunction2D(d.transferFunction2D().widgets())));
+            }
+        }
+    }
+
+    /** Shows field {@code field} of step {@code step} of what pane {@code p} shows, reading in the background. */
+    void showFieldStep(Pane p, String field, int step) {
+        Dataset cur = p.state.dataset();
+        if (cur == null || cur.source() == null || step < 0 || step >= cur.source().steps()
+                || (cur.field().equals(field) && cur.step() == step)) {
+            return;
+        }
+        if (p.stepLoading != null && !p.stepLoading.isDone()) {
+            p.stepLoading.cancel(true);
+        }
+        volvis.io.Dataset source = cur.source();
+        volvis.tf.TransferFunction t1 = p.transferFunction(field);
+        volvis.tf.TransferFunction2D t2 = p.transferFunction2D(field);
+        if (linkTransferFunctions) {
+            for (Pane q : panes) {
+                Dataset o = q.state.dataset();
+                if (q != p && o != null && o.field().equals(field)) {
+                    t1 = o.transferFunction();
+                    t2 = o.transferFunction2D();
+                    break;
+                }
+            }
+        }
+        boolean overSteps = cur.histogram() != cur.volume().histogram() || p == selected && scopeOverSteps;
+        volvis.volume.Histogram known = p.overSteps(field);
+        volvis.tf.TransferFunction tf = t1;
+        volvis.tf.TransferFunction2D tf2 = t2;
+        boolean fromCache = source instanceof volvis.io.CachedDataset c && c.isCached(field, step);
+        if (!fromCache && !playing) {
+            status.setText("Reading " + field + ", step " + step + "...");
+        }
+        SwingWorker<Dataset, Void> w = new SwingWorker<>() {
+            @Override
+            protected Dataset doInBackground() throws Exception {
+                volvis.volume.Histogram h = known;
+                if (overSteps && h == null) {
+                    h = DatasetLoader.histogramOverSteps(source, field, f -> setProgress((int) (50 * f)));
+                }
+                return DatasetLoader.forStep(source, field, step, tf, tf2, overSteps ? h : null, f -> setProgress(50 + (int) (50 * f)));
+            }
+
+            @Override
+            protected void done() {
+                if (p.stepLoading != this) {
+                    return;
+                }
+                try {
+                    Dataset d = get();
+                    if (overSteps) {
+                        p.setOverSteps(field, d.histogram());
+                    }
+                    p.state.setDataset(d);
+                    if (!playing) {
+                        status.setText(d.label());
+                    }
+                    readAhead(d);
+                } catch (CancellationException | InterruptedException e) {
+                    // superseded by a newer step
+                } catch (ExecutionException e) {
+                    Throwable c = e.getCause();
+                    if (c instanceof InterruptedIOException) {
+                        return;
+                    }
+                    stopPlaying();
+                    status.setText("Could not read " + field + " at step " + step);
+                    reportError(MainWindow.this, "Cannot read step", c.getMessage() != null ? c.getMessage() : c.toString());
+                    explorePanel.show(selected.state.dataset());
+                }
+            }
+        };
+        p.stepLoading = w;
+        w.execute();
+    }
+
+    /** Reads the next step of what {@code d} shows into the dataset's cache, so that stepping on is quick. */
+    private void readAhead(Dataset d) {
+        volvis.io.Dataset source = d.source();
+        if (source == null || source.steps() < 2) {
+            return;
+        }
+        int next = (d.step() + 1) % source.steps();
+        String field = d.field();
+        readAhead.submit(() -> {
+            try {
+                source.read(field, next, volvis.io.LoadProgress.NONE);
+            } catch (IOException | RuntimeException ignored) {
+                // read ahead is a guess; the step's own read reports any fault
+            }
+        });
+    }
+
+    private boolean scopeOverSteps;
+
+    /** The other panes follow the selected pane's step, by index or by time value. */
+    private void followTime(int step) {
+        Dataset d = selected.state.dataset();
+        if (linkTime == ExplorePanel.TimeLink.OFF || d == null || d.source() == null) {
+            return;
+        }
+        double t = d.source().times()[step];
+        for (Pane p : panes) {
+            Dataset q = p.state.dataset();
+            if (p == selected || q == null || q.source() == null) {
+                continue;
+            }
+            int target;
+            if (linkTime == ExplorePanel.TimeLink.INDEX) {
+                target = Math.min(step, q.source().steps() - 1);
+            } else {
+                double[] times = q.source().times();
+                target = 0;
+                for (int s = 0; s < times.length; s++) {
+                    if (Math.abs(times[s] - t) < Math.abs(times[target] - t)) {
+                        target = s;
+                    }
+                }
+            }
+            showFieldStep(p, q.field(), target);
+        }
+    }
+
+    void setPlaying(boolean on) {
+        Dataset d = selected.state.dataset();
+        if (on == playing) {
+            return;
+        }
+        if (on && (d == null || d.source() == null || d.source().steps() < 2)) {
+            explorePanel.showStopped();
+            return;
+        }
+        playing = on;
+        List<Pane> group = linkTime == ExplorePanel.TimeLink.OFF ? List.of(selected) : new ArrayList<>(panes);
+        // interactive frames while the steps go by, the full frame when they stop
+        for (Pane p : group) {
+            p.state.setAdjusting(on);
+        }
+        if (on) {
+            double perSecond = ((Number) explorePanel.speed.getValue()).doubleValue();
+            player.setDelay((int) Math.max(15, 1000 / perSecond));
+            player.setInitialDelay(0);
+            player.start();
+        } else {
+            player.stop();
+            explorePanel.showStopped();
+            Dataset cur = selected.state.dataset();
+            if (cur != null) {
+                status.setText(cur.label());
+            }
+        }
+    }
+
+    boolean isPlaying() {
+        return playing;
+    }
+
+    private void stopPlaying() {
+        if (playing) {
+            setPlaying(false);
+        }
+    }
+
+    private void playTick() {
+        Dataset d = selected.state.dataset();
+        if (d == null || d.source() == null) {
+            stopPlaying();
+            return;
+        }
+        if (selected.stepLoading != null && !selected.stepLoading.isDone()) {
+            return; // the last step is still being read: wait rather than pile up
+        }
+        int next = d.step() + 1;
+        if (next >= d.source().steps()) {
+            if (!explorePanel.loop.isSelected()) {
+                stopPlaying();
+                return;
+            }
+            next = 0;
+        }
+        showFieldStep(selected, d.field(), next);
+        followTime(next);
+    }
+
+    /** What the Explore tab asks of the window, for the selected pane. */
+    private final class Explorer implements ExplorePanel.Explorer {
+        @Override
+        public void showField(String field) {
+            Dataset d = selected.state.dataset();
+            if (d != null) {
+                showFieldStep(selected, field, d.step());
+            }
+        }
+
+        @Override
+        public void showStep(int step) {
+            Dataset d = selected.state.dataset();
+            if (d != null) {
+                showFieldStep(selected, d.field(), step);
+                followTime(step);
+            }
+        }
+
+        @Override
+        public void setPlaying(boolean on) {
+            MainWindow.this.setPlaying(on);
+        }
+
+        @Override
+        public void setHistogramOverSteps(boolean on) {
+            scopeOverSteps = on;
+            Dataset d = selected.state.dataset();
+            if (d == null || d.source() == null) {
+                return;
+            }
+            if (!on) {
+                selected.state.setDataset(new Dataset(d.file(), d.source(), d.field(), d.step(), d.volume(), d.gradient(),
+                        d.jointHistogram(), d.volume().histogram(), d.transferFunction(), d.transferFunction2D()));
+                return;
+            }
+            volvis.volume.Histogram known = selected.overSteps(d.field());
+            if (known != null) {
+                selected.state.setDataset(new Dataset(d.file(), d.source(), d.field(), d.step(), d.volume(), d.gradient(),
+                        d.jointHistogram(), known, d.transferFunction(), d.transferFunction2D()));
+                return;
+            }
+            Pane p = selected;
+            status.setText("Reading every step of " + d.field() + " for its histogram...");
+            loadPanel.progress.setString("Histogram over all steps");
+            SwingWorker<volvis.volume.Histogram, Void> w = new SwingWorker<>() {
+                @Override
+                protected volvis.volume.Histogram doInBackground() throws Exception {
+                    return DatasetLoader.histogramOverSteps(d.source(), d.field(), f -> setProgress((int) (100 * f)));
+                }
+
+                @Override
+                protected void done() {
+                    loadPanel.progress.setValue(0);
+                    loadPanel.progress.setString("");
+                    try {
+                        volvis.volume.Histogram h = get();
+                        p.setOverSteps(d.field(), h);
+                        Dataset now = p.state.dataset();
+                        if (now.field().equals(d.field()) && now.source() == d.source()) {
+                            p.state.setDataset(new Dataset(now.file(), now.source(), now.field(), now.step(), now.volume(),
+                                    now.gradient(), now.jointHistogram(), h, now.transferFunction(), now.transferFunction2D()));
+                        }
+                        status.setText("Histogram of " + d.field() + " over " + d.source().steps() + " steps");
+                    } catch (CancellationException | InterruptedException e) {
+                        status.setText("Histogram over all steps cancelled");
+                    } catch (ExecutionException e) {
+                        reportError(MainWindow.this, "Histogram over all steps", e.getCause().getMessage());
+                    }
+                }
+            };
+            w.addPropertyChangeListener(e -> {
+                if ("progress".equals(e.getPropertyName())) {
+                    loadPanel.progress.setValue(10 * (Integer) e.getNewValue());
+                }
+            });
+            w.execute();
+        }
+
+        @Override
+        public void setLayout(int n) {
+            setPaneCount(n);
+        }
+
+        @Override
+        public void setLinkCameras(boolean on) {
+            MainWindow.this.setLinkCameras(on);
+        }
+
+        @Override
+        public void setLinkTime(ExplorePanel.TimeLink link) {
+            MainWindow.this.setLinkTime(link);
+        }
+
+        @Override
+        public void setLinkTransferFunctions(boolean on) {
+            MainWindow.this.setLinkTransferFunctions(on);
+        }
     }
 
     /** Opens the window on {@code file}, or on the built-in phantom when it is null. */
@@ -191,12 +659,26 @@ public final class MainWindow extends JFrame {
         bar.add(file);
         JMenu viewMenu = new JMenu("View");
         viewMenu.setMnemonic(KeyEvent.VK_V);
-        viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), view::resetView));
+        viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), this::resetView));
         viewMenu.addSeparator();
         String[] names = {"Slicer", "MIP", "Compositing", "2D transfer function"};
         for (RenderMode m : RenderMode.values()) {
             viewMenu.add(item(names[m.ordinal()], KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), mod), () -> setMode(m)));
         }
+        viewMenu.addSeparator();
+        JMenu compare = new JMenu("Compare");
+        compare.add(item("Single view", null, () -> setPaneCount(1)));
+        compare.add(item("Side by side (1 x 2)", null, () -> setPaneCount(2)));
+        compare.add(item("Four panes (2 x 2)", null, () -> setPaneCount(4)));
+        compare.addSeparator();
+        javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
+        link.addActionListener(e -> {
+            explorePanel.linkCameras.setSelected(link.isSelected());
+            setLinkCameras(link.isSelected());
+        });
+        explorePanel.linkCameras.addActionListener(e -> link.setSelected(explorePanel.linkCameras.isSelected()));
+        compare.add(link);
+        viewMenu.add(compare);
         bar.add(viewMenu);
         return bar;
     }
@@ -208,16 +690,33 @@ public final class MainWindow extends JFrame {
         return i;
     }
 
-    /** Plain keys in the view: 1 to 4 switch modes, R or Home resets the view. */
-    private void installKeys() {
-        JComponent c = view;
+    /**
+     * Plain keys in a view: 1 to 4 switch modes, R or Home resets the view, Space plays or pauses the
+     * steps, Page Up and Page Down step back and on.
+     */
+    private void installKeys(VolumeView v) {
+        JComponent c = v;
         for (RenderMode m : RenderMode.values()) {
             c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), 0), "mode-" + m.label());
             c.getActionMap().put("mode-" + m.label(), action(() -> setMode(m)));
         }
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_R, 0), "reset");
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "reset");
-        c.getActionMap().put("reset", action(view::resetView));
+        c.getActionMap().put("reset", action(() -> resetView()));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0), "play");
+        c.getActionMap().put("play", action(() -> explorePanel.play.doClick()));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0), "next-step");
+        c.getActionMap().put("next-step", action(() -> explorePanel.next.doClick()));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0), "previous-step");
+        c.getActionMap().put("previous-step", action(() -> explorePanel.previous.doClick()));
+    }
+
+    /** Back to the default view (of every pane, when their cameras are linked). */
+    void resetView() {
+        selected.view.resetView();
+        if (linkCameras) {
+            panes.forEach(p -> p.controller.requestFrame(false));
+        }
     }
 
     private static AbstractAction action(Runnable r) {
@@ -247,6 +746,8 @@ public final class MainWindow extends JFrame {
             loading.cancel(true);
         }
         String what = file != null ? file.getFileName().toString() : "the built-in head phantom";
+        Pane target = selected;
+        stopPlaying();
         status.setText("Loading " + what + "...");
         loadPanel.progress.setValue(0);
         loadPanel.progress.setString("Loading " + what);
@@ -268,7 +769,7 @@ public final class MainWindow extends JFrame {
                 loadPanel.progress.setString("");
                 try {
                     Dataset d = get();
-                    state.setDataset(d);
+                    target.state.setDataset(d);
                     status.setText(d.title() + " loaded");
                     if (file != null) {
                         remember(file);
@@ -304,7 +805,7 @@ public final class MainWindow extends JFrame {
     }
 
     private String current() {
-        return state.dataset() != null ? state.dataset().title() : "nothing";
+        return selected.state.dataset() != null ? selected.state.dataset().title() : "nothing";
     }
 
     private void showOpenDialog() {
@@ -376,6 +877,17 @@ public final class MainWindow extends JFrame {
     }
 
     private void saveImage() {
+        if (panes.size() > 1) {
+            JFileChooser fc = new JFileChooser(lastFolder());
+            fc.setFileFilter(new FileNameExtensionFilter("PNG images", "png"));
+            fc.setSelectedFile(new File(lastFolder(), "volvis-comparison.png"));
+            if (fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
+                Path out0 = fc.getSelectedFile().toPath();
+                saveComparison(out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
+                        : out0.resolveSibling(out0.getFileName() + ".png"));
+            }
+            return;
+        }
         VolumeView.ShownFrame shown = view.currentFrame();
         Dataset d = state.dataset();
         if (shown == null || d == null) {
@@ -411,6 +923,70 @@ public final class MainWindow extends JFrame {
         Path out = out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
                 : out0.resolveSibling(out0.getFileName() + ".png");
         saveImage(out, w, h);
+    }
+
+    /**
+     * Writes every pane's current frame into one PNG, laid out as on screen, each with its label in
+     * its corner. The frames shown are used as they are (full quality once the view has settled).
+     */
+    void saveComparison(Path out) {
+        int cols = panes.size() == 1 ? 1 : 2;
+        int rows = (panes.size() + cols - 1) / cols;
+        int cw = 0;
+        int ch = 0;
+        List<VolumeView.ShownFrame> frames = new ArrayList<>();
+        for (Pane p : panes) {
+            VolumeView.ShownFrame f = p.view.currentFrame();
+            frames.add(f);
+            if (f != null) {
+                cw = Math.max(cw, f.result().width());
+                ch = Math.max(ch, f.result().height());
+            }
+        }
+        if (cw == 0) {
+            return;
+        }
+        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(cols * cw, rows * ch, java.awt.image.BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = img.createGraphics();
+        g.setRenderingHint(java.awt.RenderingHints.KEY_TEXT_ANTIALIASING, java.awt.RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 14));
+        for (int i = 0; i < panes.size(); i++) {
+            int x = (i % cols) * cw;
+            int y = (i / cols) * ch;
+            VolumeView.ShownFrame f = frames.get(i);
+            if (f != null) {
+                g.drawImage(Png.image(f.result()), x, y, null);
+            }
+            String label = panes.get(i).view.label();
+            if (label != null) {
+                java.awt.FontMetrics fm = g.getFontMetrics();
+                g.setColor(new java.awt.Color(0, 0, 0, 150));
+                g.fillRect(x + 4, y + 4, fm.stringWidth(label) + 10, fm.getHeight() + 4);
+                g.setColor(java.awt.Color.WHITE);
+                g.drawString(label, x + 9, y + 6 + fm.getAscent());
+            }
+        }
+        g.dispose();
+        status.setText("Saving " + out.getFileName() + "...");
+        new SwingWorker<Void, Void>() {
+            @Override
+            protected Void doInBackground() throws Exception {
+                Png.write(img, out);
+                return null;
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    get();
+                    status.setText("Saved " + out);
+                } catch (Exception e) {
+                    Throwable c = e instanceof ExecutionException ? e.getCause() : e;
+                    status.setText("Could not save " + out.getFileName());
+                    reportError(MainWindow.this, "Save image", c.getMessage());
+                }
+            }
+        }.execute();
     }
 
     /** Writes the current view as a {@code w} x {@code h} PNG in the background; returns the worker. */
@@ -460,7 +1036,15 @@ public final class MainWindow extends JFrame {
         if (loading != null) {
             loading.cancel(true);
         }
-        controller.close();
+        player.stop();
+        for (Pane p : panes) {
+            if (p.stepLoading != null) {
+                p.stepLoading.cancel(true);
+            }
+            p.controller.close();
+        }
+        scheduler.close();
+        readAhead.shutdownNow();
         super.dispose();
     }
 

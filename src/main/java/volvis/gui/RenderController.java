@@ -1,7 +1,6 @@
 package volvis.gui;
 
 import java.awt.Dimension;
-import java.util.concurrent.CancellationException;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
 import volvis.render.RaycastRenderer;
@@ -12,39 +11,42 @@ import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 
 /**
- * Renders frames for the view on a background thread, never on the event thread. Requests are taken
- * on the event thread as snapshots (copies of the transfer functions, the camera's matrices) and
- * coalesced: only the newest waiting request is rendered. A new request cancels a full-quality frame
- * still running; an interactive frame in progress is left to finish, so that a fast drag still shows
- * frames. After an interactive frame, if nothing is being dragged any more, a full-quality frame follows.
+ * Renders frames for one pane's view on the window's shared {@link FrameScheduler}, never on the
+ * event thread. Requests are taken on the event thread as snapshots (copies of the transfer
+ * functions, the camera's matrices) and coalesced: only the newest waiting request is rendered. A new
+ * request cancels a full-quality frame still running; an interactive frame in progress is left to
+ * finish, so that a fast drag still shows frames. After an interactive frame, if nothing is being
+ * dragged any more, a full-quality frame follows.
  */
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
     record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height) {
     }
 
-    private record Request(Scene scene, VolumeView.ShownFrame view, int width, int height, RenderSettings settings) {
-    }
-
     private final ViewerState state;
     private final VolumeView view;
-    private final RaycastRenderer renderer = new RaycastRenderer();
-    private final Thread worker;
-    private final Object lock = new Object();
-    private Request pending;
-    private boolean runningFull;
-    private boolean busy;
-    private boolean closed;
+    private final FrameScheduler scheduler;
+    private final boolean ownScheduler;
     private Consumer<Stats> statsListener = s -> { };
     private final long[] recent = new long[16];
     private int recentCount;
+    private volatile boolean failedOnce;
 
+    /** A controller with a scheduler of its own. */
     RenderController(ViewerState state, VolumeView view) {
+        this(state, view, new FrameScheduler(), true);
+    }
+
+    /** A controller that shares {@code scheduler} with other panes. */
+    RenderController(ViewerState state, VolumeView view, FrameScheduler scheduler) {
+        this(state, view, scheduler, false);
+    }
+
+    private RenderController(ViewerState state, VolumeView view, FrameScheduler scheduler, boolean own) {
         this.state = state;
         this.view = view;
-        this.worker = new Thread(this::loop, "volvis-render-controller");
-        worker.setDaemon(true);
-        worker.start();
+        this.scheduler = scheduler;
+        this.ownScheduler = own;
     }
 
     void setStatsListener(Consumer<Stats> l) {
@@ -64,62 +66,35 @@ final class RenderController implements AutoCloseable {
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
         RenderSettings s = state.settings().withInteractive(interactive);
-        Request r = new Request(scene, view.cameraForFrame(size.width, size.height), size.width, size.height, s);
-        synchronized (lock) {
-            pending = r;
-            if (runningFull) {
-                renderer.cancel();
-            }
-            lock.notifyAll();
-        }
+        scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height, s));
     }
 
-    private void loop() {
-        while (true) {
-            Request r;
-            synchronized (lock) {
-                while (pending == null && !closed) {
-                    try {
-                        lock.wait();
-                    } catch (InterruptedException e) {
-                        return;
-                    }
-                }
-                if (closed) {
-                    return;
-                }
-                r = pending;
-                pending = null;
-                busy = true;
-                runningFull = !r.settings().interactive();
+    /** Marks this pane as the one being dragged (its frames go first), or not. */
+    void setPriority(boolean on) {
+        scheduler.setPriority(on ? this : null);
+    }
+
+    /** Called on the render thread with a finished frame. */
+    void deliver(FrameScheduler.Request r, RenderResult result) {
+        view.showFrame(result, r.view().modelview(), r.view().projection());
+        Stats stats = stats(result);
+        failedOnce = false;
+        SwingUtilities.invokeLater(() -> {
+            statsListener.accept(stats);
+            if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
+                requestFrame(false);
             }
-            try {
-                RenderResult result = renderer.render(r.scene(), VolumeView.cameraOf(r.view()), r.width(), r.height(), r.settings());
-                view.showFrame(result, r.view().modelview(), r.view().projection());
-                Stats stats = stats(result);
-                SwingUtilities.invokeLater(() -> {
-                    statsListener.accept(stats);
-                    if (result.interactive() && !state.isAdjusting()) {
-                        synchronized (lock) {
-                            if (pending != null) {
-                                return;
-                            }
-                        }
-                        requestFrame(false);
-                    }
-                });
-            } catch (CancellationException superseded) {
-                // a newer request is waiting; it is taken on the next turn
-            } catch (RuntimeException | OutOfMemoryError e) {
-                String msg = e.getMessage() != null ? e.getMessage() : e.toString();
-                SwingUtilities.invokeLater(() -> statsListener.accept(null));
-                SwingUtilities.invokeLater(() -> MainWindow.reportError(view, "Rendering failed", msg));
-            } finally {
-                synchronized (lock) {
-                    runningFull = false;
-                    busy = false;
-                }
-            }
+        });
+    }
+
+    /** Called on the render thread when a frame failed: one dialog, not one per frame of a drag. */
+    void failed(Throwable e) {
+        String msg = e.getMessage() != null ? e.getMessage() : e.toString();
+        boolean first = !failedOnce;
+        failedOnce = true;
+        SwingUtilities.invokeLater(() -> statsListener.accept(null));
+        if (first) {
+            SwingUtilities.invokeLater(() -> MainWindow.reportError(view, "Rendering failed", msg));
         }
     }
 
@@ -148,11 +123,9 @@ final class RenderController implements AutoCloseable {
         return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height());
     }
 
-    /** True when no frame is waiting or being rendered. */
+    /** True when no frame of this pane is waiting or being rendered. */
     boolean isIdle() {
-        synchronized (lock) {
-            return pending == null && !busy;
-        }
+        return scheduler.isIdle(this);
     }
 
     /**
@@ -173,10 +146,8 @@ final class RenderController implements AutoCloseable {
 
     @Override
     public void close() {
-        synchronized (lock) {
-            closed = true;
-            lock.notifyAll();
+        if (ownScheduler) {
+            scheduler.close();
         }
-        renderer.close();
     }
 }

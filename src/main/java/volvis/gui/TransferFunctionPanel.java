@@ -86,7 +86,7 @@ final class TransferFunctionPanel extends JPanel {
         delete.addActionListener(e -> view.deleteSelected());
         state.addListener(ch -> {
             if (ch == ViewerState.Change.DATASET) {
-                view.bind(state.dataset().transferFunction(), state.dataset().volume().histogram());
+                view.bind(state.dataset().transferFunction(), state.dataset().histogram());
             }
         });
         showSelection(-1);

@@ -20,6 +20,18 @@ final class ViewCamera {
     private double panY;
     private double fitDistance = 1;
 
+    /** A camera in the same place, turned and moved on its own from now on. */
+    ViewCamera copy() {
+        ViewCamera c = new ViewCamera();
+        System.arraycopy(rotation, 0, c.rotation, 0, 9);
+        c.centre = centre.clone();
+        c.distance = distance;
+        c.panX = panX;
+        c.panY = panY;
+        c.fitDistance = fitDistance;
+        return c;
+    }
+
     void reset(Volume v) {
         centre = v.centre();
         fitDistance = Camera.fitDistance(Camera.boundingRadius(v), Camera.DEFAULT_FOV_Y);

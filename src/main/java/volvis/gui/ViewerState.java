@@ -7,11 +7,12 @@ import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 
 /**
- * What the window shows: the dataset with its transfer functions, and the render settings. Lives on
- * the Swing event thread; listeners hear what changed. {@link #isAdjusting()} is true while the user
+ * What a view shows: the dataset with its transfer functions, and the render settings. Lives on
+ * the Swing event thread; listeners hear what changed. Each pane of the window has one;
+ * {@link SelectedState} stands for whichever pane is selected, for the panels that edit it. {@link #isAdjusting()} is true while the user
  * drags a slider, a control point or the view, so that frames are rendered at interactive quality.
  */
-final class ViewerState {
+class ViewerState {
     enum Change { DATASET, TRANSFER_FUNCTION, TRANSFER_FUNCTION_2D, SETTINGS, ADJUSTING }
 
     @FunctionalInterface
@@ -70,7 +71,11 @@ final class ViewerState {
         listeners.add(l);
     }
 
-    private void fire(Change c) {
+    void removeListener(Listener l) {
+        listeners.remove(l);
+    }
+
+    void fire(Change c) {
         for (Listener l : listeners) {
             l.stateChanged(c);
         }

@@ -34,12 +34,13 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     record ShownFrame(RenderResult result, double[] modelview, double[] projection) {
     }
 
-    private final ViewCamera camera = new ViewCamera();
+    private volatile ViewCamera camera = new ViewCamera();
     private CameraListener listener = interacting -> { };
     private volatile ShownFrame frame;
     private ShownFrame uploaded;
     private volatile double[][] box;
     private volatile int framesShown;
+    private volatile String label;
     private int texture;
 
     VolumeView() {
@@ -104,6 +105,42 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return caps;
     }
 
+    /** Text drawn in the top-left corner (file, field, step), or null for none. */
+    void setLabel(String text) {
+        label = text;
+        repaint();
+    }
+
+    String label() {
+        return label;
+    }
+
+    @Override
+    protected void paintComponent(java.awt.Graphics g) {
+        super.paintComponent(g);
+        String t = label;
+        if (t != null && !t.isEmpty()) {
+            java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
+            g2.setRenderingHint(java.awt.RenderingHints.KEY_TEXT_ANTIALIASING, java.awt.RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            java.awt.FontMetrics fm = g2.getFontMetrics();
+            g2.setColor(new java.awt.Color(0, 0, 0, 150));
+            g2.fillRect(4, 4, fm.stringWidth(t) + 10, fm.getHeight() + 4);
+            g2.setColor(java.awt.Color.WHITE);
+            g2.drawString(t, 9, 6 + fm.getAscent());
+            g2.dispose();
+        }
+    }
+
+    /** The camera this view turns; several linked views may share one. */
+    ViewCamera camera() {
+        return camera;
+    }
+
+    /** Makes this view turn {@code c}: the same object as another view's to link them, a copy to unlink. */
+    void useCamera(ViewCamera c) {
+        camera = c;
+    }
+
     void setCameraListener(CameraListener l) {
         listener = l;
     }
@@ -111,6 +148,11 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     /** Puts the camera back to the default view of {@code v} and forgets the old frame's box. */
     void resetCamera(Volume v) {
         camera.reset(v);
+        box = v.grid().worldCorners();
+    }
+
+    /** Draws the box of {@code v} from now on, keeping the camera (another field or step of the same grid). */
+    void showBox(Volume v) {
         box = v.grid().worldCorners();
     }
 

@@ -48,6 +48,18 @@ public final class Histogram {
         return new Histogram(min, max, counts);
     }
 
+    /** The sum of this histogram and {@code o}, which must have the same range and bins. */
+    public Histogram plus(Histogram o) {
+        if (o.counts.length != counts.length || o.min != min || o.max != max) {
+            throw new IllegalArgumentException("histograms of different ranges or bins");
+        }
+        long[] c = counts.clone();
+        for (int b = 0; b < c.length; b++) {
+            c[b] += o.counts[b];
+        }
+        return new Histogram(min, max, c);
+    }
+
     /**
      * A sensible bin count for a value range: one bin per integer for integral data up to 4096
      * distinct values, otherwise 256.

@@ -1,0 +1,77 @@
+package volvis.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.util.HashMap;
+import java.util.Map;
+import javax.swing.BorderFactory;
+import javax.swing.JPanel;
+import javax.swing.SwingWorker;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.volume.Histogram;
+
+/**
+ * One view of the window: its own dataset, field, time step, settings and transfer functions, its
+ * view and its render controller (on the window's shared scheduler). It remembers the transfer
+ * functions of each field of the source it shows, so that switching tev, v02, tev gives back what
+ * the user set for tev, and the field's histogram over all steps once it has been read.
+ */
+final class Pane {
+    private static final Color SELECTED = new Color(0xE0, 0xA0, 0x30);
+    private static final Color PLAIN = new Color(0x30, 0x30, 0x36);
+
+    final ViewerState state = new ViewerState();
+    final VolumeView view = new VolumeView();
+    final RenderController controller;
+    final JPanel component = new JPanel(new BorderLayout());
+    private final Map<String, TransferFunction> tf1 = new HashMap<>();
+    private final Map<String, TransferFunction2D> tf2 = new HashMap<>();
+    private final Map<String, Histogram> overSteps = new HashMap<>();
+    private volvis.io.Dataset source;
+    SwingWorker<Dataset, Void> stepLoading;
+    boolean viewDragging;
+    /** The last file shown, to tell a new dataset (camera reset) from another field or step of the same one. */
+    java.nio.file.Path lastFile;
+    boolean everShown;
+
+    Pane(FrameScheduler scheduler, int index) {
+        controller = new RenderController(state, view, scheduler);
+        view.setName(index == 0 ? "view" : "view-" + index);
+        component.add(view, BorderLayout.CENTER);
+        setSelected(false);
+    }
+
+    void setSelected(boolean on) {
+        component.setBorder(BorderFactory.createLineBorder(on ? SELECTED : PLAIN, 2));
+    }
+
+    /** Notes the dataset shown: the transfer functions of its field are the field's from now on. */
+    void remember(Dataset d) {
+        if (d.source() != source) {
+            source = d.source();
+            tf1.clear();
+            tf2.clear();
+            overSteps.clear();
+        }
+        tf1.put(d.field(), d.transferFunction());
+        tf2.put(d.field(), d.transferFunction2D());
+        view.setLabel(d.label());
+    }
+
+    TransferFunction transferFunction(String field) {
+        return tf1.get(field);
+    }
+
+    TransferFunction2D transferFunction2D(String field) {
+        return tf2.get(field);
+    }
+
+    Histogram overSteps(String field) {
+        return overSteps.get(field);
+    }
+
+    void setOverSteps(String field, Histogram h) {
+        overSteps.put(field, h);
+    }
+}
