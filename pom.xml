@@ -104,7 +104,8 @@
             <volvis.datasets>${volvis.datasets}</volvis.datasets>
             <volvis.target>${project.build.directory}</volvis.target>
           </systemPropertyVariables>
-          <argLine>-Xmx3g --add-opens java.base/java.util=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED</argLine>
+          <!-- java.util.prefs.userRoot: the recent-files list the GUI tests write goes under target/, never into the user's preferences -->
+          <argLine>-Xmx3g -Djava.util.prefs.userRoot=${project.build.directory}/test-preferences --add-opens java.base/java.util=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED</argLine>
         </configuration>
       </plugin>
       <plugin>

@@ -147,7 +147,8 @@ public final class MainWindow extends JFrame {
                     } else {
                         p.view.showBox(d.volume());
                     }
-                    p.controller.requestFrame(false);
+                    // interactive while the steps play, full quality otherwise
+                    p.controller.requestFrame(p.state.isAdjusting());
                     if (p == selected) {
                         updateTitle();
                     }
@@ -792,7 +793,8 @@ public final class MainWindow extends JFrame {
             }
         };
         worker.addPropertyChangeListener(e -> {
-            if ("progress".equals(e.getPropertyName())) {
+            // progress events are coalesced and may arrive after done() has cleared the bar
+            if ("progress".equals(e.getPropertyName()) && !worker.isDone()) {
                 loadPanel.progress.setValue(10 * (Integer) e.getNewValue());
             }
         });

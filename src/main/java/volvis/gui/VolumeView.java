@@ -45,6 +45,9 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     VolumeView() {
         super(capabilities());
+        // we draw upside down ourselves instead of GLJPanel flipping the whole picture in another pass:
+        // on a software OpenGL that pass is a large share of the event thread's time per frame
+        setSkipGLOrientationVerticalFlip(true);
         setPreferredSize(new Dimension(720, 640));
         setMinimumSize(new Dimension(200, 200));
         addGLEventListener(this);
@@ -263,22 +266,29 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glDisable(GL.GL_DEPTH_TEST);
         gl.glEnable(GL.GL_TEXTURE_2D);
         gl.glColor4f(1, 1, 1, 1);
+        // image row 0 is the top of the picture; when the panel shows the buffer as it is (not GL
+        // oriented), buffer row 0 is the top too
+        float top = isGLOriented() ? 0 : 1;
+        float bottom = 1 - top;
         gl.glBegin(GL2.GL_QUADS);
-        // image row 0 is the top of the picture
-        gl.glTexCoord2f(0, 1);
+        gl.glTexCoord2f(0, bottom);
         gl.glVertex2f(-1, -1);
-        gl.glTexCoord2f(1, 1);
+        gl.glTexCoord2f(1, bottom);
         gl.glVertex2f(1, -1);
-        gl.glTexCoord2f(1, 0);
+        gl.glTexCoord2f(1, top);
         gl.glVertex2f(1, 1);
-        gl.glTexCoord2f(0, 0);
+        gl.glTexCoord2f(0, top);
         gl.glVertex2f(-1, 1);
         gl.glEnd();
         gl.glDisable(GL.GL_TEXTURE_2D);
         double[][] b = box;
         if (b != null) {
             gl.glMatrixMode(GL2.GL_PROJECTION);
-            gl.glLoadMatrixd(f.projection(), 0);
+            gl.glLoadIdentity();
+            if (!isGLOriented()) {
+                gl.glScaled(1, -1, 1);
+            }
+            gl.glMultMatrixd(f.projection(), 0);
             gl.glMatrixMode(GL2.GL_MODELVIEW);
             gl.glLoadMatrixd(f.modelview(), 0);
             gl.glEnable(GL.GL_BLEND);

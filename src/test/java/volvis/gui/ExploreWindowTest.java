@@ -1,0 +1,225 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.atomic.AtomicLong;
+import javax.imageio.ImageIO;
+import javax.swing.SwingUtilities;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.MouseButton;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.render.RenderResult;
+import volvis.tf.ControlPoint;
+import volvis.tf.TFColor;
+
+/** Exploring a run: fields, time steps, playing, and panes side by side (the report's section 4). */
+class ExploreWindowTest {
+    private Robot robot;
+    private FrameFixture fixture;
+    private MainWindow window;
+
+    @TempDir
+    Path tmp;
+
+    @BeforeEach
+    void open() {
+        GuiTestSupport.requireDisplay();
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        Path run = TestData.dataset("series/impact-a.pvd");
+        window = GuiActionRunner.execute(() -> MainWindow.create(run));
+        fixture = new FrameFixture(robot, window);
+        fixture.show();
+        GuiTestSupport.waitFor("the run", 120, () -> onEdt(() -> window.state.dataset() != null && run.equals(window.state.dataset().file())));
+        awaitFull(window.panes.get(0));
+    }
+
+    @AfterEach
+    void close() {
+        if (fixture != null) {
+            fixture.cleanUp();
+        }
+    }
+
+    private static boolean onEdt(java.util.function.BooleanSupplier s) {
+        return GuiActionRunner.execute(s::getAsBoolean);
+    }
+
+    private RenderResult awaitFull(Pane p) {
+        GuiTestSupport.waitFor("a full-quality frame", 120, () -> {
+            VolumeView.ShownFrame f = p.view.currentFrame();
+            return f != null && !f.result().interactive() && onEdt(() -> p.controller.isIdle() && !p.state.isAdjusting()
+                    && (p.stepLoading == null || p.stepLoading.isDone()));
+        });
+        return p.view.currentFrame().result();
+    }
+
+    private void screenshot(String name) throws Exception {
+        robot.waitForIdle();
+        Rectangle r = GuiActionRunner.execute(() -> window.getBounds());
+        BufferedImage img = new java.awt.Robot().createScreenCapture(r);
+        ImageIO.write(img, "png", TestData.output("screenshots").resolve(name + ".png").toFile());
+    }
+
+    private void selectTab(String title) {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab(title)));
+        robot.waitForIdle();
+    }
+
+    @Test
+    void theFieldChooserAndTimeSliderChangeTheImageKeepTheCameraAndEachFieldsTransferFunction() throws Exception {
+        selectTab("Explore");
+        Pane p = window.panes.get(0);
+        fixture.comboBox("explore-field").selectItem("tev");
+        GuiTestSupport.waitFor("tev", 60, () -> onEdt(() -> p.state.dataset().field().equals("tev")));
+        int[] tev0 = awaitFull(p).argb();
+        double[] camera = GuiActionRunner.execute(() -> p.view.camera().modelview());
+        fixture.slider("explore-time").slideTo(4);
+        GuiTestSupport.waitFor("step 4", 60, () -> onEdt(() -> p.state.dataset().step() == 4));
+        int[] tev4 = awaitFull(p).argb();
+        assertFalse(java.util.Arrays.equals(tev0, tev4), "step 4 draws another image than step 0");
+        assertArrayEquals(camera, GuiActionRunner.execute(() -> p.view.camera().modelview()), "the camera stays");
+        fixture.label("explore-time-label").requireText("step 4 of 5,  t = 39476");
+        screenshot("explore-tev-step4");
+
+        // the user's tev transfer function survives a visit to v02
+        var tevTf = GuiActionRunner.execute(() -> p.state.dataset().transferFunction());
+        List<ControlPoint> mine = List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)), new ControlPoint(2, new TFColor(0.2, 0.9, 0.3, 0.4)),
+                new ControlPoint(6, new TFColor(1, 1, 1, 0.9)));
+        GuiActionRunner.execute(() -> tevTf.setPoints(mine));
+        fixture.comboBox("explore-field").selectItem("v02");
+        GuiTestSupport.waitFor("v02", 60, () -> onEdt(() -> p.state.dataset().field().equals("v02")));
+        assertNotEquals(mine, GuiActionRunner.execute(() -> p.state.dataset().transferFunction().points()));
+        fixture.comboBox("explore-field").selectItem("tev");
+        GuiTestSupport.waitFor("tev again", 60, () -> onEdt(() -> p.state.dataset().field().equals("tev")));
+        assertSame(tevTf, GuiActionRunner.execute(() -> p.state.dataset().transferFunction()));
+        assertEquals(mine, GuiActionRunner.execute(() -> p.state.dataset().transferFunction().points()));
+        assertEquals(4, GuiActionRunner.execute(() -> p.state.dataset().step()), "the step stays when the field changes");
+    }
+
+    @Test
+    void playingStepsThroughTheRunReadsAheadAndNeverBlocksTheEventThread() throws Exception {
+        selectTab("Explore");
+        Pane p = window.panes.get(0);
+        GuiActionRunner.execute(() -> explore().speed.setValue(8.0));
+        fixture.toggleButton("explore-play").click();
+        Set<Integer> seen = new HashSet<>();
+        boolean[] interactive = {false};
+        AtomicLong worst = new AtomicLong();
+        boolean[] aheadCached = {false};
+        long end = System.nanoTime() + 4_000_000_000L;
+        while (System.nanoTime() < end) {
+            long posted = System.nanoTime();
+            SwingUtilities.invokeAndWait(() -> {
+                worst.accumulateAndGet(System.nanoTime() - posted, Math::max);
+                Dataset d = p.state.dataset();
+                seen.add(d.step());
+                if (d.source() instanceof volvis.io.CachedDataset c && c.isCached(d.field(), (d.step() + 1) % d.source().steps())) {
+                    aheadCached[0] = true;
+                }
+            });
+            VolumeView.ShownFrame f = p.view.currentFrame();
+            interactive[0] |= f != null && f.result().interactive();
+            Thread.sleep(10);
+        }
+        assertTrue(seen.size() >= 3, "played through several steps: " + seen);
+        assertTrue(aheadCached[0], "the next step was read ahead");
+        assertTrue(interactive[0], "interactive frames while playing");
+        assertTrue(worst.get() < 100_000_000L, "event thread latency while playing " + worst.get() / 1e6 + " ms");
+        fixture.toggleButton("explore-play").click();
+        assertFalse(GuiActionRunner.execute(() -> window.isPlaying()));
+        assertFalse(awaitFull(p).interactive(), "the full frame when it stops");
+    }
+
+    private ExplorePanel explore() {
+        return window.explorePanel;
+    }
+
+    @Test
+    void twoRunsSideBySideShareTheCameraWhenLinkedAndNotWhenUnlinked() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        // open the other run into the right pane
+        robot.click(right.view, new Point(20, 20));
+        assertSame(right, GuiActionRunner.execute(() -> window.selectedPane()));
+        Path b = TestData.dataset("series/impact-b.pvd");
+        GuiActionRunner.execute(() -> window.load(b));
+        GuiTestSupport.waitFor("run b on the right", 60, () -> onEdt(() -> b.equals(right.state.dataset().file())));
+        assertEquals(TestData.dataset("series/impact-a.pvd"), GuiActionRunner.execute(() -> left.state.dataset().file()));
+        awaitFull(left);
+        awaitFull(right);
+        assertTrue(right.view.label().startsWith("impact-b.pvd") && left.view.label().startsWith("impact-a.pvd"),
+                left.view.label() + " | " + right.view.label());
+
+        drag(left);
+        awaitFull(left);
+        awaitFull(right);
+        assertArrayEquals(left.view.currentFrame().modelview(), right.view.currentFrame().modelview(), "linked: both turned");
+        screenshot("compare-linked");
+
+        fixture.checkBox("compare-link-cameras").uncheck();
+        double[] before = right.view.currentFrame().modelview();
+        drag(left);
+        awaitFull(left);
+        awaitFull(right);
+        assertFalse(java.util.Arrays.equals(left.view.currentFrame().modelview(), right.view.currentFrame().modelview()), "unlinked");
+        assertArrayEquals(before, GuiActionRunner.execute(() -> right.view.camera().modelview()), "the other pane stayed");
+
+        Path png = tmp.resolve("comparison.png");
+        GuiActionRunner.execute(() -> window.saveComparison(png));
+        GuiTestSupport.waitFor("the comparison PNG", 30, () -> Files.exists(png) && png.toFile().length() > 1000);
+        Thread.sleep(200);
+        BufferedImage img = ImageIO.read(png.toFile());
+        RenderResult l = left.view.currentFrame().result();
+        assertEquals(2 * l.width(), img.getWidth(), "two panes side by side");
+        assertEquals(l.height(), img.getHeight());
+    }
+
+    @Test
+    void linkedTimeStepsFollowTheSelectedPane() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane right = window.panes.get(1);
+        fixture.comboBox("compare-link-time").selectItem("by step");
+        fixture.slider("explore-time").slideTo(3);
+        GuiTestSupport.waitFor("the right pane at step 3", 60, () -> onEdt(() -> right.state.dataset().step() == 3));
+        fixture.comboBox("compare-link-time").selectItem("independent");
+        fixture.slider("explore-time").slideTo(1);
+        GuiTestSupport.waitFor("the left pane at step 1", 60, () -> onEdt(() -> window.panes.get(0).state.dataset().step() == 1));
+        Thread.sleep(300);
+        assertEquals(3, GuiActionRunner.execute(() -> right.state.dataset().step()), "unlinked: the right pane stays");
+    }
+
+    private void drag(Pane p) {
+        java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
+        Point start = new Point(d.width / 2, d.height / 2);
+        robot.pressMouse(p.view, start, MouseButton.LEFT_BUTTON);
+        for (int i = 1; i <= 10; i++) {
+            robot.moveMouse(p.view, new Point(start.x + 8 * i, start.y + 3 * i));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+    }
+}
