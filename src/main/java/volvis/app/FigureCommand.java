@@ -204,7 +204,7 @@ final class FigureCommand implements Callable<Integer> {
         for (int r = 0; r < nRows; r++) {
             g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
         }
-        Volume first = null;
+        Map<Integer, Volume> cameraVolume = new HashMap<>();
         try (RaycastRenderer renderer = new RaycastRenderer()) {
             for (int r = 0; r < nRows; r++) {
                 for (int c = 0; c < nCols; c++) {
@@ -213,12 +213,10 @@ final class FigureCommand implements Callable<Integer> {
                     int y = label + r * size;
                     try {
                         Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        if (first == null) {
-                            first = scene.volume();
-                        }
                         RenderSettings s = RenderSettings.defaults().withJitter(jitter).withMode(cell.look.mode).withShading(cell.look.shading);
-                        // every cell shares one camera: the first cell's volume's
-                        RenderResult img = renderer.render(scene, Camera.resetFor(first, azimuth, elevation, 1), size, size, s);
+                        // the cells of an input share one camera (its grid's); inputs on another grid get their own
+                        Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
+                        RenderResult img = renderer.render(scene, Camera.resetFor(framed, azimuth, elevation, 1), size, size, s);
                         g.drawImage(Png.image(img), x, y, null);
                     } catch (IOException | RuntimeException e) {
                         // a cell that cannot be rendered says why, and the grid goes on
@@ -316,7 +314,7 @@ final class FigureCommand implements Callable<Integer> {
             double[] sp = v.spacing();
             double voxel = Math.min(sp[0], Math.min(sp[1], sp[2]));
             if (t1 == null) {
-                t1 = DefaultTransferFunctions.oneD(h);
+                t1 = DefaultTransferFunctions.oneD(h, DefaultTransferFunctions.path(v.grid(), TransferFunction.unitDistance(v)));
             }
             if (t2 == null) {
                 t2 = DefaultTransferFunctions.twoD(gr, JointHistogram.of(gr, 256, 128), h, voxel);

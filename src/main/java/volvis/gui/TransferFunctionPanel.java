@@ -48,14 +48,23 @@ final class TransferFunctionPanel extends JPanel {
         south.add(point);
 
         JPanel presets = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        JComboBox<String> builtIn = new JComboBox<>(Presets.names().toArray(String[]::new));
+        java.util.List<String> names = new java.util.ArrayList<>(Presets.names());
+        names.addAll(PresetIO.bundledNames());
+        JComboBox<String> builtIn = new JComboBox<>(names.toArray(String[]::new));
         builtIn.setName("tf-preset");
         JButton apply = new JButton("Apply");
         apply.addActionListener(e -> {
             Dataset d = state.dataset();
             if (d != null) {
-                TransferFunction p = Presets.create((String) builtIn.getSelectedItem(), d.volume().min(), d.volume().max());
-                d.transferFunction().setPoints(p.points());
+                String name = (String) builtIn.getSelectedItem();
+                try {
+                    // the stretchable presets span the volume's range; the bundled ones hold absolute values
+                    TransferFunction p = Presets.names().contains(name) ? Presets.create(name, d.volume().min(), d.volume().max())
+                            : PresetIO.read1D(name);
+                    d.transferFunction().setPoints(p.points());
+                } catch (java.io.IOException ex) {
+                    MainWindow.reportError(this, "Preset", ex.getMessage());
+                }
             }
         });
         JCheckBox log = new JCheckBox("Log histogram", true);

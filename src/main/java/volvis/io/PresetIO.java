@@ -39,8 +39,46 @@ public final class PresetIO {
     private PresetIO() {
     }
 
+    /** Where the presets that come with VolVis live on the class path, with an index of their names. */
+    private static final String BUNDLED = "/volvis/presets/";
+
+    /** The names of the presets that come with VolVis (ct-stent, asteroid-tev, ...), in absolute values. */
+    public static List<String> bundledNames() {
+        try (java.io.InputStream in = PresetIO.class.getResourceAsStream(BUNDLED + "index.txt")) {
+            if (in == null) {
+                return List.of();
+            }
+            return new String(in.readAllBytes(), StandardCharsets.UTF_8).lines().map(String::trim).filter(x -> !x.isEmpty()).toList();
+        } catch (IOException e) {
+            return List.of();
+        }
+    }
+
+    /**
+     * The 1D preset {@code nameOrPath}: a file if one exists there, otherwise the bundled preset of that
+     * name ({@code --tf asteroid-tev} as well as {@code --tf my.json}).
+     */
+    public static TransferFunction read1D(String nameOrPath) throws IOException {
+        Path file = Path.of(nameOrPath);
+        if (Files.exists(file) || !bundledNames().contains(nameOrPath)) {
+            return read1D(file);
+        }
+        try (java.io.InputStream in = PresetIO.class.getResourceAsStream(BUNDLED + nameOrPath + ".json")) {
+            if (in == null) {
+                throw new FileFormatException(file, "the bundled preset is missing from this build");
+            }
+            return read1D(file, JsonParser.parseString(new String(in.readAllBytes(), StandardCharsets.UTF_8)));
+        }
+    }
+
     public static TransferFunction read1D(Path file) throws IOException {
-        JsonElement root = parse(file);
+        if (!Files.exists(file) && bundledNames().contains(file.toString())) {
+            return read1D(file.toString());
+        }
+        return read1D(file, parse(file));
+    }
+
+    private static TransferFunction read1D(Path file, JsonElement root) throws IOException {
         JsonObject preset;
         if (root.isJsonArray() && root.getAsJsonArray().size() > 0 && root.getAsJsonArray().get(0).isJsonObject()) {
             preset = root.getAsJsonArray().get(0).getAsJsonObject();

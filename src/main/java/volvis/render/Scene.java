@@ -31,15 +31,8 @@ public record Scene(Volume volume, GradientVolume gradient, TransferFunction tra
         this(volume, gradient, transferFunction, transferFunction2D, defaultOpacityUnit(volume));
     }
 
-    /**
-     * One world unit for grids whose smallest spacing lies between 0.1 and 10 units (scans in
-     * millimetres, most test data: VTK's default, so our frames match the anchor's); otherwise one
-     * voxel, the smallest spacing (a simulation in metres or kilometres, a grid in light years), so
-     * that the same preset gives the same look whatever the units.
-     */
+    /** {@link TransferFunction#unitDistance}: one world unit for scans in millimetres, one voxel for grids in other units. */
     public static double defaultOpacityUnit(Volume v) {
-        double[] s = v.spacing();
-        double min = Math.min(s[0], Math.min(s[1], s[2]));
-        return min >= 0.1 && min <= 10 ? 1 : min;
+        return TransferFunction.unitDistance(v);
     }
 }

@@ -77,8 +77,27 @@ public final class DefaultTransferFunctions {
         return count == 0 ? 0 : Math.max(0, Math.min(1, (target - before) / count));
     }
 
-    /** The 1D default over {@code h}, a histogram of one step or of all steps of a field. */
+    /** The 1D default over {@code h} with the top opacity of {@link #oneD(Histogram, double)} for a path of 16 units. */
     public static TransferFunction oneD(Histogram h) {
+        return oneD(h, 16);
+    }
+
+    /**
+     * The top opacity (per unit distance) at which {@code path} units of the brightest values let 10 %
+     * of the light through: 1 − 0.1^(1/path), at most 0.5.
+     */
+    public static double topOpacity(double path) {
+        return Math.min(0.5, 1 - Math.pow(0.1, 1 / Math.max(1, path)));
+    }
+
+    /**
+     * The 1D default over {@code h} (a histogram of one step or of all steps of a field) for a volume
+     * across which a ray runs about {@code 4 * path} opacity units: the brightest values reach
+     * {@link #topOpacity}, so that a quarter of the volume filled with them is nearly opaque and a
+     * field whose bulk lies in the ramp stays see-through.
+     */
+    public static TransferFunction oneD(Histogram h, double path) {
+        double top = topOpacity(path);
         double[] r = interestingRange(h);
         double lo = r[0];
         double hi = r[1];
@@ -88,13 +107,22 @@ public final class DefaultTransferFunctions {
             pts.add(new ControlPoint(h.min(), new TFColor(0, 0, 0, 0)));
         }
         pts.add(new ControlPoint(lo, new TFColor(0.55, 0.2, 0.1, 0)));
-        pts.add(new ControlPoint(lo + 0.35 * span, new TFColor(0.9, 0.45, 0.2, 0.05)));
-        pts.add(new ControlPoint(lo + 0.7 * span, new TFColor(1.0, 0.8, 0.45, 0.2)));
-        pts.add(new ControlPoint(hi, new TFColor(1, 1, 0.9, 0.5)));
+        pts.add(new ControlPoint(lo + 0.35 * span, new TFColor(0.9, 0.45, 0.2, 0.1 * top)));
+        pts.add(new ControlPoint(lo + 0.7 * span, new TFColor(1.0, 0.8, 0.45, 0.4 * top)));
+        pts.add(new ControlPoint(hi, new TFColor(1, 1, 0.9, top)));
         if (h.max() > hi) {
-            pts.add(new ControlPoint(h.max(), new TFColor(1, 1, 0.9, 0.5)));
+            pts.add(new ControlPoint(h.max(), new TFColor(1, 1, 0.9, top)));
         }
         return new TransferFunction(pts);
+    }
+
+    /** The path of {@link #oneD(Histogram, double)} for a grid: a quarter of its diagonal, in opacity units. */
+    public static double path(volvis.volume.Grid g, double opacityUnit) {
+        double[] b = g.worldBounds();
+        double dx = b[1] - b[0];
+        double dy = b[3] - b[2];
+        double dz = b[5] - b[4];
+        return 0.25 * Math.sqrt(dx * dx + dy * dy + dz * dz) / opacityUnit;
     }
 
     /**

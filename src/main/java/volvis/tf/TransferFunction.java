@@ -73,9 +73,30 @@ public final class TransferFunction {
         setPoints(points);
     }
 
-    /** The data-driven default of {@link DefaultTransferFunctions#oneD} over the volume's histogram. */
+    /**
+     * The distance, in world units, over which a transfer function's opacities hold for {@code v}
+     * (VTK's ScalarOpacityUnitDistance): one world unit for grids whose smallest spacing lies
+     * between 0.1 and 10 units (scans in millimetres, most test data; VTK's default, so our frames
+     * match the anchor's); otherwise one voxel, the smallest spacing (a simulation in metres or
+     * kilometres), so that the same preset gives the same look whatever the units.
+     */
+    public static double unitDistance(Volume v) {
+        double[] s = v.spacing();
+        double min = Math.min(s[0], Math.min(s[1], s[2]));
+        return min >= 0.1 && min <= 10 ? 1 : min;
+    }
+
+    /** {@link #defaultFor(Volume, double)} with the volume's {@link #unitDistance}. */
     public static TransferFunction defaultFor(Volume v) {
-        return DefaultTransferFunctions.oneD(v.histogram());
+        return defaultFor(v, unitDistance(v));
+    }
+
+    /**
+     * The data-driven default of {@link DefaultTransferFunctions#oneD} over the volume's histogram, its
+     * opacities scaled for the volume's size in opacity units ({@code unit}: see the render Scene).
+     */
+    public static TransferFunction defaultFor(Volume v, double unit) {
+        return DefaultTransferFunctions.oneD(v.histogram(), DefaultTransferFunctions.path(v.grid(), unit));
     }
 
     /** A grey ramp from transparent black at {@code lo} to opaque white at {@code hi}. */
