@@ -12,6 +12,18 @@ import volvis.volume.Volume;
  */
 public final class Frame {
     static final int SPECULAR_TABLE_SIZE = 1024;
+    /**
+     * The most samples a ray may take: a step so small that a ray across the volume's box would take
+     * more is refused. 1e5 samples per ray is already about a minute for a 512² image on two cores,
+     * and the sample count must stay far from int overflow.
+     */
+    public static final int MAX_SAMPLES_PER_RAY = 100_000;
+    /**
+     * Shading fades in over gradient magnitudes from 0 to this fraction of the volume's largest: a
+     * weaker gradient's direction is mostly noise (and quantisation), so such a sample is lit as a face
+     * towards the light with no highlight (k_a + k_d), by a weight that grows linearly with the magnitude.
+     */
+    static final float SHADING_FADE = 0.01f;
 
     final Volume volume;
     final GradientVolume gradient;
@@ -35,9 +47,19 @@ public final class Frame {
     final float ambient;
     final float diffuse;
     final float specular;
+    /** (N·V)^n at N·V = i / (SPECULAR_TABLE_SIZE − 1). */
     final float[] specularTable;
-    /** Gradient magnitudes below this are too weak to give a normal: such samples are left unshaded. */
-    final float minGradient;
+    /** 1 / the volume's largest gradient magnitude (0 without gradients or for a constant volume). */
+    final float invMaxGradient;
+    /** 1 / {@link #SHADING_FADE}: the fade weight is min(1, |∇f| / max |∇f| · this). */
+    final float invFade;
+    /**
+     * The grey map of the slicer and MIP: grey = (v − greyLo) · greyScale. Over [min, max] of the volume;
+     * for a constant volume (min = max) over [min − 1, max], so that its value shows as white (every voxel
+     * is the maximum) rather than as the black of an empty range.
+     */
+    final float greyLo;
+    final float greyScale;
     final float earlyTermination;
     /**
      * a' = 1 − (1 − a)^step (opacity per world unit) at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
@@ -75,6 +97,7 @@ public final class Frame {
         double[] s = volume.spacing();
         double base = settings.step() > 0 ? settings.step() : 0.5 * Math.min(s[0], Math.min(s[1], s[2]));
         this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
+        checkStep(volume, step);
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
         this.shading = settings.shading();
         TransferFunction.Table t = scene.transferFunction().table();
@@ -90,7 +113,13 @@ public final class Frame {
         this.diffuse = (float) p.diffuse();
         this.specular = (float) p.specular();
         this.specularTable = p.specularTable(SPECULAR_TABLE_SIZE);
-        this.minGradient = gradient != null ? 1e-3f * gradient.maxMagnitude() : 0f;
+        float maxGradient = gradient != null ? gradient.maxMagnitude() : 0f;
+        this.invMaxGradient = maxGradient > 0 ? 1f / maxGradient : 0f;
+        this.invFade = 1f / SHADING_FADE;
+        float lo = volume.min();
+        float hi = volume.max();
+        this.greyLo = hi > lo ? lo : lo - 1;
+        this.greyScale = hi > lo ? 1f / (hi - lo) : 1f;
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
         for (int i = 0; i < opacityTable.length; i++) {
@@ -114,6 +143,22 @@ public final class Frame {
         }
     }
 
+    /**
+     * Refuses a step with which a ray across the volume's box (its diagonal, the longest ray) would take
+     * more than {@link #MAX_SAMPLES_PER_RAY} samples.
+     */
+    static void checkStep(Volume v, double step) {
+        double[] e = v.extent();
+        double diagonal = Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        double samples = diagonal / step + 1;
+        if (!(samples <= MAX_SAMPLES_PER_RAY)) {
+            double least = diagonal / (MAX_SAMPLES_PER_RAY - 1);
+            throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
+                    "step %.3g is too small for %s: a ray across it (%.4g world units) would take %.3g samples, more than %d;"
+                            + " use a step of at least %.3g", step, v.name(), diagonal, samples, MAX_SAMPLES_PER_RAY, least));
+        }
+    }
+
     /** The step-corrected opacity for a 2D-classified opacity {@code a} in [0, 1], interpolated in {@link #opacityTable}. */
     float correctOpacity(float a) {
         float x = a * OPACITY_TABLE_STEPS;
@@ -128,25 +173,26 @@ public final class Frame {
     }
 
     /**
-     * Shades colour channel weights for a sample with gradient (gx, gy, gz) seen along unit world
-     * direction (dirX, dirY, dirZ): writes {diffuse factor, specular term} into {@code dest}, or
-     * {1, 0} where the gradient is too weak for a normal.
+     * Lights a sample with gradient (gx, gy, gz) seen along unit world direction (dirX, dirY, dirZ), by
+     * DESIGN.md's rule: the light at the eye (L = V = −dir), two-sided, Blinn-Phong's lobe (N·H)^n, which
+     * for L = V is (N·V)^n; faded by the gradient magnitude towards k_a + k_d where the gradient is too
+     * weak to give a normal. With w = min(1, |∇f| / (SHADING_FADE · max |∇f|)) and c = |N·L|, writes
+     * {k_a + k_d (w c + 1 − w), w k_s c^n} into {@code dest}: a colour C is lit as C · dest[0] + dest[1].
+     * Continuous in the gradient (at |∇f| = 0 the normal's direction has weight 0) and never above a face
+     * towards the light, k_a + k_d + k_s.
      */
     void lighting(float gx, float gy, float gz, float dirX, float dirY, float dirZ, float[] dest) {
-        float m2 = gx * gx + gy * gy + gz * gz;
-        // a weak gradient gives no normal: leave the sample unshaded. In uniform regions this is the
-        // common case and the test is cheap; elsewhere the JIT has seen it by the end of a first frame
-        if (m2 <= minGradient * minGradient) {
-            dest[0] = 1f;
-            dest[1] = 0f;
-            return;
-        }
-        float nDotL = Math.abs(gx * dirX + gy * dirY + gz * dirZ) / (float) Math.sqrt(m2);
-        // V·R ≤ 0 reads table entry 0, which is 0: an integer clamp, not a branch that grazing normals
-        // would take only in some views (and make the JIT recompile the ray loop late)
-        float vr = 2 * nDotL * nDotL - 1;
-        int entry = Math.max(0, Math.min((int) (vr * (SPECULAR_TABLE_SIZE - 1) + 0.5f), SPECULAR_TABLE_SIZE - 1));
-        dest[0] = ambient + diffuse * nDotL;
-        dest[1] = specular * specularTable[entry];
+        // relative to the largest magnitude, so that no square overflows, whatever the data's units
+        float x = gx * invMaxGradient;
+        float y = gy * invMaxGradient;
+        float z = gz * invMaxGradient;
+        float m = (float) Math.sqrt(x * x + y * y + z * z);
+        // no branch for a zero gradient: the dot product is then 0 too, and the weight w is 0
+        float c = Math.abs(x * dirX + y * dirY + z * dirZ) / Math.max(m, Float.MIN_NORMAL);
+        float w = Math.min(1f, m * invFade);
+        // an integer clamp, not a branch: c may round a little above 1
+        int entry = Math.min((int) (c * (SPECULAR_TABLE_SIZE - 1) + 0.5f), SPECULAR_TABLE_SIZE - 1);
+        dest[0] = ambient + diffuse * (w * c + 1f - w);
+        dest[1] = w * specular * specularTable[entry];
     }
 }

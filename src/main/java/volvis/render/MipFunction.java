@@ -5,7 +5,7 @@ import volvis.volume.Volume;
 
 /**
  * Maximum intensity projection: the largest sample along the ray, shown as grey over the volume's
- * range, or through the transfer function's colour at that value. With skipping on, a run of samples
+ * range ({@link Frame#greyLo}), or through the transfer function's colour at that value. With skipping on, a run of samples
  * in a box of blocks whose upper bound ({@link BlockBounds#upper(int)}) does not exceed the maximum so
  * far is passed over, none of its samples could raise the maximum; the coarsest such box of the pyramid
  * is taken, so that a ray crosses a large region below its maximum in one run.
@@ -13,8 +13,6 @@ import volvis.volume.Volume;
 final class MipFunction implements RayFunction {
     private final Frame f;
     private final Volume volume;
-    private final float lo;
-    private final float inv;
     /** Null when the frame does not skip. */
     private final BlockWalker walker;
     /** The pyramid of upper bounds, and each level's boxes along x and y. */
@@ -42,8 +40,6 @@ final class MipFunction implements RayFunction {
             this.levelX = null;
             this.levelY = null;
         }
-        this.lo = volume.min();
-        this.inv = volume.max() > volume.min() ? 1f / (volume.max() - volume.min()) : 0f;
     }
 
     @Override
@@ -103,7 +99,7 @@ final class MipFunction implements RayFunction {
             int i = f.lutIndex(max);
             return Pixels.argb(f.lutR[i], f.lutG[i], f.lutB[i]);
         }
-        float grey = (max - lo) * inv;
+        float grey = (max - f.greyLo) * f.greyScale;
         return Pixels.argb(grey, grey, grey);
     }
 }

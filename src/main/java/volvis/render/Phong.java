@@ -1,10 +1,12 @@
 package volvis.render;
 
 /**
- * Phong's illumination with the light at the eye (L = V): I = k_a + k_d (L·N) + k_s (V·R)^α, where
- * R = 2 (N·L) N − L, so V·R = 2 (N·L)² − 1. Lit from both sides: N·L is taken as |N·L|, so that
- * surfaces seen from behind are not black. Colour c becomes c (k_a + k_d |N·L|) + k_s (V·R)^α
- * (white highlights), each channel clamped to 1.
+ * The shading coefficients of DESIGN.md's model: one light at the eye, two-sided, Blinn-Phong's lobe.
+ * With L = V the half vector H = (L + V) / |L + V| is V, so (N·H)^n = (N·V)^n, and a
+ * colour c is lit as c (k_a + k_d |N·L|) + k_s |N·V|^n (white highlights), faded towards
+ * c (k_a + k_d) where the gradient is weak; {@link Frame#lighting} applies it, the only place that does.
+ * Nothing is clamped per sample: with k_a + k_d + k_s ≤ 1 and colours in [0, 1] a lit colour stays in
+ * [0, 1], and the pixel is clamped in the end.
  */
 public record Phong(double ambient, double diffuse, double specular, double shininess) {
     /** DESIGN.md's defaults, the same as the VTK anchor's. */
@@ -16,20 +18,13 @@ public record Phong(double ambient, double diffuse, double specular, double shin
         }
     }
 
-    /** The intensity I for a unit normal whose cosine with the light is {@code nDotL}. */
-    public double intensity(double nDotL) {
-        double c = Math.abs(nDotL);
-        double vr = 2 * c * c - 1;
-        return ambient + diffuse * c + (vr > 0 ? specular * Math.pow(vr, shininess) : 0);
-    }
-
-    /** A table of (V·R)^α for V·R in [0, 1], {@code n} entries, for the inner loop. */
-    float[] specularTable(int n) {
-        float[] t = new float[n];
-        for (int i = 0; i < n; i++) {
-            t[i] = (float) Math.pow(i / (double) (n - 1), shininess);
+    /** A table of c^n for c = N·V in [0, 1], {@code size} entries, for the inner loop. */
+    float[] specularTable(int size) {
+        float[] t = new float[size];
+        for (int i = 0; i < size; i++) {
+            t[i] = (float) Math.pow(i / (double) (size - 1), shininess);
         }
-        // V·R ≤ 0 gives no highlight, whatever the shininess (0^0 would be 1)
+        // a grazing normal gives no highlight, whatever the shininess (0^0 would be 1)
         t[0] = 0f;
         return t;
     }

@@ -168,6 +168,11 @@ public final class RaycastRenderer implements AutoCloseable {
         private final double hiX;
         private final double hiY;
         private final double hiZ;
+        /**
+         * The jitter fraction, 0 on a volume one voxel thick: every ray crosses such a sheet in a single
+         * point (its one sample), which a shifted start would step past.
+         */
+        private final double jitter;
 
         TileTracer(Frame f, int[] image, int jump) {
             this.f = f;
@@ -194,6 +199,7 @@ public final class RaycastRenderer implements AutoCloseable {
             this.hiX = xMax > 0 ? xMax - INSET : 0;
             this.hiY = yMax > 0 ? yMax - INSET : 0;
             this.hiZ = zMax > 0 ? zMax - INSET : 0;
+            this.jitter = xMax > 0 && yMax > 0 && zMax > 0 ? f.settings.jitter() : 0;
         }
 
         void trace(int x0, int y0, int x1, int y1) {
@@ -266,8 +272,8 @@ public final class RaycastRenderer implements AutoCloseable {
             }
             double step = f.step;
             double tStart = tNear;
-            if (f.settings.jitter() > 0) {
-                tStart += f.settings.jitter() * step * jitterFraction(px, py, f.settings.seed());
+            if (jitter > 0) {
+                tStart += jitter * step * jitterFraction(px, py, f.settings.seed());
             }
             Ray r = ray;
             r.tEnter = tNear;
@@ -282,6 +288,19 @@ public final class RaycastRenderer implements AutoCloseable {
             r.dx = (float) (step * vx);
             r.dy = (float) (step * vy);
             r.dz = (float) (step * vz);
+            // on a flat axis the one sample lies on the sheet: exactly, not ±1e-16 off it (and so outside)
+            if (xMax == 0) {
+                r.x0 = 0f;
+                r.dx = 0f;
+            }
+            if (yMax == 0) {
+                r.y0 = 0f;
+                r.dy = 0f;
+            }
+            if (zMax == 0) {
+                r.z0 = 0f;
+                r.dz = 0f;
+            }
             return function.trace(r);
         }
     }

@@ -4,7 +4,8 @@ import volvis.volume.Volume;
 
 /**
  * The view-aligned plane through the volume's centre: one sample where the ray crosses it, grey over
- * the volume's range or through the transfer function (its colour weighted by its opacity).
+ * the volume's range ({@link Frame#greyLo}) or through the transfer function (its colour weighted by its
+ * opacity).
  */
 final class SlicerFunction implements RayFunction {
     private final Frame f;
@@ -14,8 +15,9 @@ final class SlicerFunction implements RayFunction {
     private final double planeDistance;
     private final double[] origin;
     private final double[] spacing;
-    private final float lo;
-    private final float inv;
+    private final float xMax;
+    private final float yMax;
+    private final float zMax;
 
     SlicerFunction(Frame f) {
         this.f = f;
@@ -26,8 +28,9 @@ final class SlicerFunction implements RayFunction {
         this.planeDistance = Camera.dot(Camera.sub(c, eye), forward);
         this.origin = volume.origin();
         this.spacing = volume.spacing();
-        this.lo = volume.min();
-        this.inv = volume.max() > volume.min() ? 1f / (volume.max() - volume.min()) : 0f;
+        this.xMax = volume.nx() - 1;
+        this.yMax = volume.ny() - 1;
+        this.zMax = volume.nz() - 1;
     }
 
     @Override
@@ -37,19 +40,27 @@ final class SlicerFunction implements RayFunction {
             return Pixels.argb(0, 0, 0);
         }
         double t = planeDistance / cos;
-        if (t < ray.tEnter || t > ray.tExit) {
+        // a relative tolerance for rounding: on a volume one voxel thick, seen face on, the plane and the
+        // volume coincide, and t, tEnter and tExit are one number computed three ways
+        double tolerance = 1e-9 * (ray.tExit + 1);
+        if (t < ray.tEnter - tolerance || t > ray.tExit + tolerance) {
             return Pixels.argb(0, 0, 0);
         }
-        float x = (float) ((eye[0] + t * ray.dirX - origin[0]) / spacing[0]);
-        float y = (float) ((eye[1] + t * ray.dirY - origin[1]) / spacing[1]);
-        float z = (float) ((eye[2] + t * ray.dirZ - origin[2]) / spacing[2]);
+        // clamped into the volume, for the same reason (the point is inside up to rounding)
+        float x = clamp((float) ((eye[0] + t * ray.dirX - origin[0]) / spacing[0]), xMax);
+        float y = clamp((float) ((eye[1] + t * ray.dirY - origin[1]) / spacing[1]), yMax);
+        float z = clamp((float) ((eye[2] + t * ray.dirZ - origin[2]) / spacing[2]), zMax);
         float v = f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
         if (f.settings.colourSlicerAndMip()) {
             int i = f.lutIndex(v);
             float a = f.lutAlphaRaw[i];
             return Pixels.argb(a * f.lutR[i], a * f.lutG[i], a * f.lutB[i]);
         }
-        float grey = (v - lo) * inv;
+        float grey = (v - f.greyLo) * f.greyScale;
         return Pixels.argb(grey, grey, grey);
+    }
+
+    private static float clamp(float c, float max) {
+        return c < 0f ? 0f : (c > max ? max : c);
     }
 }

@@ -28,7 +28,8 @@ public final class TransferFunction2D {
         double lo = g.volume().min();
         double hi = g.volume().max();
         double maxGrad = g.maxMagnitude() > 0 ? g.maxMagnitude() : 1;
-        double radius = 0.25 * (hi - lo) / maxGrad;
+        // a constant volume has no range: a radius of a quarter of one unit keeps the widget valid
+        double radius = 0.25 * (hi > lo ? hi - lo : 1) / maxGrad;
         return new TransferFunction2D(List.of(new TriangleWidget(lo + 0.5 * (hi - lo), radius, 0.6, 0.9, 0.75, 0.5)));
     }
 
@@ -80,15 +81,6 @@ public final class TransferFunction2D {
         }
     }
 
-    /** Combined opacity at (f, |∇f|): 1 − Π (1 − α_n). */
-    public double opacity(double f, double gradMagnitude) {
-        double transparency = 1;
-        for (TriangleWidget w : widgets) {
-            transparency *= 1 - w.opacityAt(f, gradMagnitude);
-        }
-        return 1 - transparency;
-    }
-
     /** The widgets packed into primitive arrays for the renderer's inner loop. */
     public Packed pack() {
         int n = widgets.size();
@@ -128,8 +120,11 @@ public final class TransferFunction2D {
         }
 
         /**
-         * Writes the combined colour (not premultiplied) and opacity at (f, |∇f|) into
-         * {@code dest} = {r, g, b, a}; returns the opacity.
+         * Levoy's classification (1988, eq. 3) of a sample with value f and gradient magnitude |∇f|: widget
+         * n gives α_n = α_v where |∇f| = 0 and f = f_v; α_v (1 − |f_v − f| / (r |∇f|)) where |∇f| > 0 and
+         * |f_v − f| ≤ r |∇f|; 0 elsewhere. They combine as α = 1 − Π (1 − α_n), with colour
+         * Σ α_n c_n / Σ α_n. Writes the colour (not premultiplied) and α into {@code dest} = {r, g, b, a};
+         * returns α. The renderer's only path to the widgets' opacity.
          */
         public float classify(float f, float gradMagnitude, float[] dest) {
             float transparency = 1f;

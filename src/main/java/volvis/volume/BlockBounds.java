@@ -120,8 +120,9 @@ public final class BlockBounds {
                     // which lets MIP pass over a uniform background at the background's value
                     float slack = mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
                     int b = ib + bx * (jb + by * kb);
-                    lo[b] = mn - slack;
-                    hi[b] = mx + slack;
+                    // kept finite: the widening may pass the float range for values near its limits
+                    lo[b] = Math.max(mn - slack, -Float.MAX_VALUE);
+                    hi[b] = Math.min(mx + slack, Float.MAX_VALUE);
                 }
             }
         });

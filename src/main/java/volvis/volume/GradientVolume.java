@@ -12,6 +12,13 @@ import java.util.stream.IntStream;
  * component magnitude in the volume, interleaved (x, y, z) per voxel: 6 bytes per voxel, a quarter of
  * what three floats and a magnitude would cost, with a relative error under 2^-15 of the largest
  * component, far below what shading or a transfer function can show. Computed on all cores.
+ *
+ * <p>The quantisation cannot wrap, however steep the field: the differences are taken in double (a
+ * difference of two floats may exceed the float range), the scale is the largest component over
+ * 32767, and each quantised component saturates at ±32767 rather than wrapping to the other sign.
+ * Components beyond {@link #MAX_COMPONENT} (which only differences of values near the float limits over
+ * tiny spacings reach) are clamped to it, so that every stored gradient, its magnitude and
+ * {@link #maxMagnitude()} are finite floats.
  */
 public final class GradientVolume {
     private final Volume volume;
@@ -36,6 +43,9 @@ public final class GradientVolume {
 
     private volatile float[] blockMaxMagnitude;
 
+    /** The largest component magnitude stored: magnitudes up to √3 times this stay below Float.MAX_VALUE. */
+    public static final double MAX_COMPONENT = Float.MAX_VALUE / 2.0;
+
     /** Bytes per voxel this class stores. */
     public static final int BYTES_PER_VOXEL = 6;
 
@@ -55,7 +65,7 @@ public final class GradientVolume {
         // pass 1: the largest component magnitude, for the quantisation scale
         double maxComponent = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
-                    float[] g = new float[3];
+                    double[] g = new double[3];
                     double m = 0;
                     for (int j = 0; j < ny; j++) {
                         for (int i = 0; i < nx; i++) {
@@ -65,8 +75,9 @@ public final class GradientVolume {
                     }
                     return m;
                 }).max().orElse(0);
+        maxComponent = Math.min(maxComponent, MAX_COMPONENT);
         float scale = maxComponent > 0 ? (float) (maxComponent / Short.MAX_VALUE) : 1f;
-        float inv = 1f / scale;
+        double inv = 1.0 / scale;
         short[] comps;
         try {
             comps = new short[(int) (3 * n)];
@@ -78,15 +89,15 @@ public final class GradientVolume {
         // pass 2: quantise, and the largest magnitude of the stored gradients
         double maxMag = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
-                    float[] g = new float[3];
+                    double[] g = new double[3];
                     double m = 0;
                     for (int j = 0; j < ny; j++) {
                         int p = 3 * v.index(0, j, k);
                         for (int i = 0; i < nx; i++, p += 3) {
                             centralDifference(v, i, j, k, g);
-                            short qx = (short) Math.round(g[0] * inv);
-                            short qy = (short) Math.round(g[1] * inv);
-                            short qz = (short) Math.round(g[2] * inv);
+                            short qx = quantise(g[0] * inv);
+                            short qy = quantise(g[1] * inv);
+                            short qz = quantise(g[2] * inv);
                             comps[p] = qx;
                             comps[p + 1] = qy;
                             comps[p + 2] = qz;
@@ -98,24 +109,30 @@ public final class GradientVolume {
         return new GradientVolume(v, comps, scale, (float) (maxMag * scale));
     }
 
-    /** The unquantised central (or one-sided) difference at voxel (i, j, k), written into {@code dest}. */
-    static void centralDifference(Volume v, int i, int j, int k, float[] dest) {
+    /** {@code q} rounded to the nearest integer and saturated to [−32767, 32767]: never wraps. */
+    static short quantise(double q) {
+        long r = Math.round(q);
+        return (short) (r > Short.MAX_VALUE ? Short.MAX_VALUE : (r < -Short.MAX_VALUE ? -Short.MAX_VALUE : r));
+    }
+
+    /** The unquantised central (or one-sided) difference at voxel (i, j, k), in double, written into {@code dest}. */
+    static void centralDifference(Volume v, int i, int j, int k, double[] dest) {
         double[] s = v.spacing();
         dest[0] = difference(v, i, j, k, 0, v.nx(), s[0]);
         dest[1] = difference(v, i, j, k, 1, v.ny(), s[1]);
         dest[2] = difference(v, i, j, k, 2, v.nz(), s[2]);
     }
 
-    private static float difference(Volume v, int i, int j, int k, int axis, int n, double spacing) {
+    private static double difference(Volume v, int i, int j, int k, int axis, int n, double spacing) {
         if (n < 2) {
-            return 0f;
+            return 0;
         }
         int c = axis == 0 ? i : axis == 1 ? j : k;
         int lo = Math.max(0, c - 1);
         int hi = Math.min(n - 1, c + 1);
         float fLo = axis == 0 ? v.voxel(lo, j, k) : axis == 1 ? v.voxel(i, lo, k) : v.voxel(i, j, lo);
         float fHi = axis == 0 ? v.voxel(hi, j, k) : axis == 1 ? v.voxel(i, hi, k) : v.voxel(i, j, hi);
-        return (float) ((fHi - fLo) / ((hi - lo) * spacing));
+        return ((double) fHi - fLo) / ((hi - lo) * spacing);
     }
 
     public Volume volume() {

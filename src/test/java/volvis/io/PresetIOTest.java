@@ -57,6 +57,11 @@ class PresetIOTest {
         Path w = Files.writeString(tmp.resolve("d.json"), "{\"format\": \"volvis-tf2d\", \"widgets\": [{\"baseIntensity\": 1}]}");
         assertEquals(w + ": widget 0: 'radius' must be a number",
                 assertThrows(FileFormatException.class, () -> PresetIO.read2D(w)).getMessage());
+        Path zero = Files.writeString(tmp.resolve("e.json"), "{\"format\": \"volvis-tf2d\", \"widgets\": [{\"baseIntensity\": 1,"
+                + " \"radius\": 2, \"opacity\": 0.5, \"color\": [1, 1, 1]}, {\"baseIntensity\": 1, \"radius\": 0, \"opacity\": 0.5,"
+                + " \"color\": [1, 1, 1]}]}");
+        assertEquals(zero + ": widget 1: radius must be positive (intensity units per unit of gradient magnitude): 0.0",
+                assertThrows(FileFormatException.class, () -> PresetIO.read2D(zero)).getMessage());
         Path missing = tmp.resolve("none.json");
         assertEquals(missing + ": no such file", assertThrows(FileFormatException.class, () -> PresetIO.read1D(missing)).getMessage());
     }

@@ -94,6 +94,41 @@ class NonFiniteTest {
         }
     }
 
+    @Test
+    void gradientMaximumAndBlockBoundsStayFiniteAndSkippingChangesNoPixel() {
+        Volume dirty = withNonFinite();
+        GradientVolume g = GradientVolume.of(dirty);
+        assertTrue(Float.isFinite(g.maxMagnitude()));
+        for (float b : g.blockMaxMagnitude()) {
+            assertTrue(Float.isFinite(b));
+        }
+        var bb = dirty.blockBounds();
+        for (int b = 0; b < bb.blockCount(); b++) {
+            assertTrue(Float.isFinite(bb.lower()[b]) && Float.isFinite(bb.upper()[b]), "block " + b);
+        }
+        for (int l = 0; l < bb.levels(); l++) {
+            for (float u : bb.upper(l)) {
+                assertTrue(Float.isFinite(u));
+            }
+        }
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)),
+                new ControlPoint(50, new TFColor(0.8, 0.5, 0.3, 0)), new ControlPoint(250, new TFColor(1, 1, 1, 0.8))));
+        Scene scene = new Scene(dirty, g, tf, new TransferFunction2D(List.of(new TriangleWidget(150, 2.0, 0.7, 1, 0.8, 0.6))));
+        try (RaycastRenderer skip = new RaycastRenderer(2); RaycastRenderer plain = new RaycastRenderer(2)) {
+            plain.setSkipping(false);
+            for (RenderMode m : RenderMode.values()) {
+                for (boolean shading : new boolean[] {false, true}) {
+                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading).withJitter(0.5);
+                    for (double az : new double[] {0, 50, 200}) {
+                        Camera cam = Camera.resetFor(dirty, az, 20, 1);
+                        org.junit.jupiter.api.Assertions.assertArrayEquals(plain.render(scene, cam, 48, 48, s).argb(),
+                                skip.render(scene, cam, 48, 48, s).argb(), m.label() + (shading ? " shaded" : "") + " at " + az);
+                    }
+                }
+            }
+        }
+    }
+
     private static int brightness(int argb) {
         return (argb >> 16 & 0xFF) + (argb >> 8 & 0xFF) + (argb & 0xFF);
     }

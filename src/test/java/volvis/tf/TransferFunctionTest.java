@@ -61,18 +61,25 @@ class TransferFunctionTest {
         assertTrue(tf.evaluate(v.max()).a() > 0.3);
     }
 
+    /** Eq. 3 where the renderer evaluates it, {@link TransferFunction2D.Packed#classify}. */
+    private static float levoy(double f, double g, double fv, double r, double av) {
+        float[] rgba = new float[4];
+        return new TransferFunction2D(List.of(new TriangleWidget(fv, r, av, 1, 1, 1))).pack().classify((float) f, (float) g, rgba);
+    }
+
     @Test
     void levoyOpacityAtTheIsovalueAtTheBandEdgeAndOutside() {
         double fv = 100;
         double r = 2;
         double av = 0.8;
-        assertEquals(av, TriangleWidget.opacity(100, 0, fv, r, av), 1e-12, "f = f_v, |∇f| = 0");
-        assertEquals(0, TriangleWidget.opacity(100.01, 0, fv, r, av), 1e-12, "off the isovalue with no gradient");
-        assertEquals(av, TriangleWidget.opacity(100, 7, fv, r, av), 1e-12, "f = f_v with a gradient");
-        assertEquals(av * (1 - 5 / (2.0 * 5)), TriangleWidget.opacity(105, 5, fv, r, av), 1e-12, "inside the band");
-        assertEquals(0, TriangleWidget.opacity(110, 5, fv, r, av), 1e-12, "at the edge |f_v − f| = r |∇f|");
-        assertEquals(0, TriangleWidget.opacity(111, 5, fv, r, av), 1e-12, "outside");
-        assertEquals(0, TriangleWidget.opacity(89, 5, fv, r, av), 1e-12, "outside, below");
+        assertEquals(av, levoy(100, 0, fv, r, av), 1e-6, "f = f_v, |∇f| = 0");
+        assertEquals(0, levoy(100.01, 0, fv, r, av), 1e-6, "off the isovalue with no gradient");
+        assertEquals(av, levoy(100, 7, fv, r, av), 1e-6, "f = f_v with a gradient");
+        assertEquals(av * (1 - 5 / (2.0 * 5)), levoy(105, 5, fv, r, av), 1e-6, "inside the band");
+        assertEquals(av * (1 - 3 / (2.0 * 5)), levoy(97, 5, fv, r, av), 1e-6, "inside the band, below");
+        assertEquals(0, levoy(110, 5, fv, r, av), 1e-6, "at the edge |f_v − f| = r |∇f|");
+        assertEquals(0, levoy(111, 5, fv, r, av), 1e-6, "outside");
+        assertEquals(0, levoy(89, 5, fv, r, av), 1e-6, "outside, below");
     }
 
     @Test
@@ -82,15 +89,28 @@ class TransferFunctionTest {
         TransferFunction2D tf = new TransferFunction2D(List.of(a, b));
         double f = 102;
         double g = 2;
-        double aa = a.opacityAt(f, g);
-        double ab = b.opacityAt(f, g);
-        assertEquals(0.25, aa, 1e-12);
-        assertEquals(0.3, ab, 1e-12);
-        assertEquals(1 - (1 - aa) * (1 - ab), tf.opacity(f, g), 1e-12);
+        // by eq. 3: |f − f_v| = 2 in a band of r |∇f| = 4
+        double aa = 0.5 * (1 - 2 / 4.0);
+        double ab = 0.6 * (1 - 2 / 4.0);
         float[] rgba = new float[4];
-        tf.pack().classify((float) f, (float) g, rgba);
+        assertEquals(1 - (1 - aa) * (1 - ab), tf.pack().classify((float) f, (float) g, rgba), 1e-6);
         assertEquals(1 - (1 - aa) * (1 - ab), rgba[3], 1e-6);
         assertEquals(aa / (aa + ab), rgba[0], 1e-6, "colour weighted by each widget's opacity");
         assertEquals(ab / (aa + ab), rgba[2], 1e-6);
+    }
+
+    @Test
+    void aWidgetOfRadiusZeroIsRefused() {
+        IllegalArgumentException e = org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> new TriangleWidget(100, 0, 0.5, 1, 1, 1));
+        assertTrue(e.getMessage().startsWith("radius must be positive"), e.getMessage());
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> new TriangleWidget(100, -1, 0.5, 1, 1, 1));
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> new TriangleWidget(100, Double.NaN, 0.5, 1, 1, 1));
+        // the default of a constant volume (no range, no gradient) still makes a valid widget
+        float[] c = new float[27];
+        java.util.Arrays.fill(c, 42);
+        var v = new volvis.volume.Volume("c", volvis.volume.DataType.FLOAT, new int[] {3, 3, 3}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, c);
+        TriangleWidget w = TransferFunction2D.defaultFor(volvis.volume.GradientVolume.of(v)).widget(0);
+        assertTrue(w.radius() > 0);
     }
 }

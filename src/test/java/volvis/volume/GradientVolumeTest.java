@@ -1,6 +1,9 @@
 package volvis.volume;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Random;
 
 import org.junit.jupiter.api.Test;
 
@@ -73,5 +76,103 @@ class GradientVolumeTest {
         assertEquals(7, d[0], 1e-3); // (16 - 9) / 1
         assertEquals(0, d[1]);
         assertEquals(0, d[2]);
+    }
+
+    /** f = a x² + b y² + c z² on a grid of spacing s: its gradient (2a x, 2b y, 2c z) is linear, different per axis. */
+    private static Volume quadratic(int n, double[] s, double a, double b, double c) {
+        float[] v = new float[n * n * n];
+        for (int k = 0; k < n; k++) {
+            for (int j = 0; j < n; j++) {
+                for (int i = 0; i < n; i++) {
+                    double x = i * s[0];
+                    double y = j * s[1];
+                    double z = k * s[2];
+                    v[i + n * (j + n * k)] = (float) (a * x * x + b * y * y + c * z * z);
+                }
+            }
+        }
+        return new Volume("q", DataType.FLOAT, new int[] {n, n, n}, s, new double[] {0, 0, 0}, v);
+    }
+
+    @Test
+    void theInterpolatedGradientOfAQuadraticIsItsExactLinearGradientInside() {
+        // central differences of a quadratic are exact, and the trilinear interpolation of a linear
+        // function is exact: so inside [1, n − 2] the renderer's gradient (Volume.locate, then
+        // GradientVolume.interpolate, as the ray functions call them) is the analytic one. Each axis has
+        // its own slope, so a weight applied to the wrong axis shows.
+        double[] s = {1, 0.8, 1.25};
+        Volume v = quadratic(12, s, 1.5, -0.7, 0.4);
+        GradientVolume g = GradientVolume.of(v);
+        double tol = 2e-4 * g.maxMagnitude();
+        Random rnd = new Random(9);
+        Cell cell = new Cell();
+        float[] d = new float[3];
+        float[] e = new float[3];
+        for (int n = 0; n < 2000; n++) {
+            float x = 1 + 9 * rnd.nextFloat();
+            float y = 1 + 9 * rnd.nextFloat();
+            float z = 1 + 9 * rnd.nextFloat();
+            assertTrue(v.locate(x, y, z, cell));
+            g.interpolate(cell, d);
+            g.sampleTrilinearVoxel(x, y, z, e);
+            String at = x + ", " + y + ", " + z;
+            assertEquals(2 * 1.5 * x * s[0], d[0], tol, "x at " + at);
+            assertEquals(2 * -0.7 * y * s[1], d[1], tol, "y at " + at);
+            assertEquals(2 * 0.4 * z * s[2], d[2], tol, "z at " + at);
+            for (int c = 0; c < 3; c++) {
+                assertEquals(d[c], e[c], 0f, "the cell path and the point path agree");
+            }
+        }
+    }
+
+    @Test
+    void aSteepFieldQuantisesWithoutWrapping() {
+        // slopes of ±3e4, 1e6 and 5e9 value units per world unit, beyond the 16-bit range of 32767
+        for (double slope : new double[] {3e4, 1e6, 5e9}) {
+            Volume v = ramp(6, 5, 4, new double[] {1, 0.5, 2}, slope, -slope / 3, slope / 7);
+            GradientVolume g = GradientVolume.of(v);
+            float[] d = new float[3];
+            for (int k = 0; k < 4; k++) {
+                for (int j = 0; j < 5; j++) {
+                    for (int i = 0; i < 6; i++) {
+                        g.voxelGradient(i, j, k, d);
+                        assertEquals(slope, d[0], 1e-4 * slope, "x at " + i + "," + j + "," + k + " for slope " + slope);
+                        assertEquals(-slope / 3, d[1], 1e-4 * slope);
+                        assertEquals(slope / 7, d[2], 1e-4 * slope);
+                    }
+                }
+            }
+            double m = slope * Math.sqrt(1 + 1 / 9.0 + 1 / 49.0);
+            assertEquals(m, g.maxMagnitude(), 1e-4 * m);
+        }
+        // neighbours at ±Float.MAX_VALUE over a spacing of 1e-3: the differences overflow floats; they are
+        // clamped, finite, and of the right sign
+        float[] vals = new float[27];
+        vals[13] = Float.MAX_VALUE;
+        vals[12] = -Float.MAX_VALUE;
+        Volume v = new Volume("extreme", DataType.FLOAT, new int[] {3, 3, 3}, new double[] {1e-3, 1, 1}, new double[] {0, 0, 0}, vals);
+        GradientVolume g = GradientVolume.of(v);
+        assertTrue(Float.isFinite(g.maxMagnitude()) && g.maxMagnitude() > 1e38, "max " + g.maxMagnitude());
+        float[] d = new float[3];
+        g.voxelGradient(0, 1, 1, d);
+        assertTrue(d[0] > 1e38 && Float.isFinite(d[0]), "rising from −max to +max: " + d[0]);
+        g.voxelGradient(1, 1, 1, d);
+        assertTrue(d[0] > 1e38 && Float.isFinite(d[0]), "rising from −max to 0: " + d[0]);
+        g.voxelGradient(2, 1, 1, d);
+        assertTrue(d[0] < -1e38 && Float.isFinite(d[0]), "falling from +max to 0: " + d[0]);
+        for (float b : g.blockMaxMagnitude()) {
+            assertTrue(Float.isFinite(b));
+        }
+        for (int b = 0; b < v.blockBounds().blockCount(); b++) {
+            assertTrue(Float.isFinite(v.blockBounds().lower()[b]) && Float.isFinite(v.blockBounds().upper()[b]));
+        }
+    }
+
+    @Test
+    void quantisationSaturatesInsteadOfWrapping() {
+        assertEquals(Short.MAX_VALUE, GradientVolume.quantise(32767.6));
+        assertEquals(Short.MAX_VALUE, GradientVolume.quantise(1e30));
+        assertEquals(-Short.MAX_VALUE, GradientVolume.quantise(-40000));
+        assertEquals(-12, GradientVolume.quantise(-12.4));
     }
 }

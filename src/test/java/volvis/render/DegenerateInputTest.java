@@ -1,0 +1,136 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import volvis.tf.ControlPoint;
+import volvis.tf.TFColor;
+import volvis.tf.TransferFunction;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/** Inputs at the edge of what makes sense: each renders what it holds, or is refused with one clear line. */
+class DegenerateInputTest {
+    /** A sheet one voxel thick along {@code flatAxis}: values 50 + 10 i + 5 j + 3 k over a 12 x 12 face. */
+    private static Volume sheet(int flatAxis) {
+        int[] dims = {12, 12, 12};
+        dims[flatAxis] = 1;
+        float[] v = new float[dims[0] * dims[1] * dims[2]];
+        for (int k = 0; k < dims[2]; k++) {
+            for (int j = 0; j < dims[1]; j++) {
+                for (int i = 0; i < dims[0]; i++) {
+                    v[i + dims[0] * (j + dims[1] * k)] = 50 + 10 * i + 5 * j + 3 * k;
+                }
+            }
+        }
+        return new Volume("sheet", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    private static int lit(int[] px) {
+        int n = 0;
+        for (int p : px) {
+            n += (p & 0xFFFFFF) != 0 ? 1 : 0;
+        }
+        return n;
+    }
+
+    @Test
+    void aVolumeOneVoxelThickShowsInEveryModeWithAndWithoutJitter() {
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(0, new TFColor(0.2, 0.5, 0.9, 0.8)),
+                new ControlPoint(300, new TFColor(1, 0.8, 0.3, 0.8))));
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (int axis = 0; axis < 3; axis++) {
+                Volume v = sheet(axis);
+                Scene scene = RenderTestSupport.scene(v, tf, true);
+                // face on: the view looks along the flat axis
+                double az = axis == 0 ? 90 : 0;
+                double el = axis == 1 ? 90 : 0;
+                for (double[] view : new double[][] {{az, el}, {az + 30, el == 0 ? 20 : 60}}) {
+                    Camera cam = Camera.resetFor(v, view[0], view[1], 1);
+                    for (RenderMode m : RenderMode.values()) {
+                        if (m == RenderMode.SLICER && view[0] != az) {
+                            // oblique, the view plane meets the sheet in a line only
+                            continue;
+                        }
+                        for (boolean shading : new boolean[] {false, true}) {
+                            RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading);
+                            int[] plain = r.render(scene, cam, 40, 40, s).argb();
+                            int[] jittered = r.render(scene, cam, 40, 40, s.withJitter(1)).argb();
+                            String what = m.label() + " of a sheet flat along " + "xyz".charAt(axis) + " at " + view[0] + ", " + view[1];
+                            assertTrue(lit(plain) > 200, what + ": " + lit(plain) + " lit pixels");
+                            assertArrayEquals(plain, jittered, what + ": jitter changes nothing on a sheet");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void theSlicerShowsASheetsValuesFaceOn() {
+        Volume v = sheet(2);
+        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 300), false);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            Camera cam = Camera.resetFor(v, 0, 0, 1);
+            int size = 48;
+            RenderResult img = r.render(scene, cam, size, size, RenderSettings.defaults().withMode(RenderMode.SLICER)
+                    .withInterpolation(Interpolation.NEAREST));
+            for (int[] voxel : new int[][] {{2, 3}, {9, 9}, {5, 10}}) {
+                double[] p = cam.project(new double[] {voxel[0], voxel[1], 0}, size, size);
+                int px = img.pixel((int) p[0], (int) p[1]);
+                double value = 50 + 10 * voxel[0] + 5 * voxel[1];
+                double grey = (value - v.min()) / (v.max() - v.min());
+                assertEquals(255 * grey, Pixels.green(px), 1.0, "voxel " + voxel[0] + ", " + voxel[1]);
+            }
+        }
+    }
+
+    @Test
+    void aConstantVolumeShowsItsValueAsTheMaximumInMipAndTheSlicer() {
+        Volume v = RenderTestSupport.constant(9, 42);
+        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 100), false);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.SLICER}) {
+                for (Interpolation in : Interpolation.values()) {
+                    RenderResult img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 21, 21,
+                            RenderSettings.defaults().withMode(m).withInterpolation(in));
+                    // the grey map over [min − 1, max]: every voxel is the maximum, so white
+                    assertEquals(0xFFFFFFFF, img.pixel(10, 10), m.label() + " " + in);
+                    assertEquals(0xFF000000, img.pixel(0, 0), m.label() + " " + in + ": the background stays black");
+                }
+            }
+            // the colour option is unaffected: the transfer function's colour at 42
+            RenderResult img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 21, 21,
+                    RenderSettings.defaults().withMode(RenderMode.MIP).withColourSlicerAndMip(true));
+            assertEquals(Math.round(255 * 0.42), Pixels.green(img.pixel(10, 10)), 1.0);
+        }
+    }
+
+    @Test
+    void aStepTooSmallForTheVolumeIsRefusedInOneLine() {
+        Volume v = RenderTestSupport.constant(11, 1);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.9), false);
+        // the diagonal is 10 √3 = 17.3 world units: 1e5 samples need a step of at least 1.7e-4
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (double step : new double[] {1e-12, 1e-7, 1e-300, 1.5e-4}) {
+                IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                        () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults().withStep(step)));
+                assertEquals(-1, e.getMessage().indexOf('\n'));
+                assertTrue(e.getMessage().startsWith("step ") && e.getMessage().contains("too small for c")
+                        && e.getMessage().contains("use a step of at least 0.000173"), e.getMessage());
+            }
+            // interactive mode multiplies the step: the product is what counts
+            assertThrows(IllegalArgumentException.class, () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8,
+                    RenderSettings.defaults().withStep(1e-7).withInteractive(true).withInteractiveStepFactor(2)));
+            // just above the bound a frame renders, and takes its samples: opaque white
+            RenderResult ok = r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults().withStep(1.8e-4));
+            assertTrue(Pixels.green(ok.pixel(4, 4)) > 250);
+        }
+        // a volume of one voxel has no extent: any step gives one sample per ray
+        Frame.checkStep(RenderTestSupport.constant(1, 1), 1e-300);
+    }
+}
