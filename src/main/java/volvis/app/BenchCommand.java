@@ -14,7 +14,7 @@ import volvis.render.RenderResult;
 import volvis.render.RenderSettings;
 import volvis.render.Scene;
 
-@Command(name = "bench", description = "Render F frames turning 360/F degrees each after one warm-up; print the median time.")
+@Command(name = "bench", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Render F frames turning 360/F degrees each after one warm-up; print the median time.")
 final class BenchCommand implements Callable<Integer> {
     @Mixin
     RenderOptions options;

@@ -14,7 +14,7 @@ import volvis.render.RenderResult;
 import volvis.render.RenderSettings;
 import volvis.render.Scene;
 
-@Command(name = "render", description = "Render one image of a volume to a PNG file.")
+@Command(name = "render", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Render one image of a volume to a PNG file.")
 final class RenderCommand implements Callable<Integer> {
     @Mixin
     RenderOptions options;

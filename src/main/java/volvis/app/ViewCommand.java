@@ -6,7 +6,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 import volvis.gui.MainWindow;
 
-@Command(name = "view", description = "Open the window on FILE (or on the default dataset).")
+@Command(name = "view", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Open the window on FILE (or on the default dataset).")
 final class ViewCommand implements Callable<Integer> {
     private static volatile boolean windowOpen;
 

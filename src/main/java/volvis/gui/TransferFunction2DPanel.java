@@ -23,7 +23,7 @@ final class TransferFunction2DPanel extends JPanel {
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
     private final JSpinner base = new JSpinner(new SpinnerNumberModel(0.0, -1e12, 1e12, 1.0));
-    private final JSpinner radius = new JSpinner(new SpinnerNumberModel(1.0, 0.0, 1e9, 0.1));
+    private final JSpinner radius = new JSpinner(new SpinnerNumberModel(1.0, 1e-9, 1e12, 0.1));
     private final JSlider opacity = new JSlider(0, 100, 50);
     private final JButton colour = new JButton("Colour...");
     private final JButton remove = new JButton("Remove");
@@ -105,7 +105,9 @@ final class TransferFunction2DPanel extends JPanel {
         double lo = d.volume().min();
         double hi = d.volume().max();
         double g = d.gradient().maxMagnitude() > 0 ? d.gradient().maxMagnitude() : 1;
-        int i = tf().add(new TriangleWidget(lo + 0.5 * (hi - lo), 0.1 * (hi - lo) / g, 0.5, 1.0, 0.85, 0.6));
+        // a constant volume has no range: its widget still needs a positive radius
+        double span = hi > lo ? hi - lo : 1;
+        int i = tf().add(new TriangleWidget(lo + 0.5 * (hi - lo), 0.1 * span / g, 0.5, 1.0, 0.85, 0.6));
         view.select(i);
     }
 

@@ -87,8 +87,12 @@ final class TransferFunction2DView extends JComponent {
                 if (grab == Grab.BASE) {
                     tf.set(selected, w.withBase(valueAt(e.getX())));
                 } else {
-                    double r = Math.abs(valueAt(e.getX()) - w.baseIntensity()) / maxGradient();
-                    tf.set(selected, w.withRadius(r));
+                    // a corner dragged onto the base keeps the thinnest band a pixel shows, never radius 0
+                    double pixel = Math.abs(valueAt(1) - valueAt(0)) / maxGradient();
+                    double r = Math.max(pixel, Math.abs(valueAt(e.getX()) - w.baseIntensity()) / maxGradient());
+                    if (r > 0 && Double.isFinite(r)) {
+                        tf.set(selected, w.withRadius(r));
+                    }
                 }
                 selectionListener.selected(selected);
             }

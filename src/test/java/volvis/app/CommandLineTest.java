@@ -216,7 +216,7 @@ class CommandLineTest {
         assertTrue(m2[2][4] > m2[2][0], "tev at the last step is brighter than at the first: " + m2[2][0] + " -> " + m2[2][4]);
 
         Path t3 = tmp.resolve("table3.png");
-        r = run("figure", a, b, "--rows", "fields", "--cols", "inputs", "--time", "1", "--modes", "composite",
+        r = run("figure", a, b, "--rows", "fields", "--cols", "inputs", "--time", "3", "--modes", "composite",
                 "--size", "" + size, "--out", t3.toString());
         assertEquals(0, r.code(), r.err());
         int[][] m3 = cellMeans(ImageIO.read(t3.toFile()), 5, 2, size);
@@ -224,7 +224,7 @@ class CommandLineTest {
         for (int f = 0; f < 5; f++) {
             differ |= m3[f][0] != m3[f][1];
         }
-        assertTrue(differ, "the two runs differ at step 1 (run b bursts in the air)");
+        assertTrue(differ, "the two runs differ at step 3 (run b bursts in the air)");
     }
 
     @Test

@@ -45,7 +45,10 @@ class DegenerateInputTest {
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (int axis = 0; axis < 3; axis++) {
                 Volume v = sheet(axis);
-                Scene scene = RenderTestSupport.scene(v, tf, true);
+                volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
+                // one wide widget over the whole ramp, so that the 2D mode lights the sheet wherever it is seen
+                Scene scene = new Scene(v, g, tf, new volvis.tf.TransferFunction2D(List.of(
+                        new volvis.tf.TriangleWidget(0.5 * (v.min() + v.max()), (v.max() - v.min()) / g.maxMagnitude(), 0.8, 1, 0.8, 0.5))));
                 // face on: the view looks along the flat axis
                 double az = axis == 0 ? 90 : 0;
                 double el = axis == 1 ? 90 : 0;

@@ -58,7 +58,11 @@ class TransferFunctionTest {
         var v = Phantoms.sheppLoganHead(32);
         TransferFunction tf = TransferFunction.defaultFor(v);
         assertEquals(0, tf.evaluate(v.min()).a());
-        assertTrue(tf.evaluate(v.max()).a() > 0.3);
+        // the brightest values get the top opacity for a quarter of the phantom's diagonal (one unit a voxel)
+        double path = 0.25 * Math.sqrt(3) * 31;
+        assertEquals(DefaultTransferFunctions.topOpacity(path), tf.evaluate(v.max()).a(), 1e-6);
+        double[] ramp = DefaultTransferFunctions.interestingRange(v.histogram());
+        assertTrue(tf.evaluate(v.max()).a() > tf.evaluate(ramp[0] + 0.25 * (ramp[1] - ramp[0])).a(), "opacity rises through the ramp");
     }
 
     /** Eq. 3 where the renderer evaluates it, {@link TransferFunction2D.Packed#classify}. */
