@@ -29,6 +29,13 @@
       <groupId>org.jogamp.gluegen</groupId>
       <artifactId>gluegen-rt-main</artifactId>
       <version>${jogl.version}</version>
+      <!-- gluegen's build tool pulls in antlr; nothing needs it at run time -->
+      <exclusions>
+        <exclusion>
+          <groupId>antlr</groupId>
+          <artifactId>antlr</artifactId>
+        </exclusion>
+      </exclusions>
     </dependency>
     <!-- Command-line parsing: subcommands, typed options, usage text and exit codes. -->
     <dependency>

@@ -15,6 +15,11 @@ public final class Main implements Runnable {
             ViewCommand.open(null);
             return;
         }
+        // a file given without a command opens it, as a double click on a file does
+        if (args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) && java.nio.file.Files.exists(java.nio.file.Path.of(args[0]))) {
+            ViewCommand.open(java.nio.file.Path.of(args[0]));
+            return;
+        }
         int code = run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
         if (code != 0 || !ViewCommand.windowOpen()) {
             System.exit(code);
@@ -31,8 +36,11 @@ public final class Main implements Runnable {
             return 1;
         });
         cl.setParameterExceptionHandler((ex, args1) -> {
-            ex.getCommandLine().getErr().println("volvis: " + ex.getMessage());
-            ex.getCommandLine().getErr().println("(see 'volvis " + ex.getCommandLine().getCommandName() + " --help')");
+            CommandLine c = ex.getCommandLine();
+            c.getErr().println("volvis: " + ex.getMessage());
+            // the top-level command is "volvis" itself: point to its help, not to "volvis volvis"
+            String name = c.getParent() == null ? "volvis" : "volvis " + c.getCommandName();
+            c.getErr().println("(see '" + name + " --help'" + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
             return 2;
         });
         try {
@@ -41,6 +49,10 @@ public final class Main implements Runnable {
             err.println("volvis: out of memory (raise -Xmx): " + e.getMessage());
             return 1;
         }
+    }
+
+    private static boolean isCommand(String s) {
+        return new CommandLine(new Main()).getSubcommands().containsKey(s);
     }
 
     @Override
