@@ -119,6 +119,28 @@ final class LoadPanel extends JPanel {
         c.gridx = 0;
     }
 
+    /** Shows a load under way: {@code what}, {@code fraction} done, Cancel enabled. */
+    void showProgress(String what, double fraction) {
+        progress.setString(what);
+        progress.setValue((int) Math.round(1000 * Math.max(0, Math.min(1, fraction))));
+        cancel.setEnabled(true);
+    }
+
+    /** No load under way. */
+    void showIdle() {
+        progress.setValue(0);
+        progress.setString("");
+        cancel.setEnabled(false);
+    }
+
+    /** What Cancel does. */
+    void onCancel(Runnable r) {
+        for (var l : cancel.getActionListeners()) {
+            cancel.removeActionListener(l);
+        }
+        cancel.addActionListener(e -> r.run());
+    }
+
     void setRecent(List<Path> files) {
         recentModel.clear();
         files.forEach(recentModel::addElement);

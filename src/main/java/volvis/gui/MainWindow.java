@@ -50,8 +50,6 @@ import volvis.render.RenderResult;
  * in the background; the event thread only edits state and paints.
  */
 public final class MainWindow extends JFrame {
-    private static final int MAX_RECENT = 8;
-    private static volatile Path lastFolder;
 
     /** One render thread for all panes, so that they take turns (the dragged pane first). */
     final FrameScheduler scheduler = new FrameScheduler();
@@ -71,7 +69,7 @@ public final class MainWindow extends JFrame {
     private final JPanel paneGrid = new JPanel(new java.awt.GridLayout(1, 1, 2, 2));
     private final JLabel status = new JLabel("Starting...");
     private final JLabel timing = new JLabel(" ");
-    private final JMenu recentMenu = new JMenu("Open recent");
+    final JMenu recentMenu = new JMenu("Open recent");
     private final Timer settle = new Timer(250, e -> forLinked(selectedOrFirst(), p -> p.controller.requestFrame(false)));
     private final Timer player = new Timer(250, e -> playTick());
     private final java.util.concurrent.ExecutorService readAhead = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
@@ -79,7 +77,9 @@ public final class MainWindow extends JFrame {
         t.setDaemon(true);
         return t;
     });
-    private SwingWorker<Dataset, Void> loading;
+    private final RecentFiles recent = RecentFiles.forUser();
+    private final LoadController loads;
+    private final ImageSaver saver;
     private boolean linkCameras = true;
     private ExplorePanel.TimeLink linkTime = ExplorePanel.TimeLink.OFF;
     private boolean linkTransferFunctions;
@@ -96,20 +96,58 @@ public final class MainWindow extends JFrame {
         controller = first.controller;
         paneGrid.add(first.component);
         loadPanel = new LoadPanel(state, this::showOpenDialog, this::load);
+        loads = new LoadController(loadPanel, new LoadController.Host() {
+            @Override
+            public void status(String text) {
+                status.setText(text);
+            }
+
+            @Override
+            public void loaded(Path file) {
+                String problem = recent.add(file);
+                updateRecentMenu();
+                if (problem != null) {
+                    status.setText(status.getText() + "; " + problem);
+                }
+            }
+
+            @Override
+            public void error(String title, String message) {
+                reportError(MainWindow.this, title, message);
+            }
+        });
+        saver = new ImageSaver(this, () -> selected, () -> panes, recent, status::setText);
         raycasterPanel = new RaycasterPanel(state);
         tfPanel = new TransferFunctionPanel(state);
         tf2dPanel = new TransferFunction2DPanel(state);
         explorePanel = new ExplorePanel(state, new Explorer());
-        tabs.setTabLayoutPolicy(JTabbedPane.SCROLL_TAB_LAYOUT);
+        // every tab title whole, on two rows if need be, rather than some scrolled out of sight
+        tabs.setTabLayoutPolicy(JTabbedPane.WRAP_TAB_LAYOUT);
         tabs.addTab("Load", loadPanel);
         tabs.addTab("Explore", new JScrollPane(explorePanel));
         tabs.addTab("Raycaster", new JScrollPane(raycasterPanel));
         tabs.addTab("Transfer function", tfPanel);
         tabs.addTab("2D transfer function", tf2dPanel);
-        tabs.setPreferredSize(new Dimension(430, 640));
-        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, paneGrid, tabs);
+        tabs.setPreferredSize(new Dimension(PANEL_WIDTH, 640));
+        tabs.setMinimumSize(new Dimension(300, 200));
+        paneGrid.setMinimumSize(new Dimension(200, 200));
+        split.setLeftComponent(paneGrid);
+        split.setRightComponent(tabs);
+        // the view takes what the window gains or loses; the panel keeps its width
         split.setResizeWeight(1.0);
         split.setContinuousLayout(true);
+        split.addComponentListener(new java.awt.event.ComponentAdapter() {
+            private boolean placed;
+
+            @Override
+            public void componentResized(java.awt.event.ComponentEvent e) {
+                // the same layout at every start: the panel at its width, once the split pane has a size
+                if (!placed && split.getWidth() > 0) {
+                    placed = true;
+                    placeDivider();
+                }
+            }
+        });
         JPanel statusBar = new JPanel(new BorderLayout());
         statusBar.setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         status.setName("status");
@@ -118,14 +156,13 @@ public final class MainWindow extends JFrame {
         statusBar.add(timing, BorderLayout.EAST);
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(statusBar, BorderLayout.SOUTH);
-        setJMenuBar(menus());
+        setJMenuBar(WindowActions.menus(this));
         setTransferHandler(new FileDrop());
         settle.setRepeats(false);
         wire(first);
         updateRecentMenu();
         pack();
         setSize(new Dimension(1240, 780));
-        split.setDividerLocation(1240 - 450);
         setLocationByPlatform(true);
     }
 
@@ -138,7 +175,7 @@ public final class MainWindow extends JFrame {
                     p.remember(d);
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
-                        p.view.resetCamera(d.volume());
+                        p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
                         p.everShown = true;
                         p.lastFile = d.file();
                         if (linkCameras) {
@@ -165,6 +202,9 @@ public final class MainWindow extends JFrame {
             }
         });
         p.controller.setStatsListener(s -> {
+            if (s != null) {
+                p.frameShown(s);
+            }
             if (p != selected) {
                 return;
             }
@@ -175,7 +215,7 @@ public final class MainWindow extends JFrame {
             timing.setText(String.format(Locale.ROOT, "%d x %d  ·  %.0f ms  ·  %.1f fps  ·  %s", s.width(), s.height(),
                     s.millis(), s.framesPerSecond(), s.interactive() ? "interactive (k = " + p.state.settings().jump() + ")" : "full quality"));
         });
-        installKeys(p.view);
+        WindowActions.installKeys(this, p.view);
     }
 
     private Pane selectedOrFirst() {
@@ -208,6 +248,32 @@ public final class MainWindow extends JFrame {
         if (!interacting) {
             settle.restart();
         }
+    }
+
+    /** The side panel's width at start and after showing it again. */
+    static final int PANEL_WIDTH = 430;
+    private final JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT);
+
+    private void placeDivider() {
+        split.setDividerLocation(Math.max(200, split.getWidth() - split.getDividerSize() - PANEL_WIDTH));
+    }
+
+    /** Hides or shows the side panel (View > Side panel, F9): hidden, the view has the whole window. */
+    void setSidePanelVisible(boolean on) {
+        if (on == tabs.isVisible()) {
+            return;
+        }
+        tabs.setVisible(on);
+        split.setDividerSize(on ? new JSplitPane().getDividerSize() : 0);
+        if (on) {
+            placeDivider();
+        }
+        split.revalidate();
+        SwingUtilities.invokeLater(() -> panes.forEach(p -> p.controller.requestFrame(false)));
+    }
+
+    boolean isSidePanelVisible() {
+        return tabs.isVisible();
     }
 
     /** Makes {@code p} the pane the panels edit and files open into. */
@@ -641,75 +707,9 @@ public final class MainWindow extends JFrame {
         JOptionPane.showMessageDialog(parent, message, title, JOptionPane.ERROR_MESSAGE);
     }
 
+    /** The folder the file dialogs start in. */
     static File lastFolder() {
-        Path p = lastFolder;
-        return p != null ? p.toFile() : new File(System.getProperty("user.dir"));
-    }
-
-    private JMenuBar menus() {
-        int mod = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
-        JMenuBar bar = new JMenuBar();
-        JMenu file = new JMenu("File");
-        file.setMnemonic(KeyEvent.VK_F);
-        file.add(item("Open...", KeyStroke.getKeyStroke(KeyEvent.VK_O, mod), this::showOpenDialog));
-        file.add(recentMenu);
-        file.add(item("Save image...", KeyStroke.getKeyStroke(KeyEvent.VK_S, mod), this::saveImage));
-        file.addSeparator();
-        file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod),
-                () -> dispatchEvent(new java.awt.event.WindowEvent(this, java.awt.event.WindowEvent.WINDOW_CLOSING))));
-        bar.add(file);
-        JMenu viewMenu = new JMenu("View");
-        viewMenu.setMnemonic(KeyEvent.VK_V);
-        viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), this::resetView));
-        viewMenu.addSeparator();
-        String[] names = {"Slicer", "MIP", "Compositing", "2D transfer function"};
-        for (RenderMode m : RenderMode.values()) {
-            viewMenu.add(item(names[m.ordinal()], KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), mod), () -> setMode(m)));
-        }
-        viewMenu.addSeparator();
-        JMenu compare = new JMenu("Compare");
-        compare.add(item("Single view", null, () -> setPaneCount(1)));
-        compare.add(item("Side by side (1 x 2)", null, () -> setPaneCount(2)));
-        compare.add(item("Four panes (2 x 2)", null, () -> setPaneCount(4)));
-        compare.addSeparator();
-        javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
-        link.addActionListener(e -> {
-            explorePanel.linkCameras.setSelected(link.isSelected());
-            setLinkCameras(link.isSelected());
-        });
-        explorePanel.linkCameras.addActionListener(e -> link.setSelected(explorePanel.linkCameras.isSelected()));
-        compare.add(link);
-        viewMenu.add(compare);
-        bar.add(viewMenu);
-        return bar;
-    }
-
-    private static JMenuItem item(String text, KeyStroke key, Runnable action) {
-        JMenuItem i = new JMenuItem(text);
-        i.setAccelerator(key);
-        i.addActionListener(e -> action.run());
-        return i;
-    }
-
-    /**
-     * Plain keys in a view: 1 to 4 switch modes, R or Home resets the view, Space plays or pauses the
-     * steps, Page Up and Page Down step back and on.
-     */
-    private void installKeys(VolumeView v) {
-        JComponent c = v;
-        for (RenderMode m : RenderMode.values()) {
-            c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), 0), "mode-" + m.label());
-            c.getActionMap().put("mode-" + m.label(), action(() -> setMode(m)));
-        }
-        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_R, 0), "reset");
-        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "reset");
-        c.getActionMap().put("reset", action(() -> resetView()));
-        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0), "play");
-        c.getActionMap().put("play", action(() -> explorePanel.play.doClick()));
-        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0), "next-step");
-        c.getActionMap().put("next-step", action(() -> explorePanel.next.doClick()));
-        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0), "previous-step");
-        c.getActionMap().put("previous-step", action(() -> explorePanel.previous.doClick()));
+        return RecentFiles.forUser().lastFolder();
     }
 
     /** Back to the default view (of every pane, when their cameras are linked). */
@@ -720,98 +720,22 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    private static AbstractAction action(Runnable r) {
-        return new AbstractAction() {
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                r.run();
-            }
-        };
-    }
-
     void setMode(RenderMode m) {
         state.setSettings(state.settings().withMode(m));
     }
 
     private void loadDefault() {
-        startLoad(null);
+        loads.load(null, selected);
     }
 
-    /** Opens {@code file} in the background; the current dataset stays until it has loaded. */
+    /** Opens {@code file} into the selected pane in the background; its dataset stays until the new one has loaded. */
     void load(Path file) {
-        startLoad(file);
-    }
-
-    private void startLoad(Path file) {
-        if (loading != null && !loading.isDone()) {
-            loading.cancel(true);
-        }
-        String what = file != null ? file.getFileName().toString() : "the built-in head phantom";
-        Pane target = selected;
         stopPlaying();
-        status.setText("Loading " + what + "...");
-        loadPanel.progress.setValue(0);
-        loadPanel.progress.setString("Loading " + what);
-        loadPanel.cancel.setEnabled(true);
-        SwingWorker<Dataset, Void> worker = new SwingWorker<>() {
-            @Override
-            protected Dataset doInBackground() throws Exception {
-                return file != null ? DatasetLoader.load(file, f -> setProgress((int) (100 * f)))
-                        : DatasetLoader.defaultDataset(f -> setProgress((int) (100 * f)));
-            }
-
-            @Override
-            protected void done() {
-                if (loading != this) {
-                    return;
-                }
-                loadPanel.cancel.setEnabled(false);
-                loadPanel.progress.setValue(0);
-                loadPanel.progress.setString("");
-                try {
-                    Dataset d = get();
-                    target.state.setDataset(d);
-                    status.setText(d.title() + " loaded");
-                    if (file != null) {
-                        remember(file);
-                    }
-                } catch (CancellationException e) {
-                    status.setText("Loading cancelled; " + current() + " stays");
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                } catch (ExecutionException e) {
-                    Throwable c = e.getCause();
-                    if (c instanceof InterruptedIOException) {
-                        status.setText("Loading cancelled; " + current() + " stays");
-                        return;
-                    }
-                    String msg = c instanceof OutOfMemoryError ? what + ": not enough memory (" + c.getMessage() + ")"
-                            : (c.getMessage() != null ? c.getMessage() : c.toString());
-                    status.setText("Could not open " + what + "; " + current() + " stays");
-                    reportError(MainWindow.this, "Cannot open file", msg);
-                }
-            }
-        };
-        worker.addPropertyChangeListener(e -> {
-            // progress events are coalesced and may arrive after done() has cleared the bar
-            if ("progress".equals(e.getPropertyName()) && !worker.isDone()) {
-                loadPanel.progress.setValue(10 * (Integer) e.getNewValue());
-            }
-        });
-        for (var l : loadPanel.cancel.getActionListeners()) {
-            loadPanel.cancel.removeActionListener(l);
-        }
-        loadPanel.cancel.addActionListener(e -> worker.cancel(true));
-        loading = worker;
-        worker.execute();
+        loads.load(file, selected);
     }
 
-    private String current() {
-        return selected.state.dataset() != null ? selected.state.dataset().title() : "nothing";
-    }
-
-    private void showOpenDialog() {
-        JFileChooser fc = new JFileChooser(lastFolder());
+    void showOpenDialog() {
+        JFileChooser fc = new JFileChooser(recent.lastFolder());
         List<String> exts = VolumeIO.EXTENSIONS;
         String description = "Volumes and series (" + String.join(", ", exts.stream().map(x -> "*." + x).toList()) + ", folders)";
         fc.setFileFilter(new javax.swing.filechooser.FileFilter() {
@@ -833,211 +757,34 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    private void remember(Path file) {
-        Path abs = file.toAbsolutePath().normalize();
-        lastFolder = abs.getParent();
-        List<Path> list = new ArrayList<>(recent());
-        list.remove(abs);
-        list.add(0, abs);
-        while (list.size() > MAX_RECENT) {
-            list.remove(list.size() - 1);
-        }
-        try {
-            prefs().put("recent", String.join("\n", list.stream().map(Path::toString).toList()));
-        } catch (RuntimeException ignored) {
-            // preferences are a convenience: without a writable store the list lives for this session only
-        }
-        updateRecentMenu();
-    }
-
-    private static Preferences prefs() {
-        return Preferences.userRoot().node("volvis");
-    }
-
-    private static List<Path> recent() {
-        List<Path> out = new ArrayList<>();
-        try {
-            for (String s : prefs().get("recent", "").split("\n")) {
-                if (!s.isBlank()) {
-                    out.add(Path.of(s));
-                }
-            }
-        } catch (RuntimeException ignored) {
-            // unreadable preferences: no recent files
-        }
-        return out;
-    }
-
     private void updateRecentMenu() {
         recentMenu.removeAll();
-        List<Path> files = recent();
+        List<Path> files = recent.list();
         for (Path p : files) {
-            recentMenu.add(item(p.getFileName().toString(), null, () -> load(p)));
+            recentMenu.add(WindowActions.item(p.getFileName().toString(), null, () -> load(p)));
         }
         recentMenu.setEnabled(!files.isEmpty());
         loadPanel.setRecent(files);
     }
 
-    private void saveImage() {
-        if (panes.size() > 1) {
-            JFileChooser fc = new JFileChooser(lastFolder());
-            fc.setFileFilter(new FileNameExtensionFilter("PNG images", "png"));
-            fc.setSelectedFile(new File(lastFolder(), "volvis-comparison.png"));
-            if (fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
-                Path out0 = fc.getSelectedFile().toPath();
-                saveComparison(out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
-                        : out0.resolveSibling(out0.getFileName() + ".png"));
-            }
-            return;
-        }
-        VolumeView.ShownFrame shown = view.currentFrame();
-        Dataset d = state.dataset();
-        if (shown == null || d == null) {
-            return;
-        }
-        RenderResult r = shown.result();
-        String answer = (String) JOptionPane.showInputDialog(this, "Image size in pixels (width x height):", "Save image",
-                JOptionPane.QUESTION_MESSAGE, null, null, r.width() + " x " + r.height());
-        if (answer == null) {
-            return;
-        }
-        String[] parts = answer.toLowerCase(Locale.ROOT).split("[x*, ]+");
-        int w;
-        int h;
-        try {
-            w = Integer.parseInt(parts[0].trim());
-            h = parts.length > 1 ? Integer.parseInt(parts[1].trim()) : w;
-        } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
-            reportError(this, "Save image", "'" + answer + "' is not a size such as 1024 x 768");
-            return;
-        }
-        if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-            reportError(this, "Save image", "the size must lie between 1 and 16384 pixels a side");
-            return;
-        }
-        JFileChooser fc = new JFileChooser(lastFolder());
-        fc.setFileFilter(new FileNameExtensionFilter("PNG images", "png"));
-        fc.setSelectedFile(new File(lastFolder(), "volvis.png"));
-        if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) {
-            return;
-        }
-        Path out0 = fc.getSelectedFile().toPath();
-        Path out = out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
-                : out0.resolveSibling(out0.getFileName() + ".png");
-        saveImage(out, w, h);
+    /** File > Save image: the dialogs, then the PNG. */
+    void askSaveImage() {
+        saver.ask();
     }
 
-    /**
-     * Writes every pane's current frame into one PNG, laid out as on screen, each with its label in
-     * its corner. The frames shown are used as they are (full quality once the view has settled).
-     */
-    void saveComparison(Path out) {
-        int cols = panes.size() == 1 ? 1 : 2;
-        int rows = (panes.size() + cols - 1) / cols;
-        int cw = 0;
-        int ch = 0;
-        List<VolumeView.ShownFrame> frames = new ArrayList<>();
-        for (Pane p : panes) {
-            VolumeView.ShownFrame f = p.view.currentFrame();
-            frames.add(f);
-            if (f != null) {
-                cw = Math.max(cw, f.result().width());
-                ch = Math.max(ch, f.result().height());
-            }
-        }
-        if (cw == 0) {
-            return;
-        }
-        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(cols * cw, rows * ch, java.awt.image.BufferedImage.TYPE_INT_RGB);
-        java.awt.Graphics2D g = img.createGraphics();
-        g.setRenderingHint(java.awt.RenderingHints.KEY_TEXT_ANTIALIASING, java.awt.RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 14));
-        for (int i = 0; i < panes.size(); i++) {
-            int x = (i % cols) * cw;
-            int y = (i / cols) * ch;
-            VolumeView.ShownFrame f = frames.get(i);
-            if (f != null) {
-                g.drawImage(Png.image(f.result()), x, y, null);
-            }
-            String label = panes.get(i).view.label();
-            if (label != null) {
-                java.awt.FontMetrics fm = g.getFontMetrics();
-                g.setColor(new java.awt.Color(0, 0, 0, 150));
-                g.fillRect(x + 4, y + 4, fm.stringWidth(label) + 10, fm.getHeight() + 4);
-                g.setColor(java.awt.Color.WHITE);
-                g.drawString(label, x + 9, y + 6 + fm.getAscent());
-            }
-        }
-        g.dispose();
-        status.setText("Saving " + out.getFileName() + "...");
-        new SwingWorker<Void, Void>() {
-            @Override
-            protected Void doInBackground() throws Exception {
-                Png.write(img, out);
-                return null;
-            }
-
-            @Override
-            protected void done() {
-                try {
-                    get();
-                    status.setText("Saved " + out);
-                } catch (Exception e) {
-                    Throwable c = e instanceof ExecutionException ? e.getCause() : e;
-                    status.setText("Could not save " + out.getFileName());
-                    reportError(MainWindow.this, "Save image", c.getMessage());
-                }
-            }
-        }.execute();
-    }
-
-    /** Writes the current view as a {@code w} x {@code h} PNG in the background; returns the worker. */
+    /** Writes the selected pane's view as a {@code w} x {@code h} PNG in the background; returns the worker. */
     SwingWorker<Void, Void> saveImage(Path out, int w, int h) {
-        VolumeView.ShownFrame shown = view.currentFrame();
-        // the transfer functions are copied here, on the event thread, not read by the worker
-        var scene = RenderController.snapshot(state.dataset());
-        RenderResult r = shown.result();
-        VolumeView.ShownFrame cam = new VolumeView.ShownFrame(null, shown.modelview(),
-                rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
-        var settings = state.settings();
-        status.setText("Saving " + out.getFileName() + "...");
-        SwingWorker<Void, Void> worker = new SwingWorker<>() {
-            @Override
-            protected Void doInBackground() throws Exception {
-                RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
-                        : controller.renderStill(scene, settings, cam, w, h);
-                Png.write(still, out);
-                return null;
-            }
-
-            @Override
-            protected void done() {
-                try {
-                    get();
-                    status.setText("Saved " + out);
-                } catch (Exception e) {
-                    Throwable c = e instanceof ExecutionException ? e.getCause() : e;
-                    status.setText("Could not save " + out.getFileName());
-                    reportError(MainWindow.this, "Save image", c.getMessage());
-                }
-            }
-        };
-        worker.execute();
-        return worker;
+        return saver.save(out, w, h);
     }
 
-    /** The projection for another aspect ratio, same vertical field of view. */
-    private static double[] rescaleProjection(double[] p, double oldAspect, double newAspect) {
-        double[] q = p.clone();
-        q[0] = p[0] * oldAspect / newAspect;
-        return q;
+    /** Writes every pane as one PNG with the labels; returns the worker. */
+    SwingWorker<Void, Void> saveComparison(Path out) {
+        return saver.saveComparison(out);
     }
 
     @Override
     public void dispose() {
-        if (loading != null) {
-            loading.cancel(true);
-        }
+        loads.cancel();
         player.stop();
         for (Pane p : panes) {
             if (p.stepLoading != null) {

@@ -35,6 +35,25 @@ final class Pane {
     java.nio.file.Path lastFile;
     boolean everShown;
 
+    private volvis.volume.Volume awaited;
+    private java.util.function.DoubleConsumer onFullFrame;
+
+    /** Runs {@code action} with the render time once a full-quality frame of {@code v} is shown. Event thread. */
+    void onFullFrame(volvis.volume.Volume v, java.util.function.DoubleConsumer action) {
+        awaited = v;
+        onFullFrame = action;
+    }
+
+    /** Called on the event thread for every frame shown. */
+    void frameShown(RenderController.Stats s) {
+        if (onFullFrame != null && !s.interactive() && s.volume() == awaited) {
+            java.util.function.DoubleConsumer a = onFullFrame;
+            onFullFrame = null;
+            awaited = null;
+            a.accept(s.millis());
+        }
+    }
+
     Pane(FrameScheduler scheduler, int index) {
         controller = new RenderController(state, view, scheduler);
         view.setName(index == 0 ? "view" : "view-" + index);

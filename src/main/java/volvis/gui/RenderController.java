@@ -20,7 +20,7 @@ import volvis.tf.TransferFunction2D;
  */
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
-    record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height) {
+    record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume) {
     }
 
     private final ViewerState state;
@@ -77,7 +77,7 @@ final class RenderController implements AutoCloseable {
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
         view.showFrame(result, r.view().modelview(), r.view().projection());
-        Stats stats = stats(result);
+        Stats stats = stats(result, r.scene().volume());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
             statsListener.accept(stats);
@@ -102,7 +102,7 @@ final class RenderController implements AutoCloseable {
      * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
      * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
      */
-    private Stats stats(RenderResult r) {
+    private Stats stats(RenderResult r, volvis.volume.Volume v) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
@@ -120,7 +120,7 @@ final class RenderController implements AutoCloseable {
             }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
-        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height());
+        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v);
     }
 
     /** True when no frame of this pane is waiting or being rendered. */

@@ -29,6 +29,7 @@ final class ViewCamera {
         c.panX = panX;
         c.panY = panY;
         c.fitDistance = fitDistance;
+        c.home = home.clone();
         return c;
     }
 
@@ -38,11 +39,30 @@ final class ViewCamera {
         reset();
     }
 
+    /**
+     * The rotation the reset view starts from, rows right, up, back in world coordinates: the
+     * identity (DESIGN.md's camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
+     */
+    private double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+    /**
+     * Makes the reset view look at the front of a body whose world frame is {@code frame}: from
+     * anterior, superior up (a face seen from the front, not a head from below). "RAS": anterior is
+     * +y, so the eye is on +y; "LPS": anterior is −y. Other frames or null: DESIGN.md's camera.
+     */
+    void resetFacing(Volume v, String frame) {
+        if ("RAS".equals(frame)) {
+            home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
+        } else if ("LPS".equals(frame)) {
+            home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
+        } else {
+            home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        }
+        reset(v);
+    }
+
     void reset() {
-        java.util.Arrays.fill(rotation, 0);
-        rotation[0] = 1;
-        rotation[4] = 1;
-        rotation[8] = 1;
+        System.arraycopy(home, 0, rotation, 0, 9);
         distance = fitDistance;
         panX = 0;
         panY = 0;

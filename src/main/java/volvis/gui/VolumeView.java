@@ -150,7 +150,12 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     /** Puts the camera back to the default view of {@code v} and forgets the old frame's box. */
     void resetCamera(Volume v) {
-        camera.reset(v);
+        resetCamera(v, null);
+    }
+
+    /** As {@link #resetCamera(Volume)}, the reset view facing a body in anatomical frame {@code frame} (RAS, LPS, or null). */
+    void resetCamera(Volume v, String frame) {
+        camera.resetFacing(v, frame);
         box = v.grid().worldCorners();
     }
 

@@ -66,6 +66,11 @@ public final class CachedDataset implements Dataset {
         return source.defaultField();
     }
 
+    @Override
+    public String anatomicalFrame() {
+        return source.anatomicalFrame();
+    }
+
     /** True if field {@code field} of step {@code step} is held, so that {@link #read} returns at once. */
     public synchronized boolean isCached(String field, int step) {
         return cache.containsKey(key(field, step));

@@ -57,6 +57,64 @@ public interface Dataset {
         return null;
     }
 
+    /**
+     * The anatomical frame the world coordinates are in, when the file says so: "RAS" (NIfTI with a
+     * qform or sform, NRRD's right-anterior-superior), "LPS" (NRRD's left-posterior-superior, ITK's
+     * MetaImage with an AnatomicalOrientation), "LAS"; null when the file does not say (VTK image
+     * data, AVS, plain NRRD). The window's first view of a head looks at its face.
+     */
+    default String anatomicalFrame() {
+        return null;
+    }
+
+    /** {@code d} with anatomical frame {@code frame} (or {@code d} itself for null). */
+    static Dataset withAnatomicalFrame(Dataset d, String frame) {
+        if (frame == null) {
+            return d;
+        }
+        return new Dataset() {
+            @Override
+            public Path file() {
+                return d.file();
+            }
+
+            @Override
+            public String format() {
+                return d.format();
+            }
+
+            @Override
+            public Grid grid() {
+                return d.grid();
+            }
+
+            @Override
+            public List<FieldInfo> fields() {
+                return d.fields();
+            }
+
+            @Override
+            public double[] times() {
+                return d.times();
+            }
+
+            @Override
+            public String defaultField() {
+                return d.defaultField();
+            }
+
+            @Override
+            public String anatomicalFrame() {
+                return frame;
+            }
+
+            @Override
+            public Volume read(String field, int step, LoadProgress progress) throws IOException {
+                return d.read(field, step, progress);
+            }
+        };
+    }
+
     /** Reads field {@code field} of step {@code step} (0-based). */
     Volume read(String field, int step, LoadProgress progress) throws IOException;
 

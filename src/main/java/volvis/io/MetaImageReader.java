@@ -263,7 +263,9 @@ public final class MetaImageReader {
         }
         List<Segment> data = segments(file, t, k.get("elementdatafile"), nd, size, channels * type.bytesPerSample(), totalBytes,
                 compressed, compressedSize, headerSize);
-        return new MetaImageDataset(file, new Header(grid, times, type, (int) channels, order, compressed, stepBytes, data));
+        // ITK writes its images in LPS; a file that states its anatomical orientation means that frame
+        return Dataset.withAnatomicalFrame(new MetaImageDataset(file, new Header(grid, times, type, (int) channels, order, compressed,
+                stepBytes, data)), k.containsKey("anatomicalorientation") ? "LPS" : null);
     }
 
     /** Where the samples are: the file ranges that hold them in order (for compressed data, the one compressed range). */

@@ -231,7 +231,7 @@ public final class NiftiReader {
 
     /** What the reader keeps of a header. */
     private record Header(int version, ByteOrder order, DataType type, int[] dims, int steps, int components,
-                          long voxOffset, double slope, double inter, Grid grid, double[] times, long totalBytes) {
+                          long voxOffset, double slope, double inter, Grid grid, double[] times, long totalBytes, boolean oriented) {
         long planeBytes() {
             return (long) dims[0] * dims[1] * dims[2] * type.bytesPerSample();
         }
@@ -326,7 +326,8 @@ public final class NiftiReader {
             throw new FileFormatException(file, "dims " + dims[0] + " x " + dims[1] + " x " + dims[2] + " x " + n[4] + " x " + n[5]
                     + " give more bytes than a file can hold");
         }
-        return new Header(k.version(), k.order(), type, dims, steps, (int) n[5], voxOffsetRaw, slope, inter, grid, times, total);
+        return new Header(k.version(), k.order(), type, dims, steps, (int) n[5], voxOffsetRaw, slope, inter, grid, times, total,
+                qformCode > 0 || sformCode > 0);
     }
 
     private static DataType dataType(Path file, int code) throws FileFormatException {
@@ -428,6 +429,12 @@ public final class NiftiReader {
         @Override
         public String format() {
             return "nifti";
+        }
+
+        @Override
+        public String anatomicalFrame() {
+            // a qform or sform maps the voxels to scanner or template space, which NIfTI defines as RAS
+            return h.oriented() ? "RAS" : null;
         }
 
         @Override

@@ -88,7 +88,14 @@ public final class NrrdReader {
         try {
             RawHeader raw = readHeader(file);
             Layout layout = Layout.parse(file, raw);
-            return new NrrdDataset(file, layout);
+            String space = raw.fields().get("space");
+            String frame = space == null ? null : switch (space.trim().toLowerCase(Locale.ROOT)) {
+                case "ras", "right-anterior-superior", "rast", "right-anterior-superior-time" -> "RAS";
+                case "lps", "left-posterior-superior", "lpst", "left-posterior-superior-time" -> "LPS";
+                case "las", "left-anterior-superior", "last", "left-anterior-superior-time" -> "LAS";
+                default -> null;
+            };
+            return Dataset.withAnatomicalFrame(new NrrdDataset(file, layout), frame);
         } catch (FileFormatException | InterruptedIOException e) {
             throw e;
         } catch (IOException | RuntimeException e) {

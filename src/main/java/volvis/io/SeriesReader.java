@@ -276,6 +276,11 @@ public final class SeriesReader {
         }
 
         @Override
+        public String anatomicalFrame() {
+            return first.anatomicalFrame();
+        }
+
+        @Override
         public Volume read(String field, int step, LoadProgress progress) throws IOException {
             if (step < 0 || step >= times.length) {
                 throw new FileFormatException(file, "no time step " + step + " (steps 0 to " + (times.length - 1) + ")");

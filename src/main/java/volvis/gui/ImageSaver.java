@@ -1,0 +1,223 @@
+package volvis.gui;
+
+import java.awt.Color;
+import java.awt.Component;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.ExecutionException;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+import javax.swing.JFileChooser;
+import javax.swing.JOptionPane;
+import javax.swing.SwingWorker;
+import javax.swing.filechooser.FileNameExtensionFilter;
+import volvis.io.Png;
+import volvis.render.RenderResult;
+
+/**
+ * File > Save image: the selected pane's view at its size or another, or every pane as one
+ * comparison with the labels. Proposes {@code <dataset>-<mode>.png} in the last folder and asks
+ * before overwriting. Frames at another size are rendered in the background.
+ */
+final class ImageSaver {
+    private final Component parent;
+    private final Supplier<Pane> selected;
+    private final Supplier<List<Pane>> panes;
+    private final RecentFiles recent;
+    private final Consumer<String> status;
+
+    ImageSaver(Component parent, Supplier<Pane> selected, Supplier<List<Pane>> panes, RecentFiles recent, Consumer<String> status) {
+        this.parent = parent;
+        this.selected = selected;
+        this.panes = panes;
+        this.recent = recent;
+        this.status = status;
+    }
+
+    /** The dialogs: size (one pane), then the file. */
+    void ask() {
+        Pane p = selected.get();
+        VolumeView.ShownFrame shown = p.view.currentFrame();
+        Dataset d = p.state.dataset();
+        if (shown == null || d == null) {
+            return;
+        }
+        if (panes.get().size() > 1) {
+            Path out = chooseFile(baseName(d) + "-comparison.png");
+            if (out != null) {
+                saveComparison(out);
+            }
+            return;
+        }
+        RenderResult r = shown.result();
+        String answer = (String) JOptionPane.showInputDialog(parent, "Image size in pixels (width x height):", "Save image",
+                JOptionPane.QUESTION_MESSAGE, null, null, r.width() + " x " + r.height());
+        if (answer == null) {
+            return;
+        }
+        String[] parts = answer.toLowerCase(Locale.ROOT).split("[x*, ]+");
+        int w;
+        int h;
+        try {
+            w = Integer.parseInt(parts[0].trim());
+            h = parts.length > 1 ? Integer.parseInt(parts[1].trim()) : w;
+        } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
+            MainWindow.reportError(parent, "Save image", "'" + answer + "' is not a size such as 1024 x 768");
+            return;
+        }
+        if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+            MainWindow.reportError(parent, "Save image", "the size must lie between 1 and 16384 pixels a side");
+            return;
+        }
+        Path out = chooseFile(baseName(d) + "-" + p.state.settings().mode().label() + ".png");
+        if (out != null) {
+            save(out, w, h);
+        }
+    }
+
+    /** "mni-t1" for mni-t1.fld, "head.nii" for head.nii.gz: the start of a proposed file name. */
+    static String baseName(Dataset d) {
+        String t = d.file() != null ? d.file().getFileName().toString() : "phantom";
+        if (t.toLowerCase(Locale.ROOT).endsWith(".gz")) {
+            t = t.substring(0, t.length() - 3);
+        }
+        int dot = t.lastIndexOf('.');
+        return dot > 0 ? t.substring(0, dot) : t;
+    }
+
+    private Path chooseFile(String proposed) {
+        JFileChooser fc = new JFileChooser(recent.lastFolder());
+        fc.setFileFilter(new FileNameExtensionFilter("PNG images", "png"));
+        fc.setSelectedFile(new File(recent.lastFolder(), proposed));
+        while (true) {
+            if (fc.showSaveDialog(parent) != JFileChooser.APPROVE_OPTION) {
+                return null;
+            }
+            Path out0 = fc.getSelectedFile().toPath();
+            Path out = out0.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png") ? out0
+                    : out0.resolveSibling(out0.getFileName() + ".png");
+            if (Files.exists(out) && JOptionPane.showConfirmDialog(parent, out.getFileName() + " exists. Replace it?", "Save image",
+                    JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+                continue;
+            }
+            recent.setLastFolder(out.toAbsolutePath().getParent());
+            return out;
+        }
+    }
+
+    /** Writes the selected pane's view as a {@code w} x {@code h} PNG in the background; returns the worker. */
+    SwingWorker<Void, Void> save(Path out, int w, int h) {
+        Pane p = selected.get();
+        VolumeView.ShownFrame shown = p.view.currentFrame();
+        // the transfer functions are copied here, on the event thread, not read by the worker
+        var scene = RenderController.snapshot(p.state.dataset());
+        RenderResult r = shown.result();
+        VolumeView.ShownFrame cam = new VolumeView.ShownFrame(null, shown.modelview(),
+                rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
+        var settings = p.state.settings();
+        status.accept("Saving " + out.getFileName() + "...");
+        SwingWorker<Void, Void> worker = new SwingWorker<>() {
+            @Override
+            protected Void doInBackground() throws Exception {
+                RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
+                        : p.controller.renderStill(scene, settings, cam, w, h);
+                Png.write(still, out);
+                return null;
+            }
+
+            @Override
+            protected void done() {
+                finish(this, out);
+            }
+        };
+        worker.execute();
+        return worker;
+    }
+
+    /**
+     * Writes every pane's current frame into one PNG, laid out as on screen, each with its label in
+     * its corner; returns the worker.
+     */
+    SwingWorker<Void, Void> saveComparison(Path out) {
+        List<Pane> all = panes.get();
+        int cols = all.size() == 1 ? 1 : 2;
+        int rows = (all.size() + cols - 1) / cols;
+        int cw = 0;
+        int ch = 0;
+        List<VolumeView.ShownFrame> frames = new ArrayList<>();
+        for (Pane p : all) {
+            VolumeView.ShownFrame f = p.view.currentFrame();
+            frames.add(f);
+            if (f != null) {
+                cw = Math.max(cw, f.result().width());
+                ch = Math.max(ch, f.result().height());
+            }
+        }
+        if (cw == 0) {
+            return null;
+        }
+        BufferedImage img = new BufferedImage(cols * cw, rows * ch, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
+        for (int i = 0; i < all.size(); i++) {
+            int x = (i % cols) * cw;
+            int y = (i / cols) * ch;
+            VolumeView.ShownFrame f = frames.get(i);
+            if (f != null) {
+                g.drawImage(Png.image(f.result()), x, y, null);
+            }
+            String label = all.get(i).view.label();
+            if (label != null) {
+                FontMetrics fm = g.getFontMetrics();
+                g.setColor(new Color(0, 0, 0, 150));
+                g.fillRect(x + 4, y + 4, fm.stringWidth(label) + 10, fm.getHeight() + 4);
+                g.setColor(Color.WHITE);
+                g.drawString(label, x + 9, y + 6 + fm.getAscent());
+            }
+        }
+        g.dispose();
+        status.accept("Saving " + out.getFileName() + "...");
+        SwingWorker<Void, Void> worker = new SwingWorker<>() {
+            @Override
+            protected Void doInBackground() throws Exception {
+                Png.write(img, out);
+                return null;
+            }
+
+            @Override
+            protected void done() {
+                finish(this, out);
+            }
+        };
+        worker.execute();
+        return worker;
+    }
+
+    private void finish(SwingWorker<Void, Void> w, Path out) {
+        try {
+            w.get();
+            status.accept("Saved " + out);
+        } catch (Exception e) {
+            Throwable c = e instanceof ExecutionException ? e.getCause() : e;
+            status.accept("Could not save " + out.getFileName());
+            MainWindow.reportError(parent, "Save image", c.getMessage());
+        }
+    }
+
+    /** The projection for another aspect ratio, same vertical field of view. */
+    static double[] rescaleProjection(double[] p, double oldAspect, double newAspect) {
+        double[] q = p.clone();
+        q[0] = p[0] * oldAspect / newAspect;
+        return q;
+    }
+}

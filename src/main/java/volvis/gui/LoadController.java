@@ -1,0 +1,118 @@
+package volvis.gui;
+
+import java.io.InterruptedIOException;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.ExecutionException;
+import java.util.function.Consumer;
+import javax.swing.SwingWorker;
+
+/**
+ * Opens files into panes in the background: progress and Cancel on the Load tab, errors in a dialog
+ * with the pane's old dataset kept, and the status "loaded" (with the read and derive times) only
+ * once the new image is on screen. One load at a time; a new one cancels the last.
+ */
+final class LoadController {
+    /** What the controller tells the window. */
+    interface Host {
+        void status(String text);
+
+        void loaded(Path file);
+
+        void error(String title, String message);
+    }
+
+    private final LoadPanel panel;
+    private final Host host;
+    private SwingWorker<Dataset, Void> loading;
+
+    LoadController(LoadPanel panel, Host host) {
+        this.panel = panel;
+        this.host = host;
+        panel.onCancel(this::cancel);
+    }
+
+    boolean isLoading() {
+        return loading != null && !loading.isDone();
+    }
+
+    void cancel() {
+        if (loading != null) {
+            loading.cancel(true);
+        }
+    }
+
+    /** Loads {@code file} (the built-in phantom when null) into {@code target}. */
+    void load(Path file, Pane target) {
+        cancel();
+        String what = file != null ? file.getFileName().toString() : "the built-in head phantom";
+        host.status("Loading " + what + "...");
+        panel.showProgress("Loading " + what, 0);
+        long start = System.nanoTime();
+        long[] readDone = {0};
+        SwingWorker<Dataset, Void> worker = new SwingWorker<>() {
+            @Override
+            protected Dataset doInBackground() throws Exception {
+                Consumer<Double> p = f -> {
+                    // DatasetLoader reports 0.7 once the values are read; the rest is the gradient and histograms
+                    if (f >= 0.7 && readDone[0] == 0) {
+                        readDone[0] = System.nanoTime();
+                    }
+                    setProgress((int) (100 * Math.min(1, f)));
+                };
+                return file != null ? DatasetLoader.load(file, p::accept) : DatasetLoader.defaultDataset(p::accept);
+            }
+
+            @Override
+            protected void done() {
+                if (loading != this) {
+                    return;
+                }
+                panel.showIdle();
+                String keep = current(target);
+                try {
+                    Dataset d = get();
+                    long end = System.nanoTime();
+                    double read = (readDone[0] != 0 ? readDone[0] - start : end - start) / 1e9;
+                    double derive = readDone[0] != 0 ? (end - readDone[0]) / 1e9 : 0;
+                    host.status("Rendering " + d.title() + "...");
+                    // "loaded" once the new image is on screen, not before
+                    target.onFullFrame(d.volume(), ms -> host.status(String.format(Locale.ROOT,
+                            "%s loaded (read %.2f s, gradient and histograms %.2f s, first frame %.0f ms)", d.title(), read, derive, ms)));
+                    target.state.setDataset(d);
+                    if (file != null) {
+                        host.loaded(file);
+                    }
+                } catch (CancellationException e) {
+                    host.status("Loading cancelled; " + keep + " stays");
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } catch (ExecutionException e) {
+                    Throwable c = e.getCause();
+                    if (c instanceof InterruptedIOException) {
+                        host.status("Loading cancelled; " + keep + " stays");
+                        return;
+                    }
+                    String msg = c instanceof OutOfMemoryError ? what + ": not enough memory (" + c.getMessage() + ")"
+                            : (c.getMessage() != null ? c.getMessage() : c.toString());
+                    host.status("Could not open " + what + "; " + keep + " stays");
+                    host.error("Cannot open file", msg);
+                }
+            }
+        };
+        worker.addPropertyChangeListener(e -> {
+            // progress events are coalesced and may arrive after done() has cleared the bar
+            if ("progress".equals(e.getPropertyName()) && !worker.isDone()) {
+                panel.showProgress("Loading " + what, (Integer) e.getNewValue() / 100.0);
+            }
+        });
+        loading = worker;
+        worker.execute();
+    }
+
+    private static String current(Pane p) {
+        Dataset d = p.state.dataset();
+        return d != null ? d.title() : "nothing";
+    }
+}

@@ -1,0 +1,97 @@
+package volvis.gui;
+
+import java.awt.Toolkit;
+import java.awt.event.ActionEvent;
+import java.awt.event.KeyEvent;
+import javax.swing.AbstractAction;
+import javax.swing.JComponent;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.KeyStroke;
+import volvis.render.RenderMode;
+
+/** The window's menus and the keys of its views, each calling one method of the window. */
+final class WindowActions {
+    private WindowActions() {
+    }
+
+    static JMenuBar menus(MainWindow w) {
+        int mod = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
+        JMenuBar bar = new JMenuBar();
+        JMenu file = new JMenu("File");
+        file.setMnemonic(KeyEvent.VK_F);
+        file.add(item("Open...", KeyStroke.getKeyStroke(KeyEvent.VK_O, mod), w::showOpenDialog));
+        file.add(w.recentMenu);
+        file.add(item("Save image...", KeyStroke.getKeyStroke(KeyEvent.VK_S, mod), w::askSaveImage));
+        file.addSeparator();
+        file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod),
+                () -> w.dispatchEvent(new java.awt.event.WindowEvent(w, java.awt.event.WindowEvent.WINDOW_CLOSING))));
+        bar.add(file);
+        JMenu viewMenu = new JMenu("View");
+        viewMenu.setMnemonic(KeyEvent.VK_V);
+        viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), w::resetView));
+        javax.swing.JCheckBoxMenuItem panel = new javax.swing.JCheckBoxMenuItem("Side panel", true);
+        panel.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_F9, 0));
+        panel.addActionListener(e -> w.setSidePanelVisible(panel.isSelected()));
+        viewMenu.add(panel);
+        viewMenu.addSeparator();
+        String[] names = {"Slicer", "MIP", "Compositing", "2D transfer function"};
+        for (RenderMode m : RenderMode.values()) {
+            viewMenu.add(item(names[m.ordinal()], KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), mod), () -> w.setMode(m)));
+        }
+        viewMenu.addSeparator();
+        JMenu compare = new JMenu("Compare");
+        compare.add(item("Single view", null, () -> w.setPaneCount(1)));
+        compare.add(item("Side by side (1 x 2)", null, () -> w.setPaneCount(2)));
+        compare.add(item("Four panes (2 x 2)", null, () -> w.setPaneCount(4)));
+        compare.addSeparator();
+        javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
+        link.addActionListener(e -> {
+            w.explorePanel.linkCameras.setSelected(link.isSelected());
+            w.setLinkCameras(link.isSelected());
+        });
+        w.explorePanel.linkCameras.addActionListener(e -> link.setSelected(w.explorePanel.linkCameras.isSelected()));
+        compare.add(link);
+        viewMenu.add(compare);
+        bar.add(viewMenu);
+        return bar;
+    }
+
+    static JMenuItem item(String text, KeyStroke key, Runnable action) {
+        JMenuItem i = new JMenuItem(text);
+        i.setAccelerator(key);
+        i.addActionListener(e -> action.run());
+        return i;
+    }
+
+    /**
+     * Plain keys in a view: 1 to 4 switch modes, R or Home resets the view, Space plays or pauses the
+     * steps, Page Up and Page Down step back and on.
+     */
+    static void installKeys(MainWindow w, VolumeView v) {
+        JComponent c = v;
+        for (RenderMode m : RenderMode.values()) {
+            c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), 0), "mode-" + m.label());
+            c.getActionMap().put("mode-" + m.label(), action(() -> w.setMode(m)));
+        }
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_R, 0), "reset");
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "reset");
+        c.getActionMap().put("reset", action(w::resetView));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0), "play");
+        c.getActionMap().put("play", action(() -> w.explorePanel.play.doClick()));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0), "next-step");
+        c.getActionMap().put("next-step", action(() -> w.explorePanel.next.doClick()));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0), "previous-step");
+        c.getActionMap().put("previous-step", action(() -> w.explorePanel.previous.doClick()));
+    }
+
+    private static AbstractAction action(Runnable r) {
+        return new AbstractAction() {
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                r.run();
+            }
+        };
+    }
+}
