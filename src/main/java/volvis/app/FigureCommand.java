@@ -305,7 +305,7 @@ final class FigureCommand implements Callable<Integer> {
         GradientVolume gr = GradientVolume.of(v);
         Path tfPath = pick(tfs, row);
         Path tf2Path = pick(tf2ds, row);
-        TransferFunction t1 = tfPath != null ? PresetIO.read1D(tfPath) : null;
+        TransferFunction t1 = tfPath != null ? RenderOptions.transferFunction(tfPath, v) : null;
         TransferFunction2D t2 = tf2Path != null ? new TransferFunction2D(PresetIO.read2D(tf2Path)) : null;
         if (t1 == null || t2 == null) {
             // the field's defaults, over the steps the grid shows, so that a row of times shares them
@@ -314,7 +314,7 @@ final class FigureCommand implements Callable<Integer> {
             double[] sp = v.spacing();
             double voxel = Math.min(sp[0], Math.min(sp[1], sp[2]));
             if (t1 == null) {
-                t1 = DefaultTransferFunctions.oneD(h, DefaultTransferFunctions.path(v.grid(), TransferFunction.unitDistance(v)));
+                t1 = DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));
             }
             if (t2 == null) {
                 t2 = DefaultTransferFunctions.twoD(gr, JointHistogram.of(gr, 256, 128), h, voxel);

@@ -108,7 +108,7 @@ final class RenderOptions {
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Dataset d = VolumeIO.open(file);
         Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);
-        TransferFunction t = tf != null ? PresetIO.read1D(tf) : TransferFunction.defaultFor(v);
+        TransferFunction t = tf != null ? transferFunction(tf, v) : TransferFunction.defaultFor(v);
         GradientVolume g;
         try {
             g = settings.needsGradient() ? GradientVolume.of(v) : null;
@@ -124,6 +124,19 @@ final class RenderOptions {
             t2 = new TransferFunction2D(java.util.List.of());
         }
         return new Scene(v, g, t, t2);
+    }
+
+    /**
+     * The 1D transfer function {@code tf} names for {@code v}: a file, a bundled preset (asteroid-tev,
+     * ct-stent), or a CT preset placed from the data (ct-soft-tissue, ct-bone, ct-vessels).
+     */
+    static TransferFunction transferFunction(Path tf, Volume v) throws IOException {
+        String name = tf.toString();
+        if (!java.nio.file.Files.exists(tf) && volvis.tf.CtPresets.NAMES.contains(name)) {
+            double unit = TransferFunction.unitDistance(v);
+            return volvis.tf.CtPresets.create(name, v, volvis.tf.CtPresets.TOP_OPACITY);
+        }
+        return PresetIO.read1D(tf);
     }
 
     Camera camera(Volume v, double extraAzimuth) {

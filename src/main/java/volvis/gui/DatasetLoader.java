@@ -48,8 +48,7 @@ final class DatasetLoader {
             JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
             progress.accept(1.0);
             double[] s = v.spacing();
-            TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.oneD(h,
-                    DefaultTransferFunctions.path(v.grid(), TransferFunction.unitDistance(v)));
+            TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));
             TransferFunction2D t2 = tf2 != null ? tf2 : DefaultTransferFunctions.twoD(g, jh, h, Math.min(s[0], Math.min(s[1], s[2])));
             return new Dataset(source.file(), source, field, step, v, g, jh, h, t1, t2);
         } catch (volvis.volume.NotEnoughMemoryException e) {

@@ -49,6 +49,7 @@ final class TransferFunctionPanel extends JPanel {
 
         JPanel presets = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
         java.util.List<String> names = new java.util.ArrayList<>(Presets.names());
+        names.addAll(volvis.tf.CtPresets.NAMES);
         names.addAll(PresetIO.bundledNames());
         JComboBox<String> builtIn = new JComboBox<>(names.toArray(String[]::new));
         builtIn.setName("tf-preset");
@@ -59,8 +60,15 @@ final class TransferFunctionPanel extends JPanel {
                 String name = (String) builtIn.getSelectedItem();
                 try {
                     // the stretchable presets span the volume's range; the bundled ones hold absolute values
-                    TransferFunction p = Presets.names().contains(name) ? Presets.create(name, d.volume().min(), d.volume().max())
-                            : PresetIO.read1D(name);
+                    TransferFunction p;
+                    if (Presets.names().contains(name)) {
+                        p = Presets.create(name, d.volume().min(), d.volume().max());
+                    } else if (volvis.tf.CtPresets.NAMES.contains(name)) {
+                        double unit = TransferFunction.unitDistance(d.volume());
+                        p = volvis.tf.CtPresets.create(name, d.volume(), volvis.tf.CtPresets.TOP_OPACITY);
+                    } else {
+                        p = PresetIO.read1D(name);
+                    }
                     d.transferFunction().setPoints(p.points());
                 } catch (java.io.IOException ex) {
                     MainWindow.reportError(this, "Preset", ex.getMessage());

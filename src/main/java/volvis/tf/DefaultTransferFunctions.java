@@ -5,6 +5,7 @@ import java.util.List;
 import volvis.volume.GradientVolume;
 import volvis.volume.Histogram;
 import volvis.volume.JointHistogram;
+import volvis.volume.Volume;
 
 /**
  * First transfer functions chosen from the data, so that a field shows its structure without hand
@@ -106,14 +107,28 @@ public final class DefaultTransferFunctions {
         if (h.min() < lo) {
             pts.add(new ControlPoint(h.min(), new TFColor(0, 0, 0, 0)));
         }
-        pts.add(new ControlPoint(lo, new TFColor(0.55, 0.2, 0.1, 0)));
-        pts.add(new ControlPoint(lo + 0.35 * span, new TFColor(0.9, 0.45, 0.2, 0.1 * top)));
-        pts.add(new ControlPoint(lo + 0.7 * span, new TFColor(1.0, 0.8, 0.45, 0.4 * top)));
+        pts.add(new ControlPoint(lo, new TFColor(0.75, 0.35, 0.2, 0)));
+        pts.add(new ControlPoint(lo + 0.25 * span, new TFColor(0.95, 0.55, 0.3, 0.3 * top)));
+        pts.add(new ControlPoint(lo + 0.6 * span, new TFColor(1.0, 0.8, 0.5, 0.65 * top)));
         pts.add(new ControlPoint(hi, new TFColor(1, 1, 0.9, top)));
         if (h.max() > hi) {
             pts.add(new ControlPoint(h.max(), new TFColor(1, 1, 0.9, top)));
         }
         return new TransferFunction(pts);
+    }
+
+    /**
+     * The first 1D transfer function of {@code v}: a CT preset ({@link CtPresets}, soft tissue and
+     * bone) when the volume looks like CT, else {@link #oneD(Histogram, double)} over {@code h} (the
+     * step's histogram, or the field's over all steps), scaled for the volume's size in units of
+     * {@code unit} (the opacity unit distance).
+     */
+    public static TransferFunction forVolume(Volume v, Histogram h, double unit) {
+        double path = path(v.grid(), unit);
+        if (CtPresets.looksLikeCt(v)) {
+            return CtPresets.create("ct-soft-tissue", v, CtPresets.TOP_OPACITY);
+        }
+        return oneD(h, path);
     }
 
     /** The path of {@link #oneD(Histogram, double)} for a grid: a quarter of its diagonal, in opacity units. */

@@ -96,7 +96,7 @@ public final class TransferFunction {
      * opacities scaled for the volume's size in opacity units ({@code unit}: see the render Scene).
      */
     public static TransferFunction defaultFor(Volume v, double unit) {
-        return DefaultTransferFunctions.oneD(v.histogram(), DefaultTransferFunctions.path(v.grid(), unit));
+        return DefaultTransferFunctions.forVolume(v, v.histogram(), unit);
     }
 
     /** A grey ramp from transparent black at {@code lo} to opaque white at {@code hi}. */

@@ -1,0 +1,112 @@
+package volvis.tf;
+
+import java.util.ArrayList;
+import java.util.List;
+import volvis.volume.DataType;
+import volvis.volume.Histogram;
+import volvis.volume.Volume;
+
+/**
+ * Transfer functions for CT, placed from the data rather than from Hounsfield units, since CT files
+ * come in HU, HU + 1024 and rescaled ranges alike. A volume looks like CT when its samples are
+ * integers spanning at least 1000 units with a spike of air or of outside-the-scanner at the bottom
+ * (more than a tenth of the voxels in the lowest hundredth of the range). Two levels are read from
+ * the histogram: {@code soft}, the most populous value above that spike (soft tissue, or the
+ * scanner's background inside the body's outline), and {@code dense}, the 99.5th percentile of the
+ * voxels above the spike (bone, contrast, metal). The presets lie between them:
+ * <ul>
+ *   <li>ct-soft-tissue: skin and soft tissue faint and warm just above {@code soft}, bone opaque and
+ *       ivory from half way up (the default for CT);
+ *   <li>ct-bone: transparent up to 45 % of the way, ivory bone above;
+ *   <li>ct-vessels: contrast-filled vessels red from 25 % to 45 %, bone light above.
+ * </ul>
+ */
+public final class CtPresets {
+    public static final List<String> NAMES = List.of("ct-soft-tissue", "ct-bone", "ct-vessels");
+    /** Bone's opacity per unit distance: a surface, so that four units of it let a tenth of the light through. */
+    public static final double TOP_OPACITY = DefaultTransferFunctions.topOpacity(4);
+    private static final int BINS = 512;
+
+    private CtPresets() {
+    }
+
+    public static boolean looksLikeCt(Volume v) {
+        DataType t = v.type();
+        if (!(t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.UINT) || v.max() - v.min() < 1000) {
+            return false;
+        }
+        Histogram h = Histogram.of(v.values(), v.min(), v.max(), 100);
+        return h.count(0) > 0.1 * h.total();
+    }
+
+    /** {soft, dense}: the soft-tissue level and the dense level (see the class comment). */
+    public static double[] levels(Volume v) {
+        Histogram h = Histogram.of(v.values(), v.min(), v.max(), BINS);
+        double width = (v.max() - v.min()) / BINS;
+        // the air spike: the bottom bins while they hold more than their share
+        int first = 0;
+        while (first < BINS / 10 && h.count(first) > 2.0 * h.total() / BINS) {
+            first++;
+        }
+        first = Math.max(first, 1);
+        int mode = first;
+        long rest = 0;
+        for (int b = first; b < BINS; b++) {
+            rest += h.count(b);
+            if (h.count(b) > h.count(mode)) {
+                mode = b;
+            }
+        }
+        long seen = 0;
+        int dense = BINS - 1;
+        for (int b = first; b < BINS; b++) {
+            seen += h.count(b);
+            if (seen >= 0.995 * rest) {
+                dense = b;
+                break;
+            }
+        }
+        double soft = v.min() + (mode + 0.5) * width;
+        double d = v.min() + (dense + 0.5) * width;
+        if (!(d > soft)) {
+            d = v.max();
+        }
+        return new double[] {soft, d};
+    }
+
+    /** The preset {@code name} (one of {@link #NAMES}) for {@code v}, top opacity {@code top} per unit distance. */
+    public static TransferFunction create(String name, Volume v, double top) {
+        double[] l = levels(v);
+        double s = l[0];
+        double span = l[1] - l[0];
+        List<ControlPoint> p = new ArrayList<>();
+        p.add(new ControlPoint(v.min(), new TFColor(0, 0, 0, 0)));
+        switch (name) {
+            case "ct-soft-tissue" -> {
+                p.add(new ControlPoint(s + 0.02 * span, new TFColor(0.55, 0.25, 0.15, 0)));
+                p.add(new ControlPoint(s + 0.08 * span, new TFColor(0.85, 0.5, 0.35, 0.08 * top)));
+                p.add(new ControlPoint(s + 0.2 * span, new TFColor(0.9, 0.6, 0.45, 0.02 * top)));
+                p.add(new ControlPoint(s + 0.4 * span, new TFColor(0.95, 0.85, 0.7, 0)));
+                p.add(new ControlPoint(s + 0.55 * span, new TFColor(1, 0.95, 0.85, 0.7 * top)));
+                p.add(new ControlPoint(l[1], new TFColor(1, 1, 0.95, top)));
+            }
+            case "ct-bone" -> {
+                p.add(new ControlPoint(s + 0.45 * span, new TFColor(0.8, 0.7, 0.55, 0)));
+                p.add(new ControlPoint(s + 0.6 * span, new TFColor(0.95, 0.88, 0.75, 0.6 * top)));
+                p.add(new ControlPoint(l[1], new TFColor(1, 1, 0.95, top)));
+            }
+            case "ct-vessels" -> {
+                p.add(new ControlPoint(s + 0.22 * span, new TFColor(0.6, 0.05, 0.05, 0)));
+                p.add(new ControlPoint(s + 0.3 * span, new TFColor(0.85, 0.15, 0.1, 0.5 * top)));
+                p.add(new ControlPoint(s + 0.45 * span, new TFColor(0.95, 0.4, 0.3, 0.6 * top)));
+                p.add(new ControlPoint(s + 0.6 * span, new TFColor(1, 0.95, 0.9, 0.9 * top)));
+                p.add(new ControlPoint(l[1], new TFColor(1, 1, 1, top)));
+            }
+            default -> throw new IllegalArgumentException("no CT preset '" + name + "' (" + String.join(", ", NAMES) + ")");
+        }
+        if (v.max() > l[1]) {
+            p.add(new ControlPoint(v.max(), new TFColor(1, 1, 1, top)));
+        }
+        return new TransferFunction(p);
+    }
+}
