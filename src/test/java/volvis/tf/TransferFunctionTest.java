@@ -55,15 +55,21 @@ class TransferFunctionTest {
 
     @Test
     void theDefaultShowsSomethingAboveTheBackground() {
-        var v = Phantoms.sheppLoganHead(32);
+        // the Shepp-Logan phantom is a CT phantom: shorts over more than 1000 units with air around it
+        var ct = Phantoms.sheppLoganHead(32);
+        assertTrue(CtPresets.looksLikeCt(ct));
+        assertEquals(CtPresets.create("ct-soft-tissue", ct, CtPresets.TOP_OPACITY).points(), TransferFunction.defaultFor(ct).points());
+        // a float field is not: the data-driven ramp, with the top opacity for a quarter of its diagonal (one unit a voxel)
+        var v = Phantoms.marschnerLobb(24);
+        assertTrue(!CtPresets.looksLikeCt(v));
         TransferFunction tf = TransferFunction.defaultFor(v);
         assertEquals(0, tf.evaluate(v.min()).a());
-        // the brightest values get the top opacity for a quarter of the phantom's diagonal (one unit a voxel)
-        double path = 0.25 * Math.sqrt(3) * 31;
+        double path = 0.25 * Math.sqrt(3) * 23 * v.spacing()[0];
         assertEquals(DefaultTransferFunctions.topOpacity(path), tf.evaluate(v.max()).a(), 1e-6);
         double[] ramp = DefaultTransferFunctions.interestingRange(v.histogram());
         assertTrue(tf.evaluate(v.max()).a() > tf.evaluate(ramp[0] + 0.25 * (ramp[1] - ramp[0])).a(), "opacity rises through the ramp");
     }
+
 
     /** Eq. 3 where the renderer evaluates it, {@link TransferFunction2D.Packed#classify}. */
     private static float levoy(double f, double g, double fv, double r, double av) {
