@@ -60,6 +60,10 @@ final class RenderOptions {
     @Option(names = "--jitter", defaultValue = "0", description = "Jitter each ray's start by up to this fraction of a step (0 to 1).")
     double jitter;
 
+    @Option(names = "--slice", defaultValue = "view:0.5", paramLabel = "AXIS[:POS]",
+            description = "The slicer's plane: view, x (sagittal), y (coronal) or z (axial), at POS from 0 to 1 through the volume (default: ${DEFAULT-VALUE}).")
+    String slice;
+
     @Option(names = "--colour", description = "Slicer and MIP through the transfer function's colours instead of grey.")
     boolean colour;
 
@@ -91,8 +95,31 @@ final class RenderOptions {
         if (threads < 0) {
             throw new UsageException("--threads must be positive: " + threads);
         }
-        return RenderSettings.defaults().withMode(m).withInterpolation(interp).withStep(step).withShading(shading)
+        return RenderSettings.defaults().withSlice(parseSlice(slice)).withMode(m).withInterpolation(interp).withStep(step).withShading(shading)
                 .withPhong(Phong.DEFAULT).withJitter(jitter).withColourSlicerAndMip(colour);
+    }
+
+    static volvis.render.Slice parseSlice(String s) {
+        String[] parts = s.trim().toLowerCase(java.util.Locale.ROOT).split(":", 2);
+        volvis.render.Slice.Axis axis = switch (parts[0]) {
+            case "view" -> volvis.render.Slice.Axis.VIEW;
+            case "x", "sagittal" -> volvis.render.Slice.Axis.X;
+            case "y", "coronal" -> volvis.render.Slice.Axis.Y;
+            case "z", "axial" -> volvis.render.Slice.Axis.Z;
+            default -> throw new UsageException("--slice axis must be view, x, y or z, not '" + parts[0] + "'");
+        };
+        double pos = 0.5;
+        if (parts.length > 1) {
+            try {
+                pos = Double.parseDouble(parts[1]);
+            } catch (NumberFormatException e) {
+                throw new UsageException("--slice position must be a number from 0 to 1, not '" + parts[1] + "'");
+            }
+        }
+        if (!(pos >= 0 && pos <= 1)) {
+            throw new UsageException("--slice position must lie in [0, 1]: " + pos);
+        }
+        return new volvis.render.Slice(axis, pos);
     }
 
     int threadCount() {

@@ -42,6 +42,7 @@ import javax.swing.TransferHandler;
 import volvis.io.Png;
 import volvis.io.VolumeIO;
 import volvis.render.RenderMode;
+import volvis.render.RenderSettings;
 import volvis.render.RenderResult;
 
 /**
@@ -137,15 +138,16 @@ public final class MainWindow extends JFrame {
         split.setResizeWeight(1.0);
         split.setContinuousLayout(true);
         split.addComponentListener(new java.awt.event.ComponentAdapter() {
-            private boolean placed;
-
             @Override
             public void componentResized(java.awt.event.ComponentEvent e) {
-                // the same layout at every start: the panel at its width, once the split pane has a size
-                if (!placed && split.getWidth() > 0) {
-                    placed = true;
-                    placeDivider();
-                }
+                // the panel keeps its width at every size and every start; the view takes the rest
+                placeDivider();
+            }
+        });
+        split.addPropertyChangeListener(JSplitPane.DIVIDER_LOCATION_PROPERTY, e -> {
+            // the user dragged the divider: that width is the panel's from now on
+            if (!placing && tabs.isVisible() && split.getWidth() > 0) {
+                panelWidth = Math.max(200, split.getWidth() - split.getDividerSize() - split.getDividerLocation());
             }
         });
         JPanel statusBar = new JPanel(new BorderLayout());
@@ -192,6 +194,11 @@ public final class MainWindow extends JFrame {
                 }
                 case ADJUSTING -> p.controller.requestFrame(p.state.isAdjusting());
                 default -> p.controller.requestFrame();
+            }
+            Dataset shown = p.state.dataset();
+            if (shown != null && (change == ViewerState.Change.DATASET || change == ViewerState.Change.SETTINGS)) {
+                RenderSettings rs = p.state.settings();
+                p.view.showSlice(shown.volume(), rs.slice(), rs.mode() != RenderMode.SLICER);
             }
         });
         p.view.setCameraListener(interacting -> cameraMoved(p, interacting));
@@ -254,8 +261,19 @@ public final class MainWindow extends JFrame {
     static final int PANEL_WIDTH = 430;
     private final JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT);
 
+    private int panelWidth = PANEL_WIDTH;
+    private boolean placing;
+
     private void placeDivider() {
-        split.setDividerLocation(Math.max(200, split.getWidth() - split.getDividerSize() - PANEL_WIDTH));
+        if (split.getWidth() <= 0 || !tabs.isVisible()) {
+            return;
+        }
+        placing = true;
+        try {
+            split.setDividerLocation(Math.max(200, split.getWidth() - split.getDividerSize() - panelWidth));
+        } finally {
+            placing = false;
+        }
     }
 
     /** Hides or shows the side panel (View > Side panel, F9): hidden, the view has the whole window. */

@@ -38,6 +38,9 @@ final class RaycasterPanel extends JPanel {
     private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
     private final JSlider termination = new JSlider(50, 100, 99);
     private final JCheckBox colour = new JCheckBox("Slicer and MIP in transfer-function colours");
+    final JComboBox<volvis.render.Slice.Axis> sliceAxis = new JComboBox<>(volvis.render.Slice.Axis.values());
+    final JSlider slicePosition = new JSlider(0, 1000, 500);
+    final JLabel sliceWhere = new JLabel(" ");
     private boolean updating;
 
     RaycasterPanel(ViewerState state) {
@@ -64,6 +67,23 @@ final class RaycasterPanel extends JPanel {
         }
         c.gridy++;
         add(colour, c);
+        c.gridy++;
+        add(section("Slice"), c);
+        c.gridwidth = 1;
+        sliceAxis.setName("slice-axis");
+        sliceAxis.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            @Override
+            public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index, boolean sel, boolean focus) {
+                return super.getListCellRendererComponent(list, value instanceof volvis.render.Slice.Axis a ? a.label() : value, index, sel, focus);
+            }
+        });
+        slicePosition.setName("slice-position");
+        sliceWhere.setName("slice-where");
+        slicePosition.setToolTipText("The slice's position through the volume ([ and ] in the view move it a voxel)");
+        row(c, "Plane", sliceAxis);
+        row(c, "Position", slicePosition);
+        row(c, "", sliceWhere);
+        c.gridwidth = 2;
         c.gridy++;
         add(section("Shading"), c);
         c.gridy++;
@@ -106,6 +126,13 @@ final class RaycasterPanel extends JPanel {
         interpolation.addActionListener(e -> apply());
         jitter.addActionListener(e -> apply());
         colour.addActionListener(e -> apply());
+        sliceAxis.addActionListener(e -> apply());
+        slicePosition.addChangeListener(e -> {
+            if (slicePosition.getValueIsAdjusting() != state.isAdjusting()) {
+                state.setAdjusting(slicePosition.getValueIsAdjusting());
+            }
+            apply();
+        });
         termination.addChangeListener(e -> {
             if (termination.getValueIsAdjusting() != state.isAdjusting()) {
                 state.setAdjusting(termination.getValueIsAdjusting());
@@ -113,7 +140,7 @@ final class RaycasterPanel extends JPanel {
             apply();
         });
         state.addListener(ch -> {
-            if (ch == ViewerState.Change.SETTINGS) {
+            if (ch == ViewerState.Change.SETTINGS || ch == ViewerState.Change.DATASET) {
                 show(state.settings());
             }
         });
@@ -167,6 +194,9 @@ final class RaycasterPanel extends JPanel {
             jitter.setSelected(s.jitter() > 0);
             termination.setValue((int) Math.round(100 * s.earlyTermination()));
             colour.setSelected(s.colourSlicerAndMip());
+            sliceAxis.setSelectedItem(s.slice().axis());
+            slicePosition.setValue((int) Math.round(1000 * s.slice().position()));
+            sliceWhere.setText(where(s.slice()));
         } finally {
             updating = false;
         }
@@ -191,7 +221,38 @@ final class RaycasterPanel extends JPanel {
                 .withInterpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
                 .withJitter(jitter.isSelected() ? 1 : 0)
                 .withEarlyTermination(Math.max(0.5, termination.getValue() / 100.0))
-                .withColourSlicerAndMip(colour.isSelected());
+                .withColourSlicerAndMip(colour.isSelected())
+                .withSlice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0));
+        sliceWhere.setText(where(s.slice()));
         state.setSettings(s);
+    }
+
+    /** "z = 41.5 (voxel 28 of 93)": where the slice lies, in the grid's units and in voxels. */
+    private String where(volvis.render.Slice slice) {
+        Dataset d = state.dataset();
+        if (d == null) {
+            return " ";
+        }
+        int a = slice.axis().index();
+        if (a < 0) {
+            return String.format(java.util.Locale.ROOT, "%.0f %% of the way from the near side", 100 * slice.position());
+        }
+        int n = d.volume().dims()[a];
+        double voxel = slice.voxel(n);
+        double at = d.volume().origin()[a] + voxel * d.volume().spacing()[a];
+        return String.format(java.util.Locale.ROOT, "%s = %s (voxel %s of %d)", "xyz".charAt(a), LoadPanel.num(at),
+                LoadPanel.num(Math.round(voxel * 10) / 10.0), n);
+    }
+
+    /** Moves the slice by {@code voxels} along its axis (a hundredth of the way for the view-aligned one). */
+    void nudgeSlice(int voxels) {
+        Dataset d = state.dataset();
+        volvis.render.Slice s = state.settings().slice();
+        if (d == null) {
+            return;
+        }
+        int a = s.axis().index();
+        double by = a < 0 ? 0.01 * voxels : voxels / (double) Math.max(1, d.volume().dims()[a] - 1);
+        state.setSettings(state.settings().withSlice(new volvis.render.Slice(s.axis(), Math.max(0, Math.min(1, s.position() + by)))));
     }
 }

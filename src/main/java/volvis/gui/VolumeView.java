@@ -41,6 +41,8 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     private volatile double[][] box;
     private volatile int framesShown;
     private volatile String label;
+    /** The slice's four corners in world coordinates, drawn as an outline; null for none. */
+    private volatile double[][] sliceOutline;
     private int texture;
 
     VolumeView() {
@@ -106,6 +108,37 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         GLCapabilities caps = new GLCapabilities(GLProfile.getMaxFixedFunc(true));
         caps.setDoubleBuffered(true);
         return caps;
+    }
+
+    /**
+     * Outlines the slicer's plane of {@code v} (when {@code slice} is across an axis and the mode is
+     * not the slicer, so that the user sees where the slice would cut), or nothing.
+     */
+    void showSlice(Volume v, volvis.render.Slice slice, boolean show) {
+        int a = slice.axis().index();
+        if (!show || a < 0) {
+            sliceOutline = null;
+        } else {
+            int[] n = v.dims();
+            double at = slice.voxel(n[a]);
+            int u = (a + 1) % 3;
+            int w = (a + 2) % 3;
+            double[][] c = new double[4][];
+            for (int k = 0; k < 4; k++) {
+                double[] idx = new double[3];
+                idx[a] = at;
+                idx[u] = (k == 1 || k == 2) ? n[u] - 1 : 0;
+                idx[w] = (k >= 2) ? n[w] - 1 : 0;
+                c[k] = v.grid().worldFromVoxel(idx[0], idx[1], idx[2]);
+            }
+            sliceOutline = c;
+        }
+        repaint();
+    }
+
+    /** The slice outline drawn, or null. */
+    double[][] sliceOutline() {
+        return sliceOutline;
     }
 
     /** Text drawn in the top-left corner (file, field, step), or null for none. */
@@ -313,6 +346,15 @@ final class VolumeView extends GLJPanel implements GLEventListener {
                 }
             }
             gl.glEnd();
+            double[][] sl = sliceOutline;
+            if (sl != null) {
+                gl.glColor4f(0.35f, 0.8f, 1.0f, 0.9f);
+                gl.glBegin(GL.GL_LINE_LOOP);
+                for (double[] p : sl) {
+                    gl.glVertex3d(p[0], p[1], p[2]);
+                }
+                gl.glEnd();
+            }
             gl.glDisable(GL.GL_BLEND);
         }
     }

@@ -78,6 +78,10 @@ final class WindowActions {
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_R, 0), "reset");
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "reset");
         c.getActionMap().put("reset", action(w::resetView));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_CLOSE_BRACKET, 0), "slice-on");
+        c.getActionMap().put("slice-on", action(() -> w.raycasterPanel.nudgeSlice(1)));
+        c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_OPEN_BRACKET, 0), "slice-back");
+        c.getActionMap().put("slice-back", action(() -> w.raycasterPanel.nudgeSlice(-1)));
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0), "play");
         c.getActionMap().put("play", action(() -> w.explorePanel.play.doClick()));
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0), "next-step");

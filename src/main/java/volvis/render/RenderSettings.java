@@ -12,13 +12,14 @@ package volvis.render;
  * @param jump             the k of interactive mode ("resolution jumps"), at least 1
  * @param interactiveStepFactor the step is multiplied by this in interactive mode
  * @param colourSlicerAndMip show the slicer and MIP through the 1D transfer function's colours instead of grey
+ * @param slice            the slicer's plane
  */
 public record RenderSettings(RenderMode mode, Interpolation interpolation, double step, boolean shading, Phong phong,
                              double jitter, double earlyTermination, boolean interactive, int jump,
-                             double interactiveStepFactor, boolean colourSlicerAndMip, long seed) {
+                             double interactiveStepFactor, boolean colourSlicerAndMip, long seed, Slice slice) {
     public RenderSettings {
-        if (mode == null || interpolation == null || phong == null) {
-            throw new IllegalArgumentException("mode, interpolation and phong are required");
+        if (mode == null || interpolation == null || phong == null || slice == null) {
+            throw new IllegalArgumentException("mode, interpolation, phong and slice are required");
         }
         if (!(step >= 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive (or 0 for the default): " + step);
@@ -40,62 +41,67 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
     /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3. */
     public static RenderSettings defaults() {
         return new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99,
-                false, 3, 1, false, 1);
+                false, 3, 1, false, 1, Slice.CENTRE);
     }
 
     public RenderSettings withMode(RenderMode m) {
         return new RenderSettings(m, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withInterpolation(Interpolation i) {
         return new RenderSettings(mode, i, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withStep(double s) {
         return new RenderSettings(mode, interpolation, s, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withShading(boolean on) {
         return new RenderSettings(mode, interpolation, step, on, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withPhong(Phong p) {
         return new RenderSettings(mode, interpolation, step, shading, p, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withJitter(double j) {
         return new RenderSettings(mode, interpolation, step, shading, phong, j, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withEarlyTermination(double t) {
         return new RenderSettings(mode, interpolation, step, shading, phong, jitter, t, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withInteractive(boolean on) {
         return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, on, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withJump(int k) {
         return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, k,
-                interactiveStepFactor, colourSlicerAndMip, seed);
+                interactiveStepFactor, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withInteractiveStepFactor(double f) {
         return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                f, colourSlicerAndMip, seed);
+                f, colourSlicerAndMip, seed, slice);
     }
 
     public RenderSettings withColourSlicerAndMip(boolean on) {
         return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, on, seed);
+                interactiveStepFactor, on, seed, slice);
+    }
+
+    public RenderSettings withSlice(Slice s) {
+        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
+                interactiveStepFactor, colourSlicerAndMip, seed, s);
     }
 
     /** True if this frame needs the gradient volume. */

@@ -3,15 +3,16 @@ package volvis.render;
 import volvis.volume.Volume;
 
 /**
- * The view-aligned plane through the volume's centre: one sample where the ray crosses it, grey over
- * the volume's range ({@link Frame#greyLo}) or through the transfer function (its colour weighted by its
- * opacity).
+ * One plane through the volume ({@link Slice}: across a grid axis, or facing the viewer, at a position
+ * through the volume): one sample where the ray crosses it, grey over the volume's range
+ * ({@link Frame#greyLo}) or through the transfer function (its colour weighted by its opacity).
  */
 final class SlicerFunction implements RayFunction {
     private final Frame f;
     private final Volume volume;
     private final double[] eye;
-    private final double[] forward;
+    /** The plane's unit normal n and n · (p0 − eye), p0 a point of the plane, in the grid's frame. */
+    private final double[] normal;
     private final double planeDistance;
     private final double[] origin;
     private final double[] spacing;
@@ -23,9 +24,27 @@ final class SlicerFunction implements RayFunction {
         this.f = f;
         this.volume = f.volume;
         this.eye = f.camera.eye();
-        this.forward = f.camera.forward();
         double[] c = volume.localCentre();
-        this.planeDistance = Camera.dot(Camera.sub(c, eye), forward);
+        Slice slice = f.settings.slice();
+        double[] p0 = c.clone();
+        int a = slice.axis().index();
+        if (a < 0) {
+            // facing the viewer, from the near side of the box (0) to the far one (1)
+            this.normal = f.camera.forward();
+            double[] e = volume.extent();
+            double depth = Math.abs(normal[0]) * e[0] + Math.abs(normal[1]) * e[1] + Math.abs(normal[2]) * e[2];
+            for (int k = 0; k < 3; k++) {
+                p0[k] = c[k] + (slice.position() - 0.5) * depth * normal[k];
+            }
+        } else {
+            this.normal = new double[3];
+            normal[a] = 1;
+            int n = volume.dims()[a];
+            // a plane on a face is kept just inside, where the rays are clipped (RaycastRenderer.INSET)
+            double idx = n > 1 ? Math.max(RaycastRenderer.INSET, Math.min(n - 1 - RaycastRenderer.INSET, slice.voxel(n))) : 0;
+            p0[a] = volume.origin()[a] + idx * volume.spacing()[a];
+        }
+        this.planeDistance = Camera.dot(Camera.sub(p0, eye), normal);
         this.origin = volume.origin();
         this.spacing = volume.spacing();
         this.xMax = volume.nx() - 1;
@@ -35,11 +54,14 @@ final class SlicerFunction implements RayFunction {
 
     @Override
     public int trace(Ray ray) {
-        double cos = ray.dirX * forward[0] + ray.dirY * forward[1] + ray.dirZ * forward[2];
-        if (cos <= 0) {
+        double cos = ray.dirX * normal[0] + ray.dirY * normal[1] + ray.dirZ * normal[2];
+        if (cos == 0) {
             return Pixels.argb(0, 0, 0);
         }
         double t = planeDistance / cos;
+        if (!(t >= 0)) {
+            return Pixels.argb(0, 0, 0);
+        }
         // a relative tolerance for rounding: on a volume one voxel thick, seen face on, the plane and the
         // volume coincide, and t, tEnter and tExit are one number computed three ways
         double tolerance = 1e-9 * (ray.tExit + 1);

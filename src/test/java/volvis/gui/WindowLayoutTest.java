@@ -1,0 +1,130 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Dimension;
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import volvis.TestData;
+import volvis.render.RenderMode;
+import volvis.render.RenderResult;
+import volvis.render.Slice;
+
+/** The window a user lives in: the view gets the space, the layout holds at every size, the slicer moves. */
+class WindowLayoutTest {
+    private Robot robot;
+    private FrameFixture fixture;
+    private MainWindow window;
+
+    @BeforeEach
+    void open() {
+        GuiTestSupport.requireDisplay();
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        Path ct = TestData.dataset("fld/headsq-ct.fld");
+        window = GuiActionRunner.execute(() -> MainWindow.create(ct));
+        fixture = new FrameFixture(robot, window);
+        fixture.show();
+        GuiTestSupport.waitFor("the CT", 120, () -> onEdt(() -> window.state.dataset() != null && ct.equals(window.state.dataset().file())));
+        awaitFull();
+    }
+
+    @AfterEach
+    void close() {
+        if (fixture != null) {
+            fixture.cleanUp();
+        }
+    }
+
+    private static boolean onEdt(java.util.function.BooleanSupplier s) {
+        return GuiActionRunner.execute(s::getAsBoolean);
+    }
+
+    private RenderResult awaitFull() {
+        GuiTestSupport.waitFor("a full-quality frame", 120, () -> {
+            VolumeView.ShownFrame f = window.view.currentFrame();
+            return f != null && !f.result().interactive() && onEdt(() -> window.controller.isIdle() && !window.state.isAdjusting());
+        });
+        return window.view.currentFrame().result();
+    }
+
+    private void screenshot(String name) throws Exception {
+        robot.waitForIdle();
+        Rectangle r = GuiActionRunner.execute(() -> window.getBounds());
+        BufferedImage img = new java.awt.Robot().createScreenCapture(r);
+        ImageIO.write(img, "png", TestData.output("screenshots").resolve(name + ".png").toFile());
+    }
+
+    private int panelWidth() {
+        return GuiActionRunner.execute(() -> window.tabs.getWidth());
+    }
+
+    private int viewWidth() {
+        return GuiActionRunner.execute(() -> window.view.getWidth());
+    }
+
+    @Test
+    void theViewTakesWhatTheWindowGainsOrLosesAndThePanelKeepsItsWidth() throws Exception {
+        assertEquals("headsq-ct.fld — VolVis", GuiActionRunner.execute(() -> window.getTitle()));
+        int panel = panelWidth();
+        assertTrue(Math.abs(panel - MainWindow.PANEL_WIDTH) <= 4, "the panel starts at its width: " + panel);
+        for (Dimension size : new Dimension[] {new Dimension(1920, 1080), new Dimension(1280, 800), new Dimension(1024, 700)}) {
+            GuiActionRunner.execute(() -> window.setSize(size));
+            robot.waitForIdle();
+            GuiTestSupport.waitFor("the layout at " + size, 10, () -> Math.abs(panelWidth() - panel) <= 2);
+            int view = viewWidth();
+            assertTrue(view >= size.width - panel - 40, "at " + size.width + " x " + size.height + " the view is " + view + " wide");
+            screenshot("window-" + size.width + "x" + size.height);
+        }
+        // F9 hides the panel: the view has the window
+        GuiActionRunner.execute(() -> window.setSidePanelVisible(false));
+        robot.waitForIdle();
+        GuiTestSupport.waitFor("the view over the whole width", 10, () -> viewWidth() > 1000 - 40);
+        assertFalse(GuiActionRunner.execute(() -> window.isSidePanelVisible()));
+        GuiActionRunner.execute(() -> window.setSidePanelVisible(true));
+        GuiTestSupport.waitFor("the panel back at its width", 10, () -> Math.abs(panelWidth() - panel) <= 2);
+    }
+
+    @Test
+    void theStatusSaysLoadedOnceTheImageIsOnScreen() {
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> window.load(brain));
+        GuiTestSupport.waitFor("the status to say loaded", 120, () -> fixture.label("status").text().startsWith("mni-t1.fld loaded (read"));
+        VolumeView.ShownFrame f = window.view.currentFrame();
+        assertFalse(f.result().interactive(), "a full frame is shown when the status says loaded");
+        assertEquals(197, (int) GuiActionRunner.execute(() -> window.state.dataset().volume().nx()));
+    }
+
+    @Test
+    void axialCoronalAndSagittalSlicesMoveWithTheSliderAndShowWhereTheyAre() throws Exception {
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.SLICER));
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        fixture.comboBox("slice-axis").selectItem(3); // axial (z)
+        fixture.slider("slice-position").slideTo(250);
+        GuiTestSupport.waitFor("the axial slice at a quarter", 30, () -> onEdt(() -> window.state.settings().slice().axis() == Slice.Axis.Z
+                && Math.abs(window.state.settings().slice().position() - 0.25) < 1e-9));
+        int[] quarter = awaitFull().argb();
+        fixture.label("slice-where").requireText("z = 34.5 (voxel 23 of 93)");
+        fixture.slider("slice-position").slideTo(750);
+        GuiTestSupport.waitFor("the axial slice at three quarters", 30, () -> onEdt(() -> Math.abs(window.state.settings().slice().position() - 0.75) < 1e-9));
+        int[] threeQuarters = awaitFull().argb();
+        assertFalse(java.util.Arrays.equals(quarter, threeQuarters), "another slice, another image");
+        screenshot("slicer-axial");
+        // in another mode the slice is outlined in the view
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.COMPOSITE));
+        awaitFull();
+        assertNotNull(GuiActionRunner.execute(() -> window.view.sliceOutline()), "the slice's outline");
+        screenshot("slice-outline");
+    }
+}
