@@ -23,6 +23,14 @@ record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volu
         return new Dataset(file, source, field, step, volume, gradient, jointHistogram, histogram, tf, tf2);
     }
 
+    /**
+     * True if either transfer function changed since it was created, loaded or saved: worth asking
+     * before the dataset is replaced or the window closes.
+     */
+    boolean hasUnsavedEdits() {
+        return transferFunction.hasUnsavedEdits() || transferFunction2D.hasUnsavedEdits();
+    }
+
     /** The time value of the step shown (the step index for a file without times). */
     double time() {
         return source != null ? source.times()[step] : step;

@@ -97,7 +97,7 @@ final class DatasetLoader {
                 new ControlPoint(1100, new TFColor(1.0, 0.8, 0.2, 0.6)),
                 new ControlPoint(1300, new TFColor(1.0, 0.3, 0.1, 0.6)),
                 new ControlPoint(1400, new TFColor(1.0, 0.1, 0.05, 1)),
-                new ControlPoint(1500, new TFColor(1.0, 0.1, 0.05, 1))));
+                new ControlPoint(1500, new TFColor(1.0, 0.1, 0.05, 1))), "Head phantom");
         TransferFunction2D tf2 = new TransferFunction2D(List.of(
                 new TriangleWidget(600, 1.0, 0.15, 0.95, 0.9, 0.8),
                 new TriangleWidget(1050, 1.0, 0.7, 1.0, 0.8, 0.2),

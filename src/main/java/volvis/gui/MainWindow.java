@@ -658,6 +658,7 @@ public final class MainWindow extends JFrame {
         file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod),
                 () -> dispatchEvent(new java.awt.event.WindowEvent(this, java.awt.event.WindowEvent.WINDOW_CLOSING))));
         bar.add(file);
+        bar.add(UndoKeys.menu(tabs, tfPanel, tf2dPanel));
         JMenu viewMenu = new JMenu("View");
         viewMenu.setMnemonic(KeyEvent.VK_V);
         viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), this::resetView));

@@ -3,31 +3,40 @@ package volvis.gui;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.FlowLayout;
-import java.awt.GridLayout;
 import java.nio.file.Path;
+import java.util.List;
 import javax.swing.BorderFactory;
+import javax.swing.BoxLayout;
 import javax.swing.JButton;
 import javax.swing.JColorChooser;
+import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
-import javax.swing.JSpinner;
-import javax.swing.SpinnerNumberModel;
 import volvis.io.PresetIO;
 import volvis.tf.TransferFunction2D;
 import volvis.tf.TriangleWidget;
 
-/** The 2D transfer-function tab: the editor, the selected widget's numbers, add, remove, load and save. */
+/**
+ * The 2D transfer-function tab: the editor with a read-out under the cursor, the selected widget's
+ * intensity, radius and opacity (disabled with none selected; an intensity outside the data's range,
+ * a radius not above 0 or an opacity outside [0, 1] is refused and shown red), add, remove, load,
+ * save, and undo and redo of the transfer function's own history.
+ */
 final class TransferFunction2DPanel extends JPanel {
+    private static final int SLIDER_STEPS = 1000;
     private final ViewerState state;
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
-    private final JSpinner base = new JSpinner(new SpinnerNumberModel(0.0, -1e12, 1e12, 1.0));
-    private final JSpinner radius = new JSpinner(new SpinnerNumberModel(1.0, 1e-9, 1e12, 0.1));
-    private final JSlider opacity = new JSlider(0, 100, 50);
+    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 6, 1);
+    final NumberSpinner radius = new NumberSpinner("tf2d-radius", 5, 0.1);
+    final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 5, 0.01);
+    private final JSlider opacitySlider = new JSlider(0, SLIDER_STEPS, SLIDER_STEPS / 2);
     private final JButton colour = new JButton("Colour...");
     private final JButton remove = new JButton("Remove");
+    final JLabel readout = new JLabel(" ");
     private boolean updating;
+    private boolean sliding;
 
     TransferFunction2DPanel(ViewerState state) {
         super(new BorderLayout(4, 4));
@@ -35,66 +44,100 @@ final class TransferFunction2DPanel extends JPanel {
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         view = new TransferFunction2DView(state);
         add(view, BorderLayout.CENTER);
-        JPanel south = new JPanel(new GridLayout(0, 1, 2, 2));
-        JPanel numbers = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        numbers.add(which);
-        numbers.add(new JLabel("Intensity"));
-        base.setPreferredSize(new java.awt.Dimension(90, base.getPreferredSize().height));
-        numbers.add(base);
-        numbers.add(new JLabel("Radius"));
-        radius.setPreferredSize(new java.awt.Dimension(80, radius.getPreferredSize().height));
-        numbers.add(radius);
-        south.add(numbers);
-        JPanel look = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        look.add(new JLabel("Opacity"));
-        opacity.setName("tf2d-opacity");
-        look.add(opacity);
-        look.add(colour);
-        south.add(look);
-        JPanel buttons = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        JButton add = new JButton("Add widget");
+        JPanel south = new JPanel();
+        south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
+        readout.setName("tf2d-readout");
+        readout.setFont(readout.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
+        south.add(row(readout));
+        which.setName("tf2d-which");
+        radius.setToolTipText(null);
+        south.add(row(which, new JLabel("Intensity"), base, new JLabel("Radius"), radius));
+        opacitySlider.setName("tf2d-opacity");
+        opacitySlider.setPreferredSize(new java.awt.Dimension(110, opacitySlider.getPreferredSize().height));
+        colour.setName("tf2d-colour");
+        south.add(row(new JLabel("Opacity"), opacity, opacitySlider, colour));
+        JButton add = new JButton("Add");
         add.setName("tf2d-add");
+        add.setToolTipText("Add a widget in the middle of the value range");
         add.addActionListener(e -> addWidget());
-        buttons.add(add);
         remove.setName("tf2d-remove");
         remove.addActionListener(e -> {
             int i = view.selected();
             if (i >= 0) {
                 view.select(-1);
-                state.dataset().transferFunction2D().remove(i);
+                tf().remove(i);
             }
         });
-        buttons.add(remove);
         JButton load = new JButton("Load...");
-        load.addActionListener(e -> load());
+        load.setName("tf2d-load");
+        load.addActionListener(e -> chooseLoadFile());
         JButton save = new JButton("Save...");
-        save.addActionListener(e -> save());
-        buttons.add(load);
-        buttons.add(save);
-        south.add(buttons);
-        south.add(new JLabel("<html>Drag a base to move its intensity, a top corner to change its radius</html>"));
+        save.setName("tf2d-save");
+        save.addActionListener(e -> chooseSaveFile());
+        JButton undo = new JButton("Undo");
+        undo.setName("tf2d-undo");
+        undo.addActionListener(e -> undo());
+        JButton redo = new JButton("Redo");
+        redo.setName("tf2d-redo");
+        redo.addActionListener(e -> redo());
+        south.add(row(add, remove, load, save));
+        south.add(row(undo, redo));
+        JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner to change its<br>"
+                + "radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
+        help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
+        south.add(row(help));
         add(south, BorderLayout.SOUTH);
 
         view.setSelectionListener(this::showSelection);
-        base.addChangeListener(e -> applyFields());
-        radius.addChangeListener(e -> applyFields());
+        view.setReadoutListener(readout::setText);
+        base.addChangeListener(e -> applyBase());
+        radius.addChangeListener(e -> applyRadius());
         opacity.addChangeListener(e -> {
-            if (!updating && opacity.getValueIsAdjusting() != state.isAdjusting()) {
-                state.setAdjusting(opacity.getValueIsAdjusting());
+            if (!updating) {
+                applyOpacity(opacity.number(), true);
             }
-            applyFields();
+        });
+        opacitySlider.addChangeListener(e -> {
+            if (updating || tf() == null) {
+                return;
+            }
+            boolean adjusting = opacitySlider.getValueIsAdjusting();
+            if (adjusting && !sliding) {
+                // one slide is one step to undo
+                sliding = true;
+                tf().history().beginEdit();
+                state.setAdjusting(true);
+            }
+            applyOpacity(opacitySlider.getValue() / (double) SLIDER_STEPS, false);
+            if (!adjusting && sliding) {
+                sliding = false;
+                tf().history().endEdit();
+                state.setAdjusting(false);
+            }
         });
         colour.addActionListener(e -> chooseColour());
+        UndoKeys.install(this, this::undo, this::redo);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.DATASET) {
-                view.bind(state.dataset().transferFunction2D(), state.dataset().jointHistogram());
+                Dataset d = state.dataset();
+                view.bind(d.transferFunction2D(), d.jointHistogram(), d.field());
             }
         });
         showSelection(-1);
     }
 
+    private static JPanel row(JComponent... cs) {
+        JPanel p = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 1));
+        for (JComponent c : cs) {
+            p.add(c);
+        }
+        p.setAlignmentX(LEFT_ALIGNMENT);
+        return p;
+    }
+
     private TransferFunction2D tf() {
-        return state.dataset().transferFunction2D();
+        Dataset d = state.dataset();
+        return d != null ? d.transferFunction2D() : null;
     }
 
     private void addWidget() {
@@ -114,70 +157,182 @@ final class TransferFunction2DPanel extends JPanel {
     private void showSelection(int i) {
         updating = true;
         try {
-            boolean has = state.dataset() != null && i >= 0 && i < tf().size();
-            for (javax.swing.JComponent c : new javax.swing.JComponent[] {base, radius, opacity, colour, remove}) {
+            TransferFunction2D tf = tf();
+            boolean has = tf != null && i >= 0 && i < tf.size();
+            for (JComponent c : new JComponent[] {base, radius, opacity, opacitySlider, colour, remove}) {
                 c.setEnabled(has);
             }
-            which.setText(has ? "Widget " + (i + 1) : "no widget");
+            which.setText(has ? "Widget " + (i + 1) : "No widget");
             if (has) {
-                TriangleWidget w = tf().widget(i);
-                base.setValue(w.baseIntensity());
-                radius.setValue(w.radius());
-                opacity.setValue((int) Math.round(100 * w.opacity()));
+                TriangleWidget w = tf.widget(i);
+                base.show(w.baseIntensity());
+                radius.show(w.radius());
+                opacity.show(w.opacity());
+                if (!sliding) {
+                    opacitySlider.setValue((int) Math.round(SLIDER_STEPS * w.opacity()));
+                }
                 colour.setBackground(new Color((float) w.r(), (float) w.g(), (float) w.b()));
+                double[] range = range();
+                base.setStep(Axes.step(0, range[1] - range[0] > 0 ? range[1] - range[0] : 1, 200));
+                radius.setStep(Math.pow(10, Math.floor(Math.log10(w.radius()))) / 10);
+            } else {
+                base.clearError();
+                radius.clearError();
+                opacity.clearError();
             }
         } finally {
             updating = false;
         }
     }
 
-    private void applyFields() {
+    /** The values the editor's axis spans: the data's range. */
+    private double[] range() {
+        Dataset d = state.dataset();
+        return new double[] {d.jointHistogram().minValue(), d.jointHistogram().maxValue()};
+    }
+
+    private TriangleWidget selectedWidget() {
         int i = view.selected();
-        if (updating || i < 0 || state.dataset() == null) {
+        TransferFunction2D tf = tf();
+        return updating || tf == null || i < 0 || i >= tf.size() ? null : tf.widget(i);
+    }
+
+    private void applyBase() {
+        TriangleWidget w = selectedWidget();
+        if (w == null) {
             return;
         }
-        TriangleWidget w = tf().widget(i);
-        tf().set(i, new TriangleWidget(((Number) base.getValue()).doubleValue(), ((Number) radius.getValue()).doubleValue(),
-                opacity.getValue() / 100.0, w.r(), w.g(), w.b()));
+        double v = base.number();
+        double[] r = range();
+        if (!(v >= r[0] && v <= r[1])) {
+            base.showError("Refused: the intensity must lie in the data's range, " + NumberSpinner.format(r[0]) + " to "
+                    + NumberSpinner.format(r[1]));
+            return;
+        }
+        base.clearError();
+        tf().set(view.selected(), w.withBase(v));
+    }
+
+    private void applyRadius() {
+        TriangleWidget w = selectedWidget();
+        if (w == null) {
+            return;
+        }
+        double r = radius.number();
+        if (!(r > 0) || Double.isInfinite(r)) {
+            radius.showError("Refused: the radius must be greater than 0");
+            return;
+        }
+        radius.clearError();
+        tf().set(view.selected(), w.withRadius(r));
+    }
+
+    private void applyOpacity(double a, boolean typed) {
+        TriangleWidget w = selectedWidget();
+        if (w == null) {
+            return;
+        }
+        if (!(a >= 0 && a <= 1)) {
+            opacity.showError("Refused: the opacity must lie between 0 and 1");
+            return;
+        }
+        opacity.clearError();
+        if (typed) {
+            updating = true;
+            try {
+                opacitySlider.setValue((int) Math.round(SLIDER_STEPS * a));
+            } finally {
+                updating = false;
+            }
+        }
+        tf().set(view.selected(), w.withOpacity(a));
     }
 
     private void chooseColour() {
-        int i = view.selected();
-        if (i < 0) {
+        TriangleWidget w = selectedWidget();
+        if (w == null) {
             return;
         }
-        TriangleWidget w = tf().widget(i);
+        int i = view.selected();
         Color c = JColorChooser.showDialog(this, "Colour of the widget", new Color((float) w.r(), (float) w.g(), (float) w.b()));
-        if (c != null) {
+        if (c != null && i < tf().size()) {
             float[] rgb = c.getRGBColorComponents(null);
-            tf().set(i, w.withColor(rgb[0], rgb[1], rgb[2]));
-            showSelection(i);
+            tf().set(i, tf().widget(i).withColor(rgb[0], rgb[1], rgb[2]));
         }
     }
 
-    private void load() {
+    private void chooseLoadFile() {
         Path f = JsonFileDialog.open(this, "2D transfer functions");
-        if (f == null || state.dataset() == null) {
+        if (f != null) {
+            load(f);
+        }
+    }
+
+    /** Loads the widgets of {@code f} as one step to undo; reports a failure in a dialog. */
+    void load(Path f) {
+        TransferFunction2D tf = tf();
+        if (tf == null) {
             return;
         }
         try {
-            tf().setWidgets(PresetIO.read2D(f));
-            view.select(tf().size() > 0 ? 0 : -1);
+            List<TriangleWidget> ws = PresetIO.read2D(f);
+            view.select(-1);
+            tf.setWidgets(ws);
+            tf.history().markSaved();
+            view.select(tf.size() > 0 ? 0 : -1);
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load 2D transfer function", ex.getMessage());
         }
     }
 
-    private void save() {
+    private void chooseSaveFile() {
         Path f = JsonFileDialog.save(this, "2D transfer functions");
-        if (f == null || state.dataset() == null) {
+        if (f != null) {
+            save(f);
+        }
+    }
+
+    void save(Path f) {
+        TransferFunction2D tf = tf();
+        if (tf == null) {
             return;
         }
         try {
-            PresetIO.write2D(tf().widgets(), f);
+            PresetIO.write2D(tf.widgets(), f);
+            tf.history().markSaved();
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot save 2D transfer function", f + ": " + ex.getMessage());
         }
     }
 
+    boolean undo() {
+        return step(true);
+    }
+
+    boolean redo() {
+        return step(false);
+    }
+
+    private boolean step(boolean back) {
+        TransferFunction2D tf = tf();
+        if (tf == null) {
+            return false;
+        }
+        int n = tf.size();
+        int keep = view.selected();
+        boolean done = back ? tf.history().undo() : tf.history().redo();
+        view.select(done && tf.size() == n ? keep : -1);
+        return done;
+    }
+
+    /** True if the 2D transfer function shown changed since it was created, loaded or saved. */
+    boolean hasUnsavedEdits() {
+        TransferFunction2D tf = tf();
+        return tf != null && tf.hasUnsavedEdits();
+    }
+
+    long lastEdit() {
+        TransferFunction2D tf = tf();
+        return tf != null ? tf.history().lastEdit() : 0;
+    }
 }

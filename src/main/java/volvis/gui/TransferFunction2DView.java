@@ -19,11 +19,15 @@ import volvis.volume.JointHistogram;
 /**
  * The 2D transfer-function editor: the intensity x gradient-magnitude histogram (log scale), and over
  * it each of Levoy's triangle widgets, its apex at the base intensity on the |∇f| = 0 axis and its top
- * edge at ± radius x the largest magnitude. Drag the base to move the intensity, a top corner to change
- * the radius; click inside a widget to select it.
+ * edge at ± radius x the largest magnitude, with axes of value (x) and gradient magnitude (y). Drag the
+ * base to move the intensity, a top corner to change the radius; click inside a widget to select it.
+ * One drag is one step of the function's undo history.
  */
 final class TransferFunction2DView extends JComponent {
-    private static final int PAD = 10;
+    private static final int LEFT = 54;
+    private static final int RIGHT = 14;
+    private static final int TOP = 10;
+    private static final int BOTTOM = 38;
     static final int HANDLE = 6;
 
     interface SelectionListener {
@@ -38,7 +42,16 @@ final class TransferFunction2DView extends JComponent {
     private BufferedImage backdrop;
     private int selected = -1;
     private SelectionListener selectionListener = i -> { };
-    private final TransferFunction2D.Listener repainter = f -> repaint();
+    private java.util.function.Consumer<String> readoutListener = s -> { };
+    private String xTitle = "value";
+    private String yTitle = "gradient magnitude |∇f|";
+    private final TransferFunction2D.Listener follower = f -> {
+        if (selected >= f.size()) {
+            selected = -1;
+        }
+        selectionListener.selected(selected);
+        repaint();
+    };
 
     TransferFunction2DView(ViewerState state) {
         this.state = state;
@@ -74,12 +87,25 @@ final class TransferFunction2DView extends JComponent {
                     }
                 }
                 if (grab != Grab.NONE) {
+                    // one drag is one step to undo
+                    tf.history().beginEdit();
                     state.setAdjusting(true);
                 }
             }
 
             @Override
+            public void mouseMoved(MouseEvent e) {
+                readoutListener.accept(readoutAt(e.getX(), e.getY()));
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                readoutListener.accept(" ");
+            }
+
+            @Override
             public void mouseDragged(MouseEvent e) {
+                readoutListener.accept(readoutAt(e.getX(), e.getY()));
                 if (grab == Grab.NONE || selected < 0) {
                     return;
                 }
@@ -94,13 +120,13 @@ final class TransferFunction2DView extends JComponent {
                         tf.set(selected, w.withRadius(r));
                     }
                 }
-                selectionListener.selected(selected);
             }
 
             @Override
             public void mouseReleased(MouseEvent e) {
                 if (grab != Grab.NONE) {
                     grab = Grab.NONE;
+                    tf.history().endEdit();
                     state.setAdjusting(false);
                 }
             }
@@ -113,14 +139,21 @@ final class TransferFunction2DView extends JComponent {
         selectionListener = l;
     }
 
-    void bind(TransferFunction2D f, JointHistogram h) {
+    void setReadoutListener(java.util.function.Consumer<String> l) {
+        readoutListener = l;
+    }
+
+    /** Shows {@code f} over {@code h}; the axis titles name the field. */
+    void bind(TransferFunction2D f, JointHistogram h, String field) {
         if (tf != null) {
-            tf.removeListener(repainter);
+            tf.removeListener(follower);
         }
         tf = f;
         histogram = h;
         backdrop = image(h);
-        tf.addListener(repainter);
+        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
+        yTitle = "|∇f| (value per world unit)";
+        tf.addListener(follower);
         select(f.size() > 0 ? 0 : -1);
         repaint();
     }
@@ -129,9 +162,13 @@ final class TransferFunction2DView extends JComponent {
         return selected;
     }
 
+    TransferFunction2D transferFunction() {
+        return tf;
+    }
+
     void select(int i) {
-        selected = i;
-        selectionListener.selected(i);
+        selected = tf != null && i < tf.size() ? i : -1;
+        selectionListener.selected(selected);
         repaint();
     }
 
@@ -149,7 +186,30 @@ final class TransferFunction2DView extends JComponent {
     }
 
     Rectangle plot() {
-        return new Rectangle(PAD, PAD, Math.max(1, getWidth() - 2 * PAD), Math.max(1, getHeight() - 2 * PAD));
+        return new Rectangle(LEFT, TOP, Math.max(1, getWidth() - LEFT - RIGHT), Math.max(1, getHeight() - TOP - BOTTOM));
+    }
+
+    /** The height of gradient magnitude {@code m}. */
+    int yOf(double m) {
+        Rectangle p = plot();
+        return p.y + p.height - (int) Math.round(m / maxGradient() * p.height);
+    }
+
+    double gradientAt(int y) {
+        Rectangle p = plot();
+        return maxGradient() * Math.max(0, Math.min(1, (p.y + p.height - y) / (double) p.height));
+    }
+
+    /** "value 1234 · |∇f| 56 · 78 voxels" for the cursor at (x, y). */
+    String readoutAt(int x, int y) {
+        if (histogram == null) {
+            return " ";
+        }
+        double v = valueAt(x);
+        double m = gradientAt(y);
+        int a = (int) Math.min(histogram.valueBins() - 1, Math.max(0, Math.floor((x - plot().x) / (double) plot().width * histogram.valueBins())));
+        int b = (int) Math.min(histogram.gradientBins() - 1, Math.max(0, Math.floor(m / maxGradient() * histogram.gradientBins())));
+        return "value " + NumberSpinner.format(v) + "  ·  |∇f| " + NumberSpinner.format(m) + "  ·  " + histogram.count(a, b) + " voxels";
     }
 
     private double maxGradient() {
@@ -218,9 +278,12 @@ final class TransferFunction2DView extends JComponent {
             g.fillRect(t.xpoints[2] - HANDLE / 2 - 1, t.ypoints[2] - 1, HANDLE + 2, HANDLE + 2);
         }
         g.setClip(clip);
-        g.setColor(Color.LIGHT_GRAY);
-        g.drawString("|∇f|", p.x + 4, p.y + 14);
-        g.drawString("intensity →", p.x + p.width - 80, p.y + p.height - 6);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setFont(getFont().deriveFont(java.awt.Font.PLAIN, 11f));
+        double lo = histogram.minValue();
+        double hi = histogram.maxValue() > lo ? histogram.maxValue() : lo + 1;
+        Axes.drawHorizontal(g, p, p.y + p.height + 1, lo, hi, this::xOf, xTitle);
+        Axes.drawVertical(g, p, 0, maxGradient(), this::yOf, yTitle);
         g.dispose();
     }
 }

@@ -2,29 +2,45 @@ package volvis.gui;
 
 import java.awt.BorderLayout;
 import java.awt.FlowLayout;
-import java.awt.GridLayout;
+import java.awt.event.KeyEvent;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import javax.swing.BorderFactory;
+import javax.swing.BoxLayout;
+import javax.swing.DefaultComboBoxModel;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
+import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import javax.swing.JSpinner;
-import javax.swing.SpinnerNumberModel;
 import volvis.io.PresetIO;
 import volvis.tf.ControlPoint;
+import volvis.tf.DefaultTransferFunctions;
 import volvis.tf.Presets;
 import volvis.tf.TransferFunction;
 
-/** The 1D transfer-function tab: the editor, the selected point's numbers, presets, load and save. */
+/**
+ * The 1D transfer-function tab: the editor with a read-out of what lies under the cursor, the
+ * selected point's numbers (disabled with none selected; a value outside its neighbours' or an
+ * opacity outside [0, 1] is refused and shown red), the preset list naming what is shown ("Custom"
+ * once edited), load and save, and undo and redo of the transfer function's own history.
+ */
 final class TransferFunctionPanel extends JPanel {
+    static final String CUSTOM = "Custom";
     private final ViewerState state;
     final TransferFunctionView view;
-    private final JSpinner value = new JSpinner(new SpinnerNumberModel(0.0, -1e12, 1e12, 1.0));
-    private final JSpinner opacity = new JSpinner(new SpinnerNumberModel(0.0, 0.0, 1.0, 0.01));
+    final NumberSpinner value = new NumberSpinner("tf-value", 6, 1);
+    final NumberSpinner opacity = new NumberSpinner("tf-opacity", 5, 0.01);
     private final JButton colour = new JButton("Colour...");
     private final JButton delete = new JButton("Delete");
+    final JLabel readout = new JLabel(" ");
+    final JCheckBox log = new JCheckBox("Log histogram", true);
+    private final List<String> presetNames = new ArrayList<>();
+    private final DefaultComboBoxModel<String> presetModel = new DefaultComboBoxModel<>();
+    final JComboBox<String> preset = new JComboBox<>(presetModel);
+    private final JComboBox<String> zoom = new JComboBox<>();
     private boolean updating;
 
     TransferFunctionPanel(ViewerState state) {
@@ -34,127 +50,300 @@ final class TransferFunctionPanel extends JPanel {
         view = new TransferFunctionView(state);
         add(view, BorderLayout.CENTER);
 
-        JPanel south = new JPanel(new GridLayout(0, 1, 2, 2));
-        JPanel point = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        point.add(new JLabel("Value"));
-        value.setName("tf-value");
-        value.setPreferredSize(new java.awt.Dimension(90, value.getPreferredSize().height));
-        point.add(value);
-        point.add(new JLabel("Opacity"));
-        opacity.setName("tf-opacity");
-        point.add(opacity);
-        point.add(colour);
-        point.add(delete);
-        south.add(point);
+        JPanel south = new JPanel();
+        south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
+        readout.setName("tf-readout");
+        readout.setFont(readout.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
+        south.add(row(readout));
 
-        JPanel presets = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        java.util.List<String> names = new java.util.ArrayList<>(Presets.names());
-        names.addAll(PresetIO.bundledNames());
-        JComboBox<String> builtIn = new JComboBox<>(names.toArray(String[]::new));
-        builtIn.setName("tf-preset");
-        JButton apply = new JButton("Apply");
-        apply.addActionListener(e -> {
-            Dataset d = state.dataset();
-            if (d != null) {
-                String name = (String) builtIn.getSelectedItem();
-                try {
-                    // the stretchable presets span the volume's range; the bundled ones hold absolute values
-                    TransferFunction p = Presets.names().contains(name) ? Presets.create(name, d.volume().min(), d.volume().max())
-                            : PresetIO.read1D(name);
-                    d.transferFunction().setPoints(p.points());
-                } catch (java.io.IOException ex) {
-                    MainWindow.reportError(this, "Preset", ex.getMessage());
-                }
+        value.setToolTipText(null);
+        colour.setName("tf-colour");
+        delete.setName("tf-delete");
+        south.add(row(new JLabel("Value"), value, new JLabel("Opacity"), opacity));
+        zoom.setName("tf-opacity-zoom");
+        for (double z : TransferFunctionView.OPACITY_ZOOMS) {
+            zoom.addItem("0 to " + NumberSpinner.format(z));
+        }
+        zoom.setToolTipText("The opacity axis (also the mouse wheel over the axis)");
+        south.add(row(colour, delete, new JLabel("Opacity axis"), zoom));
+
+        presetNames.add(DefaultTransferFunctions.NAME);
+        presetNames.addAll(Presets.names());
+        presetNames.addAll(PresetIO.bundledNames());
+        presetNames.forEach(presetModel::addElement);
+        preset.setName("tf-preset");
+        preset.setPrototypeDisplayValue(DefaultTransferFunctions.NAME);
+        preset.setMaximumRowCount(12);
+        preset.addActionListener(e -> {
+            if (!updating) {
+                applyPreset((String) preset.getSelectedItem());
             }
         });
-        JCheckBox log = new JCheckBox("Log histogram", true);
+        log.setName("tf-log");
         log.addActionListener(e -> view.setLogScale(log.isSelected()));
-        presets.add(new JLabel("Preset"));
-        presets.add(builtIn);
-        presets.add(apply);
-        presets.add(log);
-        south.add(presets);
+        south.add(row(new JLabel("Preset"), preset, log));
 
-        JPanel files = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-        JButton load = new JButton("Load preset...");
-        load.addActionListener(e -> loadPreset());
-        JButton save = new JButton("Save preset...");
-        save.addActionListener(e -> savePreset());
-        files.add(load);
-        files.add(save);
-        files.add(new JLabel("ParaView JSON"));
-        south.add(files);
-        JLabel help = new JLabel("<html>Click: add a point · drag: move · right click or Delete: remove · double click: colour</html>");
-        south.add(help);
+        JButton load = new JButton("Load...");
+        load.setName("tf-load");
+        load.setToolTipText("Load a ParaView JSON preset");
+        load.addActionListener(e -> choosePreset());
+        JButton save = new JButton("Save...");
+        save.setName("tf-save");
+        save.setToolTipText("Save as a ParaView JSON preset");
+        save.addActionListener(e -> chooseSaveFile());
+        JButton undo = new JButton("Undo");
+        undo.setName("tf-undo");
+        undo.addActionListener(e -> undo());
+        JButton redo = new JButton("Redo");
+        redo.setName("tf-redo");
+        redo.addActionListener(e -> redo());
+        south.add(row(load, save, new JLabel("ParaView JSON"), undo, redo));
+        JLabel help = new JLabel("<html>Click: add a point · drag: move · double click: colour<br>"
+                + "Right click or Delete: remove · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
+        help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
+        south.add(row(help));
         add(south, BorderLayout.SOUTH);
 
         view.setSelectionListener(this::showSelection);
-        value.addChangeListener(e -> applyFields());
-        opacity.addChangeListener(e -> applyFields());
+        view.setReadoutListener(readout::setText);
+        view.setZoomListener(() -> {
+            updating = true;
+            try {
+                for (int i = 0; i < TransferFunctionView.OPACITY_ZOOMS.length; i++) {
+                    if (TransferFunctionView.OPACITY_ZOOMS[i] == view.opacityMax()) {
+                        zoom.setSelectedIndex(i);
+                    }
+                }
+            } finally {
+                updating = false;
+            }
+        });
+        zoom.addActionListener(e -> {
+            if (!updating) {
+                view.setOpacityMax(TransferFunctionView.OPACITY_ZOOMS[zoom.getSelectedIndex()]);
+            }
+        });
+        value.addChangeListener(e -> applyValue());
+        opacity.addChangeListener(e -> applyOpacity());
         colour.addActionListener(e -> view.chooseColour());
         delete.addActionListener(e -> view.deleteSelected());
+        UndoKeys.install(this, this::undo, this::redo);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.DATASET) {
-                view.bind(state.dataset().transferFunction(), state.dataset().histogram());
+                Dataset d = state.dataset();
+                view.bind(d.transferFunction(), d.histogram(), d.field(),
+                        TransferFunction.unitDistance(d.volume()) == 1 ? "world unit" : "voxel");
+                showName();
+            } else if (ch == ViewerState.Change.TRANSFER_FUNCTION) {
+                showName();
             }
         });
         showSelection(-1);
     }
 
+    private static JPanel row(JComponent... cs) {
+        JPanel p = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 1));
+        for (JComponent c : cs) {
+            p.add(c);
+        }
+        p.setAlignmentX(LEFT_ALIGNMENT);
+        return p;
+    }
+
+    private TransferFunction tf() {
+        Dataset d = state.dataset();
+        return d != null ? d.transferFunction() : null;
+    }
+
+    /** The preset list names what is shown: the preset's name, or "Custom" after an edit. */
+    private void showName() {
+        TransferFunction tf = tf();
+        String name = tf == null || tf.name() == null ? CUSTOM : tf.name();
+        updating = true;
+        try {
+            if (presetModel.getSize() > presetNames.size()) {
+                presetModel.removeElementAt(0);
+            }
+            if (!presetNames.contains(name)) {
+                presetModel.insertElementAt(name, 0);
+            }
+            presetModel.setSelectedItem(name);
+        } finally {
+            updating = false;
+        }
+    }
+
+    /** The name the preset list shows. */
+    String shownName() {
+        return (String) preset.getSelectedItem();
+    }
+
     private void showSelection(int i) {
         updating = true;
         try {
-            boolean has = i >= 0 && state.dataset() != null;
-            value.setEnabled(has && i > 0 && i < state.dataset().transferFunction().size() - 1);
+            TransferFunction tf = tf();
+            boolean has = tf != null && i >= 0 && i < tf.size();
+            boolean inner = has && i > 0 && i < tf.size() - 1;
+            value.setEnabled(inner);
+            value.setToolTipText(has && !inner ? "The end points keep their values" : null);
             opacity.setEnabled(has);
             colour.setEnabled(has);
-            delete.setEnabled(value.isEnabled());
+            delete.setEnabled(inner);
             if (has) {
-                ControlPoint p = state.dataset().transferFunction().point(i);
-                value.setValue(p.value());
-                opacity.setValue(p.color().a());
+                ControlPoint p = tf.point(i);
+                value.show(p.value());
+                opacity.show(p.color().a());
+                Dataset d = state.dataset();
+                double span = d.histogram().max() - d.histogram().min();
+                value.setStep(Axes.step(0, span > 0 ? span : 1, 200));
+            } else {
+                value.clearError();
+                opacity.clearError();
             }
         } finally {
             updating = false;
         }
     }
 
-    private void applyFields() {
+    private void applyValue() {
         int i = view.selected();
-        if (updating || i < 0 || state.dataset() == null) {
+        TransferFunction tf = tf();
+        if (updating || tf == null || i <= 0 || i >= tf.size() - 1) {
             return;
         }
-        TransferFunction tf = state.dataset().transferFunction();
+        double v = value.number();
+        double lo = tf.point(i - 1).value();
+        double hi = tf.point(i + 1).value();
+        if (!(v > lo && v < hi)) {
+            value.showError("Refused: the value must lie between the neighbouring points' " + NumberSpinner.format(lo)
+                    + " and " + NumberSpinner.format(hi));
+            return;
+        }
+        value.clearError();
         ControlPoint p = tf.point(i);
-        double v = value.isEnabled() ? ((Number) value.getValue()).doubleValue() : p.value();
-        double a = ((Number) opacity.getValue()).doubleValue();
-        tf.set(i, new ControlPoint(v, p.color().withAlpha(a)));
-        showSelection(i);
+        tf.set(i, new ControlPoint(v, p.color()));
     }
 
-    private void loadPreset() {
-        Path f = JsonFileDialog.open(this, "Transfer-function presets");
-        if (f == null || state.dataset() == null) {
+    private void applyOpacity() {
+        int i = view.selected();
+        TransferFunction tf = tf();
+        if (updating || tf == null || i < 0 || i >= tf.size()) {
+            return;
+        }
+        double a = opacity.number();
+        if (!(a >= 0 && a <= 1)) {
+            opacity.showError("Refused: the opacity must lie between 0 and 1");
+            return;
+        }
+        opacity.clearError();
+        ControlPoint p = tf.point(i);
+        tf.set(i, new ControlPoint(p.value(), p.color().withAlpha(a)));
+    }
+
+    /** Shows the preset {@code name} of the list (built-in, bundled, or the data's default). */
+    void applyPreset(String name) {
+        Dataset d = state.dataset();
+        if (d == null || name == null || !presetNames.contains(name)) {
             return;
         }
         try {
-            state.dataset().transferFunction().setPoints(PresetIO.read1D(f).points());
+            TransferFunction p;
+            if (name.equals(DefaultTransferFunctions.NAME)) {
+                p = DefaultTransferFunctions.oneD(d.histogram(),
+                        DefaultTransferFunctions.path(d.volume().grid(), TransferFunction.unitDistance(d.volume())));
+            } else if (Presets.names().contains(name)) {
+                // the stretchable presets span the histogram's range; the bundled ones hold absolute values
+                p = Presets.create(name, d.histogram().min(), d.histogram().max());
+            } else {
+                p = PresetIO.read1D(name);
+            }
+            replace(p.points(), name);
+        } catch (java.io.IOException ex) {
+            MainWindow.reportError(this, "Preset", ex.getMessage());
+            showName();
+        }
+    }
+
+    /** A preset replaces the points as one step to undo; it counts as loaded, not as an unsaved edit. */
+    private void replace(List<ControlPoint> points, String name) {
+        TransferFunction tf = tf();
+        view.select(-1);
+        tf.setPoints(points, name);
+        tf.history().markSaved();
+    }
+
+    private void choosePreset() {
+        Path f = JsonFileDialog.open(this, "Transfer-function presets");
+        if (f != null) {
+            loadPreset(f);
+        }
+    }
+
+    /** Loads the ParaView JSON preset {@code f}, named by its Name; reports a failure in a dialog. */
+    void loadPreset(Path f) {
+        if (tf() == null) {
+            return;
+        }
+        try {
+            TransferFunction p = PresetIO.read1D(f);
+            replace(p.points(), p.name());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load preset", ex.getMessage());
         }
     }
 
-    private void savePreset() {
+    private void chooseSaveFile() {
         Path f = JsonFileDialog.save(this, "Transfer-function presets");
-        if (f == null || state.dataset() == null) {
+        if (f != null) {
+            savePreset(f);
+        }
+    }
+
+    /** Saves the function shown as a ParaView JSON preset named for the file. */
+    void savePreset(Path f) {
+        TransferFunction tf = tf();
+        if (tf == null) {
             return;
         }
         try {
-            String name = f.getFileName().toString().replaceFirst("\\.json$", "");
-            PresetIO.write1D(state.dataset().transferFunction(), name, f);
+            String name = f.getFileName().toString().replaceFirst("(?i)\\.json$", "");
+            PresetIO.write1D(tf, name, f);
+            tf.history().markSaved();
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot save preset", f + ": " + ex.getMessage());
         }
     }
 
+    /** Undoes the last edit of the transfer function shown; false if there was none. */
+    boolean undo() {
+        return step(true);
+    }
+
+    boolean redo() {
+        return step(false);
+    }
+
+    private boolean step(boolean back) {
+        TransferFunction tf = tf();
+        if (tf == null) {
+            return false;
+        }
+        int n = tf.size();
+        int keep = view.selected();
+        boolean done = back ? tf.history().undo() : tf.history().redo();
+        // the same points, moved: the selection stays on its point; otherwise it would name another
+        view.select(done && tf.size() == n ? keep : -1);
+        return done;
+    }
+
+    /** True if the transfer function shown changed since it was created, loaded or saved. */
+    boolean hasUnsavedEdits() {
+        TransferFunction tf = tf();
+        return tf != null && tf.hasUnsavedEdits();
+    }
+
+    long lastEdit() {
+        TransferFunction tf = tf();
+        return tf != null ? tf.history().lastEdit() : 0;
+    }
 }

@@ -3,6 +3,8 @@ package volvis.gui;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Dimension;
+import java.awt.Font;
+import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
@@ -10,7 +12,9 @@ import java.awt.RenderingHints;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
 import java.awt.geom.Path2D;
+import java.util.function.Consumer;
 import javax.swing.AbstractAction;
 import javax.swing.JColorChooser;
 import javax.swing.JComponent;
@@ -22,14 +26,26 @@ import volvis.tf.TransferFunction;
 import volvis.volume.Histogram;
 
 /**
- * The 1D transfer-function editor: the histogram (linear or log), the control points joined by the
- * opacity curve, and a colour bar. Click adds a point, drag moves it (kept between its neighbours; the
- * end points move vertically only), right click or Delete removes it, double click picks its colour.
+ * The 1D transfer-function editor: the histogram (log or linear), the control points joined by the
+ * opacity curve, a colour bar, and axes: value along x, opacity per unit length along y, the latter
+ * zoomable to 0..0.1, 0..0.01 or 0..0.001 (the wheel over the axis) since useful opacities are often
+ * small. Click adds a point, drag moves it (kept between its neighbours; the end points move
+ * vertically only), right click or Delete removes it, double click picks its colour. A press, drag
+ * and release is one step of the function's undo history.
  */
 final class TransferFunctionView extends JComponent {
     static final int POINT_RADIUS = 5;
-    private static final int BAR_HEIGHT = 18;
-    private static final int PAD = 10;
+    static final double[] OPACITY_ZOOMS = {1, 0.1, 0.01, 0.001};
+    private static final int BAR_HEIGHT = 14;
+    private static final int LEFT = 54;
+    private static final int RIGHT = 14;
+    private static final int TOP = 10;
+    /** Below the plot: the colour bar, tick labels and the axis title. */
+    private static final int BOTTOM = BAR_HEIGHT + 4 + 36;
+    /** The narrowest histogram bar, in pixels. */
+    static final int BAR_PIXELS = 2;
+    private static final Color HISTOGRAM = new Color(0x6a, 0x70, 0x7c);
+    private static final Color SPIKE = new Color(0x8c, 0x80, 0x5a);
 
     /** Hears which point is selected (−1 for none). */
     interface SelectionListener {
@@ -40,13 +56,27 @@ final class TransferFunctionView extends JComponent {
     private TransferFunction tf;
     private Histogram histogram;
     private boolean logScale = true;
+    private double opacityMax = 1;
     private int selected = -1;
     private SelectionListener selectionListener = i -> { };
+    private Consumer<String> readoutListener = s -> { };
+    private Runnable zoomListener = () -> { };
+    private String xTitle = "value";
+    private String yTitle = "opacity per unit length";
+    private final TransferFunction.Listener follower = f -> {
+        if (selected >= f.size()) {
+            selected = -1;
+        }
+        // the fields show the selected point as it is now, whoever changed it
+        selectionListener.selected(selected);
+        repaint();
+    };
 
     TransferFunctionView(ViewerState state) {
         this.state = state;
         setName("tf-editor");
         setPreferredSize(new Dimension(380, 260));
+        setMinimumSize(new Dimension(200, 160));
         setFocusable(true);
         MouseAdapter m = new MouseAdapter() {
             private boolean dragging;
@@ -54,7 +84,7 @@ final class TransferFunctionView extends JComponent {
             @Override
             public void mousePressed(MouseEvent e) {
                 requestFocusInWindow();
-                if (tf == null) {
+                if (tf == null || dragging) {
                     return;
                 }
                 int hit = pointAt(e.getX(), e.getY());
@@ -73,17 +103,18 @@ final class TransferFunctionView extends JComponent {
                     chooseColour();
                     return;
                 }
+                if (hit < 0 && !plot().contains(e.getX(), e.getY())) {
+                    return;
+                }
+                // adding a point and dragging it on is one step to undo
+                tf.history().beginEdit();
+                dragging = true;
                 if (hit < 0) {
-                    Rectangle p = plot();
-                    if (!p.contains(e.getX(), e.getY())) {
-                        return;
-                    }
                     double v = valueAt(e.getX());
                     TFColor c = tf.evaluate(v).withAlpha(opacityAt(e.getY()));
                     hit = tf.add(new ControlPoint(v, c));
                 }
                 select(hit);
-                dragging = true;
                 state.setAdjusting(true);
             }
 
@@ -94,20 +125,39 @@ final class TransferFunctionView extends JComponent {
                     boolean end = selected == 0 || selected == tf.size() - 1;
                     double v = end ? p.value() : valueAt(e.getX());
                     tf.set(selected, new ControlPoint(v, p.color().withAlpha(opacityAt(e.getY()))));
-                    selectionListener.selected(selected);
                 }
+                readout(e.getX(), e.getY());
             }
 
             @Override
             public void mouseReleased(MouseEvent e) {
                 if (dragging) {
                     dragging = false;
+                    tf.history().endEdit();
                     state.setAdjusting(false);
+                }
+            }
+
+            @Override
+            public void mouseMoved(MouseEvent e) {
+                readout(e.getX(), e.getY());
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                readoutListener.accept(" ");
+            }
+
+            @Override
+            public void mouseWheelMoved(MouseWheelEvent e) {
+                if (e.getX() < plot().x || e.getWheelRotation() != 0 && e.isControlDown()) {
+                    zoomBy(e.getWheelRotation());
                 }
             }
         };
         addMouseListener(m);
         addMouseMotionListener(m);
+        addMouseWheelListener(m);
         getInputMap().put(KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete-point");
         getInputMap().put(KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete-point");
         getActionMap().put("delete-point", new AbstractAction() {
@@ -122,22 +172,77 @@ final class TransferFunctionView extends JComponent {
         selectionListener = l;
     }
 
-    void bind(TransferFunction f, Histogram h) {
+    /** Hears the read-out of what lies under the cursor: value, histogram count, opacity. */
+    void setReadoutListener(Consumer<String> l) {
+        readoutListener = l;
+    }
+
+    void setZoomListener(Runnable l) {
+        zoomListener = l;
+    }
+
+    /**
+     * Shows {@code f} over {@code h}; the axis titles name the field and the unit length of the
+     * opacities; the opacity axis zooms to hold the function's largest opacity.
+     */
+    void bind(TransferFunction f, Histogram h, String field, String unit) {
         if (tf != null) {
-            tf.removeListener(repainter);
+            tf.removeListener(follower);
         }
         tf = f;
         histogram = h;
-        tf.addListener(repainter);
+        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
+        yTitle = "opacity per " + unit;
+        tf.addListener(follower);
+        double top = 0;
+        for (ControlPoint p : f.points()) {
+            top = Math.max(top, p.color().a());
+        }
+        double zoom = 1;
+        for (double z : OPACITY_ZOOMS) {
+            if (top <= z) {
+                zoom = z;
+            }
+        }
+        opacityMax = zoom;
+        zoomListener.run();
         select(-1);
         repaint();
     }
 
-    private final TransferFunction.Listener repainter = f -> repaint();
+    TransferFunction transferFunction() {
+        return tf;
+    }
 
     void setLogScale(boolean on) {
         logScale = on;
         repaint();
+    }
+
+    boolean isLogScale() {
+        return logScale;
+    }
+
+    /** The top of the opacity axis: 1, 0.1, 0.01 or 0.001. */
+    double opacityMax() {
+        return opacityMax;
+    }
+
+    void setOpacityMax(double max) {
+        if (max > 0 && max <= 1 && max != opacityMax) {
+            opacityMax = max;
+            zoomListener.run();
+            repaint();
+        }
+    }
+
+    /** Zooms the opacity axis in (negative) or out (positive) by steps of ten. */
+    void zoomBy(int steps) {
+        int i = 0;
+        while (i < OPACITY_ZOOMS.length - 1 && OPACITY_ZOOMS[i] > opacityMax) {
+            i++;
+        }
+        setOpacityMax(OPACITY_ZOOMS[Math.max(0, Math.min(OPACITY_ZOOMS.length - 1, i - steps))]);
     }
 
     int selected() {
@@ -145,8 +250,8 @@ final class TransferFunctionView extends JComponent {
     }
 
     void select(int i) {
-        selected = i;
-        selectionListener.selected(i);
+        selected = tf != null && i < tf.size() ? i : -1;
+        selectionListener.selected(selected);
         repaint();
     }
 
@@ -166,7 +271,7 @@ final class TransferFunctionView extends JComponent {
         TFColor c = p.color();
         Color chosen = JColorChooser.showDialog(this, "Colour of the control point",
                 new Color((float) c.r(), (float) c.g(), (float) c.b()));
-        if (chosen != null) {
+        if (chosen != null && selected >= 0) {
             float[] rgb = chosen.getRGBColorComponents(null);
             tf.set(selected, new ControlPoint(p.value(), c.withRgb(rgb[0], rgb[1], rgb[2])));
         }
@@ -174,7 +279,7 @@ final class TransferFunctionView extends JComponent {
 
     /** The plot area, in component coordinates. */
     Rectangle plot() {
-        return new Rectangle(PAD, PAD, Math.max(1, getWidth() - 2 * PAD), Math.max(1, getHeight() - 2 * PAD - BAR_HEIGHT - 4));
+        return new Rectangle(LEFT, TOP, Math.max(1, getWidth() - LEFT - RIGHT), Math.max(1, getHeight() - TOP - BOTTOM));
     }
 
     private double lo() {
@@ -193,9 +298,10 @@ final class TransferFunctionView extends JComponent {
         return p.x + (int) Math.round((value - lo()) / (hi() - lo()) * p.width);
     }
 
+    /** The height of {@code opacity}; opacities above the zoomed axis sit on its top. */
     int yOf(double opacity) {
         Rectangle p = plot();
-        return p.y + (int) Math.round((1 - opacity) * p.height);
+        return p.y + (int) Math.round((1 - Math.min(1, opacity / opacityMax)) * p.height);
     }
 
     double valueAt(int x) {
@@ -206,7 +312,48 @@ final class TransferFunctionView extends JComponent {
 
     double opacityAt(int y) {
         Rectangle p = plot();
-        return Math.max(0, Math.min(1, 1 - (y - p.y) / (double) p.height));
+        return opacityMax * Math.max(0, Math.min(1, 1 - (y - p.y) / (double) p.height));
+    }
+
+    /** The histogram bars for the plot's width as drawn, or null without a histogram. */
+    HistogramBars bars() {
+        if (histogram == null || histogram.total() == 0) {
+            return null;
+        }
+        double across = (histogram.max() - histogram.min()) / (hi() - lo()) * plot().width;
+        return HistogramBars.of(histogram, Math.max(1, across), BAR_PIXELS);
+    }
+
+    /** What the histogram's scale says on screen (empty for the log scale without clipping). */
+    String histogramNote() {
+        HistogramBars b = bars();
+        if (b == null || logScale) {
+            return logScale ? "log scale" : "";
+        }
+        return b.clipped ? "linear, clipped to the largest bin but the spikes" : "linear";
+    }
+
+    /** "value 1234 · 56 voxels · opacity 0.02" for the cursor at (x, y). */
+    String readoutAt(int x, int y) {
+        if (tf == null) {
+            return " ";
+        }
+        double v = valueAt(x);
+        StringBuilder s = new StringBuilder("value ").append(NumberSpinner.format(v));
+        HistogramBars b = bars();
+        if (b != null) {
+            int i = b.barAt(v);
+            s.append("  ·  ").append(i >= 0 ? b.counts[i] : 0).append(" voxels");
+        }
+        s.append("  ·  opacity ").append(NumberSpinner.format(tf.evaluate(v).a()));
+        if (plot().contains(x, y)) {
+            s.append(" (cursor ").append(Axes.label(opacityAt(y), opacityMax / 1000)).append(')');
+        }
+        return s.toString();
+    }
+
+    private void readout(int x, int y) {
+        readoutListener.accept(readoutAt(x, y));
     }
 
     private int pointAt(int x, int y) {
@@ -229,6 +376,8 @@ final class TransferFunctionView extends JComponent {
     protected void paintComponent(Graphics g0) {
         Graphics2D g = (Graphics2D) g0.create();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setFont(getFont().deriveFont(Font.PLAIN, 11f));
         g.setColor(new Color(0x20, 0x22, 0x26));
         g.fillRect(0, 0, getWidth(), getHeight());
         if (tf == null) {
@@ -238,21 +387,31 @@ final class TransferFunctionView extends JComponent {
         Rectangle p = plot();
         g.setColor(new Color(0x2c, 0x2f, 0x35));
         g.fillRect(p.x, p.y, p.width, p.height);
-        if (histogram != null && histogram.maxCount() > 0) {
-            g.setColor(new Color(0x6a, 0x70, 0x7c));
-            double top = logScale ? Math.log1p(histogram.maxCount()) : histogram.maxCount();
-            int bins = histogram.bins();
-            for (int b = 0; b < bins; b++) {
-                long cnt = histogram.count(b);
-                if (cnt == 0) {
+        HistogramBars bars = bars();
+        if (bars != null) {
+            for (int b = 0; b < bars.size(); b++) {
+                double h = bars.height(b, logScale);
+                if (h <= 0) {
                     continue;
                 }
-                double h = (logScale ? Math.log1p(cnt) : cnt) / top;
-                int x0 = xOf(histogram.min() + b * (histogram.max() - histogram.min()) / bins);
-                int x1 = Math.max(x0 + 1, xOf(histogram.min() + (b + 1) * (histogram.max() - histogram.min()) / bins));
-                int hh = (int) Math.round(h * p.height);
+                int x0 = xOf(bars.start(b));
+                int x1 = Math.max(x0 + 1, xOf(bars.start(b + 1)));
+                int hh = Math.max(1, (int) Math.round(h * p.height));
+                boolean cut = !logScale && bars.spike[b] && bars.counts[b] > bars.linearTop;
+                g.setColor(cut ? SPIKE : HISTOGRAM);
                 g.fillRect(x0, p.y + p.height - hh, x1 - x0, hh);
+                if (cut) {
+                    // a clipped spike: a notch at its top says it goes on
+                    g.setColor(new Color(0x20, 0x22, 0x26));
+                    g.fillRect(x0, p.y + 3, x1 - x0, 2);
+                }
             }
+        }
+        // light grid at the opacity ticks
+        double step = Axes.step(0, opacityMax, Math.max(2, p.height / 40));
+        g.setColor(new Color(0x3a, 0x3e, 0x46));
+        for (double a = step; a < opacityMax - step * 1e-6; a += step) {
+            g.drawLine(p.x, yOf(a), p.x + p.width, yOf(a));
         }
         // colour bar: colour over a checker-free dark ground, weighted by opacity
         int barY = p.y + p.height + 4;
@@ -260,10 +419,19 @@ final class TransferFunctionView extends JComponent {
             TFColor c = tf.evaluate(valueAt(x));
             g.setColor(new Color((float) c.r(), (float) c.g(), (float) c.b()));
             g.drawLine(x, barY, x, barY + BAR_HEIGHT / 2);
-            float a = (float) c.a();
+            float a = (float) Math.min(1, c.a() / opacityMax);
             g.setColor(new Color((float) c.r() * a, (float) c.g() * a, (float) c.b() * a));
             g.drawLine(x, barY + BAR_HEIGHT / 2, x, barY + BAR_HEIGHT);
         }
+        Axes.drawHorizontal(g, p, barY + BAR_HEIGHT, lo(), hi(), this::xOf, xTitle);
+        Axes.drawVertical(g, p, 0, opacityMax, a -> yOf(a), yTitle);
+        String note = histogramNote();
+        FontMetrics fm = g.getFontMetrics();
+        g.setColor(Axes.TEXT);
+        g.drawString(note, p.x + p.width - fm.stringWidth(note) - 4, p.y + fm.getAscent() + 2);
+
+        Rectangle clip = g.getClipBounds();
+        g.clipRect(p.x - POINT_RADIUS - 2, p.y - POINT_RADIUS - 2, p.width + 2 * POINT_RADIUS + 4, p.height + 2 * POINT_RADIUS + 4);
         Path2D curve = new Path2D.Double();
         for (int i = 0; i < tf.size(); i++) {
             ControlPoint cp = tf.point(i);
@@ -285,7 +453,12 @@ final class TransferFunctionView extends JComponent {
             g.setColor(i == selected ? Color.YELLOW : Color.WHITE);
             g.setStroke(new BasicStroke(i == selected ? 2.5f : 1.2f));
             g.drawOval(x - POINT_RADIUS, y - POINT_RADIUS, 2 * POINT_RADIUS, 2 * POINT_RADIUS);
+            if (cp.color().a() > opacityMax) {
+                // above the zoomed axis: an arrow says the point lies higher
+                g.fillPolygon(new int[] {x - 4, x + 4, x}, new int[] {y + POINT_RADIUS + 6, y + POINT_RADIUS + 6, y + POINT_RADIUS + 1}, 3);
+            }
         }
+        g.setClip(clip);
         g.dispose();
     }
 }

@@ -26,9 +26,9 @@ import volvis.tf.TriangleWidget;
  *
  * <p>1D: ParaView's JSON preset layout, a list of objects with {@code Name}, {@code RGBPoints} (flat
  * value, r, g, b quadruples) and {@code Points} (flat value, opacity, midpoint, sharpness quadruples).
- * The first preset of the list is read. Our model keeps colour and opacity on the same points, so the
- * points are the union of both lists' values, each list evaluated piecewise linearly there (exact for
- * linear segments). Midpoint and sharpness other than 0.5 and 0 are read as linear.
+ * The first preset of the list is read; its {@code Name} (else the file's name) names the function.
+ * Our model keeps colour and opacity on the same points, so the points are the union of both lists'
+ * values, each list evaluated piecewise linearly there (exact for linear segments). Midpoint and sharpness other than 0.5 and 0 are read as linear.
  *
  * <p>2D: our own layout, {@code {"format": "volvis-tf2d", "version": 1, "widgets": [{"baseIntensity": f,
  * "radius": r, "opacity": a, "color": [r, g, b]}, ...]}}.
@@ -108,7 +108,11 @@ public final class PresetIO {
         } catch (IllegalArgumentException e) {
             throw new FileFormatException(file, e.getMessage());
         }
-        return new TransferFunction(points);
+        String name = string(preset, "Name");
+        if (name == null || name.isBlank()) {
+            name = String.valueOf(file.getFileName()).replaceFirst("(?i)\\.json$", "");
+        }
+        return new TransferFunction(points, name);
     }
 
     /** Piecewise-linear interpolation of component {@code c} of a flat quadruple list at {@code v}. */

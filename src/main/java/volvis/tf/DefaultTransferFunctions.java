@@ -22,7 +22,9 @@ import volvis.volume.JointHistogram;
  */
 public final class DefaultTransferFunctions {
     /** A bin holding more than this share of the voxels is background, not structure. */
-    static final double SPIKE_SHARE = 0.1;
+    public static final double SPIKE_SHARE = 0.1;
+    /** The name of the 1D default, as the editor's preset list shows it. */
+    public static final String NAME = "Default (from the data)";
     static final double LOW_PERCENTILE = 0.02;
     static final double HIGH_PERCENTILE = 0.995;
 
@@ -113,7 +115,7 @@ public final class DefaultTransferFunctions {
         if (h.max() > hi) {
             pts.add(new ControlPoint(h.max(), new TFColor(1, 1, 0.9, top)));
         }
-        return new TransferFunction(pts);
+        return new TransferFunction(pts, NAME);
     }
 
     /** The path of {@link #oneD(Histogram, double)} for a grid: a quarter of its diagonal, in opacity units. */

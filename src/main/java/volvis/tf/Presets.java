@@ -44,7 +44,7 @@ public final class Presets {
                 for (double[] q : p.points) {
                     pts.add(new ControlPoint(lo + q[0] * span, new TFColor(q[1], q[2], q[3], q[4])));
                 }
-                return new TransferFunction(pts);
+                return new TransferFunction(pts, p.name);
             }
         }
         throw new IllegalArgumentException("no built-in preset '" + name + "' (" + String.join(", ", names()) + ")");

@@ -64,13 +64,52 @@ public final class TransferFunction {
         }
     }
 
+    /** A snapshot for the history: the points and the name. */
+    private record State(List<ControlPoint> points, String name) {
+    }
+
     private final List<ControlPoint> points = new ArrayList<>();
     private final List<Listener> listeners = new CopyOnWriteArrayList<>();
     private volatile Table table;
+    private String name;
+    private final EditHistory<State> history;
 
-    /** A function through {@code points} (at least one), sorted by value. */
+    /** A function through {@code points} (at least one), sorted by value, with no name (edited by hand). */
     public TransferFunction(List<ControlPoint> points) {
-        setPoints(points);
+        this(points, null);
+    }
+
+    /** A function through {@code points} named for the preset it comes from ({@code null}: none). */
+    public TransferFunction(List<ControlPoint> points, String name) {
+        setPoints(points, name);
+        history = new EditHistory<>(state(), s -> {
+            this.points.clear();
+            this.points.addAll(s.points());
+            this.name = s.name();
+            changed();
+        });
+    }
+
+    private State state() {
+        return new State(List.copyOf(points), name);
+    }
+
+    /**
+     * The name of the preset these points come from ("Bone", a preset file's Name, "Default (from the
+     * data)"), or null once they were edited by hand.
+     */
+    public String name() {
+        return name;
+    }
+
+    /** This function's undo history; its states hold the points and the name. */
+    public EditHistory<?> history() {
+        return history;
+    }
+
+    /** True if the points changed since the function was created or last marked saved (loaded or saved). */
+    public boolean hasUnsavedEdits() {
+        return history.isModified();
     }
 
     /**
@@ -117,14 +156,20 @@ public final class TransferFunction {
         return points.get(i);
     }
 
-    /** Replaces all points. */
+    /** Replaces all points: an edit by hand, so the function loses its name. */
     public void setPoints(List<ControlPoint> newPoints) {
+        setPoints(newPoints, null);
+    }
+
+    /** Replaces all points with those of the preset called {@code presetName}. */
+    public void setPoints(List<ControlPoint> newPoints, String presetName) {
         if (newPoints.isEmpty()) {
             throw new IllegalArgumentException("a transfer function needs at least one control point");
         }
         points.clear();
         points.addAll(newPoints);
         points.sort(Comparator.comparingDouble(ControlPoint::value));
+        name = presetName;
         changed();
     }
 
@@ -135,6 +180,7 @@ public final class TransferFunction {
             i++;
         }
         points.add(i, p);
+        name = null;
         changed();
         return i;
     }
@@ -149,6 +195,7 @@ public final class TransferFunction {
             v = Math.min(v, points.get(i + 1).value());
         }
         points.set(i, new ControlPoint(v, p.color()));
+        name = null;
         changed();
     }
 
@@ -156,6 +203,7 @@ public final class TransferFunction {
     public void remove(int i) {
         if (points.size() > 1) {
             points.remove(i);
+            name = null;
             changed();
         }
     }
@@ -170,6 +218,9 @@ public final class TransferFunction {
 
     private void changed() {
         table = null;
+        if (history != null) {
+            history.changed(state());
+        }
         for (Listener l : listeners) {
             l.changed(this);
         }

@@ -20,8 +20,25 @@ public final class TransferFunction2D {
     private final List<TriangleWidget> widgets = new ArrayList<>();
     private final List<Listener> listeners = new CopyOnWriteArrayList<>();
 
+    private final EditHistory<List<TriangleWidget>> history;
+
     public TransferFunction2D(List<TriangleWidget> widgets) {
         this.widgets.addAll(widgets);
+        history = new EditHistory<>(List.copyOf(widgets), ws -> {
+            this.widgets.clear();
+            this.widgets.addAll(ws);
+            changed();
+        });
+    }
+
+    /** This function's undo history; its states are the lists of widgets. */
+    public EditHistory<?> history() {
+        return history;
+    }
+
+    /** True if the widgets changed since the function was created or last marked saved (loaded or saved). */
+    public boolean hasUnsavedEdits() {
+        return history.isModified();
     }
 
     /** The data-driven default of {@link DefaultTransferFunctions#twoD}: a widget on the sharpest boundary. */
@@ -74,6 +91,7 @@ public final class TransferFunction2D {
     }
 
     private void changed() {
+        history.changed(List.copyOf(widgets));
         for (Listener l : listeners) {
             l.changed(this);
         }

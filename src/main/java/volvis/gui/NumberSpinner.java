@@ -1,0 +1,116 @@
+package volvis.gui;
+
+import java.awt.Color;
+import java.awt.Insets;
+import java.text.ParseException;
+import java.util.Locale;
+import javax.swing.BorderFactory;
+import javax.swing.JFormattedTextField;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import javax.swing.UIManager;
+import javax.swing.border.Border;
+import javax.swing.text.DefaultFormatter;
+import javax.swing.text.DefaultFormatterFactory;
+
+/**
+ * A spinner for one number of a transfer function, a few columns wide whatever the range (a
+ * SpinnerNumberModel's bounds would otherwise size the field for ±1e12). It has no bounds of its own:
+ * the panel checks each value and, if it is refused, {@link #showError} marks the field red with the
+ * reason as its tooltip until a valid value or a new selection replaces it.
+ */
+final class NumberSpinner extends JSpinner {
+    private static final Color ERROR_BACKGROUND = new Color(0xff, 0xd8, 0xd8);
+    private final JFormattedTextField text;
+    private final Border normal;
+    private String error;
+
+    NumberSpinner(String name, int columns, double step) {
+        super(new SpinnerNumberModel(Double.valueOf(0), null, null, Double.valueOf(step)));
+        setName(name);
+        text = ((JSpinner.DefaultEditor) getEditor()).getTextField();
+        text.setName(name + "-text");
+        DefaultFormatter format = new DefaultFormatter() {
+            @Override
+            public Object stringToValue(String s) throws ParseException {
+                try {
+                    double d = Double.parseDouble(s.trim());
+                    if (Double.isFinite(d)) {
+                        return d;
+                    }
+                } catch (NumberFormatException e) {
+                    // falls through to the error below
+                }
+                showError("Not a number: " + s.trim());
+                throw new ParseException(s, 0);
+            }
+
+            @Override
+            public String valueToString(Object v) {
+                return v instanceof Number n ? format(n.doubleValue()) : "";
+            }
+        };
+        format.setValueClass(Double.class);
+        format.setCommitsOnValidEdit(false);
+        format.setOverwriteMode(false);
+        text.setFormatterFactory(new DefaultFormatterFactory(format));
+        text.setColumns(columns);
+        text.setHorizontalAlignment(JFormattedTextField.RIGHT);
+        normal = getBorder();
+    }
+
+    /** Up to six significant digits, without trailing zeros or a thousands separator. */
+    static String format(double d) {
+        if (d == 0) {
+            return "0";
+        }
+        if (Math.abs(d) >= 1e7 || Math.abs(d) < 1e-4) {
+            return new java.math.BigDecimal(String.format(Locale.ROOT, "%.5e", d)).stripTrailingZeros().toString()
+                    .replace("E+", "e").replace("E", "e");
+        }
+        return new java.math.BigDecimal(String.format(Locale.ROOT, "%.6g", d)).stripTrailingZeros().toPlainString();
+    }
+
+    double number() {
+        return ((Number) getValue()).doubleValue();
+    }
+
+    /** Shows {@code v} (a new selection's): any error shown goes. */
+    void show(double v) {
+        setValue(v);
+        clearError();
+    }
+
+    void setStep(double step) {
+        if (step > 0 && Double.isFinite(step)) {
+            ((SpinnerNumberModel) getModel()).setStepSize(step);
+        }
+    }
+
+    /** Marks the value refused: a red frame, a pale red field and {@code message} as the tooltip. */
+    void showError(String message) {
+        error = message;
+        Insets i = normal != null ? normal.getBorderInsets(this) : new Insets(1, 1, 1, 1);
+        setBorder(BorderFactory.createMatteBorder(Math.max(1, i.top), Math.max(1, i.left), Math.max(1, i.bottom),
+                Math.max(1, i.right), Color.RED));
+        text.setBackground(ERROR_BACKGROUND);
+        setToolTipText(message);
+        text.setToolTipText(message);
+    }
+
+    void clearError() {
+        if (error == null) {
+            return;
+        }
+        error = null;
+        setBorder(normal);
+        text.setBackground(UIManager.getColor("FormattedTextField.background"));
+        setToolTipText(null);
+        text.setToolTipText(null);
+    }
+
+    /** The reason the value shown was refused, or null. */
+    String error() {
+        return error;
+    }
+}

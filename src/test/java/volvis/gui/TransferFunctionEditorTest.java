@@ -1,0 +1,500 @@
+package volvis.gui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.Dimension;
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.event.KeyEvent;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.Supplier;
+import javax.imageio.ImageIO;
+import javax.swing.JComponent;
+import javax.swing.SwingUtilities;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.MouseButton;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.TestData;
+import volvis.tf.ControlPoint;
+import volvis.tf.DefaultTransferFunctions;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.tf.TriangleWidget;
+
+/** The 1D and 2D transfer-function editors as a user meets them. */
+class TransferFunctionEditorTest {
+    private Robot robot;
+    private FrameFixture fixture;
+    private MainWindow window;
+
+    @TempDir
+    Path tmp;
+
+    @BeforeEach
+    void open() {
+        GuiTestSupport.requireDisplay();
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        window = GuiActionRunner.execute(() -> MainWindow.create(null));
+        fixture = new FrameFixture(robot, window);
+        fixture.show();
+        GuiTestSupport.waitFor("the head phantom", 120, () -> on(() -> window.state.dataset() != null));
+    }
+
+    @AfterEach
+    void close() {
+        if (fixture != null) {
+            fixture.cleanUp();
+        }
+    }
+
+    private static <T> T on(Supplier<T> s) {
+        return GuiActionRunner.execute(s::get);
+    }
+
+    private void selectTab(String title) {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab(title)));
+        robot.waitForIdle();
+    }
+
+    private TransferFunction tf() {
+        return on(() -> window.state.dataset().transferFunction());
+    }
+
+    private TransferFunction2D tf2() {
+        return on(() -> window.state.dataset().transferFunction2D());
+    }
+
+    private List<ControlPoint> points() {
+        return on(() -> List.copyOf(window.state.dataset().transferFunction().points()));
+    }
+
+    private List<TriangleWidget> widgets() {
+        return on(() -> List.copyOf(window.state.dataset().transferFunction2D().widgets()));
+    }
+
+    /** Clicks control point {@code i} of the 1D editor. */
+    private void clickPoint(int i) {
+        TransferFunctionView v = window.tfPanel.view;
+        Point at = on(() -> {
+            ControlPoint p = tf().point(i);
+            return new Point(v.xOf(p.value()), v.yOf(p.color().a()));
+        });
+        robot.click(v, at);
+        GuiTestSupport.waitFor("point " + i + " selected", 10, () -> on(() -> v.selected() == i));
+    }
+
+    private void ctrl(int key, boolean shift) {
+        robot.pressKey(KeyEvent.VK_CONTROL);
+        if (shift) {
+            robot.pressKey(KeyEvent.VK_SHIFT);
+        }
+        robot.pressAndReleaseKey(key);
+        if (shift) {
+            robot.releaseKey(KeyEvent.VK_SHIFT);
+        }
+        robot.releaseKey(KeyEvent.VK_CONTROL);
+        robot.waitForIdle();
+    }
+
+    private void screenshot(String name) throws Exception {
+        robot.waitForIdle();
+        Rectangle r = on(() -> window.getBounds());
+        BufferedImage img = new java.awt.Robot().createScreenCapture(r);
+        ImageIO.write(img, "png", TestData.output("screenshots").resolve(name + ".png").toFile());
+    }
+
+    private void loadDataset(String relative) {
+        Path file = TestData.dataset(relative);
+        GuiActionRunner.execute(() -> window.load(file));
+        GuiTestSupport.waitFor(relative + " loaded", 120, () -> on(() -> file.equals(window.state.dataset().file())));
+    }
+
+    @Test
+    void theFieldsFollowTheSelectionAfterAPresetAndAreDisabledWithNone() {
+        selectTab("Transfer function");
+        fixture.spinner("tf-value").requireDisabled();
+        fixture.spinner("tf-opacity").requireDisabled();
+        clickPoint(10);
+        ControlPoint p = tf().point(10);
+        assertEquals(p.value(), on(() -> window.tfPanel.value.number()));
+        assertEquals(p.color().a(), on(() -> window.tfPanel.opacity.number()));
+
+        fixture.comboBox("tf-preset").selectItem("Bone");
+        GuiTestSupport.waitFor("the Bone preset", 10, () -> "Bone".equals(tf().name()));
+        // the old selection is gone with the old points: nothing shown, nothing to move by mistake
+        fixture.spinner("tf-value").requireDisabled();
+        fixture.spinner("tf-opacity").requireDisabled();
+        fixture.button("tf-delete").requireDisabled();
+
+        clickPoint(2);
+        ControlPoint bone2 = tf().point(2);
+        assertEquals(bone2.value(), on(() -> window.tfPanel.value.number()), 1e-9);
+        assertEquals(bone2.color().a(), on(() -> window.tfPanel.opacity.number()), 1e-9);
+        int n = tf().size();
+        fixture.spinner("tf-opacity").increment();
+        GuiTestSupport.waitFor("the opacity one step up", 10, () -> on(() -> Math.abs(tf().point(2).color().a() - (bone2.color().a() + 0.01)) < 1e-9));
+        assertEquals(bone2.value(), tf().point(2).value(), "one click on the opacity arrow leaves the value");
+        assertEquals(n, tf().size(), "no point added or duplicated");
+
+        // the bundled presets and undo clear the selection the same way
+        fixture.comboBox("tf-preset").selectItem("ct-stent");
+        GuiTestSupport.waitFor("ct-stent", 10, () -> "ct-stent".equals(tf().name()));
+        fixture.spinner("tf-opacity").requireDisabled();
+
+        // 2D: widget 0 is selected on showing; removing it leaves none, and the fields go
+        selectTab("2D transfer function");
+        TriangleWidget w = tf2().widget(0);
+        assertEquals(w.radius(), on(() -> window.tf2dPanel.radius.number()));
+        assertEquals(w.baseIntensity(), on(() -> window.tf2dPanel.base.number()));
+        fixture.button("tf2d-remove").click();
+        fixture.spinner("tf2d-radius").requireDisabled();
+        fixture.spinner("tf2d-intensity").requireDisabled();
+        fixture.slider("tf2d-opacity").requireDisabled();
+    }
+
+    @Test
+    void anOutOfRangeValueIsRefusedVisiblyAndThePointStays() {
+        selectTab("Transfer function");
+        clickPoint(5);
+        List<ControlPoint> before = points();
+        // point 5 lies at 360, between 300 and 900
+        fixture.spinner("tf-value").enterTextAndCommit("950");
+        GuiTestSupport.waitFor("the value refused", 10, () -> on(() -> window.tfPanel.value.error() != null));
+        assertEquals(before, points(), "the point did not move");
+        String tip = on(() -> window.tfPanel.value.getToolTipText());
+        assertTrue(tip.contains("300") && tip.contains("900"), tip);
+        fixture.spinner("tf-opacity").enterTextAndCommit("1.5");
+        GuiTestSupport.waitFor("the opacity refused", 10, () -> on(() -> window.tfPanel.opacity.error() != null));
+        assertEquals(before, points());
+        // a good value is taken and the error goes
+        fixture.spinner("tf-value").enterTextAndCommit("400");
+        GuiTestSupport.waitFor("the value taken", 10, () -> tf().point(5).value() == 400);
+        assertNull(on(() -> window.tfPanel.value.error()));
+
+        selectTab("2D transfer function");
+        List<TriangleWidget> ws = widgets();
+        fixture.spinner("tf2d-radius").enterTextAndCommit("0");
+        GuiTestSupport.waitFor("radius 0 refused", 10, () -> on(() -> window.tf2dPanel.radius.error() != null));
+        fixture.spinner("tf2d-intensity").enterTextAndCommit("1e6");
+        GuiTestSupport.waitFor("an intensity beyond the data refused", 10, () -> on(() -> window.tf2dPanel.base.error() != null));
+        fixture.spinner("tf2d-opacity-value").enterTextAndCommit("-0.1");
+        GuiTestSupport.waitFor("a negative opacity refused", 10, () -> on(() -> window.tf2dPanel.opacity.error() != null));
+        assertEquals(ws, widgets(), "the widget did not change");
+        fixture.spinner("tf2d-radius").enterTextAndCommit("0.5");
+        GuiTestSupport.waitFor("radius 0.5 taken", 10, () -> tf2().widget(0).radius() == 0.5);
+        assertNull(on(() -> window.tf2dPanel.radius.error()));
+    }
+
+    @Test
+    void thePresetListNamesWhatIsShownAndUnsavedEditsAreKnown() throws Exception {
+        selectTab("Transfer function");
+        assertEquals("Head phantom", on(() -> window.tfPanel.shownName()));
+        assertFalse(on(() -> window.state.dataset().hasUnsavedEdits()));
+        TransferFunctionView v = window.tfPanel.view;
+        int n = tf().size();
+        robot.click(v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
+        GuiTestSupport.waitFor("a new point", 10, () -> tf().size() == n + 1);
+        assertEquals(TransferFunctionPanel.CUSTOM, on(() -> window.tfPanel.shownName()));
+        assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()));
+
+        Path saved = tmp.resolve("mine.json");
+        GuiActionRunner.execute(() -> window.tfPanel.savePreset(saved));
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "saved: nothing to lose");
+
+        fixture.comboBox("tf-preset").selectItem("Hot");
+        GuiTestSupport.waitFor("Hot shown", 10, () -> "Hot".equals(on(() -> window.tfPanel.shownName())));
+        fixture.comboBox("tf-preset").requireSelection("Hot");
+
+        Path file = Files.writeString(tmp.resolve("ramp.json"),
+                "[{\"Name\": \"My ramp\", \"RGBPoints\": [0, 0, 0, 0, 1500, 1, 1, 1], \"Points\": [0, 0, 0.5, 0, 1500, 0.3, 0.5, 0]}]");
+        GuiActionRunner.execute(() -> window.tfPanel.loadPreset(file));
+        fixture.comboBox("tf-preset").requireSelection("My ramp");
+        assertEquals(2, tf().size());
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "loaded: nothing to lose");
+
+        // the 2D side counts too
+        selectTab("2D transfer function");
+        fixture.button("tf2d-add").click();
+        assertTrue(on(() -> window.tf2dPanel.hasUnsavedEdits()));
+        assertTrue(on(() -> window.state.dataset().hasUnsavedEdits()));
+
+        loadDataset("fld/headsq-ct.fld");
+        selectTab("Transfer function");
+        GuiTestSupport.waitFor("the default named", 10, () -> DefaultTransferFunctions.NAME.equals(on(() -> window.tfPanel.shownName())));
+        assertFalse(on(() -> window.state.dataset().hasUnsavedEdits()));
+    }
+
+    @Test
+    void undoAndRedoRestoreTheExactPoints() {
+        selectTab("Transfer function");
+        TransferFunctionView v = window.tfPanel.view;
+        List<List<ControlPoint>> states = new ArrayList<>();
+        states.add(points());
+        // add
+        robot.click(v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
+        GuiTestSupport.waitFor("a new point", 10, () -> points().size() == states.get(0).size() + 1);
+        states.add(points());
+        // one drag of many moves: one step
+        int i = on(v::selected);
+        Point from = on(() -> new Point(v.xOf(tf().point(i).value()), v.yOf(tf().point(i).color().a())));
+        robot.pressMouse(v, from, MouseButton.LEFT_BUTTON);
+        for (int k = 1; k <= 6; k++) {
+            robot.moveMouse(v, new Point(from.x + 5 * k, from.y - 4 * k));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        assertFalse(points().equals(states.get(1)), "the drag moved the point");
+        states.add(points());
+        // delete by right click
+        Point at = on(() -> new Point(v.xOf(tf().point(i).value()), v.yOf(tf().point(i).color().a())));
+        robot.click(v, at, MouseButton.RIGHT_BUTTON, 1);
+        GuiTestSupport.waitFor("the point removed", 10, () -> points().size() == states.get(2).size() - 1);
+        states.add(points());
+        // a preset
+        fixture.comboBox("tf-preset").selectItem("Bone");
+        GuiTestSupport.waitFor("Bone", 10, () -> "Bone".equals(tf().name()));
+        states.add(points());
+
+        robot.focusAndWaitForFocusGain(v);
+        for (int k = states.size() - 2; k >= 0; k--) {
+            if (k == 1) {
+                fixture.menuItem("menu-undo").click();
+            } else {
+                ctrl(KeyEvent.VK_Z, false);
+            }
+            int want = k;
+            GuiTestSupport.waitFor("undo to state " + k, 10, () -> points().equals(states.get(want)));
+        }
+        assertEquals("Head phantom", on(() -> window.tfPanel.shownName()), "undo gives back the name too");
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "back where it started");
+        robot.focusAndWaitForFocusGain(v);
+        for (int k = 1; k < states.size(); k++) {
+            ctrl(KeyEvent.VK_Z, true);
+            int want = k;
+            GuiTestSupport.waitFor("redo to state " + k, 10, () -> points().equals(states.get(want)));
+        }
+
+        // 2D: drag a base, add, type an opacity, remove; then all the way back and forth
+        selectTab("2D transfer function");
+        TransferFunction2DView v2 = window.tf2dPanel.view;
+        List<List<TriangleWidget>> ws = new ArrayList<>();
+        ws.add(widgets());
+        TriangleWidget w0 = ws.get(0).get(0);
+        Point base = on(() -> new Point(v2.xOf(w0.baseIntensity()), v2.bottom() - 2));
+        robot.pressMouse(v2, base, MouseButton.LEFT_BUTTON);
+        for (int k = 1; k <= 5; k++) {
+            robot.moveMouse(v2, new Point(base.x - 6 * k, base.y));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        assertFalse(widgets().equals(ws.get(0)), "the drag moved the base");
+        ws.add(widgets());
+        fixture.button("tf2d-add").click();
+        GuiTestSupport.waitFor("a widget added", 10, () -> widgets().size() == ws.get(1).size() + 1);
+        ws.add(widgets());
+        fixture.spinner("tf2d-opacity-value").enterTextAndCommit("0.25");
+        GuiTestSupport.waitFor("opacity 0.25", 10, () -> widgets().stream().anyMatch(w -> w.opacity() == 0.25));
+        ws.add(widgets());
+        fixture.button("tf2d-remove").click();
+        GuiTestSupport.waitFor("a widget removed", 10, () -> widgets().size() == ws.get(3).size() - 1);
+        ws.add(widgets());
+        robot.focusAndWaitForFocusGain(v2);
+        for (int k = ws.size() - 2; k >= 0; k--) {
+            ctrl(KeyEvent.VK_Z, false);
+            int want = k;
+            GuiTestSupport.waitFor("2D undo to state " + k, 10, () -> widgets().equals(ws.get(want)));
+        }
+        assertFalse(on(() -> window.tf2dPanel.hasUnsavedEdits()));
+        for (int k = 1; k < ws.size(); k++) {
+            ctrl(KeyEvent.VK_Y, false);
+            int want = k;
+            GuiTestSupport.waitFor("2D redo to state " + k, 10, () -> widgets().equals(ws.get(want)));
+        }
+        // the 1D history is its own: the 2D steps left it alone
+        assertEquals(states.get(states.size() - 1), points());
+    }
+
+    @Test
+    void theReadOutShowsTheValueAndCountUnderTheCursor() {
+        selectTab("Transfer function");
+        TransferFunctionView v = window.tfPanel.view;
+        Point at = on(() -> new Point(v.xOf(600), v.plot().y + v.plot().height / 2));
+        robot.moveMouse(v, at);
+        GuiTestSupport.waitFor("the read-out", 10, () -> on(() -> window.tfPanel.readout.getText()).startsWith("value "));
+        String text = on(() -> window.tfPanel.readout.getText());
+        double shown = Double.parseDouble(text.substring(6, text.indexOf(' ', 6)));
+        double pixel = on(() -> v.valueAt(at.x + 1) - v.valueAt(at.x));
+        assertEquals(600, shown, 1.5 * pixel, text);
+        long count = on(() -> v.bars().counts[v.bars().barAt(v.valueAt(at.x))]);
+        assertTrue(text.contains(count + " voxels"), text + " gives the count " + count);
+        fixture.label("tf-readout").requireText(text);
+
+        selectTab("2D transfer function");
+        TransferFunction2DView v2 = window.tf2dPanel.view;
+        Point at2 = on(() -> new Point(v2.xOf(1000), v2.yOf(0)));
+        robot.moveMouse(v2, at2);
+        GuiTestSupport.waitFor("the 2D read-out", 10, () -> on(() -> window.tf2dPanel.readout.getText()).startsWith("value "));
+        String t2 = on(() -> window.tf2dPanel.readout.getText());
+        double v2shown = Double.parseDouble(t2.substring(6, t2.indexOf(' ', 6)));
+        double pixel2 = on(() -> v2.valueAt(at2.x + 1) - v2.valueAt(at2.x));
+        assertEquals(1000, v2shown, 1.5 * pixel2, t2);
+        assertTrue(t2.contains("|∇f| 0") && t2.endsWith(" voxels"), t2);
+    }
+
+    /** Every showing component of {@code root} lies inside its parent and inside {@code root}. */
+    private static void requireNothingClipped(Container root, String where) {
+        Rectangle all = new Rectangle(0, 0, root.getWidth(), root.getHeight());
+        List<Component> stack = new ArrayList<>(List.of(root.getComponents()));
+        while (!stack.isEmpty()) {
+            Component c = stack.remove(stack.size() - 1);
+            if (!c.isShowing() || c instanceof javax.swing.CellRendererPane) {
+                continue;
+            }
+            Rectangle inParent = new Rectangle(0, 0, c.getParent().getWidth(), c.getParent().getHeight());
+            assertTrue(inParent.contains(c.getBounds()), where + ": " + name(c) + " " + c.getBounds() + " sticks out of its parent " + inParent);
+            Rectangle r = SwingUtilities.convertRectangle(c.getParent(), c.getBounds(), root);
+            assertTrue(all.contains(r), where + ": " + name(c) + " " + r + " sticks out of the panel " + all);
+            if (c instanceof Container k && !(c instanceof javax.swing.JSpinner) && !(c instanceof javax.swing.JComboBox)) {
+                stack.addAll(List.of(k.getComponents()));
+            }
+        }
+    }
+
+    private static String name(Component c) {
+        String text = c instanceof javax.swing.AbstractButton b ? b.getText() : c instanceof javax.swing.JLabel l ? l.getText() : "";
+        return c.getClass().getSimpleName() + "(" + c.getName() + " '" + text + "')";
+    }
+
+    @Test
+    void nothingIsClippedAt1280x800Or1024x700() throws Exception {
+        for (Dimension size : new Dimension[] {new Dimension(1280, 800), new Dimension(1024, 700)}) {
+            fixture.resizeTo(size);
+            GuiTestSupport.waitFor("the window at " + size, 10, () -> on(() -> window.getSize().equals(size)));
+            String at = size.width + "x" + size.height;
+            selectTab("Transfer function");
+            GuiActionRunner.execute(() -> {
+                requireNothingClipped(window.tfPanel, "1D at " + at);
+                JComponent delete = (JComponent) find(window.tfPanel, "tf-delete");
+                JComponent log = window.tfPanel.log;
+                for (JComponent c : new JComponent[] {delete, log}) {
+                    Rectangle r = SwingUtilities.convertRectangle(c.getParent(), c.getBounds(), window.tfPanel);
+                    assertTrue(new Rectangle(window.tfPanel.getSize()).contains(r), c.getName() + " " + r);
+                }
+                for (JComponent c : new JComponent[] {window.tfPanel.value, window.tfPanel.opacity, window.tf2dPanel.base,
+                    window.tf2dPanel.radius, window.tf2dPanel.opacity}) {
+                    assertTrue(c.getPreferredSize().width < 120, c.getName() + " is " + c.getPreferredSize().width + " px wide");
+                }
+                assertTrue(window.tfPanel.view.plot().height > 150, "the editor keeps room: " + window.tfPanel.view.plot());
+            });
+            screenshot("tf-editor-" + at);
+            selectTab("2D transfer function");
+            GuiActionRunner.execute(() -> {
+                requireNothingClipped(window.tf2dPanel, "2D at " + at);
+                assertTrue(window.tf2dPanel.view.plot().height > 150, "the 2D editor keeps room: " + window.tf2dPanel.view.plot());
+            });
+            screenshot("tf2d-editor-" + at);
+        }
+    }
+
+    private static Component find(Container root, String name) {
+        for (Component c : root.getComponents()) {
+            if (name.equals(c.getName())) {
+                return c;
+            }
+            if (c instanceof Container k) {
+                Component f = find(k, name);
+                if (f != null) {
+                    return f;
+                }
+            }
+        }
+        return null;
+    }
+
+    /** Histogram-coloured pixels in the tallest column of the plot outside the spikes, as painted. */
+    private static int tallestColumn(TransferFunctionView v) {
+        return GuiActionRunner.execute(() -> {
+            BufferedImage img = new BufferedImage(v.getWidth(), v.getHeight(), BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = img.createGraphics();
+            v.paint(g);
+            g.dispose();
+            Rectangle p = v.plot();
+            HistogramBars bars = v.bars();
+            int best = 0;
+            for (int x = p.x; x < p.x + p.width; x++) {
+                int b = bars.barAt(v.valueAt(x));
+                if (b < 0 || bars.spike[b]) {
+                    continue;
+                }
+                int n = 0;
+                for (int y = p.y; y < p.y + p.height; y++) {
+                    if ((img.getRGB(x, y) & 0xFFFFFF) == 0x6a707c) {
+                        n++;
+                    }
+                }
+                best = Math.max(best, n);
+            }
+            return best;
+        });
+    }
+
+    @Test
+    void theLinearHistogramIsNotFlattenedByABackgroundSpike() throws Exception {
+        selectTab("Transfer function");
+        TransferFunctionView v = window.tfPanel.view;
+        assertTrue(on(v::isLogScale), "log is the default");
+        fixture.checkBox("tf-log").uncheck();
+        GuiTestSupport.waitFor("linear", 10, () -> !on(v::isLogScale));
+        HistogramBars bars = on(v::bars);
+        assertTrue(bars.clipped, "the phantom's background is a spike");
+        assertTrue(on(v::histogramNote).contains("clipped"), on(v::histogramNote));
+        int plotHeight = on(() -> v.plot().height);
+        int tallest = tallestColumn(v);
+        assertTrue(tallest > 0.8 * plotHeight, "the largest bin but the spikes fills the plot: " + tallest + " of " + plotHeight);
+        screenshot("tf-editor-linear-phantom");
+
+        // a CT's one-per-integer bins, most of them empty, are merged into bars the editor's width can show
+        loadDataset("fld/stent-ct.fld");
+        selectTab("Transfer function");
+        GuiTestSupport.waitFor("the stent's histogram", 10, () -> on(() -> v.bars() != null && v.bars().lo == window.state.dataset().histogram().min()));
+        HistogramBars ct = on(v::bars);
+        int width = on(() -> v.plot().width);
+        assertTrue(ct.size() <= width / TransferFunctionView.BAR_PIXELS, ct.size() + " bars for " + width + " px");
+        int first = 0;
+        int last = ct.size() - 1;
+        while (first < last && ct.counts[first] == 0) {
+            first++;
+        }
+        while (last > first && ct.counts[last] == 0) {
+            last--;
+        }
+        int empty = 0;
+        for (int b = first; b <= last; b++) {
+            empty += ct.counts[b] == 0 ? 1 : 0;
+        }
+        assertTrue(empty <= 0.1 * (last - first + 1), empty + " empty bars of " + (last - first + 1) + ": a comb of spikes");
+        assertTrue(tallestColumn(v) > 0.8 * on(() -> v.plot().height), "the stent's linear view is not flat either");
+        screenshot("tf-editor-linear-stent");
+        fixture.checkBox("tf-log").check();
+        screenshot("tf-editor-log-stent");
+        selectTab("2D transfer function");
+        screenshot("tf2d-editor-stent");
+        assertNotNull(on(() -> window.tf2dPanel.view.transferFunction()));
+    }
+}
