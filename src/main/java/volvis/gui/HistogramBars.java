@@ -6,7 +6,7 @@ import volvis.volume.Histogram;
 /**
  * A histogram as the 1D editor draws it: at most one bar per {@code minPixels} pixels, so that a CT's
  * one-per-integer bins (many of them empty, drawn as one-pixel spikes) merge into bars the width of
- * the editor can show; consecutive bins are summed. Bars holding more than
+ * the editor can show; consecutive bins are summed, and sparse values get bars as wide as their gaps. Bars holding more than
  * {@link DefaultTransferFunctions#SPIKE_SHARE} of the voxels are spikes (background, a constant
  * medium): the linear scale tops out at the largest other bar, so that a spike does not flatten the
  * rest, and the spikes are drawn clipped.
@@ -45,18 +45,37 @@ final class HistogramBars {
         clipped = any && max > linearTop;
     }
 
-    /** Bars of {@code h} for a plot {@code pixels} wide showing the histogram's whole range. */
+    /**
+     * Bars of {@code h} for a plot {@code pixelsAcrossHistogram} wide: at least {@code minPixels} a bar,
+     * and, for sparse data (a CT rescaled to a few dozen values spread over 2000 integer bins), as wide
+     * as the mean gap between the values, each value in the middle of its bar.
+     */
     static HistogramBars of(Histogram h, double pixelsAcrossHistogram, int minPixels) {
         int bins = h.bins();
         int most = Math.max(1, (int) (pixelsAcrossHistogram / Math.max(1, minPixels)));
-        int group = Math.max(1, (int) Math.ceil(bins / (double) most));
-        int n = (bins + group - 1) / group;
+        double group = Math.max(1, Math.ceil(bins / (double) most));
+        int first = -1;
+        int last = -1;
+        int occupied = 0;
+        for (int b = 0; b < bins; b++) {
+            if (h.count(b) > 0) {
+                first = first < 0 ? b : first;
+                last = b;
+                occupied++;
+            }
+        }
+        double offset = 0;
+        if (occupied > 1 && occupied < 0.5 * (last - first + 1)) {
+            group = Math.max(group, (last - first) / (double) (occupied - 1));
+            offset = first - group / 2;
+        }
+        int n = (int) Math.floor((bins - 1 - offset) / group) + 1;
         long[] c = new long[n];
         for (int b = 0; b < bins; b++) {
-            c[b / group] += h.count(b);
+            c[(int) Math.floor((b - offset) / group)] += h.count(b);
         }
         double binWidth = (h.max() - h.min()) / bins;
-        return new HistogramBars(h.min(), binWidth * group, c);
+        return new HistogramBars(h.min() + offset * binWidth, binWidth * group, c);
     }
 
     int size() {

@@ -2,7 +2,6 @@ package volvis.gui;
 
 import java.awt.BorderLayout;
 import java.awt.Color;
-import java.awt.FlowLayout;
 import java.nio.file.Path;
 import java.util.List;
 import javax.swing.BorderFactory;
@@ -48,7 +47,7 @@ final class TransferFunction2DPanel extends JPanel {
         south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
         readout.setName("tf2d-readout");
         readout.setFont(readout.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
-        south.add(row(readout));
+        south.add(line(readout));
         which.setName("tf2d-which");
         radius.setToolTipText(null);
         south.add(row(which, new JLabel("Intensity"), base, new JLabel("Radius"), radius));
@@ -80,10 +79,9 @@ final class TransferFunction2DPanel extends JPanel {
         JButton redo = new JButton("Redo");
         redo.setName("tf2d-redo");
         redo.addActionListener(e -> redo());
-        south.add(row(add, remove, load, save));
-        south.add(row(undo, redo));
-        JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner to change its<br>"
-                + "radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
+        south.add(row(add, remove, load, save, undo, redo));
+        JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner<br>"
+                + "to change its radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
         south.add(row(help));
         add(south, BorderLayout.SOUTH);
@@ -126,11 +124,21 @@ final class TransferFunction2DPanel extends JPanel {
         showSelection(-1);
     }
 
-    private static JPanel row(JComponent... cs) {
-        JPanel p = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 1));
+    /** Controls side by side, wrapping onto another line when the tab is narrow. */
+    private JPanel row(JComponent... cs) {
+        JPanel p = new JPanel(new WrapLayout(this));
         for (JComponent c : cs) {
             p.add(c);
         }
+        p.setAlignmentX(LEFT_ALIGNMENT);
+        return p;
+    }
+
+    /** A line as wide as the tab: a long text ends in "..." rather than running off the edge. */
+    private static JPanel line(JComponent c) {
+        JPanel p = new JPanel(new BorderLayout());
+        p.setBorder(BorderFactory.createEmptyBorder(1, 4, 1, 4));
+        p.add(c, BorderLayout.CENTER);
         p.setAlignmentX(LEFT_ALIGNMENT);
         return p;
     }
@@ -172,6 +180,8 @@ final class TransferFunction2DPanel extends JPanel {
                     opacitySlider.setValue((int) Math.round(SLIDER_STEPS * w.opacity()));
                 }
                 colour.setBackground(new Color((float) w.r(), (float) w.g(), (float) w.b()));
+                // the label stays readable on the widget's colour
+                colour.setForeground(0.3 * w.r() + 0.59 * w.g() + 0.11 * w.b() > 0.5 ? Color.BLACK : Color.WHITE);
                 double[] range = range();
                 base.setStep(Axes.step(0, range[1] - range[0] > 0 ? range[1] - range[0] : 1, 200));
                 radius.setStep(Math.pow(10, Math.floor(Math.log10(w.radius()))) / 10);

@@ -1,7 +1,6 @@
 package volvis.gui;
 
 import java.awt.BorderLayout;
-import java.awt.FlowLayout;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -54,7 +53,7 @@ final class TransferFunctionPanel extends JPanel {
         south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));
         readout.setName("tf-readout");
         readout.setFont(readout.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
-        south.add(row(readout));
+        south.add(line(readout));
 
         value.setToolTipText(null);
         colour.setName("tf-colour");
@@ -99,7 +98,7 @@ final class TransferFunctionPanel extends JPanel {
         redo.addActionListener(e -> redo());
         south.add(row(load, save, new JLabel("ParaView JSON"), undo, redo));
         JLabel help = new JLabel("<html>Click: add a point · drag: move · double click: colour<br>"
-                + "Right click or Delete: remove · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
+                + "Right click or Delete: remove · wheel on the axis: zoom<br>Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
         south.add(row(help));
         add(south, BorderLayout.SOUTH);
@@ -141,11 +140,21 @@ final class TransferFunctionPanel extends JPanel {
         showSelection(-1);
     }
 
-    private static JPanel row(JComponent... cs) {
-        JPanel p = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 1));
+    /** Controls side by side, wrapping onto another line when the tab is narrow. */
+    private JPanel row(JComponent... cs) {
+        JPanel p = new JPanel(new WrapLayout(this));
         for (JComponent c : cs) {
             p.add(c);
         }
+        p.setAlignmentX(LEFT_ALIGNMENT);
+        return p;
+    }
+
+    /** A line as wide as the tab: a long text ends in "..." rather than running off the edge. */
+    private static JPanel line(JComponent c) {
+        JPanel p = new JPanel(new BorderLayout());
+        p.setBorder(BorderFactory.createEmptyBorder(1, 4, 1, 4));
+        p.add(c, BorderLayout.CENTER);
         p.setAlignmentX(LEFT_ALIGNMENT);
         return p;
     }

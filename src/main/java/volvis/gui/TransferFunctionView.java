@@ -330,7 +330,7 @@ final class TransferFunctionView extends JComponent {
         if (b == null || logScale) {
             return logScale ? "log scale" : "";
         }
-        return b.clipped ? "linear, clipped to the largest bin but the spikes" : "linear";
+        return b.clipped ? "linear, spikes clipped: scale of the largest other bar" : "linear";
     }
 
     /** "value 1234 · 56 voxels · opacity 0.02" for the cursor at (x, y). */
@@ -388,6 +388,8 @@ final class TransferFunctionView extends JComponent {
         g.setColor(new Color(0x2c, 0x2f, 0x35));
         g.fillRect(p.x, p.y, p.width, p.height);
         HistogramBars bars = bars();
+        Rectangle unclipped = g.getClipBounds();
+        g.clipRect(p.x, p.y, p.width + 1, p.height);
         if (bars != null) {
             for (int b = 0; b < bars.size(); b++) {
                 double h = bars.height(b, logScale);
@@ -407,6 +409,7 @@ final class TransferFunctionView extends JComponent {
                 }
             }
         }
+        g.setClip(unclipped);
         // light grid at the opacity ticks
         double step = Axes.step(0, opacityMax, Math.max(2, p.height / 40));
         g.setColor(new Color(0x3a, 0x3e, 0x46));

@@ -282,13 +282,15 @@ class TransferFunctionEditorTest {
             GuiTestSupport.waitFor("undo to state " + k, 10, () -> points().equals(states.get(want)));
         }
         assertEquals("Head phantom", on(() -> window.tfPanel.shownName()), "undo gives back the name too");
-        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "back where it started");
+        assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()), "not the preset loaded last");
         robot.focusAndWaitForFocusGain(v);
         for (int k = 1; k < states.size(); k++) {
             ctrl(KeyEvent.VK_Z, true);
             int want = k;
             GuiTestSupport.waitFor("redo to state " + k, 10, () -> points().equals(states.get(want)));
         }
+        assertEquals("Bone", on(() -> window.tfPanel.shownName()));
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "back at the preset loaded last");
 
         // 2D: drag a base, add, type an opacity, remove; then all the way back and forth
         selectTab("2D transfer function");
@@ -383,10 +385,11 @@ class TransferFunctionEditorTest {
 
     @Test
     void nothingIsClippedAt1280x800Or1024x700() throws Exception {
-        for (Dimension size : new Dimension[] {new Dimension(1280, 800), new Dimension(1024, 700)}) {
+        Dimension opened = on(() -> window.getSize());
+        for (Dimension size : new Dimension[] {new Dimension(1280, 800), new Dimension(1024, 700), opened}) {
             fixture.resizeTo(size);
             GuiTestSupport.waitFor("the window at " + size, 10, () -> on(() -> window.getSize().equals(size)));
-            String at = size.width + "x" + size.height;
+            String at = size == opened ? "as-opened" : size.width + "x" + size.height;
             selectTab("Transfer function");
             GuiActionRunner.execute(() -> {
                 requireNothingClipped(window.tfPanel, "1D at " + at);
@@ -472,7 +475,7 @@ class TransferFunctionEditorTest {
         // a CT's one-per-integer bins, most of them empty, are merged into bars the editor's width can show
         loadDataset("fld/stent-ct.fld");
         selectTab("Transfer function");
-        GuiTestSupport.waitFor("the stent's histogram", 10, () -> on(() -> v.bars() != null && v.bars().lo == window.state.dataset().histogram().min()));
+        GuiTestSupport.waitFor("the stent's histogram", 10, () -> on(() -> v.transferFunction() == window.state.dataset().transferFunction()));
         HistogramBars ct = on(v::bars);
         int width = on(() -> v.plot().width);
         assertTrue(ct.size() <= width / TransferFunctionView.BAR_PIXELS, ct.size() + " bars for " + width + " px");
