@@ -78,6 +78,14 @@ final class NumberSpinner extends JSpinner {
     /** Shows {@code v} (a new selection's): any error shown goes. */
     void show(double v) {
         setValue(v);
+        // set the field too: after blank() the model may already hold v, and then no event refills it
+        text.setValue(getValue());
+        clearError();
+    }
+
+    /** Shows nothing (no point selected), and no error. */
+    void blank() {
+        text.setText("");
         clearError();
     }
 

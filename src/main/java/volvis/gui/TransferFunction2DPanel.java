@@ -27,9 +27,9 @@ final class TransferFunction2DPanel extends JPanel {
     private final ViewerState state;
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
-    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 6, 1);
-    final NumberSpinner radius = new NumberSpinner("tf2d-radius", 5, 0.1);
-    final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 5, 0.01);
+    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 5, 1);
+    final NumberSpinner radius = new NumberSpinner("tf2d-radius", 4, 0.1);
+    final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 4, 0.01);
     private final JSlider opacitySlider = new JSlider(0, SLIDER_STEPS, SLIDER_STEPS / 2);
     private final JButton colour = new JButton("Colour...");
     private final JButton remove = new JButton("Remove");
@@ -50,11 +50,11 @@ final class TransferFunction2DPanel extends JPanel {
         south.add(line(readout));
         which.setName("tf2d-which");
         radius.setToolTipText(null);
-        south.add(row(which, new JLabel("Intensity"), base, new JLabel("Radius"), radius));
+        south.add(row(which, pair("Intensity", base), pair("Radius", radius)));
         opacitySlider.setName("tf2d-opacity");
         opacitySlider.setPreferredSize(new java.awt.Dimension(110, opacitySlider.getPreferredSize().height));
         colour.setName("tf2d-colour");
-        south.add(row(new JLabel("Opacity"), opacity, opacitySlider, colour));
+        south.add(row(pair("Opacity", opacity), opacitySlider, colour));
         JButton add = new JButton("Add");
         add.setName("tf2d-add");
         add.setToolTipText("Add a widget in the middle of the value range");
@@ -134,6 +134,18 @@ final class TransferFunction2DPanel extends JPanel {
         return p;
     }
 
+    /** A label and its control, kept together on one line when a row wraps. */
+    private static JPanel pair(String label, JComponent c) {
+        JPanel p = new JPanel();
+        p.setLayout(new BoxLayout(p, BoxLayout.X_AXIS));
+        JLabel l = new JLabel(label);
+        l.setLabelFor(c);
+        p.add(l);
+        p.add(javax.swing.Box.createHorizontalStrut(4));
+        p.add(c);
+        return p;
+    }
+
     /** A line as wide as the tab: a long text ends in "..." rather than running off the edge. */
     private static JPanel line(JComponent c) {
         JPanel p = new JPanel(new BorderLayout());
@@ -186,9 +198,9 @@ final class TransferFunction2DPanel extends JPanel {
                 base.setStep(Axes.step(0, range[1] - range[0] > 0 ? range[1] - range[0] : 1, 200));
                 radius.setStep(Math.pow(10, Math.floor(Math.log10(w.radius()))) / 10);
             } else {
-                base.clearError();
-                radius.clearError();
-                opacity.clearError();
+                base.blank();
+                radius.blank();
+                opacity.blank();
             }
         } finally {
             updating = false;

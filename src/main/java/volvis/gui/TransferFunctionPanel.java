@@ -31,7 +31,7 @@ final class TransferFunctionPanel extends JPanel {
     private final ViewerState state;
     final TransferFunctionView view;
     final NumberSpinner value = new NumberSpinner("tf-value", 6, 1);
-    final NumberSpinner opacity = new NumberSpinner("tf-opacity", 5, 0.01);
+    final NumberSpinner opacity = new NumberSpinner("tf-opacity", 4, 0.01);
     private final JButton colour = new JButton("Colour...");
     private final JButton delete = new JButton("Delete");
     final JLabel readout = new JLabel(" ");
@@ -58,13 +58,13 @@ final class TransferFunctionPanel extends JPanel {
         value.setToolTipText(null);
         colour.setName("tf-colour");
         delete.setName("tf-delete");
-        south.add(row(new JLabel("Value"), value, new JLabel("Opacity"), opacity));
+        south.add(row(pair("Value", value), pair("Opacity", opacity)));
         zoom.setName("tf-opacity-zoom");
         for (double z : TransferFunctionView.OPACITY_ZOOMS) {
             zoom.addItem("0 to " + NumberSpinner.format(z));
         }
         zoom.setToolTipText("The opacity axis (also the mouse wheel over the axis)");
-        south.add(row(colour, delete, new JLabel("Opacity axis"), zoom));
+        south.add(row(colour, delete, pair("Opacity axis", zoom)));
 
         presetNames.add(DefaultTransferFunctions.NAME);
         presetNames.addAll(Presets.names());
@@ -80,7 +80,7 @@ final class TransferFunctionPanel extends JPanel {
         });
         log.setName("tf-log");
         log.addActionListener(e -> view.setLogScale(log.isSelected()));
-        south.add(row(new JLabel("Preset"), preset, log));
+        south.add(row(pair("Preset", preset), log));
 
         JButton load = new JButton("Load...");
         load.setName("tf-load");
@@ -108,6 +108,8 @@ final class TransferFunctionPanel extends JPanel {
         view.setZoomListener(() -> {
             updating = true;
             try {
+                // the arrows step by a hundredth of the axis shown
+                opacity.setStep(view.opacityMax() / 100);
                 for (int i = 0; i < TransferFunctionView.OPACITY_ZOOMS.length; i++) {
                     if (TransferFunctionView.OPACITY_ZOOMS[i] == view.opacityMax()) {
                         zoom.setSelectedIndex(i);
@@ -147,6 +149,18 @@ final class TransferFunctionPanel extends JPanel {
             p.add(c);
         }
         p.setAlignmentX(LEFT_ALIGNMENT);
+        return p;
+    }
+
+    /** A label and its control, kept together on one line when a row wraps. */
+    private static JPanel pair(String label, JComponent c) {
+        JPanel p = new JPanel();
+        p.setLayout(new BoxLayout(p, BoxLayout.X_AXIS));
+        JLabel l = new JLabel(label);
+        l.setLabelFor(c);
+        p.add(l);
+        p.add(javax.swing.Box.createHorizontalStrut(4));
+        p.add(c);
         return p;
     }
 
@@ -206,8 +220,8 @@ final class TransferFunctionPanel extends JPanel {
                 double span = d.histogram().max() - d.histogram().min();
                 value.setStep(Axes.step(0, span > 0 ? span : 1, 200));
             } else {
-                value.clearError();
-                opacity.clearError();
+                value.blank();
+                opacity.blank();
             }
         } finally {
             updating = false;

@@ -39,7 +39,8 @@ final class TransferFunctionView extends JComponent {
     private static final int BAR_HEIGHT = 14;
     private static final int LEFT = 54;
     private static final int RIGHT = 14;
-    private static final int TOP = 10;
+    /** Above the plot: room for the histogram's scale note. */
+    private static final int TOP = 18;
     /** Below the plot: the colour bar, tick labels and the axis title. */
     private static final int BOTTOM = BAR_HEIGHT + 4 + 36;
     /** The narrowest histogram bar, in pixels. */
@@ -328,9 +329,9 @@ final class TransferFunctionView extends JComponent {
     String histogramNote() {
         HistogramBars b = bars();
         if (b == null || logScale) {
-            return logScale ? "log scale" : "";
+            return logScale ? "log" : "";
         }
-        return b.clipped ? "linear, spikes clipped: scale of the largest other bar" : "linear";
+        return b.clipped ? "linear · spikes clipped" : "linear";
     }
 
     /** "value 1234 · 56 voxels · opacity 0.02" for the cursor at (x, y). */
@@ -430,8 +431,9 @@ final class TransferFunctionView extends JComponent {
         Axes.drawVertical(g, p, 0, opacityMax, a -> yOf(a), yTitle);
         String note = histogramNote();
         FontMetrics fm = g.getFontMetrics();
+        int nw = fm.stringWidth(note);
         g.setColor(Axes.TEXT);
-        g.drawString(note, p.x + p.width - fm.stringWidth(note) - 4, p.y + fm.getAscent() + 2);
+        g.drawString("histogram: " + note, p.x + p.width - nw - fm.stringWidth("histogram: "), p.y - 5);
 
         Rectangle clip = g.getClipBounds();
         g.clipRect(p.x - POINT_RADIUS - 2, p.y - POINT_RADIUS - 2, p.width + 2 * POINT_RADIUS + 4, p.height + 2 * POINT_RADIUS + 4);

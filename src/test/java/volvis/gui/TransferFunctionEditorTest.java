@@ -333,7 +333,7 @@ class TransferFunctionEditorTest {
     }
 
     @Test
-    void theReadOutShowsTheValueAndCountUnderTheCursor() {
+    void theReadOutShowsTheValueAndCountUnderTheCursor() throws Exception {
         selectTab("Transfer function");
         TransferFunctionView v = window.tfPanel.view;
         Point at = on(() -> new Point(v.xOf(600), v.plot().y + v.plot().height / 2));
@@ -346,6 +346,16 @@ class TransferFunctionEditorTest {
         long count = on(() -> v.bars().counts[v.bars().barAt(v.valueAt(at.x))]);
         assertTrue(text.contains(count + " voxels"), text + " gives the count " + count);
         fixture.label("tf-readout").requireText(text);
+        screenshot("tf-editor-readout");
+
+        // the opacity axis zooms, by its list and by the wheel over the axis
+        fixture.comboBox("tf-opacity-zoom").selectItem("0 to 0.1");
+        GuiTestSupport.waitFor("the axis at 0.1", 10, () -> on(v::opacityMax) == 0.1);
+        assertEquals(on(() -> v.plot().y), on(() -> v.yOf(0.1)), "0.1 sits at the top");
+        robot.moveMouse(v, on(() -> new Point(v.plot().x - 20, v.plot().y + v.plot().height / 2)));
+        robot.rotateMouseWheel(-1);
+        GuiTestSupport.waitFor("the axis at 0.01", 10, () -> on(v::opacityMax) == 0.01);
+        fixture.comboBox("tf-opacity-zoom").requireSelection("0 to 0.01");
 
         selectTab("2D transfer function");
         TransferFunction2DView v2 = window.tf2dPanel.view;
@@ -357,6 +367,7 @@ class TransferFunctionEditorTest {
         double pixel2 = on(() -> v2.valueAt(at2.x + 1) - v2.valueAt(at2.x));
         assertEquals(1000, v2shown, 1.5 * pixel2, t2);
         assertTrue(t2.contains("|∇f| 0") && t2.endsWith(" voxels"), t2);
+        screenshot("tf2d-editor-readout");
     }
 
     /** Every showing component of {@code root} lies inside its parent and inside {@code root}. */
