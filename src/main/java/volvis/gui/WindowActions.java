@@ -28,6 +28,7 @@ final class WindowActions {
         file.add(item("Close", KeyStroke.getKeyStroke(KeyEvent.VK_W, mod),
                 () -> w.dispatchEvent(new java.awt.event.WindowEvent(w, java.awt.event.WindowEvent.WINDOW_CLOSING))));
         bar.add(file);
+        bar.add(UndoKeys.menu(w.tabs, w.tfPanel, w.tf2dPanel));
         JMenu viewMenu = new JMenu("View");
         viewMenu.setMnemonic(KeyEvent.VK_V);
         viewMenu.add(item("Reset view", KeyStroke.getKeyStroke(KeyEvent.VK_R, mod), w::resetView));
