@@ -19,6 +19,19 @@
     <volvis.datasets>${project.basedir}/../shared/datasets</volvis.datasets>
   </properties>
 
+  <dependencyManagement>
+    <dependencies>
+      <!-- One JUnit version for the Jupiter and Platform artifacts, whichever dependency brings them. -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency>
       <groupId>org.jogamp.jogl</groupId>
@@ -73,6 +86,16 @@
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- Coverage-guided fuzzing of the file readers and preset parsers (src/test/java/volvis/io/fuzz):
+         @FuzzTest methods run their seeds and saved crash inputs in every test run (regression mode)
+         and are fuzzed with JAZZER_FUZZ=1 (profile "fuzz", docs/RELIABILITY.md). Test scope only. It
+         pulls JUnit 5.9 artifacts; the junit-bom below keeps every JUnit artifact at ${junit.version}. -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>0.30.0</version>
       <scope>test</scope>
     </dependency>
     <!-- Drives the real window in GUI tests: robot clicks and drags, fixtures that find components by name. -->

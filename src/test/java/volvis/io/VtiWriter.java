@@ -22,18 +22,18 @@ import volvis.volume.DataType;
  * file-format documentation): what the shared files lack (big endian, LZ4, LZMA, vectors, extents
  * not at 0, directions) and damaged files.
  */
-final class VtiWriter {
-    enum Encoding { ASCII, BINARY, APPENDED_RAW, APPENDED_BASE64 }
+public final class VtiWriter {
+    public enum Encoding { ASCII, BINARY, APPENDED_RAW, APPENDED_BASE64 }
 
-    enum Compressor { NONE, ZLIB, LZ4, LZMA }
+    public enum Compressor { NONE, ZLIB, LZ4, LZMA }
 
     record Array(String name, DataType type, int components, double[] values) {
     }
 
-    Encoding encoding = Encoding.APPENDED_RAW;
-    Compressor compressor = Compressor.NONE;
-    boolean uint64 = false;
-    ByteOrder order = ByteOrder.LITTLE_ENDIAN;
+    public Encoding encoding = Encoding.APPENDED_RAW;
+    public Compressor compressor = Compressor.NONE;
+    public boolean uint64 = false;
+    public ByteOrder order = ByteOrder.LITTLE_ENDIAN;
     int blockSize = 32768;
     long[] extent = {0, 0, 0, 0, 0, 0};
     double[] origin = {0, 0, 0};
@@ -42,12 +42,12 @@ final class VtiWriter {
     String vtkType = "ImageData";
     final List<Array> arrays = new ArrayList<>();
 
-    VtiWriter dims(int nx, int ny, int nz) {
+    public VtiWriter dims(int nx, int ny, int nz) {
         extent = new long[] {0, nx - 1, 0, ny - 1, 0, nz - 1};
         return this;
     }
 
-    VtiWriter add(String name, DataType type, int components, double[] values) {
+    public VtiWriter add(String name, DataType type, int components, double[] values) {
         arrays.add(new Array(name, type, components, values));
         return this;
     }
@@ -149,12 +149,12 @@ final class VtiWriter {
         return Base64.getEncoder().encodeToString(parts[0]) + Base64.getEncoder().encodeToString(parts[1]);
     }
 
-    Path write(Path file) throws IOException {
+    public Path write(Path file) throws IOException {
         Files.write(file, bytes());
         return file;
     }
 
-    byte[] bytes() throws IOException {
+    public byte[] bytes() throws IOException {
         StringBuilder x = new StringBuilder();
         x.append("<?xml version=\"1.0\"?>\n<VTKFile type=\"").append(vtkType).append("\" version=\"1.0\" byte_order=\"")
                 .append(order == ByteOrder.BIG_ENDIAN ? "BigEndian" : "LittleEndian").append("\" header_type=\"")
