@@ -162,4 +162,42 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- Fuzzing (docs/RELIABILITY.md, Fuzzing): `mvn -B -Pfuzz test` fuzzes each target of
+         src/test/java/volvis/io/fuzz for fuzz.duration (30 s, what CI runs; -Dfuzz.duration=10m for the
+         long run, -Dtest=NrrdFuzzTest for one target). Jazzer fuzzes one @FuzzTest per JVM, so each class
+         gets its own fork. A smaller heap than the tests' 3 GB makes a declared huge volume meet the
+         readers' MemoryBudget refusal sooner instead of being allocated, and keeps two runs side by side
+         within a small machine. -->
+    <profile>
+      <id>fuzz</id>
+      <properties>
+        <fuzz.duration>30s</fuzz.duration>
+        <fuzz.heap>1g</fuzz.heap>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <includes>
+                <include>volvis/io/fuzz/*FuzzTest.java</include>
+              </includes>
+              <forkCount>1</forkCount>
+              <reuseForks>false</reuseForks>
+              <environmentVariables>
+                <JAZZER_FUZZ>1</JAZZER_FUZZ>
+              </environmentVariables>
+              <systemPropertyVariables>
+                <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
+              </systemPropertyVariables>
+              <argLine>-Xmx${fuzz.heap}</argLine>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

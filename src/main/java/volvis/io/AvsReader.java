@@ -171,7 +171,7 @@ public final class AvsReader {
 
     private static Header parseHeader(Path file, String text) throws FileFormatException {
         Map<String, String> kv = new HashMap<>();
-        for (String line : text.split("\r\n|[\r\n]")) {
+        for (String line : text.split("\r?\n")) {
             int hash = line.indexOf('#');
             String body = (hash >= 0 ? line.substring(0, hash) : line).trim();
             if (body.isEmpty()) {
