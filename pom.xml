@@ -126,6 +126,9 @@
           <systemPropertyVariables>
             <volvis.datasets>${volvis.datasets}</volvis.datasets>
             <volvis.target>${project.build.directory}</volvis.target>
+            <!-- Jazzer's path-traversal sanitizer reports any file opened by a name the input gives; our
+                 readers do that by design (NRRD data file, MetaImage ElementDataFile, the files of a .pvd). -->
+            <jazzer.disabled_hooks>com.code_intelligence.jazzer.sanitizers.FilePathTraversal</jazzer.disabled_hooks>
           </systemPropertyVariables>
           <argLine>-Xmx3g --add-opens java.base/java.util=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED</argLine>
         </configuration>
