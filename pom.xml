@@ -19,6 +19,19 @@
     <volvis.datasets>${project.basedir}/../shared/datasets</volvis.datasets>
   </properties>
 
+  <dependencyManagement>
+    <dependencies>
+      <!-- One JUnit version for the Jupiter and Platform artifacts, whichever dependency brings them. -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency>
       <groupId>org.jogamp.jogl</groupId>
@@ -82,6 +95,16 @@
       <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- Coverage-guided fuzzing of the file readers and preset parsers (src/test/java/volvis/io/fuzz):
+         @FuzzTest methods run their seeds and saved crash inputs in every test run (regression mode)
+         and are fuzzed with JAZZER_FUZZ=1 (profile "fuzz", docs/RELIABILITY.md). Test scope only. It
+         pulls JUnit 5.9 artifacts; the junit-bom below keeps every JUnit artifact at ${junit.version}. -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>0.30.0</version>
+      <scope>test</scope>
+    </dependency>
     <!-- Drives the real window in GUI tests: robot clicks and drags, fixtures that find components by name. -->
     <dependency>
       <groupId>org.assertj</groupId>
@@ -110,6 +133,9 @@
           <systemPropertyVariables>
             <volvis.datasets>${volvis.datasets}</volvis.datasets>
             <volvis.target>${project.build.directory}</volvis.target>
+            <!-- Jazzer's path-traversal sanitizer reports any file opened by a name the input gives; our
+                 readers do that by design (NRRD data file, MetaImage ElementDataFile, the files of a .pvd). -->
+            <jazzer.disabled_hooks>com.code_intelligence.jazzer.sanitizers.FilePathTraversal</jazzer.disabled_hooks>
           </systemPropertyVariables>
           <!-- java.util.prefs.userRoot: the recent-files list the GUI tests write goes under target/, never into the user's preferences -->
           <argLine>-Xmx3g -Djava.util.prefs.userRoot=${project.build.directory}/test-preferences --add-opens java.base/java.util=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED</argLine>
@@ -147,4 +173,42 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- Fuzzing (docs/RELIABILITY.md, Fuzzing): `mvn -B -Pfuzz test` fuzzes each target of
+         src/test/java/volvis/io/fuzz for fuzz.duration (30 s, what CI runs; -Dfuzz.duration=10m for the
+         long run, -Dtest=NrrdFuzzTest for one target). Jazzer fuzzes one @FuzzTest per JVM, so each class
+         gets its own fork. A smaller heap than the tests' 3 GB makes a declared huge volume meet the
+         readers' MemoryBudget refusal sooner instead of being allocated, and keeps two runs side by side
+         within a small machine. -->
+    <profile>
+      <id>fuzz</id>
+      <properties>
+        <fuzz.duration>30s</fuzz.duration>
+        <fuzz.heap>1g</fuzz.heap>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <includes>
+                <include>volvis/io/fuzz/*FuzzTest.java</include>
+              </includes>
+              <forkCount>1</forkCount>
+              <reuseForks>false</reuseForks>
+              <environmentVariables>
+                <JAZZER_FUZZ>1</JAZZER_FUZZ>
+              </environmentVariables>
+              <systemPropertyVariables>
+                <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
+              </systemPropertyVariables>
+              <argLine>-Xmx${fuzz.heap}</argLine>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
