@@ -42,7 +42,12 @@ final class DatasetLoader {
         Histogram h = allSteps != null ? allSteps : v.histogram();
         try {
             checkCancelled();
-            GradientVolume g = GradientVolume.of(v);
+            GradientVolume g;
+            try {
+                g = GradientVolume.of(v);
+            } catch (java.util.concurrent.CancellationException e) {
+                throw new InterruptedIOException("load cancelled");
+            }
             progress.accept(0.9);
             checkCancelled();
             JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);

@@ -72,6 +72,13 @@ final class ExplorePanel extends JPanel {
     final JCheckBox linkTransferFunctions = new JCheckBox("Link transfer functions of the same field");
     private boolean updating;
 
+    @Override
+    public java.awt.Dimension getPreferredSize() {
+        // as narrow as the side panel: the combo boxes and the slider stretch, they need not widen it
+        java.awt.Dimension d = super.getPreferredSize();
+        return new java.awt.Dimension(Math.min(d.width, 360), d.height);
+    }
+
     ExplorePanel(ViewerState state, Explorer explorer) {
         super(new GridBagLayout());
         this.state = state;
@@ -132,8 +139,8 @@ final class ExplorePanel extends JPanel {
         c.gridy++;
         add(linkTransferFunctions, at(c, 0, 4));
         c.gridy++;
-        JLabel hint = new JLabel("<html>Click a pane to select it: the tabs edit the selected pane, and File &gt; Open "
-                + "opens into it.</html>");
+        JLabel hint = new JLabel("<html><body style='width: 260px'>Click a pane to select it: the tabs edit the selected pane, "
+                + "and File &gt; Open opens into it.</body></html>");
         add(hint, at(c, 0, 4));
         c.gridy++;
         c.weighty = 1;

@@ -109,6 +109,12 @@ final class FrameScheduler implements AutoCloseable {
                     }
                 }
             } catch (RuntimeException | OutOfMemoryError e) {
+                synchronized (lock) {
+                    if (closed) {
+                        // the window closed while this frame rendered: nothing to report
+                        return;
+                    }
+                }
                 r.owner().failed(e);
             } finally {
                 synchronized (lock) {

@@ -88,7 +88,14 @@ public final class MainWindow extends JFrame {
 
     private MainWindow() {
         super("VolVis");
-        setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
+        // closing asks first when edits are unsaved (closeWindow)
+        setDefaultCloseOperation(JFrame.DO_NOTHING_ON_CLOSE);
+        addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosing(java.awt.event.WindowEvent e) {
+                closeWindow();
+            }
+        });
         Pane first = new Pane(scheduler, 0);
         panes.add(first);
         selected = first;
@@ -695,7 +702,7 @@ public final class MainWindow extends JFrame {
         SwingUtilities.invokeLater(() -> {
             MainWindow w = create(file);
             // the application ends with its window, whatever threads OpenGL or the renderer keep
-            w.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
+            w.exitOnClose = true;
             w.setVisible(true);
         });
     }
@@ -746,10 +753,39 @@ public final class MainWindow extends JFrame {
         loads.load(null, selected);
     }
 
-    /** Opens {@code file} into the selected pane in the background; its dataset stays until the new one has loaded. */
+    /**
+     * Opens {@code file} into the selected pane in the background; its dataset stays until the new one
+     * has loaded. With unsaved transfer-function edits in that pane, asks first.
+     */
     void load(Path file) {
+        if (selected.hasUnsavedEdits() && isShowing() && JOptionPane.showConfirmDialog(this,
+                "The transfer functions of " + current() + " have unsaved edits. Open " + file.getFileName() + " anyway?",
+                "Unsaved edits", JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+            return;
+        }
         stopPlaying();
         loads.load(file, selected);
+    }
+
+    /** Closes the window (File > Close, Ctrl+W, the window's close box), asking first if edits are unsaved. */
+    void closeWindow() {
+        boolean unsaved = panes.stream().anyMatch(Pane::hasUnsavedEdits);
+        if (unsaved && JOptionPane.showConfirmDialog(this, "Some transfer functions have unsaved edits. Close anyway?",
+                "Unsaved edits", JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+            return;
+        }
+        dispose();
+        if (exitOnClose) {
+            System.exit(0);
+        }
+    }
+
+    /** True for the application's window: closing it ends the program. */
+    private boolean exitOnClose;
+
+    private String current() {
+        Dataset d = selected.state.dataset();
+        return d != null ? d.title() : "nothing";
     }
 
     void showOpenDialog() {

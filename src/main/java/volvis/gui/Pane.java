@@ -78,6 +78,21 @@ final class Pane {
         view.setLabel(d.label());
     }
 
+    /** True if a transfer function of any field this pane has shown was edited since it was made, loaded or saved. */
+    boolean hasUnsavedEdits() {
+        for (TransferFunction t : tf1.values()) {
+            if (t.hasUnsavedEdits()) {
+                return true;
+            }
+        }
+        for (TransferFunction2D t : tf2.values()) {
+            if (t.hasUnsavedEdits()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     TransferFunction transferFunction(String field) {
         return tf1.get(field);
     }

@@ -109,6 +109,28 @@ final class ViewCamera {
 
     /** Column-major modelview: translate(−pan, −distance) · rotation · translate(−centre). */
     double[] modelview() {
+        return modelview(1);
+    }
+
+    /**
+     * The modelview for a viewport of this aspect ratio: in a view narrower than it is tall (a pane of a
+     * comparison) the eye moves back so that the volume fits across as well as up and down.
+     */
+    double[] modelview(double aspect) {
+        double saved = distance;
+        if (aspect < 1 && aspect > 0) {
+            double t = Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
+            double across = Math.atan(t * aspect);
+            distance = distance * Math.sin(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.sin(across);
+        }
+        try {
+            return modelviewAtDistance();
+        } finally {
+            distance = saved;
+        }
+    }
+
+    private double[] modelviewAtDistance() {
         double[] m = new double[16];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {

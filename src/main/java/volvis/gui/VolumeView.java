@@ -205,7 +205,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     /** The camera for a frame of the current size, with its matrices. */
     ShownFrame cameraForFrame(int width, int height) {
         double aspect = width / (double) height;
-        return new ShownFrame(null, camera.modelview(), camera.projection(aspect));
+        return new ShownFrame(null, camera.modelview(aspect), camera.projection(aspect));
     }
 
     static Camera cameraOf(ShownFrame f) {

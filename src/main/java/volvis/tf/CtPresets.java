@@ -107,6 +107,6 @@ public final class CtPresets {
         if (v.max() > l[1]) {
             p.add(new ControlPoint(v.max(), new TFColor(1, 1, 1, top)));
         }
-        return new TransferFunction(p);
+        return new TransferFunction(p, name);
     }
 }

@@ -128,7 +128,8 @@ public final class DefaultTransferFunctions {
     public static TransferFunction forVolume(Volume v, Histogram h, double unit) {
         double path = path(v.grid(), unit);
         if (CtPresets.looksLikeCt(v)) {
-            return CtPresets.create("ct-soft-tissue", v, CtPresets.TOP_OPACITY);
+            // the data's default, though made by the CT preset: the editor names it so
+            return new TransferFunction(CtPresets.create("ct-soft-tissue", v, CtPresets.TOP_OPACITY).points(), NAME);
         }
         return oneD(h, path);
     }

@@ -46,11 +46,22 @@ public final class GradientVolume {
     /** The largest component magnitude stored: magnitudes up to √3 times this stay below Float.MAX_VALUE. */
     public static final double MAX_COMPONENT = Float.MAX_VALUE / 2.0;
 
+    private static void checkCancelled(Thread caller) {
+        if (caller.isInterrupted()) {
+            throw new java.util.concurrent.CancellationException("gradient computation cancelled");
+        }
+    }
+
     /** Bytes per voxel this class stores. */
     public static final int BYTES_PER_VOXEL = 6;
 
-    /** Computes the gradient of {@code v} on all cores. Throws if the heap cannot hold it. */
+    /**
+     * Computes the gradient of {@code v} on all cores. Throws if the heap cannot hold it, and
+     * {@link java.util.concurrent.CancellationException} if the calling thread is interrupted meanwhile
+     * (a cancelled load stops here too, not only between its stages).
+     */
     public static GradientVolume of(Volume v) {
+        Thread caller = Thread.currentThread();
         long n = v.voxelCount();
         if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
             throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
@@ -65,6 +76,7 @@ public final class GradientVolume {
         // pass 1: the largest component magnitude, for the quantisation scale
         double maxComponent = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
+                    checkCancelled(caller);
                     double[] g = new double[3];
                     double m = 0;
                     for (int j = 0; j < ny; j++) {
@@ -89,6 +101,7 @@ public final class GradientVolume {
         // pass 2: quantise, and the largest magnitude of the stored gradients
         double maxMag = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
+                    checkCancelled(caller);
                     double[] g = new double[3];
                     double m = 0;
                     for (int j = 0; j < ny; j++) {

@@ -119,9 +119,15 @@ class TransferFunctionEditorTest {
         ImageIO.write(img, "png", TestData.output("screenshots").resolve(name + ".png").toFile());
     }
 
+    /** Opens a file as File > Open does: with unsaved edits the window asks first, and the test answers Yes. */
     private void loadDataset(String relative) {
         Path file = TestData.dataset(relative);
-        GuiActionRunner.execute(() -> window.load(file));
+        boolean asks = on(() -> window.selectedPane().hasUnsavedEdits());
+        javax.swing.SwingUtilities.invokeLater(() -> window.load(file));
+        if (asks) {
+            fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000)).requireMessage(
+                    java.util.regex.Pattern.compile(".*unsaved edits.*")).yesButton().click();
+        }
         GuiTestSupport.waitFor(relative + " loaded", 120, () -> on(() -> file.equals(window.state.dataset().file())));
     }
 

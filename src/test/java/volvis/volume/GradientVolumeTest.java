@@ -175,4 +175,24 @@ class GradientVolumeTest {
         assertEquals(-Short.MAX_VALUE, GradientVolume.quantise(-40000));
         assertEquals(-12, GradientVolume.quantise(-12.4));
     }
+
+    @Test
+    void aCancelledLoadStopsTheGradientToo() throws Exception {
+        Volume v = Phantoms.sheppLoganHead(64);
+        Throwable[] thrown = {null};
+        Thread t = new Thread(() -> {
+            // the loader's thread is interrupted by Cancel: the computation stops instead of running on
+            Thread.currentThread().interrupt();
+            try {
+                GradientVolume.of(v);
+            } catch (Throwable e) {
+                thrown[0] = e;
+            }
+        });
+        t.start();
+        t.join();
+        org.junit.jupiter.api.Assertions.assertTrue(thrown[0] instanceof java.util.concurrent.CancellationException, String.valueOf(thrown[0]));
+        // and a thread that is not interrupted computes it
+        org.junit.jupiter.api.Assertions.assertTrue(GradientVolume.of(v).maxMagnitude() > 0);
+    }
 }
