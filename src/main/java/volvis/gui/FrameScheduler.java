@@ -99,7 +99,10 @@ final class FrameScheduler implements AutoCloseable {
                 running = r;
             }
             try {
-                RenderResult result = renderer.render(r.scene(), VolumeView.cameraOf(r.view()), r.width(), r.height(), r.settings());
+                // interactive frames (a drag, a run playing) leave one core to the event thread, so that
+                // painting and input keep up; full-quality frames use them all
+                int threads = r.settings().interactive() ? Math.max(1, renderer.threads() - 1) : renderer.threads();
+                RenderResult result = renderer.render(r.scene(), VolumeView.cameraOf(r.view()), r.width(), r.height(), r.settings(), threads);
                 r.owner().deliver(r, result);
             } catch (CancellationException preempted) {
                 synchronized (lock) {

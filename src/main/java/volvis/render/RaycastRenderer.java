@@ -80,6 +80,15 @@ public final class RaycastRenderer implements AutoCloseable {
      * @throws CancellationException if the render was cancelled or superseded
      */
     public RenderResult render(Scene scene, Camera camera, int width, int height, RenderSettings settings) {
+        return render(scene, camera, width, height, settings, threads);
+    }
+
+    /**
+     * As {@link #render(Scene, Camera, int, int, RenderSettings)} on at most {@code maxThreads} of the
+     * renderer's threads (the window leaves a core to its event thread for interactive frames). The
+     * pixels do not depend on the number of threads.
+     */
+    public RenderResult render(Scene scene, Camera camera, int width, int height, RenderSettings settings, int maxThreads) {
         if (width < 1 || height < 1) {
             throw new IllegalArgumentException("image size must be positive: " + width + " x " + height);
         }
@@ -95,8 +104,9 @@ public final class RaycastRenderer implements AutoCloseable {
         int tilesY = (height + TILE - 1) / TILE;
         int tileCount = tilesX * tilesY;
         AtomicInteger next = new AtomicInteger();
-        List<Future<?>> work = new ArrayList<>(threads);
-        for (int t = 0; t < threads; t++) {
+        int used = Math.max(1, Math.min(threads, maxThreads));
+        List<Future<?>> work = new ArrayList<>(used);
+        for (int t = 0; t < used; t++) {
             work.add(pool.submit(() -> {
                 TileTracer tracer = new TileTracer(frame, image, jump);
                 int tile;
@@ -134,7 +144,7 @@ public final class RaycastRenderer implements AutoCloseable {
         if (jump > 1) {
             Upsampler.fill(image, width, height, jump);
         }
-        return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, threads);
+        return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, used);
     }
 
     @Override

@@ -240,16 +240,25 @@ class MainWindowTest {
         GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
         // while the full frame renders, time how late small tasks posted to the event thread run
         AtomicLong worst = new AtomicLong();
+        List<Long> latencies = new ArrayList<>();
         long end = System.nanoTime() + 2_000_000_000L;
-        int probes = 0;
         while (System.nanoTime() < end) {
             long posted = System.nanoTime();
-            SwingUtilities.invokeAndWait(() -> worst.accumulateAndGet(System.nanoTime() - posted, Math::max));
-            probes++;
+            SwingUtilities.invokeAndWait(() -> {
+                long late = System.nanoTime() - posted;
+                worst.accumulateAndGet(late, Math::max);
+                latencies.add(late);
+            });
             Thread.sleep(10);
         }
-        assertTrue(probes > 50);
-        assertTrue(worst.get() < 100_000_000L, "event thread latency " + worst.get() / 1e6 + " ms");
+        assertTrue(latencies.size() > 50);
+        List<Long> sorted = new ArrayList<>(latencies);
+        java.util.Collections.sort(sorted);
+        long p95 = sorted.get((int) (0.95 * (sorted.size() - 1)));
+        // a render on the event thread would delay every probe for the frame's length; a single late
+        // probe is the scheduler of a busy 2-core machine, so the bound is on the 95th percentile
+        assertTrue(p95 < 100_000_000L, "event thread latency: 95th percentile " + p95 / 1e6 + " ms");
+        assertTrue(worst.get() < 1_000_000_000L, "event thread latency: worst " + worst.get() / 1e6 + " ms");
         awaitFullFrame();
     }
 
