@@ -203,10 +203,23 @@ public final class VtiReader {
         f.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
         f.setProperty(XMLInputFactory.IS_REPLACING_ENTITY_REFERENCES, false);
         f.setProperty(XMLInputFactory.IS_COALESCING, false);
-        return f.createXMLStreamReader(in);
+        // decoded here, not by the parser: the JDK's parser prints "[Fatal Error]" to stderr on a bad
+        // byte, and a damaged file must give one line only (ours)
+        java.nio.charset.CharsetDecoder utf8 = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT)
+                .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
+        return f.createXMLStreamReader(new java.io.BufferedReader(new java.io.InputStreamReader(in, utf8), 1 << 16));
     }
 
     static String xmlMessage(XMLStreamException e) {
+        for (Throwable c = e; c != null; c = c.getCause() != c ? c.getCause() : null) {
+            if (c instanceof java.nio.charset.CharacterCodingException) {
+                return "a byte that is not UTF-8 text" + (e.getLocation() != null ? " (line " + e.getLocation().getLineNumber() + ")" : "");
+            }
+        }
+        if (e.getNestedException() instanceof java.nio.charset.CharacterCodingException) {
+            return "a byte that is not UTF-8 text";
+        }
         String m = e.getMessage() == null ? "" : e.getMessage();
         // the JDK's messages start with "ParseError at [row,col]:[r,c]\nMessage: ..."
         int at = m.indexOf("Message:");

@@ -332,4 +332,28 @@ class VtiReaderTest {
         String two = text(small()).replace("</Piece>", "</Piece><Piece Extent=\"0 3 0 3 0 3\"></Piece>");
         assertTrue(fails(write("two.vti", two.getBytes(StandardCharsets.ISO_8859_1))).getMessage().contains("2 pieces"));
     }
+
+    @Test
+    void aByteThatIsNotUtf8GivesOurOneLineAndNothingElseOnStderr() throws IOException {
+        byte[] head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><Piece><PointData>"
+                .getBytes(StandardCharsets.US_ASCII);
+        byte[] bad = {(byte) 0xE2, 0x28, (byte) 0xA1};
+        byte[] tail = "\" format=\"ascii\">1</DataArray></PointData></Piece></ImageData></VTKFile>".getBytes(StandardCharsets.US_ASCII);
+        java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream();
+        b.write(head);
+        b.write("<DataArray type=\"UInt8\" Name=\"".getBytes(StandardCharsets.US_ASCII));
+        b.write(bad);
+        b.write(tail);
+        Path f = write("utf8.vti", b.toByteArray());
+        java.io.PrintStream saved = System.err;
+        java.io.ByteArrayOutputStream err = new java.io.ByteArrayOutputStream();
+        System.setErr(new java.io.PrintStream(err, true, StandardCharsets.UTF_8));
+        try {
+            assertTrue(fails(f).getMessage().contains("not UTF-8 text"));
+        } finally {
+            System.setErr(saved);
+        }
+        // the JDK's parser prints "[Fatal Error] ..." when it decodes a bad byte itself
+        assertEquals("", err.toString(StandardCharsets.UTF_8), "nothing but the reader's message");
+    }
 }
