@@ -140,4 +140,70 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <!-- Mutation testing (docs/RELIABILITY.md, "Mutation testing"): not part of the default build.
+         mvn -B test-compile org.pitest:pitest-maven:mutationCoverage -Pmutation -Dpit.package=volvis.render
+         One package a run (volvis.volume, volvis.tf, volvis.render or volvis.io; -Dpit.package=volvis
+         mutates all four), against the tests of those four packages only: the GUI tests need a display and
+         open windows, the command-line tests and benchmarks would only slow every mutant down. -->
+    <profile>
+      <id>mutation</id>
+      <properties>
+        <pit.package>volvis.render</pit.package>
+        <pit.threads>1</pit.threads>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.pitest</groupId>
+            <artifactId>pitest-maven</artifactId>
+            <version>1.30.2</version>
+            <dependencies>
+              <dependency>
+                <groupId>org.pitest</groupId>
+                <artifactId>pitest-junit5-plugin</artifactId>
+                <version>1.2.3</version>
+              </dependency>
+            </dependencies>
+            <configuration>
+              <targetClasses>
+                <param>${pit.package}.*</param>
+              </targetClasses>
+              <excludedClasses>
+                <param>volvis.gui.*</param>
+                <param>volvis.app.*</param>
+                <param>volvis.bench.*</param>
+                <param>volvis.TestData</param>
+              </excludedClasses>
+              <targetTests>
+                <param>volvis.volume.*</param>
+                <param>volvis.tf.*</param>
+                <param>volvis.render.*</param>
+                <param>volvis.io.*</param>
+              </targetTests>
+              <excludedTestClasses>
+                <param>volvis.gui.*</param>
+                <param>volvis.app.*</param>
+                <param>volvis.bench.*</param>
+              </excludedTestClasses>
+              <threads>${pit.threads}</threads>
+              <timestampedReports>false</timestampedReports>
+              <reportsDirectory>${project.build.directory}/pit-reports/${pit.package}</reportsDirectory>
+              <outputFormats>
+                <param>HTML</param>
+                <param>XML</param>
+              </outputFormats>
+              <jvmArgs>
+                <value>-Xmx2g</value>
+                <value>-Dvolvis.datasets=${volvis.datasets}</value>
+                <value>-Dvolvis.target=${project.build.directory}</value>
+                <value>-Djava.util.prefs.userRoot=${project.build.directory}/test-preferences</value>
+                <value>-Djava.awt.headless=true</value>
+              </jvmArgs>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

@@ -1,0 +1,219 @@
+package volvis.tf;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Arrays;
+import org.junit.jupiter.api.Test;
+import volvis.volume.DataType;
+import volvis.volume.GradientVolume;
+import volvis.volume.Grid;
+import volvis.volume.Histogram;
+import volvis.volume.JointHistogram;
+import volvis.volume.Volume;
+
+/**
+ * The data-driven defaults on histograms whose percentiles can be worked out by hand: every bin's count
+ * is chosen, so the expected range follows from the definition (percentiles of the values outside the
+ * spikes, linear inside a bin) and not from a run of the code.
+ */
+class DefaultTransferFunctionsAnalyticTest {
+    /** A histogram over [lo, hi] with {@code counts.length} bins holding exactly {@code counts}. */
+    static Histogram withCounts(double lo, double hi, long... counts) {
+        int n = 0;
+        for (long c : counts) {
+            n += (int) c;
+        }
+        float[] v = new float[n];
+        double w = (hi - lo) / counts.length;
+        int k = 0;
+        for (int b = 0; b < counts.length; b++) {
+            for (long c = 0; c < counts[b]; c++) {
+                v[k++] = (float) (lo + (b + 0.5) * w);
+            }
+        }
+        Histogram h = Histogram.of(v, lo, hi, counts.length);
+        for (int b = 0; b < counts.length; b++) {
+            assertEquals(counts[b], h.count(b), "test histogram, bin " + b);
+        }
+        return h;
+    }
+
+    private static long[] filled(int bins, long count) {
+        long[] c = new long[bins];
+        Arrays.fill(c, count);
+        return c;
+    }
+
+    @Test
+    void aUniformHistogramRampsFromItsSecondToItsNinetyNinePointFifthPercentile() {
+        // 100 bins of 1 over [10, 110], 10 values a bin: the 2nd percentile is the top of bin 1 (12), the
+        // 99.5th half-way through the last bin (109.5)
+        double[] r = DefaultTransferFunctions.interestingRange(withCounts(10, 110, filled(100, 10)));
+        assertEquals(12, r[0], 1e-9);
+        assertEquals(109.5, r[1], 1e-9);
+    }
+
+    @Test
+    void aBinOfExactlyATenthIsNoSpike() {
+        // ten bins of a tenth each: none is a spike (more than a tenth is), so the percentiles of all values
+        double[] r = DefaultTransferFunctions.interestingRange(withCounts(-5, 5, filled(10, 10)));
+        assertEquals(-5 + 0.2, r[0], 1e-9);
+        assertEquals(5 - 0.05, r[1], 1e-9);
+    }
+
+    @Test
+    void aPercentileReachedJustBeforeASpikeStaysBelowTheSpike() {
+        // rest = 100: the 2nd percentile (2 values) is reached at the top of bin 0; bin 1 is a spike
+        long[] c = new long[100];
+        c[0] = 2;
+        c[1] = 1000;
+        for (int b = 2; b < 100; b++) {
+            c[b] = 1;
+        }
+        double[] r = DefaultTransferFunctions.interestingRange(withCounts(0, 100, c));
+        assertEquals(1, r[0], 1e-9, "the top of bin 0, not the bottom of bin 2 past the spike");
+        assertEquals(99.5, r[1], 1e-9);
+
+        // rest = 200: the 99.5th percentile (199 values) is reached at the top of bin 97; bin 98 is a spike
+        long[] d = new long[100];
+        for (int b = 0; b < 97; b++) {
+            d[b] = 2;
+        }
+        d[97] = 5;
+        d[98] = 1000;
+        d[99] = 1;
+        double[] s = DefaultTransferFunctions.interestingRange(withCounts(0, 100, d));
+        assertEquals(98, s[1], 1e-9, "the top of bin 97, not the bottom of bin 99 past the spike");
+        assertEquals(2, s[0], 1e-9, "4 of 200 values: the top of bin 1");
+    }
+
+    @Test
+    void aRestOfATenthOfAPerMilleStillGetsItsPercentilesBelowThatTheWholeRange() {
+        // total 100000: a rest of exactly 100 (0.1 %) is enough for percentiles, a rest of 50 is not
+        long[] c = new long[100];
+        c[0] = 99_900;
+        for (int b = 50; b < 100; b++) {
+            c[b] = 2;
+        }
+        double[] r = DefaultTransferFunctions.interestingRange(withCounts(0, 100, c));
+        assertEquals(51, r[0], 1e-9, "2 of 100 values: the top of bin 50");
+        assertEquals(99.75, r[1], 1e-9, "99.5 of 100: three quarters into bin 99");
+
+        long[] d = new long[100];
+        d[0] = 99_950;
+        for (int b = 50; b < 100; b++) {
+            d[b] = 1;
+        }
+        assertArrayEquals(new double[] {0, 100}, DefaultTransferFunctions.interestingRange(withCounts(0, 100, d)), 1e-12);
+    }
+
+    @Test
+    void theOneDRampHasItsColoursAndOpacitiesAtTheStatedFractions() {
+        Histogram h = withCounts(10, 110, filled(100, 10));
+        double top = DefaultTransferFunctions.topOpacity(20);
+        TransferFunction tf = DefaultTransferFunctions.oneD(h, 20);
+        double lo = 12;
+        double span = 109.5 - 12;
+        assertEquals(new TFColor(0, 0, 0, 0), tf.evaluate(10), "transparent black below the ramp");
+        assertEquals(new TFColor(0.55, 0.2, 0.1, 0), tf.evaluate(lo));
+        assertColor(new TFColor(0.9, 0.45, 0.2, 0.1 * top), tf.evaluate(lo + 0.35 * span));
+        assertColor(new TFColor(1.0, 0.8, 0.45, 0.4 * top), tf.evaluate(lo + 0.7 * span));
+        assertColor(new TFColor(1, 1, 0.9, top), tf.evaluate(109.5));
+        assertColor(new TFColor(1, 1, 0.9, top), tf.evaluate(110));
+        // the control points, and so the renderer's table, span the data's whole range
+        assertEquals(10, tf.point(0).value(), 1e-12);
+        assertEquals(110, tf.point(tf.size() - 1).value(), 1e-12);
+        assertEquals(10f, tf.table().lo, 1e-6f);
+        assertEquals((TransferFunction.TABLE_SIZE - 1) / 100.0, tf.table().scale, 1e-3);
+    }
+
+    @Test
+    void aFieldOfTwoSpikesRampsOverItsWholeRangeFromTheRampsFirstColour() {
+        // a volume fraction: half 0, half 1, nothing between; no values to take percentiles of
+        long[] c = new long[10];
+        c[0] = 500;
+        c[9] = 500;
+        Histogram h = withCounts(0, 1, c);
+        assertArrayEquals(new double[] {0, 1}, DefaultTransferFunctions.interestingRange(h), 1e-12);
+        TransferFunction tf = DefaultTransferFunctions.oneD(h, 4);
+        assertEquals(new TFColor(0.55, 0.2, 0.1, 0), tf.evaluate(0), "the ramp starts at the minimum, no black point before it");
+        assertEquals(4, tf.size());
+    }
+
+    @Test
+    void theOneArgumentDefaultIsTheOneForAPathOfSixteenUnits() {
+        Histogram h = withCounts(10, 110, filled(100, 10));
+        assertEquals(DefaultTransferFunctions.topOpacity(16), DefaultTransferFunctions.oneD(h).evaluate(110).a(), 1e-12);
+        assertEquals(DefaultTransferFunctions.oneD(h, 16).points(), DefaultTransferFunctions.oneD(h).points());
+    }
+
+    @Test
+    void thePathIsAQuarterOfTheBoxDiagonalInOpacityUnits() {
+        // a 3 x 4 x 12 box (dims 4, 5, 13 at spacing 1) off the origin: diagonal 13
+        Grid g = Grid.of(new int[] {4, 5, 13}, new double[] {1, 1, 1}, new double[] {10, 20, 30});
+        assertEquals(13 / 4.0, DefaultTransferFunctions.path(g, 1), 1e-12);
+        assertEquals(13 / 4.0 / 0.5, DefaultTransferFunctions.path(g, 0.5), 1e-12);
+    }
+
+    /**
+     * The 2D default's contract, checked against the joint histogram it is given: the widget sits at the
+     * centre of the value bin, inside the 1D default's range, whose voxels have the largest mean gradient
+     * magnitude (bins of too few voxels aside).
+     */
+    @Test
+    void theTwoDWidgetSitsOnTheValueBinOfLargestMeanGradientInsideTheRange() {
+        // values 1000 + x^2 / 2 along x (so the gradient grows with the value), constant in y and z,
+        // plus an outlier run of high values that the range leaves out
+        int nx = 40;
+        int ny = 4;
+        int nz = 4;
+        float[] v = new float[nx * ny * nz];
+        for (int k = 0; k < nz; k++) {
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++) {
+                    v[i + nx * (j + ny * k)] = (float) (1000 + 0.5 * i * i);
+                }
+            }
+        }
+        Volume vol = new Volume("parabola", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {0.5, 0.5, 0.5},
+                new double[] {3, 4, 5}, v);
+        GradientVolume g = GradientVolume.of(vol);
+        JointHistogram jh = JointHistogram.of(g, 64, 32);
+        Histogram h = vol.histogram();
+        double[] range = DefaultTransferFunctions.interestingRange(h);
+
+        double width = (jh.maxValue() - jh.minValue()) / jh.valueBins();
+        double gWidth = jh.maxGradient() / jh.gradientBins();
+        int best = -1;
+        double bestMean = -1;
+        for (int a = 0; a < jh.valueBins(); a++) {
+            double centre = jh.minValue() + (a + 0.5) * width;
+            long n = 0;
+            double sum = 0;
+            for (int b = 0; b < jh.gradientBins(); b++) {
+                n += jh.count(a, b);
+                sum += jh.count(a, b) * (b + 0.5) * gWidth;
+            }
+            if (centre >= range[0] && centre <= range[1] && n > 0 && sum / n > bestMean) {
+                best = a;
+                bestMean = sum / n;
+            }
+        }
+        assertTrue(best > 0, "the test field has a best bin");
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, h, 0.5).widget(0);
+        assertEquals(jh.minValue() + (best + 0.5) * width, w.baseIntensity(), 1e-9);
+        assertEquals(1.0, w.radius(), 1e-12);
+        // the steepest part of a parabola is its top, so the widget lies in the upper part of the range
+        assertTrue(w.baseIntensity() > range[0] + 0.5 * (range[1] - range[0]), "upper half: " + w.baseIntensity());
+        assertTrue(w.baseIntensity() <= range[1], "inside the range: " + w.baseIntensity());
+    }
+
+    private static void assertColor(TFColor expected, TFColor actual) {
+        assertEquals(expected.r(), actual.r(), 1e-9, "r");
+        assertEquals(expected.g(), actual.g(), 1e-9, "g");
+        assertEquals(expected.b(), actual.b(), 1e-9, "b");
+        assertEquals(expected.a(), actual.a(), 1e-9, "a");
+    }
+}
