@@ -15,6 +15,10 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <jogl.version>2.6.0</jogl.version>
     <junit.version>5.14.2</junit.version>
+    <!-- the newest Error Prone that runs on JDK 17 -->
+    <errorprone.version>2.42.0</errorprone.version>
+    <!-- checks turned off, each for a reason given in docs/RELIABILITY.md -->
+    <errorprone.flags></errorprone.flags>
     <!-- Where the shared test volumes live; tests skip without them, except under CI=true. -->
     <volvis.datasets>${project.basedir}/../shared/datasets</volvis.datasets>
   </properties>
@@ -141,6 +145,35 @@
     </plugins>
   </build>
   <profiles>
+    <!-- Error Prone (docs/RELIABILITY.md, "Error Prone"): mvn -B -Perrorprone clean test-compile
+         Its checks run on every compile of the profile; on JDK 17 the compiler internals it needs are
+         opened in .mvn/jvm.config. Not in the default build: see RELIABILITY.md for why. -->
+    <profile>
+      <id>errorprone</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-compiler-plugin</artifactId>
+            <configuration>
+              <compilerArgs combine.children="append">
+                <arg>-XDcompilePolicy=simple</arg>
+                <arg>--should-stop=ifError=FLOW</arg>
+                <arg>-XDaddTypeAnnotationsToSymbol=true</arg>
+                <arg>-Xplugin:ErrorProne ${errorprone.flags}</arg>
+              </compilerArgs>
+              <annotationProcessorPaths>
+                <path>
+                  <groupId>com.google.errorprone</groupId>
+                  <artifactId>error_prone_core</artifactId>
+                  <version>${errorprone.version}</version>
+                </path>
+              </annotationProcessorPaths>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <!-- Mutation testing (docs/RELIABILITY.md, "Mutation testing"): not part of the default build.
          mvn -B test-compile org.pitest:pitest-maven:mutationCoverage -Pmutation -Dpit.package=volvis.render
          One package a run (volvis.volume, volvis.tf, volvis.render or volvis.io; -Dpit.package=volvis

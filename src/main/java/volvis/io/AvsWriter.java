@@ -17,7 +17,6 @@ public final class AvsWriter {
     }
 
     public static void write(Volume v, Path file, String comment) throws IOException {
-        double[] s = v.spacing();
         double[] o = v.origin();
         StringBuilder h = new StringBuilder("# AVS field file\n");
         if (comment != null) {

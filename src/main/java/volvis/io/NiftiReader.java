@@ -177,7 +177,7 @@ public final class NiftiReader {
         }
         for (ByteOrder o : new ByteOrder[] {ByteOrder.LITTLE_ENDIAN, ByteOrder.BIG_ENDIAN}) {
             int size = ByteBuffer.wrap(h, 0, 4).order(o).getInt();
-            if (size == NIFTI1_HEADER && h.length < NIFTI1_HEADER || size == NIFTI2_HEADER && h.length < NIFTI2_HEADER) {
+            if ((size == NIFTI1_HEADER && h.length < NIFTI1_HEADER) || (size == NIFTI2_HEADER && h.length < NIFTI2_HEADER)) {
                 return new FileFormatException(file, "truncated header: sizeof_hdr says " + size + " bytes, found " + h.length);
             }
             if (size == NIFTI1_HEADER) {

@@ -6,7 +6,7 @@ import volvis.volume.Volume;
 /**
  * A perspective pinhole camera. Pixel (x, y) of a W x H image looks through
  * ((2(x + 0.5)/W − 1) tan(fov_x / 2), (1 − 2(y + 0.5)/H) tan(fov_y / 2), −1) in camera space, which
- * {@link #worldFromCamera} turns into world space; y grows downwards in the image.
+ * {@link #rayDirection} turns into world space; y grows downwards in the image.
  *
  * <p>{@link #resetFor} places it as VTK's ResetCamera does (DESIGN.md), so that our frames and the VTK
  * anchor's cover the same pixels; {@link #fromGl} builds it from the window's OpenGL matrices, so

@@ -94,8 +94,8 @@ public final class Volume {
             if (v > hi) {
                 hi = v;
             }
-            // NaN fails both comparisons above; infinities pass them, so they are counted here too
-            if (!(v - v == 0)) {
+            // NaN fails both comparisons above; infinities pass them, so both are counted here
+            if (!Float.isFinite(v)) {
                 bad++;
             }
         }

@@ -164,7 +164,7 @@ class CommandLineTest {
                         sum += (p >> 16 & 0xFF) + (p >> 8 & 0xFF) + (p & 0xFF);
                     }
                 }
-                means[r][c] = (int) (sum / (size * size));
+                means[r][c] = (int) (sum / ((long) size * size));
             }
         }
         return means;
