@@ -241,7 +241,7 @@ public record Grid(int[] dims, double[] spacing, double[] origin, double[] direc
         return true;
     }
 
-    /** "64 x 64 x 93, spacing 3.2 3.2 1.5, origin 0 0 0" for messages. */
+    /** "64 x 64 x 93, spacing 3.20000 3.20000 1.50000, origin 0 0 0" for messages (integers bare, others to six digits). */
     public String describe() {
         return String.format(Locale.ROOT, "%d x %d x %d, spacing %s, origin %s", dims[0], dims[1], dims[2],
                 join(spacing), join(origin)) + (isAxisAligned() ? "" : ", direction " + join(direction));

@@ -1,0 +1,247 @@
+package volvis.volume;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The data model's small parts on cases worked out by hand: shear detection, grid identity and its
+ * message form, the series' same-grid test, histograms summed over steps, the joint histogram of a
+ * field whose gradients are known, gradients sampled at and beyond the box, and the sample types.
+ */
+class GridAndHistogramTest {
+    /** Row-major 3 x 3 with columns a, b, c. */
+    private static double[] columns(double[] a, double[] b, double[] c) {
+        return new double[] {a[0], b[0], c[0], a[1], b[1], c[1], a[2], b[2], c[2]};
+    }
+
+    @Test
+    void orthogonalColumnsOfAnyLengthAreNotShearedAnyNonOrthogonalPairIs() {
+        double s = Math.sqrt(0.5);
+        assertFalse(Grid.isSheared(columns(new double[] {2, 0, 0}, new double[] {0, 3, 0}, new double[] {0, 0, 4})));
+        assertFalse(Grid.isSheared(columns(new double[] {2 * s, 2 * s, 0}, new double[] {-3 * s, 3 * s, 0}, new double[] {0, 0, 0.5})),
+                "rotated and scaled");
+        assertTrue(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {0.5, 1, 0}, new double[] {0, 0, 1})), "axes 1 and 2");
+        assertTrue(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {0, 1, 0}, new double[] {0.5, 0, 1})), "axes 1 and 3");
+        assertTrue(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {0, 1, 0}, new double[] {0, 0.5, 1})), "axes 2 and 3");
+        // relative to the columns' lengths: a cosine of 1e-5 between a 1000-long axis and a unit one is not shear
+        assertFalse(Grid.isSheared(columns(new double[] {1000, 0, 0}, new double[] {1e-5, 1, 0}, new double[] {0, 0, 1})));
+        assertTrue(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {0, 1, 0}, new double[] {0, 1e-3, 1})));
+    }
+
+    @Test
+    void gridsAreEqualByValueAndDescribeThemselves() {
+        Grid g = Grid.of(new int[] {64, 64, 93}, new double[] {3.2, 3.2, 1.5}, new double[] {0, 0, 0});
+        Grid same = Grid.of(new int[] {64, 64, 93}, new double[] {3.2, 3.2, 1.5}, new double[] {0, 0, 0});
+        assertEquals(g, same);
+        assertEquals(g.hashCode(), same.hashCode());
+        assertNotEquals(g, Grid.of(new int[] {64, 64, 92}, new double[] {3.2, 3.2, 1.5}, new double[] {0, 0, 0}));
+        assertNotEquals(g, Grid.of(new int[] {64, 64, 93}, new double[] {3.2, 3.2, 1.6}, new double[] {0, 0, 0}));
+        assertNotEquals(g, Grid.of(new int[] {64, 64, 93}, new double[] {3.2, 3.2, 1.5}, new double[] {0, 0, 1}));
+        assertNotEquals(g, new Grid(new int[] {64, 64, 93}, new double[] {3.2, 3.2, 1.5}, new double[] {0, 0, 0},
+                new double[] {0, 1, 0, -1, 0, 0, 0, 0, 1}));
+        assertNotEquals(g, "64 x 64 x 93");
+        assertEquals("64 x 64 x 93, spacing 3.20000 3.20000 1.50000, origin 0 0 0", g.describe(), "six significant digits");
+        assertEquals(g.describe(), g.toString());
+        Grid turned = new Grid(new int[] {2, 3, 4}, new double[] {1, 1, 1}, new double[] {-7, 1e15, 0.125},
+                new double[] {0, 1, 0, -1, 0, 0, 0, 0, 1});
+        assertEquals("2 x 3 x 4, spacing 1 1 1, origin -7 1.00000e+15 0.125000, direction 0 1 0 -1 0 0 0 0 1", turned.describe());
+    }
+
+    @Test
+    void aBadGridNamesTheAxis() {
+        IllegalArgumentException d = assertThrows(IllegalArgumentException.class,
+                () -> Grid.of(new int[] {4, 0, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0}));
+        assertTrue(d.getMessage().startsWith("dimension 2 "), d.getMessage());
+        IllegalArgumentException s = assertThrows(IllegalArgumentException.class,
+                () -> Grid.of(new int[] {4, 4, 4}, new double[] {1, 1, -1}, new double[] {0, 0, 0}));
+        assertTrue(s.getMessage().startsWith("spacing 3 "), s.getMessage());
+        IllegalArgumentException o = assertThrows(IllegalArgumentException.class,
+                () -> Grid.of(new int[] {4, 4, 4}, new double[] {1, 1, 1}, new double[] {Double.NaN, 0, 0}));
+        assertTrue(o.getMessage().startsWith("origin 1 "), o.getMessage());
+        IllegalArgumentException a = assertThrows(IllegalArgumentException.class,
+                () -> Grid.fromAffine(new int[] {4, 4, 4}, new double[] {1, 0, 0, 0, 0, 0, 0, 0, 1}, new double[] {0, 0, 0}));
+        assertTrue(a.getMessage().startsWith("axis 2 "), a.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new Grid(new int[] {4, 4, 4}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, new double[] {1, 0, 0, 0, 1, 0, 0, 0, 0.5}), "a direction column of length 0.5");
+        // columns a hair off orthonormal are accepted
+        new Grid(new int[] {4, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, new double[] {1, 1e-6, 0, -1e-6, 1, 0, 0, 0, 1});
+    }
+
+    @Test
+    void gridsOfASeriesAreTheSameWithinAMillionthOfAVoxel() {
+        Grid g = Grid.of(new int[] {10, 10, 10}, new double[] {2, 2, 4}, new double[] {5, 6, 7});
+        double tol = 1e-6 * 4;
+        assertTrue(g.sameAs(Grid.of(new int[] {10, 10, 10}, new double[] {2 + 0.5 * tol, 2, 4}, new double[] {5, 6, 7})));
+        assertFalse(g.sameAs(Grid.of(new int[] {10, 10, 10}, new double[] {2 + 2 * tol, 2, 4}, new double[] {5, 6, 7})));
+        assertFalse(g.sameAs(Grid.of(new int[] {10, 10, 10}, new double[] {2, 2, 4 - 2 * tol}, new double[] {5, 6, 7})));
+        // the origin may be off by the tolerance times the dimension
+        assertTrue(g.sameAs(Grid.of(new int[] {10, 10, 10}, new double[] {2, 2, 4}, new double[] {5 + 9 * tol, 6, 7})));
+        assertFalse(g.sameAs(Grid.of(new int[] {10, 10, 10}, new double[] {2, 2, 4}, new double[] {5, 6, 7 + 11 * tol})));
+        assertFalse(g.sameAs(Grid.of(new int[] {10, 10, 9}, new double[] {2, 2, 4}, new double[] {5, 6, 7})));
+        assertFalse(g.sameAs(new Grid(new int[] {10, 10, 10}, new double[] {2, 2, 4}, new double[] {5, 6, 7},
+                new double[] {0, 1, 0, -1, 0, 0, 0, 0, 1})));
+        assertTrue(g.sameAs(new Grid(new int[] {10, 10, 10}, new double[] {2, 2, 4}, new double[] {5, 6, 7},
+                new double[] {1, 1e-7, 0, -1e-7, 1, 0, 0, 0, 1})));
+    }
+
+    @Test
+    void localFromWorldUndoesTheDirectionAboutTheOrigin() {
+        // direction: voxel axis x along world +y, voxel y along world -x
+        Grid g = new Grid(new int[] {4, 5, 6}, new double[] {1, 2, 3}, new double[] {10, 20, 30},
+                new double[] {0, -1, 0, 1, 0, 0, 0, 0, 1});
+        double[] world = g.worldFromVoxel(3, 4, 5);
+        assertArrayEquals(new double[] {10 - 8, 20 + 3, 30 + 15}, world, 1e-12);
+        assertArrayEquals(new double[] {10 + 3, 20 + 8, 30 + 15}, g.localFromWorld(world), 1e-12,
+                "in the grid's own frame the point lies at origin + (i sx, j sy, k sz)");
+        double[][] corners = g.worldCorners();
+        assertArrayEquals(new double[] {10, 20, 30}, corners[0], 1e-12);
+        assertArrayEquals(g.worldFromVoxel(3, 0, 0), corners[1], 1e-12);
+        assertArrayEquals(g.worldFromVoxel(0, 4, 0), corners[2], 1e-12);
+        assertArrayEquals(g.worldFromVoxel(0, 0, 5), corners[4], 1e-12);
+        assertArrayEquals(world, corners[7], 1e-12);
+    }
+
+    @Test
+    void histogramsOfStepsAddUpBinByBin() {
+        float[] a = {0, 1, 2, 3};
+        float[] b = {3, 3, 0.5f};
+        Histogram ha = Histogram.of(a, 0, 4, 4);
+        Histogram hb = Histogram.of(b, 0, 4, 4);
+        Histogram sum = ha.plus(hb);
+        assertArrayEquals(new long[] {2, 1, 1, 3}, new long[] {sum.count(0), sum.count(1), sum.count(2), sum.count(3)});
+        assertEquals(7, sum.total());
+        assertEquals(3, sum.maxCount());
+        Volume va = new Volume("a", DataType.FLOAT, new int[] {4, 1, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, a);
+        Volume vb = new Volume("b", DataType.FLOAT, new int[] {3, 1, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, b);
+        Histogram c = Histogram.combined(List.of(va, vb), 0, 4, 4);
+        for (int bin = 0; bin < 4; bin++) {
+            assertEquals(sum.count(bin), c.count(bin), "bin " + bin);
+        }
+        assertThrows(IllegalArgumentException.class, () -> ha.plus(Histogram.of(a, 0, 4, 5)));
+        assertThrows(IllegalArgumentException.class, () -> ha.plus(Histogram.of(a, -1, 4, 4)));
+        assertThrows(IllegalArgumentException.class, () -> ha.plus(Histogram.of(a, 0, 5, 4)));
+        assertThrows(IllegalArgumentException.class, () -> Histogram.of(a, 0, 4, 0));
+        Histogram one = Histogram.of(a, 0, 4, 1);
+        assertEquals(4, one.count(0));
+        assertEquals(2.5, Histogram.of(a, -10, 10, 4).binCentre(2), 1e-12, "bin 2 of [-10, 10] in fours: [0, 5)");
+        // an empty range puts everything in the first bin
+        assertEquals(3, Histogram.of(new float[] {7, 7, 7}, 7, 7, 3).count(0));
+    }
+
+    @Test
+    void integralDataGetOneBinPerValueUpTo4096() {
+        assertEquals(4096, Histogram.defaultBins(DataType.SHORT, 0, 4095));
+        assertEquals(256, Histogram.defaultBins(DataType.SHORT, 0, 4096));
+        assertEquals(1, Histogram.defaultBins(DataType.BYTE, 5, 5));
+        assertEquals(11, Histogram.defaultBins(DataType.INT, -5.5, 5.5), "integers -5 to 5");
+        assertEquals(256, Histogram.defaultBins(DataType.FLOAT, 0, 10));
+    }
+
+    @Test
+    void theJointHistogramOfAParabolaHasItsGradientsInTheRightBins() {
+        // f = 100 + x^2 at x = 0..4: values 100, 101, 104, 109, 116; differences (one-sided at the ends)
+        // 1, 2, 4, 6, 7
+        float[] f = {100, 101, 104, 109, 116};
+        Volume v = new Volume("p", DataType.FLOAT, new int[] {5, 1, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        GradientVolume g = GradientVolume.of(v);
+        double[] magnitudes = {1, 2, 4, 6, 7};
+        for (int i = 0; i < 5; i++) {
+            assertEquals(magnitudes[i], g.magnitudeAt(i), 7e-4, "magnitude at " + i);
+            assertEquals(magnitudes[i], g.voxelMagnitude(i, 0, 0), 7e-4, "magnitude at " + i);
+        }
+        JointHistogram jh = JointHistogram.of(g, 4, 2);
+        assertEquals(4, jh.valueBins());
+        assertEquals(2, jh.gradientBins());
+        assertEquals(100, jh.minValue());
+        assertEquals(116, jh.maxValue());
+        assertEquals(7, jh.maxGradient(), 7e-4);
+        // value bins of 4 from 100; gradient bins of 3.5 from 0
+        long[][] expected = {{2, 0}, {0, 1}, {0, 1}, {0, 1}};
+        for (int a = 0; a < 4; a++) {
+            for (int b = 0; b < 2; b++) {
+                assertEquals(expected[a][b], jh.count(a, b), "value bin " + a + ", gradient bin " + b);
+            }
+        }
+        assertEquals(2, jh.maxCount());
+    }
+
+    @Test
+    void aConstantFieldFillsTheFirstBinOfTheJointHistogram() {
+        float[] c = new float[27];
+        java.util.Arrays.fill(c, -3);
+        GradientVolume g = GradientVolume.of(new Volume("c", DataType.FLOAT, new int[] {3, 3, 3}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, c));
+        JointHistogram jh = JointHistogram.of(g, 8, 4);
+        assertEquals(27, jh.count(0, 0));
+        assertEquals(0, jh.maxGradient());
+    }
+
+    @Test
+    void gradientsAreSampledUpToTheFarFacesAndAreZeroBeyond() {
+        // f = x + 2y + 3z: the gradient is (1, 2, 3) everywhere, the borders' one-sided differences too
+        int nx = 3;
+        int ny = 4;
+        int nz = 5;
+        float[] f = new float[nx * ny * nz];
+        for (int k = 0; k < nz; k++) {
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++) {
+                    f[i + nx * (j + ny * k)] = i + 2 * j + 3 * k;
+                }
+            }
+        }
+        GradientVolume g = GradientVolume.of(new Volume("l", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, f));
+        float[] d = new float[3];
+        float[][] inside = {{0, 0, 0}, {2, 3, 4}, {1.5f, 2.5f, 3.5f}, {2, 0, 0}, {0, 3, 0}, {0, 0, 4}};
+        for (float[] p : inside) {
+            g.sampleTrilinearVoxel(p[0], p[1], p[2], d);
+            assertArrayEquals(new float[] {1, 2, 3}, d, 1e-3f, "trilinear at " + java.util.Arrays.toString(p));
+            java.util.Arrays.fill(d, 9);
+            g.sampleNearestVoxel(p[0], p[1], p[2], d);
+            assertArrayEquals(new float[] {1, 2, 3}, d, 1e-3f, "nearest at " + java.util.Arrays.toString(p));
+        }
+        float e = 1e-3f;
+        float[][] outside = {{-e, 1, 1}, {1, -e, 1}, {1, 1, -e}, {2 + e, 1, 1}, {1, 3 + e, 1}, {1, 1, 4 + e},
+            {2.6f, 1, 1}, {1, 3.6f, 1}, {1, 1, 4.6f}, {Float.NaN, 1, 1}};
+        for (float[] p : outside) {
+            java.util.Arrays.fill(d, 9);
+            g.sampleTrilinearVoxel(p[0], p[1], p[2], d);
+            assertArrayEquals(new float[] {0, 0, 0}, d, "trilinear at " + java.util.Arrays.toString(p));
+            java.util.Arrays.fill(d, 9);
+            g.sampleNearestVoxel(p[0], p[1], p[2], d);
+            assertArrayEquals(new float[] {0, 0, 0}, d, "nearest at " + java.util.Arrays.toString(p));
+        }
+    }
+
+    @Test
+    void sampleTypesByWidthIntegralityAndSign() {
+        assertEquals(DataType.FLOAT, DataType.of(4, false, true));
+        assertEquals(DataType.DOUBLE, DataType.of(8, false, true));
+        assertNull(DataType.of(2, false, true));
+        assertEquals(DataType.CHAR, DataType.of(1, true, true));
+        assertEquals(DataType.BYTE, DataType.of(1, true, false));
+        assertEquals(DataType.SHORT, DataType.of(2, true, true));
+        assertEquals(DataType.USHORT, DataType.of(2, true, false));
+        assertEquals(DataType.INT, DataType.of(4, true, true));
+        assertEquals(DataType.UINT, DataType.of(4, true, false));
+        assertEquals(DataType.LONG, DataType.of(8, true, true));
+        assertEquals(DataType.ULONG, DataType.of(8, true, false));
+        assertNull(DataType.of(3, true, true));
+        for (DataType t : DataType.values()) {
+            assertEquals(t, DataType.of(t.bytesPerSample(), t.isIntegral(), t != DataType.BYTE && t != DataType.USHORT
+                    && t != DataType.UINT && t != DataType.ULONG));
+            boolean avs = t == DataType.BYTE || t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.FLOAT;
+            assertEquals(avs, t.isAvs(), t.toString());
+            assertEquals(avs ? t : null, DataType.fromLabel(t.label()), t.toString());
+        }
+    }
+}
