@@ -210,6 +210,45 @@ class DefaultTransferFunctionsAnalyticTest {
         assertTrue(w.baseIntensity() <= range[1], "inside the range: " + w.baseIntensity());
     }
 
+    /** A step from 0 to 1000 along x at {@code step}, on an n x m x m grid of unit spacing. */
+    private static float[] step(int n, int m, int step) {
+        float[] v = new float[n * m * m];
+        for (int k = 0; k < m; k++) {
+            for (int j = 0; j < m; j++) {
+                for (int i = step; i < n; i++) {
+                    v[i + n * (j + m * k)] = 1000;
+                }
+            }
+        }
+        return v;
+    }
+
+    @Test
+    void onAStepTheWidgetTakesTheSideWhoseVoxelsAreOnAverageSharper() {
+        // 0 for x < 6, 1000 from x = 6 on: both values are spikes, so the range is all of [0, 1000]; the
+        // two columns beside the step have |grad f| = 500, and a sixth of the 0 voxels is there against an
+        // eighteenth of the 1000 voxels, so the lowest value bin has the largest mean gradient
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                step(24, 4, 6));
+        GradientVolume g = GradientVolume.of(vol);
+        JointHistogram jh = JointHistogram.of(g, 256, 128);
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, vol.histogram(), 1).widget(0);
+        assertEquals(0.5 * 1000 / 256, w.baseIntensity(), 1e-9, "the centre of the lowest value bin");
+        assertEquals(2, w.radius(), 1e-12);
+    }
+
+    @Test
+    void aLoneVoxelOfItsOwnValueIsNoiseNotTheBoundary() {
+        // the same step on 24^3 voxels, with one voxel on the step at 500: its value bin holds one voxel
+        // (under 1e-4 of 13824) whose gradient (500) beats every other bin's mean
+        float[] v = step(24, 24, 12);
+        v[12 + 24 * (12 + 24 * 12)] = 500;
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 24, 24}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        GradientVolume g = GradientVolume.of(vol);
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, JointHistogram.of(g, 256, 128), vol.histogram(), 1).widget(0);
+        assertTrue(Math.abs(w.baseIntensity() - 500) > 100, "not on the lone voxel: " + w.baseIntensity());
+    }
+
     private static void assertColor(TFColor expected, TFColor actual) {
         assertEquals(expected.r(), actual.r(), 1e-9, "r");
         assertEquals(expected.g(), actual.g(), 1e-9, "g");
