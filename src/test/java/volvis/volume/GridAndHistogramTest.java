@@ -223,6 +223,79 @@ class GridAndHistogramTest {
     }
 
     @Test
+    void aNonFiniteValueBesideOneConstantValueBecomesThatValue() {
+        Volume v = new Volume("c", DataType.FLOAT, new int[] {3, 1, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                new float[] {5, Float.NaN, 5});
+        assertEquals(5, v.min());
+        assertEquals(5, v.max());
+        assertEquals(5, v.voxel(1, 0, 0), "NaN replaced by the minimum");
+    }
+
+    @Test
+    void cellsAreFoundUpToTheFarFacesAndNotBeyond() {
+        Volume v = new Volume("v", DataType.FLOAT, new int[] {3, 4, 5}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                new float[60]);
+        Cell c = new Cell();
+        assertTrue(v.locate(2, 3, 4, c));
+        assertEquals(1 + 3 * (2 + 4 * 3), c.index, "the last cell, at its far corner");
+        assertEquals(1, c.fx, 0);
+        assertEquals(1, c.fz, 0);
+        assertTrue(v.locate(0, 0, 0, c));
+        assertEquals(0, c.index);
+        float e = 1e-3f;
+        assertFalse(v.locate(2 + e, 1, 1, c));
+        assertFalse(v.locate(1, 3 + e, 1, c));
+        assertFalse(v.locate(1, 1, 4 + e, c));
+        assertFalse(v.locate(1, 1, 5.5f, c));
+        assertFalse(v.locate(-e, 1, 1, c));
+        assertArrayEquals(Grid.IDENTITY, v.direction());
+    }
+
+    @Test
+    void aDimensionOfTwoHasAGradientAlongIt() {
+        // f = x + 2y + 3z on 2 x 2 x 2: one-sided differences give (1, 2, 3) at every voxel
+        float[] f = new float[8];
+        for (int k = 0; k < 2; k++) {
+            for (int j = 0; j < 2; j++) {
+                for (int i = 0; i < 2; i++) {
+                    f[i + 2 * (j + 2 * k)] = i + 2 * j + 3 * k;
+                }
+            }
+        }
+        GradientVolume g = GradientVolume.of(new Volume("2", DataType.FLOAT, new int[] {2, 2, 2}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, f));
+        float[] d = new float[3];
+        g.voxelGradient(1, 1, 1, d);
+        assertArrayEquals(new float[] {1, 2, 3}, d, 1e-3f);
+    }
+
+    @Test
+    void blockBoundsAreExactOnAConstantBlockAndWithinAFewUlpsElsewhere() {
+        // 8 x 4 x 4: block 0 (x < 4, plus the shared face x = 4) varies, block 1 is the constant -3
+        float[] f = new float[8 * 4 * 4];
+        for (int k = 0; k < 4; k++) {
+            for (int j = 0; j < 4; j++) {
+                for (int i = 0; i < 8; i++) {
+                    f[i + 8 * (j + 4 * k)] = i < 4 ? -100 + i : -3;
+                }
+            }
+        }
+        BlockBounds b = new Volume("b", DataType.FLOAT, new int[] {8, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f)
+                .blockBounds();
+        assertEquals(2, b.blocksX());
+        float slack = 16 * Math.ulp(100f);
+        assertTrue(b.lower()[0] <= -100 && b.lower()[0] >= -100 - slack, "lower " + b.lower()[0]);
+        assertTrue(b.upper()[0] >= -3 && b.upper()[0] <= -3 + slack, "upper " + b.upper()[0]);
+        assertEquals(-3f, b.lower()[1], "a constant block needs no slack");
+        assertEquals(-3f, b.upper()[1]);
+        // the coarser levels bound their blocks by the largest of them, negative values too
+        float[] top = b.upper(b.levels() - 1);
+        assertEquals(1, top.length);
+        assertEquals(b.upper()[0], top[0]);
+        assertEquals(4L * (2 + 2 + 1), b.bytes(), "lower and upper bounds of two blocks, and one coarse box");
+    }
+
+    @Test
     void sampleTypesByWidthIntegralityAndSign() {
         assertEquals(DataType.FLOAT, DataType.of(4, false, true));
         assertEquals(DataType.DOUBLE, DataType.of(8, false, true));
