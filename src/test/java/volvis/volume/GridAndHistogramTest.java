@@ -34,6 +34,8 @@ class GridAndHistogramTest {
         // relative to the columns' lengths: a cosine of 1e-5 between a 1000-long axis and a unit one is not shear
         assertFalse(Grid.isSheared(columns(new double[] {1000, 0, 0}, new double[] {1e-5, 1, 0}, new double[] {0, 0, 1})));
         assertTrue(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {0, 1, 0}, new double[] {0, 1e-3, 1})));
+        assertFalse(Grid.isSheared(columns(new double[] {1000, 0, 0}, new double[] {1e-2, 1000, 0}, new double[] {0, 0, 1000})),
+                "a cosine of 1e-8 between two long axes");
     }
 
     @Test
@@ -201,6 +203,9 @@ class GridAndHistogramTest {
         GradientVolume g = GradientVolume.of(new Volume("l", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
                 new double[] {0, 0, 0}, f));
         float[] d = new float[3];
+        for (int i = 0; i < nx * ny * nz; i++) {
+            assertEquals(Math.sqrt(14), g.magnitudeAt(i), 1e-3, "|(1, 2, 3)| at " + i);
+        }
         float[][] inside = {{0, 0, 0}, {2, 3, 4}, {1.5f, 2.5f, 3.5f}, {2, 0, 0}, {0, 3, 0}, {0, 0, 4}};
         for (float[] p : inside) {
             g.sampleTrilinearVoxel(p[0], p[1], p[2], d);
@@ -293,6 +298,61 @@ class GridAndHistogramTest {
         assertEquals(1, top.length);
         assertEquals(b.upper()[0], top[0]);
         assertEquals(4L * (2 + 2 + 1), b.bytes(), "lower and upper bounds of two blocks, and one coarse box");
+    }
+
+    @Test
+    void localFromWorldIsTheInverseRotationForAnObliqueGrid() {
+        // a rotation by 30 degrees about z, then by 40 degrees about x: every entry nonzero
+        double c1 = Math.cos(Math.toRadians(30));
+        double s1 = Math.sin(Math.toRadians(30));
+        double c2 = Math.cos(Math.toRadians(40));
+        double s2 = Math.sin(Math.toRadians(40));
+        double[] rz = {c1, -s1, 0, s1, c1, 0, 0, 0, 1};
+        double[] rx = {1, 0, 0, 0, c2, -s2, 0, s2, c2};
+        double[] d = new double[9];
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                for (int k = 0; k < 3; k++) {
+                    d[3 * r + c] += rx[3 * r + k] * rz[3 * k + c];
+                }
+            }
+        }
+        Grid g = new Grid(new int[] {4, 5, 6}, new double[] {0.5, 2, 3}, new double[] {-10, 20, 7}, d);
+        double[] local = g.localFromWorld(g.worldFromVoxel(3, 4, 5));
+        assertArrayEquals(new double[] {-10 + 1.5, 20 + 8, 7 + 15}, local, 1e-9);
+        double[] dir = g.localFromWorldDirection(new double[] {d[0], d[3], d[6]});
+        assertArrayEquals(new double[] {1, 0, 0}, dir, 1e-12, "the grid's first axis");
+    }
+
+    @Test
+    void anAffineWithANearlyParallelColumnIsSingular() {
+        // the third column leans off the first by 1e-10 of its length: singular for a ray caster
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> Grid.fromAffine(new int[] {4, 4, 4},
+                new double[] {1000, 0, 1000, 0, 1000, 0, 0, 0, 1e-7}, new double[] {0, 0, 0}));
+        assertTrue(e.getMessage().contains("singular"), e.getMessage());
+    }
+
+    @Test
+    void theMaximumFallsInTheLastBin() {
+        Histogram h = Histogram.of(new float[] {0, 4, 4}, 0, 4, 4);
+        assertEquals(1, h.count(0));
+        assertEquals(2, h.count(3));
+    }
+
+    @Test
+    void memoryIsCountedAndSizesAreWrittenInTheirUnit() {
+        Runtime rt = Runtime.getRuntime();
+        long a = MemoryBudget.available();
+        assertTrue(a <= rt.maxMemory(), "no more than the heap's maximum");
+        assertTrue(a >= rt.maxMemory() - rt.totalMemory(), "at least what the heap has not claimed yet");
+        assertEquals(null, MemoryBudget.refusal(1024));
+        String r = MemoryBudget.refusal(Long.MAX_VALUE / 2);
+        assertTrue(r.startsWith("needs ") && r.endsWith(" free (raise -Xmx)"), r);
+        assertEquals("1023 bytes", MemoryBudget.formatBytes(1023));
+        assertEquals(String.format("%.1f MB", 1.0), MemoryBudget.formatBytes(1L << 20));
+        assertEquals(String.format("%.1f MB", 1.5), MemoryBudget.formatBytes(3L << 19));
+        assertEquals(String.format("%.1f GB", 1.0), MemoryBudget.formatBytes(1L << 30));
+        assertEquals(String.format("%.1f GB", 2.5), MemoryBudget.formatBytes(5L << 29));
     }
 
     @Test
