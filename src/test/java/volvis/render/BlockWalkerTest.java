@@ -1,0 +1,133 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import volvis.volume.BlockBounds;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/**
+ * The block walker's contract, checked sample by sample against a brute-force walk along random rays: runs
+ * follow each other and cover every sample, every sample of a run lies in the run's box of blocks, and runs
+ * are nearly as long as they can be (a walker that gave up and cut every run to one sample would still
+ * render right, only slowly, so only this catches it).
+ */
+class BlockWalkerTest {
+    private static final int NX = 37;
+    private static final int NY = 29;
+    private static final int NZ = 21;
+
+    /** The block coordinates of sample s's cell as the samplers choose it, or null outside the volume. */
+    private static int[] blockOf(Ray r, int s) {
+        float x = r.x0 + s * r.dx;
+        float y = r.y0 + s * r.dy;
+        float z = r.z0 + s * r.dz;
+        if (!(x >= 0 && y >= 0 && z >= 0 && x <= NX - 1 && y <= NY - 1 && z <= NZ - 1)) {
+            return null;
+        }
+        int i = Math.min((int) x, NX - 2);
+        int j = Math.min((int) y, NY - 2);
+        int k = Math.min((int) z, NZ - 2);
+        return new int[] {i >> BlockBounds.SHIFT, j >> BlockBounds.SHIFT, k >> BlockBounds.SHIFT};
+    }
+
+    private static boolean inBox(int[] b, int[] box) {
+        return b != null && b[0] >= box[0] && b[0] <= box[1] && b[1] >= box[2] && b[1] <= box[3] && b[2] >= box[4] && b[2] <= box[5];
+    }
+
+    @Test
+    void runsCoverTheRayStayInTheirBoxAndAreNearlyAsLongAsTheyCanBe() {
+        Volume v = new Volume("v", DataType.FLOAT, new int[] {NX, NY, NZ}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                new float[NX * NY * NZ]);
+        BlockWalker w = new BlockWalker(v);
+        int blocksX = v.blockBounds().blocksX();
+        int blocksY = v.blockBounds().blocksY();
+        Random rnd = new Random(7);
+        long runs = 0;
+        long ideal = 0;
+        for (int n = 0; n < 400; n++) {
+            Ray r = new Ray();
+            r.x0 = rnd.nextFloat() * (NX - 1);
+            r.y0 = rnd.nextFloat() * (NY - 1);
+            r.z0 = rnd.nextFloat() * (NZ - 1);
+            double[] d = {rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian()};
+            if (n % 5 == 0) {
+                d[n % 3] = 0; // along a face's plane
+            }
+            double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            double step = 0.2 + 0.6 * rnd.nextDouble();
+            r.dx = (float) (d[0] / len * step);
+            r.dy = (float) (d[1] / len * step);
+            r.dz = (float) (d[2] / len * step);
+            r.samples = 1 + rnd.nextInt(200);
+            int mode = n % 4; // cube of radius 0 or 1, aligned level 1 or 2
+            w.start(r);
+            int expectedFirst = 0;
+            while (w.hasNext()) {
+                int b = w.locate();
+                assertEquals(expectedFirst, w.first, "runs follow each other");
+                int[] at = blockOf(r, w.first);
+                int[] box;
+                if (b < 0) {
+                    assertEquals(null, at, "-1 only outside the volume");
+                    w.single();
+                    box = null;
+                } else {
+                    assertEquals(at[0] + blocksX * (at[1] + blocksY * at[2]), b, "the located block");
+                    if (mode < 2) {
+                        w.runInCube(mode);
+                        box = new int[] {at[0] - mode, at[0] + mode, at[1] - mode, at[1] + mode, at[2] - mode, at[2] + mode};
+                    } else {
+                        int l = mode - 1;
+                        int e = (1 << l) - 1;
+                        int x = (at[0] >> l) << l;
+                        int y = (at[1] >> l) << l;
+                        int z = (at[2] >> l) << l;
+                        if (l == 1) {
+                            w.runInLevel(1);
+                        } else {
+                            w.runInLevel(2);
+                        }
+                        box = new int[] {x, x + e, y, y + e, z, z + e};
+                    }
+                }
+                assertTrue(w.last >= w.first && w.last < r.samples, "a run of at least one sample on the ray");
+                for (int s = w.first; s <= w.last && box != null; s++) {
+                    assertTrue(inBox(blockOf(r, s), box), "ray " + n + ": sample " + s + " leaves the run's box");
+                }
+                runs++;
+                expectedFirst = w.last + 1;
+            }
+            assertEquals(r.samples, expectedFirst, "every sample covered");
+            // the ideal: a new run only where a sample leaves the box of the run it would belong to
+            int s = 0;
+            while (s < r.samples) {
+                int[] at = blockOf(r, s);
+                ideal++;
+                if (at == null) {
+                    s++;
+                    continue;
+                }
+                int[] box;
+                if (mode < 2) {
+                    box = new int[] {at[0] - mode, at[0] + mode, at[1] - mode, at[1] + mode, at[2] - mode, at[2] + mode};
+                } else {
+                    int l = mode - 1;
+                    int e = (1 << l) - 1;
+                    int x = (at[0] >> l) << l;
+                    int y = (at[1] >> l) << l;
+                    int z = (at[2] >> l) << l;
+                    box = new int[] {x, x + e, y, y + e, z, z + e};
+                }
+                s++;
+                while (s < r.samples && inBox(blockOf(r, s), box)) {
+                    s++;
+                }
+            }
+        }
+        assertTrue(runs <= ideal + ideal / 20, "runs " + runs + " against at least " + ideal + " needed");
+    }
+}
