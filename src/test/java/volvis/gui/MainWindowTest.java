@@ -161,6 +161,9 @@ class MainWindowTest {
         int index = GuiActionRunner.execute(() -> editor.selected());
         ControlPoint p0 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().point(index));
         Point to = GuiActionRunner.execute(() -> new Point(editor.xOf(700), editor.yOf(0.9)));
+        // a press where the click just was, within the multi-click interval, would be a double click (the colour dialog)
+        Object interval = java.awt.Toolkit.getDefaultToolkit().getDesktopProperty("awt.multiClickInterval");
+        Thread.sleep((interval instanceof Integer n ? n : 500) + 100);
         robot.pressMouse(editor, at, MouseButton.LEFT_BUTTON);
         robot.moveMouse(editor, new Point((at.x + to.x) / 2, (at.y + to.y) / 2));
         robot.moveMouse(editor, to);

@@ -256,6 +256,9 @@ class TransferFunctionEditorTest {
         robot.click(v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
         GuiTestSupport.waitFor("a new point", 10, () -> points().size() == states.get(0).size() + 1);
         states.add(points());
+        // a press on the new point right after the click that made it would be a double click (the colour
+        // dialog): wait out the multi-click interval first
+        pauseBeyondDoubleClick();
         // one drag of many moves: one step
         int i = on(v::selected);
         Point from = on(() -> new Point(v.xOf(tf().point(i).value()), v.yOf(tf().point(i).color().a())));
@@ -516,5 +519,16 @@ class TransferFunctionEditorTest {
         selectTab("2D transfer function");
         screenshot("tf2d-editor-stent");
         assertNotNull(on(() -> window.tf2dPanel.view.transferFunction()));
+    }
+
+    private void pauseBeyondDoubleClick() {
+        Object interval = java.awt.Toolkit.getDefaultToolkit().getDesktopProperty("awt.multiClickInterval");
+        long ms = (interval instanceof Integer n ? n : 500) + 100;
+        robot.waitForIdle();
+        try {
+            Thread.sleep(ms);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }
