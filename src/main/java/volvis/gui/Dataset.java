@@ -31,6 +31,11 @@ record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volu
         return transferFunction.hasUnsavedEdits() || transferFunction2D.hasUnsavedEdits();
     }
 
+    /** The same step with {@code h} as the histogram the 1D editor shows (the step's, or the field's over all steps). */
+    Dataset withHistogram(Histogram h) {
+        return new Dataset(file, source, field, step, volume, gradient, jointHistogram, h, transferFunction, transferFunction2D);
+    }
+
     /** The time value of the step shown (the step index for a file without times). */
     double time() {
         return source != null ? source.times()[step] : step;

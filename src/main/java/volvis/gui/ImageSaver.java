@@ -1,9 +1,7 @@
 package volvis.gui;
 
-import java.awt.Color;
 import java.awt.Component;
 import java.awt.Font;
-import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
@@ -178,11 +176,7 @@ final class ImageSaver {
             }
             String label = all.get(i).view.label();
             if (label != null) {
-                FontMetrics fm = g.getFontMetrics();
-                g.setColor(new Color(0, 0, 0, 150));
-                g.fillRect(x + 4, y + 4, fm.stringWidth(label) + 10, fm.getHeight() + 4);
-                g.setColor(Color.WHITE);
-                g.drawString(label, x + 9, y + 6 + fm.getAscent());
+                VolumeView.drawLabel(g, label, x, y);
             }
         }
         g.dispose();

@@ -629,14 +629,12 @@ public final class MainWindow extends JFrame {
                 return;
             }
             if (!on) {
-                selected.state.setDataset(new Dataset(d.file(), d.source(), d.field(), d.step(), d.volume(), d.gradient(),
-                        d.jointHistogram(), d.volume().histogram(), d.transferFunction(), d.transferFunction2D()));
+                selected.state.setDataset(d.withHistogram(d.volume().histogram()));
                 return;
             }
             volvis.volume.Histogram known = selected.overSteps(d.field());
             if (known != null) {
-                selected.state.setDataset(new Dataset(d.file(), d.source(), d.field(), d.step(), d.volume(), d.gradient(),
-                        d.jointHistogram(), known, d.transferFunction(), d.transferFunction2D()));
+                selected.state.setDataset(d.withHistogram(known));
                 return;
             }
             Pane p = selected;
@@ -657,8 +655,7 @@ public final class MainWindow extends JFrame {
                         p.setOverSteps(d.field(), h);
                         Dataset now = p.state.dataset();
                         if (now.field().equals(d.field()) && now.source() == d.source()) {
-                            p.state.setDataset(new Dataset(now.file(), now.source(), now.field(), now.step(), now.volume(),
-                                    now.gradient(), now.jointHistogram(), h, now.transferFunction(), now.transferFunction2D()));
+                            p.state.setDataset(now.withHistogram(h));
                         }
                         status.setText("Histogram of " + d.field() + " over " + d.source().steps() + " steps");
                     } catch (CancellationException | InterruptedException e) {

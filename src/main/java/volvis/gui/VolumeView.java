@@ -158,13 +158,18 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         if (t != null && !t.isEmpty()) {
             java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();
             g2.setRenderingHint(java.awt.RenderingHints.KEY_TEXT_ANTIALIASING, java.awt.RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-            java.awt.FontMetrics fm = g2.getFontMetrics();
-            g2.setColor(new java.awt.Color(0, 0, 0, 150));
-            g2.fillRect(4, 4, fm.stringWidth(t) + 10, fm.getHeight() + 4);
-            g2.setColor(java.awt.Color.WHITE);
-            g2.drawString(t, 9, 6 + fm.getAscent());
+            drawLabel(g2, t, 0, 0);
             g2.dispose();
         }
+    }
+
+    /** A pane's label as the view shows it and saved comparisons keep it: white on a dark box, at (x, y) + 4. */
+    static void drawLabel(java.awt.Graphics2D g, String text, int x, int y) {
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        g.setColor(new java.awt.Color(0, 0, 0, 150));
+        g.fillRect(x + 4, y + 4, fm.stringWidth(text) + 10, fm.getHeight() + 4);
+        g.setColor(java.awt.Color.WHITE);
+        g.drawString(text, x + 9, y + 6 + fm.getAscent());
     }
 
     /** The camera this view turns; several linked views may share one. */

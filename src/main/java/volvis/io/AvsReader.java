@@ -124,19 +124,13 @@ public final class AvsReader {
                         "truncated data: %d x %d x %d %s samples need %d bytes, found %d",
                         h.dims[0], h.dims[1], h.dims[2], h.type.label(), expected, found));
             }
-            String refusal = MemoryBudget.refusal(4 * n);
-            if (refusal != null) {
-                throw new FileFormatException(file, String.format(Locale.ROOT,
-                        "%d x %d x %d voxels %s", h.dims[0], h.dims[1], h.dims[2], refusal));
-            }
-            float[] values;
+            Grid grid;
             try {
-                values = new float[(int) n];
-            } catch (OutOfMemoryError e) {
-                // the check above counts free bytes, but the heap may still lack one contiguous block that large
-                throw new FileFormatException(file, String.format(Locale.ROOT, "%d x %d x %d voxels need %s, more than the heap can give in one block (raise -Xmx)",
-                        h.dims[0], h.dims[1], h.dims[2], MemoryBudget.formatBytes(4 * n)));
+                grid = Grid.of(h.dims, h.spacing, h.origin);
+            } catch (IllegalArgumentException e) {
+                throw new FileFormatException(file, e.getMessage(), e);
             }
+            float[] values = FieldDecoder.allocate(file, grid);
             ch.position(cut + 2);
             long got = SampleDecoder.decode(ch, h.type, ByteOrder.LITTLE_ENDIAN, values, progress);
             if (got < expected) {
@@ -144,7 +138,7 @@ public final class AvsReader {
             }
             String name = name(file, h);
             try {
-                return new Volume(name, h.type, h.dims, h.spacing, h.origin, values);
+                return new Volume(name, h.type, grid, values);
             } catch (IllegalArgumentException e) {
                 throw new FileFormatException(file, e.getMessage(), e);
             }

@@ -60,10 +60,7 @@ public final class FieldDecoder {
     /** As {@link #allocate(Path, Grid)}, with {@code extraBytes} more needed at the same time (buffers, a decompressed block). */
     public static float[] allocate(Path file, Grid grid, long extraBytes) throws FileFormatException {
         long n = voxelCount(file, grid.nx(), grid.ny(), grid.nz());
-        String refusal = MemoryBudget.refusal(4 * n + Math.max(0, extraBytes));
-        if (refusal != null) {
-            throw new FileFormatException(file, String.format(Locale.ROOT, "%d x %d x %d voxels %s", grid.nx(), grid.ny(), grid.nz(), refusal));
-        }
+        checkFits(file, grid, 4 * n + Math.max(0, extraBytes));
         try {
             return new float[(int) n];
         } catch (OutOfMemoryError e) {

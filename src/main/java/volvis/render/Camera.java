@@ -55,11 +55,7 @@ public final class Camera {
      * box (VTK's bounds, so an oblique grid is framed as VTK frames it), in world units.
      */
     public static double boundingRadius(Volume v) {
-        double[] b = v.grid().worldBounds();
-        double ex = b[1] - b[0];
-        double ey = b[3] - b[2];
-        double ez = b[5] - b[4];
-        return 0.5 * Math.sqrt(ex * ex + ey * ey + ez * ez);
+        return 0.5 * v.grid().worldDiagonal();
     }
 
     /**

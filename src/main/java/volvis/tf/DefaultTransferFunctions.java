@@ -136,11 +136,7 @@ public final class DefaultTransferFunctions {
 
     /** The path of {@link #oneD(Histogram, double)} for a grid: a quarter of its diagonal, in opacity units. */
     public static double path(volvis.volume.Grid g, double opacityUnit) {
-        double[] b = g.worldBounds();
-        double dx = b[1] - b[0];
-        double dy = b[3] - b[2];
-        double dz = b[5] - b[4];
-        return 0.25 * Math.sqrt(dx * dx + dy * dy + dz * dz) / opacityUnit;
+        return 0.25 * g.worldDiagonal() / opacityUnit;
     }
 
     /**

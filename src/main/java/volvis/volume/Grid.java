@@ -219,6 +219,15 @@ public record Grid(int[] dims, double[] spacing, double[] origin, double[] direc
         return b;
     }
 
+    /** The diagonal of {@link #worldBounds}: the size VTK frames a volume by. */
+    public double worldDiagonal() {
+        double[] b = worldBounds();
+        double dx = b[1] - b[0];
+        double dy = b[3] - b[2];
+        double dz = b[5] - b[4];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
     /**
      * True if {@code o} has the same dims and, to within a relative 1e-6 of the spacing, the same
      * spacing, origin and direction: the test that the steps of a series share one grid.
