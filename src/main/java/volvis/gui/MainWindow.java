@@ -780,6 +780,11 @@ public final class MainWindow extends JFrame {
     /** True for the application's window: closing it ends the program. */
     private boolean exitOnClose;
 
+    /** The status bar's text (what tests report when they time out). */
+    String statusText() {
+        return status.getText();
+    }
+
     private String current() {
         Dataset d = selected.state.dataset();
         return d != null ? d.title() : "nothing";

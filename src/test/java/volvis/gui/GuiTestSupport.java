@@ -4,7 +4,17 @@ import static org.junit.jupiter.api.Assertions.fail;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.awt.GraphicsEnvironment;
+import java.awt.Window;
+import java.util.Arrays;
 import java.util.function.BooleanSupplier;
+import java.util.regex.Pattern;
+import java.util.stream.Collectors;
+import javax.swing.JButton;
+import javax.swing.JDialog;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.fixture.JOptionPaneFixture;
+import org.assertj.swing.timing.Timeout;
 import volvis.TestData;
 
 final class GuiTestSupport {
@@ -21,8 +31,51 @@ final class GuiTestSupport {
         }
     }
 
+    /**
+     * Answers the question dialog the window shows (its message matching {@code message}) with Yes or
+     * No, and waits until it has closed. A robot click that the dialog missed (it can arrive while the
+     * dialog is still being shown) is followed by a press of the button itself, so that the test goes
+     * on to what it checks instead of waiting on a dialog that is still open.
+     */
+    static void answer(FrameFixture fixture, Pattern message, boolean yes) {
+        JOptionPaneFixture pane = fixture.optionPane(Timeout.timeout(20_000));
+        if (message != null) {
+            pane.requireMessage(message);
+        }
+        JButton button = (yes ? pane.yesButton() : pane.noButton()).target();
+        (yes ? pane.yesButton() : pane.noButton()).click();
+        long end = System.nanoTime() + 5_000_000_000L;
+        while (System.nanoTime() < end && GuiActionRunner.execute(button::isShowing)) {
+            pause();
+        }
+        if (GuiActionRunner.execute(button::isShowing)) {
+            GuiActionRunner.execute(() -> button.doClick());
+        }
+        waitFor("the question to close", 10, () -> !GuiActionRunner.execute(button::isShowing), GuiTestSupport::windows);
+    }
+
+    /** The windows showing now, for a timeout's message. */
+    static String windows() {
+        return GuiActionRunner.execute(() -> Arrays.stream(Window.getWindows()).filter(Window::isShowing)
+                .map(w -> w.getClass().getSimpleName() + (w instanceof JDialog d ? " \"" + d.getTitle() + "\"" : ""))
+                .collect(Collectors.joining(", ", "showing: [", "]")));
+    }
+
+    private static void pause() {
+        try {
+            Thread.sleep(20);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
     /** Polls {@code condition} from the test thread until it holds or {@code seconds} pass. */
     static void waitFor(String what, double seconds, BooleanSupplier condition) {
+        waitFor(what, seconds, condition, () -> "");
+    }
+
+    /** As {@link #waitFor(String, double, BooleanSupplier)}; a timeout's message ends with {@code state}. */
+    static void waitFor(String what, double seconds, BooleanSupplier condition, java.util.function.Supplier<String> state) {
         long end = System.nanoTime() + (long) (seconds * 1e9);
         while (System.nanoTime() < end) {
             if (condition.getAsBoolean()) {
@@ -35,6 +88,7 @@ final class GuiTestSupport {
                 fail("interrupted while waiting for " + what);
             }
         }
-        fail("timed out after " + seconds + " s waiting for " + what);
+        String now = state.get();
+        fail("timed out after " + seconds + " s waiting for " + what + (now.isEmpty() ? "" : " (" + now + ")"));
     }
 }

@@ -125,10 +125,10 @@ class TransferFunctionEditorTest {
         boolean asks = on(() -> window.selectedPane().hasUnsavedEdits());
         javax.swing.SwingUtilities.invokeLater(() -> window.load(file));
         if (asks) {
-            fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000)).requireMessage(
-                    java.util.regex.Pattern.compile(".*unsaved edits.*")).yesButton().click();
+            GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved edits.*"), true);
         }
-        GuiTestSupport.waitFor(relative + " loaded", 120, () -> on(() -> file.equals(window.state.dataset().file())));
+        GuiTestSupport.waitFor(relative + " loaded", 120, () -> on(() -> file.equals(window.state.dataset().file())),
+                () -> on(window::statusText) + "; " + GuiTestSupport.windows());
     }
 
     @Test

@@ -114,13 +114,13 @@ class WindowLayoutTest {
         GuiActionRunner.execute(() -> tf.setPoints(java.util.List.of(new volvis.tf.ControlPoint(0, new volvis.tf.TFColor(0, 0, 0, 0)),
                 new volvis.tf.ControlPoint(4000, new volvis.tf.TFColor(1, 1, 1, 0.5)))));
         javax.swing.SwingUtilities.invokeLater(() -> window.load(brain));
-        fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000)).requireMessage(
-                java.util.regex.Pattern.compile(".*headsq-ct.fld have unsaved edits.*")).noButton().click();
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*headsq-ct.fld have unsaved edits.*"), false);
         robot.waitForIdle();
         assertEquals(ct, GuiActionRunner.execute(() -> window.state.dataset().file()), "No keeps the edited dataset");
         javax.swing.SwingUtilities.invokeLater(() -> window.load(brain));
-        fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000)).yesButton().click();
-        GuiTestSupport.waitFor("the brain after Yes", 120, () -> onEdt(() -> brain.equals(window.state.dataset().file())));
+        GuiTestSupport.answer(fixture, null, true);
+        GuiTestSupport.waitFor("the brain after Yes", 120, () -> onEdt(() -> brain.equals(window.state.dataset().file())),
+                () -> GuiActionRunner.execute(window::statusText) + "; " + GuiTestSupport.windows());
     }
 
     @Test
