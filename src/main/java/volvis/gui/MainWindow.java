@@ -497,7 +497,7 @@ public final class MainWindow extends JFrame {
         }
         int next = (d.step() + 1) % source.steps();
         String field = d.field();
-        readAhead.submit(() -> {
+        readAhead.execute(() -> {
             try {
                 source.read(field, next, volvis.io.LoadProgress.NONE);
             } catch (IOException | RuntimeException ignored) {

@@ -39,7 +39,8 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     private volatile ShownFrame frame;
     private ShownFrame uploaded;
     private volatile double[][] box;
-    private volatile int framesShown;
+    /** Counted by whichever thread shows a frame, so atomically. */
+    private final java.util.concurrent.atomic.AtomicInteger framesShown = new java.util.concurrent.atomic.AtomicInteger();
     private volatile String label;
     /** The slice's four corners in world coordinates, drawn as an outline; null for none. */
     private volatile double[][] sliceOutline;
@@ -227,7 +228,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     /** Called from any thread with a finished frame. */
     void showFrame(RenderResult r, double[] modelview, double[] projection) {
         frame = new ShownFrame(r, modelview, projection);
-        framesShown++;
+        framesShown.incrementAndGet();
         repaint();
     }
 
@@ -236,7 +237,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     }
 
     int framesShown() {
-        return framesShown;
+        return framesShown.get();
     }
 
     private void trackball(int x0, int y0, int x1, int y1) {
@@ -260,6 +261,23 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return new double[] {px / n, py / n, 0};
     }
 
+    /** The size of the texture's storage (-1 before the first frame); used on the GL thread only. */
+    private int textureWidth = -1;
+    private int textureHeight = -1;
+    /** How many times the texture's storage was (re)allocated: once per frame size, not once per frame. */
+    private final java.util.concurrent.atomic.AtomicInteger textureAllocations = new java.util.concurrent.atomic.AtomicInteger();
+
+    /** How many frames were uploaded into the texture. */
+    private final java.util.concurrent.atomic.AtomicInteger textureUploads = new java.util.concurrent.atomic.AtomicInteger();
+
+    int textureUploads() {
+        return textureUploads.get();
+    }
+
+    int textureAllocations() {
+        return textureAllocations.get();
+    }
+
     @Override
     public void init(GLAutoDrawable drawable) {
         GL2 gl = drawable.getGL().getGL2();
@@ -268,6 +286,9 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glGenTextures(1, t, 0);
         texture = t[0];
         uploaded = null;
+        // a new context has a new, empty texture
+        textureWidth = -1;
+        textureHeight = -1;
     }
 
     @Override
@@ -293,14 +314,25 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glBindTexture(GL.GL_TEXTURE_2D, texture);
         if (f != uploaded) {
             gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
-            gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
             // ARGB ints are B, G, R, A bytes in little-endian memory: BGRA with 8_8_8_8_REV reads them on any host
-            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, r.width(), r.height(), 0, GL.GL_BGRA,
-                    GL2.GL_UNSIGNED_INT_8_8_8_8_REV, IntBuffer.wrap(r.argb()));
+            IntBuffer pixels = IntBuffer.wrap(r.argb());
+            if (r.width() == textureWidth && r.height() == textureHeight) {
+                // same size as the last frame: replace the pixels of the texture we have
+                gl.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 0, 0, r.width(), r.height(), GL.GL_BGRA,
+                        GL2.GL_UNSIGNED_INT_8_8_8_8_REV, pixels);
+            } else {
+                gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
+                gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
+                gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+                gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+                gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, r.width(), r.height(), 0, GL.GL_BGRA,
+                        GL2.GL_UNSIGNED_INT_8_8_8_8_REV, pixels);
+                textureWidth = r.width();
+                textureHeight = r.height();
+                textureAllocations.incrementAndGet();
+            }
             uploaded = f;
+            textureUploads.incrementAndGet();
         }
         gl.glMatrixMode(GL2.GL_PROJECTION);
         gl.glLoadIdentity();
@@ -309,9 +341,12 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glDisable(GL.GL_DEPTH_TEST);
         gl.glEnable(GL.GL_TEXTURE_2D);
         gl.glColor4f(1, 1, 1, 1);
-        // image row 0 is the top of the picture; when the panel shows the buffer as it is (not GL
-        // oriented), buffer row 0 is the top too
-        float top = isGLOriented() ? 0 : 1;
+        // image row 0 is the top of the picture. The panel shows its buffer without flipping it (we skip
+        // its flip pass), so on a GL-oriented back end (an FBO, origin bottom left) buffer row 0, GL's
+        // bottom, is shown at the top: image row 0 goes to y = -1 there, and the box is drawn upside down
+        // too. A back end that is not GL oriented already has its origin at the top left.
+        boolean upsideDown = isGLOriented();
+        float top = upsideDown ? 1 : 0;
         float bottom = 1 - top;
         gl.glBegin(GL2.GL_QUADS);
         gl.glTexCoord2f(0, bottom);
@@ -328,7 +363,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         if (b != null) {
             gl.glMatrixMode(GL2.GL_PROJECTION);
             gl.glLoadIdentity();
-            if (!isGLOriented()) {
+            if (upsideDown) {
                 gl.glScaled(1, -1, 1);
             }
             gl.glMultMatrixd(f.projection(), 0);

@@ -215,6 +215,8 @@ class MainWindowTest {
         java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
         boolean[] sawInteractive = {false};
+        int uploadsBefore = v.textureUploads();
+        int allocationsBefore = v.textureAllocations();
         robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
         for (int i = 1; i <= 20; i++) {
             robot.moveMouse(v, new Point(start.x + 6 * i, start.y + 2 * i));
@@ -231,7 +233,44 @@ class MainWindowTest {
         RenderResult after = awaitFullFrame();
         assertFalse(after.interactive());
         assertTrue(v.framesShown() > shown + 1);
+        int uploads = v.textureUploads() - uploadsBefore;
+        int allocations = v.textureAllocations() - allocationsBefore;
+        assertTrue(uploads > allocations, "frames of one size reuse the texture: " + uploads + " uploads, " + allocations + " allocations");
+        // and what is on screen is the last frame, not a stale texture
+        GuiTestSupport.waitFor("the full frame drawn", 10, () -> v.textureUploads() > 0 && shownOnScreen(v, after));
         screenshot("window-rotated");
+    }
+
+    /**
+     * True if the screen shows {@code r} in the view: of 100 pixels read back from the screen on a grid, at
+     * least 90 match the frame (the box outline drawn over it covers a few).
+     */
+    private static boolean shownOnScreen(VolumeView v, RenderResult r) {
+        Point origin = GuiActionRunner.execute(() -> v.getLocationOnScreen());
+        java.awt.Dimension size = GuiActionRunner.execute(() -> v.getSize());
+        if (size.width != r.width() || size.height != r.height()) {
+            return false;
+        }
+        try {
+            BufferedImage screen = new java.awt.Robot().createScreenCapture(new Rectangle(origin.x, origin.y, size.width, size.height));
+            int matching = 0;
+            for (int i = 0; i < 10; i++) {
+                for (int j = 0; j < 10; j++) {
+                    int x = (2 * i + 1) * r.width() / 20;
+                    int y = (2 * j + 1) * r.height() / 20;
+                    int want = r.argb()[y * r.width() + x];
+                    int got = screen.getRGB(x, y);
+                    boolean same = true;
+                    for (int shift = 0; shift <= 16; shift += 8) {
+                        same &= Math.abs(((got >> shift) & 255) - ((want >> shift) & 255)) <= 8;
+                    }
+                    matching += same ? 1 : 0;
+                }
+            }
+            return matching >= 90;
+        } catch (java.awt.AWTException e) {
+            throw new AssertionError(e);
+        }
     }
 
     @Test
