@@ -147,6 +147,30 @@ class RenderedPropertiesTest {
                         }
                     }
                     assertTrue(between > 100, "enough pixels lie strictly between their corners to tell blends from copies: " + between);
+                    // the last traced row and column blend along themselves; beyond them the last traced
+                    // pixels are held (71 x 64 puts the last traced row or column on the border for some k)
+                    for (int y = 0; y < h; y++) {
+                        for (int x = 0; x < w; x++) {
+                            if (x < lastX && y < lastY) {
+                                continue;
+                            }
+                            int xa = Math.min(x / k * k, lastX);
+                            int xb = Math.min(xa + k, lastX);
+                            int ya = Math.min(y / k * k, lastY);
+                            int yb = Math.min(ya + k, lastY);
+                            double fx = xb > xa ? (x - xa) / (double) k : 0;
+                            double fy = yb > ya ? (y - ya) / (double) k : 0;
+                            for (int shift : new int[] {16, 8, 0}) {
+                                double c00 = full.pixel(xa, ya) >> shift & 0xFF;
+                                double c10 = full.pixel(xb, ya) >> shift & 0xFF;
+                                double c01 = full.pixel(xa, yb) >> shift & 0xFF;
+                                double c11 = full.pixel(xb, yb) >> shift & 0xFF;
+                                double expected = (1 - fy) * ((1 - fx) * c00 + fx * c10) + fy * ((1 - fx) * c01 + fx * c11);
+                                int got = fast.pixel(x, y) >> shift & 0xFF;
+                                assertEquals(expected, got, 0.5 + 1e-3, m.label() + " k = " + k + " border pixel " + x + ", " + y);
+                            }
+                        }
+                    }
                 }
             }
         }

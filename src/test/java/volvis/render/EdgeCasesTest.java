@@ -1,0 +1,240 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.HashSet;
+import java.util.Set;
+import java.util.concurrent.CancellationException;
+import org.junit.jupiter.api.Test;
+import volvis.tf.TransferFunction;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/**
+ * The renderer and its camera where the arithmetic meets an edge: rays exactly parallel to a face, a
+ * sheet seen exactly edge-on, the smallest image, OpenGL's depth mapping, arguments at their limits.
+ */
+class EdgeCasesTest {
+    private static final int OPAQUE_BLACK = 0xFF000000;
+
+    /** An 11 x 11 x 11 box of value 200 with one axis squashed to a single voxel, at the origin. */
+    private static Volume sheet(int flatAxis) {
+        int[] dims = {11, 11, 11};
+        dims[flatAxis] = 1;
+        float[] v = new float[dims[0] * dims[1] * dims[2]];
+        java.util.Arrays.fill(v, 200f);
+        return new Volume("sheet", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    /**
+     * An axis-aligned camera whose centre column (axis 0, 2) or centre row (axis 1) of an odd-sized
+     * image has rays with exactly zero component along {@code flatAxis}, starting {@code offset} from
+     * the sheet's plane.
+     */
+    private static Camera edgeOn(int flatAxis, double offset) {
+        double c = 5;
+        double[] eye;
+        double[] centre;
+        if (flatAxis == 2) {
+            // look along −x: the centre column has no z component
+            eye = new double[] {60, c, offset};
+            centre = new double[] {c, c, offset};
+        } else {
+            // look along −z: the centre column has no x component, the centre row no y component
+            eye = new double[] {c, c, 60};
+            centre = new double[] {c, c, 0};
+            eye[flatAxis] = offset;
+            centre[flatAxis] = offset;
+        }
+        return Camera.lookAt(eye, centre, new double[] {0, 1, 0}, 30, 1);
+    }
+
+    private static boolean onLine(int flatAxis, int x, int y, int size) {
+        return flatAxis == 1 ? y == size / 2 : x == size / 2;
+    }
+
+    @Test
+    void aSheetSeenExactlyEdgeOnIsALineAndRaysBesideItStayBlack() {
+        int size = 41;
+        TransferFunction grey = TransferFunction.greyRamp(0, 200);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (int axis = 0; axis < 3; axis++) {
+                Volume v = sheet(axis);
+                Scene scene = RenderTestSupport.scene(v, grey, false);
+                RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP);
+                RenderResult in = r.render(scene, edgeOn(axis, 0), size, size, s);
+                int lit = 0;
+                for (int y = 0; y < size; y++) {
+                    for (int x = 0; x < size; x++) {
+                        int p = in.pixel(x, y);
+                        if (onLine(axis, x, y, size)) {
+                            lit += p == 0xFFFFFFFF ? 1 : 0;
+                        } else {
+                            assertEquals(OPAQUE_BLACK, p, "off the line at " + x + ", " + y + " (sheet flat along " + axis + ")");
+                        }
+                    }
+                }
+                // the 11 voxels of the sheet's extent span several rows (or columns) of the line
+                assertTrue(lit > 3, "the sheet flat along " + axis + " seen edge-on lights its line: " + lit);
+                // rays parallel to the sheet's plane but beside it miss it, and are opaque black
+                for (double off : new double[] {-0.5, 0.5}) {
+                    RenderResult beside = r.render(scene, edgeOn(axis, off), size, size, s);
+                    for (int p : beside.argb()) {
+                        assertEquals(OPAQUE_BLACK, p, "beside the sheet flat along " + axis + " by " + off);
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void theSmallestImageIsOnePixelAndNoneIsRefused() {
+        Volume v = RenderTestSupport.constant(4, 100);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 1), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            assertEquals(2, r.threads());
+            Camera cam = Camera.resetFor(v, 0, 0, 1);
+            RenderResult one = r.render(scene, cam, 1, 1, RenderSettings.defaults().withMode(RenderMode.MIP));
+            assertEquals(1, one.argb().length);
+            assertNotEquals(OPAQUE_BLACK, one.pixel(0, 0), "the centre ray sees the volume");
+            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 0, 1, RenderSettings.defaults()));
+            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 1, 0, RenderSettings.defaults()));
+        }
+    }
+
+    @Test
+    void aRenderOnAnInterruptedThreadIsCancelledAndTheInterruptIsKept() {
+        Volume v = RenderTestSupport.constant(16, 100);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.01), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(v, 10, 10, 1);
+            Thread.currentThread().interrupt();
+            try {
+                assertThrows(CancellationException.class, () -> r.render(scene, cam, 256, 256, RenderSettings.defaults()));
+                assertTrue(Thread.currentThread().isInterrupted(), "the caller's interrupt is restored");
+            } finally {
+                Thread.interrupted();
+            }
+            // and the renderer still works afterwards
+            assertEquals(64 * 64, r.render(scene, cam, 64, 64, RenderSettings.defaults()).argb().length);
+        }
+    }
+
+    @Test
+    void aResultSaysItsTimeInMilliseconds() {
+        assertEquals(2.5, new RenderResult(new int[1], 1, 1, false, 2_500_000, 1).millis(), 1e-12);
+    }
+
+    @Test
+    void zeroCoefficientsAreALegalLightAndANegativeOneIsNot() {
+        Phong dark = new Phong(0, 0, 0, 0);
+        assertEquals(0, dark.ambient());
+        assertThrows(IllegalArgumentException.class, () -> new Phong(-1e-9, 0, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> new Phong(0, -1e-9, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> new Phong(0, 0, -1e-9, 0));
+        assertThrows(IllegalArgumentException.class, () -> new Phong(0, 0, 0, -1e-9));
+    }
+
+    @Test
+    void anOpacityUnitOfZeroIsRefused() {
+        Volume v = RenderTestSupport.constant(2, 1);
+        TransferFunction tf = RenderTestSupport.flat(1, 1, 1, 1);
+        var t2 = new volvis.tf.TransferFunction2D(java.util.List.of());
+        assertThrows(IllegalArgumentException.class, () -> new Scene(v, null, tf, t2, 0));
+        assertEquals(1e-300, new Scene(v, null, tf, t2, 1e-300).opacityUnit());
+    }
+
+    @Test
+    void everySliceAxisHasItsOwnName() {
+        Set<String> names = new HashSet<>();
+        for (Slice.Axis a : Slice.Axis.values()) {
+            assertTrue(a.label().length() > 1, a + " has a name");
+            names.add(a.label());
+        }
+        assertEquals(Slice.Axis.values().length, names.size());
+    }
+
+    @Test
+    void theGlProjectionMapsTheNearAndFarPlanesToTheDepthRange() {
+        Camera c = Camera.lookAt(new double[] {5, -3, 8}, new double[] {1, 2, -1}, new double[] {0.3, 1, 0.2}, 40, 1.5);
+        double near = 2;
+        double far = 50;
+        double[] p = c.glProjection(near, far);
+        double[] mv = c.glModelview();
+        double[] eye = c.eye();
+        double[] fwd = c.forward();
+        double[] right = c.right();
+        double[] up = c.up();
+        for (double dist : new double[] {near, far, 7}) {
+            // a point at this distance along the view, off the axis by known amounts
+            double[] w = new double[3];
+            for (int a = 0; a < 3; a++) {
+                w[a] = eye[a] + dist * fwd[a] + 0.3 * dist * right[a] - 0.1 * dist * up[a];
+            }
+            double[] ndc = ndc(p, mv, w);
+            double wantZ = dist == near ? -1 : (dist == far ? 1 : (far + near) / (far - near) - 2 * far * near / ((far - near) * dist));
+            assertEquals(wantZ, ndc[2], 1e-12, "depth at " + dist);
+            assertEquals(0.3 / Math.tan(Math.toRadians(20)) / 1.5, ndc[0], 1e-12, "x at " + dist);
+            assertEquals(-0.1 / Math.tan(Math.toRadians(20)), ndc[1], 1e-12, "y at " + dist);
+        }
+    }
+
+    private static double[] ndc(double[] p, double[] mv, double[] w) {
+        double[] e = new double[4];
+        for (int r = 0; r < 4; r++) {
+            e[r] = mv[r] * w[0] + mv[4 + r] * w[1] + mv[8 + r] * w[2] + mv[12 + r];
+        }
+        double[] clip = new double[4];
+        for (int r = 0; r < 4; r++) {
+            clip[r] = p[r] * e[0] + p[4 + r] * e[1] + p[8 + r] * e[2] + p[12 + r] * e[3];
+        }
+        return new double[] {clip[0] / clip[3], clip[1] / clip[3], clip[2] / clip[3]};
+    }
+
+    @Test
+    void aCameraFromArbitraryGlMatricesHasTheSameEyeAndRays() {
+        Camera c = Camera.lookAt(new double[] {5, -3, 8}, new double[] {1, 2, -1}, new double[] {0.3, 1, 0.2}, 40, 1.5);
+        Camera gl = Camera.fromGl(c.glModelview(), c.glProjection(1, 100));
+        assertArrayEquals(c.eye(), gl.eye(), 1e-12);
+        double[] a = new double[3];
+        double[] b = new double[3];
+        for (int y = 0; y < 30; y += 7) {
+            for (int x = 0; x < 45; x += 11) {
+                c.rayDirection(x, y, 45, 30, a);
+                gl.rayDirection(x, y, 45, 30, b);
+                assertArrayEquals(a, b, 1e-12);
+            }
+        }
+    }
+
+    @Test
+    void aPointInTheEyesPlaneIsNotProjected() {
+        Camera c = Camera.lookAt(new double[] {0, 0, 10}, new double[] {0, 0, 0}, new double[] {0, 1, 0}, 30, 1);
+        assertNull(c.project(new double[] {3, 1, 10}, 100, 100), "beside the eye, in its plane");
+        assertNull(c.project(new double[] {0, 0, 11}, 100, 100), "behind");
+        assertArrayEquals(new double[] {50, 50}, c.project(new double[] {0, 0, 9.999}, 100, 100), 1e-9);
+    }
+
+    @Test
+    void theCrossProductIsRightHanded() {
+        assertArrayEquals(new double[] {2 * 6 - 3 * 5, 3 * 4 - 1 * 6, 1 * 5 - 2 * 4},
+                Camera.cross(new double[] {1, 2, 3}, new double[] {4, 5, 6}), 0);
+    }
+
+    @Test
+    void straightDownTheUpVectorTurnsSmoothlyIntoTheView() {
+        Volume v = RenderTestSupport.constant(4, 1);
+        for (double el : new double[] {90, -90}) {
+            Camera at = Camera.resetFor(v, 0, el, 1);
+            Camera near = Camera.resetFor(v, 0, el - Math.signum(el) * 1e-4, 1);
+            // straight above or below, the up vector is the limit of the up vectors just short of it
+            assertArrayEquals(near.up(), at.up(), 1e-3, "up at elevation " + el);
+            assertArrayEquals(near.right(), at.right(), 1e-3, "right at elevation " + el);
+        }
+    }
+}
