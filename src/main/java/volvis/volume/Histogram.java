@@ -21,18 +21,19 @@ public final class Histogram {
         this.maxCount = m;
     }
 
-    /** A histogram of {@code values} over [min, max] with {@code bins} bins. */
+    /** A histogram of {@code values} over [min, max] with {@code bins} bins, counted on all cores. */
     public static Histogram of(float[] values, double min, double max, int bins) {
         if (bins < 1) {
             throw new IllegalArgumentException("bins must be positive: " + bins);
         }
-        long[] counts = new long[bins];
         double range = max - min;
         double scale = range > 0 ? bins / range : 0;
-        for (float v : values) {
-            int b = (int) ((v - min) * scale);
-            counts[b < 0 ? 0 : (b >= bins ? bins - 1 : b)]++;
-        }
+        long[] counts = ParallelCount.count(values.length, bins, (from, to, c) -> {
+            for (int i = from; i < to; i++) {
+                int b = (int) ((values[i] - min) * scale);
+                c[b < 0 ? 0 : (b >= bins ? bins - 1 : b)]++;
+            }
+        });
         return new Histogram(min, max, counts);
     }
 

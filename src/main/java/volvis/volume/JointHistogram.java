@@ -28,6 +28,7 @@ public final class JointHistogram {
         this.maxCount = m;
     }
 
+    /** The joint histogram of {@code g}'s volume and gradient magnitudes, counted on all cores. */
     public static JointHistogram of(GradientVolume g, int valueBins, int gradientBins) {
         Volume v = g.volume();
         float[] values = v.values();
@@ -36,14 +37,15 @@ public final class JointHistogram {
         double vs = hi > lo ? valueBins / (hi - lo) : 0;
         double gmax = g.maxMagnitude();
         double gs = gmax > 0 ? gradientBins / gmax : 0;
-        long[] counts = new long[valueBins * gradientBins];
-        for (int i = 0; i < values.length; i++) {
-            int a = (int) ((values[i] - lo) * vs);
-            int b = (int) (g.magnitudeAt(i) * gs);
-            a = a < 0 ? 0 : (a >= valueBins ? valueBins - 1 : a);
-            b = b < 0 ? 0 : (b >= gradientBins ? gradientBins - 1 : b);
-            counts[b * valueBins + a]++;
-        }
+        long[] counts = ParallelCount.count(values.length, valueBins * gradientBins, (from, to, c) -> {
+            for (int i = from; i < to; i++) {
+                int a = (int) ((values[i] - lo) * vs);
+                int b = (int) (g.magnitudeAt(i) * gs);
+                a = a < 0 ? 0 : (a >= valueBins ? valueBins - 1 : a);
+                b = b < 0 ? 0 : (b >= gradientBins ? gradientBins - 1 : b);
+                c[b * valueBins + a]++;
+            }
+        });
         return new JointHistogram(valueBins, gradientBins, lo, hi, gmax, counts);
     }
 

@@ -176,6 +176,43 @@ class GridAndHistogramTest {
     }
 
     @Test
+    void histogramsOfManyChunksCountEveryValueOnce() {
+        // 3.5 chunks of values 0..96 in turn: value m occurs n / 97 times, once more if m < n % 97
+        int n = 7 * ParallelCount.CHUNK / 2;
+        float[] values = new float[n];
+        for (int i = 0; i < n; i++) {
+            values[i] = i % 97;
+        }
+        Histogram h = Histogram.of(values, 0, 96, 97);
+        long total = 0;
+        for (int m = 0; m < 97; m++) {
+            assertEquals(n / 97 + (m < n % 97 ? 1 : 0), h.count(m), "value " + m);
+            total += h.count(m);
+        }
+        assertEquals(n, total);
+    }
+
+    @Test
+    void theJointHistogramOfAManyChunkRampHasOneGradientBin() {
+        // f = x over 256 x 128 x 128 (four chunks): every voxel has gradient magnitude 1, the largest,
+        // which falls in the last gradient bin; value bin x holds the 128 x 128 voxels of column x
+        int nx = 256;
+        int ny = 128;
+        int nz = 128;
+        float[] f = new float[nx * ny * nz];
+        for (int i = 0; i < f.length; i++) {
+            f[i] = i % nx;
+        }
+        Volume v = new Volume("ramp", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        JointHistogram jh = JointHistogram.of(GradientVolume.of(v), 256, 4);
+        for (int a = 0; a < 256; a++) {
+            for (int b = 0; b < 4; b++) {
+                assertEquals(b == 3 ? ny * nz : 0, jh.count(a, b), "value bin " + a + ", gradient bin " + b);
+            }
+        }
+    }
+
+    @Test
     void aConstantFieldFillsTheFirstBinOfTheJointHistogram() {
         float[] c = new float[27];
         java.util.Arrays.fill(c, -3);
