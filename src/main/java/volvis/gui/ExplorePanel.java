@@ -56,7 +56,6 @@ final class ExplorePanel extends JPanel {
         }
     }
 
-    private final ViewerState state;
     final JComboBox<String> field = new JComboBox<>();
     final JSlider time = new JSlider(0, 0, 0);
     final JLabel timeLabel = new JLabel(" ");
@@ -81,7 +80,6 @@ final class ExplorePanel extends JPanel {
 
     ExplorePanel(ViewerState state, Explorer explorer) {
         super(new GridBagLayout());
-        this.state = state;
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         field.setName("explore-field");
         time.setName("explore-time");

@@ -438,7 +438,7 @@ public final class MainWindow extends JFrame {
                 }
             }
         }
-        boolean overSteps = cur.histogram() != cur.volume().histogram() || p == selected && scopeOverSteps;
+        boolean overSteps = cur.histogram() != cur.volume().histogram() || (p == selected && scopeOverSteps);
         volvis.volume.Histogram known = p.overSteps(field);
         volvis.tf.TransferFunction tf = t1;
         volvis.tf.TransferFunction2D tf2 = t2;

@@ -36,7 +36,6 @@ final class TransferFunction2DView extends JComponent {
 
     private enum Grab { NONE, BASE, RADIUS }
 
-    private final ViewerState state;
     private TransferFunction2D tf;
     private JointHistogram histogram;
     private BufferedImage backdrop;
@@ -53,8 +52,7 @@ final class TransferFunction2DView extends JComponent {
         repaint();
     };
 
-    TransferFunction2DView(ViewerState state) {
-        this.state = state;
+    TransferFunction2DView() {
         setName("tf2d-editor");
         setPreferredSize(new Dimension(380, 300));
         MouseAdapter m = new MouseAdapter() {

@@ -46,7 +46,7 @@ final class TransferFunctionPanel extends JPanel {
         super(new BorderLayout(4, 4));
         this.state = state;
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
-        view = new TransferFunctionView(state);
+        view = new TransferFunctionView();
         add(view, BorderLayout.CENTER);
 
         JPanel south = new JPanel();

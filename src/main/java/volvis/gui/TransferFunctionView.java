@@ -53,7 +53,6 @@ final class TransferFunctionView extends JComponent {
         void selected(int index);
     }
 
-    private final ViewerState state;
     private TransferFunction tf;
     private Histogram histogram;
     private boolean logScale = true;
@@ -73,8 +72,7 @@ final class TransferFunctionView extends JComponent {
         repaint();
     };
 
-    TransferFunctionView(ViewerState state) {
-        this.state = state;
+    TransferFunctionView() {
         setName("tf-editor");
         setPreferredSize(new Dimension(380, 260));
         setMinimumSize(new Dimension(200, 160));
@@ -151,7 +149,7 @@ final class TransferFunctionView extends JComponent {
 
             @Override
             public void mouseWheelMoved(MouseWheelEvent e) {
-                if (e.getX() < plot().x || e.getWheelRotation() != 0 && e.isControlDown()) {
+                if (e.getX() < plot().x || (e.getWheelRotation() != 0 && e.isControlDown())) {
                     zoomBy(e.getWheelRotation());
                 }
             }

@@ -294,10 +294,5 @@ public final class SeriesReader {
                 throw new FileFormatException(file, "step " + step + " (" + files.get(step).getFileName() + "): " + e.getMessage(), e);
             }
         }
-
-        /** The step files, for tests and the window. */
-        List<Path> files() {
-            return files;
-        }
     }
 }

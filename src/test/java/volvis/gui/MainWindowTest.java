@@ -2,6 +2,7 @@ package volvis.gui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Point;
@@ -204,7 +205,7 @@ class MainWindowTest {
         dialog.requireErrorMessage();
         dialog.requireMessage(bad + ": truncated data: 4 x 4 x 4 byte samples need 64 bytes, found 2");
         dialog.okButton().click();
-        assertTrue(before == window.state.dataset(), "the previous dataset stays");
+        assertSame(before, window.state.dataset(), "the previous dataset stays");
         fixture.label("dataset-name").requireText("built-in head phantom");
     }
 
@@ -353,7 +354,7 @@ class MainWindowTest {
         });
         GuiTestSupport.waitFor("the cancelled load to end", 30,
                 () -> onEdt(() -> !window.loadPanel.cancel.isEnabled()));
-        assertTrue(before == window.state.dataset());
+        assertSame(before, window.state.dataset());
         fixture.label("status").requireText("Loading cancelled; built-in head phantom stays");
     }
 }

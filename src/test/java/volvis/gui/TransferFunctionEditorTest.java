@@ -523,7 +523,7 @@ class TransferFunctionEditorTest {
 
     private void pauseBeyondDoubleClick() {
         Object interval = java.awt.Toolkit.getDefaultToolkit().getDesktopProperty("awt.multiClickInterval");
-        long ms = (interval instanceof Integer n ? n : 500) + 100;
+        long ms = (interval instanceof Integer n ? (long) n : 500L) + 100;
         robot.waitForIdle();
         try {
             Thread.sleep(ms);

@@ -126,6 +126,60 @@ class EdgeCasesTest {
     }
 
     @Test
+    void theInteractiveFillReproducesALinearImageUpToItsBordersAndHoldsTheLastTracedPixelsBeyond() {
+        for (int[] size : new int[][] {{71, 64}, {10, 7}, {9, 9}}) {
+            int w = size[0];
+            int h = size[1];
+            for (int k : new int[] {2, 3, 4}) {
+                int lastX = (w - 1) / k * k;
+                int lastY = (h - 1) / k * k;
+                int[] image = new int[w * h];
+                // the traced pixels (multiples of k) of a linear image; the rest is garbage to be replaced
+                java.util.Arrays.fill(image, 0xFF123456);
+                for (int y = 0; y < h; y += k) {
+                    for (int x = 0; x < w; x += k) {
+                        image[y * w + x] = linear(x, y);
+                    }
+                }
+                Upsampler.fill(image, w, h, k);
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        // bilinear blending reproduces a linear image exactly; past the last traced row and
+                        // column the last traced values are held
+                        assertEquals(Integer.toHexString(linear(Math.min(x, lastX), Math.min(y, lastY))), Integer.toHexString(image[y * w + x]),
+                                w + " x " + h + ", k = " + k + ", pixel " + x + ", " + y);
+                    }
+                }
+            }
+        }
+    }
+
+    private static int linear(int x, int y) {
+        return 0xFF000000 | (2 * x) << 16 | (3 * y) << 8 | (x + y);
+    }
+
+    @Test
+    void aFrameTakesTheTimeItSaysAndTheWorkersNeverKeepTheProgramAlive() {
+        Volume v = RenderTestSupport.constant(16, 100);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.01), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            long before = System.nanoTime();
+            RenderResult res = r.render(scene, Camera.resetFor(v, 10, 10, 1), 128, 128, RenderSettings.defaults());
+            long wall = System.nanoTime() - before;
+            assertTrue(res.nanos() > 0 && res.nanos() <= wall, "the frame's time " + res.nanos() + " ns lies within the call's " + wall);
+            // a command-line run that ends without closing its renderer must still exit
+            int workers = 0;
+            for (Thread t : Thread.getAllStackTraces().keySet()) {
+                if (t.getName().startsWith("volvis-render-")) {
+                    workers++;
+                    assertTrue(t.isDaemon(), t.getName() + " is a daemon thread");
+                }
+            }
+            assertTrue(workers >= 2, "the renderer's workers are found by name: " + workers);
+        }
+    }
+
+    @Test
     void aResultSaysItsTimeInMilliseconds() {
         assertEquals(2.5, new RenderResult(new int[1], 1, 1, false, 2_500_000, 1).millis(), 1e-12);
     }
