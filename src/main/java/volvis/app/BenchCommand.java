@@ -46,7 +46,7 @@ final class BenchCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
         }
-        s = s.withInteractive(interactive).withJump(jump);
+        s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];

@@ -213,7 +213,7 @@ final class FigureCommand implements Callable<Integer> {
                     int y = label + r * size;
                     try {
                         Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        RenderSettings s = RenderSettings.defaults().withJitter(jitter).withMode(cell.look.mode).withShading(cell.look.shading);
+                        RenderSettings s = RenderSettings.builder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
                         RenderResult img = renderer.render(scene, Camera.resetFor(framed, azimuth, elevation, 1), size, size, s);

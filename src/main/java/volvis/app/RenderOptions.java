@@ -95,8 +95,8 @@ final class RenderOptions {
         if (threads < 0) {
             throw new UsageException("--threads must be positive: " + threads);
         }
-        return RenderSettings.defaults().withSlice(parseSlice(slice)).withMode(m).withInterpolation(interp).withStep(step).withShading(shading)
-                .withPhong(Phong.DEFAULT).withJitter(jitter).withColourSlicerAndMip(colour);
+        return RenderSettings.builder().slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
+                .phong(Phong.DEFAULT).jitter(jitter).colourSlicerAndMip(colour).build();
     }
 
     static volvis.render.Slice parseSlice(String s) {

@@ -743,7 +743,7 @@ public final class MainWindow extends JFrame {
     }
 
     void setMode(RenderMode m) {
-        state.setSettings(state.settings().withMode(m));
+        state.setSettings(state.settings().toBuilder().mode(m).build());
     }
 
     private void loadDefault() {

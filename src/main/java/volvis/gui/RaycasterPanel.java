@@ -213,16 +213,16 @@ final class RaycasterPanel extends JPanel {
             }
         }
         step.setEnabled(!autoStep.isSelected());
-        RenderSettings s = state.settings().withMode(mode).withShading(shading.isSelected())
-                .withPhong(new Phong(value(ambient), value(diffuse), value(specular), value(shininess)))
-                .withJump(((Number) jump.getValue()).intValue())
-                .withInteractiveStepFactor(value(interactiveStep))
-                .withStep(autoStep.isSelected() ? 0 : value(step))
-                .withInterpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
-                .withJitter(jitter.isSelected() ? 1 : 0)
-                .withEarlyTermination(Math.max(0.5, termination.getValue() / 100.0))
-                .withColourSlicerAndMip(colour.isSelected())
-                .withSlice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0));
+        RenderSettings s = state.settings().toBuilder().mode(mode).shading(shading.isSelected())
+                .phong(new Phong(value(ambient), value(diffuse), value(specular), value(shininess)))
+                .jump(((Number) jump.getValue()).intValue())
+                .interactiveStepFactor(value(interactiveStep))
+                .step(autoStep.isSelected() ? 0 : value(step))
+                .interpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
+                .jitter(jitter.isSelected() ? 1 : 0)
+                .earlyTermination(Math.max(0.5, termination.getValue() / 100.0))
+                .colourSlicerAndMip(colour.isSelected())
+                .slice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0)).build();
         sliceWhere.setText(where(s.slice()));
         state.setSettings(s);
     }
@@ -253,6 +253,6 @@ final class RaycasterPanel extends JPanel {
         }
         int a = s.axis().index();
         double by = a < 0 ? 0.01 * voxels : voxels / (double) Math.max(1, d.volume().dims()[a] - 1);
-        state.setSettings(state.settings().withSlice(new volvis.render.Slice(s.axis(), Math.max(0, Math.min(1, s.position() + by)))));
+        state.setSettings(state.settings().toBuilder().slice(new volvis.render.Slice(s.axis(), Math.max(0, Math.min(1, s.position() + by)))).build());
     }
 }

@@ -65,7 +65,7 @@ final class RenderController implements AutoCloseable {
         }
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
-        RenderSettings s = state.settings().withInteractive(interactive);
+        RenderSettings s = state.settings().toBuilder().interactive(interactive).build();
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height, s));
     }
 
@@ -140,7 +140,7 @@ final class RenderController implements AutoCloseable {
     /** Renders {@code scene} (a {@link #snapshot}) from a view at another size, on the calling (background) thread. */
     RenderResult renderStill(Scene scene, RenderSettings s, VolumeView.ShownFrame cam, int width, int height) {
         try (RaycastRenderer still = new RaycastRenderer()) {
-            return still.render(scene, VolumeView.cameraOf(cam), width, height, s.withInteractive(false));
+            return still.render(scene, VolumeView.cameraOf(cam), width, height, s.toBuilder().interactive(false).build());
         }
     }
 

@@ -25,7 +25,7 @@ class ViewerState {
     private final TransferFunction2D.Listener tf2Listener = tf -> fire(Change.TRANSFER_FUNCTION_2D);
     private Dataset dataset;
     // the window starts with shading and jitter on: the look users expect, without wood-grain rings
-    private RenderSettings settings = RenderSettings.defaults().withShading(true).withJitter(1);
+    private RenderSettings settings = RenderSettings.builder().shading(true).jitter(1).build();
     private int adjusting;
 
     Dataset dataset() {

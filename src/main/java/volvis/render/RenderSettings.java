@@ -1,8 +1,8 @@
 package volvis.render;
 
 /**
- * Everything about how a frame is traced, apart from the scene and the camera. Immutable; the
- * {@code with...} methods return changed copies.
+ * Everything about how a frame is traced, apart from the scene and the camera. Immutable; made with
+ * {@link #builder()} and changed copies with {@link #toBuilder()}.
  *
  * @param step             sample distance in world units along each ray; 0 means half the smallest voxel spacing
  * @param jitter           fraction of a step by which each ray's start is shifted, from a fixed hash of the
@@ -40,68 +40,127 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
 
     /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3. */
     public static RenderSettings defaults() {
-        return new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99,
-                false, 3, 1, false, 1, Slice.CENTRE);
+        return builder().build();
     }
 
-    public RenderSettings withMode(RenderMode m) {
-        return new RenderSettings(m, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
+    /** A builder holding {@link #defaults()}. */
+    public static Builder builder() {
+        return new Builder();
     }
 
-    public RenderSettings withInterpolation(Interpolation i) {
-        return new RenderSettings(mode, i, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
+    /** A builder holding these settings, to change some of them: {@code s.toBuilder().step(0.5).build()}. */
+    public Builder toBuilder() {
+        return new Builder(this);
     }
 
-    public RenderSettings withStep(double s) {
-        return new RenderSettings(mode, interpolation, s, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+    /**
+     * Settings being put together; {@link #build} checks them (the record's constructor). Each setter
+     * changes only what it names, so no copy has to restate the fields it keeps.
+     */
+    public static final class Builder {
+        private RenderMode mode = RenderMode.COMPOSITE;
+        private Interpolation interpolation = Interpolation.TRILINEAR;
+        private double step;
+        private boolean shading;
+        private Phong phong = Phong.DEFAULT;
+        private double jitter;
+        private double earlyTermination = 0.99;
+        private boolean interactive;
+        private int jump = 3;
+        private double interactiveStepFactor = 1;
+        private boolean colourSlicerAndMip;
+        private long seed = 1;
+        private Slice slice = Slice.CENTRE;
 
-    public RenderSettings withShading(boolean on) {
-        return new RenderSettings(mode, interpolation, step, on, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        private Builder() {
+        }
 
-    public RenderSettings withPhong(Phong p) {
-        return new RenderSettings(mode, interpolation, step, shading, p, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        private Builder(RenderSettings s) {
+            mode = s.mode;
+            interpolation = s.interpolation;
+            step = s.step;
+            shading = s.shading;
+            phong = s.phong;
+            jitter = s.jitter;
+            earlyTermination = s.earlyTermination;
+            interactive = s.interactive;
+            jump = s.jump;
+            interactiveStepFactor = s.interactiveStepFactor;
+            colourSlicerAndMip = s.colourSlicerAndMip;
+            seed = s.seed;
+            slice = s.slice;
+        }
 
-    public RenderSettings withJitter(double j) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, j, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        public Builder mode(RenderMode m) {
+            mode = m;
+            return this;
+        }
 
-    public RenderSettings withEarlyTermination(double t) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, t, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        public Builder interpolation(Interpolation i) {
+            interpolation = i;
+            return this;
+        }
 
-    public RenderSettings withInteractive(boolean on) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, on, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        public Builder step(double s) {
+            step = s;
+            return this;
+        }
 
-    public RenderSettings withJump(int k) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, k,
-                interactiveStepFactor, colourSlicerAndMip, seed, slice);
-    }
+        public Builder shading(boolean on) {
+            shading = on;
+            return this;
+        }
 
-    public RenderSettings withInteractiveStepFactor(double f) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                f, colourSlicerAndMip, seed, slice);
-    }
+        public Builder phong(Phong p) {
+            phong = p;
+            return this;
+        }
 
-    public RenderSettings withColourSlicerAndMip(boolean on) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, on, seed, slice);
-    }
+        public Builder jitter(double j) {
+            jitter = j;
+            return this;
+        }
 
-    public RenderSettings withSlice(Slice s) {
-        return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                interactiveStepFactor, colourSlicerAndMip, seed, s);
+        public Builder earlyTermination(double t) {
+            earlyTermination = t;
+            return this;
+        }
+
+        public Builder interactive(boolean on) {
+            interactive = on;
+            return this;
+        }
+
+        public Builder jump(int k) {
+            jump = k;
+            return this;
+        }
+
+        public Builder interactiveStepFactor(double f) {
+            interactiveStepFactor = f;
+            return this;
+        }
+
+        public Builder colourSlicerAndMip(boolean on) {
+            colourSlicerAndMip = on;
+            return this;
+        }
+
+        public Builder seed(long s) {
+            seed = s;
+            return this;
+        }
+
+        public Builder slice(Slice s) {
+            slice = s;
+            return this;
+        }
+
+        /** The settings, checked; throws IllegalArgumentException naming what is out of range. */
+        public RenderSettings build() {
+            return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
+                    interactiveStepFactor, colourSlicerAndMip, seed, slice);
+        }
     }
 
     /** True if this frame needs the gradient volume. */

@@ -31,11 +31,11 @@ class FirstLookTest {
         try (RaycastRenderer r = new RaycastRenderer()) {
             for (String f : FILES) {
                 Path file = TestData.dataset(f);
-                RenderSettings composite = RenderSettings.defaults().withMode(RenderMode.COMPOSITE).withShading(true);
+                RenderSettings composite = RenderSettings.builder().mode(RenderMode.COMPOSITE).shading(true).build();
                 Scene scene = RenderOptions.loadScene(file, null, 0, null, null, composite);
                 Camera cam = Camera.resetFor(scene.volume(), 0, 0, 1);
                 int n = 128;
-                int[] mip = r.render(scene, cam, n, n, RenderSettings.defaults().withMode(RenderMode.MIP)).argb();
+                int[] mip = r.render(scene, cam, n, n, RenderSettings.builder().mode(RenderMode.MIP).build()).argb();
                 int[] img = r.render(scene, cam, n, n, composite).argb();
                 int silhouette = 0;
                 int lit = 0;

@@ -50,8 +50,8 @@ public final class ScalingBench {
             Scene scene = new Scene(v, g, tf, new TransferFunction2D(List.of()));
             long blocks = v.blockBounds().bytes();
             double perVoxel = 4 + GradientVolume.BYTES_PER_VOXEL + (double) blocks / v.voxelCount();
-            RenderSettings composite = RenderSettings.defaults().withStep(0.5).withShading(true);
-            RenderSettings mip = RenderSettings.defaults().withStep(0.5).withMode(RenderMode.MIP);
+            RenderSettings composite = RenderSettings.builder().step(0.5).shading(true).build();
+            RenderSettings mip = RenderSettings.builder().step(0.5).mode(RenderMode.MIP).build();
             try (RaycastRenderer r = new RaycastRenderer()) {
                 for (int size : images) {
                     double c = median(r, scene, composite, size);

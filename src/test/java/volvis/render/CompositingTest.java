@@ -21,7 +21,7 @@ class CompositingTest {
         double step = 0.3;
         double[] c = {0.9, 0.5, 0.25};
         Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(c[0], c[1], c[2], alpha), false);
-        RenderSettings s = RenderSettings.defaults().withStep(step).withEarlyTermination(1.0);
+        RenderSettings s = RenderSettings.builder().step(step).earlyTermination(1.0).build();
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             RenderResult img = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s);
             int n = (int) Math.floor(10 / step) + 1;
@@ -32,7 +32,7 @@ class CompositingTest {
             assertEquals(Math.round(255 * c[1] * accumulated), Pixels.green(px), 0.5 + 1e-9);
             assertEquals(Math.round(255 * c[2] * accumulated), Pixels.blue(px), 0.5 + 1e-9);
             // the opacity correction makes the result independent of the step: α per world unit
-            RenderResult fine = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s.withStep(step / 3));
+            RenderResult fine = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s.toBuilder().step(step / 3).build());
             double perUnit = 1 - Math.pow(1 - alpha, 10);
             assertEquals(255 * c[0] * perUnit, Pixels.red(fine.pixel(5, 5)), 2.0);
         }
@@ -54,7 +54,7 @@ class CompositingTest {
         Scene scene = RenderTestSupport.scene(v, tf, false);
         double threshold = 0.997; // 1 - threshold < 1/255: what termination leaves out stays below one level
         double step = 0.4;
-        RenderSettings s = RenderSettings.defaults().withStep(step).withEarlyTermination(threshold);
+        RenderSettings s = RenderSettings.builder().step(step).earlyTermination(threshold).build();
         Camera cam = Camera.resetFor(v, 30, 20, 1);
         int size = 40;
         TransferFunction.Table table = tf.table();
@@ -114,7 +114,7 @@ class CompositingTest {
                 new ControlPoint(1000, new TFColor(0.5, 0.5, 0.5, 1))));
         Scene scene = RenderTestSupport.scene(v, tf, true);
         Phong p = Phong.DEFAULT;
-        RenderSettings s = RenderSettings.defaults().withStep(0.1).withShading(true).withEarlyTermination(1.0);
+        RenderSettings s = RenderSettings.builder().step(0.1).shading(true).earlyTermination(1.0).build();
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             RenderResult img = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s);
             double expected = 0.5 * (p.ambient() + p.diffuse()) + p.specular();

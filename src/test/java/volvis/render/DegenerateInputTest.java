@@ -60,9 +60,9 @@ class DegenerateInputTest {
                             continue;
                         }
                         for (boolean shading : new boolean[] {false, true}) {
-                            RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading);
+                            RenderSettings s = RenderSettings.builder().mode(m).shading(shading).build();
                             int[] plain = r.render(scene, cam, 40, 40, s).argb();
-                            int[] jittered = r.render(scene, cam, 40, 40, s.withJitter(1)).argb();
+                            int[] jittered = r.render(scene, cam, 40, 40, s.toBuilder().jitter(1).build()).argb();
                             String what = m.label() + " of a sheet flat along " + "xyz".charAt(axis) + " at " + view[0] + ", " + view[1];
                             assertTrue(lit(plain) > 200, what + ": " + lit(plain) + " lit pixels");
                             assertArrayEquals(plain, jittered, what + ": jitter changes nothing on a sheet");
@@ -80,8 +80,8 @@ class DegenerateInputTest {
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             Camera cam = Camera.resetFor(v, 0, 0, 1);
             int size = 48;
-            RenderResult img = r.render(scene, cam, size, size, RenderSettings.defaults().withMode(RenderMode.SLICER)
-                    .withInterpolation(Interpolation.NEAREST));
+            RenderResult img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.SLICER)
+                    .interpolation(Interpolation.NEAREST).build());
             for (int[] voxel : new int[][] {{2, 3}, {9, 9}, {5, 10}}) {
                 double[] p = cam.project(new double[] {voxel[0], voxel[1], 0}, size, size);
                 int px = img.pixel((int) p[0], (int) p[1]);
@@ -100,7 +100,7 @@ class DegenerateInputTest {
             for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.SLICER}) {
                 for (Interpolation in : Interpolation.values()) {
                     RenderResult img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 21, 21,
-                            RenderSettings.defaults().withMode(m).withInterpolation(in));
+                            RenderSettings.builder().mode(m).interpolation(in).build());
                     // the grey map over [min − 1, max]: every voxel is the maximum, so white
                     assertEquals(0xFFFFFFFF, img.pixel(10, 10), m.label() + " " + in);
                     assertEquals(0xFF000000, img.pixel(0, 0), m.label() + " " + in + ": the background stays black");
@@ -108,7 +108,7 @@ class DegenerateInputTest {
             }
             // the colour option is unaffected: the transfer function's colour at 42
             RenderResult img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 21, 21,
-                    RenderSettings.defaults().withMode(RenderMode.MIP).withColourSlicerAndMip(true));
+                    RenderSettings.builder().mode(RenderMode.MIP).colourSlicerAndMip(true).build());
             assertEquals(Math.round(255 * 0.42), Pixels.green(img.pixel(10, 10)), 1.0);
         }
     }
@@ -121,16 +121,16 @@ class DegenerateInputTest {
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             for (double step : new double[] {1e-12, 1e-7, 1e-300, 1.5e-4}) {
                 IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                        () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults().withStep(step)));
+                        () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.builder().step(step).build()));
                 assertEquals(-1, e.getMessage().indexOf('\n'));
                 assertTrue(e.getMessage().startsWith("step ") && e.getMessage().contains("too small for c")
                         && e.getMessage().contains("use a step of at least 0.000173"), e.getMessage());
             }
             // interactive mode multiplies the step: the product is what counts
             assertThrows(IllegalArgumentException.class, () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8,
-                    RenderSettings.defaults().withStep(1e-7).withInteractive(true).withInteractiveStepFactor(2)));
+                    RenderSettings.builder().step(1e-7).interactive(true).interactiveStepFactor(2).build()));
             // just above the bound a frame renders, and takes its samples: opaque white
-            RenderResult ok = r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults().withStep(1.8e-4));
+            RenderResult ok = r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.builder().step(1.8e-4).build());
             assertTrue(Pixels.green(ok.pixel(4, 4)) > 250);
         }
         // a volume of one voxel has no extent: any step gives one sample per ray

@@ -24,7 +24,7 @@ class LightingTest {
         Volume vol = new Volume("ramp", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
         Scene scene = RenderTestSupport.scene(vol, TransferFunction.greyRamp(0, 50), true);
         assertEquals(10, scene.gradient().maxMagnitude(), 1e-3);
-        return new Frame(scene, Camera.resetFor(vol, 0, 0, 1), RenderSettings.defaults().withShading(true).withPhong(p), 8, 8);
+        return new Frame(scene, Camera.resetFor(vol, 0, 0, 1), RenderSettings.builder().shading(true).phong(p).build(), 8, 8);
     }
 
     /** The gradient of magnitude {@code m} at {@code angleDeg} to the unit direction d, in the plane of d and a perpendicular. */

@@ -75,7 +75,7 @@ class NonFiniteTest {
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (RenderMode m : RenderMode.values()) {
                 for (boolean shading : new boolean[] {false, true}) {
-                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading).withJitter(0.5);
+                    RenderSettings s = RenderSettings.builder().mode(m).shading(shading).jitter(0.5).build();
                     Camera cam = Camera.resetFor(clean, 30, 20, 1);
                     int[] ia = r.render(a, cam, 80, 80, s).argb();
                     int[] ib = r.render(b, cam, 80, 80, s).argb();
@@ -118,7 +118,7 @@ class NonFiniteTest {
             plain.setSkipping(false);
             for (RenderMode m : RenderMode.values()) {
                 for (boolean shading : new boolean[] {false, true}) {
-                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading).withJitter(0.5);
+                    RenderSettings s = RenderSettings.builder().mode(m).shading(shading).jitter(0.5).build();
                     for (double az : new double[] {0, 50, 200}) {
                         Camera cam = Camera.resetFor(dirty, az, 20, 1);
                         org.junit.jupiter.api.Assertions.assertArrayEquals(plain.render(scene, cam, 48, 48, s).argb(),

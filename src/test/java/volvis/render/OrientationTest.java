@@ -102,7 +102,7 @@ class OrientationTest {
                 Scene s = scene(other);
                 for (RenderMode m : RenderMode.values()) {
                     for (boolean shading : new boolean[] {false, true}) {
-                        RenderSettings st = RenderSettings.defaults().withMode(m).withShading(shading);
+                        RenderSettings st = RenderSettings.builder().mode(m).shading(shading).build();
                         for (double[] view : views) {
                             Camera cam = Camera.resetFor(plain.volume(), view[0], view[1], 1);
                             int[] a = r.render(plain, cam, 96, 96, st).argb();
@@ -152,7 +152,7 @@ class OrientationTest {
         int n = 80;
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (RenderMode m : RenderMode.values()) {
-                int[] img = r.render(scene, cam, n, n, RenderSettings.defaults().withMode(m).withShading(true)).argb();
+                int[] img = r.render(scene, cam, n, n, RenderSettings.builder().mode(m).shading(true).build()).argb();
                 if (m == RenderMode.TF2D) {
                     continue; // no widget: nothing to show, but it must not fail
                 }

@@ -164,9 +164,9 @@ class ReferenceRendererTest {
                 double az = 360 * rnd.nextDouble();
                 double el = -60 + 120 * rnd.nextDouble();
                 for (Config c : configs()) {
-                    RenderSettings s = RenderSettings.defaults().withMode(c.mode()).withInterpolation(c.interpolation())
-                            .withShading(c.shading()).withJitter(c.jitter()).withColourSlicerAndMip(c.colour())
-                            .withStep(0.4 + 0.3 * rnd.nextDouble());
+                    RenderSettings s = RenderSettings.builder().mode(c.mode()).interpolation(c.interpolation())
+                            .shading(c.shading()).jitter(c.jitter()).colourSlicerAndMip(c.colour())
+                            .step(0.4 + 0.3 * rnd.nextDouble()).build();
                     String label = what + " " + c + String.format(" az %.1f el %.1f step %.3f", az, el, s.step());
                     int[] px = r.render(scene, Camera.resetFor(v, az, el, 1), SIZE, SIZE, s).argb();
                     double[][] expected = ref.render(tf, ws, az, el, SIZE, s);

@@ -7,51 +7,56 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
-/** The settings' edges (each limit itself accepted, one past it refused), copies and the modes' names. */
+/** The settings' edges (each limit itself accepted, one past it refused), builders and the modes' names. */
 class RenderSettingsTest {
     private static final RenderSettings D = RenderSettings.defaults();
 
     @Test
     void eachLimitIsAcceptedAndOnePastItRefused() {
-        assertEquals(0, D.withStep(0).step(), "0: the default step");
-        assertThrows(IllegalArgumentException.class, () -> D.withStep(-1e-9));
-        assertThrows(IllegalArgumentException.class, () -> D.withStep(Double.NaN));
-        assertThrows(IllegalArgumentException.class, () -> D.withStep(Double.POSITIVE_INFINITY));
-        assertEquals(0, D.withJitter(0).jitter());
-        assertEquals(1, D.withJitter(1).jitter());
-        assertThrows(IllegalArgumentException.class, () -> D.withJitter(-0.01));
-        assertThrows(IllegalArgumentException.class, () -> D.withJitter(1.01));
-        assertEquals(1, D.withEarlyTermination(1).earlyTermination());
-        assertThrows(IllegalArgumentException.class, () -> D.withEarlyTermination(0));
-        assertThrows(IllegalArgumentException.class, () -> D.withEarlyTermination(1.01));
-        assertEquals(1, D.withJump(1).jump());
-        assertThrows(IllegalArgumentException.class, () -> D.withJump(0));
-        assertEquals(1, D.withInteractiveStepFactor(1).interactiveStepFactor());
-        assertThrows(IllegalArgumentException.class, () -> D.withInteractiveStepFactor(0.99));
-        assertThrows(IllegalArgumentException.class, () -> D.withInteractiveStepFactor(Double.POSITIVE_INFINITY));
-        assertThrows(IllegalArgumentException.class, () -> D.withMode(null));
-        assertThrows(IllegalArgumentException.class, () -> D.withInterpolation(null));
-        assertThrows(IllegalArgumentException.class, () -> D.withPhong(null));
+        assertEquals(0, D.toBuilder().step(0).build().step(), "0: the default step");
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().step(-1e-9).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().step(Double.NaN).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().step(Double.POSITIVE_INFINITY).build());
+        assertEquals(0, D.toBuilder().jitter(0).build().jitter());
+        assertEquals(1, D.toBuilder().jitter(1).build().jitter());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().jitter(-0.01).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().jitter(1.01).build());
+        assertEquals(1, D.toBuilder().earlyTermination(1).build().earlyTermination());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().earlyTermination(0).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().earlyTermination(1.01).build());
+        assertEquals(1, D.toBuilder().jump(1).build().jump());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().jump(0).build());
+        assertEquals(1, D.toBuilder().interactiveStepFactor(1).build().interactiveStepFactor());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().interactiveStepFactor(0.99).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().interactiveStepFactor(Double.POSITIVE_INFINITY).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().mode(null).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().interpolation(null).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().phong(null).build());
     }
 
     @Test
-    void eachCopyChangesOnlyWhatItNames() {
+    void eachSetterChangesOnlyWhatItNamesAndACopyKeepsEveryField() {
         Phong p = new Phong(0.2, 0.5, 0.3, 20);
-        RenderSettings s = D.withMode(RenderMode.MIP).withInterpolation(Interpolation.NEAREST).withStep(0.25).withShading(true)
-                .withPhong(p).withJitter(0.5).withEarlyTermination(0.9).withInteractive(true).withJump(4)
-                .withInteractiveStepFactor(2).withColourSlicerAndMip(true).withSlice(new Slice(Slice.Axis.Z, 0.25));
-        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, true, D.seed(),
+        RenderSettings s = D.toBuilder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST).step(0.25).shading(true)
+                .phong(p).jitter(0.5).earlyTermination(0.9).interactive(true).jump(4)
+                .interactiveStepFactor(2).colourSlicerAndMip(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25)).build();
+        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, true, 7,
                 new Slice(Slice.Axis.Z, 0.25)), s);
         assertEquals(new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99, false, 3, 1,
                 false, 1, Slice.CENTRE), D, "the documented defaults");
+        // a builder made from settings that differ from the defaults in every field gives them back whole
+        assertEquals(s, s.toBuilder().build());
+        assertEquals(D, s.toBuilder().mode(RenderMode.COMPOSITE).interpolation(Interpolation.TRILINEAR).step(0).shading(false)
+                .phong(Phong.DEFAULT).jitter(0).earlyTermination(0.99).interactive(false).jump(3).interactiveStepFactor(1)
+                .colourSlicerAndMip(false).seed(1).slice(Slice.CENTRE).build());
     }
 
     @Test
     void theGradientIsNeededForTheTwoDModeAndForShadedCompositing() {
         for (RenderMode m : RenderMode.values()) {
             boolean shadable = m == RenderMode.COMPOSITE || m == RenderMode.TF2D;
-            assertEquals(m == RenderMode.TF2D, D.withMode(m).needsGradient(), m + " unshaded");
-            assertEquals(m == RenderMode.TF2D || shadable, D.withMode(m).withShading(true).needsGradient(), m + " shaded");
+            assertEquals(m == RenderMode.TF2D, D.toBuilder().mode(m).build().needsGradient(), m + " unshaded");
+            assertEquals(m == RenderMode.TF2D || shadable, D.toBuilder().mode(m).shading(true).build().needsGradient(), m + " shaded");
             assertEquals(m, RenderMode.fromLabel(m.label().toUpperCase(java.util.Locale.ROOT)));
         }
         assertFalse(RenderMode.SLICER.needsGradient());

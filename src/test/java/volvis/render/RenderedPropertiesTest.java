@@ -64,9 +64,9 @@ class RenderedPropertiesTest {
         Scene scene = new Scene(v, g, TransferFunction.greyRamp(0, 200), t2);
         Camera cam = Camera.resetFor(v, 25, 15, 1);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
-            RenderSettings s = RenderSettings.defaults().withMode(RenderMode.TF2D).withEarlyTermination(1.0);
-            int[] coarse = r.render(scene, cam, 40, 40, s.withStep(0.8)).argb();
-            int[] fine = r.render(scene, cam, 40, 40, s.withStep(0.1)).argb();
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.TF2D).earlyTermination(1.0).build();
+            int[] coarse = r.render(scene, cam, 40, 40, s.toBuilder().step(0.8).build()).argb();
+            int[] fine = r.render(scene, cam, 40, 40, s.toBuilder().step(0.1).build()).argb();
             double b = meanBrightness(fine);
             assertTrue(b > 20, "the shell shows: " + b);
             // sampling a shell at 0.8 or 0.1 voxels differs by discretisation only: a few levels on average
@@ -97,7 +97,7 @@ class RenderedPropertiesTest {
                 Scene sb = m == RenderMode.TF2D ? new Scene(hole, b.gradient(), tfHole, wNeg) : b;
                 for (double[] view : new double[][] {{0, 0}, {40, 25}, {160, -35}}) {
                     Camera cam = Camera.resetFor(ball, view[0], view[1], 1);
-                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(true).withStep(0.3);
+                    RenderSettings s = RenderSettings.builder().mode(m).shading(true).step(0.3).build();
                     int[] ia = r.render(sa, cam, 40, 40, s).argb();
                     int[] ib = r.render(sb, cam, 40, 40, s).argb();
                     double bright = meanBrightness(ia);
@@ -119,10 +119,10 @@ class RenderedPropertiesTest {
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             Camera cam = Camera.resetFor(head, 20, 10, (double) w / h);
             for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.COMPOSITE}) {
-                RenderSettings s = RenderSettings.defaults().withMode(m);
+                RenderSettings s = RenderSettings.builder().mode(m).build();
                 for (int k : new int[] {2, 3, 4}) {
                     RenderResult full = r.render(scene, cam, w, h, s);
-                    RenderResult fast = r.render(scene, cam, w, h, s.withInteractive(true).withJump(k));
+                    RenderResult fast = r.render(scene, cam, w, h, s.toBuilder().interactive(true).jump(k).build());
                     int lastX = (w - 1) / k * k;
                     int lastY = (h - 1) / k * k;
                     int between = 0;

@@ -32,8 +32,8 @@ class RendererTest {
         vals[bi + n * (bj + n * bk)] = 180;
         Volume v = new Volume("dot", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, vals);
         Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 255), false);
-        RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP).withInterpolation(Interpolation.NEAREST)
-                .withColourSlicerAndMip(true).withStep(0.25);
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST)
+                .colourSlicerAndMip(true).step(0.25).build();
         for (double az : new double[] {0, 35, 120}) {
             Camera cam = Camera.resetFor(v, az, 15, 1);
             try (RaycastRenderer r = new RaycastRenderer(2)) {
@@ -79,7 +79,7 @@ class RendererTest {
         Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), true);
         try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer three = new RaycastRenderer(3)) {
             for (RenderMode m : RenderMode.values()) {
-                RenderSettings s = RenderSettings.defaults().withMode(m).withShading(true).withJitter(0.5);
+                RenderSettings s = RenderSettings.builder().mode(m).shading(true).jitter(0.5).build();
                 Camera cam = Camera.resetFor(HEAD, 40, 25, 1.5);
                 RenderResult a = one.render(scene, cam, 90, 60, s);
                 RenderResult b = three.render(scene, cam, 90, 60, s);
@@ -100,7 +100,7 @@ class RendererTest {
             Camera cam = Camera.resetFor(HEAD, 0, 0, 1);
             RenderResult[] imgs = new RenderResult[RenderMode.values().length];
             for (RenderMode m : RenderMode.values()) {
-                imgs[m.ordinal()] = r.render(scene, cam, 48, 48, RenderSettings.defaults().withMode(m));
+                imgs[m.ordinal()] = r.render(scene, cam, 48, 48, RenderSettings.builder().mode(m).build());
             }
             for (int i = 0; i < imgs.length; i++) {
                 for (int j = i + 1; j < imgs.length; j++) {
@@ -115,10 +115,10 @@ class RendererTest {
         Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), false);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             Camera cam = Camera.resetFor(HEAD, 10, 10, 1);
-            RenderSettings s = RenderSettings.defaults().withStep(1.0);
+            RenderSettings s = RenderSettings.builder().step(1.0).build();
             RenderResult plain = r.render(scene, cam, 64, 64, s);
-            RenderResult j1 = r.render(scene, cam, 64, 64, s.withJitter(1));
-            RenderResult j2 = r.render(scene, cam, 64, 64, s.withJitter(1));
+            RenderResult j1 = r.render(scene, cam, 64, 64, s.toBuilder().jitter(1).build());
+            RenderResult j2 = r.render(scene, cam, 64, 64, s.toBuilder().jitter(1).build());
             assertArrayEquals(j1.argb(), j2.argb());
             assertFalse(java.util.Arrays.equals(plain.argb(), j1.argb()));
         }
@@ -134,12 +134,12 @@ class RendererTest {
         Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), false);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             Camera cam = Camera.resetFor(HEAD, 0, 0, 1);
-            RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP);
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.MIP).build();
             RenderResult full = r.render(scene, cam, 70, 70, s);
-            RenderResult k1 = r.render(scene, cam, 70, 70, s.withInteractive(true).withJump(1));
+            RenderResult k1 = r.render(scene, cam, 70, 70, s.toBuilder().interactive(true).jump(1).build());
             assertArrayEquals(full.argb(), k1.argb(), "k = 1 is full quality");
             int k = 3;
-            RenderResult fast = r.render(scene, cam, 70, 70, s.withInteractive(true).withJump(k));
+            RenderResult fast = r.render(scene, cam, 70, 70, s.toBuilder().interactive(true).jump(k).build());
             assertTrue(fast.interactive());
             int off = 0;
             for (int y = 0; y < 70; y++) {
@@ -164,7 +164,7 @@ class RendererTest {
     void aCancelledRenderStopsAndANewOneSupersedesTheOld() throws Exception {
         Volume big = Phantoms.sheppLoganHead(96);
         Scene scene = RenderTestSupport.scene(big, TransferFunction.defaultFor(big), true);
-        RenderSettings slow = RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(true).withStep(0.05).withEarlyTermination(1.0);
+        RenderSettings slow = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).step(0.05).earlyTermination(1.0).build();
         ExecutorService ex = Executors.newSingleThreadExecutor();
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             CountDownLatch started = new CountDownLatch(1);

@@ -72,14 +72,14 @@ class SkippingTest {
         for (boolean shading : new boolean[] {false, true}) {
             for (Interpolation interp : Interpolation.values()) {
                 Scene scene = RenderTestSupport.scene(v, threshold(60), true);
-                RenderSettings s = RenderSettings.defaults().withShading(shading).withInterpolation(interp).withStep(0.37);
+                RenderSettings s = RenderSettings.builder().shading(shading).interpolation(interp).step(0.37).build();
                 assertSameImages(scene, s, 61, 47);
             }
         }
         Volume head = Phantoms.sheppLoganHead(64);
         Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
-        assertSameImages(scene, RenderSettings.defaults().withShading(true).withJitter(1), 64, 64);
-        assertSameImages(scene, RenderSettings.defaults().withInteractive(true).withJump(3), 64, 64);
+        assertSameImages(scene, RenderSettings.builder().shading(true).jitter(1).build(), 64, 64);
+        assertSameImages(scene, RenderSettings.builder().interactive(true).jump(3).build(), 64, 64);
     }
 
     @Test
@@ -91,14 +91,14 @@ class SkippingTest {
                 // one narrow widget on the blobs' boundaries and one wide, faint one
                 Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
                         new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3), new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))));
-                RenderSettings s = RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(shading)
-                        .withInterpolation(interp).withStep(0.41);
+                RenderSettings s = RenderSettings.builder().mode(RenderMode.TF2D).shading(shading)
+                        .interpolation(interp).step(0.41).build();
                 assertSameImages(scene, s, 61, 47);
             }
         }
         Volume head = Phantoms.sheppLoganHead(64);
         Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
-        assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.TF2D).withShading(true).withJitter(1), 64, 64);
+        assertSameImages(scene, RenderSettings.builder().mode(RenderMode.TF2D).shading(true).jitter(1).build(), 64, 64);
     }
 
     @Test
@@ -127,11 +127,11 @@ class SkippingTest {
         Volume v = blobs();
         for (Interpolation interp : Interpolation.values()) {
             Scene scene = RenderTestSupport.scene(v, threshold(60), false);
-            assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.MIP).withInterpolation(interp).withStep(0.45), 61, 47);
+            assertSameImages(scene, RenderSettings.builder().mode(RenderMode.MIP).interpolation(interp).step(0.45).build(), 61, 47);
         }
         Volume head = Phantoms.sheppLoganHead(64);
         Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), false);
-        assertSameImages(scene, RenderSettings.defaults().withMode(RenderMode.MIP).withColourSlicerAndMip(true), 64, 64);
+        assertSameImages(scene, RenderSettings.builder().mode(RenderMode.MIP).colourSlicerAndMip(true).build(), 64, 64);
     }
 
     @Test

@@ -31,7 +31,7 @@ class SliceTest {
         Scene scene = new Scene(v, null, RenderTestSupport.flat(1, 1, 1, 1), new TransferFunction2D(List.of()));
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             return r.render(scene, Camera.resetFor(v, az, el, 1), 64, 64,
-                    RenderSettings.defaults().withMode(RenderMode.SLICER).withInterpolation(Interpolation.NEAREST).withSlice(s)).argb();
+                    RenderSettings.builder().mode(RenderMode.SLICER).interpolation(Interpolation.NEAREST).slice(s).build()).argb();
         }
     }
 
