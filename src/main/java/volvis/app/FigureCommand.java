@@ -61,8 +61,9 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--cols", defaultValue = "modes", description = "Axis across the grid (default: ${DEFAULT-VALUE}).")
     String cols;
 
-    @Option(names = "--modes", split = ",", defaultValue = "slicer,mip,composite,tf2d",
-            description = "Modes, each optionally +shading (composite+shading); the first is used when modes are on no axis (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--modes", split = ",", completionCandidates = RenderMode.Labels.class,
+            description = "Modes of ${COMPLETION-CANDIDATES}, each optionally +shading (composite+shading); the first is used when modes are"
+                    + " on no axis (default: all, in this order).")
     List<String> modes;
 
     @Option(names = "--fields", split = ",", description = "Fields when fields are an axis (default: every field but VTK's masks).")
@@ -86,7 +87,7 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per row (or one for all); - for the default.")
     List<Path> tf2ds;
 
-    @Option(names = "--shading", description = "Phong shading in every composite and 2D cell.")
+    @Option(names = "--shading", description = "Phong shading in every cell whose mode can be lit.")
     boolean shading;
 
     @Option(names = "--azimuth", defaultValue = "0")
@@ -134,7 +135,7 @@ final class FigureCommand implements Callable<Integer> {
             if (rowAxis == colAxis) {
                 throw new IllegalArgumentException("--rows and --cols must differ (both " + rows + ")");
             }
-            for (String m : modes) {
+            for (String m : modes != null ? modes : RenderMode.labels()) {
                 String t = m.trim();
                 boolean shaded = shading;
                 if (t.endsWith("+shading")) {
@@ -142,7 +143,7 @@ final class FigureCommand implements Callable<Integer> {
                     t = t.substring(0, t.length() - "+shading".length());
                 }
                 RenderMode mode = RenderMode.fromLabel(t);
-                looks.add(new Look(mode, shaded && (mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D)));
+                looks.add(new Look(mode, shaded && mode.shades()));
             }
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);

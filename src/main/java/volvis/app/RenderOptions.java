@@ -24,7 +24,8 @@ final class RenderOptions {
     @Parameters(index = "0", paramLabel = "FILE", description = "A volume file, a .pvd collection, or a folder or glob of numbered files.")
     Path file;
 
-    @Option(names = "--mode", defaultValue = "composite", description = "slicer, mip, composite or tf2d (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--mode", defaultValue = "composite", completionCandidates = RenderMode.Labels.class,
+            description = "One of ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}).")
     String mode;
 
     @Option(names = "--tf", paramLabel = "PRESET.json", description = "1D transfer function, ParaView preset layout.")

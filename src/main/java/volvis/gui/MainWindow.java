@@ -41,6 +41,7 @@ import javax.swing.Timer;
 import javax.swing.TransferHandler;
 import volvis.io.Png;
 import volvis.io.VolumeIO;
+import volvis.render.ModeDefinition;
 import volvis.render.RenderMode;
 import volvis.render.RenderSettings;
 import volvis.render.RenderResult;
@@ -205,7 +206,7 @@ public final class MainWindow extends JFrame {
             Dataset shown = p.state.dataset();
             if (shown != null && (change == ViewerState.Change.DATASET || change == ViewerState.Change.SETTINGS)) {
                 RenderSettings rs = p.state.settings();
-                p.view.showSlice(shown.volume(), rs.slice(), rs.mode() != RenderMode.SLICER);
+                p.view.showSlice(shown.volume(), rs.slice(), rs.mode().definition().samples() != ModeDefinition.Samples.ON_THE_SLICE);
             }
         });
         p.view.setCameraListener(interacting -> cameraMoved(p, interacting));

@@ -21,8 +21,6 @@ import volvis.render.RenderSettings;
 
 /** Mode, shading and sampling controls; every change goes straight into the {@link ViewerState}. */
 final class RaycasterPanel extends JPanel {
-    private static final String[] MODE_NAMES = {"Slicer", "MIP", "Compositing", "2D transfer function"};
-
     private final ViewerState state;
     private final JRadioButton[] modes = new JRadioButton[RenderMode.values().length];
     private final JCheckBox shading = new JCheckBox("Phong shading");
@@ -57,7 +55,7 @@ final class RaycasterPanel extends JPanel {
         add(section("Mode"), c);
         ButtonGroup group = new ButtonGroup();
         for (RenderMode m : RenderMode.values()) {
-            JRadioButton b = new JRadioButton(MODE_NAMES[m.ordinal()] + "   (" + (m.ordinal() + 1) + ")");
+            JRadioButton b = new JRadioButton(m.displayName() + (m.key() <= 9 ? "   (" + m.key() + ")" : ""));
             b.setName("mode-" + m.label());
             b.addActionListener(e -> apply());
             group.add(b);

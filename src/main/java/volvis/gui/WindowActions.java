@@ -37,9 +37,8 @@ final class WindowActions {
         panel.addActionListener(e -> w.setSidePanelVisible(panel.isSelected()));
         viewMenu.add(panel);
         viewMenu.addSeparator();
-        String[] names = {"Slicer", "MIP", "Compositing", "2D transfer function"};
         for (RenderMode m : RenderMode.values()) {
-            viewMenu.add(item(names[m.ordinal()], KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), mod), () -> w.setMode(m)));
+            viewMenu.add(item(m.displayName(), modeKey(m, mod), () -> w.setMode(m)));
         }
         viewMenu.addSeparator();
         JMenu compare = new JMenu("Compare");
@@ -59,6 +58,11 @@ final class WindowActions {
         return bar;
     }
 
+    /** The digit key of mode {@code m} (its place in the registry) with {@code modifiers}, or null past 9. */
+    static KeyStroke modeKey(RenderMode m, int modifiers) {
+        return m.key() <= 9 ? KeyStroke.getKeyStroke(KeyEvent.VK_0 + m.key(), modifiers) : null;
+    }
+
     static JMenuItem item(String text, KeyStroke key, Runnable action) {
         JMenuItem i = new JMenuItem(text);
         i.setAccelerator(key);
@@ -67,14 +71,17 @@ final class WindowActions {
     }
 
     /**
-     * Plain keys in a view: 1 to 4 switch modes, R or Home resets the view, Space plays or pauses the
+     * Plain keys in a view: 1, 2, ... switch modes (each mode's {@link RenderMode#key}), R or Home resets the view, Space plays or pauses the
      * steps, Page Up and Page Down step back and on.
      */
     static void installKeys(MainWindow w, VolumeView v) {
         JComponent c = v;
         for (RenderMode m : RenderMode.values()) {
-            c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_1 + m.ordinal(), 0), "mode-" + m.label());
-            c.getActionMap().put("mode-" + m.label(), action(() -> w.setMode(m)));
+            KeyStroke key = modeKey(m, 0);
+            if (key != null) {
+                c.getInputMap(JComponent.WHEN_FOCUSED).put(key, "mode-" + m.label());
+                c.getActionMap().put("mode-" + m.label(), action(() -> w.setMode(m)));
+            }
         }
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_R, 0), "reset");
         c.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "reset");

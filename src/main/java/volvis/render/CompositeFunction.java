@@ -13,6 +13,10 @@ import volvis.volume.Volume;
  * passed over: their α_i are all 0, so the sums are unchanged.
  */
 final class CompositeFunction implements RayFunction {
+    static final ModeDefinition DEFINITION = new ModeDefinition("composite", "Compositing", ModeDefinition.Colouring.TRANSFER_FUNCTION_1D,
+            ModeDefinition.Lighting.OPTIONAL, ModeDefinition.Skipping.TRANSPARENT_BLOCKS, ModeDefinition.Samples.ALONG_THE_RAY,
+            CompositeFunction::new);
+
     private final Frame f;
     private final Volume volume;
     private final GradientVolume gradient;

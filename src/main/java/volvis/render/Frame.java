@@ -68,10 +68,11 @@ public final class Frame {
      */
     final float[] opacityTable;
     static final int OPACITY_TABLE_STEPS = 4096;
-    /** Whether ray functions may pass over blocks that cannot change the pixel. */
+    /** Whether ray functions may pass over blocks that cannot change the pixel (as their mode's {@link ModeDefinition.Skipping} says). */
     final boolean skipping;
     /**
-     * Blocks the 1D transfer function leaves transparent (compositing with skipping on), else null.
+     * Blocks the mode's transfer function (1D or 2D) leaves transparent, for a mode that skips
+     * {@link ModeDefinition.Skipping#TRANSPARENT_BLOCKS} with skipping on; else null.
      * Held with its key, so the next frame can reuse it.
      */
     final EmptyBlocks emptyBlocks;
@@ -99,7 +100,7 @@ public final class Frame {
         this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
         checkStep(volume, step);
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
-        this.shading = settings.shading();
+        this.shading = settings.shading() && settings.mode().shades();
         TransferFunction.Table t = scene.transferFunction().table();
         this.table = t;
         this.lutR = t.r;
@@ -128,11 +129,13 @@ public final class Frame {
             opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), steps));
         }
         this.skipping = skipping;
-        if (skipping && settings.mode() == RenderMode.COMPOSITE) {
+        ModeDefinition mode = settings.mode().definition();
+        boolean transparentBlocks = skipping && mode.skipping() == ModeDefinition.Skipping.TRANSPARENT_BLOCKS;
+        if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_1D) {
             var bounds = volume.blockBounds();
             this.emptyBlocks = previous != null && previous.isFor(bounds, lutAlpha)
                     ? previous : EmptyBlocks.of(bounds, t, lutAlpha);
-        } else if (skipping && settings.mode() == RenderMode.TF2D && gradient != null) {
+        } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D && gradient != null) {
             var bounds = volume.blockBounds();
             float[] g = gradient.blockMaxMagnitude();
             this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)

@@ -11,6 +11,9 @@ import volvis.volume.Volume;
  * is taken, so that a ray crosses a large region below its maximum in one run.
  */
 final class MipFunction implements RayFunction {
+    static final ModeDefinition DEFINITION = new ModeDefinition("mip", "MIP", ModeDefinition.Colouring.COLOUR_MAP,
+            ModeDefinition.Lighting.NONE, ModeDefinition.Skipping.VALUE_BOUNDS, ModeDefinition.Samples.ALONG_THE_RAY, MipFunction::new);
+
     private final Frame f;
     private final Volume volume;
     /** Null when the frame does not skip. */

@@ -165,6 +165,6 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
 
     /** True if this frame needs the gradient volume. */
     public boolean needsGradient() {
-        return mode.needsGradient() || (shading && (mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D));
+        return mode.definition().needsGradient(shading);
     }
 }

@@ -8,6 +8,9 @@ import volvis.volume.Volume;
  * ({@link Frame#greyLo}) or through the transfer function (its colour weighted by its opacity).
  */
 final class SlicerFunction implements RayFunction {
+    static final ModeDefinition DEFINITION = new ModeDefinition("slicer", "Slicer", ModeDefinition.Colouring.COLOUR_MAP,
+            ModeDefinition.Lighting.NONE, ModeDefinition.Skipping.NONE, ModeDefinition.Samples.ON_THE_SLICE, SlicerFunction::new);
+
     private final Frame f;
     private final Volume volume;
     private final double[] eye;

@@ -12,6 +12,10 @@ import volvis.volume.Volume;
  * ({@link EmptyBlocks#of2D}) are passed over: their opacities are all 0, so the sums are unchanged.
  */
 final class TransferFunction2DFunction implements RayFunction {
+    static final ModeDefinition DEFINITION = new ModeDefinition("tf2d", "2D transfer function",
+            ModeDefinition.Colouring.TRANSFER_FUNCTION_2D, ModeDefinition.Lighting.OPTIONAL, ModeDefinition.Skipping.TRANSPARENT_BLOCKS,
+            ModeDefinition.Samples.ALONG_THE_RAY, TransferFunction2DFunction::new);
+
     private final Frame f;
     private final Volume volume;
     private final GradientVolume gradient;

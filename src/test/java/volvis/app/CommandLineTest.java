@@ -106,7 +106,18 @@ class CommandLineTest {
         assertEquals(2, run("info", "--nope", "x.fld").code());
         Run r = run("render", "datasets/shepp-logan-128.fld", "--out", tmp.resolve("x.png").toString(), "--mode", "xray");
         assertEquals(2, r.code());
-        assertEquals("volvis: unknown mode 'xray' (slicer, mip, composite, tf2d)\n", r.err());
+        assertEquals("volvis: unknown mode 'xray' (" + String.join(", ", volvis.render.RenderMode.labels()) + ")\n", r.err());
+        assertTrue(volvis.render.RenderMode.labels().containsAll(java.util.List.of("slicer", "mip", "composite", "tf2d")));
+    }
+
+    @Test
+    void theHelpOfRenderBenchAndFigureNamesEveryRegisteredMode() {
+        for (String command : new String[] {"render", "bench", "figure"}) {
+            Run r = run(command, "--help");
+            assertEquals(0, r.code(), r.err());
+            String help = r.out().replaceAll("\\s+", " ");
+            assertTrue(help.contains(String.join(", ", volvis.render.RenderMode.labels())), command + " --help: " + help);
+        }
     }
 
     @Test

@@ -145,10 +145,8 @@ class ReferenceRendererTest {
     }
 
     static double tolerance(RenderMode m) {
-        return switch (m) {
-            case SLICER, MIP -> 1.0;
-            case COMPOSITE, TF2D -> 1.5;
-        };
+        // one value per ray through a map, or sums of classified samples (see the class comment)
+        return m.usesColourMap() ? 1.0 : 1.5;
     }
 
     /** Renders {@code v} both ways in every configuration at two random views and checks the tolerances. */
