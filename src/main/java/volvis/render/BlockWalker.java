@@ -19,12 +19,28 @@ import volvis.volume.Volume;
  * it and backs off if rounding put it outside the box. So an empty run holds only samples whose cells
  * lie in empty blocks, and the samples stay on the ray's regular grid.
  *
+ * <p>Ray functions take their runs from one of two loops, so that each keeps only its per-sample body
+ * (no call per sample): {@link #nextOccupied} for a transfer function's empty blocks, {@link #nextAbove}
+ * for a running extreme against a pyramid of bounds. Without skipping, both hand out the whole ray as
+ * one run. A ray function reads:
+ * <pre>
+ *   w.start(ray);
+ *   for (int last; (last = w.nextOccupied()) &gt;= 0; ) {
+ *       for (int s = w.first; s &lt;= last; s++) { ... the mode's sample ... }
+ *   }
+ * </pre>
+ *
  * <p>One per thread and ray function; {@link #next} allocates nothing.
  */
 final class BlockWalker {
     private static final int SHIFT = BlockBounds.SHIFT;
 
     private final byte[] clearance;
+    /** Bounds per box of each level ({@link BlockBounds#upperPyramid} and the like), or null. */
+    private final float[][] pyramid;
+    private final int levels;
+    private final int[] levelX;
+    private final int[] levelY;
     private final int blocksX;
     private final int blocksY;
     private final float xMax;
@@ -62,17 +78,42 @@ final class BlockWalker {
     /** True if every sample of the run lies in a block the transfer function leaves transparent. */
     boolean empty;
 
-    /** A walker over single blocks, for ray functions that judge each block themselves. */
+    /** A walker over single blocks, for callers that judge each block themselves ({@link #locate} and the run methods). */
     BlockWalker(Volume v) {
-        this(v, null);
+        this(v, null, null, true);
     }
 
-    /** A walker that joins empty blocks by their {@code clearance} (may be null: single blocks). */
-    BlockWalker(Volume v, EmptyBlocks clearance) {
-        BlockBounds b = v.blockBounds();
-        this.clearance = clearance != null ? clearance.clearance : null;
-        this.blocksX = b.blocksX();
-        this.blocksY = b.blocksY();
+    /**
+     * A walker whose {@link #nextOccupied} passes over the empty blocks of {@code clearance}; with null
+     * (skipping off) it hands out each ray whole.
+     */
+    static BlockWalker overEmptyBlocks(Volume v, EmptyBlocks clearance) {
+        return new BlockWalker(v, clearance != null ? clearance.clearance : null, null, clearance != null);
+    }
+
+    /**
+     * A walker whose {@link #nextAbove} passes over boxes of {@code pyramid} (levels laid out as
+     * {@link BlockBounds#upperPyramid}) whose bound does not exceed the running value; with null
+     * (skipping off) it hands out each ray whole.
+     */
+    static BlockWalker overBounds(Volume v, float[][] pyramid) {
+        return new BlockWalker(v, null, pyramid, pyramid != null);
+    }
+
+    private BlockWalker(Volume v, byte[] clearance, float[][] pyramid, boolean blocks) {
+        // a walker that hands out whole rays needs no block structure: it is not built for it
+        BlockBounds b = blocks ? v.blockBounds() : null;
+        this.clearance = clearance;
+        this.pyramid = pyramid;
+        this.levels = pyramid != null ? pyramid.length : 0;
+        this.levelX = new int[levels];
+        this.levelY = new int[levels];
+        for (int l = 0; l < levels; l++) {
+            levelX[l] = b.levelBlocksX(l);
+            levelY[l] = b.levelBlocksY(l);
+        }
+        this.blocksX = b != null ? b.blocksX() : 0;
+        this.blocksY = b != null ? b.blocksY() : 0;
         this.xMax = v.nx() - 1;
         this.yMax = v.ny() - 1;
         this.zMax = v.nz() - 1;
@@ -96,6 +137,63 @@ final class BlockWalker {
         farZ = (Float.floatToRawIntBits(dz) >>> 31) ^ 1;
         samples = r.samples;
         nextSample = 0;
+    }
+
+    /**
+     * The next run that may hold a sample the transfer function does not leave transparent: passes
+     * over the empty runs and returns the last sample of the run after them (its first is
+     * {@link #first}), or −1 once the ray's samples are used up. Without clearances, the rest of the ray.
+     */
+    int nextOccupied() {
+        while (nextSample < samples) {
+            if (clearance == null) {
+                return rest();
+            }
+            next();
+            if (!empty) {
+                return last;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * The next run that may hold a sample above {@code running}, for a ray function that keeps a
+     * running maximum (of the values, or of their negation for a minimum): passes over the coarsest
+     * boxes around each block whose pyramid bound does not exceed it, none of whose samples can change
+     * the result, and returns the last sample of the run after them, the rest of the block (its first
+     * is {@link #first}), or −1 once the ray's samples are used up. Without a pyramid, the rest of the ray.
+     */
+    int nextAbove(float running) {
+        final float[][] p = pyramid;
+        while (nextSample < samples) {
+            if (p == null) {
+                return rest();
+            }
+            int blk = locate();
+            if (blk < 0) {
+                single();
+                return last;
+            }
+            if (p[0][blk] > running) {
+                runInLevel(0);
+                return last;
+            }
+            // the coarsest box around the block that stays at or below the running value
+            int l = 1;
+            while (l < levels && p[l][(bx >> l) + levelX[l] * ((by >> l) + levelY[l] * (bz >> l))] <= running) {
+                l++;
+            }
+            runInLevel(l - 1);
+        }
+        return -1;
+    }
+
+    /** A run from the first sample not yet covered to the ray's last; returns that last. */
+    private int rest() {
+        first = nextSample;
+        end(samples - 1);
+        return last;
     }
 
     /** True while samples remain. */

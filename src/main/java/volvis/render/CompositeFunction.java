@@ -23,14 +23,14 @@ final class CompositeFunction implements RayFunction {
     private final float[] grad = new float[3];
     private final float[] light = new float[2];
     private final Cell cell = new Cell();
-    /** Null when the frame does not skip. */
+    /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
 
     CompositeFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.gradient = f.gradient;
-        this.walker = f.emptyBlocks != null ? new BlockWalker(f.volume, f.emptyBlocks) : null;
+        this.walker = BlockWalker.overEmptyBlocks(f.volume, f.emptyBlocks);
     }
 
     @Override
@@ -53,23 +53,11 @@ final class CompositeFunction implements RayFunction {
         float a = 0;
         final BlockWalker w = walker;
         final Cell c = cell;
-        final int samples = ray.samples;
-        if (w != null) {
-            w.start(ray);
-        }
-        int s = 0;
+        w.start(ray);
+        int end;
         march:
-        while (s < samples) {
-            int end = samples - 1;
-            if (w != null) {
-                w.next();
-                if (w.empty) {
-                    s = w.last + 1;
-                    continue;
-                }
-                end = w.last;
-            }
-            for (; s <= end; s++) {
+        while ((end = w.nextOccupied()) >= 0) {
+            for (int s = w.first; s <= end; s++) {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;

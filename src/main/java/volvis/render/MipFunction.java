@@ -16,33 +16,13 @@ final class MipFunction implements RayFunction {
 
     private final Frame f;
     private final Volume volume;
-    /** Null when the frame does not skip. */
+    /** Hands out the runs that may exceed the maximum so far (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
-    /** The pyramid of upper bounds, and each level's boxes along x and y. */
-    private final float[][] upper;
-    private final int[] levelX;
-    private final int[] levelY;
 
     MipFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
-        this.walker = f.skipping ? new BlockWalker(volume) : null;
-        if (f.skipping) {
-            BlockBounds bb = volume.blockBounds();
-            int levels = bb.levels();
-            this.upper = new float[levels][];
-            this.levelX = new int[levels];
-            this.levelY = new int[levels];
-            for (int l = 0; l < levels; l++) {
-                upper[l] = bb.upper(l);
-                levelX[l] = bb.levelBlocksX(l);
-                levelY[l] = bb.levelBlocksY(l);
-            }
-        } else {
-            this.upper = null;
-            this.levelX = null;
-            this.levelY = null;
-        }
+        this.walker = BlockWalker.overBounds(volume, f.skipping ? volume.blockBounds().upperPyramid() : null);
     }
 
     @Override
@@ -51,38 +31,12 @@ final class MipFunction implements RayFunction {
         final boolean trilinear = f.trilinear;
         final float ceiling = vol.max();
         final BlockWalker w = walker;
-        final float[][] up = upper;
-        final float[] hi = up != null ? up[0] : null;
-        final int levels = up != null ? up.length : 0;
-        final int samples = ray.samples;
         float max = Float.NEGATIVE_INFINITY;
-        if (w != null) {
-            w.start(ray);
-        }
-        int s = 0;
+        w.start(ray);
+        int end;
         march:
-        while (s < samples) {
-            int end = samples - 1;
-            if (w != null) {
-                int blk = w.locate();
-                if (blk < 0) {
-                    w.single();
-                } else if (hi[blk] > max) {
-                    w.runInLevel(0);
-                } else {
-                    // the coarsest box around the block that stays below the maximum
-                    int l = 1;
-                    while (l < levels
-                            && up[l][(w.bx >> l) + levelX[l] * ((w.by >> l) + levelY[l] * (w.bz >> l))] <= max) {
-                        l++;
-                    }
-                    w.runInLevel(l - 1);
-                    s = w.last + 1;
-                    continue;
-                }
-                end = w.last;
-            }
-            for (; s <= end; s++) {
+        while ((end = w.nextAbove(max)) >= 0) {
+            for (int s = w.first; s <= end; s++) {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;

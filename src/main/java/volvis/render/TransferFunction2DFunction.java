@@ -24,7 +24,7 @@ final class TransferFunction2DFunction implements RayFunction {
     private final float[] light = new float[2];
     private final float[] rgba = new float[4];
     private final Cell cell = new Cell();
-    /** Null when the frame does not skip. */
+    /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
 
     TransferFunction2DFunction(Frame f) {
@@ -32,7 +32,7 @@ final class TransferFunction2DFunction implements RayFunction {
         this.volume = f.volume;
         this.gradient = f.gradient;
         this.widgets = f.widgets;
-        this.walker = f.emptyBlocks != null ? new BlockWalker(f.volume, f.emptyBlocks) : null;
+        this.walker = BlockWalker.overEmptyBlocks(f.volume, f.emptyBlocks);
     }
 
     @Override
@@ -47,27 +47,15 @@ final class TransferFunction2DFunction implements RayFunction {
         final float dirZ = (float) ray.dirZ;
         final BlockWalker w = walker;
         final Cell c = cell;
-        final int samples = ray.samples;
         float r = 0;
         float g = 0;
         float b = 0;
         float a = 0;
-        if (w != null) {
-            w.start(ray);
-        }
-        int s = 0;
+        w.start(ray);
+        int end;
         march:
-        while (s < samples) {
-            int end = samples - 1;
-            if (w != null) {
-                w.next();
-                if (w.empty) {
-                    s = w.last + 1;
-                    continue;
-                }
-                end = w.last;
-            }
-            for (; s <= end; s++) {
+        while ((end = w.nextOccupied()) >= 0) {
+            for (int s = w.first; s <= end; s++) {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;

@@ -37,6 +37,9 @@ public final class BlockBounds {
     private final float[][] upper;
     private final int[] levelX;
     private final int[] levelY;
+    /** Made on first use ({@link #negatedLowerPyramid}, {@link #magnitudePyramid}); a race only builds one twice. */
+    private volatile float[][] negatedLower;
+    private volatile float[][] magnitude;
 
     private BlockBounds(int bx, int by, int bz, float[] lo, float[] hi) {
         this.bx = bx;
@@ -49,12 +52,27 @@ public final class BlockBounds {
         while ((Math.max(bx, Math.max(by, bz)) - 1) >> (levels - 1) > 0) {
             levels++;
         }
-        upper = new float[levels][];
         levelX = new int[levels];
         levelY = new int[levels];
-        upper[0] = hi;
-        levelX[0] = bx;
-        levelY[0] = by;
+        int nx = bx;
+        int ny = by;
+        for (int l = 0; l < levels; l++) {
+            levelX[l] = nx;
+            levelY[l] = ny;
+            nx = (nx + 1) >> 1;
+            ny = (ny + 1) >> 1;
+        }
+        upper = maxPyramid(hi);
+    }
+
+    /**
+     * Level 0 is {@code base} (one value per block); entry (i, j, k) of level l is the largest of the
+     * level below over its aligned 2 x 2 x 2 boxes (fewer at the far faces).
+     */
+    private float[][] maxPyramid(float[] base) {
+        int levels = levelX.length;
+        float[][] p = new float[levels][];
+        p[0] = base;
         int nx = bx;
         int ny = by;
         int nz = bz;
@@ -62,7 +80,7 @@ public final class BlockBounds {
             int mx = (nx + 1) >> 1;
             int my = (ny + 1) >> 1;
             int mz = (nz + 1) >> 1;
-            float[] fine = upper[l - 1];
+            float[] fine = p[l - 1];
             float[] coarse = new float[mx * my * mz];
             java.util.Arrays.fill(coarse, Float.NEGATIVE_INFINITY);
             for (int k = 0; k < nz; k++) {
@@ -73,13 +91,12 @@ public final class BlockBounds {
                     }
                 }
             }
-            upper[l] = coarse;
-            levelX[l] = mx;
-            levelY[l] = my;
+            p[l] = coarse;
             nx = mx;
             ny = my;
             nz = mz;
         }
+        return p;
     }
 
     /** Computes the bounds of {@code v}, on all cores. */
@@ -177,6 +194,50 @@ public final class BlockBounds {
         return upper[level];
     }
 
+    /**
+     * The pyramid of upper bounds, {@code [l]} = {@link #upper(int) upper(l)}: for a running maximum, a
+     * box whose entry does not exceed it holds no sample that could raise it. Shared, not copied.
+     */
+    public float[][] upperPyramid() {
+        return upper;
+    }
+
+    /**
+     * The pyramid of negated lower bounds, laid out as {@link #upperPyramid}: for a running minimum m, a
+     * box whose entry does not exceed −m holds no sample below m (negation is exact in floats). Made on
+     * first use and kept. Shared, not copied.
+     */
+    public float[][] negatedLowerPyramid() {
+        float[][] p = negatedLower;
+        if (p == null) {
+            float[] base = new float[lo.length];
+            for (int b = 0; b < base.length; b++) {
+                base[b] = -lo[b];
+            }
+            p = maxPyramid(base);
+            negatedLower = p;
+        }
+        return p;
+    }
+
+    /**
+     * The pyramid of max(|lower|, |upper|), laid out as {@link #upperPyramid}: a box whose entry is 0
+     * holds only samples that are exactly 0 (a constant block's bounds are not widened), which add
+     * nothing to a sum. Made on first use and kept. Shared, not copied.
+     */
+    public float[][] magnitudePyramid() {
+        float[][] p = magnitude;
+        if (p == null) {
+            float[] base = new float[lo.length];
+            for (int b = 0; b < base.length; b++) {
+                base[b] = Math.max(Math.abs(lo[b]), Math.abs(hi[b]));
+            }
+            p = maxPyramid(base);
+            magnitude = p;
+        }
+        return p;
+    }
+
     /** Boxes along x at level l. */
     public int levelBlocksX(int level) {
         return levelX[level];
@@ -190,8 +251,10 @@ public final class BlockBounds {
     /** Bytes this structure holds. */
     public long bytes() {
         long n = 4L * lo.length;
-        for (float[] u : upper) {
-            n += 4L * u.length;
+        for (float[][] p : new float[][][] {upper, negatedLower, magnitude}) {
+            for (int l = 0; p != null && l < p.length; l++) {
+                n += 4L * p[l].length;
+            }
         }
         return n;
     }
