@@ -172,6 +172,19 @@ public final class Frame {
         return lo + (x - i) * (opacityTable[i + 1] - lo);
     }
 
+    /**
+     * The pixel of a mode that colours one value per ray ({@link ModeDefinition.Colouring#COLOUR_MAP}):
+     * {@code v} as grey over the volume's range ({@link #greyLo}), or in the 1D transfer function's colour.
+     */
+    int mapColour(float v) {
+        if (settings.colourSlicerAndMip()) {
+            int i = lutIndex(v);
+            return Pixels.argb(lutR[i], lutG[i], lutB[i]);
+        }
+        float grey = (v - greyLo) * greyScale;
+        return Pixels.argb(grey, grey, grey);
+    }
+
     /** Index into the 1D lookup table for value {@code v}. */
     int lutIndex(float v) {
         return table.index(v);

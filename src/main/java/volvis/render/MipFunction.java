@@ -4,8 +4,8 @@ import volvis.volume.BlockBounds;
 import volvis.volume.Volume;
 
 /**
- * Maximum intensity projection: the largest sample along the ray, shown as grey over the volume's
- * range ({@link Frame#greyLo}), or through the transfer function's colour at that value. With skipping on, a run of samples
+ * Maximum intensity projection: the largest sample along the ray, through the colour map
+ * ({@link Frame#mapColour}). With skipping on, a run of samples
  * in a box of blocks whose upper bound ({@link BlockBounds#upper(int)}) does not exceed the maximum so
  * far is passed over, none of its samples could raise the maximum; the coarsest such box of the pyramid
  * is taken, so that a ray crosses a large region below its maximum in one run.
@@ -49,14 +49,6 @@ final class MipFunction implements RayFunction {
                 }
             }
         }
-        if (max == Float.NEGATIVE_INFINITY) {
-            return Pixels.argb(0, 0, 0);
-        }
-        if (f.settings.colourSlicerAndMip()) {
-            int i = f.lutIndex(max);
-            return Pixels.argb(f.lutR[i], f.lutG[i], f.lutB[i]);
-        }
-        float grey = (max - f.greyLo) * f.greyScale;
-        return Pixels.argb(grey, grey, grey);
+        return max == Float.NEGATIVE_INFINITY ? Pixels.argb(0, 0, 0) : f.mapColour(max);
     }
 }

@@ -15,7 +15,9 @@ public enum RenderMode {
     SLICER(SlicerFunction.DEFINITION),
     MIP(MipFunction.DEFINITION),
     COMPOSITE(CompositeFunction.DEFINITION),
-    TF2D(TransferFunction2DFunction.DEFINITION);
+    TF2D(TransferFunction2DFunction.DEFINITION),
+    // each line ends in a comma, so that the next mode's line is all a diff adds
+    ;
 
     private final ModeDefinition definition;
 

@@ -26,7 +26,9 @@ class NonFiniteTest {
             for (int j = 0; j < N; j++) {
                 for (int i = 0; i < N; i++) {
                     double r = Math.sqrt((i - 15.5) * (i - 15.5) + (j - 14) * (j - 14) + (k - 16) * (k - 16)) / 12;
-                    v[i + N * (j + N * k)] = (float) (10 + 240 * Math.max(0, 1 - r * r));
+                    // a dark spot below the background, off the bright centre, so that a minimum along the ray shows something too
+                    double spot = Math.sqrt((i - 8) * (i - 8) + (j - 14) * (j - 14) + (k - 16) * (k - 16));
+                    v[i + N * (j + N * k)] = spot < 2.5 ? 0f : (float) (10 + 240 * Math.max(0, 1 - r * r));
                 }
             }
         }

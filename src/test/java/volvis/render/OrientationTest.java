@@ -26,11 +26,15 @@ class OrientationTest {
     private static final double[] SPACING = {1, 1.25, 0.8};
     private static final double[] ORIGIN = {-3, 5, 2};
 
-    /** An asymmetric object: two off-centre balls of different sizes and values, smooth edges. */
+    /**
+     * An asymmetric object: two off-centre balls of different sizes and values, smooth edges, in a
+     * background of 40 with a dark hollow elsewhere, so that a minimum along the ray shows something too.
+     */
     private static float f(double x, double y, double z) {
         double a = Math.sqrt(sq(x - 9) + sq(y - 14) + sq(z - 9)) / 7;
         double b = Math.sqrt(sq(x - 21) + sq(y - 9) + sq(z - 13)) / 5;
-        return (float) (200 * Math.max(0, 1 - a * a) + 120 * Math.max(0, 1 - b * b));
+        double c = Math.sqrt(sq(x - 17) + sq(y - 15) + sq(z - 19)) / 4;
+        return (float) (40 + 200 * Math.max(0, 1 - a * a) + 120 * Math.max(0, 1 - b * b) - 40 * Math.max(0, 1 - c * c));
     }
 
     private static double sq(double d) {

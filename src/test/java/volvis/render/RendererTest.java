@@ -21,6 +21,17 @@ import volvis.volume.Volume;
 
 class RendererTest {
     private static final Volume HEAD = Phantoms.sheppLoganHead(48);
+    /** The head over a background that rises along x, so that every mode, a minimum along the ray too, shows something. */
+    private static final Volume HEAD_ON_A_RAMP = onARamp(HEAD);
+
+    private static Volume onARamp(Volume v) {
+        float[] out = v.values().clone();
+        float rise = 0.1f * (v.max() - v.min());
+        for (int p = 0; p < out.length; p++) {
+            out[p] += rise * (p % v.nx()) / (v.nx() - 1);
+        }
+        return new Volume("head on a ramp", v.type(), v.grid(), out);
+    }
 
     @Test
     void mipOfASingleBrightVoxelShowsItsValueWhereTheCameraProjectsIt() {
@@ -76,7 +87,7 @@ class RendererTest {
 
     @Test
     void multiThreadedEqualsSingleThreadedPixelForPixelInEveryMode() {
-        Scene scene = RenderTestSupport.scene(HEAD, TransferFunction.defaultFor(HEAD), true);
+        Scene scene = RenderTestSupport.scene(HEAD_ON_A_RAMP, TransferFunction.defaultFor(HEAD_ON_A_RAMP), true);
         try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer three = new RaycastRenderer(3)) {
             for (RenderMode m : RenderMode.values()) {
                 RenderSettings s = RenderSettings.builder().mode(m).shading(true).jitter(0.5).build();
