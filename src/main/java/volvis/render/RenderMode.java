@@ -16,6 +16,7 @@ public enum RenderMode {
     MIP(MipFunction.DEFINITION),
     COMPOSITE(CompositeFunction.DEFINITION),
     TF2D(TransferFunction2DFunction.DEFINITION),
+    MINIP(MinipFunction.DEFINITION),
     // each line ends in a comma, so that the next mode's line is all a diff adds
     ;
 
