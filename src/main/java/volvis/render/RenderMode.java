@@ -17,6 +17,7 @@ public enum RenderMode {
     COMPOSITE(CompositeFunction.DEFINITION),
     TF2D(TransferFunction2DFunction.DEFINITION),
     MINIP(MinipFunction.DEFINITION),
+    AVERAGE(AverageFunction.DEFINITION),
     // each line ends in a comma, so that the next mode's line is all a diff adds
     ;
 

@@ -1,0 +1,49 @@
+package volvis.render;
+
+import volvis.volume.BlockBounds;
+import volvis.volume.Volume;
+
+/**
+ * Average intensity, a radiograph-like view without opacity: the mean of the samples along the ray
+ * through the volume, (1/n) Σ f(x_i), the discrete form of (1/L) ∫ f dt over the ray's path of length
+ * L in the volume: a radiograph's line integral over the path length, so that the mean lies within the
+ * volume's range whatever the ray's length, and goes through the colour map ({@link Frame#mapColour}).
+ * With skipping on, a run of samples in a box of blocks that holds only exact zeros (its
+ * {@link BlockBounds#magnitudePyramid} bound is 0) is counted but not sampled: adding 0 leaves a sum as
+ * it is, so the image is the same bit for bit. Nothing else can be skipped exactly: every sample counts.
+ */
+final class AverageFunction implements RayFunction {
+    static final ModeDefinition DEFINITION = new ModeDefinition("average", "Average intensity", ModeDefinition.Colouring.COLOUR_MAP,
+            ModeDefinition.Lighting.NONE, ModeDefinition.Skipping.VALUE_BOUNDS, ModeDefinition.Samples.ALONG_THE_RAY, AverageFunction::new);
+
+    private final Frame f;
+    private final Volume volume;
+    /** Hands out the runs outside boxes of zeros (the whole ray when the frame does not skip). */
+    private final BlockWalker walker;
+
+    AverageFunction(Frame f) {
+        this.f = f;
+        this.volume = f.volume;
+        this.walker = BlockWalker.overBounds(volume, f.skipping ? volume.blockBounds().magnitudePyramid() : null);
+    }
+
+    @Override
+    public int trace(Ray ray) {
+        final Volume vol = volume;
+        final boolean trilinear = f.trilinear;
+        final BlockWalker w = walker;
+        // in double: a ray takes up to 10^5 samples, and a float sum would lose their last digits
+        double sum = 0;
+        w.start(ray);
+        int end;
+        while ((end = w.nextAbove(0f)) >= 0) {
+            for (int s = w.first; s <= end; s++) {
+                float x = ray.x0 + s * ray.dx;
+                float y = ray.y0 + s * ray.dy;
+                float z = ray.z0 + s * ray.dz;
+                sum += trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+            }
+        }
+        return ray.samples == 0 ? Pixels.argb(0, 0, 0) : f.mapColour((float) (sum / ray.samples));
+    }
+}
