@@ -32,9 +32,10 @@ import volvis.volume.Volume;
  *       Σ α_n c_n / Σ α_n.</li>
  *   <li>Shading: light at the eye, two-sided, c (k_a + k_d (w |N·L| + 1 − w)) + w k_s |N·V|^n with
  *       w = min(1, |∇f| / (fade · max |∇f|)), fade = {@link Frame#SHADING_FADE}.</li>
- *   <li>Slicer: the plane through the box centre facing the camera; MIP: the largest sample. Both as
- *       grey over [min, max] (over [min − 1, max] for a constant volume), or through the 1D transfer
- *       function (the slicer weighting the colour by the opacity).</li>
+ *   <li>Slicer: the plane through the box centre facing the camera; MIP: the largest sample; MinIP: the
+ *       smallest; average: the samples' sum over their count. Each as grey over [min, max] (over
+ *       [min − 1, max] for a constant volume), or through the 1D transfer function (the slicer weighting
+ *       the colour by the opacity).</li>
  * </ul>
  * Axis-aligned grids only. The result is one linear RGB triple per pixel, unclamped and unquantised.
  */
@@ -143,7 +144,7 @@ final class ReferenceRenderer {
                     double tStart = span[0] + jitter * step * jitterHash(px, py, s.seed());
                     switch (s.mode()) {
                         case SLICER -> rgb = slicer(tf, s, eye, dir, span, centre, back);
-                        case MIP -> rgb = mip(tf, s, eye, dir, span[1], tStart, step);
+                        case MIP, MINIP, AVERAGE -> rgb = oneValue(tf, s, eye, dir, span[1], tStart, step);
                         case COMPOSITE, TF2D -> rgb = composite(tf, widgets, s, eye, dir, span[1], tStart, step);
                         default -> throw new IllegalArgumentException(s.mode().toString());
                     }
@@ -338,20 +339,34 @@ final class ReferenceRenderer {
         return new double[] {g, g, g};
     }
 
-    private double[] mip(TransferFunction tf, RenderSettings s, double[] eye, double[] dir, double tFar, double tStart,
-                         double step) {
+    /** MIP, MinIP or the average: one value from all samples of the ray, as grey or in the transfer function's colour. */
+    private double[] oneValue(TransferFunction tf, RenderSettings s, double[] eye, double[] dir, double tFar, double tStart,
+                              double step) {
         double max = Double.NEGATIVE_INFINITY;
+        double min = Double.POSITIVE_INFINITY;
+        double sum = 0;
+        int count = 0;
         for (double t = tStart, i = 0; t <= tFar; i++, t = tStart + i * step) {
-            max = Math.max(max, sample(voxelAt(eye, dir, t), s.interpolation() == Interpolation.TRILINEAR, null));
+            double v = sample(voxelAt(eye, dir, t), s.interpolation() == Interpolation.TRILINEAR, null);
+            max = Math.max(max, v);
+            min = Math.min(min, v);
+            sum += v;
+            count++;
         }
-        if (max == Double.NEGATIVE_INFINITY) {
+        if (count == 0) {
             return new double[] {0, 0, 0};
         }
+        double value = switch (s.mode()) {
+            case MIP -> max;
+            case MINIP -> min;
+            case AVERAGE -> sum / count;
+            default -> throw new IllegalArgumentException(s.mode().toString());
+        };
         if (s.colourSlicerAndMip()) {
-            double[] c = classify1D(tf, max);
+            double[] c = classify1D(tf, value);
             return new double[] {c[0], c[1], c[2]};
         }
-        double g = grey(max);
+        double g = grey(value);
         return new double[] {g, g, g};
     }
 

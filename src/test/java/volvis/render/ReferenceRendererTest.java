@@ -26,7 +26,7 @@ import volvis.volume.Volume;
  * production pixel and 255 times the reference's unquantised colour (docs/RELIABILITY.md, "Reference
  * renderer"):
  * <ul>
- *   <li>slicer and MIP: 1 level. Rounding to 8 bits alone gives 0.5; float sample positions (about
+ *   <li>slicer, MIP, MinIP and the average: 1 level. Rounding to 8 bits alone gives 0.5; float sample positions (about
  *       1e-5 voxel off the double ones) and float interpolation add far less than a level.</li>
  *   <li>compositing and the 2D transfer function: 1.5 levels. Also the 4096-entry colour and opacity
  *       table (a value rounded by up to 1/8190 of the table's range), the quantised gradient (16 bits per
@@ -135,6 +135,8 @@ class ReferenceRendererTest {
             out.add(new Config(RenderMode.SLICER, in, false, 0, true));
             for (double j : new double[] {0, 1}) {
                 out.add(new Config(RenderMode.MIP, in, false, j, j > 0));
+                out.add(new Config(RenderMode.MINIP, in, false, j, j > 0));
+                out.add(new Config(RenderMode.AVERAGE, in, false, j, j > 0));
                 for (boolean sh : new boolean[] {false, true}) {
                     out.add(new Config(RenderMode.COMPOSITE, in, sh, j, false));
                     out.add(new Config(RenderMode.TF2D, in, sh, j, false));
@@ -151,6 +153,11 @@ class ReferenceRendererTest {
 
     /** Renders {@code v} both ways in every configuration at two random views and checks the tolerances. */
     static void compare(Volume v, String what, long seed) {
+        compare(v, what, seed, configs());
+    }
+
+    /** As {@link #compare(Volume, String, long)} in the given configurations. */
+    static void compare(Volume v, String what, long seed, List<Config> configs) {
         GradientVolume g = GradientVolume.of(v);
         TransferFunction tf = transferFunction(v);
         List<TriangleWidget> ws = widgets(v, g);
@@ -161,7 +168,7 @@ class ReferenceRendererTest {
             for (int view = 0; view < 2; view++) {
                 double az = 360 * rnd.nextDouble();
                 double el = -60 + 120 * rnd.nextDouble();
-                for (Config c : configs()) {
+                for (Config c : configs) {
                     RenderSettings s = RenderSettings.builder().mode(c.mode()).interpolation(c.interpolation())
                             .shading(c.shading()).jitter(c.jitter()).colourSlicerAndMip(c.colour())
                             .step(0.4 + 0.3 * rnd.nextDouble()).build();
@@ -213,7 +220,15 @@ class ReferenceRendererTest {
 
     @Test
     void everyModeMatchesTheReferenceOnASphere() {
-        compare(sphere(), "sphere", 1);
+        // the ball's background is its minimum, so MinIP shows it on the hollow ball (the ball's negative)
+        compare(sphere(), "sphere", 1, configs().stream().filter(c -> c.mode() != RenderMode.MINIP).toList());
+        Volume ball = sphere();
+        float[] hollow = ball.values().clone();
+        for (int i = 0; i < hollow.length; i++) {
+            hollow[i] = 200 - hollow[i];
+        }
+        compare(new Volume("hollow sphere", ball.type(), ball.grid(), hollow), "hollow sphere", 4,
+                configs().stream().filter(c -> c.mode() == RenderMode.MINIP).toList());
     }
 
     @Test

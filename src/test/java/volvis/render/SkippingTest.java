@@ -135,6 +135,26 @@ class SkippingTest {
     }
 
     @Test
+    void minipAndTheAverageWithSkippingGiveTheImageWithout() {
+        Volume v = blobs();
+        // dark blobs in a bright background: MinIP passes over boxes at or above its minimum
+        float[] neg = v.values().clone();
+        for (int i = 0; i < neg.length; i++) {
+            neg[i] = 255 - neg[i];
+        }
+        Volume dark = new Volume("dark blobs", v.type(), v.grid(), neg);
+        for (Interpolation interp : Interpolation.values()) {
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.MINIP).interpolation(interp).step(0.45).build();
+            assertSameImages(RenderTestSupport.scene(dark, threshold(60), false), s, 61, 47);
+            // the blobs lie in exact zeros, which the average passes over
+            assertSameImages(RenderTestSupport.scene(v, threshold(60), false), s.toBuilder().mode(RenderMode.AVERAGE).build(), 61, 47);
+        }
+        Volume head = Phantoms.sheppLoganHead(64);
+        assertSameImages(RenderTestSupport.scene(head, TransferFunction.defaultFor(head), false),
+                RenderSettings.builder().mode(RenderMode.AVERAGE).jitter(1).build(), 64, 64);
+    }
+
+    @Test
     void everySampleLiesWithinItsBlocksBounds() {
         Volume v = blobs();
         BlockBounds bb = v.blockBounds();
