@@ -99,6 +99,14 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--jitter", defaultValue = "1", description = "Jitter fraction (default: ${DEFAULT-VALUE}).")
     double jitter;
 
+    @Option(names = "--colormap", paramLabel = "MAP", completionCandidates = volvis.render.ColourMap.Labels.class,
+            description = "Colours of the cells whose mode maps one value per ray: ${COMPLETION-CANDIDATES} (default: grey).")
+    String colourMap;
+
+    @Option(names = "--legend", negatable = true,
+            description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
+    Boolean legend;
+
     @Spec
     CommandSpec spec;
 
@@ -129,7 +137,9 @@ final class FigureCommand implements Callable<Integer> {
         Axis rowAxis;
         Axis colAxis;
         List<Look> looks = new ArrayList<>();
+        volvis.render.ColourMap map;
         try {
+            map = RenderOptions.colourMap(colourMap, false);
             rowAxis = axis("--rows", rows);
             colAxis = axis("--cols", cols);
             if (rowAxis == colAxis) {
@@ -151,10 +161,11 @@ final class FigureCommand implements Callable<Integer> {
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }
-        } catch (IllegalArgumentException e) {
+        } catch (IllegalArgumentException | RenderOptions.UsageException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
         }
+        boolean legends = legend != null ? legend : map.legendByDefault();
         for (Path f : files) {
             datasets.add(VolumeIO.open(f));
         }
@@ -214,11 +225,13 @@ final class FigureCommand implements Callable<Integer> {
                     int y = label + r * size;
                     try {
                         Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        RenderSettings s = RenderSettings.builder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading).build();
+                        RenderSettings s = RenderSettings.builder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
+                                .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
                         RenderResult img = renderer.render(scene, Camera.resetFor(framed, azimuth, elevation, 1), size, size, s);
-                        g.drawImage(Png.image(img), x, y, null);
+                        g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
+                                x, y, null);
                     } catch (IOException | RuntimeException e) {
                         // a cell that cannot be rendered says why, and the grid goes on
                         g.setColor(new Color(0xE0, 0x70, 0x60));

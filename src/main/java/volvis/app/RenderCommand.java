@@ -39,7 +39,7 @@ final class RenderCommand implements Callable<Integer> {
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             r = renderer.render(scene, options.camera(scene.volume(), 0), options.size, options.size, s);
         }
-        Png.write(r, out);
+        Png.write(volvis.io.ColourLegend.image(r, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)), out);
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %s, %.0f ms)%n", out, r.width(), r.height(),
                 s.mode().label(), r.millis());
         return 0;

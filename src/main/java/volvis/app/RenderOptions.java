@@ -9,6 +9,7 @@ import volvis.io.LoadProgress;
 import volvis.io.PresetIO;
 import volvis.io.VolumeIO;
 import volvis.render.Camera;
+import volvis.render.ColourMap;
 import volvis.render.Interpolation;
 import volvis.render.Phong;
 import volvis.render.RenderMode;
@@ -65,8 +66,17 @@ final class RenderOptions {
             description = "The slicer's plane: view, x (sagittal), y (coronal) or z (axial), at POS from 0 to 1 through the volume (default: ${DEFAULT-VALUE}).")
     String slice;
 
-    @Option(names = "--colour", description = "Slicer and MIP through the transfer function's colours instead of grey.")
+    @Option(names = "--colormap", paramLabel = "MAP", completionCandidates = ColourMap.Labels.class,
+            description = "Colours of the modes that map one value per ray (slicer, mip, minip, average): ${COMPLETION-CANDIDATES}"
+                    + " (tf: the transfer function's; default: grey).")
+    String colourMap;
+
+    @Option(names = "--colour", description = "The same as --colormap tf.")
     boolean colour;
+
+    @Option(names = "--legend", negatable = true,
+            description = "Draw a colour legend (bar, min, max, field) with a colour-mapped mode (default: on for viridis, magma and cool-warm).")
+    Boolean legend;
 
     @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
     int threads;
@@ -96,8 +106,26 @@ final class RenderOptions {
         if (threads < 0) {
             throw new UsageException("--threads must be positive: " + threads);
         }
+        ColourMap map = colourMap(colourMap, colour);
         return RenderSettings.builder().slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
-                .phong(Phong.DEFAULT).jitter(jitter).colourSlicerAndMip(colour).build();
+                .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
+    }
+
+    /** The map {@code --colormap} names, or the transfer function's for {@code --colour}; grey without either. */
+    static ColourMap colourMap(String name, boolean colour) {
+        if (name == null) {
+            return colour ? ColourMap.TRANSFER_FUNCTION : ColourMap.GREY;
+        }
+        ColourMap m;
+        try {
+            m = ColourMap.fromLabel(name);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+        if (colour && m != ColourMap.TRANSFER_FUNCTION) {
+            throw new UsageException("--colour means --colormap tf, not " + m.label());
+        }
+        return m;
     }
 
     static volvis.render.Slice parseSlice(String s) {

@@ -122,13 +122,14 @@ final class ImageSaver {
         VolumeView.ShownFrame cam = new VolumeView.ShownFrame(null, shown.modelview(),
                 rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
         var settings = p.state.settings();
+        var legend = p.view.legend();
         status.accept("Saving " + out.getFileName() + "...");
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
                 RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
                         : p.controller.renderStill(scene, settings, cam, w, h);
-                Png.write(still, out);
+                Png.write(volvis.io.ColourLegend.image(still, legend), out);
                 return null;
             }
 
@@ -173,6 +174,10 @@ final class ImageSaver {
             VolumeView.ShownFrame f = frames.get(i);
             if (f != null) {
                 g.drawImage(Png.image(f.result()), x, y, null);
+            }
+            volvis.io.ColourLegend legend = all.get(i).view.legend();
+            if (f != null && legend != null) {
+                legend.draw(g, x, y, f.result().width(), f.result().height());
             }
             String label = all.get(i).view.label();
             if (label != null) {

@@ -208,6 +208,9 @@ public final class MainWindow extends JFrame {
                 RenderSettings rs = p.state.settings();
                 p.view.showSlice(shown.volume(), rs.slice(), rs.mode().definition().samples() != ModeDefinition.Samples.ON_THE_SLICE);
             }
+            if (shown != null && change != ViewerState.Change.ADJUSTING && change != ViewerState.Change.TRANSFER_FUNCTION_2D) {
+                p.view.showLegend(volvis.io.ColourLegend.of(shown.volume(), shown.transferFunction(), p.state.settings()));
+            }
         });
         p.view.setCameraListener(interacting -> cameraMoved(p, interacting));
         p.view.addMouseListener(new java.awt.event.MouseAdapter() {

@@ -14,6 +14,7 @@ import javax.swing.JRadioButton;
 import javax.swing.JSlider;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
+import volvis.render.ColourMap;
 import volvis.render.Interpolation;
 import volvis.render.Phong;
 import volvis.render.RenderMode;
@@ -35,7 +36,9 @@ final class RaycasterPanel extends JPanel {
     private final JComboBox<String> interpolation = new JComboBox<>(new String[] {"Trilinear", "Nearest"});
     private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
     private final JSlider termination = new JSlider(50, 100, 99);
-    private final JCheckBox colour = new JCheckBox("Slicer and MIP in transfer-function colours");
+    /** The colour map of the modes that map one value per ray, enabled with such a mode. */
+    final JComboBox<ColourMap> colourMap = new JComboBox<>(ColourMap.values());
+    final JCheckBox legend = new JCheckBox("Colour legend");
     final JComboBox<volvis.render.Slice.Axis> sliceAxis = new JComboBox<>(volvis.render.Slice.Axis.values());
     final JSlider slicePosition = new JSlider(0, 1000, 500);
     final JLabel sliceWhere = new JLabel(" ");
@@ -63,8 +66,23 @@ final class RaycasterPanel extends JPanel {
             c.gridy++;
             add(b, c);
         }
+        c.gridwidth = 1;
+        colourMap.setName("colour-map");
+        colourMap.setToolTipText("Colours of the modes that show one value per ray, over the volume's range");
+        colourMap.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            @Override
+            public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index, boolean sel, boolean focus) {
+                return super.getListCellRendererComponent(list, value instanceof ColourMap m ? m.displayName() : value, index, sel, focus);
+            }
+        });
+        row(c, "Colour map", colourMap);
+        legend.setName("legend");
+        legend.setToolTipText("A bar of the colour map with the range and the field, in the view and in saved images");
         c.gridy++;
-        add(colour, c);
+        c.gridx = 1;
+        add(legend, c);
+        c.gridx = 0;
+        c.gridwidth = 2;
         c.gridy++;
         add(section("Slice"), c);
         c.gridwidth = 1;
@@ -123,7 +141,15 @@ final class RaycasterPanel extends JPanel {
         autoStep.addActionListener(e -> apply());
         interpolation.addActionListener(e -> apply());
         jitter.addActionListener(e -> apply());
-        colour.addActionListener(e -> apply());
+        colourMap.addActionListener(e -> {
+            // a newly chosen map brings its own default for the legend (on for the maps whose colours say nothing alone)
+            ColourMap m = (ColourMap) colourMap.getSelectedItem();
+            if (!updating && m != null && m != state.settings().colourMap()) {
+                legend.setSelected(m.legendByDefault());
+            }
+            apply();
+        });
+        legend.addActionListener(e -> apply());
         sliceAxis.addActionListener(e -> apply());
         slicePosition.addChangeListener(e -> {
             if (slicePosition.getValueIsAdjusting() != state.isAdjusting()) {
@@ -191,7 +217,10 @@ final class RaycasterPanel extends JPanel {
             interpolation.setSelectedIndex(s.interpolation() == Interpolation.TRILINEAR ? 0 : 1);
             jitter.setSelected(s.jitter() > 0);
             termination.setValue((int) Math.round(100 * s.earlyTermination()));
-            colour.setSelected(s.colourSlicerAndMip());
+            colourMap.setSelectedItem(s.colourMap());
+            legend.setSelected(s.legend());
+            colourMap.setEnabled(s.mode().usesColourMap());
+            legend.setEnabled(s.mode().usesColourMap());
             sliceAxis.setSelectedItem(s.slice().axis());
             slicePosition.setValue((int) Math.round(1000 * s.slice().position()));
             sliceWhere.setText(where(s.slice()));
@@ -219,7 +248,8 @@ final class RaycasterPanel extends JPanel {
                 .interpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
                 .jitter(jitter.isSelected() ? 1 : 0)
                 .earlyTermination(Math.max(0.5, termination.getValue() / 100.0))
-                .colourSlicerAndMip(colour.isSelected())
+                .colourMap((ColourMap) colourMap.getSelectedItem())
+                .legend(legend.isSelected())
                 .slice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0)).build();
         sliceWhere.setText(where(s.slice()));
         state.setSettings(s);

@@ -41,6 +41,8 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     private volatile double[][] box;
     private volatile int framesShown;
     private volatile String label;
+    /** The colour legend drawn in the lower right corner, or null. */
+    private volatile volvis.io.ColourLegend legend;
     /** The slice's four corners in world coordinates, drawn as an outline; null for none. */
     private volatile double[][] sliceOutline;
     private int texture;
@@ -151,9 +153,24 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return label;
     }
 
+    /** Draws {@code l} over the frame from now on (none for null). */
+    void showLegend(volvis.io.ColourLegend l) {
+        legend = l;
+        repaint();
+    }
+
+    /** The colour legend drawn, or null. */
+    volvis.io.ColourLegend legend() {
+        return legend;
+    }
+
     @Override
     protected void paintComponent(java.awt.Graphics g) {
         super.paintComponent(g);
+        volvis.io.ColourLegend l = legend;
+        if (l != null) {
+            l.draw((java.awt.Graphics2D) g, 0, 0, getWidth(), getHeight());
+        }
         String t = label;
         if (t != null && !t.isEmpty()) {
             java.awt.Graphics2D g2 = (java.awt.Graphics2D) g.create();

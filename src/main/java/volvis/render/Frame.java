@@ -53,13 +53,11 @@ public final class Frame {
     final float invMaxGradient;
     /** 1 / {@link #SHADING_FADE}: the fade weight is min(1, |∇f| / max |∇f| · this). */
     final float invFade;
-    /**
-     * The grey map of the slicer and MIP: grey = (v − greyLo) · greyScale. Over [min, max] of the volume;
-     * for a constant volume (min = max) over [min − 1, max], so that its value shows as white (every voxel
-     * is the maximum) rather than as the black of an empty range.
-     */
-    final float greyLo;
-    final float greyScale;
+    /** The colour map of the modes that map one value per ray. */
+    final ColourMap colourMap;
+    /** Where a value lies in the colour map: t = (v − mapLo) · mapScale, over {@link ColourMap#window}. */
+    final float mapLo;
+    final float mapScale;
     final float earlyTermination;
     /**
      * a' = 1 − (1 − a)^step (opacity per world unit) at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
@@ -119,10 +117,10 @@ public final class Frame {
         float maxGradient = gradient != null ? gradient.maxMagnitude() : 0f;
         this.invMaxGradient = maxGradient > 0 ? 1f / maxGradient : 0f;
         this.invFade = 1f / SHADING_FADE;
-        float lo = volume.min();
-        float hi = volume.max();
-        this.greyLo = hi > lo ? lo : lo - 1;
-        this.greyScale = hi > lo ? 1f / (hi - lo) : 1f;
+        this.colourMap = settings.colourMap();
+        float[] window = ColourMap.window(volume);
+        this.mapLo = window[0];
+        this.mapScale = 1f / (window[1] - window[0]);
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
         for (int i = 0; i < opacityTable.length; i++) {
@@ -174,15 +172,15 @@ public final class Frame {
 
     /**
      * The pixel of a mode that colours one value per ray ({@link ModeDefinition.Colouring#COLOUR_MAP}):
-     * {@code v} as grey over the volume's range ({@link #greyLo}), or in the 1D transfer function's colour.
+     * {@code v} through the colour map over the volume's range ({@link #mapLo}), or in the 1D transfer
+     * function's colour. Once per ray, not per sample.
      */
     int mapColour(float v) {
-        if (settings.colourSlicerAndMip()) {
+        if (colourMap == ColourMap.TRANSFER_FUNCTION) {
             int i = lutIndex(v);
             return Pixels.argb(lutR[i], lutG[i], lutB[i]);
         }
-        float grey = (v - greyLo) * greyScale;
-        return Pixels.argb(grey, grey, grey);
+        return colourMap.argb((v - mapLo) * mapScale);
     }
 
     /** Index into the 1D lookup table for value {@code v}. */

@@ -11,15 +11,17 @@ package volvis.render;
  * @param interactive      trace every {@code jump}-th pixel in x and y and interpolate the rest
  * @param jump             the k of interactive mode ("resolution jumps"), at least 1
  * @param interactiveStepFactor the step is multiplied by this in interactive mode
- * @param colourSlicerAndMip show the slicer and MIP through the 1D transfer function's colours instead of grey
+ * @param colourMap        the colours of the modes that map one value per ray ({@link RenderMode#usesColourMap})
+ * @param legend           whether whoever shows the frame draws a colour legend for it (with a mode that uses
+ *                         the colour map); the renderer itself does not read it
  * @param slice            the slicer's plane
  */
 public record RenderSettings(RenderMode mode, Interpolation interpolation, double step, boolean shading, Phong phong,
                              double jitter, double earlyTermination, boolean interactive, int jump,
-                             double interactiveStepFactor, boolean colourSlicerAndMip, long seed, Slice slice) {
+                             double interactiveStepFactor, ColourMap colourMap, boolean legend, long seed, Slice slice) {
     public RenderSettings {
-        if (mode == null || interpolation == null || phong == null || slice == null) {
-            throw new IllegalArgumentException("mode, interpolation, phong and slice are required");
+        if (mode == null || interpolation == null || phong == null || colourMap == null || slice == null) {
+            throw new IllegalArgumentException("mode, interpolation, phong, colour map and slice are required");
         }
         if (!(step >= 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive (or 0 for the default): " + step);
@@ -38,7 +40,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         }
     }
 
-    /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3. */
+    /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3, grey, no legend. */
     public static RenderSettings defaults() {
         return builder().build();
     }
@@ -68,7 +70,8 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         private boolean interactive;
         private int jump = 3;
         private double interactiveStepFactor = 1;
-        private boolean colourSlicerAndMip;
+        private ColourMap colourMap = ColourMap.GREY;
+        private boolean legend;
         private long seed = 1;
         private Slice slice = Slice.CENTRE;
 
@@ -86,7 +89,8 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             interactive = s.interactive;
             jump = s.jump;
             interactiveStepFactor = s.interactiveStepFactor;
-            colourSlicerAndMip = s.colourSlicerAndMip;
+            colourMap = s.colourMap;
+            legend = s.legend;
             seed = s.seed;
             slice = s.slice;
         }
@@ -141,8 +145,13 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             return this;
         }
 
-        public Builder colourSlicerAndMip(boolean on) {
-            colourSlicerAndMip = on;
+        public Builder colourMap(ColourMap m) {
+            colourMap = m;
+            return this;
+        }
+
+        public Builder legend(boolean on) {
+            legend = on;
             return this;
         }
 
@@ -159,7 +168,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         /** The settings, checked; throws IllegalArgumentException naming what is out of range. */
         public RenderSettings build() {
             return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                    interactiveStepFactor, colourSlicerAndMip, seed, slice);
+                    interactiveStepFactor, colourMap, legend, seed, slice);
         }
     }
 

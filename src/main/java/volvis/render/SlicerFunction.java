@@ -4,8 +4,8 @@ import volvis.volume.Volume;
 
 /**
  * One plane through the volume ({@link Slice}: across a grid axis, or facing the viewer, at a position
- * through the volume): one sample where the ray crosses it, grey over the volume's range
- * ({@link Frame#greyLo}) or through the transfer function (its colour weighted by its opacity).
+ * through the volume): one sample where the ray crosses it, through the colour map ({@link Frame#mapColour})
+ * or the transfer function (its colour weighted by its opacity).
  */
 final class SlicerFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("slicer", "Slicer", ModeDefinition.Colouring.COLOUR_MAP,
@@ -76,13 +76,13 @@ final class SlicerFunction implements RayFunction {
         float y = clamp((float) ((eye[1] + t * ray.dirY - origin[1]) / spacing[1]), yMax);
         float z = clamp((float) ((eye[2] + t * ray.dirZ - origin[2]) / spacing[2]), zMax);
         float v = f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
-        if (f.settings.colourSlicerAndMip()) {
+        if (f.colourMap == ColourMap.TRANSFER_FUNCTION) {
+            // the transfer function's colour weighted by its opacity: a slice of what compositing shows
             int i = f.lutIndex(v);
             float a = f.lutAlphaRaw[i];
             return Pixels.argb(a * f.lutR[i], a * f.lutG[i], a * f.lutB[i]);
         }
-        float grey = (v - f.greyLo) * f.greyScale;
-        return Pixels.argb(grey, grey, grey);
+        return f.mapColour(v);
     }
 
     private static float clamp(float c, float max) {

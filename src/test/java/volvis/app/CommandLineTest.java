@@ -1,6 +1,7 @@
 package volvis.app;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.google.gson.JsonArray;
@@ -130,6 +131,56 @@ class CommandLineTest {
         assertEquals(64, img.getHeight());
         assertEquals(0xFF000000, img.getRGB(0, 0), "corner is background");
         assertTrue((img.getRGB(32, 32) & 0xFF) > 50, "centre shows the head");
+    }
+
+    /** Pixels within 3 levels of {@code argb} in the lower right corner of {@code img}, where the legend goes (the head is not there). */
+    private static int near(BufferedImage img, int argb) {
+        int n = 0;
+        for (int y = img.getHeight() * 2 / 5; y < img.getHeight(); y++) {
+            for (int x = img.getWidth() * 4 / 5; x < img.getWidth(); x++) {
+                int p = img.getRGB(x, y);
+                boolean close = true;
+                for (int sh = 0; sh < 24; sh += 8) {
+                    close &= Math.abs((p >> sh & 0xFF) - (argb >> sh & 0xFF)) <= 3;
+                }
+                n += close ? 1 : 0;
+            }
+        }
+        return n;
+    }
+
+    @Test
+    void aColourMappedRenderCarriesItsLegendUnlessToldNot() throws Exception {
+        Path png = tmp.resolve("mip.png");
+        String[] base = {"render", "datasets/shepp-logan-128.fld", "--out", png.toString(), "--size", "200", "--mode", "mip"};
+        Run r = run(concat(base, "--colormap", "viridis"));
+        assertEquals(0, r.code(), r.err());
+        BufferedImage img = ImageIO.read(png.toFile());
+        int top = volvis.render.ColourMap.VIRIDIS.argb(1);
+        int bottom = volvis.render.ColourMap.VIRIDIS.argb(0);
+        // the bar: rows of the map's top (yellow) and foot (violet) in the lower right corner, over a black background
+        assertTrue(near(img, top) >= 6, "the legend's head: " + near(img, top));
+        assertTrue(near(img, bottom) >= 6, "the legend's foot: " + near(img, bottom));
+        assertEquals(0, run(concat(base, "--colormap", "viridis", "--no-legend")).code());
+        BufferedImage plain = ImageIO.read(png.toFile());
+        assertEquals(0, near(plain, top), "no legend with --no-legend (the head's yellow nowhere in the corner)");
+        // grey has no legend by default, and one when asked
+        assertEquals(0, run(base).code());
+        int[] corner = ImageIO.read(png.toFile()).getRGB(160, 150, 40, 50, null, 0, 40);
+        assertTrue(java.util.Arrays.stream(corner).allMatch(p -> p == 0xFF000000), "grey: the corner stays background");
+        assertEquals(0, run(concat(base, "--legend")).code());
+        int[] legendCorner = ImageIO.read(png.toFile()).getRGB(160, 150, 40, 50, null, 0, 40);
+        assertFalse(java.util.Arrays.stream(legendCorner).allMatch(p -> p == 0xFF000000), "grey with --legend: a bar and labels");
+        Run bad = run(concat(base, "--colormap", "jet"));
+        assertEquals(2, bad.code());
+        assertEquals("volvis: unknown colour map 'jet' (grey, viridis, magma, cool-warm, tf)\n", bad.err());
+        assertEquals(2, run(concat(base, "--colormap", "magma", "--colour")).code(), "--colour is --colormap tf");
+    }
+
+    private static String[] concat(String[] a, String... b) {
+        String[] out = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, out, a.length, b.length);
+        return out;
     }
 
     @Test

@@ -27,6 +27,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import volvis.TestData;
+import volvis.render.Pixels;
 import volvis.render.RenderMode;
 import volvis.render.RenderResult;
 import volvis.tf.ControlPoint;
@@ -145,6 +146,33 @@ class MainWindowTest {
             images.add(r.argb());
             screenshot("window-" + m.label());
         }
+    }
+
+    @Test
+    void theColourMapIsOfferedForTheModesThatUseItAndViridisBringsItsLegend() throws Exception {
+        selectTab("Raycaster");
+        for (RenderMode m : RenderMode.values()) {
+            fixture.radioButton("mode-" + m.label()).click();
+            GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
+            if (m.usesColourMap()) {
+                fixture.comboBox("colour-map").requireEnabled();
+            } else {
+                fixture.comboBox("colour-map").requireDisabled();
+            }
+        }
+        fixture.radioButton("mode-mip").click();
+        GuiTestSupport.waitFor("MIP", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.MIP));
+        fixture.checkBox("legend").requireNotSelected();
+        fixture.comboBox("colour-map").selectItem(java.util.regex.Pattern.compile("Viridis"));
+        GuiTestSupport.waitFor("viridis", 30, () -> onEdt(() -> window.state.settings().colourMap() == volvis.render.ColourMap.VIRIDIS));
+        fixture.checkBox("legend").requireSelected();
+        assertTrue(onEdt(() -> window.view.legend() != null), "the view draws the legend");
+        RenderResult r = awaitFullFrame();
+        int top = volvis.render.ColourMap.VIRIDIS.argb(1);
+        assertTrue(Arrays.stream(r.argb()).anyMatch(p -> p == top) || Arrays.stream(r.argb()).anyMatch(p -> Pixels.green(p) > 150
+                && Pixels.blue(p) < 100), "the frame is in viridis' colours");
+        fixture.checkBox("legend").click();
+        GuiTestSupport.waitFor("no legend", 30, () -> onEdt(() -> !window.state.settings().legend() && window.view.legend() == null));
     }
 
     @Test

@@ -23,7 +23,7 @@ class AnisotropicTest {
             int size = 80;
             RenderResult img;
             try (RaycastRenderer r = new RaycastRenderer(2)) {
-                img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.MIP).colourSlicerAndMip(true).build());
+                img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.MIP).colourMap(ColourMap.TRANSFER_FUNCTION).build());
             }
             int mismatches = 0;
             int hits = 0;

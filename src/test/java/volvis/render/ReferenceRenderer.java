@@ -331,7 +331,7 @@ final class ReferenceRenderer {
         p[1] = Math.max(0, Math.min(ny - 1, p[1]));
         p[2] = Math.max(0, Math.min(nz - 1, p[2]));
         double value = sample(p, s.interpolation() == Interpolation.TRILINEAR, null);
-        if (s.colourSlicerAndMip()) {
+        if (s.colourMap() == ColourMap.TRANSFER_FUNCTION) {
             double[] c = classify1D(tf, value);
             return new double[] {c[3] * c[0], c[3] * c[1], c[3] * c[2]};
         }
@@ -362,7 +362,7 @@ final class ReferenceRenderer {
             case AVERAGE -> sum / count;
             default -> throw new IllegalArgumentException(s.mode().toString());
         };
-        if (s.colourSlicerAndMip()) {
+        if (s.colourMap() == ColourMap.TRANSFER_FUNCTION) {
             double[] c = classify1D(tf, value);
             return new double[] {c[0], c[1], c[2]};
         }

@@ -170,7 +170,7 @@ class ReferenceRendererTest {
                 double el = -60 + 120 * rnd.nextDouble();
                 for (Config c : configs) {
                     RenderSettings s = RenderSettings.builder().mode(c.mode()).interpolation(c.interpolation())
-                            .shading(c.shading()).jitter(c.jitter()).colourSlicerAndMip(c.colour())
+                            .shading(c.shading()).jitter(c.jitter()).colourMap(c.colour() ? ColourMap.TRANSFER_FUNCTION : ColourMap.GREY)
                             .step(0.4 + 0.3 * rnd.nextDouble()).build();
                     String label = what + " " + c + String.format(" az %.1f el %.1f step %.3f", az, el, s.step());
                     int[] px = r.render(scene, Camera.resetFor(v, az, el, 1), SIZE, SIZE, s).argb();

@@ -39,16 +39,16 @@ class RenderSettingsTest {
         Phong p = new Phong(0.2, 0.5, 0.3, 20);
         RenderSettings s = D.toBuilder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST).step(0.25).shading(true)
                 .phong(p).jitter(0.5).earlyTermination(0.9).interactive(true).jump(4)
-                .interactiveStepFactor(2).colourSlicerAndMip(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25)).build();
-        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, true, 7,
+                .interactiveStepFactor(2).colourMap(ColourMap.MAGMA).legend(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25)).build();
+        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, ColourMap.MAGMA, true, 7,
                 new Slice(Slice.Axis.Z, 0.25)), s);
         assertEquals(new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99, false, 3, 1,
-                false, 1, Slice.CENTRE), D, "the documented defaults");
+                ColourMap.GREY, false, 1, Slice.CENTRE), D, "the documented defaults");
         // a builder made from settings that differ from the defaults in every field gives them back whole
         assertEquals(s, s.toBuilder().build());
         assertEquals(D, s.toBuilder().mode(RenderMode.COMPOSITE).interpolation(Interpolation.TRILINEAR).step(0).shading(false)
                 .phong(Phong.DEFAULT).jitter(0).earlyTermination(0.99).interactive(false).jump(3).interactiveStepFactor(1)
-                .colourSlicerAndMip(false).seed(1).slice(Slice.CENTRE).build());
+                .colourMap(ColourMap.GREY).legend(false).seed(1).slice(Slice.CENTRE).build());
     }
 
     @Test

@@ -44,7 +44,7 @@ class RendererTest {
         Volume v = new Volume("dot", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, vals);
         Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 255), false);
         RenderSettings s = RenderSettings.builder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST)
-                .colourSlicerAndMip(true).step(0.25).build();
+                .colourMap(ColourMap.TRANSFER_FUNCTION).step(0.25).build();
         for (double az : new double[] {0, 35, 120}) {
             Camera cam = Camera.resetFor(v, az, 15, 1);
             try (RaycastRenderer r = new RaycastRenderer(2)) {

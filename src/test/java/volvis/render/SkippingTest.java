@@ -131,7 +131,7 @@ class SkippingTest {
         }
         Volume head = Phantoms.sheppLoganHead(64);
         Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), false);
-        assertSameImages(scene, RenderSettings.builder().mode(RenderMode.MIP).colourSlicerAndMip(true).build(), 64, 64);
+        assertSameImages(scene, RenderSettings.builder().mode(RenderMode.MIP).colourMap(ColourMap.TRANSFER_FUNCTION).build(), 64, 64);
     }
 
     @Test

@@ -1,0 +1,105 @@
+package volvis.io;
+
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.util.Locale;
+import volvis.render.ColourMap;
+import volvis.render.RenderResult;
+import volvis.render.RenderSettings;
+import volvis.tf.TransferFunction;
+import volvis.volume.Volume;
+
+/**
+ * A colour legend: a vertical bar of the colour map over the value window, the window's maximum above
+ * it and minimum below, the field's name on top, on a dark box in the image's lower right corner. The
+ * window shows it over the view, and saved images and {@code render} carry it, so that a MIP or a
+ * slice can be read quantitatively.
+ *
+ * @param colours the map's colours over the window, lowest first (opaque ARGB)
+ * @param lo      the value at the bar's foot
+ * @param hi      the value at its head
+ * @param name    the field's name
+ */
+public record ColourLegend(int[] colours, double lo, double hi, String name) {
+    private static final int ENTRIES = 256;
+
+    /**
+     * The legend for a frame of {@code v} with {@code s}, or null where none is drawn: the settings ask
+     * for none, or the mode does not use the colour map.
+     */
+    public static ColourLegend of(Volume v, TransferFunction tf, RenderSettings s) {
+        if (!s.legend() || !s.mode().usesColourMap()) {
+            return null;
+        }
+        ColourMap m = s.colourMap();
+        float[] w = ColourMap.window(v);
+        return new ColourLegend(m.legendColours(ENTRIES, v, tf), w[0], w[1], v.name());
+    }
+
+    /** {@code r} as an image with {@code legend} drawn in (none if null). */
+    public static BufferedImage image(RenderResult r, ColourLegend legend) {
+        BufferedImage img = Png.image(r);
+        if (legend != null) {
+            Graphics2D g = img.createGraphics();
+            legend.draw(g, 0, 0, img.getWidth(), img.getHeight());
+            g.dispose();
+        }
+        return img;
+    }
+
+    /** Draws the legend into the lower right corner of the w x h image area at (x, y). */
+    public void draw(Graphics2D g, int x, int y, int w, int h) {
+        Graphics2D g2 = (Graphics2D) g.create();
+        try {
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            int side = Math.min(w, h);
+            g2.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, Math.max(9, Math.min(16, side / 28))));
+            FontMetrics fm = g2.getFontMetrics();
+            String top = number(hi);
+            String bottom = number(lo);
+            String title = name != null ? name : "";
+            int barW = Math.max(6, side / 40);
+            int barH = Math.max(24, h / 3);
+            int pad = Math.max(3, side / 100);
+            int text = Math.max(fm.stringWidth(title), Math.max(fm.stringWidth(top), fm.stringWidth(bottom)));
+            int boxW = Math.max(barW, text) + 2 * pad;
+            int boxH = barH + 3 * fm.getHeight() + 2 * pad;
+            int bx = x + w - boxW - pad;
+            int by = y + h - boxH - pad;
+            g2.setColor(new Color(0, 0, 0, 160));
+            g2.fillRect(bx, by, boxW, boxH);
+            g2.setColor(Color.WHITE);
+            int ty = by + pad + fm.getAscent();
+            g2.drawString(title, bx + pad, ty);
+            g2.drawString(top, bx + pad, ty + fm.getHeight());
+            int barX = bx + (boxW - barW) / 2;
+            int barY = by + pad + 2 * fm.getHeight();
+            for (int row = 0; row < barH; row++) {
+                // the head of the bar is the top of the map
+                int e = (int) Math.round((barH - 1 - row) / (double) Math.max(1, barH - 1) * (colours.length - 1));
+                g2.setColor(new Color(colours[e], false));
+                g2.fillRect(barX, barY + row, barW, 1);
+            }
+            g2.setColor(Color.WHITE);
+            g2.drawString(bottom, bx + pad, barY + barH + fm.getAscent());
+        } finally {
+            g2.dispose();
+        }
+    }
+
+    /** Four significant digits, without trailing zeros: 0, 255, 1.234e+08. */
+    static String number(double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e7) {
+            return String.format(Locale.ROOT, "%d", (long) v);
+        }
+        String s = String.format(Locale.ROOT, "%.4g", v);
+        if (s.contains("e")) {
+            return s;
+        }
+        return s.contains(".") ? s.replaceAll("0+$", "").replaceAll("\\.$", "") : s;
+    }
+}

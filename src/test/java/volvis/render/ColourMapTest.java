@@ -1,0 +1,149 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import volvis.tf.TransferFunction;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/** The colour maps against their published values, and what the colour-mapped modes make of them. */
+class ColourMapTest {
+    /** Within a third of an 8-bit level: the tables keep these entries exactly. */
+    private static final double EXACT = 0.0015;
+    /** A published entry between two kept ones: within one level (the interpolation error is below 0.7). */
+    private static final double BETWEEN = 1 / 255.0;
+
+    private static void assertColour(double[] expected, double[] got, double tol, String what) {
+        for (int c = 0; c < 3; c++) {
+            assertEquals(expected[c], got[c], tol, what + " channel " + c);
+        }
+    }
+
+    @Test
+    void endpointsAndMidpointsAreThePublishedValues() {
+        // matplotlib's viridis and magma: entries 0, 255 and (127 + 128) / 2 at t = 0.5
+        assertColour(new double[] {0.267004, 0.004874, 0.329415}, ColourMap.VIRIDIS.rgb(0), EXACT, "viridis 0");
+        assertColour(new double[] {0.993248, 0.906157, 0.143936}, ColourMap.VIRIDIS.rgb(1), EXACT, "viridis 1");
+        assertColour(new double[] {(0.128729 + 0.127568) / 2, (0.563265 + 0.566949) / 2, (0.551229 + 0.550556) / 2},
+                ColourMap.VIRIDIS.rgb(0.5), BETWEEN, "viridis 0.5");
+        assertColour(new double[] {0.001462, 0.000466, 0.013866}, ColourMap.MAGMA.rgb(0), EXACT, "magma 0");
+        assertColour(new double[] {0.987053, 0.991438, 0.749504}, ColourMap.MAGMA.rgb(1), EXACT, "magma 1");
+        assertColour(new double[] {(0.709962 + 0.716387) / 2, (0.212797 + 0.214982) / 2, (0.477201 + 0.475290) / 2},
+                ColourMap.MAGMA.rgb(0.5), BETWEEN, "magma 0.5");
+        // ParaView's Cool to Warm: its three control points, and Moreland's table at a quarter, (98, 130, 234)/255 at 4/32
+        assertColour(new double[] {59 / 255.0, 76 / 255.0, 192 / 255.0}, ColourMap.COOL_WARM.rgb(0), EXACT, "cool-warm 0");
+        assertColour(new double[] {0.865003, 0.865003, 0.865003}, ColourMap.COOL_WARM.rgb(0.5), EXACT, "cool-warm 0.5");
+        assertColour(new double[] {180 / 255.0, 4 / 255.0, 38 / 255.0}, ColourMap.COOL_WARM.rgb(1), EXACT, "cool-warm 1");
+        assertColour(new double[] {98 / 255.0, 130 / 255.0, 234 / 255.0}, ColourMap.COOL_WARM.rgb(4 / 32.0), 1.5 / 255, "cool-warm 1/8");
+        assertColour(new double[] {0, 0, 0}, ColourMap.GREY.rgb(0), 0, "grey 0");
+        assertColour(new double[] {0.5, 0.5, 0.5}, ColourMap.GREY.rgb(0.5), 0, "grey 0.5");
+        assertColour(new double[] {1, 1, 1}, ColourMap.GREY.rgb(1), 0, "grey 1");
+    }
+
+    @Test
+    void thePackedColourIsTheInterpolatedOneClampedToTheMap() {
+        for (ColourMap m : ColourMap.values()) {
+            if (!m.tabulated()) {
+                continue;
+            }
+            for (int i = 0; i <= 100; i++) {
+                float t = i / 100f;
+                double[] c = m.rgb(t);
+                assertEquals(Pixels.argb((float) c[0], (float) c[1], (float) c[2]), m.argb(t), m + " at " + t);
+            }
+            assertEquals(m.argb(0), m.argb(-3), m + " below 0 is the bottom");
+            assertEquals(m.argb(1), m.argb(7), m + " above 1 is the top");
+        }
+        assertEquals(ColourMap.VIRIDIS, ColourMap.fromLabel(" Viridis "));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ColourMap.fromLabel("jet"));
+        assertEquals("unknown colour map 'jet' (grey, viridis, magma, cool-warm, tf)", e.getMessage());
+        assertFalse(ColourMap.GREY.legendByDefault());
+        assertFalse(ColourMap.TRANSFER_FUNCTION.legendByDefault());
+        assertTrue(ColourMap.VIRIDIS.legendByDefault() && ColourMap.MAGMA.legendByDefault() && ColourMap.COOL_WARM.legendByDefault());
+    }
+
+    /** Values 10 + 2 i along x, the same on every row and slice: a linear ramp. */
+    private static Volume ramp() {
+        int n = 41;
+        float[] v = new float[n * n * 9];
+        for (int p = 0; p < v.length; p++) {
+            v[p] = 10 + 2 * (p % n);
+        }
+        return new Volume("ramp", DataType.FLOAT, new int[] {n, n, 9}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    @Test
+    void aRampThroughViridisGivesTheMapsColoursInOrderInEveryColourMappedMode() {
+        Volume v = ramp();
+        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 100), false);
+        int size = 81;
+        Camera cam = Camera.resetFor(v, 0, 0, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (RenderMode m : RenderMode.values()) {
+                if (!m.usesColourMap()) {
+                    continue;
+                }
+                RenderSettings s = RenderSettings.builder().mode(m).colourMap(ColourMap.VIRIDIS).interpolation(Interpolation.NEAREST)
+                        .slice(new Slice(Slice.Axis.Z, 0.5)).build();
+                RenderResult img = r.render(scene, cam, size, size, s);
+                int y = size / 2;
+                int previousGreen = -1;
+                int inside = 0;
+                for (int x = 0; x < size; x++) {
+                    // the voxel column this pixel sees (looking down z, every sample of its ray has one x)
+                    double[] dir = new double[3];
+                    cam.rayDirection(x, y, size, size, dir);
+                    double t = (4 - cam.eye()[2]) / dir[2];
+                    double vx = cam.eye()[0] + t * dir[0];
+                    if (vx < 1 || vx > v.nx() - 2) {
+                        continue;
+                    }
+                    int px = img.pixel(x, y);
+                    int green = Pixels.green(px);
+                    assertTrue(green >= previousGreen, m.label() + ": viridis' green falls at x = " + x);
+                    previousGreen = green;
+                    inside++;
+                }
+                assertTrue(inside > 30, m.label() + ": pixels over the ramp " + inside);
+                // both ends of the map appear: the ramp spans the volume's range
+                double[] lo = ColourMap.VIRIDIS.rgb(0);
+                double[] hi = ColourMap.VIRIDIS.rgb(1);
+                int first = img.pixel(size / 2 - 20, y);
+                int last = img.pixel(size / 2 + 20, y);
+                assertTrue(Pixels.blue(first) > Pixels.green(first), m.label() + ": the low end is viridis' violet");
+                assertTrue(Pixels.green(last) > Pixels.blue(last) && Pixels.red(last) > Pixels.blue(last),
+                        m.label() + ": the high end is viridis' yellow-green");
+                assertTrue(Math.abs(lo[2] - hi[2]) > 0.1);
+            }
+        }
+    }
+
+    @Test
+    void eachMapColoursTheSlicerByValueOverTheVolumesRange() {
+        Volume v = ramp();
+        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 100), false);
+        int size = 81;
+        Camera cam = Camera.resetFor(v, 0, 0, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (ColourMap map : ColourMap.values()) {
+                if (!map.tabulated()) {
+                    continue;
+                }
+                RenderResult img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.SLICER)
+                        .colourMap(map).interpolation(Interpolation.NEAREST).slice(new Slice(Slice.Axis.Z, 0.5)).build());
+                // the pixel over voxel column i shows the map at (10 + 2 i − 10) / 80 = i / 40
+                for (int i : new int[] {3, 20, 37}) {
+                    double[] p = cam.project(new double[] {i, 20, 4}, size, size);
+                    int px = img.pixel((int) p[0], (int) p[1]);
+                    assertArrayEquals(new int[] {Pixels.red(map.argb(i / 40f)), Pixels.green(map.argb(i / 40f)), Pixels.blue(map.argb(i / 40f))},
+                            new int[] {Pixels.red(px), Pixels.green(px), Pixels.blue(px)}, map + " over column " + i);
+                }
+            }
+        }
+    }
+}
