@@ -210,11 +210,7 @@ public final class BlockBounds {
     public float[][] negatedLowerPyramid() {
         float[][] p = negatedLower;
         if (p == null) {
-            float[] base = new float[lo.length];
-            for (int b = 0; b < base.length; b++) {
-                base[b] = -lo[b];
-            }
-            p = maxPyramid(base);
+            p = pyramidOf(b -> -lo[b]);
             negatedLower = p;
         }
         return p;
@@ -228,14 +224,19 @@ public final class BlockBounds {
     public float[][] magnitudePyramid() {
         float[][] p = magnitude;
         if (p == null) {
-            float[] base = new float[lo.length];
-            for (int b = 0; b < base.length; b++) {
-                base[b] = Math.max(Math.abs(lo[b]), Math.abs(hi[b]));
-            }
-            p = maxPyramid(base);
+            p = pyramidOf(b -> Math.max(Math.abs(lo[b]), Math.abs(hi[b])));
             magnitude = p;
         }
         return p;
+    }
+
+    /** The max-pyramid over {@code perBlock(b)} for every block b. */
+    private float[][] pyramidOf(java.util.function.IntToDoubleFunction perBlock) {
+        float[] base = new float[lo.length];
+        for (int b = 0; b < base.length; b++) {
+            base[b] = (float) perBlock.applyAsDouble(b);
+        }
+        return maxPyramid(base);
     }
 
     /** Boxes along x at level l. */

@@ -77,72 +77,68 @@ class ColourMapTest {
         return new Volume("ramp", DataType.FLOAT, new int[] {n, n, 9}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
     }
 
+    private static final Volume RAMP = ramp();
+    private static final int SIZE = 81;
+    /** Looking down z at the ramp: the slicer's axial plane through its middle. */
+    private static final Camera DOWN_Z = Camera.resetFor(RAMP, 0, 0, 1);
+
+    private static RenderResult renderRamp(RenderMode m, ColourMap map) {
+        Scene scene = RenderTestSupport.scene(RAMP, TransferFunction.greyRamp(0, 100), false);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            return r.render(scene, DOWN_Z, SIZE, SIZE, RenderSettings.builder().mode(m).colourMap(map)
+                    .interpolation(Interpolation.NEAREST).slice(new Slice(Slice.Axis.Z, 0.5)).build());
+        }
+    }
+
     @Test
     void aRampThroughViridisGivesTheMapsColoursInOrderInEveryColourMappedMode() {
-        Volume v = ramp();
-        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 100), false);
-        int size = 81;
-        Camera cam = Camera.resetFor(v, 0, 0, 1);
-        try (RaycastRenderer r = new RaycastRenderer(2)) {
-            for (RenderMode m : RenderMode.values()) {
-                if (!m.usesColourMap()) {
+        int y = SIZE / 2;
+        for (RenderMode m : RenderMode.values()) {
+            if (!m.usesColourMap()) {
+                continue;
+            }
+            RenderResult img = renderRamp(m, ColourMap.VIRIDIS);
+            int previousGreen = -1;
+            int inside = 0;
+            for (int x = 0; x < SIZE; x++) {
+                // the voxel column this pixel sees where it crosses the middle slice
+                double[] dir = new double[3];
+                DOWN_Z.rayDirection(x, y, SIZE, SIZE, dir);
+                double t = (4 - DOWN_Z.eye()[2]) / dir[2];
+                double vx = DOWN_Z.eye()[0] + t * dir[0];
+                if (vx < 1 || vx > RAMP.nx() - 2) {
                     continue;
                 }
-                RenderSettings s = RenderSettings.builder().mode(m).colourMap(ColourMap.VIRIDIS).interpolation(Interpolation.NEAREST)
-                        .slice(new Slice(Slice.Axis.Z, 0.5)).build();
-                RenderResult img = r.render(scene, cam, size, size, s);
-                int y = size / 2;
-                int previousGreen = -1;
-                int inside = 0;
-                for (int x = 0; x < size; x++) {
-                    // the voxel column this pixel sees (looking down z, every sample of its ray has one x)
-                    double[] dir = new double[3];
-                    cam.rayDirection(x, y, size, size, dir);
-                    double t = (4 - cam.eye()[2]) / dir[2];
-                    double vx = cam.eye()[0] + t * dir[0];
-                    if (vx < 1 || vx > v.nx() - 2) {
-                        continue;
-                    }
-                    int px = img.pixel(x, y);
-                    int green = Pixels.green(px);
-                    assertTrue(green >= previousGreen, m.label() + ": viridis' green falls at x = " + x);
-                    previousGreen = green;
-                    inside++;
-                }
-                assertTrue(inside > 30, m.label() + ": pixels over the ramp " + inside);
-                // both ends of the map appear: the ramp spans the volume's range
-                double[] lo = ColourMap.VIRIDIS.rgb(0);
-                double[] hi = ColourMap.VIRIDIS.rgb(1);
-                int first = img.pixel(size / 2 - 20, y);
-                int last = img.pixel(size / 2 + 20, y);
-                assertTrue(Pixels.blue(first) > Pixels.green(first), m.label() + ": the low end is viridis' violet");
-                assertTrue(Pixels.green(last) > Pixels.blue(last) && Pixels.red(last) > Pixels.blue(last),
-                        m.label() + ": the high end is viridis' yellow-green");
-                assertTrue(Math.abs(lo[2] - hi[2]) > 0.1);
+                // viridis' green rises over the whole map: the ramp's rise must show as a rising green
+                int green = Pixels.green(img.pixel(x, y));
+                assertTrue(green >= previousGreen, m.label() + ": viridis' green falls at x = " + x);
+                previousGreen = green;
+                inside++;
             }
+            assertTrue(inside > 30, m.label() + ": pixels over the ramp " + inside);
+            // both ends of the map appear: the ramp spans the volume's range
+            int first = img.pixel(SIZE / 2 - 20, y);
+            int last = img.pixel(SIZE / 2 + 20, y);
+            assertTrue(Pixels.blue(first) > Pixels.green(first), m.label() + ": the low end is viridis' violet");
+            assertTrue(Pixels.green(last) > Pixels.blue(last) && Pixels.red(last) > Pixels.blue(last),
+                    m.label() + ": the high end is viridis' yellow-green");
         }
     }
 
     @Test
     void eachMapColoursTheSlicerByValueOverTheVolumesRange() {
-        Volume v = ramp();
-        Scene scene = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 100), false);
-        int size = 81;
-        Camera cam = Camera.resetFor(v, 0, 0, 1);
-        try (RaycastRenderer r = new RaycastRenderer(2)) {
-            for (ColourMap map : ColourMap.values()) {
-                if (!map.tabulated()) {
-                    continue;
-                }
-                RenderResult img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.SLICER)
-                        .colourMap(map).interpolation(Interpolation.NEAREST).slice(new Slice(Slice.Axis.Z, 0.5)).build());
-                // the pixel over voxel column i shows the map at (10 + 2 i − 10) / 80 = i / 40
-                for (int i : new int[] {3, 20, 37}) {
-                    double[] p = cam.project(new double[] {i, 20, 4}, size, size);
-                    int px = img.pixel((int) p[0], (int) p[1]);
-                    assertArrayEquals(new int[] {Pixels.red(map.argb(i / 40f)), Pixels.green(map.argb(i / 40f)), Pixels.blue(map.argb(i / 40f))},
-                            new int[] {Pixels.red(px), Pixels.green(px), Pixels.blue(px)}, map + " over column " + i);
-                }
+        for (ColourMap map : ColourMap.values()) {
+            if (!map.tabulated()) {
+                continue;
+            }
+            RenderResult img = renderRamp(RenderMode.SLICER, map);
+            // the pixel over voxel column i shows the map at (10 + 2 i − 10) / 80 = i / 40
+            for (int i : new int[] {3, 20, 37}) {
+                double[] p = DOWN_Z.project(new double[] {i, 20, 4}, SIZE, SIZE);
+                int px = img.pixel((int) p[0], (int) p[1]);
+                int want = map.argb(i / 40f);
+                assertArrayEquals(new int[] {Pixels.red(want), Pixels.green(want), Pixels.blue(want)},
+                        new int[] {Pixels.red(px), Pixels.green(px), Pixels.blue(px)}, map + " over column " + i);
             }
         }
     }
