@@ -61,8 +61,9 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--cols", defaultValue = "modes", description = "Axis across the grid (default: ${DEFAULT-VALUE}).")
     String cols;
 
-    @Option(names = "--modes", split = ",", defaultValue = "slicer,mip,composite,tf2d",
-            description = "Modes, each optionally +shading (composite+shading); the first is used when modes are on no axis (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--modes", split = ",", completionCandidates = RenderMode.Labels.class,
+            description = "Modes of ${COMPLETION-CANDIDATES}, each optionally +shading (composite+shading); the first is used when modes are"
+                    + " on no axis (default: all, in this order).")
     List<String> modes;
 
     @Option(names = "--fields", split = ",", description = "Fields when fields are an axis (default: every field but VTK's masks).")
@@ -86,7 +87,7 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per row (or one for all); - for the default.")
     List<Path> tf2ds;
 
-    @Option(names = "--shading", description = "Phong shading in every composite and 2D cell.")
+    @Option(names = "--shading", description = "Phong shading in every cell whose mode can be lit.")
     boolean shading;
 
     @Option(names = "--azimuth", defaultValue = "0")
@@ -97,6 +98,14 @@ final class FigureCommand implements Callable<Integer> {
 
     @Option(names = "--jitter", defaultValue = "1", description = "Jitter fraction (default: ${DEFAULT-VALUE}).")
     double jitter;
+
+    @Option(names = "--colormap", paramLabel = "MAP", completionCandidates = volvis.render.ColourMap.Labels.class,
+            description = "Colours of the cells whose mode maps one value per ray: ${COMPLETION-CANDIDATES} (default: grey).")
+    String colourMap;
+
+    @Option(names = "--legend", negatable = true,
+            description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
+    Boolean legend;
 
     @Spec
     CommandSpec spec;
@@ -128,13 +137,15 @@ final class FigureCommand implements Callable<Integer> {
         Axis rowAxis;
         Axis colAxis;
         List<Look> looks = new ArrayList<>();
+        volvis.render.ColourMap map;
         try {
+            map = RenderOptions.colourMap(colourMap, false);
             rowAxis = axis("--rows", rows);
             colAxis = axis("--cols", cols);
             if (rowAxis == colAxis) {
                 throw new IllegalArgumentException("--rows and --cols must differ (both " + rows + ")");
             }
-            for (String m : modes) {
+            for (String m : modes != null ? modes : RenderMode.labels()) {
                 String t = m.trim();
                 boolean shaded = shading;
                 if (t.endsWith("+shading")) {
@@ -142,7 +153,7 @@ final class FigureCommand implements Callable<Integer> {
                     t = t.substring(0, t.length() - "+shading".length());
                 }
                 RenderMode mode = RenderMode.fromLabel(t);
-                looks.add(new Look(mode, shaded && (mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D)));
+                looks.add(new Look(mode, shaded && mode.shades()));
             }
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
@@ -150,10 +161,11 @@ final class FigureCommand implements Callable<Integer> {
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }
-        } catch (IllegalArgumentException e) {
+        } catch (IllegalArgumentException | RenderOptions.UsageException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
         }
+        boolean legends = legend != null ? legend : map.legendByDefault();
         for (Path f : files) {
             datasets.add(VolumeIO.open(f));
         }
@@ -213,11 +225,13 @@ final class FigureCommand implements Callable<Integer> {
                     int y = label + r * size;
                     try {
                         Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        RenderSettings s = RenderSettings.defaults().withJitter(jitter).withMode(cell.look.mode).withShading(cell.look.shading);
+                        RenderSettings s = RenderSettings.builder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
+                                .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
                         RenderResult img = renderer.render(scene, Camera.resetFor(framed, azimuth, elevation, 1), size, size, s);
-                        g.drawImage(Png.image(img), x, y, null);
+                        g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
+                                x, y, null);
                     } catch (IOException | RuntimeException e) {
                         // a cell that cannot be rendered says why, and the grid goes on
                         g.setColor(new Color(0xE0, 0x70, 0x60));

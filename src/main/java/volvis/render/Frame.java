@@ -53,13 +53,11 @@ public final class Frame {
     final float invMaxGradient;
     /** 1 / {@link #SHADING_FADE}: the fade weight is min(1, |∇f| / max |∇f| · this). */
     final float invFade;
-    /**
-     * The grey map of the slicer and MIP: grey = (v − greyLo) · greyScale. Over [min, max] of the volume;
-     * for a constant volume (min = max) over [min − 1, max], so that its value shows as white (every voxel
-     * is the maximum) rather than as the black of an empty range.
-     */
-    final float greyLo;
-    final float greyScale;
+    /** The colour map of the modes that map one value per ray. */
+    final ColourMap colourMap;
+    /** Where a value lies in the colour map: t = (v − mapLo) · mapScale, over {@link ColourMap#window}. */
+    final float mapLo;
+    final float mapScale;
     final float earlyTermination;
     /**
      * a' = 1 − (1 − a)^step (opacity per world unit) at a = i / {@link #OPACITY_TABLE_STEPS}, for i = 0 .. steps (one entry
@@ -68,10 +66,11 @@ public final class Frame {
      */
     final float[] opacityTable;
     static final int OPACITY_TABLE_STEPS = 4096;
-    /** Whether ray functions may pass over blocks that cannot change the pixel. */
+    /** Whether ray functions may pass over blocks that cannot change the pixel (as their mode's {@link ModeDefinition.Skipping} says). */
     final boolean skipping;
     /**
-     * Blocks the 1D transfer function leaves transparent (compositing with skipping on), else null.
+     * Blocks the mode's transfer function (1D or 2D) leaves transparent, for a mode that skips
+     * {@link ModeDefinition.Skipping#TRANSPARENT_BLOCKS} with skipping on; else null.
      * Held with its key, so the next frame can reuse it.
      */
     final EmptyBlocks emptyBlocks;
@@ -99,7 +98,7 @@ public final class Frame {
         this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
         checkStep(volume, step);
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
-        this.shading = settings.shading();
+        this.shading = settings.shading() && settings.mode().shades();
         TransferFunction.Table t = scene.transferFunction().table();
         this.table = t;
         this.lutR = t.r;
@@ -118,21 +117,23 @@ public final class Frame {
         float maxGradient = gradient != null ? gradient.maxMagnitude() : 0f;
         this.invMaxGradient = maxGradient > 0 ? 1f / maxGradient : 0f;
         this.invFade = 1f / SHADING_FADE;
-        float lo = volume.min();
-        float hi = volume.max();
-        this.greyLo = hi > lo ? lo : lo - 1;
-        this.greyScale = hi > lo ? 1f / (hi - lo) : 1f;
+        this.colourMap = settings.colourMap();
+        float[] window = ColourMap.window(volume);
+        this.mapLo = window[0];
+        this.mapScale = 1f / (window[1] - window[0]);
         this.earlyTermination = (float) settings.earlyTermination();
         this.opacityTable = new float[OPACITY_TABLE_STEPS + 2];
         for (int i = 0; i < opacityTable.length; i++) {
             opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), steps));
         }
         this.skipping = skipping;
-        if (skipping && settings.mode() == RenderMode.COMPOSITE) {
+        ModeDefinition mode = settings.mode().definition();
+        boolean transparentBlocks = skipping && mode.skipping() == ModeDefinition.Skipping.TRANSPARENT_BLOCKS;
+        if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_1D) {
             var bounds = volume.blockBounds();
             this.emptyBlocks = previous != null && previous.isFor(bounds, lutAlpha)
                     ? previous : EmptyBlocks.of(bounds, t, lutAlpha);
-        } else if (skipping && settings.mode() == RenderMode.TF2D && gradient != null) {
+        } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D && gradient != null) {
             var bounds = volume.blockBounds();
             float[] g = gradient.blockMaxMagnitude();
             this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)
@@ -167,6 +168,19 @@ public final class Frame {
         int i = (int) x;
         float lo = opacityTable[i];
         return lo + (x - i) * (opacityTable[i + 1] - lo);
+    }
+
+    /**
+     * The pixel of a mode that colours one value per ray ({@link ModeDefinition.Colouring#COLOUR_MAP}):
+     * {@code v} through the colour map over the volume's range ({@link #mapLo}), or in the 1D transfer
+     * function's colour. Once per ray, not per sample.
+     */
+    int mapColour(float v) {
+        if (colourMap == ColourMap.TRANSFER_FUNCTION) {
+            int i = lutIndex(v);
+            return Pixels.argb(lutR[i], lutG[i], lutB[i]);
+        }
+        return colourMap.argb((v - mapLo) * mapScale);
     }
 
     /** Index into the 1D lookup table for value {@code v}. */

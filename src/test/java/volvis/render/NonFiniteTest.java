@@ -26,7 +26,9 @@ class NonFiniteTest {
             for (int j = 0; j < N; j++) {
                 for (int i = 0; i < N; i++) {
                     double r = Math.sqrt((i - 15.5) * (i - 15.5) + (j - 14) * (j - 14) + (k - 16) * (k - 16)) / 12;
-                    v[i + N * (j + N * k)] = (float) (10 + 240 * Math.max(0, 1 - r * r));
+                    // a dark spot below the background, off the bright centre, so that a minimum along the ray shows something too
+                    double spot = Math.sqrt((i - 8) * (i - 8) + (j - 14) * (j - 14) + (k - 16) * (k - 16));
+                    v[i + N * (j + N * k)] = spot < 2.5 ? 0f : (float) (10 + 240 * Math.max(0, 1 - r * r));
                 }
             }
         }
@@ -75,7 +77,7 @@ class NonFiniteTest {
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (RenderMode m : RenderMode.values()) {
                 for (boolean shading : new boolean[] {false, true}) {
-                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading).withJitter(0.5);
+                    RenderSettings s = RenderSettings.builder().mode(m).shading(shading).jitter(0.5).build();
                     Camera cam = Camera.resetFor(clean, 30, 20, 1);
                     int[] ia = r.render(a, cam, 80, 80, s).argb();
                     int[] ib = r.render(b, cam, 80, 80, s).argb();
@@ -118,7 +120,7 @@ class NonFiniteTest {
             plain.setSkipping(false);
             for (RenderMode m : RenderMode.values()) {
                 for (boolean shading : new boolean[] {false, true}) {
-                    RenderSettings s = RenderSettings.defaults().withMode(m).withShading(shading).withJitter(0.5);
+                    RenderSettings s = RenderSettings.builder().mode(m).shading(shading).jitter(0.5).build();
                     for (double az : new double[] {0, 50, 200}) {
                         Camera cam = Camera.resetFor(dirty, az, 20, 1);
                         org.junit.jupiter.api.Assertions.assertArrayEquals(plain.render(scene, cam, 48, 48, s).argb(),

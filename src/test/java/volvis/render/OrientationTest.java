@@ -26,11 +26,15 @@ class OrientationTest {
     private static final double[] SPACING = {1, 1.25, 0.8};
     private static final double[] ORIGIN = {-3, 5, 2};
 
-    /** An asymmetric object: two off-centre balls of different sizes and values, smooth edges. */
+    /**
+     * An asymmetric object: two off-centre balls of different sizes and values, smooth edges, in a
+     * background of 40 with a dark hollow elsewhere, so that a minimum along the ray shows something too.
+     */
     private static float f(double x, double y, double z) {
         double a = Math.sqrt(sq(x - 9) + sq(y - 14) + sq(z - 9)) / 7;
         double b = Math.sqrt(sq(x - 21) + sq(y - 9) + sq(z - 13)) / 5;
-        return (float) (200 * Math.max(0, 1 - a * a) + 120 * Math.max(0, 1 - b * b));
+        double c = Math.sqrt(sq(x - 17) + sq(y - 15) + sq(z - 19)) / 4;
+        return (float) (40 + 200 * Math.max(0, 1 - a * a) + 120 * Math.max(0, 1 - b * b) - 40 * Math.max(0, 1 - c * c));
     }
 
     private static double sq(double d) {
@@ -102,7 +106,7 @@ class OrientationTest {
                 Scene s = scene(other);
                 for (RenderMode m : RenderMode.values()) {
                     for (boolean shading : new boolean[] {false, true}) {
-                        RenderSettings st = RenderSettings.defaults().withMode(m).withShading(shading);
+                        RenderSettings st = RenderSettings.builder().mode(m).shading(shading).build();
                         for (double[] view : views) {
                             Camera cam = Camera.resetFor(plain.volume(), view[0], view[1], 1);
                             int[] a = r.render(plain, cam, 96, 96, st).argb();
@@ -152,7 +156,7 @@ class OrientationTest {
         int n = 80;
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (RenderMode m : RenderMode.values()) {
-                int[] img = r.render(scene, cam, n, n, RenderSettings.defaults().withMode(m).withShading(true)).argb();
+                int[] img = r.render(scene, cam, n, n, RenderSettings.builder().mode(m).shading(true).build()).argb();
                 if (m == RenderMode.TF2D) {
                     continue; // no widget: nothing to show, but it must not fail
                 }
