@@ -41,7 +41,7 @@ final class TransferFunction2DPanel extends JPanel {
         super(new BorderLayout(4, 4));
         this.state = state;
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
-        view = new TransferFunction2DView();
+        view = new TransferFunction2DView(state);
         add(view, BorderLayout.CENTER);
         JPanel south = new JPanel();
         south.setLayout(new BoxLayout(south, BoxLayout.Y_AXIS));

@@ -36,6 +36,8 @@ final class TransferFunction2DView extends JComponent {
 
     private enum Grab { NONE, BASE, RADIUS }
 
+    private final ViewerState state;
+
     private TransferFunction2D tf;
     private JointHistogram histogram;
     private BufferedImage backdrop;
@@ -52,7 +54,8 @@ final class TransferFunction2DView extends JComponent {
         repaint();
     };
 
-    TransferFunction2DView() {
+    TransferFunction2DView(ViewerState state) {
+        this.state = state;
         setName("tf2d-editor");
         setPreferredSize(new Dimension(380, 300));
         MouseAdapter m = new MouseAdapter() {

@@ -46,7 +46,7 @@ final class TransferFunctionPanel extends JPanel {
         super(new BorderLayout(4, 4));
         this.state = state;
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
-        view = new TransferFunctionView();
+        view = new TransferFunctionView(state);
         add(view, BorderLayout.CENTER);
 
         JPanel south = new JPanel();

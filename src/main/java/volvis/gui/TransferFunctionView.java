@@ -53,6 +53,7 @@ final class TransferFunctionView extends JComponent {
         void selected(int index);
     }
 
+    private final ViewerState state;
     private TransferFunction tf;
     private Histogram histogram;
     private boolean logScale = true;
@@ -72,7 +73,8 @@ final class TransferFunctionView extends JComponent {
         repaint();
     };
 
-    TransferFunctionView() {
+    TransferFunctionView(ViewerState state) {
+        this.state = state;
         setName("tf-editor");
         setPreferredSize(new Dimension(380, 260));
         setMinimumSize(new Dimension(200, 160));

@@ -66,7 +66,7 @@ class EdgeCasesTest {
             for (int axis = 0; axis < 3; axis++) {
                 Volume v = sheet(axis);
                 Scene scene = RenderTestSupport.scene(v, grey, false);
-                RenderSettings s = RenderSettings.defaults().withMode(RenderMode.MIP);
+                RenderSettings s = RenderSettings.builder().mode(RenderMode.MIP).build();
                 RenderResult in = r.render(scene, edgeOn(axis, 0), size, size, s);
                 int lit = 0;
                 for (int y = 0; y < size; y++) {
@@ -99,11 +99,11 @@ class EdgeCasesTest {
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             assertEquals(2, r.threads());
             Camera cam = Camera.resetFor(v, 0, 0, 1);
-            RenderResult one = r.render(scene, cam, 1, 1, RenderSettings.defaults().withMode(RenderMode.MIP));
+            RenderResult one = r.render(scene, cam, 1, 1, RenderSettings.builder().mode(RenderMode.MIP).build());
             assertEquals(1, one.argb().length);
             assertNotEquals(OPAQUE_BLACK, one.pixel(0, 0), "the centre ray sees the volume");
-            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 0, 1, RenderSettings.defaults()));
-            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 1, 0, RenderSettings.defaults()));
+            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 0, 1, RenderSettings.builder().build()));
+            assertThrows(IllegalArgumentException.class, () -> r.render(scene, cam, 1, 0, RenderSettings.builder().build()));
         }
     }
 
@@ -115,13 +115,13 @@ class EdgeCasesTest {
             Camera cam = Camera.resetFor(v, 10, 10, 1);
             Thread.currentThread().interrupt();
             try {
-                assertThrows(CancellationException.class, () -> r.render(scene, cam, 256, 256, RenderSettings.defaults()));
+                assertThrows(CancellationException.class, () -> r.render(scene, cam, 256, 256, RenderSettings.builder().build()));
                 assertTrue(Thread.currentThread().isInterrupted(), "the caller's interrupt is restored");
             } finally {
                 Thread.interrupted();
             }
             // and the renderer still works afterwards
-            assertEquals(64 * 64, r.render(scene, cam, 64, 64, RenderSettings.defaults()).argb().length);
+            assertEquals(64 * 64, r.render(scene, cam, 64, 64, RenderSettings.builder().build()).argb().length);
         }
     }
 
@@ -164,7 +164,7 @@ class EdgeCasesTest {
         Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.01), false);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             long before = System.nanoTime();
-            RenderResult res = r.render(scene, Camera.resetFor(v, 10, 10, 1), 128, 128, RenderSettings.defaults());
+            RenderResult res = r.render(scene, Camera.resetFor(v, 10, 10, 1), 128, 128, RenderSettings.builder().build());
             long wall = System.nanoTime() - before;
             assertTrue(res.nanos() > 0 && res.nanos() <= wall, "the frame's time " + res.nanos() + " ns lies within the call's " + wall);
             // a command-line run that ends without closing its renderer must still exit
