@@ -16,7 +16,16 @@ import volvis.render.Scene;
  * under the mouse stays fluid while the others catch up when it stops.
  */
 final class FrameScheduler implements AutoCloseable {
-    record Request(RenderController owner, Scene scene, VolumeView.ShownFrame view, int width, int height, RenderSettings settings) {
+    /**
+     * One frame to render. A {@code refinement} frame (a coarse stage on the way back to full quality
+     * after a drag) is interactive in its settings but may be pre-empted as a full-quality frame is.
+     */
+    record Request(RenderController owner, Scene scene, VolumeView.ShownFrame view, int width, int height, RenderSettings settings,
+                   boolean refinement) {
+        /** True if a newer request may cancel this one while it renders. */
+        boolean preemptible() {
+            return !settings.interactive() || refinement;
+        }
     }
 
     private final RaycastRenderer renderer = new RaycastRenderer();
@@ -37,8 +46,8 @@ final class FrameScheduler implements AutoCloseable {
         synchronized (lock) {
             pending.remove(r.owner());
             pending.put(r.owner(), r);
-            if (running != null && !running.settings().interactive()
-                    && (running.owner() == r.owner() || r.settings().interactive())) {
+            if (running != null && running.preemptible()
+                    && (running.owner() == r.owner() || (r.settings().interactive() && !r.refinement()))) {
                 renderer.cancel();
             }
             lock.notifyAll();

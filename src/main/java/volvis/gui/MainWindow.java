@@ -72,7 +72,7 @@ public final class MainWindow extends JFrame {
     private final JLabel status = new JLabel("Starting...");
     private final JLabel timing = new JLabel(" ");
     final JMenu recentMenu = new JMenu("Open recent");
-    private final Timer settle = new Timer(250, e -> forLinked(selectedOrFirst(), p -> p.controller.requestFrame(false)));
+    private final Timer settle = new Timer(250, e -> forLinked(selectedOrFirst(), p -> p.controller.refine()));
     private final Timer player = new Timer(250, e -> playTick());
     private final java.util.concurrent.ExecutorService readAhead = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "volvis-read-ahead");
@@ -200,7 +200,13 @@ public final class MainWindow extends JFrame {
                         updateTitle();
                     }
                 }
-                case ADJUSTING -> p.controller.requestFrame(p.state.isAdjusting());
+                case ADJUSTING -> {
+                    if (p.state.isAdjusting()) {
+                        p.controller.requestFrame(true);
+                    } else {
+                        p.controller.refine();
+                    }
+                }
                 default -> p.controller.requestFrame();
             }
             Dataset shown = p.state.dataset();
@@ -231,7 +237,7 @@ public final class MainWindow extends JFrame {
                 return;
             }
             timing.setText(String.format(Locale.ROOT, "%d x %d  ·  %.0f ms  ·  %.1f fps  ·  %s", s.width(), s.height(),
-                    s.millis(), s.framesPerSecond(), s.interactive() ? "interactive (k = " + p.state.settings().jump() + ")" : "full quality"));
+                    s.millis(), s.framesPerSecond(), s.stage()));
         });
         WindowActions.installKeys(this, p.view);
     }

@@ -29,7 +29,7 @@ final class RaycasterPanel extends JPanel {
     private final JSpinner diffuse = spinner(Phong.DEFAULT.diffuse(), 0, 1, 0.05);
     private final JSpinner specular = spinner(Phong.DEFAULT.specular(), 0, 1, 0.05);
     private final JSpinner shininess = spinner(Phong.DEFAULT.shininess(), 1, 200, 1);
-    private final JSpinner jump = new JSpinner(new SpinnerNumberModel(3, 1, 16, 1));
+    private final JSpinner budget = new JSpinner(new SpinnerNumberModel(FrameBudget.DEFAULT_MILLIS, 5, 1000, 1));
     private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
     private final JSpinner interactiveStep = spinner(1, 1, 8, 0.5);
     private final JCheckBox autoStep = new JCheckBox("half the smallest voxel spacing", true);
@@ -114,9 +114,10 @@ final class RaycasterPanel extends JPanel {
         c.gridy++;
         add(section("Sampling"), c);
         c.gridwidth = 1;
-        jump.setName("jump");
-        row(c, "Resolution jumps (k)", jump);
-        jump.setToolTipText("While you drag, trace every k-th pixel in x and y and interpolate the rest");
+        budget.setName("frame-budget");
+        row(c, "Frame time while dragging (ms)", budget);
+        budget.setToolTipText("While you drag, each frame traces every k-th pixel in x and y (and interpolates the rest), "
+                + "k chosen so that the frame takes at most this long; when you let go it refines to full quality");
         row(c, "Step while dragging (x)", interactiveStep);
         interactiveStep.setToolTipText("While you drag, multiply the sample step by this as well (1 keeps full depth quality)");
         row(c, "Sample step (world units)", step);
@@ -134,7 +135,7 @@ final class RaycasterPanel extends JPanel {
         c.gridy++;
         c.weighty = 1;
         add(new JPanel(), c);
-        for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, jump, step, interactiveStep}) {
+        for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, budget, step, interactiveStep}) {
             s.addChangeListener(e -> apply());
         }
         shading.addActionListener(e -> apply());
@@ -207,7 +208,7 @@ final class RaycasterPanel extends JPanel {
             diffuse.setValue(s.phong().diffuse());
             specular.setValue(s.phong().specular());
             shininess.setValue(s.phong().shininess());
-            jump.setValue(s.jump());
+            budget.setValue(state.frameBudgetMillis());
             interactiveStep.setValue(s.interactiveStepFactor());
             autoStep.setSelected(s.step() == 0);
             step.setEnabled(s.step() != 0);
@@ -242,7 +243,6 @@ final class RaycasterPanel extends JPanel {
         step.setEnabled(!autoStep.isSelected());
         RenderSettings s = state.settings().toBuilder().mode(mode).shading(shading.isSelected())
                 .phong(new Phong(value(ambient), value(diffuse), value(specular), value(shininess)))
-                .jump(((Number) jump.getValue()).intValue())
                 .interactiveStepFactor(value(interactiveStep))
                 .step(autoStep.isSelected() ? 0 : value(step))
                 .interpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
@@ -252,6 +252,7 @@ final class RaycasterPanel extends JPanel {
                 .legend(legend.isSelected())
                 .slice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0)).build();
         sliceWhere.setText(where(s.slice()));
+        state.setFrameBudgetMillis(value(budget));
         state.setSettings(s);
     }
 

@@ -20,7 +20,12 @@ import volvis.tf.TransferFunction2D;
  */
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
-    record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume) {
+    record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume,
+                 int jump, boolean refinement) {
+        /** The stage for the status bar: "interactive (k = 3)", "refining (k = 2)" or "full quality". */
+        String stage() {
+            return !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump + ")";
+        }
     }
 
     private final ViewerState state;
@@ -31,6 +36,7 @@ final class RenderController implements AutoCloseable {
     private final long[] recent = new long[16];
     private int recentCount;
     private volatile boolean failedOnce;
+    private final FrameBudget budget = new FrameBudget();
 
     /** A controller with a scheduler of its own. */
     RenderController(ViewerState state, VolumeView view) {
@@ -58,15 +64,49 @@ final class RenderController implements AutoCloseable {
         requestFrame(state.isAdjusting());
     }
 
+    /**
+     * Asks for an interactive frame (its jump picked to fit the state's frame budget) or a full-quality
+     * one. Event thread only.
+     */
     void requestFrame(boolean interactive) {
+        Dimension size = view.frameSize();
+        submit(interactive ? budget.jump(size.width, size.height, state.frameBudgetMillis()) : 1, interactive, false);
+    }
+
+    /**
+     * The interaction has stopped: refines from the last interactive frame's jump in stages (k = 4, 2),
+     * each shown, then the full-quality frame; straight to full quality if the jump was fine already.
+     * Event thread only.
+     */
+    void refine() {
+        java.util.List<Integer> stages = FrameBudget.refinement(lastInteractiveJump);
+        if (stages.isEmpty()) {
+            requestFrame(false);
+        } else {
+            submit(stages.get(0), true, true);
+        }
+    }
+
+    /** The jump of the last interactive frame asked for (1 when there was none). */
+    private int lastInteractiveJump = 1;
+
+    private void submit(int jump, boolean interactive, boolean refinement) {
         Dataset d = state.dataset();
         if (d == null) {
             return;
         }
+        if (interactive && !refinement) {
+            lastInteractiveJump = jump;
+        }
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
-        RenderSettings s = state.settings().toBuilder().interactive(interactive).build();
-        scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height, s));
+        RenderSettings.Builder b = state.settings().toBuilder().interactive(interactive).jump(jump);
+        if (refinement) {
+            // the refinement stages only leave out pixels: each sample along their rays is as a full frame's
+            b.interactiveStepFactor(1);
+        }
+        scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
+                b.build(), refinement));
     }
 
     /** Marks this pane as the one being dragged (its frames go first), or not. */
@@ -77,12 +117,22 @@ final class RenderController implements AutoCloseable {
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
         view.showFrame(result, r.view().modelview(), r.view().projection());
-        Stats stats = stats(result, r.scene().volume());
+        int k = r.settings().jump();
+        if (result.interactive() && !r.refinement()) {
+            budget.record(result.width(), result.height(), k, result.nanos());
+        }
+        Stats stats = stats(result, r.scene().volume(), k, r.refinement());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
             statsListener.accept(stats);
             if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
-                requestFrame(false);
+                // the interaction stopped: the next stage of refinement, each shown, always ending at full quality
+                java.util.List<Integer> next = FrameBudget.refinement(k);
+                if (next.isEmpty()) {
+                    requestFrame(false);
+                } else {
+                    submit(next.get(0), true, true);
+                }
             }
         });
     }
@@ -102,7 +152,7 @@ final class RenderController implements AutoCloseable {
      * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
      * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
      */
-    private Stats stats(RenderResult r, volvis.volume.Volume v) {
+    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, boolean refinement) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
@@ -120,7 +170,7 @@ final class RenderController implements AutoCloseable {
             }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
-        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v);
+        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, refinement);
     }
 
     /** True when no frame of this pane is waiting or being rendered. */

@@ -63,4 +63,14 @@ final class SelectedState extends ViewerState {
     void setAdjusting(boolean on) {
         target.setAdjusting(on);
     }
+
+    @Override
+    double frameBudgetMillis() {
+        return target.frameBudgetMillis();
+    }
+
+    @Override
+    void setFrameBudgetMillis(double ms) {
+        target.setFrameBudgetMillis(ms);
+    }
 }

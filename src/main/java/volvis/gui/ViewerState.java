@@ -54,6 +54,23 @@ class ViewerState {
         }
     }
 
+    private double frameBudgetMillis = FrameBudget.DEFAULT_MILLIS;
+
+    /** The time an interactive frame may take (its resolution follows), in milliseconds. */
+    double frameBudgetMillis() {
+        return frameBudgetMillis;
+    }
+
+    void setFrameBudgetMillis(double ms) {
+        if (!(ms > 0) || Double.isInfinite(ms)) {
+            throw new IllegalArgumentException("the frame budget must be positive: " + ms);
+        }
+        if (ms != frameBudgetMillis) {
+            frameBudgetMillis = ms;
+            fire(Change.SETTINGS);
+        }
+    }
+
     boolean isAdjusting() {
         return adjusting > 0;
     }

@@ -270,6 +270,41 @@ class MainWindowTest {
         screenshot("window-rotated");
     }
 
+    @Test
+    void aDragKeepsToTheFrameBudgetAndTheReleaseRefinesInStagesToFullQuality() throws Exception {
+        VolumeView v = window.view;
+        // a budget no frame of this machine meets: the jump goes to its coarsest, so that every stage shows
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        fixture.spinner("frame-budget").select(5.0);
+        GuiTestSupport.waitFor("the budget set", 10, () -> onEdt(() -> window.state.frameBudgetMillis() == 5.0));
+        awaitFullFrame();
+        List<String> stages = java.util.Collections.synchronizedList(new ArrayList<>());
+        javax.swing.JLabel timing = fixture.label("timing").target();
+        GuiActionRunner.execute(() -> timing.addPropertyChangeListener("text", e -> {
+            String t = (String) e.getNewValue();
+            stages.add(t.substring(t.lastIndexOf("·") + 1).trim());
+        }));
+        java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
+        Point start = new Point(d.width / 2, d.height / 2);
+        String coarsest = "interactive (k = " + FrameBudget.MAX_JUMP + ")";
+        robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
+        for (int i = 1; i <= 30; i++) {
+            robot.moveMouse(v, new Point(start.x + 4 * i, start.y + i));
+            Thread.sleep(15);
+        }
+        GuiTestSupport.waitFor("an interactive frame at the coarsest jump", 30, () -> stages.contains(coarsest), stages::toString);
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        awaitFullFrame();
+        GuiTestSupport.waitFor("the full frame's status", 10, () -> !stages.isEmpty() && stages.get(stages.size() - 1).equals("full quality"),
+                stages::toString);
+        List<String> after;
+        synchronized (stages) {
+            after = new ArrayList<>(stages.subList(stages.lastIndexOf(coarsest) + 1, stages.size()));
+        }
+        // after the last drag frame: k = 4, k = 2 and full quality, in that order
+        assertEquals(List.of("refining (k = 4)", "refining (k = 2)", "full quality"), after, "stages after the release: " + stages);
+    }
+
     /**
      * True if the screen shows {@code r} in the view: of 100 pixels read back from the screen on a grid, at
      * least 90 match the frame (the box outline drawn over it covers a few).
