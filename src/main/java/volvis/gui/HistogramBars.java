@@ -102,7 +102,7 @@ final class HistogramBars {
             return 0;
         }
         if (log) {
-            return Math.log1p(c) / Math.log1p(maxCount);
+            return Math.log1p((double) c) / Math.log1p((double) maxCount);
         }
         return Math.min(1, c / (double) linearTop);
     }

@@ -189,7 +189,7 @@ public final class VtiReader {
         try {
             // VTK's origin is that of index (0, 0, 0); the grid's is that of the extent's first point
             Grid g0 = new Grid(new int[] {1, 1, 1}, h.spacing, h.origin, h.direction);
-            double[] first = g0.worldFromVoxel(e[0], e[2], e[4]);
+            double[] first = g0.worldFromVoxel((double) e[0], (double) e[2], (double) e[4]);
             h.grid = new Grid(new int[] {(int) nx, (int) ny, (int) nz}, h.spacing, first, h.direction);
         } catch (IllegalArgumentException ex) {
             throw new FileFormatException(file, ex.getMessage(), ex);

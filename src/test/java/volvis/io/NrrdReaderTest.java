@@ -180,10 +180,10 @@ class NrrdReaderTest {
                 case CHAR, SHORT, INT, LONG -> -1;
                 case BYTE -> 255;
                 case USHORT -> 65535;
-                case UINT -> 4294967295f;
-                default -> 18446744073709551615f;
+                case UINT -> (float) 4294967295L;
+                default -> 0x1p64f; // 2^64 − 1 rounds to 2^64 in float
             };
-            Path f = attached("t.nrrd", header(e.getKey().toUpperCase(), "raw", "little", "2 2 2"), data);
+            Path f = attached("t.nrrd", header(e.getKey().toUpperCase(java.util.Locale.ROOT), "raw", "little", "2 2 2"), data);
             Volume v = NrrdReader.open(f).readDefault(LoadProgress.NONE);
             assertEquals(t, v.type(), e.getKey());
             assertArrayEquals(new float[] {1, 2, 3, 4, 5, 6, 7, last}, v.values(), e.getKey());

@@ -286,7 +286,7 @@ class VtiReaderTest {
                 b[i] ^= (byte) 0x5A;
             }
             String m = fails(write("bad-" + c + ".vti", b)).getMessage();
-            assertTrue(m.contains("corrupt " + c.name().toLowerCase() + " block 0 of array 'a'"), m);
+            assertTrue(m.contains("corrupt " + c.name().toLowerCase(java.util.Locale.ROOT) + " block 0 of array 'a'"), m);
         }
     }
 

@@ -28,9 +28,9 @@ class CompositingTest {
             double corrected = 1 - Math.pow(1 - alpha, step);
             double accumulated = 1 - Math.pow(1 - corrected, n);
             int px = img.pixel(5, 5);
-            assertEquals(Math.round(255 * c[0] * accumulated), Pixels.red(px), 0.5 + 1e-9);
-            assertEquals(Math.round(255 * c[1] * accumulated), Pixels.green(px), 0.5 + 1e-9);
-            assertEquals(Math.round(255 * c[2] * accumulated), Pixels.blue(px), 0.5 + 1e-9);
+            assertEquals((double) Math.round(255 * c[0] * accumulated), Pixels.red(px), 0.5 + 1e-9);
+            assertEquals((double) Math.round(255 * c[1] * accumulated), Pixels.green(px), 0.5 + 1e-9);
+            assertEquals((double) Math.round(255 * c[2] * accumulated), Pixels.blue(px), 0.5 + 1e-9);
             // the opacity correction makes the result independent of the step: α per world unit
             RenderResult fine = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s.toBuilder().step(step / 3).build());
             double perUnit = 1 - Math.pow(1 - alpha, 10);
@@ -89,7 +89,7 @@ class CompositingTest {
                         terminated++;
                     }
                     // within one grey level of the reference's own 8-bit value
-                    assertEquals(Math.round(255 * cr), Pixels.red(img.pixel(x, y)), 1.0, "pixel " + x + ", " + y);
+                    assertEquals((double) Math.round(255 * cr), Pixels.red(img.pixel(x, y)), 1.0, "pixel " + x + ", " + y);
                 }
             }
         }

@@ -109,7 +109,7 @@ class DegenerateInputTest {
             // the colour option is unaffected: the transfer function's colour at 42
             RenderResult img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 21, 21,
                     RenderSettings.builder().mode(RenderMode.MIP).colourMap(ColourMap.TRANSFER_FUNCTION).build());
-            assertEquals(Math.round(255 * 0.42), Pixels.green(img.pixel(10, 10)), 1.0);
+            assertEquals((double) Math.round(255 * 0.42), Pixels.green(img.pixel(10, 10)), 1.0);
         }
     }
 
