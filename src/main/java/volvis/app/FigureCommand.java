@@ -66,6 +66,9 @@ final class FigureCommand implements Callable<Integer> {
                     + " on no axis (default: all, in this order).")
     List<String> modes;
 
+    @picocli.CommandLine.Mixin
+    SurfaceOptions surfaces = new SurfaceOptions();
+
     @Option(names = "--fields", split = ",", description = "Fields when fields are an axis (default: every field but VTK's masks).")
     List<String> fields;
 
@@ -166,6 +169,13 @@ final class FigureCommand implements Callable<Integer> {
             return 2;
         }
         boolean legends = legend != null ? legend : map.legendByDefault();
+        RenderSettings shape;
+        try {
+            shape = surfaces.apply(RenderSettings.builder()).build();
+        } catch (RenderOptions.UsageException e) {
+            spec.commandLine().getErr().println("volvis: " + e.getMessage());
+            return 2;
+        }
         for (Path f : files) {
             datasets.add(VolumeIO.open(f));
         }
@@ -225,7 +235,7 @@ final class FigureCommand implements Callable<Integer> {
                     int y = label + r * size;
                     try {
                         Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        RenderSettings s = RenderSettings.builder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
+                        RenderSettings s = shape.toBuilder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
                                 .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());

@@ -2,6 +2,7 @@ package volvis.app;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import volvis.io.Dataset;
@@ -78,6 +79,9 @@ final class RenderOptions {
             description = "Draw a colour legend (bar, min, max, field) with a colour-mapped mode (default: on for viridis, magma and cool-warm).")
     Boolean legend;
 
+    @Mixin
+    SurfaceOptions surfaces = new SurfaceOptions();
+
     @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
     int threads;
 
@@ -107,7 +111,7 @@ final class RenderOptions {
             throw new UsageException("--threads must be positive: " + threads);
         }
         ColourMap map = colourMap(colourMap, colour);
-        return RenderSettings.builder().slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
+        return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
                 .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
     }
 

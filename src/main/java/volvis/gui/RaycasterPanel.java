@@ -42,6 +42,8 @@ final class RaycasterPanel extends JPanel {
     final JComboBox<volvis.render.Slice.Axis> sliceAxis = new JComboBox<>(volvis.render.Slice.Axis.values());
     final JSlider slicePosition = new JSlider(0, 1000, 500);
     final JLabel sliceWhere = new JLabel(" ");
+    /** The isosurface mode's surfaces. */
+    final IsosurfacePanel isosurfaces;
     private boolean updating;
 
     RaycasterPanel(ViewerState state) {
@@ -100,6 +102,11 @@ final class RaycasterPanel extends JPanel {
         row(c, "Position", slicePosition);
         row(c, "", sliceWhere);
         c.gridwidth = 2;
+        c.gridy++;
+        add(section("Isosurfaces"), c);
+        c.gridy++;
+        isosurfaces = new IsosurfacePanel(state);
+        add(isosurfaces, c);
         c.gridy++;
         add(section("Shading"), c);
         c.gridy++;

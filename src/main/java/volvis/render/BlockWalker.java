@@ -189,6 +189,23 @@ final class BlockWalker {
         return -1;
     }
 
+    /**
+     * The next run, empty or not ({@link #empty} says which), for a ray function that must see the ends
+     * of the empty runs too: returns its last sample (its first is {@link #first}), or −1 once the ray's
+     * samples are used up. Without clearances, the rest of the ray, not empty.
+     */
+    int nextRun() {
+        if (nextSample >= samples) {
+            return -1;
+        }
+        if (clearance == null) {
+            empty = false;
+            return rest();
+        }
+        next();
+        return last;
+    }
+
     /** A run from the first sample not yet covered to the ray's last; returns that last. */
     private int rest() {
         first = nextSample;

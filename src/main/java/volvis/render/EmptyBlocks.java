@@ -35,6 +35,8 @@ final class EmptyBlocks {
     /** What the flags were derived from, compared by content: the step-corrected opacities (1D) or the widgets (2D). */
     private final float[] key;
     final byte[] clearance;
+    /** The marker in {@link #gradientBounds} of clearances derived from isovalues, so that no other key matches them. */
+    private static final float[] ISOVALUES = new float[0];
 
     private EmptyBlocks(BlockBounds bounds, float[] gradientBounds, float[] key, byte[] clearance) {
         this.bounds = bounds;
@@ -79,6 +81,33 @@ final class EmptyBlocks {
             empty[b] = !touched;
         }
         return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty));
+    }
+
+    /**
+     * The clearances for {@code bounds} and the isovalues {@code iso}: a block is empty when every isovalue
+     * lies strictly below its lower bound or above its upper one, so that every sample whose cell lies in
+     * it is on one side of each. The bounds cover the trilinear footprint (one voxel past the block on
+     * the far side), so blocks that touch share voxels: along a chain of empty blocks the field stays on
+     * one side of each isovalue, and a ray that crosses none between its samples crosses none between
+     * them either. A block with NaN bounds is not empty.
+     */
+    static EmptyBlocks ofIsovalues(BlockBounds bounds, float[] iso) {
+        float[] lo = bounds.lower();
+        float[] hi = bounds.upper();
+        boolean[] empty = new boolean[lo.length];
+        for (int b = 0; b < lo.length; b++) {
+            boolean free = lo[b] <= hi[b];
+            for (int j = 0; j < iso.length && free; j++) {
+                free = iso[j] < lo[b] || iso[j] > hi[b];
+            }
+            empty[b] = free;
+        }
+        return new EmptyBlocks(bounds, ISOVALUES, iso.clone(), clearances(bounds, empty));
+    }
+
+    /** True if these clearances were derived from the same bounds and isovalues. */
+    boolean isForIsovalues(BlockBounds b, float[] iso) {
+        return bounds == b && gradientBounds == ISOVALUES && Arrays.equals(key, iso);
     }
 
     /** True if these clearances were derived from the same bounds and opacities. */

@@ -74,6 +74,15 @@ public final class Frame {
      * Held with its key, so the next frame can reuse it.
      */
     final EmptyBlocks emptyBlocks;
+    /**
+     * The isosurface mode's isovalues in ascending order (the settings' surfaces, or one at the middle of
+     * the volume's range), with each one's colour and opacity at the same index.
+     */
+    final float[] isoValues;
+    final float[] isoR;
+    final float[] isoG;
+    final float[] isoB;
+    final float[] isoAlpha;
 
     /** A frame that skips no blocks. */
     Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height) {
@@ -126,6 +135,23 @@ public final class Frame {
         for (int i = 0; i < opacityTable.length; i++) {
             opacityTable[i] = (float) (1 - Math.pow(Math.max(0, 1 - i / (double) OPACITY_TABLE_STEPS), steps));
         }
+        java.util.List<Isosurface> surfaces = new java.util.ArrayList<>(settings.isosurfaces().isEmpty()
+                ? java.util.List.of(Isosurface.at(0.5 * ((double) volume.min() + volume.max()))) : settings.isosurfaces());
+        surfaces.sort(java.util.Comparator.comparingDouble(Isosurface::value));
+        int n = surfaces.size();
+        this.isoValues = new float[n];
+        this.isoR = new float[n];
+        this.isoG = new float[n];
+        this.isoB = new float[n];
+        this.isoAlpha = new float[n];
+        for (int j = 0; j < n; j++) {
+            Isosurface iso = surfaces.get(j);
+            isoValues[j] = (float) iso.value();
+            isoR[j] = (float) iso.red();
+            isoG[j] = (float) iso.green();
+            isoB[j] = (float) iso.blue();
+            isoAlpha[j] = (float) iso.opacity();
+        }
         this.skipping = skipping;
         ModeDefinition mode = settings.mode().definition();
         boolean transparentBlocks = skipping && mode.skipping() == ModeDefinition.Skipping.TRANSPARENT_BLOCKS;
@@ -138,6 +164,10 @@ public final class Frame {
             float[] g = gradient.blockMaxMagnitude();
             this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)
                     ? previous : EmptyBlocks.of2D(bounds, g, widgets);
+        } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.ISOSURFACES) {
+            var bounds = volume.blockBounds();
+            this.emptyBlocks = previous != null && previous.isForIsovalues(bounds, isoValues)
+                    ? previous : EmptyBlocks.ofIsovalues(bounds, isoValues);
         } else {
             this.emptyBlocks = null;
         }
@@ -205,7 +235,19 @@ public final class Frame {
         float m = (float) Math.sqrt(x * x + y * y + z * z);
         // no branch for a zero gradient: the dot product is then 0 too, and the weight w is 0
         float c = Math.abs(x * dirX + y * dirY + z * dirZ) / Math.max(m, Float.MIN_NORMAL);
-        float w = Math.min(1f, m * invFade);
+        light(c, Math.min(1f, m * invFade), dest);
+    }
+
+    /**
+     * Lights a surface of unit normal (nx, ny, nz), such as a face that a crop opens, as {@link #lighting}
+     * lights a strong gradient (no fade).
+     */
+    void lightingUnit(float nx, float ny, float nz, float dirX, float dirY, float dirZ, float[] dest) {
+        light(Math.abs(nx * dirX + ny * dirY + nz * dirZ), 1f, dest);
+    }
+
+    /** {k_a + k_d (w c + 1 − w), w k_s c^n} into {@code dest}, for c = |N·L| and fade weight w. */
+    private void light(float c, float w, float[] dest) {
         // an integer clamp, not a branch: c may round a little above 1
         int entry = Math.min((int) (c * (SPECULAR_TABLE_SIZE - 1) + 0.5f), SPECULAR_TABLE_SIZE - 1);
         dest[0] = ambient + diffuse * (w * c + 1f - w);

@@ -32,7 +32,9 @@ public record ModeDefinition(String name, String displayName, Colouring colourin
         /** Samples classified by the 1D transfer function and composited. */
         TRANSFER_FUNCTION_1D,
         /** Samples classified by Levoy's 2D transfer function (value and gradient magnitude) and composited; needs the gradient. */
-        TRANSFER_FUNCTION_2D
+        TRANSFER_FUNCTION_2D,
+        /** Crossings of the settings' isovalues ({@link RenderSettings#isosurfaces}), each in its colour and opacity. */
+        ISOSURFACES
     }
 
     /** Whether Phong shading applies. */
@@ -40,7 +42,9 @@ public record ModeDefinition(String name, String displayName, Colouring colourin
         /** Never lit: the shading setting is ignored. */
         NONE,
         /** Lit when the settings ask for shading (the gradient is then needed). */
-        OPTIONAL
+        OPTIONAL,
+        /** Always lit, whatever the shading setting (a surface without light has no shape); needs the gradient. */
+        ALWAYS
     }
 
     /**
@@ -51,8 +55,8 @@ public record ModeDefinition(String name, String displayName, Colouring colourin
         /** It does not skip. */
         NONE,
         /**
-         * Runs through blocks that its transfer function (of {@link Colouring}) leaves transparent,
-         * from the frame's {@link EmptyBlocks}.
+         * Runs through blocks that its transfer function (of {@link Colouring}) leaves transparent, or,
+         * for isosurfaces, that no isovalue passes through, from the frame's {@link EmptyBlocks}.
          */
         TRANSPARENT_BLOCKS,
         /**
@@ -89,6 +93,6 @@ public record ModeDefinition(String name, String displayName, Colouring colourin
 
     /** True if the mode needs the gradient volume: for its transfer function, or to light its samples when {@code shading}. */
     public boolean needsGradient(boolean shading) {
-        return colouring == Colouring.TRANSFER_FUNCTION_2D || (shading && lighting == Lighting.OPTIONAL);
+        return colouring == Colouring.TRANSFER_FUNCTION_2D || lighting == Lighting.ALWAYS || (shading && lighting == Lighting.OPTIONAL);
     }
 }

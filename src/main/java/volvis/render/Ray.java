@@ -20,4 +20,13 @@ public final class Ray {
     /** World distance from the eye of the volume's entry and exit points. */
     public double tEnter;
     public double tExit;
+    /**
+     * True if the ray enters where a crop face or the clipping plane cuts the volume (not at the volume's
+     * own face), of unit normal (cutNx, cutNy, cutNz) in world units along the grid's axes: a mode may
+     * light a solid that the cut opens with that normal, the gradient there saying nothing of the cut.
+     */
+    public boolean cut;
+    public float cutNx;
+    public float cutNy;
+    public float cutNz;
 }

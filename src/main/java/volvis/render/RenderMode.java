@@ -18,6 +18,7 @@ public enum RenderMode {
     TF2D(TransferFunction2DFunction.DEFINITION),
     MINIP(MinipFunction.DEFINITION),
     AVERAGE(AverageFunction.DEFINITION),
+    ISO(IsosurfaceFunction.DEFINITION),
     // each line ends in a comma, so that the next mode's line is all a diff adds
     ;
 

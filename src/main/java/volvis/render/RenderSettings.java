@@ -15,14 +15,21 @@ package volvis.render;
  * @param legend           whether whoever shows the frame draws a colour legend for it (with a mode that uses
  *                         the colour map); the renderer itself does not read it
  * @param slice            the slicer's plane
+ * @param isosurfaces      the isosurface mode's surfaces; empty means one opaque white surface at the middle of the
+ *                         volume's value range ({@link Frame})
+ * @param crop             the part of the volume drawn, in every mode
+ * @param clip             a plane whose far side is not drawn, in every mode
  */
 public record RenderSettings(RenderMode mode, Interpolation interpolation, double step, boolean shading, Phong phong,
                              double jitter, double earlyTermination, boolean interactive, int jump,
-                             double interactiveStepFactor, ColourMap colourMap, boolean legend, long seed, Slice slice) {
+                             double interactiveStepFactor, ColourMap colourMap, boolean legend, long seed, Slice slice,
+                             java.util.List<Isosurface> isosurfaces, CropBox crop, ClipPlane clip) {
     public RenderSettings {
-        if (mode == null || interpolation == null || phong == null || colourMap == null || slice == null) {
-            throw new IllegalArgumentException("mode, interpolation, phong, colour map and slice are required");
+        if (mode == null || interpolation == null || phong == null || colourMap == null || slice == null || isosurfaces == null
+                || crop == null || clip == null) {
+            throw new IllegalArgumentException("mode, interpolation, phong, colour map, slice, isosurfaces, crop box and clipping plane are required");
         }
+        isosurfaces = java.util.List.copyOf(isosurfaces);
         if (!(step >= 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive (or 0 for the default): " + step);
         }
@@ -74,6 +81,9 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         private boolean legend;
         private long seed = 1;
         private Slice slice = Slice.CENTRE;
+        private java.util.List<Isosurface> isosurfaces = java.util.List.of();
+        private CropBox crop = CropBox.FULL;
+        private ClipPlane clip = ClipPlane.NONE;
 
         private Builder() {
         }
@@ -93,6 +103,9 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             legend = s.legend;
             seed = s.seed;
             slice = s.slice;
+            isosurfaces = s.isosurfaces;
+            crop = s.crop;
+            clip = s.clip;
         }
 
         public Builder mode(RenderMode m) {
@@ -165,10 +178,26 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             return this;
         }
 
+        /** The isosurface mode's surfaces (empty: the default, one at the middle of the value range). */
+        public Builder isosurfaces(java.util.List<Isosurface> list) {
+            isosurfaces = list;
+            return this;
+        }
+
+        public Builder crop(CropBox c) {
+            crop = c;
+            return this;
+        }
+
+        public Builder clip(ClipPlane c) {
+            clip = c;
+            return this;
+        }
+
         /** The settings, checked; throws IllegalArgumentException naming what is out of range. */
         public RenderSettings build() {
             return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                    interactiveStepFactor, colourMap, legend, seed, slice);
+                    interactiveStepFactor, colourMap, legend, seed, slice, isosurfaces, crop, clip);
         }
     }
 

@@ -112,6 +112,33 @@ class CommandLineTest {
     }
 
     @Test
+    void isosurfacesCropAndClipOnTheCommandLineAndTheirBadValues() throws Exception {
+        Path png = tmp.resolve("iso.png");
+        Run ok = run("render", "datasets/shepp-logan-128.fld", "--out", png.toString(), "--size", "48", "--mode", "iso",
+                "--iso", "0.2:#ff8000:0.5,0.5");
+        assertEquals(0, ok.code(), ok.err());
+        BufferedImage img = ImageIO.read(png.toFile());
+        assertTrue((img.getRGB(24, 24) & 0xFF0000) > 0, "the surface shows at the centre");
+        String[][] bad = {
+            {"--iso", "abc", "--iso value must be a number, not 'abc'"},
+            {"--iso", "1:red", "--iso colour must be #RRGGBB, not 'red'"},
+            {"--iso", "1:#ffffff:2", "--iso opacity must lie in [0, 1]: 2"},
+            {"--crop", "0,1,0,1", "--crop takes 6 numbers x0,x1,y0,y1,z0,z1, not '0,1,0,1'"},
+            {"--crop", "0,0.5,0,1,0,x", "--crop z1 must be a number, not 'x'"},
+            {"--crop", "0.6,0.5,0,1,0,1", "--crop: the crop box's x range must satisfy 0 <= x0 < x1 <= 1: 0.6, 0.5"},
+            {"--clip", "0,0,0,1", "--clip: the clipping plane's normal must be a finite non-zero vector: 0.0, 0.0, 0.0"},
+            {"--clip", "1,0,0", "--clip takes 4 numbers nx,ny,nz,d, not '1,0,0'"},
+        };
+        for (String command : new String[] {"render", "figure"}) {
+            for (String[] b : bad) {
+                Run r = run(command, "datasets/shepp-logan-128.fld", "--out", tmp.resolve("x.png").toString(), b[0], b[1]);
+                assertEquals(2, r.code(), command + " " + b[0] + " " + b[1]);
+                assertEquals("volvis: " + b[2] + "\n", r.err());
+            }
+        }
+    }
+
+    @Test
     void theHelpOfRenderBenchAndFigureNamesEveryRegisteredMode() {
         for (String command : new String[] {"render", "bench", "figure"}) {
             Run r = run(command, "--help");

@@ -334,9 +334,32 @@ class MainWindowTest {
     }
 
     @Test
+    void theIsosurfaceEditorAddsEditsAndRemovesSurfaces() throws Exception {
+        selectTab("Raycaster");
+        fixture.radioButton("mode-iso").click();
+        GuiTestSupport.waitFor("iso", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.ISO));
+        int[] before = awaitFullFrame().argb();
+        // the default surface is shown, and the first edit makes it explicit
+        assertEquals(1, (int) GuiActionRunner.execute(() -> window.raycasterPanel.isosurfaces.list.getModel().getSize()));
+        fixture.button("iso-remove").requireDisabled();
+        double mid = GuiActionRunner.execute(() -> window.raycasterPanel.isosurfaces.list.getModel().getElementAt(0).value());
+        double bigger = mid + 0.2 * (GuiActionRunner.execute(() -> (double) window.state.dataset().volume().max()) - mid);
+        fixture.spinner("iso-value").enterTextAndCommit(Double.toString(bigger));
+        GuiTestSupport.waitFor("the new isovalue", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 1
+                && Math.abs(window.state.settings().isosurfaces().get(0).value() - bigger) < 1e-9));
+        int[] edited = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(before, edited), "another isovalue gives another image");
+        fixture.button("iso-add").click();
+        GuiTestSupport.waitFor("two surfaces", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 2));
+        fixture.button("iso-remove").requireEnabled().click();
+        GuiTestSupport.waitFor("one surface again", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 1));
+        awaitFullFrame();
+    }
+
+    @Test
     void keysInTheViewSwitchModesAndResetTheView() {
         robot.click(window.view);
-        for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.SLICER, RenderMode.TF2D, RenderMode.COMPOSITE}) {
+        for (RenderMode m : new RenderMode[] {RenderMode.MIP, RenderMode.ISO, RenderMode.SLICER, RenderMode.TF2D, RenderMode.COMPOSITE}) {
             robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_1 + m.ordinal());
             GuiTestSupport.waitFor("mode " + m + " from its key", 10, () -> onEdt(() -> window.state.settings().mode() == m));
         }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /** The settings' edges (each limit itself accepted, one past it refused), builders and the modes' names. */
@@ -39,24 +40,30 @@ class RenderSettingsTest {
         Phong p = new Phong(0.2, 0.5, 0.3, 20);
         RenderSettings s = D.toBuilder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST).step(0.25).shading(true)
                 .phong(p).jitter(0.5).earlyTermination(0.9).interactive(true).jump(4)
-                .interactiveStepFactor(2).colourMap(ColourMap.MAGMA).legend(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25)).build();
+                .interactiveStepFactor(2).colourMap(ColourMap.MAGMA).legend(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25))
+                .isosurfaces(List.of(new Isosurface(3, 1, 0, 0, 0.5))).crop(new CropBox(0, 0.5, 0.1, 1, 0, 1))
+                .clip(new ClipPlane(true, 0, 2, 0, 1)).build();
         assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, ColourMap.MAGMA, true, 7,
-                new Slice(Slice.Axis.Z, 0.25)), s);
+                new Slice(Slice.Axis.Z, 0.25), List.of(new Isosurface(3, 1, 0, 0, 0.5)), new CropBox(0, 0.5, 0.1, 1, 0, 1),
+                new ClipPlane(true, 0, 1, 0, 1)), s);
         assertEquals(new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99, false, 3, 1,
-                ColourMap.GREY, false, 1, Slice.CENTRE), D, "the documented defaults");
+                ColourMap.GREY, false, 1, Slice.CENTRE, List.of(), CropBox.FULL, ClipPlane.NONE), D, "the documented defaults");
         // a builder made from settings that differ from the defaults in every field gives them back whole
         assertEquals(s, s.toBuilder().build());
         assertEquals(D, s.toBuilder().mode(RenderMode.COMPOSITE).interpolation(Interpolation.TRILINEAR).step(0).shading(false)
                 .phong(Phong.DEFAULT).jitter(0).earlyTermination(0.99).interactive(false).jump(3).interactiveStepFactor(1)
-                .colourMap(ColourMap.GREY).legend(false).seed(1).slice(Slice.CENTRE).build());
+                .colourMap(ColourMap.GREY).legend(false).seed(1).slice(Slice.CENTRE).isosurfaces(List.of()).crop(CropBox.FULL)
+                .clip(ClipPlane.NONE).build());
     }
 
     @Test
     void theGradientIsNeededForTheTwoDModeAndForShadedCompositing() {
         for (RenderMode m : RenderMode.values()) {
             boolean shadable = m == RenderMode.COMPOSITE || m == RenderMode.TF2D;
-            assertEquals(m == RenderMode.TF2D, D.toBuilder().mode(m).build().needsGradient(), m + " unshaded");
-            assertEquals(m == RenderMode.TF2D || shadable, D.toBuilder().mode(m).shading(true).build().needsGradient(), m + " shaded");
+            // the 2D transfer function reads the gradient, isosurfaces are always lit
+            boolean always = m == RenderMode.TF2D || m == RenderMode.ISO;
+            assertEquals(always, D.toBuilder().mode(m).build().needsGradient(), m + " unshaded");
+            assertEquals(always || shadable, D.toBuilder().mode(m).shading(true).build().needsGradient(), m + " shaded");
             assertEquals(m, RenderMode.fromLabel(m.label().toUpperCase(java.util.Locale.ROOT)));
         }
         assertFalse(RenderMode.SLICER.needsGradient());

@@ -123,6 +123,22 @@ class SkippingTest {
     }
 
     @Test
+    void isosurfacesWithSkippingGiveTheImageWithout() {
+        Volume v = blobs();
+        List<Isosurface> surfaces = List.of(new Isosurface(30, 0.2, 0.6, 1, 0.4), new Isosurface(110, 1, 0.7, 0.3, 0.7),
+                new Isosurface(111, 1, 1, 1, 1));
+        for (Interpolation interp : Interpolation.values()) {
+            Scene scene = RenderTestSupport.scene(v, threshold(60), true);
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(surfaces).interpolation(interp).step(0.43).build();
+            assertSameImages(scene, s, 61, 47);
+            assertSameImages(scene, s.toBuilder().step(3.1).jitter(0.7).build(), 61, 47);
+        }
+        Volume head = Phantoms.sheppLoganHead(64);
+        Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
+        assertSameImages(scene, RenderSettings.builder().mode(RenderMode.ISO).jitter(1).build(), 64, 64);
+    }
+
+    @Test
     void mipWithSkippingGivesTheImageWithout() {
         Volume v = blobs();
         for (Interpolation interp : Interpolation.values()) {

@@ -1,0 +1,171 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/** The isosurface mode against the analytic sphere: silhouette, normals, nested transparent shells. */
+class IsosurfaceTest {
+    private static final int N = 48;
+    private static final double C = (N - 1) / 2.0;
+
+    /** The distance from the grid's centre, in world units (spacing 1, origin 0): f = |p − c|. */
+    private static Volume distanceField() {
+        float[] v = new float[N * N * N];
+        for (int k = 0; k < N; k++) {
+            for (int j = 0; j < N; j++) {
+                for (int i = 0; i < N; i++) {
+                    v[i + N * (j + N * k)] = (float) Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C));
+                }
+            }
+        }
+        return new Volume("sphere", DataType.FLOAT, new int[] {N, N, N}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    private static Scene scene() {
+        return RenderTestSupport.scene(distanceField(), RenderTestSupport.flat(1, 1, 1, 0), true);
+    }
+
+    /** The nearest t ≥ 0 at which eye + t dir meets the sphere of radius r about the centre, or NaN. */
+    private static double hit(double[] eye, double[] dir, double r) {
+        double ox = eye[0] - C;
+        double oy = eye[1] - C;
+        double oz = eye[2] - C;
+        double b = ox * dir[0] + oy * dir[1] + oz * dir[2];
+        double disc = b * b - (ox * ox + oy * oy + oz * oz - r * r);
+        return disc < 0 ? Double.NaN : -b - Math.sqrt(disc);
+    }
+
+    /** The distance from the sphere's centre to the ray: the ray meets the sphere iff it is below r. */
+    private static double missDistance(double[] eye, double[] dir) {
+        double ox = C - eye[0];
+        double oy = C - eye[1];
+        double oz = C - eye[2];
+        double b = ox * dir[0] + oy * dir[1] + oz * dir[2];
+        return Math.sqrt(Math.max(0, ox * ox + oy * oy + oz * oz - b * b));
+    }
+
+    private static double grey(int argb) {
+        return ((argb >> 8) & 0xFF) / 255.0;
+    }
+
+    /**
+     * At random views: every pixel whose ray passes more than one pixel's width (measured at the sphere's
+     * distance) inside the analytic silhouette is lit, every one more than that outside is black; and
+     * inside, away from the rim, the grey level is k_a + k_d c + k_s c^n with c = |N·V| of the analytic
+     * normal at the analytic hit, within 0.02 (5 of 255 levels).
+     */
+    @Test
+    void aSpheresDistanceFieldGivesItsSilhouetteAndNormalsAtAnyView() {
+        double radius = 15;
+        Scene scene = scene();
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(radius))).build();
+        int n = 96;
+        Random rnd = new Random(12);
+        Phong p = Phong.DEFAULT;
+        double[] dir = new double[3];
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (int view = 0; view < 5; view++) {
+                double az = rnd.nextDouble() * 360;
+                double el = rnd.nextDouble() * 160 - 80;
+                Camera cam = Camera.resetFor(scene.volume(), az, el, 1);
+                int[] img = r.render(scene, cam, n, n, s).argb();
+                double[] eye = cam.eye();
+                double dist = Math.sqrt(Math.pow(eye[0] - C, 2) + Math.pow(eye[1] - C, 2) + Math.pow(eye[2] - C, 2));
+                // one pixel's width in world units at the sphere's centre
+                double pixel = 2 * dist * cam.tanHalfFovY() / n;
+                int inside = 0;
+                double worst = 0;
+                for (int y = 0; y < n; y++) {
+                    for (int x = 0; x < n; x++) {
+                        cam.rayDirection(x, y, n, n, dir);
+                        double miss = missDistance(eye, dir);
+                        int px = img[y * n + x];
+                        String where = "pixel " + x + "," + y + " at azimuth " + az + ", elevation " + el;
+                        if (miss < radius - pixel) {
+                            assertTrue((px & 0xFFFFFF) != 0, where + " lies inside the silhouette");
+                        } else if (miss > radius + pixel) {
+                            assertEquals(0, px & 0xFFFFFF, where + " lies outside the silhouette");
+                        }
+                        if (miss < radius - 3 * pixel) {
+                            double t = hit(eye, dir, radius);
+                            double c = 0;
+                            for (int a = 0; a < 3; a++) {
+                                double normal = (eye[a] + t * dir[a] - C) / radius;
+                                c += normal * dir[a];
+                            }
+                            c = Math.abs(c);
+                            double expected = p.ambient() + p.diffuse() * c + p.specular() * Math.pow(c, p.shininess());
+                            worst = Math.max(worst, Math.abs(grey(px) - expected));
+                            inside++;
+                        }
+                    }
+                }
+                assertTrue(inside > 500, "the test looks at the sphere's inside: " + inside);
+                assertTrue(worst < 0.02, "shading off the analytic normal's by " + worst + " at azimuth " + az + ", elevation " + el);
+            }
+        }
+    }
+
+    /**
+     * Two nested shells, the outer red at opacity 0.5, the inner blue and opaque, seen at the centre pixel
+     * (its ray through the centre, so c = 1 on both): outer lit (1, 0.2, 0.2) at weight 0.5, inner lit
+     * (0.2, 0.2, 1) at weight (1 − 0.5) · 1, so (0.6, 0.2, 0.6).
+     */
+    @Test
+    void nestedTransparentShellsCompositeFrontToBackAtTheCentre() {
+        Scene scene = scene();
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO)
+                .isosurfaces(List.of(new Isosurface(9, 0, 0, 1, 1), new Isosurface(18, 1, 0, 0, 0.5))).build();
+        int n = 41;
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (double[] view : new double[][] {{0, 0}, {63, 21}, {200, -50}}) {
+                int px = r.render(scene, Camera.resetFor(scene.volume(), view[0], view[1], 1), n, n, s).argb()[20 * n + 20];
+                int[] rgb = {(px >> 16) & 0xFF, (px >> 8) & 0xFF, px & 0xFF};
+                int[] expected = {Pixels.channel(0.6f), Pixels.channel(0.2f), Pixels.channel(0.6f)};
+                for (int a = 0; a < 3; a++) {
+                    assertTrue(Math.abs(rgb[a] - expected[a]) <= 1, "channel " + a + ": " + rgb[a] + " vs " + expected[a]);
+                }
+            }
+        }
+    }
+
+    @Test
+    void theSurfaceIsRefinedBetweenSamplesNotSnappedToThem() {
+        // a coarse step of 4 voxels: without refinement the shading would band in steps; the rim, where a
+        // ray's chord through the sphere is shorter than a step and so may fall between two samples, is left out
+        Scene scene = scene();
+        RenderSettings fine = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(15))).step(0.25).build();
+        RenderSettings coarse = fine.toBuilder().step(4).build();
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(scene.volume(), 30, 20, 1);
+            int[] a = r.render(scene, cam, 48, 48, fine).argb();
+            int[] b = r.render(scene, cam, 48, 48, coarse).argb();
+            int worst = 0;
+            for (int i = 0; i < a.length; i++) {
+                if ((a[i] & 0xFFFFFF) == 0 || (b[i] & 0xFFFFFF) == 0) {
+                    continue;
+                }
+                worst = Math.max(worst, Math.abs(((a[i] >> 8) & 0xFF) - ((b[i] >> 8) & 0xFF)));
+            }
+            assertTrue(worst <= 3, "a step of 4 voxels changes a pixel by " + worst + " levels");
+        }
+    }
+
+    @Test
+    void oneThreadGivesTheImageOfTwo() {
+        Scene scene = scene();
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).jitter(0.5)
+                .isosurfaces(List.of(new Isosurface(9, 0, 0, 1, 1), new Isosurface(18, 1, 0, 0, 0.5))).build();
+        try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer two = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(scene.volume(), 40, 25, 1.3);
+            assertArrayEquals(one.render(scene, cam, 70, 54, s).argb(), two.render(scene, cam, 70, 54, s).argb());
+        }
+    }
+}
