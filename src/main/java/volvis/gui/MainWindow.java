@@ -207,6 +207,7 @@ public final class MainWindow extends JFrame {
             if (shown != null && (change == ViewerState.Change.DATASET || change == ViewerState.Change.SETTINGS)) {
                 RenderSettings rs = p.state.settings();
                 p.view.showSlice(shown.volume(), rs.slice(), rs.mode().definition().samples() != ModeDefinition.Samples.ON_THE_SLICE);
+                p.view.showCrop(shown.volume(), rs.crop());
             }
             if (shown != null && change != ViewerState.Change.ADJUSTING && change != ViewerState.Change.TRANSFER_FUNCTION_2D) {
                 p.view.showLegend(volvis.io.ColourLegend.of(shown.volume(), shown.transferFunction(), p.state.settings()));

@@ -44,6 +44,8 @@ final class RaycasterPanel extends JPanel {
     final JLabel sliceWhere = new JLabel(" ");
     /** The isosurface mode's surfaces. */
     final IsosurfacePanel isosurfaces;
+    /** The crop box and the clipping plane. */
+    final CropPanel cropping;
     private boolean updating;
 
     RaycasterPanel(ViewerState state) {
@@ -107,6 +109,11 @@ final class RaycasterPanel extends JPanel {
         c.gridy++;
         isosurfaces = new IsosurfacePanel(state);
         add(isosurfaces, c);
+        c.gridy++;
+        add(section("Crop box and clipping plane"), c);
+        c.gridy++;
+        cropping = new CropPanel(state);
+        add(cropping, c);
         c.gridy++;
         add(section("Shading"), c);
         c.gridy++;

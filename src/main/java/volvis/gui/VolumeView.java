@@ -46,6 +46,8 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     private volatile volvis.io.ColourLegend legend;
     /** The slice's four corners in world coordinates, drawn as an outline; null for none. */
     private volatile double[][] sliceOutline;
+    /** The crop box's eight corners in world space, ordered as {@link volvis.volume.Grid#worldCorners}, or null when nothing is cropped. */
+    private volatile double[][] cropOutline;
     private int texture;
 
     VolumeView() {
@@ -137,6 +139,30 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             sliceOutline = c;
         }
         repaint();
+    }
+
+    /** Outlines the crop box of {@code v} (null or {@link volvis.render.CropBox#FULL}: none). */
+    void showCrop(Volume v, volvis.render.CropBox crop) {
+        if (crop == null || crop.isFull()) {
+            cropOutline = null;
+        } else {
+            int[] n = v.dims();
+            double[][] c = new double[8][];
+            for (int k = 0; k < 8; k++) {
+                double[] idx = new double[3];
+                for (int a = 0; a < 3; a++) {
+                    idx[a] = ((k >> a) & 1) != 0 ? crop.hi(a) * (n[a] - 1) : crop.lo(a) * (n[a] - 1);
+                }
+                c[k] = v.grid().worldFromVoxel(idx[0], idx[1], idx[2]);
+            }
+            cropOutline = c;
+        }
+        repaint();
+    }
+
+    /** The crop box's corners drawn, or null. */
+    double[][] cropOutline() {
+        return cropOutline;
     }
 
     /** The slice outline drawn, or null. */
@@ -390,19 +416,12 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             gl.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA);
             gl.glLineWidth(1.5f);
             gl.glColor4f(0.95f, 0.75f, 0.25f, 0.8f);
-            gl.glBegin(GL.GL_LINES);
-            // the twelve edges join corners that differ in one bit (one grid axis)
-            for (int c = 0; c < 8; c++) {
-                for (int bit = 1; bit < 8; bit <<= 1) {
-                    if ((c & bit) == 0) {
-                        double[] p = b[c];
-                        double[] q = b[c | bit];
-                        gl.glVertex3d(p[0], p[1], p[2]);
-                        gl.glVertex3d(q[0], q[1], q[2]);
-                    }
-                }
+            edges(gl, b);
+            double[][] crop = cropOutline;
+            if (crop != null) {
+                gl.glColor4f(0.4f, 1.0f, 0.5f, 0.9f);
+                edges(gl, crop);
             }
-            gl.glEnd();
             double[][] sl = sliceOutline;
             if (sl != null) {
                 gl.glColor4f(0.35f, 0.8f, 1.0f, 0.9f);
@@ -414,5 +433,21 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             }
             gl.glDisable(GL.GL_BLEND);
         }
+    }
+
+    /** The twelve edges of the box of corners {@code b}: they join corners that differ in one bit (one grid axis). */
+    private static void edges(GL2 gl, double[][] b) {
+        gl.glBegin(GL.GL_LINES);
+        for (int c = 0; c < 8; c++) {
+            for (int bit = 1; bit < 8; bit <<= 1) {
+                if ((c & bit) == 0) {
+                    double[] p = b[c];
+                    double[] q = b[c | bit];
+                    gl.glVertex3d(p[0], p[1], p[2]);
+                    gl.glVertex3d(q[0], q[1], q[2]);
+                }
+            }
+        }
+        gl.glEnd();
     }
 }

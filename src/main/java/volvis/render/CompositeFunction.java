@@ -10,7 +10,8 @@ import volvis.volume.Volume;
  * C_i = α_i c_i + (1 − α_i) C_{i−1}; stops once A reaches the early-termination threshold.
  * Opacity is corrected for the step; with shading, c_i is lit by {@link Phong}. With skipping on,
  * runs of samples in blocks that the transfer function leaves transparent ({@link EmptyBlocks}) are
- * passed over: their α_i are all 0, so the sums are unchanged.
+ * passed over: their α_i are all 0, so the sums are unchanged. Where the ray enters through a cut
+ * ({@link Ray#cut}) and its first sample is not transparent, that sample is lit with the cut's normal.
  */
 final class CompositeFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("composite", "Compositing", ModeDefinition.Colouring.TRANSFER_FUNCTION_1D,
@@ -78,7 +79,14 @@ final class CompositeFunction implements RayFunction {
                 float cr = lr[i];
                 float cg = lg[i];
                 float cb = lb[i];
-                if (shading) {
+                if (shading && s == 0 && ray.cut) {
+                    // the ray enters through a crop face or the clipping plane into material: the cut's face, not
+                    // the gradient (which says nothing of it), gives the normal
+                    fr.lightingUnit(ray.cutNx, ray.cutNy, ray.cutNz, dirX, dirY, dirZ, light);
+                    cr = cr * light[0] + light[1];
+                    cg = cg * light[0] + light[1];
+                    cb = cb * light[0] + light[1];
+                } else if (shading) {
                     if (inside) {
                         gradient.interpolate(c, grad);
                     } else if (trilinear) {

@@ -178,6 +178,20 @@ public final class RaycastRenderer implements AutoCloseable {
         private final double hiX;
         private final double hiY;
         private final double hiZ;
+        /** Whether the clipping box's face on each axis (low, high) is a crop face, not the volume's own. */
+        private final boolean cutLoX;
+        private final boolean cutLoY;
+        private final boolean cutLoZ;
+        private final boolean cutHiX;
+        private final boolean cutHiY;
+        private final boolean cutHiZ;
+        /** The clipping plane: kept where a + b·t ≤ d along a ray, a = n·(eye − centre), b = n·dir; off if not {@link #clipOn}. */
+        private final boolean clipOn;
+        private final double clipA;
+        private final double clipNx;
+        private final double clipNy;
+        private final double clipNz;
+        private final double clipD;
         /**
          * The jitter fraction, 0 on a volume one voxel thick: every ray crosses such a sheet in a single
          * point (its one sample), which a shifted start would step past.
@@ -203,12 +217,28 @@ public final class RaycastRenderer implements AutoCloseable {
             this.xMax = v.nx() - 1;
             this.yMax = v.ny() - 1;
             this.zMax = v.nz() - 1;
-            this.loX = xMax > 0 ? INSET : 0;
-            this.loY = yMax > 0 ? INSET : 0;
-            this.loZ = zMax > 0 ? INSET : 0;
-            this.hiX = xMax > 0 ? xMax - INSET : 0;
-            this.hiY = yMax > 0 ? yMax - INSET : 0;
-            this.hiZ = zMax > 0 ? zMax - INSET : 0;
+            // the volume shrunk by the inset, then cut to the crop box (a flat axis is not cropped)
+            CropBox crop = f.settings.crop();
+            this.loX = xMax > 0 ? Math.max(INSET, crop.x0() * xMax) : 0;
+            this.loY = yMax > 0 ? Math.max(INSET, crop.y0() * yMax) : 0;
+            this.loZ = zMax > 0 ? Math.max(INSET, crop.z0() * zMax) : 0;
+            this.hiX = xMax > 0 ? Math.min(xMax - INSET, crop.x1() * xMax) : 0;
+            this.hiY = yMax > 0 ? Math.min(yMax - INSET, crop.y1() * yMax) : 0;
+            this.hiZ = zMax > 0 ? Math.min(zMax - INSET, crop.z1() * zMax) : 0;
+            this.cutLoX = loX > INSET;
+            this.cutLoY = loY > INSET;
+            this.cutLoZ = loZ > INSET;
+            this.cutHiX = xMax > 0 && hiX < xMax - INSET;
+            this.cutHiY = yMax > 0 && hiY < yMax - INSET;
+            this.cutHiZ = zMax > 0 && hiZ < zMax - INSET;
+            ClipPlane clip = f.settings.clip();
+            this.clipOn = clip.enabled();
+            this.clipNx = clip.nx();
+            this.clipNy = clip.ny();
+            this.clipNz = clip.nz();
+            this.clipD = clip.d();
+            // the eye relative to the box's centre, in world units along the grid's axes
+            this.clipA = clipNx * (ex - 0.5 * xMax) * s[0] + clipNy * (ey - 0.5 * yMax) * s[1] + clipNz * (ez - 0.5 * zMax) * s[2];
             this.jitter = xMax > 0 && yMax > 0 && zMax > 0 ? f.settings.jitter() : 0;
         }
 
@@ -231,6 +261,9 @@ public final class RaycastRenderer implements AutoCloseable {
             double vz = dir[2] * isz;
             double tNear = 0;
             double tFar = Double.POSITIVE_INFINITY;
+            // which face the ray enters by: an axis (0, 1, 2) or 3 for the clipping plane, and whether it is a cut
+            int nearAxis = -1;
+            boolean nearCut = false;
             // slab test against [0, n − 1] on each axis, in voxel coordinates
             double t0;
             double t1;
@@ -244,9 +277,13 @@ public final class RaycastRenderer implements AutoCloseable {
                     t0 = t1;
                     t1 = t;
                 }
-                tNear = t0 > tNear ? t0 : tNear;
+                if (t0 > tNear) {
+                    tNear = t0;
+                    nearAxis = 0;
+                    nearCut = vx > 0 ? cutLoX : cutHiX;
+                }
                 tFar = t1 < tFar ? t1 : tFar;
-            } else if (ex < 0 || ex > xMax) {
+            } else if (ex < loX || ex > hiX) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vy != 0) {
@@ -258,9 +295,13 @@ public final class RaycastRenderer implements AutoCloseable {
                     t0 = t1;
                     t1 = t;
                 }
-                tNear = t0 > tNear ? t0 : tNear;
+                if (t0 > tNear) {
+                    tNear = t0;
+                    nearAxis = 1;
+                    nearCut = vy > 0 ? cutLoY : cutHiY;
+                }
                 tFar = t1 < tFar ? t1 : tFar;
-            } else if (ey < 0 || ey > yMax) {
+            } else if (ey < loY || ey > hiY) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vz != 0) {
@@ -272,10 +313,31 @@ public final class RaycastRenderer implements AutoCloseable {
                     t0 = t1;
                     t1 = t;
                 }
-                tNear = t0 > tNear ? t0 : tNear;
+                if (t0 > tNear) {
+                    tNear = t0;
+                    nearAxis = 2;
+                    nearCut = vz > 0 ? cutLoZ : cutHiZ;
+                }
                 tFar = t1 < tFar ? t1 : tFar;
-            } else if (ez < 0 || ez > zMax) {
+            } else if (ez < loZ || ez > hiZ) {
                 return Pixels.argb(0, 0, 0);
+            }
+            if (clipOn) {
+                double b = clipNx * dir[0] + clipNy * dir[1] + clipNz * dir[2];
+                if (b == 0) {
+                    if (clipA > clipD) {
+                        return Pixels.argb(0, 0, 0);
+                    }
+                } else {
+                    double t = (clipD - clipA) / b;
+                    if (b > 0) {
+                        tFar = t < tFar ? t : tFar;
+                    } else if (t > tNear) {
+                        tNear = t;
+                        nearAxis = 3;
+                        nearCut = true;
+                    }
+                }
             }
             if (!(tFar >= tNear)) {
                 return Pixels.argb(0, 0, 0);
@@ -291,6 +353,10 @@ public final class RaycastRenderer implements AutoCloseable {
             r.dirX = dir[0];
             r.dirY = dir[1];
             r.dirZ = dir[2];
+            r.cut = nearCut;
+            r.cutNx = (float) (nearAxis == 3 ? clipNx : nearAxis == 0 ? 1 : 0);
+            r.cutNy = (float) (nearAxis == 3 ? clipNy : nearAxis == 1 ? 1 : 0);
+            r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
             r.x0 = (float) (ex + tStart * vx);
             r.y0 = (float) (ey + tStart * vy);

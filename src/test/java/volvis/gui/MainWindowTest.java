@@ -2,6 +2,8 @@ package volvis.gui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -353,6 +355,36 @@ class MainWindowTest {
         GuiTestSupport.waitFor("two surfaces", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 2));
         fixture.button("iso-remove").requireEnabled().click();
         GuiTestSupport.waitFor("one surface again", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 1));
+        awaitFullFrame();
+    }
+
+    @Test
+    void typedCropValuesAndTheClippingPlaneCutTheImageAndTheViewOutlinesTheBox() throws Exception {
+        selectTab("Raycaster");
+        int[] whole = awaitFullFrame().argb();
+        assertNull(GuiActionRunner.execute(() -> window.view.cropOutline()), "no outline while nothing is cropped");
+        fixture.spinner("crop-x1").enterTextAndCommit("0.5");
+        GuiTestSupport.waitFor("the crop box", 30, () -> onEdt(() -> window.state.settings().crop().x1() == 0.5));
+        int[] cropped = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(whole, cropped), "cropping changes the image");
+        assertTrue(Arrays.stream(cropped).filter(p -> (p & 0xFFFFFF) != 0).count() < Arrays.stream(whole).filter(p -> (p & 0xFFFFFF) != 0).count(),
+                "half the volume covers fewer pixels");
+        double[][] outline = GuiActionRunner.execute(() -> window.view.cropOutline());
+        assertNotNull(outline, "the view outlines the crop box");
+        // the outline's far x face lies halfway through the volume
+        double[][] corners = GuiActionRunner.execute(() -> window.state.dataset().volume().grid().worldCorners());
+        assertEquals(0.5 * (corners[0][0] + corners[1][0]), outline[1][0], 1e-9);
+        fixture.spinner("crop-x0").enterTextAndCommit("0.9");
+        GuiTestSupport.waitFor("an empty box is refused", 30, () -> onEdt(() -> window.state.settings().crop().x0() == 0
+                && ((Number) window.raycasterPanel.cropping.crop[0].getValue()).doubleValue() == 0));
+        fixture.button("crop-reset").click();
+        GuiTestSupport.waitFor("the whole volume", 30, () -> onEdt(() -> window.state.settings().crop().isFull()));
+        fixture.checkBox("clip").click();
+        GuiTestSupport.waitFor("the clipping plane", 30, () -> onEdt(() -> window.state.settings().clip().enabled()));
+        int[] clipped = awaitFullFrame().argb();
+        assertFalse(Arrays.equals(whole, clipped), "the clipping plane changes the image");
+        fixture.checkBox("clip").click();
+        GuiTestSupport.waitFor("no clipping plane", 30, () -> onEdt(() -> !window.state.settings().clip().enabled()));
         awaitFullFrame();
     }
 

@@ -139,6 +139,17 @@ class SkippingTest {
     }
 
     @Test
+    void everyModeWithCroppingAndClippingGivesTheImageWithoutSkipping() {
+        Volume v = blobs();
+        Scene scene = RenderTestSupport.scene(v, threshold(60), true);
+        for (RenderMode m : RenderMode.values()) {
+            RenderSettings s = RenderSettings.builder().mode(m).shading(true).step(0.39).crop(new CropBox(0.15, 0.8, 0, 0.7, 0.3, 1))
+                    .clip(new ClipPlane(true, 1, -1, 0.5, 4)).isosurfaces(List.of(new Isosurface(60, 1, 0.5, 0.2, 0.6))).build();
+            assertSameImages(scene, s, 61, 47);
+        }
+    }
+
+    @Test
     void mipWithSkippingGivesTheImageWithout() {
         Volume v = blobs();
         for (Interpolation interp : Interpolation.values()) {
