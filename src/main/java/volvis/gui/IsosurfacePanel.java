@@ -70,19 +70,15 @@ final class IsosurfacePanel extends JPanel {
         c.insets = new Insets(2, 0, 2, 0);
         add(new JScrollPane(list), c);
         c.gridwidth = 1;
-        c.gridy++;
-        c.weightx = 0;
-        add(new JLabel("Isovalue"), c);
-        c.gridx = 1;
-        c.weightx = 1;
-        add(value, c);
-        c.gridx = 0;
-        c.gridy++;
-        c.weightx = 0;
-        add(new JLabel("Opacity"), c);
-        c.gridx = 1;
-        c.weightx = 1;
-        add(opacity, c);
+        for (Object[] row : new Object[][] {{"Isovalue", value}, {"Opacity", opacity}}) {
+            c.gridy++;
+            c.gridx = 0;
+            c.weightx = 0;
+            add(new JLabel((String) row[0]), c);
+            c.gridx = 1;
+            c.weightx = 1;
+            add((java.awt.Component) row[1], c);
+        }
         c.gridx = 0;
         c.gridy++;
         c.gridwidth = 2;
