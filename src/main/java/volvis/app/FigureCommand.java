@@ -315,7 +315,6 @@ final class FigureCommand implements Callable<Integer> {
     }
 
     private final Map<String, Scene> scenes = new HashMap<>();
-    private final Map<String, TransferFunction[]> defaults = new HashMap<>();
 
     /** The scene of a cell: its volume, the row's transfer functions or the field's defaults, and the gradient. */
     private Scene scene(Cell cell, int row, List<Integer> stepList, boolean timesOnAxis) throws IOException {

@@ -193,7 +193,6 @@ final class RenderOptions {
     static TransferFunction transferFunction(Path tf, Volume v) throws IOException {
         String name = tf.toString();
         if (!java.nio.file.Files.exists(tf) && volvis.tf.CtPresets.NAMES.contains(name)) {
-            double unit = TransferFunction.unitDistance(v);
             return volvis.tf.CtPresets.create(name, v, volvis.tf.CtPresets.TOP_OPACITY);
         }
         return PresetIO.read1D(tf);

@@ -42,6 +42,9 @@ final class ImageSaver {
     }
 
     /** The dialogs: size (one pane), then the file. */
+    // the workers save() and saveComparison() return report their own failures in done(); the dialog
+    // has no use for them
+    @SuppressWarnings("FutureReturnValueIgnored")
     void ask() {
         Pane p = selected.get();
         VolumeView.ShownFrame shown = p.view.currentFrame();

@@ -36,7 +36,6 @@ final class TransferFunction2DView extends JComponent {
 
     private enum Grab { NONE, BASE, RADIUS }
 
-    private final ViewerState state;
 
     private TransferFunction2D tf;
     private JointHistogram histogram;
@@ -55,7 +54,6 @@ final class TransferFunction2DView extends JComponent {
     };
 
     TransferFunction2DView(ViewerState state) {
-        this.state = state;
         setName("tf2d-editor");
         setPreferredSize(new Dimension(380, 300));
         MouseAdapter m = new MouseAdapter() {
@@ -175,10 +173,10 @@ final class TransferFunction2DView extends JComponent {
 
     private static BufferedImage image(JointHistogram h) {
         BufferedImage img = new BufferedImage(h.valueBins(), h.gradientBins(), BufferedImage.TYPE_INT_RGB);
-        double top = Math.log1p(h.maxCount());
+        double top = Math.log1p((double) h.maxCount());
         for (int b = 0; b < h.gradientBins(); b++) {
             for (int a = 0; a < h.valueBins(); a++) {
-                double t = top > 0 ? Math.log1p(h.count(a, b)) / top : 0;
+                double t = top > 0 ? Math.log1p((double) h.count(a, b)) / top : 0;
                 int g = (int) Math.round(40 + 215 * Math.sqrt(t)) * (h.count(a, b) > 0 ? 1 : 0);
                 img.setRGB(a, h.gradientBins() - 1 - b, (g << 16) | (g << 8) | g);
             }

@@ -53,7 +53,6 @@ final class TransferFunctionView extends JComponent {
         void selected(int index);
     }
 
-    private final ViewerState state;
     private TransferFunction tf;
     private Histogram histogram;
     private boolean logScale = true;
@@ -74,7 +73,6 @@ final class TransferFunctionView extends JComponent {
     };
 
     TransferFunctionView(ViewerState state) {
-        this.state = state;
         setName("tf-editor");
         setPreferredSize(new Dimension(380, 260));
         setMinimumSize(new Dimension(200, 160));

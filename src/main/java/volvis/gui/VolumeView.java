@@ -317,6 +317,11 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return textureUploads.get();
     }
 
+    @SuppressWarnings("ReferenceEquality") // the same frame object, not an equal one
+    private boolean isUploaded(ShownFrame f) {
+        return f == uploaded;
+    }
+
     int textureAllocations() {
         return textureAllocations.get();
     }
@@ -355,7 +360,8 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         }
         RenderResult r = f.result();
         gl.glBindTexture(GL.GL_TEXTURE_2D, texture);
-        if (f != uploaded) {
+        // identity, not equality: each frame shown is a new object, uploaded once
+        if (!isUploaded(f)) {
             gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
             // ARGB ints are B, G, R, A bytes in little-endian memory: BGRA with 8_8_8_8_REV reads them on any host
             IntBuffer pixels = IntBuffer.wrap(r.argb());

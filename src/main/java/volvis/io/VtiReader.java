@@ -62,7 +62,7 @@ public final class VtiReader {
         int pieces;
         double[] origin = {0, 0, 0};
         double[] spacing = {1, 1, 1};
-        double[] direction = Grid.IDENTITY.clone();
+        double[] direction = Grid.identity();
         final List<ArrayInfo> arrays = new ArrayList<>();
         /** File position of the first byte after the appended data's '_', or −1. */
         long appendedStart = -1;

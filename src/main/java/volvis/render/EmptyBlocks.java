@@ -165,12 +165,12 @@ final class EmptyBlocks {
                 d[p0 + i] = (byte) Math.min(d[p0 + i], run);
             }
         }
-        d = minMaxPass(d, nx, ny, nz, nx, ny);
-        return minMaxPass(d, nx, ny, nz, nx * ny, nz);
+        d = minMaxPass(d, nx, ny);
+        return minMaxPass(d, nx * ny, nz);
     }
 
     /** out(p) = min over |δ| < cap of max(|δ|, in(p + δ·stride)), along an axis of {@code n} blocks. */
-    private static byte[] minMaxPass(byte[] in, int nx, int ny, int nz, int stride, int n) {
+    private static byte[] minMaxPass(byte[] in, int stride, int n) {
         byte[] out = new byte[in.length];
         for (int p = 0; p < in.length; p++) {
             int c = (p / stride) % n;

@@ -16,7 +16,12 @@ import java.util.Locale;
  * @param direction nine numbers, row major, orthonormal columns
  */
 public record Grid(int[] dims, double[] spacing, double[] origin, double[] direction) {
-    public static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    private static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+    /** The identity direction cosines (axes along x, y, z), a new array each call. */
+    public static double[] identity() {
+        return IDENTITY.clone();
+    }
 
     public Grid {
         if (dims.length != 3 || spacing.length != 3 || origin.length != 3 || direction.length != 9) {

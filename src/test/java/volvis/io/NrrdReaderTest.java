@@ -51,7 +51,7 @@ class NrrdReaderTest {
                 assertEquals(e.getAsJsonArray("spacing").get(a).getAsDouble(), d.grid().spacing()[a], 1e-9, name + " spacing " + a);
                 assertEquals(e.getAsJsonArray("origin").get(a).getAsDouble(), d.grid().origin()[a], 1e-9, name + " origin " + a);
             }
-            assertArrayEquals(Grid.IDENTITY, d.grid().direction(), 0, name);
+            assertArrayEquals(Grid.identity(), d.grid().direction(), 0, name);
             Map.Entry<String, com.google.gson.JsonElement> field = e.getAsJsonObject("fields").entrySet().iterator().next();
             JsonObject fe = field.getValue().getAsJsonObject();
             assertEquals(1, d.fields().size(), name);

@@ -290,7 +290,7 @@ class GridAndHistogramTest {
         assertFalse(v.locate(1, 1, 4 + e, c));
         assertFalse(v.locate(1, 1, 5.5f, c));
         assertFalse(v.locate(-e, 1, 1, c));
-        assertArrayEquals(Grid.IDENTITY, v.direction());
+        assertArrayEquals(Grid.identity(), v.direction());
     }
 
     @Test
