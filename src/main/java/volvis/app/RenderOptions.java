@@ -56,7 +56,7 @@ final class RenderOptions {
     @Option(names = "--time", defaultValue = "0", description = "Time step, from 0 (default: ${DEFAULT-VALUE}).")
     int time;
 
-    @Option(names = "--interpolation", defaultValue = "trilinear", description = "nearest or trilinear (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--interpolation", defaultValue = "trilinear", description = "nearest, trilinear, cubic-bspline (prefiltered, interpolating) or catmull-rom (default: ${DEFAULT-VALUE}).")
     String interpolation;
 
     @Option(names = "--jitter", defaultValue = "0", description = "Jitter each ray's start by up to this fraction of a step (0 to 1).")
@@ -89,11 +89,10 @@ final class RenderOptions {
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
-        Interpolation interp = switch (interpolation) {
-            case "nearest" -> Interpolation.NEAREST;
-            case "trilinear" -> Interpolation.TRILINEAR;
-            default -> throw new UsageException("unknown interpolation '" + interpolation + "' (nearest, trilinear)");
-        };
+        Interpolation interp = Interpolation.byCliName(interpolation);
+        if (interp == null) {
+            throw new UsageException("unknown interpolation '" + interpolation + "' (" + Interpolation.cliNames() + ")");
+        }
         if (size < 1 || size > 16384) {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }

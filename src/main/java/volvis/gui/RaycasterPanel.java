@@ -33,7 +33,11 @@ final class RaycasterPanel extends JPanel {
     private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
     private final JSpinner interactiveStep = spinner(1, 1, 8, 0.5);
     private final JCheckBox autoStep = new JCheckBox("half the smallest voxel spacing", true);
-    private final JComboBox<String> interpolation = new JComboBox<>(new String[] {"Trilinear", "Nearest"});
+    /** The filters in the order the combo lists them: trilinear (the default) first. */
+    private static final Interpolation[] FILTERS = {Interpolation.TRILINEAR, Interpolation.NEAREST,
+            Interpolation.CUBIC_BSPLINE, Interpolation.CATMULL_ROM};
+    final JComboBox<String> interpolation = new JComboBox<>(java.util.Arrays.stream(FILTERS)
+            .map(Interpolation::displayName).toArray(String[]::new));
     private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
     private final JSlider termination = new JSlider(50, 100, 99);
     /** The colour map of the modes that map one value per ray, enabled with such a mode. */
@@ -214,7 +218,7 @@ final class RaycasterPanel extends JPanel {
             if (s.step() != 0) {
                 step.setValue(s.step());
             }
-            interpolation.setSelectedIndex(s.interpolation() == Interpolation.TRILINEAR ? 0 : 1);
+            interpolation.setSelectedIndex(java.util.Arrays.asList(FILTERS).indexOf(s.interpolation()));
             jitter.setSelected(s.jitter() > 0);
             termination.setValue((int) Math.round(100 * s.earlyTermination()));
             colourMap.setSelectedItem(s.colourMap());
@@ -245,7 +249,7 @@ final class RaycasterPanel extends JPanel {
                 .jump(((Number) jump.getValue()).intValue())
                 .interactiveStepFactor(value(interactiveStep))
                 .step(autoStep.isSelected() ? 0 : value(step))
-                .interpolation(interpolation.getSelectedIndex() == 0 ? Interpolation.TRILINEAR : Interpolation.NEAREST)
+                .interpolation(FILTERS[interpolation.getSelectedIndex()])
                 .jitter(jitter.isSelected() ? 1 : 0)
                 .earlyTermination(Math.max(0.5, termination.getValue() / 100.0))
                 .colourMap((ColourMap) colourMap.getSelectedItem())

@@ -24,13 +24,11 @@ final class AverageFunction implements RayFunction {
     AverageFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
-        this.walker = BlockWalker.overBounds(volume, f.skipping ? volume.blockBounds().magnitudePyramid() : null);
+        this.walker = BlockWalker.overBounds(volume, f.skipping ? f.sampleBounds().magnitudePyramid() : null);
     }
 
     @Override
     public int trace(Ray ray) {
-        final Volume vol = volume;
-        final boolean trilinear = f.trilinear;
         final BlockWalker w = walker;
         // in double: a ray takes up to 10^5 samples, and a float sum would lose their last digits
         double sum = 0;
@@ -41,7 +39,7 @@ final class AverageFunction implements RayFunction {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;
-                sum += trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+                sum += f.sample(x, y, z);
             }
         }
         return ray.samples == 0 ? Pixels.argb(0, 0, 0) : f.mapColour((float) (sum / ray.samples));

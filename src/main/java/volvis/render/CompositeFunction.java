@@ -2,6 +2,7 @@ package volvis.render;
 
 import volvis.volume.Cell;
 import volvis.volume.GradientVolume;
+import volvis.volume.TricubicVolume;
 import volvis.volume.Volume;
 
 /**
@@ -23,6 +24,7 @@ final class CompositeFunction implements RayFunction {
     private final float[] grad = new float[3];
     private final float[] light = new float[2];
     private final Cell cell = new Cell();
+    private final float[] cubicWork = new float[TricubicVolume.WORK_LENGTH];
     /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
 
@@ -38,6 +40,7 @@ final class CompositeFunction implements RayFunction {
         final Frame fr = f;
         final Volume vol = volume;
         final boolean trilinear = fr.trilinear;
+        final TricubicVolume cubic = fr.cubic;
         final boolean shading = fr.shading;
         final float[] lr = fr.lutR;
         final float[] lg = fr.lutG;
@@ -67,6 +70,8 @@ final class CompositeFunction implements RayFunction {
                 if (trilinear) {
                     inside = vol.locate(x, y, z, c);
                     v = inside ? vol.interpolate(c) : 0f;
+                } else if (cubic != null) {
+                    v = cubic.sample(x, y, z);
                 } else {
                     v = vol.sampleNearestVoxel(x, y, z);
                 }
@@ -81,6 +86,9 @@ final class CompositeFunction implements RayFunction {
                 if (shading) {
                     if (inside) {
                         gradient.interpolate(c, grad);
+                    } else if (cubic != null) {
+                        // the cubic value was found without its gradient: most samples are transparent
+                        cubic.sampleWithGradient(x, y, z, grad, cubicWork);
                     } else if (trilinear) {
                         gradient.sampleTrilinearVoxel(x, y, z, grad);
                     } else {

@@ -2,7 +2,9 @@ package volvis.render;
 
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
+import volvis.volume.BlockBounds;
 import volvis.volume.GradientVolume;
+import volvis.volume.TricubicVolume;
 import volvis.volume.Volume;
 
 /**
@@ -33,6 +35,12 @@ public final class Frame {
     final int height;
     final double step;
     final boolean trilinear;
+    /**
+     * The tricubic reconstruction for {@link Interpolation#CUBIC_BSPLINE} and {@link Interpolation#CATMULL_ROM}
+     * (value and gradient then both come from it), else null; ray functions test it once per sample, a
+     * predictable branch, not a dispatch.
+     */
+    final TricubicVolume cubic;
     final boolean shading;
     /** The 1D transfer function's table; its index maps a value to an entry of the lut arrays. */
     final TransferFunction.Table table;
@@ -98,6 +106,8 @@ public final class Frame {
         this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
         checkStep(volume, step);
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
+        var kernel = settings.interpolation().kernel();
+        this.cubic = kernel != null ? volume.tricubic(kernel) : null;
         this.shading = settings.shading() && settings.mode().shades();
         TransferFunction.Table t = scene.transferFunction().table();
         this.table = t;
@@ -130,12 +140,12 @@ public final class Frame {
         ModeDefinition mode = settings.mode().definition();
         boolean transparentBlocks = skipping && mode.skipping() == ModeDefinition.Skipping.TRANSPARENT_BLOCKS;
         if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_1D) {
-            var bounds = volume.blockBounds();
+            var bounds = sampleBounds();
             this.emptyBlocks = previous != null && previous.isFor(bounds, lutAlpha)
                     ? previous : EmptyBlocks.of(bounds, t, lutAlpha);
         } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D && gradient != null) {
-            var bounds = volume.blockBounds();
-            float[] g = gradient.blockMaxMagnitude();
+            var bounds = sampleBounds();
+            float[] g = cubic != null ? cubic.blockMaxGradient() : gradient.blockMaxMagnitude();
             this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)
                     ? previous : EmptyBlocks.of2D(bounds, g, widgets);
         } else {
@@ -144,6 +154,40 @@ public final class Frame {
         if (settings.needsGradient() && gradient == null) {
             throw new IllegalArgumentException("this frame needs the gradient volume, and the scene has none");
         }
+    }
+
+    /**
+     * Bounds on this frame's samples per block: the volume's (the trilinear footprint, which holds for
+     * nearest too) or, for a cubic filter, the tricubic reconstruction's (its footprint and overshoot).
+     */
+    BlockBounds sampleBounds() {
+        return cubic != null ? cubic.blockBounds() : volume.blockBounds();
+    }
+
+    /** The largest value a sample can take: the volume's maximum, or above it where a cubic filter overshoots. */
+    float sampleCeiling() {
+        if (cubic == null) {
+            return volume.max();
+        }
+        float[][] p = cubic.blockBounds().upperPyramid();
+        return p[p.length - 1][0];
+    }
+
+    /** The smallest value a sample can take ({@link #sampleCeiling} mirrored). */
+    float sampleFloor() {
+        if (cubic == null) {
+            return volume.min();
+        }
+        float[][] p = cubic.blockBounds().negatedLowerPyramid();
+        return -p[p.length - 1][0];
+    }
+
+    /** The sample at voxel coordinates (x, y, z) with this frame's filter. */
+    float sample(float x, float y, float z) {
+        if (trilinear) {
+            return volume.sampleTrilinearVoxel(x, y, z);
+        }
+        return cubic != null ? cubic.sample(x, y, z) : volume.sampleNearestVoxel(x, y, z);
     }
 
     /**

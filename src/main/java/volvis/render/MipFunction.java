@@ -22,14 +22,12 @@ final class MipFunction implements RayFunction {
     MipFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
-        this.walker = BlockWalker.overBounds(volume, f.skipping ? volume.blockBounds().upperPyramid() : null);
+        this.walker = BlockWalker.overBounds(volume, f.skipping ? f.sampleBounds().upperPyramid() : null);
     }
 
     @Override
     public int trace(Ray ray) {
-        final Volume vol = volume;
-        final boolean trilinear = f.trilinear;
-        final float ceiling = vol.max();
+        final float ceiling = f.sampleCeiling();
         final BlockWalker w = walker;
         float max = Float.NEGATIVE_INFINITY;
         w.start(ray);
@@ -40,7 +38,7 @@ final class MipFunction implements RayFunction {
                 float x = ray.x0 + s * ray.dx;
                 float y = ray.y0 + s * ray.dy;
                 float z = ray.z0 + s * ray.dz;
-                float v = trilinear ? vol.sampleTrilinearVoxel(x, y, z) : vol.sampleNearestVoxel(x, y, z);
+                float v = f.sample(x, y, z);
                 if (v > max) {
                     max = v;
                     if (v >= ceiling) {

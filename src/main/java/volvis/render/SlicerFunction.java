@@ -75,7 +75,7 @@ final class SlicerFunction implements RayFunction {
         float x = clamp((float) ((eye[0] + t * ray.dirX - origin[0]) / spacing[0]), xMax);
         float y = clamp((float) ((eye[1] + t * ray.dirY - origin[1]) / spacing[1]), yMax);
         float z = clamp((float) ((eye[2] + t * ray.dirZ - origin[2]) / spacing[2]), zMax);
-        float v = f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
+        float v = f.sample(x, y, z);
         if (f.colourMap == ColourMap.TRANSFER_FUNCTION) {
             // the transfer function's colour weighted by its opacity: a slice of what compositing shows
             int i = f.lutIndex(v);

@@ -3,6 +3,7 @@ package volvis.render;
 import volvis.tf.TransferFunction2D;
 import volvis.volume.Cell;
 import volvis.volume.GradientVolume;
+import volvis.volume.TricubicVolume;
 import volvis.volume.Volume;
 
 /**
@@ -24,6 +25,7 @@ final class TransferFunction2DFunction implements RayFunction {
     private final float[] light = new float[2];
     private final float[] rgba = new float[4];
     private final Cell cell = new Cell();
+    private final float[] cubicWork = new float[TricubicVolume.WORK_LENGTH];
     /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
 
@@ -40,6 +42,7 @@ final class TransferFunction2DFunction implements RayFunction {
         final Frame fr = f;
         final Volume vol = volume;
         final boolean trilinear = fr.trilinear;
+        final TricubicVolume cubic = fr.cubic;
         final boolean shading = fr.shading;
         final float stop = fr.earlyTermination;
         final float dirX = (float) ray.dirX;
@@ -71,6 +74,8 @@ final class TransferFunction2DFunction implements RayFunction {
                         grad[1] = 0f;
                         grad[2] = 0f;
                     }
+                } else if (cubic != null) {
+                    v = cubic.sampleWithGradient(x, y, z, grad, cubicWork);
                 } else {
                     v = vol.sampleNearestVoxel(x, y, z);
                     gradient.sampleNearestVoxel(x, y, z, grad);

@@ -104,46 +104,72 @@ public final class BlockBounds {
         final int nx = v.nx();
         final int ny = v.ny();
         final int nz = v.nz();
+        final float[] values = v.values();
+        return scan(nx, ny, nz, (lo, hi, b, i0, i1, j0, j1, k0, k1) -> {
+            // the trilinear footprint: the cells' voxels, one past the last cell on the far side
+            float[] range = minMax(values, nx, nx * ny, i0, Math.min(nx - 1, i1 + 1), j0, Math.min(ny - 1, j1 + 1),
+                    k0, Math.min(nz - 1, k1 + 1));
+            float mn = range[0];
+            float mx = range[1];
+            // the float interpolation's rounding error is a few ulps of the largest magnitude
+            // involved; a constant block interpolates exactly (a + f·0 = a), so it needs none,
+            // which lets MIP pass over a uniform background at the background's value
+            float slack = mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
+            // kept finite: the widening may pass the float range for values near its limits
+            lo[b] = Math.max(mn - slack, -Float.MAX_VALUE);
+            hi[b] = Math.min(mx + slack, Float.MAX_VALUE);
+        });
+    }
+
+    /** What a block scan computes for block {@code b}, whose cells are i0..i1, j0..j1, k0..k1 (clamped to the grid's cells). */
+    interface BlockVisitor {
+        void block(float[] lo, float[] hi, int b, int i0, int i1, int j0, int j1, int k0, int k1);
+    }
+
+    /**
+     * Bounds made by {@code visitor} for every block of a grid of nx ny nz voxels (the layout above), on all
+     * cores: the one loop behind the trilinear bounds here and the tricubic ones of {@link TricubicVolume}.
+     */
+    static BlockBounds scan(int nx, int ny, int nz, BlockVisitor visitor) {
         // cells per axis: n − 1, but at least one so that a flat axis still has a block
         final int bx = blocks(nx);
         final int by = blocks(ny);
         final int bz = blocks(nz);
+        final int cx = Math.max(0, nx - 2);
+        final int cy = Math.max(0, ny - 2);
+        final int cz = Math.max(0, nz - 2);
         final float[] lo = new float[bx * by * bz];
         final float[] hi = new float[bx * by * bz];
-        final float[] values = v.values();
         IntStream.range(0, bz).parallel().forEach(kb -> {
             int k0 = kb << SHIFT;
-            int k1 = Math.min(nz - 1, k0 + SIZE);
+            int k1 = Math.min(cz, k0 + SIZE - 1);
             for (int jb = 0; jb < by; jb++) {
                 int j0 = jb << SHIFT;
-                int j1 = Math.min(ny - 1, j0 + SIZE);
+                int j1 = Math.min(cy, j0 + SIZE - 1);
                 for (int ib = 0; ib < bx; ib++) {
                     int i0 = ib << SHIFT;
-                    int i1 = Math.min(nx - 1, i0 + SIZE);
-                    float mn = Float.POSITIVE_INFINITY;
-                    float mx = Float.NEGATIVE_INFINITY;
-                    for (int k = k0; k <= k1; k++) {
-                        for (int j = j0; j <= j1; j++) {
-                            int p = nx * (j + ny * k);
-                            for (int i = i0; i <= i1; i++) {
-                                float x = values[p + i];
-                                mn = Math.min(mn, x);
-                                mx = Math.max(mx, x);
-                            }
-                        }
-                    }
-                    // the float interpolation's rounding error is a few ulps of the largest magnitude
-                    // involved; a constant block interpolates exactly (a + f·0 = a), so it needs none,
-                    // which lets MIP pass over a uniform background at the background's value
-                    float slack = mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
-                    int b = ib + bx * (jb + by * kb);
-                    // kept finite: the widening may pass the float range for values near its limits
-                    lo[b] = Math.max(mn - slack, -Float.MAX_VALUE);
-                    hi[b] = Math.min(mx + slack, Float.MAX_VALUE);
+                    visitor.block(lo, hi, ib + bx * (jb + by * kb), i0, Math.min(cx, i0 + SIZE - 1), j0, j1, k0, k1);
                 }
             }
         });
         return new BlockBounds(bx, by, bz, lo, hi);
+    }
+
+    /** {min, max} of {@code values} over the box i0..i1, j0..j1, k0..k1 (inclusive) of an array with the given strides. */
+    static float[] minMax(float[] values, int strideY, int strideZ, int i0, int i1, int j0, int j1, int k0, int k1) {
+        float mn = Float.POSITIVE_INFINITY;
+        float mx = Float.NEGATIVE_INFINITY;
+        for (int k = k0; k <= k1; k++) {
+            for (int j = j0; j <= j1; j++) {
+                int p = strideY * j + strideZ * k;
+                for (int i = i0; i <= i1; i++) {
+                    float x = values[p + i];
+                    mn = Math.min(mn, x);
+                    mx = Math.max(mx, x);
+                }
+            }
+        }
+        return new float[] {mn, mx};
     }
 
     static int blocks(int n) {

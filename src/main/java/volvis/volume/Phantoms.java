@@ -75,24 +75,44 @@ public final class Phantoms {
      * with f_M = 6 and α = 0.25 as in the paper. Values in [0, 1], stored as float.
      */
     public static Volume marschnerLobb(int n) {
-        final double fM = 6;
-        final double alpha = 0.25;
         float[] values = new float[n * n * n];
         IntStream.range(0, n).parallel().forEach(k -> {
             double z = coordinate(k, n);
             for (int j = 0; j < n; j++) {
                 double y = coordinate(j, n);
                 for (int i = 0; i < n; i++) {
-                    double x = coordinate(i, n);
-                    double r = Math.sqrt(x * x + y * y);
-                    double rho = Math.cos(2 * Math.PI * fM * Math.cos(Math.PI * r / 2));
-                    values[i + n * (j + n * k)] =
-                            (float) ((1 - Math.sin(Math.PI * z / 2) + alpha * (1 + rho)) / (2 * (1 + alpha)));
+                    values[i + n * (j + n * k)] = (float) marschnerLobb(coordinate(i, n), y, z);
                 }
             }
         });
         return new Volume("marschner-lobb", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1},
                 new double[] {0, 0, 0}, values);
+    }
+
+    /** The Marschner-Lobb frequency f_M and modulation α (Marschner and Lobb 1994, the usual values). */
+    static final double ML_FM = 6;
+    static final double ML_ALPHA = 0.25;
+
+    /**
+     * The Marschner-Lobb signal at (x, y, z) in [-1, 1]³ (Marschner and Lobb 1994, eq. 1, f_M = 6, α = 0.25):
+     * ρ(x, y, z) = (1 − sin(πz/2) + α (1 + ρ_r(√(x² + y²)))) / (2 (1 + α)), ρ_r(r) = cos(2π f_M cos(πr/2)).
+     */
+    public static double marschnerLobb(double x, double y, double z) {
+        double r = Math.sqrt(x * x + y * y);
+        double rho = Math.cos(2 * Math.PI * ML_FM * Math.cos(Math.PI * r / 2));
+        return (1 - Math.sin(Math.PI * z / 2) + ML_ALPHA * (1 + rho)) / (2 * (1 + ML_ALPHA));
+    }
+
+    /** The analytic gradient of {@link #marschnerLobb(double, double, double)} with respect to (x, y, z), into {@code dest}. */
+    public static void marschnerLobbGradient(double x, double y, double z, double[] dest) {
+        double r = Math.sqrt(x * x + y * y);
+        double k = 1 / (2 * (1 + ML_ALPHA));
+        // dρ_r/dr = sin(2π f_M cos(πr/2)) · 2π f_M · sin(πr/2) · π/2
+        double dRho = Math.sin(2 * Math.PI * ML_FM * Math.cos(Math.PI * r / 2)) * Math.PI * Math.PI * ML_FM * Math.sin(Math.PI * r / 2);
+        double radial = r > 0 ? k * ML_ALPHA * dRho / r : 0;
+        dest[0] = radial * x;
+        dest[1] = radial * y;
+        dest[2] = -k * Math.PI / 2 * Math.cos(Math.PI * z / 2);
     }
 
     private static double coordinate(int i, int n) {

@@ -51,6 +51,8 @@ public final class Volume {
     private final float zMax;
     private volatile Histogram histogram;
     private volatile BlockBounds blockBounds;
+    /** Built on first use, one per {@link CubicKernel} (by ordinal). */
+    private final TricubicVolume[] tricubic = new TricubicVolume[CubicKernel.values().length];
 
     /**
      * @param dims    grid size (nx, ny, nz), each at least 1
@@ -246,6 +248,21 @@ public final class Volume {
             }
         }
         return b;
+    }
+
+    /**
+     * The tricubic reconstruction of this volume with {@code kernel} (its coefficients and skipping
+     * bounds), built on first use (all cores) and kept, as the values never change.
+     */
+    public TricubicVolume tricubic(CubicKernel kernel) {
+        synchronized (tricubic) {
+            TricubicVolume t = tricubic[kernel.ordinal()];
+            if (t == null) {
+                t = TricubicVolume.of(this, kernel);
+                tricubic[kernel.ordinal()] = t;
+            }
+            return t;
+        }
     }
 
     /** Nearest-neighbour sample at voxel coordinates (x, y, z); 0 outside [0, n - 1]. */
