@@ -105,8 +105,15 @@ class MinimumAndAverageTest {
         Volume w = volume(dark);
         for (Interpolation in : Interpolation.values()) {
             RenderResult img = render(w, RenderMode.MINIP, in, 0.3);
-            assertEquals(Math.round(255 * c / 250), grey(img, 30, 30), 0.5, in.toString());
-            assertEquals(Math.round(255 * c / 250), grey(img, 24, 36), 0.5, in.toString());
+            for (int[] p : new int[][] {{30, 30}, {24, 36}}) {
+                if (in.kernel() == null) {
+                    assertEquals(Math.round(255 * c / 250), grey(img, p[0], p[1]), 0.5, in.toString());
+                } else {
+                    // the cubic filters ring at the slab's faces, a little below the plateau (Gibbs-like)
+                    int g = grey(img, p[0], p[1]);
+                    assertTrue(g <= Math.round(255 * c / 250) && g >= Math.round(255 * c / 250) - 10, in + ": " + g);
+                }
+            }
         }
     }
 

@@ -25,7 +25,9 @@ import volvis.volume.Volume;
  *       ray meets such a sheet in one point).</li>
  *   <li>Nearest: the voxel ⌊x + 0.5⌋ on each axis. Trilinear: the cell ⌊x⌋ (clamped to n − 2) and the
  *       weights (1 − f or f) per axis. The gradient: central differences at the voxels (one-sided at the
- *       borders, 0 on a flat axis), in value units per world unit, interpolated the same way.</li>
+ *       borders, 0 on a flat axis), in value units per world unit, interpolated the same way. Cubic
+ *       B-spline and Catmull-Rom: the kernels' closed forms over the 4³ voxels around the point, mirrored at
+ *       the borders, the B-spline's coefficients by a tridiagonal solve; the gradient their analytic derivative.</li>
  *   <li>Compositing front to back: C += (1 − A) α' c, A += (1 − A) α', stopping once A reaches the
  *       early-termination threshold; α' = 1 − (1 − α)^step.</li>
  *   <li>2D transfer function: Levoy 1988, eq. 3 per widget, combined as 1 − Π (1 − α_n), colour
@@ -197,7 +199,7 @@ final class ReferenceRenderer {
     }
 
     /** The value at voxel coordinates p, and (if {@code g} is not null) the gradient into g; 0 outside. */
-    double sample(double[] p, boolean trilinear, double[] g) {
+    double sample(double[] p, Interpolation in, double[] g) {
         if (g != null) {
             g[0] = 0;
             g[1] = 0;
@@ -206,7 +208,10 @@ final class ReferenceRenderer {
         if (!inside(p)) {
             return 0;
         }
-        if (!trilinear) {
+        if (in == Interpolation.CUBIC_BSPLINE || in == Interpolation.CATMULL_ROM) {
+            return sampleCubic(p, in == Interpolation.CUBIC_BSPLINE, g);
+        }
+        if (in == Interpolation.NEAREST) {
             int i = (int) Math.floor(p[0] + 0.5);
             int j = (int) Math.floor(p[1] + 0.5);
             int k = (int) Math.floor(p[2] + 0.5);
@@ -242,6 +247,141 @@ final class ReferenceRenderer {
             }
         }
         return value;
+    }
+
+    /** B-spline coefficients, made on first use. */
+    private double[] bspline;
+
+    /**
+     * The cubic reconstruction Σ c_q K(x − q_x) K(y − q_y) K(z − q_z) over the voxels q within two of p,
+     * the voxel indices mirrored about 0 and n − 1, and its analytic gradient (per world unit) into g.
+     * K is Keys' kernel with a = −1/2 (Catmull-Rom) on the samples, or β³ on coefficients c that solve the
+     * interpolation condition Σ c_q β³(k − q) = f_k, found by a tridiagonal solve (not by a recursive filter).
+     */
+    private double sampleCubic(double[] p, boolean bsplineKernel, double[] g) {
+        double[] c = bsplineKernel ? bsplineCoefficients() : values;
+        int[] n = {nx, ny, nz};
+        int[] base = new int[3];
+        for (int a = 0; a < 3; a++) {
+            base[a] = n[a] > 1 ? Math.min((int) Math.floor(p[a]), n[a] - 2) : 0;
+        }
+        double value = 0;
+        double[] d = new double[3];
+        for (int dk = -1; dk <= 2; dk++) {
+            for (int dj = -1; dj <= 2; dj++) {
+                for (int di = -1; di <= 2; di++) {
+                    int[] q = {base[0] + di, base[1] + dj, base[2] + dk};
+                    double[] k = new double[3];
+                    double[] dkdx = new double[3];
+                    for (int a = 0; a < 3; a++) {
+                        double u = p[a] - q[a];
+                        k[a] = bsplineKernel ? bSpline(u) : keys(u);
+                        dkdx[a] = bsplineKernel ? bSplineDerivative(u) : keysDerivative(u);
+                    }
+                    double cq = c[mirror(q[0], nx) + nx * (mirror(q[1], ny) + ny * mirror(q[2], nz))];
+                    value += cq * k[0] * k[1] * k[2];
+                    d[0] += cq * dkdx[0] * k[1] * k[2];
+                    d[1] += cq * k[0] * dkdx[1] * k[2];
+                    d[2] += cq * k[0] * k[1] * dkdx[2];
+                }
+            }
+        }
+        if (g != null) {
+            for (int a = 0; a < 3; a++) {
+                g[a] = d[a] / sp[a];
+            }
+        }
+        return value;
+    }
+
+    private static int mirror(int i, int n) {
+        if (n == 1) {
+            return 0;
+        }
+        while (i < 0 || i > n - 1) {
+            i = i < 0 ? -i : 2 * (n - 1) - i;
+        }
+        return i;
+    }
+
+    /** β³(u) = 2/3 − u² + |u|³/2 for |u| < 1, (2 − |u|)³/6 for |u| < 2. */
+    private static double bSpline(double u) {
+        double a = Math.abs(u);
+        return a < 1 ? 2.0 / 3 - a * a + a * a * a / 2 : a < 2 ? (2 - a) * (2 - a) * (2 - a) / 6 : 0;
+    }
+
+    private static double bSplineDerivative(double u) {
+        double a = Math.abs(u);
+        double d = a < 1 ? -2 * a + 1.5 * a * a : a < 2 ? -(2 - a) * (2 - a) / 2 : 0;
+        return Math.signum(u) * d;
+    }
+
+    /** Keys (1981) with a = −1/2: 1.5|u|³ − 2.5u² + 1 for |u| ≤ 1, −0.5|u|³ + 2.5u² − 4|u| + 2 for |u| < 2. */
+    private static double keys(double u) {
+        double a = Math.abs(u);
+        return a <= 1 ? 1.5 * a * a * a - 2.5 * a * a + 1 : a < 2 ? -0.5 * a * a * a + 2.5 * a * a - 4 * a + 2 : 0;
+    }
+
+    private static double keysDerivative(double u) {
+        double a = Math.abs(u);
+        double d = a <= 1 ? 4.5 * a * a - 5 * a : a < 2 ? -1.5 * a * a + 5 * a - 4 : 0;
+        return Math.signum(u) * d;
+    }
+
+    private synchronized double[] bsplineCoefficients() {
+        if (bspline == null) {
+            double[] c = values.clone();
+            int[] n = {nx, ny, nz};
+            int[] stride = {1, nx, nx * ny};
+            for (int a = 0; a < 3; a++) {
+                if (n[a] < 2) {
+                    continue;
+                }
+                for (int start = 0; start < c.length; start++) {
+                    // one line per start voxel whose index along axis a is 0
+                    if ((start / stride[a]) % n[a] != 0) {
+                        continue;
+                    }
+                    double[] line = new double[n[a]];
+                    for (int i = 0; i < n[a]; i++) {
+                        line[i] = c[start + i * stride[a]];
+                    }
+                    solveInterpolation(line);
+                    for (int i = 0; i < n[a]; i++) {
+                        c[start + i * stride[a]] = line[i];
+                    }
+                }
+            }
+            bspline = c;
+        }
+        return bspline;
+    }
+
+    /**
+     * Solves (c_{k−1} + 4 c_k + c_{k+1}) / 6 = f_k for k = 0..n−1 with c_{−1} = c_1 and c_n = c_{n−2}
+     * (the mirror extension), in place, by Thomas' algorithm.
+     */
+    private static void solveInterpolation(double[] f) {
+        int n = f.length;
+        double[] lower = new double[n];
+        double[] diag = new double[n];
+        double[] upper = new double[n];
+        for (int k = 0; k < n; k++) {
+            lower[k] = 1.0 / 6;
+            diag[k] = 4.0 / 6;
+            upper[k] = 1.0 / 6;
+        }
+        upper[0] = 2.0 / 6;
+        lower[n - 1] = 2.0 / 6;
+        for (int k = 1; k < n; k++) {
+            double m = lower[k] / diag[k - 1];
+            diag[k] -= m * upper[k - 1];
+            f[k] -= m * f[k - 1];
+        }
+        f[n - 1] /= diag[n - 1];
+        for (int k = n - 2; k >= 0; k--) {
+            f[k] = (f[k] - upper[k] * f[k + 1]) / diag[k];
+        }
     }
 
     /** The 1D transfer function at v from its control points: piecewise linear, constant beyond the ends. */
@@ -330,7 +470,7 @@ final class ReferenceRenderer {
         p[0] = Math.max(0, Math.min(nx - 1, p[0]));
         p[1] = Math.max(0, Math.min(ny - 1, p[1]));
         p[2] = Math.max(0, Math.min(nz - 1, p[2]));
-        double value = sample(p, s.interpolation() == Interpolation.TRILINEAR, null);
+        double value = sample(p, s.interpolation(), null);
         if (s.colourMap() == ColourMap.TRANSFER_FUNCTION) {
             double[] c = classify1D(tf, value);
             return new double[] {c[3] * c[0], c[3] * c[1], c[3] * c[2]};
@@ -347,7 +487,7 @@ final class ReferenceRenderer {
         double sum = 0;
         int count = 0;
         for (double t = tStart, i = 0; t <= tFar; i++, t = tStart + i * step) {
-            double v = sample(voxelAt(eye, dir, t), s.interpolation() == Interpolation.TRILINEAR, null);
+            double v = sample(voxelAt(eye, dir, t), s.interpolation(), null);
             max = Math.max(max, v);
             min = Math.min(min, v);
             sum += v;
@@ -373,7 +513,7 @@ final class ReferenceRenderer {
     private double[] composite(TransferFunction tf, List<TriangleWidget> widgets, RenderSettings s, double[] eye,
                                double[] dir, double tFar, double tStart, double step) {
         boolean twoD = s.mode() == RenderMode.TF2D;
-        boolean trilinear = s.interpolation() == Interpolation.TRILINEAR;
+        Interpolation filter = s.interpolation();
         Phong ph = s.phong();
         double[] g = new double[3];
         double cr = 0;
@@ -381,7 +521,7 @@ final class ReferenceRenderer {
         double cb = 0;
         double acc = 0;
         for (double t = tStart, i = 0; t <= tFar; i++, t = tStart + i * step) {
-            double value = sample(voxelAt(eye, dir, t), trilinear, g);
+            double value = sample(voxelAt(eye, dir, t), filter, g);
             double gm = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
             double[] c = twoD ? classify2D(widgets, value, gm) : classify1D(tf, value);
             double alpha = 1 - Math.pow(1 - c[3], step);

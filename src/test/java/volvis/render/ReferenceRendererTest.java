@@ -164,6 +164,8 @@ class ReferenceRendererTest {
         Scene scene = new Scene(v, g, tf, new TransferFunction2D(ws));
         ReferenceRenderer ref = new ReferenceRenderer(v);
         Random rnd = new Random(seed);
+        // the cubic filters draw their steps apart, so the other filters keep the views and steps they always had
+        Random cubicRnd = new Random(seed + 1000);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (int view = 0; view < 2; view++) {
                 double az = 360 * rnd.nextDouble();
@@ -171,7 +173,7 @@ class ReferenceRendererTest {
                 for (Config c : configs) {
                     RenderSettings s = RenderSettings.builder().mode(c.mode()).interpolation(c.interpolation())
                             .shading(c.shading()).jitter(c.jitter()).colourMap(c.colour() ? ColourMap.TRANSFER_FUNCTION : ColourMap.GREY)
-                            .step(0.4 + 0.3 * rnd.nextDouble()).build();
+                            .step(0.4 + 0.3 * (c.interpolation().kernel() != null ? cubicRnd : rnd).nextDouble()).build();
                     String label = what + " " + c + String.format(" az %.1f el %.1f step %.3f", az, el, s.step());
                     int[] px = r.render(scene, Camera.resetFor(v, az, el, 1), SIZE, SIZE, s).argb();
                     double[][] expected = ref.render(tf, ws, az, el, SIZE, s);
