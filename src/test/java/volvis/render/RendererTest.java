@@ -90,12 +90,14 @@ class RendererTest {
         Scene scene = RenderTestSupport.scene(HEAD_ON_A_RAMP, TransferFunction.defaultFor(HEAD_ON_A_RAMP), true);
         try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer three = new RaycastRenderer(3)) {
             for (RenderMode m : RenderMode.values()) {
-                RenderSettings s = RenderSettings.builder().mode(m).shading(true).jitter(0.5).build();
-                Camera cam = Camera.resetFor(HEAD, 40, 25, 1.5);
-                RenderResult a = one.render(scene, cam, 90, 60, s);
-                RenderResult b = three.render(scene, cam, 90, 60, s);
-                assertArrayEquals(a.argb(), b.argb(), m.label());
-                assertTrue(distinctColours(a.argb()) > 10, m.label() + " shows something");
+                for (Interpolation in : Interpolation.values()) {
+                    RenderSettings s = RenderSettings.builder().mode(m).interpolation(in).shading(true).jitter(0.5).build();
+                    Camera cam = Camera.resetFor(HEAD, 40, 25, 1.5);
+                    RenderResult a = one.render(scene, cam, 90, 60, s);
+                    RenderResult b = three.render(scene, cam, 90, 60, s);
+                    assertArrayEquals(a.argb(), b.argb(), m.label() + " " + in);
+                    assertTrue(distinctColours(a.argb()) > 10, m.label() + " " + in + " shows something");
+                }
             }
         }
     }
