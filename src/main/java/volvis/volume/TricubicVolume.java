@@ -99,8 +99,24 @@ public final class TricubicVolume {
         if (kernel == CubicKernel.B_SPLINE) {
             coefficients = coefficients.clone();
             prefilter(coefficients, nx, ny, nz);
+            flushTiny(coefficients, Math.max(Math.abs(v.min()), Math.abs(v.max())));
         }
         return new TricubicVolume(v, kernel, pad(coefficients, nx, ny, nz));
+    }
+
+    /**
+     * Sets coefficients below 10⁻²⁰ of the volume's largest magnitude to 0. The prefilter's response decays as
+     * |z₁|^d into a zero background and reaches subnormal floats some 60 voxels on, where arithmetic is
+     * tens of times slower (MIP over the MNI brain's background took 50 times longer); no float sum can
+     * show a term that small beside the signal, and the background becomes exact zeros again.
+     */
+    static void flushTiny(float[] a, float largest) {
+        float tiny = largest * 1e-20f;
+        IntStream.range(0, a.length).parallel().forEach(i -> {
+            if (Math.abs(a[i]) < tiny) {
+                a[i] = 0f;
+            }
+        });
     }
 
     /** The pole of the cubic B-spline's inverse filter, z₁ = √3 − 2 (Unser 1999, box 2). */

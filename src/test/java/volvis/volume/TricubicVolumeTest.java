@@ -255,4 +255,17 @@ class TricubicVolumeTest {
             assertTrue(overshoots, k + ": spikes on zero ring below zero (prefiltered B-spline and Catmull-Rom alike)");
         }
     }
+
+    @Test
+    void thePrefiltersRingingIntoAZeroBackgroundEndsInExactZerosNotSubnormals() {
+        int n = 120;
+        float[] v = new float[n * 4 * 4];
+        v[0] = 255;
+        Volume line = new Volume("spike", DataType.FLOAT, new int[] {n, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        TricubicVolume t = line.tricubic(CubicKernel.B_SPLINE);
+        assertTrue(t.sample(10.5f, 1, 1) != 0f, "the ringing is there near the spike");
+        for (float x = 60; x <= n - 1; x += 0.25f) {
+            assertEquals(0f, t.sample(x, 1.5f, 1.5f), "exactly zero far away, at " + x);
+        }
+    }
 }
