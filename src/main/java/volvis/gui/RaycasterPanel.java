@@ -36,7 +36,7 @@ final class RaycasterPanel extends JPanel {
     /** The filters in the order the combo lists them: trilinear (the default) first. */
     private static final Interpolation[] FILTERS = {Interpolation.TRILINEAR, Interpolation.NEAREST,
             Interpolation.CUBIC_BSPLINE, Interpolation.CATMULL_ROM};
-    final JComboBox<String> interpolation = new JComboBox<>(java.util.Arrays.stream(FILTERS)
+    private final JComboBox<String> interpolation = new JComboBox<>(java.util.Arrays.stream(FILTERS)
             .map(Interpolation::displayName).toArray(String[]::new));
     private final JCheckBox jitter = new JCheckBox("Jitter ray starts (removes wood-grain rings)");
     private final JSlider termination = new JSlider(50, 100, 99);

@@ -112,6 +112,20 @@ class CommandLineTest {
     }
 
     @Test
+    void everyFilterRendersFromTheCommandLineAndAnUnknownOneIsOneLine() throws Exception {
+        for (String f : new String[] {"nearest", "trilinear", "cubic-bspline", "catmull-rom"}) {
+            Path png = tmp.resolve(f + ".png");
+            Run r = run("render", "datasets/marschner-lobb-41.fld", "--out", png.toString(), "--size", "32", "--mode", "mip",
+                    "--interpolation", f);
+            assertEquals(0, r.code(), r.err());
+            assertTrue((ImageIO.read(png.toFile()).getRGB(16, 16) & 0xFF) > 50, f + ": the signal shows");
+        }
+        Run bad = run("render", "datasets/marschner-lobb-41.fld", "--out", tmp.resolve("x.png").toString(), "--interpolation", "cubic");
+        assertEquals(2, bad.code());
+        assertEquals("volvis: unknown interpolation 'cubic' (nearest, trilinear, cubic-bspline, catmull-rom)\n", bad.err());
+    }
+
+    @Test
     void theHelpOfRenderBenchAndFigureNamesEveryRegisteredMode() {
         for (String command : new String[] {"render", "bench", "figure"}) {
             Run r = run(command, "--help");
