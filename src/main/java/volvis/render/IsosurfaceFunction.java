@@ -42,6 +42,7 @@ final class IsosurfaceFunction implements RayFunction {
     private final GradientVolume gradient;
     private final BlockWalker walker;
     private final float[] grad = new float[3];
+    private final float[] cubicWork = new float[volvis.volume.TricubicVolume.WORK_LENGTH];
     private final float[] light = new float[2];
     /** The crossings found between two samples: position in steps past the first, and isovalue index. */
     private final float[] hitT;
@@ -116,6 +117,9 @@ final class IsosurfaceFunction implements RayFunction {
         float x = q.x0 + s * q.dx;
         float y = q.y0 + s * q.dy;
         float z = q.z0 + s * q.dz;
+        if (f.cubic != null) {
+            return f.cubic.sample(x, y, z);
+        }
         return f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
     }
 
@@ -171,7 +175,10 @@ final class IsosurfaceFunction implements RayFunction {
         float x = q.x0 + s * q.dx;
         float y = q.y0 + s * q.dy;
         float z = q.z0 + s * q.dz;
-        if (f.trilinear) {
+        if (f.cubic != null) {
+            // the reconstructed surface's own normal
+            f.cubic.sampleWithGradient(x, y, z, grad, cubicWork);
+        } else if (f.trilinear) {
             gradient.sampleTrilinearVoxel(x, y, z, grad);
         } else {
             gradient.sampleNearestVoxel(x, y, z, grad);
