@@ -143,6 +143,7 @@ final class RaycasterPanel extends JPanel {
         c.gridx = 1;
         add(autoStep, c);
         c.gridx = 0;
+        interpolation.setName("interpolation");
         row(c, "Interpolation", interpolation);
         termination.setMajorTickSpacing(10);
         termination.setPaintTicks(true);

@@ -1,5 +1,6 @@
 package volvis.gui;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -391,6 +392,28 @@ class MainWindowTest {
         fixture.button("iso-remove").requireEnabled().click();
         GuiTestSupport.waitFor("one surface again", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 1));
         awaitFullFrame();
+    }
+
+    @Test
+    void eachReconstructionFilterOnTheRaycasterTabRendersItsOwnImage() throws Exception {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        int[] trilinear = awaitFullFrame().argb();
+        List<int[]> seen = new ArrayList<>();
+        seen.add(trilinear);
+        for (volvis.render.Interpolation in : new volvis.render.Interpolation[] {volvis.render.Interpolation.NEAREST,
+            volvis.render.Interpolation.CUBIC_BSPLINE, volvis.render.Interpolation.CATMULL_ROM}) {
+            fixture.comboBox("interpolation").selectItem(in.displayName());
+            GuiTestSupport.waitFor(in + " chosen", 30, () -> onEdt(() -> window.state.settings().interpolation() == in));
+            int[] img = awaitFullFrame().argb();
+            for (int[] other : seen) {
+                assertFalse(Arrays.equals(other, img), in + " gives an image of its own");
+            }
+            seen.add(img);
+        }
+        fixture.comboBox("interpolation").selectItem(volvis.render.Interpolation.TRILINEAR.displayName());
+        GuiTestSupport.waitFor("trilinear again", 30, () -> onEdt(() -> window.state.settings().interpolation() == volvis.render.Interpolation.TRILINEAR));
+        // jitter and all: the same settings give the same pixels again
+        assertArrayEquals(trilinear, awaitFullFrame().argb(), "back to trilinear, the first image");
     }
 
     @Test
