@@ -7,10 +7,13 @@ import java.util.List;
  * Picks the resolution jump k of interactive frames so that each takes at most a time budget, from the
  * measured cost of the last ones, and the stages of refinement once the interaction stops.
  *
- * <p>A frame at jump k traces ⌈w/k⌉ x ⌈h/k⌉ rays; its time is nearly proportional to that count, so
- * each interactive frame gives a cost per ray (smoothed over the last few, since successive frames of a
- * drag see similar views), and the next frame takes the smallest k whose rays fit the budget. Until a
- * frame has been measured, k is {@link #FIRST_JUMP}.
+ * <p>A frame at jump k traces ⌈w/k⌉ x ⌈h/k⌉ rays. Its time is modelled as a fixed part (the frame's set-up:
+ * classifying blocks for a new transfer function, starting the threads) plus a cost per ray, fitted by least
+ * squares to the last {@link #HISTORY} interactive frames; while those all had the same number of rays the
+ * fixed part cannot be told apart and is taken as 0. The next frame takes the finest k whose modelled time
+ * fits the budget. When even the coarsest cannot (the fixed part alone is over budget), a coarser picture
+ * would save little: k is then the finest at which the rays cost no more than the fixed part. Until a frame
+ * has been measured, k is {@link #FIRST_JUMP}.
  */
 final class FrameBudget {
     /** The default budget: 30 frames a second. */
@@ -19,29 +22,71 @@ final class FrameBudget {
     static final int MAX_JUMP = 8;
     /** The jump before anything is measured. */
     static final int FIRST_JUMP = 3;
+    /** How many recent frames the model is fitted to. */
+    static final int HISTORY = 8;
     /** The jumps shown on the way from an interactive frame back to full quality (k = 1 last). */
     private static final int[] STAGES = {4, 2};
 
-    private double nanosPerRay = Double.NaN;
+    private final double[] rays = new double[HISTORY];
+    private final double[] nanos = new double[HISTORY];
+    private int count;
 
     static long rays(int width, int height, int k) {
         return (long) ((width + k - 1) / k) * ((height + k - 1) / k);
     }
 
     /** Takes the time of an interactive frame of {@code width} x {@code height} at jump {@code k}. */
-    synchronized void record(int width, int height, int k, long nanos) {
-        double cost = nanos / (double) rays(width, height, k);
-        // halfway towards the newest: follows a change of view within a few frames, one odd frame moves it little
-        nanosPerRay = Double.isNaN(nanosPerRay) ? cost : 0.5 * (nanosPerRay + cost);
+    synchronized void record(int width, int height, int k, long frameNanos) {
+        int i = count % HISTORY;
+        rays[i] = rays(width, height, k);
+        nanos[i] = frameNanos;
+        count++;
+    }
+
+    /** The model {fixed nanoseconds, nanoseconds per ray} fitted to the recent frames; null before any. */
+    synchronized double[] model() {
+        int n = Math.min(count, HISTORY);
+        if (n == 0) {
+            return null;
+        }
+        double mr = 0;
+        double mt = 0;
+        for (int i = 0; i < n; i++) {
+            mr += rays[i] / n;
+            mt += nanos[i] / n;
+        }
+        double srr = 0;
+        double srt = 0;
+        for (int i = 0; i < n; i++) {
+            srr += (rays[i] - mr) * (rays[i] - mr);
+            srt += (rays[i] - mr) * (nanos[i] - mt);
+        }
+        if (srr > 0) {
+            double perRay = srt / srr;
+            double fixed = mt - perRay * mr;
+            if (perRay > 0 && fixed >= 0) {
+                return new double[] {fixed, perRay};
+            }
+        }
+        // one ray count only, or a fit that noise made meaningless: all of the time is per ray
+        return new double[] {0, mt / mr};
     }
 
     /** The jump for the next interactive frame of {@code width} x {@code height} within {@code budgetMillis}. */
-    synchronized int jump(int width, int height, double budgetMillis) {
-        if (Double.isNaN(nanosPerRay)) {
+    int jump(int width, int height, double budgetMillis) {
+        double[] m = model();
+        if (m == null) {
             return FIRST_JUMP;
         }
+        double budget = budgetMillis * 1e6;
+        for (int k = 1; k <= MAX_JUMP; k++) {
+            if (m[0] + m[1] * rays(width, height, k) <= budget) {
+                return k;
+            }
+        }
+        // over budget at any k: no coarser than where the rays cost as much as the fixed part
         for (int k = 1; k < MAX_JUMP; k++) {
-            if (rays(width, height, k) * nanosPerRay <= budgetMillis * 1e6) {
+            if (m[1] * rays(width, height, k) <= m[0]) {
                 return k;
             }
         }

@@ -22,7 +22,8 @@ class FrameBudgetTest {
     @Test
     void theJumpIsTheFinestWhoseRaysFitTheBudget() {
         FrameBudget b = new FrameBudget();
-        // 1000 ns a ray, measured on a 600 x 600 frame at k = 3 (200 x 200 rays = 40 ms)
+        // 1000 ns a ray, measured on a 600 x 600 frame at k = 3 (200 x 200 rays = 40 ms): one ray count,
+        // so no fixed part
         b.record(600, 600, 3, 40_000_000L);
         // k = 1: 360 ms, k = 2: 90 ms, k = 3: 40 ms, k = 4: 22.5 ms, k = 6: 10 ms
         assertEquals(4, b.jump(600, 600, 33));
@@ -30,20 +31,51 @@ class FrameBudgetTest {
         assertEquals(2, b.jump(600, 600, 90));
         assertEquals(1, b.jump(600, 600, 400));
         assertEquals(6, b.jump(600, 600, 10));
-        // a budget no jump meets takes the coarsest
+        // a budget no jump meets takes the coarsest (with no fixed part, every coarser k saves time)
         assertEquals(FrameBudget.MAX_JUMP, b.jump(600, 600, 0.001));
         // a smaller view needs less
         assertEquals(2, b.jump(300, 300, 33));
     }
 
     @Test
-    void theCostFollowsTheLastFramesHalfwayAtATime() {
+    void aFixedPartIsToldApartOnceTwoRayCountsWereSeen() {
         FrameBudget b = new FrameBudget();
-        b.record(100, 100, 1, 10_000_000L); // 1000 ns a ray
-        b.record(100, 100, 1, 30_000_000L); // 3000: the estimate is 2000
-        // 2000 ns x 10000 rays = 20 ms at k = 1; a budget of 19 ms needs k = 2 (2500 rays, 5 ms)
-        assertEquals(1, b.jump(100, 100, 20));
-        assertEquals(2, b.jump(100, 100, 19.9));
+        // each frame costs 20 ms of set-up plus 100 ns a ray
+        b.record(600, 600, 3, 20_000_000L + 100L * 200 * 200);
+        b.record(600, 600, 6, 20_000_000L + 100L * 100 * 100);
+        double[] m = b.model();
+        assertEquals(20e6, m[0], 1);
+        assertEquals(100, m[1], 1e-6);
+        // 33 ms leaves 13 ms for rays: 130000 rays, k = 2 gives 90000
+        assertEquals(2, b.jump(600, 600, 33));
+        // within the set-up time no jump fits; a coarser picture than where rays cost the set-up saves little:
+        // 20 ms / 100 ns = 200000 rays, which k = 2 (90000) meets and k = 1 (360000) does not
+        assertEquals(2, b.jump(600, 600, 10));
+    }
+
+    @Test
+    void theModelFollowsTheLastFramesOnly() {
+        FrameBudget b = new FrameBudget();
+        for (int i = 0; i < FrameBudget.HISTORY; i++) {
+            b.record(100, 100, 1, 100_000_000L); // 10 us a ray
+        }
+        for (int i = 0; i < FrameBudget.HISTORY; i++) {
+            b.record(100, 100, 1, 1_000_000L); // 0.1 us a ray: the old frames are forgotten
+        }
+        assertEquals(0, b.model()[0]);
+        assertEquals(100, b.model()[1], 1e-9);
+        assertEquals(1, b.jump(100, 100, 1.5));
+    }
+
+    @Test
+    void aFitThatNoiseMakesNegativeFallsBackToTimePerRay() {
+        FrameBudget b = new FrameBudget();
+        // more rays, less time: no meaningful line; the mean time over the mean rays is used
+        b.record(100, 100, 1, 1_000_000L);
+        b.record(100, 100, 2, 3_000_000L);
+        double[] m = b.model();
+        assertEquals(0, m[0]);
+        assertEquals(2_000_000.0 / ((10000 + 2500) / 2.0), m[1], 1e-9);
     }
 
     @Test

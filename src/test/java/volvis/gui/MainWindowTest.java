@@ -276,12 +276,12 @@ class MainWindowTest {
     @Test
     void aDragKeepsToTheFrameBudgetAndTheReleaseRefinesInStagesToFullQuality() throws Exception {
         VolumeView v = window.view;
-        // a budget no frame of this machine meets: the jump goes to its coarsest, so that every stage shows
+        // a budget far below a full frame: the drag goes coarse, so that the stages show
         GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
         fixture.spinner("frame-budget").select(5.0);
         GuiTestSupport.waitFor("the budget set", 10, () -> onEdt(() -> window.state.frameBudgetMillis() == 5.0));
         awaitFullFrame();
-        List<String> stages = java.util.Collections.synchronizedList(new ArrayList<>());
+        List<String> stages = new java.util.concurrent.CopyOnWriteArrayList<>();
         javax.swing.JLabel timing = fixture.label("timing").target();
         GuiActionRunner.execute(() -> timing.addPropertyChangeListener("text", e -> {
             String t = (String) e.getNewValue();
@@ -289,23 +289,40 @@ class MainWindowTest {
         }));
         java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
-        String coarsest = "interactive (k = " + FrameBudget.MAX_JUMP + ")";
         robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
-        for (int i = 1; i <= 30; i++) {
-            robot.moveMouse(v, new Point(start.x + 4 * i, start.y + i));
+        // drag on until a few interactive frames have been shown (their jump follows the measured cost)
+        long until = System.nanoTime() + 60_000_000_000L;
+        for (int i = 1; stages.stream().filter(t -> t.startsWith("interactive")).count() < 3; i++) {
+            assertTrue(System.nanoTime() < until, "interactive frames while dragging: " + stages);
+            robot.moveMouse(v, new Point(start.x + 4 * (i % 40), start.y + (i % 40)));
             Thread.sleep(15);
         }
-        GuiTestSupport.waitFor("an interactive frame at the coarsest jump", 30, () -> stages.contains(coarsest), stages::toString);
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         awaitFullFrame();
         GuiTestSupport.waitFor("the full frame's status", 10, () -> !stages.isEmpty() && stages.get(stages.size() - 1).equals("full quality"),
                 stages::toString);
         List<String> after;
+        int k;
         synchronized (stages) {
-            after = new ArrayList<>(stages.subList(stages.lastIndexOf(coarsest) + 1, stages.size()));
+            int last = 0;
+            for (int i = 0; i < stages.size(); i++) {
+                if (stages.get(i).startsWith("interactive")) {
+                    last = i;
+                }
+            }
+            String drag = stages.get(last);
+            k = Integer.parseInt(drag.substring(drag.indexOf("k = ") + 4, drag.indexOf(')')));
+            after = new ArrayList<>(stages.subList(last + 1, stages.size()));
         }
-        // after the last drag frame: k = 4, k = 2 and full quality, in that order
-        assertEquals(List.of("refining (k = 4)", "refining (k = 2)", "full quality"), after, "stages after the release: " + stages);
+        // 5 ms is far below a full frame of the phantom at this size: the drag went coarse
+        assertTrue(k >= 3, "the drag's jump under a 5 ms budget: " + stages);
+        List<String> expected = new ArrayList<>();
+        for (int stage : FrameBudget.refinement(k)) {
+            expected.add("refining (k = " + stage + ")");
+        }
+        expected.add("full quality");
+        // after the last drag frame: the stages finer than its k, coarse to fine, then full quality
+        assertEquals(expected, after, "stages after the release: " + stages);
     }
 
     /**

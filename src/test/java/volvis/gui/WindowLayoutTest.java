@@ -85,6 +85,7 @@ class WindowLayoutTest {
             GuiTestSupport.waitFor("the layout at " + size, 10, () -> Math.abs(panelWidth() - panel) <= 2);
             int view = viewWidth();
             assertTrue(view >= size.width - panel - 40, "at " + size.width + " x " + size.height + " the view is " + view + " wide");
+            awaitFull();
             screenshot("window-" + size.width + "x" + size.height);
         }
         // F9 hides the panel: the view has the window
