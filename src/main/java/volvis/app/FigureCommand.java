@@ -110,6 +110,10 @@ final class FigureCommand implements Callable<Integer> {
             description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
     Boolean legend;
 
+    @Option(names = "--interpolation", defaultValue = "trilinear",
+            description = "Reconstruction filter of every cell: nearest, trilinear, cubic-bspline or catmull-rom (default: ${DEFAULT-VALUE}).")
+    String interpolation;
+
     @Spec
     CommandSpec spec;
 
@@ -171,7 +175,7 @@ final class FigureCommand implements Callable<Integer> {
         boolean legends = legend != null ? legend : map.legendByDefault();
         RenderSettings shape;
         try {
-            shape = surfaces.apply(RenderSettings.builder()).build();
+            shape = surfaces.apply(RenderSettings.builder()).interpolation(RenderOptions.interpolation(interpolation)).build();
         } catch (RenderOptions.UsageException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;

@@ -93,10 +93,7 @@ final class RenderOptions {
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
-        Interpolation interp = Interpolation.byCliName(interpolation);
-        if (interp == null) {
-            throw new UsageException("unknown interpolation '" + interpolation + "' (" + Interpolation.cliNames() + ")");
-        }
+        Interpolation interp = interpolation(interpolation);
         if (size < 1 || size > 16384) {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
@@ -164,6 +161,15 @@ final class RenderOptions {
     }
 
     /** The scene for {@code file}: its volume, the given or default transfer functions, and the gradient if needed. */
+    /** The filter {@code name} names on the command line, or a usage error that lists them. */
+    static Interpolation interpolation(String name) throws UsageException {
+        Interpolation interp = Interpolation.byCliName(name);
+        if (interp == null) {
+            throw new UsageException("unknown interpolation '" + name + "' (" + Interpolation.cliNames() + ")");
+        }
+        return interp;
+    }
+
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Dataset d = VolumeIO.open(file);
         Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);

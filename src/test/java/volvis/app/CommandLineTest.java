@@ -150,6 +150,26 @@ class CommandLineTest {
         Run bad = run("render", "datasets/marschner-lobb-41.fld", "--out", tmp.resolve("x.png").toString(), "--interpolation", "cubic");
         assertEquals(2, bad.code());
         assertEquals("volvis: unknown interpolation 'cubic' (nearest, trilinear, cubic-bspline, catmull-rom)\n", bad.err());
+        // figure too: a cubic filter changes the cells, an unknown one is the same line
+        Path tri = tmp.resolve("fig-trilinear.png");
+        Path cub = tmp.resolve("fig-cubic.png");
+        for (String[] f : new String[][] {{"trilinear", tri.toString()}, {"cubic-bspline", cub.toString()}}) {
+            Run r = run("figure", "datasets/marschner-lobb-41.fld", "--out", f[1], "--modes", "mip", "--size", "32", "--interpolation", f[0]);
+            assertEquals(0, r.code(), r.err());
+        }
+        BufferedImage a = ImageIO.read(tri.toFile());
+        BufferedImage b = ImageIO.read(cub.toFile());
+        assertEquals(a.getWidth(), b.getWidth());
+        boolean differ = false;
+        for (int y = 0; y < a.getHeight() && !differ; y++) {
+            for (int x = 0; x < a.getWidth() && !differ; x++) {
+                differ = a.getRGB(x, y) != b.getRGB(x, y);
+            }
+        }
+        assertTrue(differ, "figure's cells follow --interpolation");
+        Run badFigure = run("figure", "datasets/marschner-lobb-41.fld", "--out", tmp.resolve("y.png").toString(), "--interpolation", "cubic");
+        assertEquals(2, badFigure.code());
+        assertEquals(bad.err(), badFigure.err());
     }
 
     @Test
