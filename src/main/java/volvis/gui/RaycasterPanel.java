@@ -23,7 +23,7 @@ import volvis.render.RenderSettings;
 /** Mode, shading and sampling controls; every change goes straight into the {@link ViewerState}. */
 final class RaycasterPanel extends JPanel {
     private final ViewerState state;
-    private final JRadioButton[] modes = new JRadioButton[RenderMode.values().length];
+    private final java.util.Map<RenderMode, JRadioButton> modes = new java.util.EnumMap<>(RenderMode.class);
     private final JCheckBox shading = new JCheckBox("Phong shading");
     private final JSpinner ambient = spinner(Phong.DEFAULT.ambient(), 0, 1, 0.05);
     private final JSpinner diffuse = spinner(Phong.DEFAULT.diffuse(), 0, 1, 0.05);
@@ -70,7 +70,7 @@ final class RaycasterPanel extends JPanel {
             b.setName("mode-" + m.label());
             b.addActionListener(e -> apply());
             group.add(b);
-            modes[m.ordinal()] = b;
+            modes.put(m, b);
             c.gridy++;
             add(b, c);
         }
@@ -221,7 +221,7 @@ final class RaycasterPanel extends JPanel {
     private void show(RenderSettings s) {
         updating = true;
         try {
-            modes[s.mode().ordinal()].setSelected(true);
+            modes.get(s.mode()).setSelected(true);
             shading.setSelected(s.shading());
             ambient.setValue(s.phong().ambient());
             diffuse.setValue(s.phong().diffuse());
@@ -255,7 +255,7 @@ final class RaycasterPanel extends JPanel {
         }
         RenderMode mode = state.settings().mode();
         for (RenderMode m : RenderMode.values()) {
-            if (modes[m.ordinal()].isSelected()) {
+            if (modes.get(m).isSelected()) {
                 mode = m;
             }
         }
