@@ -79,7 +79,12 @@ final class RenderController implements AutoCloseable {
      * Event thread only.
      */
     void refine() {
-        java.util.List<Integer> stages = FrameBudget.refinement(lastInteractiveJump);
+        refineFrom(lastInteractiveJump);
+    }
+
+    /** The next stage after a frame at jump {@code k}: the first finer refinement stage, or full quality. */
+    private void refineFrom(int k) {
+        java.util.List<Integer> stages = FrameBudget.refinement(k);
         if (stages.isEmpty()) {
             requestFrame(false);
         } else {
@@ -127,12 +132,7 @@ final class RenderController implements AutoCloseable {
             statsListener.accept(stats);
             if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
                 // the interaction stopped: the next stage of refinement, each shown, always ending at full quality
-                java.util.List<Integer> next = FrameBudget.refinement(k);
-                if (next.isEmpty()) {
-                    requestFrame(false);
-                } else {
-                    submit(next.get(0), true, true);
-                }
+                refineFrom(k);
             }
         });
     }
