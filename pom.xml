@@ -287,6 +287,10 @@
                 <param>volvis.gui.*</param>
                 <param>volvis.app.*</param>
                 <param>volvis.bench.*</param>
+                <!-- the Jazzer targets replay their seeds under Jazzer's agent, which PIT's minions cannot
+                     bound: every mutant they cover times out. The readers' own tests and FuzzFindingsTest
+                     (plain JUnit) stay. -->
+                <param>volvis.io.fuzz.*FuzzTest</param>
               </excludedTestClasses>
               <threads>${pit.threads}</threads>
               <timestampedReports>false</timestampedReports>

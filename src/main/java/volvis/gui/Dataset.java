@@ -13,14 +13,24 @@ import volvis.volume.Volume;
  * so that the window swaps it in at once: the field {@code field} of step {@code step} of
  * {@code source} (the opened file, for its other fields and steps). {@code histogram} is what the 1D
  * editor shows: the step's, or the field's over all steps. {@code file} and {@code source}
- * are null for the built-in default.
+ * are null for the built-in default. {@code derivatives} (the gradient and joint histogram) may still
+ * be on their way.
  */
-record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volume volume, GradientVolume gradient,
-               JointHistogram jointHistogram, Histogram histogram, TransferFunction transferFunction,
-               TransferFunction2D transferFunction2D) {
+record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volume volume, Derivatives derivatives,
+               Histogram histogram, TransferFunction transferFunction, TransferFunction2D transferFunction2D) {
+    /** The gradient, or null while it is not computed ({@link Derivatives#request}). */
+    GradientVolume gradient() {
+        return derivatives.gradient();
+    }
+
+    /** The value x gradient-magnitude histogram, or null while the gradient is not computed. */
+    JointHistogram jointHistogram() {
+        return derivatives.joint();
+    }
+
     /** The same step with other transfer functions (shared with another pane, or copies). */
     Dataset withTransferFunctions(TransferFunction tf, TransferFunction2D tf2) {
-        return new Dataset(file, source, field, step, volume, gradient, jointHistogram, histogram, tf, tf2);
+        return new Dataset(file, source, field, step, volume, derivatives, histogram, tf, tf2);
     }
 
     /**
@@ -33,7 +43,7 @@ record Dataset(Path file, volvis.io.Dataset source, String field, int step, Volu
 
     /** The same step with {@code h} as the histogram the 1D editor shows (the step's, or the field's over all steps). */
     Dataset withHistogram(Histogram h) {
-        return new Dataset(file, source, field, step, volume, gradient, jointHistogram, h, transferFunction, transferFunction2D);
+        return new Dataset(file, source, field, step, volume, derivatives, h, transferFunction, transferFunction2D);
     }
 
     /** The time value of the step shown (the step index for a file without times). */

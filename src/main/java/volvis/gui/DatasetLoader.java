@@ -18,7 +18,7 @@ import volvis.volume.JointHistogram;
 import volvis.volume.Phantoms;
 import volvis.volume.Volume;
 
-/** Builds {@link Dataset}s: reading (70 % of the progress), the gradient and the 2D histogram. */
+/** Builds {@link Dataset}s: reading (most of the progress), the histogram and default transfer functions, the gradient if asked. */
 final class DatasetLoader {
     static final int JOINT_VALUE_BINS = 256;
     static final int JOINT_GRADIENT_BINS = 128;
@@ -26,22 +26,38 @@ final class DatasetLoader {
     private DatasetLoader() {
     }
 
+    /**
+     * Opens {@code file} at its default field and first step, without the gradient: the window shows
+     * it unshaded at once and computes the gradient in the background if the mode needs it.
+     */
     static Dataset load(Path file, DoubleConsumer progress) throws IOException {
         volvis.io.Dataset source = VolumeIO.open(file);
-        return forStep(source, source.defaultField(), 0, null, null, null, progress);
+        return forStep(source, source.defaultField(), 0, null, null, null, false, progress);
     }
 
     /**
      * Field {@code field} of step {@code step} of {@code source} with what the window derives from it;
      * {@code tf} and {@code tf2} (the field's, when it was shown before) or, if null, the data's
      * defaults over {@code allSteps} (the field's histogram over the run) or the step's histogram.
+     * With {@code gradientNow} the gradient and joint histogram are computed here (the pane's mode
+     * needs them for its next frame: stepping through time with shading); otherwise later, on request,
+     * and a null {@code tf2} becomes a placeholder that the 2D default fills then.
      */
     static Dataset forStep(volvis.io.Dataset source, String field, int step, TransferFunction tf, TransferFunction2D tf2,
-                           Histogram allSteps, DoubleConsumer progress) throws IOException {
-        Volume v = source.read(field, step, f -> progress.accept(0.7 * f));
+                           Histogram allSteps, boolean gradientNow, DoubleConsumer progress) throws IOException {
+        Volume v = source.read(field, step, f -> progress.accept((gradientNow ? 0.7 : 0.9) * f));
         Histogram h = allSteps != null ? allSteps : v.histogram();
         try {
             checkCancelled();
+            TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));
+            // a placeholder left by an earlier lazy step (never filled, never edited) still wants the default
+            boolean unset = tf2 == null || (tf2.size() == 0 && !tf2.history().canUndo());
+            if (!gradientNow) {
+                TransferFunction2D t2 = tf2 != null ? tf2 : new TransferFunction2D(List.of());
+                progress.accept(1.0);
+                return new Dataset(source.file(), source, field, step, v, Derivatives.later(v, h, unset ? t2 : null), h, t1, t2);
+            }
+            long t0 = System.nanoTime();
             GradientVolume g;
             try {
                 g = GradientVolume.of(v);
@@ -53,9 +69,8 @@ final class DatasetLoader {
             JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
             progress.accept(1.0);
             double[] s = v.spacing();
-            TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));
-            TransferFunction2D t2 = tf2 != null ? tf2 : DefaultTransferFunctions.twoD(g, jh, h, Math.min(s[0], Math.min(s[1], s[2])));
-            return new Dataset(source.file(), source, field, step, v, g, jh, h, t1, t2);
+            TransferFunction2D t2 = unset ? DefaultTransferFunctions.twoD(g, jh, h, Math.min(s[0], Math.min(s[1], s[2]))) : tf2;
+            return new Dataset(source.file(), source, field, step, v, Derivatives.computed(g, jh, (System.nanoTime() - t0) / 1e9), h, t1, t2);
         } catch (volvis.volume.NotEnoughMemoryException e) {
             throw new IOException(source.file() + ": " + e.getMessage(), e);
         }
@@ -113,12 +128,14 @@ final class DatasetLoader {
             throws IOException {
         checkCancelled();
         v.histogram();
+        long t0 = System.nanoTime();
         GradientVolume g = GradientVolume.of(v);
         progress.accept(0.9);
         checkCancelled();
         JointHistogram jh = JointHistogram.of(g, JOINT_VALUE_BINS, JOINT_GRADIENT_BINS);
         progress.accept(1.0);
-        return new Dataset(null, null, v.name(), 0, v, g, jh, v.histogram(), tf, tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
+        return new Dataset(null, null, v.name(), 0, v, Derivatives.computed(g, jh, (System.nanoTime() - t0) / 1e9), v.histogram(), tf,
+                tf2 != null ? tf2 : TransferFunction2D.defaultFor(g));
     }
 
     private static void checkCancelled() throws InterruptedIOException {

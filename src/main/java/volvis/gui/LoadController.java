@@ -55,8 +55,8 @@ final class LoadController {
             @Override
             protected Dataset doInBackground() throws Exception {
                 Consumer<Double> p = f -> {
-                    // DatasetLoader reports 0.7 once the values are read; the rest is the gradient and histograms
-                    if (f >= 0.7 && readDone[0] == 0) {
+                    // DatasetLoader reports 0.9 once the values are read; the rest is the histogram and default transfer functions
+                    if (f >= 0.9 && readDone[0] == 0) {
                         readDone[0] = System.nanoTime();
                     }
                     setProgress((int) (100 * Math.min(1, f)));
@@ -77,9 +77,14 @@ final class LoadController {
                     double read = (readDone[0] != 0 ? readDone[0] - start : end - start) / 1e9;
                     double derive = readDone[0] != 0 ? (end - readDone[0]) / 1e9 : 0;
                     host.status("Rendering " + d.title() + "...");
-                    // "loaded" once the new image is on screen, not before
-                    target.onFullFrame(d.volume(), ms -> host.status(String.format(Locale.ROOT,
-                            "%s loaded (read %.2f s, gradient and histograms %.2f s, first frame %.0f ms)", d.title(), read, derive, ms)));
+                    // "loaded" once the new image is on screen, not before; "shown unshaded" first if its gradient is computed after
+                    String times = String.format(Locale.ROOT, "read %.2f s, histograms %.2f s", read, derive);
+                    target.onFullFrame(d.volume(),
+                            ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded (%s, first frame %.0f ms); computing the gradient...",
+                                    d.title(), times, ms)),
+                            ms -> host.status(String.format(Locale.ROOT, "%s loaded (%s%s, first frame %.0f ms)", d.title(), times,
+                                    d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
+                                    ms)));
                     target.state.setDataset(d);
                     if (file != null) {
                         host.loaded(file);

@@ -183,6 +183,7 @@ public final class MainWindow extends JFrame {
                 case DATASET -> {
                     Dataset d = p.state.dataset();
                     p.remember(d);
+                    forgetDerivatives(p, d.derivatives());
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
@@ -226,6 +227,11 @@ public final class MainWindow extends JFrame {
                 select(p);
             }
         });
+        p.controller.setWaitingListener(why -> {
+            if (p == selected) {
+                status.setText(why);
+            }
+        });
         p.controller.setStatsListener(s -> {
             if (s != null) {
                 p.frameShown(s);
@@ -241,6 +247,25 @@ public final class MainWindow extends JFrame {
                     s.millis(), s.framesPerSecond(), s.stage()));
         });
         WindowActions.installKeys(this, p.view);
+    }
+
+    /**
+     * Pane {@code p} now shows {@code now}: the gradient of what it showed before stops computing if
+     * no pane shows that any more (a file opened over one whose gradient was still on its way).
+     */
+    private void forgetDerivatives(Pane p, Derivatives now) {
+        Derivatives old = p.derivatives;
+        p.derivatives = now;
+        if (old == null || old == now) {
+            return;
+        }
+        for (Pane q : panes) {
+            Dataset o = q.state.dataset();
+            if (o != null && o.derivatives() == old) {
+                return;
+            }
+        }
+        old.cancel();
     }
 
     private Pane selectedOrFirst() {
@@ -454,6 +479,8 @@ public final class MainWindow extends JFrame {
         volvis.tf.TransferFunction tf = t1;
         volvis.tf.TransferFunction2D tf2 = t2;
         boolean fromCache = source instanceof volvis.io.CachedDataset c && c.isCached(field, step);
+        // stepping with shading computes each step's gradient with it; without, no step needs one
+        boolean gradientNow = p.state.settings().needsGradient() && cur.derivatives().failure() == null;
         if (!fromCache && !playing) {
             status.setText("Reading " + field + ", step " + step + "...");
         }
@@ -464,7 +491,8 @@ public final class MainWindow extends JFrame {
                 if (overSteps && h == null) {
                     h = DatasetLoader.histogramOverSteps(source, field, f -> setProgress((int) (50 * f)));
                 }
-                return DatasetLoader.forStep(source, field, step, tf, tf2, overSteps ? h : null, f -> setProgress(50 + (int) (50 * f)));
+                return DatasetLoader.forStep(source, field, step, tf, tf2, overSteps ? h : null, gradientNow,
+                        f -> setProgress(50 + (int) (50 * f)));
             }
 
             @Override

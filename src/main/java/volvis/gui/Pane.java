@@ -37,16 +37,31 @@ final class Pane {
 
     private volvis.volume.Volume awaited;
     private java.util.function.DoubleConsumer onFullFrame;
+    private java.util.function.DoubleConsumer onUnshaded;
+    /** The derivatives of the dataset shown last, to stop their computation when nothing shows them any more. */
+    Derivatives derivatives;
 
-    /** Runs {@code action} with the render time once a full-quality frame of {@code v} is shown. Event thread. */
-    void onFullFrame(volvis.volume.Volume v, java.util.function.DoubleConsumer action) {
+    /**
+     * Runs {@code action} with the render time once a full-quality frame of {@code v} is shown, and
+     * {@code unshaded} (if not null) once a full frame is shown unshaded while its gradient is computed.
+     * Event thread.
+     */
+    void onFullFrame(volvis.volume.Volume v, java.util.function.DoubleConsumer unshaded, java.util.function.DoubleConsumer action) {
         awaited = v;
         onFullFrame = action;
+        onUnshaded = unshaded;
     }
 
     /** Called on the event thread for every frame shown. */
     void frameShown(RenderController.Stats s) {
-        if (onFullFrame != null && !s.interactive() && s.volume() == awaited) {
+        if (onUnshaded != null && !s.interactive() && s.awaitingGradient() && s.volume() == awaited) {
+            java.util.function.DoubleConsumer a = onUnshaded;
+            onUnshaded = null;
+            a.accept(s.millis());
+            return;
+        }
+        if (onFullFrame != null && !s.interactive() && !s.awaitingGradient() && s.volume() == awaited) {
+            onUnshaded = null;
             java.util.function.DoubleConsumer a = onFullFrame;
             onFullFrame = null;
             awaited = null;

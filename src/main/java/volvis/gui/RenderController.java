@@ -21,10 +21,14 @@ import volvis.tf.TransferFunction2D;
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
     record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume,
-                 int jump, boolean refinement) {
-        /** The stage for the status bar: "interactive (k = 3)", "refining (k = 2)" or "full quality". */
+                 int jump, boolean refinement, boolean awaitingGradient) {
+        /**
+         * The stage for the status bar: "interactive (k = 3)", "refining (k = 2)" or "full quality", and
+         * "unshaded until the gradient is ready" while it is computed.
+         */
         String stage() {
-            return !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump + ")";
+            String s = !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump + ")";
+            return awaitingGradient ? s + ", unshaded until the gradient is ready" : s;
         }
     }
 
@@ -103,15 +107,51 @@ final class RenderController implements AutoCloseable {
         if (interactive && !refinement) {
             lastInteractiveJump = jump;
         }
-        Dimension size = view.frameSize();
-        Scene scene = snapshot(d);
         RenderSettings.Builder b = state.settings().toBuilder().interactive(interactive).jump(jump);
+        boolean awaiting = false;
+        if (state.settings().needsGradient() && d.gradient() == null) {
+            Derivatives dv = d.derivatives();
+            if (dv.failure() == null) {
+                awaiting = true;
+                dv.request(d.title(), this, () -> gradientArrived(dv));
+            }
+            if (state.settings().mode().definition().needsGradient(false)) {
+                // the 2D transfer function classifies by gradient magnitude: nothing to show without it
+                String why = dv.failure() != null ? dv.failure() : "computing the gradient for " + state.settings().mode().displayName() + "...";
+                SwingUtilities.invokeLater(() -> waitingListener.accept(why));
+                return;
+            }
+            // shown unshaded meanwhile (or for good, if the gradient does not fit in memory)
+            b.shading(false);
+        }
         if (refinement) {
             // the refinement stages only leave out pixels: each sample along their rays is as a full frame's
             b.interactiveStepFactor(1);
         }
+        Dimension size = view.frameSize();
+        Scene scene = snapshot(d);
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
-                b.build(), refinement));
+                b.build(), refinement, awaiting));
+    }
+
+    private Consumer<String> waitingListener = s -> { };
+
+    /** Told (on the event thread) why no frame is drawn for now: the mode waits for the gradient, or it failed. */
+    void setWaitingListener(Consumer<String> l) {
+        waitingListener = l;
+    }
+
+    /** The gradient of {@code dv} is ready or failed: a failure is said once; the state tells the panels and asks for a frame. */
+    private void gradientArrived(Derivatives dv) {
+        Dataset d = state.dataset();
+        if (d == null || d.derivatives() != dv) {
+            return;
+        }
+        if (dv.failure() != null) {
+            MainWindow.reportError(view, "Shown without the gradient", dv.failure()
+                    + ". Shading and the 2D transfer function need it; MIP, the slicer and unshaded compositing do not.");
+        }
+        state.gradientChanged();
     }
 
     /** Marks this pane as the one being dragged (its frames go first), or not. */
@@ -126,7 +166,7 @@ final class RenderController implements AutoCloseable {
         if (result.interactive() && !r.refinement()) {
             budget.record(result.width(), result.height(), k, result.nanos());
         }
-        Stats stats = stats(result, r.scene().volume(), k, r.refinement());
+        Stats stats = stats(result, r.scene().volume(), k, r.refinement(), r.awaitingGradient());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
             statsListener.accept(stats);
@@ -152,7 +192,7 @@ final class RenderController implements AutoCloseable {
      * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
      * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
      */
-    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, boolean refinement) {
+    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, boolean refinement, boolean awaitingGradient) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
@@ -170,12 +210,17 @@ final class RenderController implements AutoCloseable {
             }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
-        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, refinement);
+        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, refinement, awaitingGradient);
     }
 
-    /** True when no frame of this pane is waiting or being rendered. */
+    /**
+     * True when no frame of this pane is waiting or being rendered, and none will follow by itself: the
+     * gradient its settings need is not being computed. Event thread.
+     */
     boolean isIdle() {
-        return scheduler.isIdle(this);
+        Dataset d = state.dataset();
+        boolean awaiting = d != null && d.gradient() == null && d.derivatives().isComputing() && state.settings().needsGradient();
+        return !awaiting && scheduler.isIdle(this);
     }
 
     /**
@@ -189,6 +234,11 @@ final class RenderController implements AutoCloseable {
 
     /** Renders {@code scene} (a {@link #snapshot}) from a view at another size, on the calling (background) thread. */
     RenderResult renderStill(Scene scene, RenderSettings s, VolumeView.ShownFrame cam, int width, int height) {
+        if (scene.gradient() == null && s.needsGradient()) {
+            // a saved image is as the settings say, even before the window's gradient arrived
+            scene = new Scene(scene.volume(), volvis.volume.GradientVolume.of(scene.volume()), scene.transferFunction(),
+                    scene.transferFunction2D(), scene.opacityUnit());
+        }
         try (RaycastRenderer still = new RaycastRenderer()) {
             return still.render(scene, VolumeView.cameraOf(cam), width, height, s.toBuilder().interactive(false).build());
         }

@@ -116,9 +116,16 @@ final class TransferFunction2DPanel extends JPanel {
         colour.addActionListener(e -> chooseColour());
         UndoKeys.install(this, this::undo, this::redo);
         state.addListener(ch -> {
-            if (ch == ViewerState.Change.DATASET) {
+            if (ch == ViewerState.Change.DATASET || ch == ViewerState.Change.GRADIENT) {
                 Dataset d = state.dataset();
                 view.bind(d.transferFunction2D(), d.jointHistogram(), d.field());
+                askForGradient();
+            }
+        });
+        // the editor's histogram needs the gradient: the tab asks for it when it is opened
+        addHierarchyListener(e -> {
+            if ((e.getChangeFlags() & java.awt.event.HierarchyEvent.SHOWING_CHANGED) != 0 && isShowing()) {
+                askForGradient();
             }
         });
         showSelection(-1);
@@ -155,6 +162,25 @@ final class TransferFunction2DPanel extends JPanel {
         return p;
     }
 
+    /** If the editor is on screen without its histogram: starts the gradient, or says why there is none. */
+    private void askForGradient() {
+        Dataset d = state.dataset();
+        if (d == null || d.jointHistogram() != null || !isShowing()) {
+            return;
+        }
+        Derivatives dv = d.derivatives();
+        if (dv.failure() != null) {
+            view.setWaitingText("No 2D histogram: " + dv.failure());
+            return;
+        }
+        view.setWaitingText("Computing the gradient for the 2D histogram...");
+        dv.request(d.title(), this, () -> {
+            if (state.dataset() != null && state.dataset().derivatives() == dv) {
+                state.gradientChanged();
+            }
+        });
+    }
+
     private TransferFunction2D tf() {
         Dataset d = state.dataset();
         return d != null ? d.transferFunction2D() : null;
@@ -167,7 +193,10 @@ final class TransferFunction2DPanel extends JPanel {
         }
         double lo = d.volume().min();
         double hi = d.volume().max();
-        double g = d.gradient().maxMagnitude() > 0 ? d.gradient().maxMagnitude() : 1;
+        double[] s = d.volume().spacing();
+        // before the gradient is known, the steepest a field of this range can be on this grid
+        double g = d.gradient() != null ? d.gradient().maxMagnitude() : (hi - lo) / Math.min(s[0], Math.min(s[1], s[2]));
+        g = g > 0 ? g : 1;
         // a constant volume has no range: its widget still needs a positive radius
         double span = hi > lo ? hi - lo : 1;
         int i = tf().add(new TriangleWidget(lo + 0.5 * (hi - lo), 0.1 * span / g, 0.5, 1.0, 0.85, 0.6));
@@ -210,6 +239,9 @@ final class TransferFunction2DPanel extends JPanel {
     /** The values the editor's axis spans: the data's range. */
     private double[] range() {
         Dataset d = state.dataset();
+        if (d.jointHistogram() == null) {
+            return new double[] {d.volume().min(), d.volume().max()};
+        }
         return new double[] {d.jointHistogram().minValue(), d.jointHistogram().maxValue()};
     }
 

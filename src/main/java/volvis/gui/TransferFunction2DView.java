@@ -149,12 +149,25 @@ final class TransferFunction2DView extends JComponent {
         }
         tf = f;
         histogram = h;
-        backdrop = image(h);
+        backdrop = h != null ? image(h) : null;
         xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
         yTitle = "|∇f| (value per world unit)";
         tf.addListener(follower);
         select(f.size() > 0 ? 0 : -1);
         repaint();
+    }
+
+    private String waitingText = "Computing the gradient for the 2D histogram...";
+
+    /** What the editor shows while it has no histogram (the gradient is on its way, or failed). */
+    void setWaitingText(String text) {
+        waitingText = text;
+        repaint();
+    }
+
+    /** The histogram shown, or null while there is none. */
+    JointHistogram histogram() {
+        return histogram;
     }
 
     int selected() {
@@ -255,6 +268,11 @@ final class TransferFunction2DView extends JComponent {
         g.setColor(new Color(0x20, 0x22, 0x26));
         g.fillRect(0, 0, getWidth(), getHeight());
         if (tf == null || histogram == null) {
+            if (tf != null) {
+                g.setColor(new Color(0xB0, 0xB4, 0xBC));
+                g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+                g.drawString(waitingText, 12, 24);
+            }
             g.dispose();
             return;
         }

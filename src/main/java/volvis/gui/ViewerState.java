@@ -13,7 +13,7 @@ import volvis.tf.TransferFunction2D;
  * drags a slider, a control point or the view, so that frames are rendered at interactive quality.
  */
 class ViewerState {
-    enum Change { DATASET, TRANSFER_FUNCTION, TRANSFER_FUNCTION_2D, SETTINGS, ADJUSTING }
+    enum Change { DATASET, GRADIENT, TRANSFER_FUNCTION, TRANSFER_FUNCTION_2D, SETTINGS, ADJUSTING }
 
     @FunctionalInterface
     interface Listener {
@@ -41,6 +41,11 @@ class ViewerState {
         d.transferFunction().addListener(tfListener);
         d.transferFunction2D().addListener(tf2Listener);
         fire(Change.DATASET);
+    }
+
+    /** The dataset's gradient (and joint histogram) arrived, or could not be computed. */
+    void gradientChanged() {
+        fire(Change.GRADIENT);
     }
 
     RenderSettings settings() {

@@ -109,6 +109,15 @@ public final class EditHistory<S> {
         }
     }
 
+    /** Starts afresh at {@code state}: nothing to undo or redo, nothing unsaved. */
+    void reset(S state) {
+        undo.clear();
+        redo.clear();
+        depth = 0;
+        current = state;
+        saved = state;
+    }
+
     /** The state now is the one loaded or saved: no unsaved edits. */
     public void markSaved() {
         saved = current;

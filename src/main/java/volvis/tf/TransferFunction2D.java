@@ -82,6 +82,19 @@ public final class TransferFunction2D {
         changed();
     }
 
+    /**
+     * Replaces the widgets as if the function had been created with them: nothing to undo, nothing
+     * unsaved (a default that arrives after the function was shown, not an edit). Listeners are told.
+     */
+    public void resetTo(List<TriangleWidget> ws) {
+        widgets.clear();
+        widgets.addAll(ws);
+        history.reset(List.copyOf(widgets));
+        for (Listener l : listeners) {
+            l.changed(this);
+        }
+    }
+
     public void addListener(Listener l) {
         listeners.add(l);
     }

@@ -77,12 +77,12 @@ public final class GradientVolume {
         double maxComponent = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
                     checkCancelled(caller);
-                    double[] g = new double[3];
+                    Rows r = new Rows(v);
                     double m = 0;
                     for (int j = 0; j < ny; j++) {
+                        r.compute(j, k);
                         for (int i = 0; i < nx; i++) {
-                            centralDifference(v, i, j, k, g);
-                            m = Math.max(m, Math.max(Math.abs(g[0]), Math.max(Math.abs(g[1]), Math.abs(g[2]))));
+                            m = Math.max(m, Math.max(Math.abs(r.gx[i]), Math.max(Math.abs(r.gy[i]), Math.abs(r.gz[i]))));
                         }
                     }
                     return m;
@@ -102,15 +102,15 @@ public final class GradientVolume {
         double maxMag = IntStream.range(0, nz).parallel()
                 .mapToDouble(k -> {
                     checkCancelled(caller);
-                    double[] g = new double[3];
+                    Rows r = new Rows(v);
                     double m = 0;
                     for (int j = 0; j < ny; j++) {
+                        r.compute(j, k);
                         int p = 3 * v.index(0, j, k);
                         for (int i = 0; i < nx; i++, p += 3) {
-                            centralDifference(v, i, j, k, g);
-                            short qx = quantise(g[0] * inv);
-                            short qy = quantise(g[1] * inv);
-                            short qz = quantise(g[2] * inv);
+                            short qx = quantise(r.gx[i] * inv);
+                            short qy = quantise(r.gy[i] * inv);
+                            short qz = quantise(r.gz[i] * inv);
                             comps[p] = qx;
                             comps[p + 1] = qy;
                             comps[p + 2] = qz;
@@ -120,6 +120,71 @@ public final class GradientVolume {
                     return m;
                 }).max().orElse(0);
         return new GradientVolume(v, comps, scale, (float) (maxMag * scale));
+    }
+
+    /**
+     * The differences of {@link #centralDifference} for a whole row (j, k) at once, straight from the
+     * value array: the same operands and the same double arithmetic, so the same bits, without a
+     * per-voxel choice of axis and neighbour. The y and z neighbours and divisors are fixed per row.
+     */
+    static final class Rows {
+        final double[] gx;
+        final double[] gy;
+        final double[] gz;
+        private final float[] f;
+        private final int nx;
+        private final int ny;
+        private final int nz;
+        private final double sx;
+        private final double sy;
+        private final double sz;
+
+        Rows(Volume v) {
+            f = v.values();
+            nx = v.nx();
+            ny = v.ny();
+            nz = v.nz();
+            double[] s = v.spacing();
+            sx = s[0];
+            sy = s[1];
+            sz = s[2];
+            gx = new double[nx];
+            gy = new double[nx];
+            gz = new double[nx];
+        }
+
+        void compute(int j, int k) {
+            int row = nx * (j + ny * k);
+            if (nx < 2) {
+                gx[0] = 0;
+            } else {
+                double d1 = sx;
+                gx[0] = ((double) f[row + 1] - f[row]) / d1;
+                double d2 = 2 * sx;
+                for (int i = 1; i < nx - 1; i++) {
+                    gx[i] = ((double) f[row + i + 1] - f[row + i - 1]) / d2;
+                }
+                gx[nx - 1] = ((double) f[row + nx - 1] - f[row + nx - 2]) / d1;
+            }
+            across(gy, ny, j, sy, nx, row);
+            across(gz, nz, k, sz, nx * ny, row);
+        }
+
+        /** The difference along an axis of {@code n} samples at index {@code c}, {@code stride} values apart. */
+        private void across(double[] out, int n, int c, double spacing, int stride, int row) {
+            if (n < 2) {
+                java.util.Arrays.fill(out, 0);
+                return;
+            }
+            int lo = Math.max(0, c - 1);
+            int hi = Math.min(n - 1, c + 1);
+            double d = (hi - lo) * spacing;
+            int a = row + (hi - c) * stride;
+            int b = row + (lo - c) * stride;
+            for (int i = 0; i < nx; i++) {
+                out[i] = ((double) f[a + i] - f[b + i]) / d;
+            }
+        }
     }
 
     /** {@code q} rounded to the nearest integer and saturated to [−32767, 32767]: never wraps. */

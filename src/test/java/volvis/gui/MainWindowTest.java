@@ -515,4 +515,80 @@ class MainWindowTest {
         assertSame(before, window.state.dataset());
         fixture.label("status").requireText("Loading cancelled; built-in head phantom stays");
     }
+
+    private String status() {
+        return GuiActionRunner.execute(() -> fixture.label("status").text());
+    }
+
+    /** What the production renderer draws for pane 0's current view with {@code scene}, at full quality. */
+    private RenderResult renderShownView(volvis.render.Scene scene, volvis.render.RenderSettings s) {
+        VolumeView.ShownFrame f = window.view.currentFrame();
+        try (volvis.render.RaycastRenderer r = new volvis.render.RaycastRenderer()) {
+            return r.render(scene, VolumeView.cameraOf(f), f.result().width(), f.result().height(), s.toBuilder().interactive(false).build());
+        }
+    }
+
+    @Test
+    void aFileIsShownUnshadedAtOnceAndShadedWhenItsGradientArrives() throws Exception {
+        Path file = TestData.dataset("fld/headsq-ct.fld");
+        // the gradient worker is held up, so that the frame before the gradient can be looked at
+        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
+        Derivatives.WORKER.submit(() -> {
+            hold.await();
+            return null;
+        });
+        RenderResult unshaded;
+        try {
+            GuiActionRunner.execute(() -> window.load(file));
+            GuiTestSupport.waitFor("the unshaded first frame", 120, () -> status().startsWith("headsq-ct.fld shown unshaded (read"),
+                    this::status);
+            Dataset d = GuiActionRunner.execute(() -> window.state.dataset());
+            assertNull(d.gradient(), "no gradient yet");
+            assertTrue(GuiActionRunner.execute(() -> window.state.settings().shading()), "the window's setting stays shading on");
+            assertFalse(onEdt(() -> window.controller.isIdle()), "a pane waiting for its gradient is not idle");
+            unshaded = window.view.currentFrame().result();
+            assertFalse(unshaded.interactive());
+            var settings = GuiActionRunner.execute(() -> window.state.settings());
+            var scene = GuiActionRunner.execute(() -> RenderController.snapshot(d));
+            assertArrayEquals(renderShownView(scene, settings.toBuilder().shading(false).build()).argb(), unshaded.argb(),
+                    "the first frame is the unshaded image");
+            assertTrue(GuiActionRunner.execute(() -> fixture.label("timing").text()).contains("unshaded until the gradient is ready"));
+        } finally {
+            hold.countDown();
+        }
+        GuiTestSupport.waitFor("the status to say loaded", 120, () -> status().startsWith("headsq-ct.fld loaded (read")
+                && status().contains(", gradient "), this::status);
+        RenderResult shaded = awaitFullFrame();
+        Dataset d = GuiActionRunner.execute(() -> window.state.dataset());
+        assertNotNull(d.gradient());
+        var settings = GuiActionRunner.execute(() -> window.state.settings());
+        var scene = GuiActionRunner.execute(() -> RenderController.snapshot(d));
+        assertArrayEquals(renderShownView(scene, settings).argb(), shaded.argb(), "then the shaded image");
+        assertFalse(Arrays.equals(unshaded.argb(), shaded.argb()), "shading changes the image");
+        assertFalse(GuiActionRunner.execute(() -> fixture.label("timing").text()).contains("unshaded"));
+    }
+
+    @Test
+    void modesWithoutShadingNeverComputeTheGradientAndTheTwoDModeAsksForIt() throws Exception {
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.MIP));
+        Path file = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> window.load(file));
+        GuiTestSupport.waitFor("mni-t1 loaded", 120, () -> status().startsWith("mni-t1.fld loaded (read"), this::status);
+        awaitFullFrame();
+        Dataset d = GuiActionRunner.execute(() -> window.state.dataset());
+        assertNull(d.gradient(), "MIP needs no gradient");
+        assertFalse(status().contains("gradient"), status());
+        assertFalse(onEdt(() -> d.derivatives().isComputing()));
+        assertEquals(0, d.transferFunction2D().size(), "the 2D function waits for the gradient");
+
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
+        RenderResult r = awaitFullFrame();
+        assertNotNull(d.gradient(), "the 2D transfer function asked for it");
+        assertNotNull(d.jointHistogram());
+        assertEquals(1, d.transferFunction2D().size(), "the data's default 2D widget arrived with it");
+        assertFalse(d.transferFunction2D().hasUnsavedEdits(), "a default, not an edit");
+        assertFalse(d.transferFunction2D().history().canUndo());
+        assertTrue(nonBlack(r) > 100, "the 2D mode draws");
+        assertSame(d.jointHistogram(), GuiActionRunner.execute(() -> window.tf2dPanel.view.histogram()), "the editor shows the histogram");
+    }
 }

@@ -195,4 +195,31 @@ class GradientVolumeTest {
         // and a thread that is not interrupted computes it
         org.junit.jupiter.api.Assertions.assertTrue(GradientVolume.of(v).maxMagnitude() > 0);
     }
+
+    @Test
+    void theRowKernelGivesTheBitsOfThePerVoxelDifferenceOnEveryShape() {
+        Random rnd = new Random(7);
+        int[][] shapes = {{6, 5, 4}, {7, 1, 5}, {2, 3, 2}, {1, 1, 1}, {1, 4, 3}, {5, 4, 1}};
+        for (int[] d : shapes) {
+            float[] f = new float[d[0] * d[1] * d[2]];
+            for (int i = 0; i < f.length; i++) {
+                f[i] = (float) (rnd.nextGaussian() * 1000);
+            }
+            Volume v = new Volume("r", DataType.FLOAT, d, new double[] {0.7, 1.3, 2.1}, new double[] {0, 0, 0}, f);
+            GradientVolume.Rows rows = new GradientVolume.Rows(v);
+            double[] g = new double[3];
+            for (int k = 0; k < d[2]; k++) {
+                for (int j = 0; j < d[1]; j++) {
+                    rows.compute(j, k);
+                    for (int i = 0; i < d[0]; i++) {
+                        GradientVolume.centralDifference(v, i, j, k, g);
+                        String at = java.util.Arrays.toString(d) + " at " + i + "," + j + "," + k;
+                        assertEquals(g[0], rows.gx[i], 0, "x " + at);
+                        assertEquals(g[1], rows.gy[i], 0, "y " + at);
+                        assertEquals(g[2], rows.gz[i], 0, "z " + at);
+                    }
+                }
+            }
+        }
+    }
 }
