@@ -4,16 +4,21 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * Picks the resolution jump k of interactive frames so that each takes at most a time budget, from the
- * measured cost of the last ones, and the stages of refinement once the interaction stops.
+ * Picks the resolution jump k and the step of interactive frames so that each takes at most a time
+ * budget, from the measured cost of the last ones, and the stages of refinement once the interaction
+ * stops.
  *
- * <p>A frame at jump k traces ⌈w/k⌉ x ⌈h/k⌉ rays. Its time is modelled as a fixed part (the frame's set-up:
- * classifying blocks for a new transfer function, starting the threads) plus a cost per ray, fitted by least
- * squares to the last {@link #HISTORY} interactive frames; while those all had the same number of rays the
- * fixed part cannot be told apart and is taken as 0. The next frame takes the finest k whose modelled time
- * fits the budget. When even the coarsest cannot (the fixed part alone is over budget), a coarser picture
- * would save little: k is then the finest at which the rays cost no more than the fixed part. Until a frame
- * has been measured, k is {@link #FIRST_JUMP}.
+ * <p>A frame at jump k traces ⌈w/k⌉ x ⌈h/k⌉ rays, and a ray at f times the step takes about 1/f of the
+ * samples. Its time is modelled as a fixed part (the frame's set-up: classifying blocks for a new transfer
+ * function, starting the threads) plus a cost per unit, a unit being one ray at the full step (rays / f),
+ * fitted by least squares to the last {@link #HISTORY} interactive frames; while those all had the same
+ * number of units the fixed part cannot be told apart and is taken as 0. The next frame takes the first
+ * {@link #LADDER} rung whose modelled time fits the budget: the finer jumps up to 4 at the step the user
+ * set, then a doubled step (a coarser picture than k = 4 blurs more than a coarser step, whose jitter
+ * noise goes once the drag stops), then coarser jumps, and a step four times the setting last. When no
+ * rung fits (the fixed part alone is over budget), a coarser picture would save little: the choice is
+ * then the first rung at which the rays cost no more than the fixed part. Until a frame has been
+ * measured, k is {@link #FIRST_JUMP} at the set step.
  */
 final class FrameBudget {
     /** The default budget: 30 frames a second. */
@@ -27,6 +32,14 @@ final class FrameBudget {
     /** The jumps shown on the way from an interactive frame back to full quality (k = 1 last). */
     private static final int[] STAGES = {4, 2};
 
+    /** A resolution jump and a step multiplier (on top of the user's interactive step factor). */
+    record Choice(int jump, double stepMultiplier) {
+    }
+
+    /** The choices in order of preference, finest first. */
+    static final List<Choice> LADDER = List.of(new Choice(1, 1), new Choice(2, 1), new Choice(3, 1), new Choice(4, 1),
+            new Choice(4, 2), new Choice(5, 2), new Choice(6, 2), new Choice(MAX_JUMP, 2), new Choice(MAX_JUMP, 4));
+
     private final double[] rays = new double[HISTORY];
     private final double[] nanos = new double[HISTORY];
     private int count;
@@ -35,15 +48,20 @@ final class FrameBudget {
         return (long) ((width + k - 1) / k) * ((height + k - 1) / k);
     }
 
-    /** Takes the time of an interactive frame of {@code width} x {@code height} at jump {@code k}. */
-    synchronized void record(int width, int height, int k, long frameNanos) {
+    /** Takes the time of an interactive frame of {@code width} x {@code height} at jump {@code k}, at the full step. */
+    void record(int width, int height, int k, long frameNanos) {
+        record(width, height, k, 1, frameNanos);
+    }
+
+    /** Takes the time of an interactive frame at jump {@code k} and {@code stepFactor} times the full step. */
+    synchronized void record(int width, int height, int k, double stepFactor, long frameNanos) {
         int i = count % HISTORY;
-        rays[i] = rays(width, height, k);
+        rays[i] = rays(width, height, k) / stepFactor;
         nanos[i] = frameNanos;
         count++;
     }
 
-    /** The model {fixed nanoseconds, nanoseconds per ray} fitted to the recent frames; null before any. */
+    /** The model {fixed nanoseconds, nanoseconds per unit (a ray at the full step)} fitted to the recent frames; null before any. */
     synchronized double[] model() {
         int n = Math.min(count, HISTORY);
         if (n == 0) {
@@ -72,25 +90,29 @@ final class FrameBudget {
         return new double[] {0, mt / mr};
     }
 
-    /** The jump for the next interactive frame of {@code width} x {@code height} within {@code budgetMillis}. */
-    int jump(int width, int height, double budgetMillis) {
+    /**
+     * The jump and step multiplier for the next interactive frame of {@code width} x {@code height} within
+     * {@code budgetMillis}, when the user's interactive step factor is {@code userFactor}: the first
+     * {@link #LADDER} rung that fits.
+     */
+    Choice choose(int width, int height, double budgetMillis, double userFactor) {
         double[] m = model();
         if (m == null) {
-            return FIRST_JUMP;
+            return new Choice(FIRST_JUMP, 1);
         }
         double budget = budgetMillis * 1e6;
-        for (int k = 1; k <= MAX_JUMP; k++) {
-            if (m[0] + m[1] * rays(width, height, k) <= budget) {
-                return k;
+        for (Choice c : LADDER) {
+            if (m[0] + m[1] * rays(width, height, c.jump()) / (userFactor * c.stepMultiplier()) <= budget) {
+                return c;
             }
         }
-        // over budget at any k: no coarser than where the rays cost as much as the fixed part
-        for (int k = 1; k < MAX_JUMP; k++) {
-            if (m[1] * rays(width, height, k) <= m[0]) {
-                return k;
+        // over budget everywhere: no coarser than where the rays cost as much as the fixed part
+        for (Choice c : LADDER) {
+            if (m[1] * rays(width, height, c.jump()) / (userFactor * c.stepMultiplier()) <= m[0]) {
+                return c;
             }
         }
-        return MAX_JUMP;
+        return LADDER.get(LADDER.size() - 1);
     }
 
     /**

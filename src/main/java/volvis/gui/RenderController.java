@@ -21,13 +21,14 @@ import volvis.tf.TransferFunction2D;
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
     record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume,
-                 int jump, boolean refinement, boolean awaitingGradient) {
+                 int jump, double stepFactor, boolean refinement, boolean awaitingGradient) {
         /**
          * The stage for the status bar: "interactive (k = 3)", "refining (k = 2)" or "full quality", and
          * "unshaded until the gradient is ready" while it is computed.
          */
         String stage() {
-            String s = !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump + ")";
+            String s = !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump
+                    + (stepFactor != 1 ? ", step x " + LoadPanel.num(stepFactor) : "") + ")";
             return awaitingGradient ? s + ", unshaded until the gradient is ready" : s;
         }
     }
@@ -69,12 +70,15 @@ final class RenderController implements AutoCloseable {
     }
 
     /**
-     * Asks for an interactive frame (its jump picked to fit the state's frame budget) or a full-quality
+     * Asks for an interactive frame (its jump and step picked to fit the state's frame budget) or a full-quality
      * one. Event thread only.
      */
     void requestFrame(boolean interactive) {
         Dimension size = view.frameSize();
-        submit(interactive ? budget.jump(size.width, size.height, state.frameBudgetMillis()) : 1, interactive, false);
+        FrameBudget.Choice c = interactive
+                ? budget.choose(size.width, size.height, state.frameBudgetMillis(), state.settings().interactiveStepFactor())
+                : new FrameBudget.Choice(1, 1);
+        submit(c.jump(), c.stepMultiplier(), interactive, false);
     }
 
     /**
@@ -92,14 +96,14 @@ final class RenderController implements AutoCloseable {
         if (stages.isEmpty()) {
             requestFrame(false);
         } else {
-            submit(stages.get(0), true, true);
+            submit(stages.get(0), 1, true, true);
         }
     }
 
     /** The jump of the last interactive frame asked for (1 when there was none). */
     private int lastInteractiveJump = 1;
 
-    private void submit(int jump, boolean interactive, boolean refinement) {
+    private void submit(int jump, double stepMultiplier, boolean interactive, boolean refinement) {
         Dataset d = state.dataset();
         if (d == null) {
             return;
@@ -127,6 +131,8 @@ final class RenderController implements AutoCloseable {
         if (refinement) {
             // the refinement stages only leave out pixels: each sample along their rays is as a full frame's
             b.interactiveStepFactor(1);
+        } else if (interactive) {
+            b.interactiveStepFactor(state.settings().interactiveStepFactor() * stepMultiplier);
         }
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
@@ -164,9 +170,10 @@ final class RenderController implements AutoCloseable {
         view.showFrame(result, r.view().modelview(), r.view().projection());
         int k = r.settings().jump();
         if (result.interactive() && !r.refinement()) {
-            budget.record(result.width(), result.height(), k, result.nanos());
+            budget.record(result.width(), result.height(), k, r.settings().interactiveStepFactor(), result.nanos());
         }
-        Stats stats = stats(result, r.scene().volume(), k, r.refinement(), r.awaitingGradient());
+        Stats stats = stats(result, r.scene().volume(), k, result.interactive() ? r.settings().interactiveStepFactor() : 1, r.refinement(),
+                r.awaitingGradient());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
             statsListener.accept(stats);
@@ -192,7 +199,7 @@ final class RenderController implements AutoCloseable {
      * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
      * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
      */
-    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, boolean refinement, boolean awaitingGradient) {
+    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, double stepFactor, boolean refinement, boolean awaitingGradient) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
@@ -210,7 +217,7 @@ final class RenderController implements AutoCloseable {
             }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
-        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, refinement, awaitingGradient);
+        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, stepFactor, refinement, awaitingGradient);
     }
 
     /**

@@ -16,25 +16,45 @@ class FrameBudgetTest {
 
     @Test
     void beforeAnyFrameTheFirstJumpIsUsed() {
-        assertEquals(FrameBudget.FIRST_JUMP, new FrameBudget().jump(500, 500, 33));
+        assertEquals(new FrameBudget.Choice(FrameBudget.FIRST_JUMP, 1), new FrameBudget().choose(500, 500, 33, 1));
+    }
+
+    private static FrameBudget.Choice c(int k, double m) {
+        return new FrameBudget.Choice(k, m);
     }
 
     @Test
-    void theJumpIsTheFinestWhoseRaysFitTheBudget() {
+    void theChoiceIsTheFirstRungOfTheLadderThatFitsTheBudget() {
         FrameBudget b = new FrameBudget();
         // 1000 ns a ray, measured on a 600 x 600 frame at k = 3 (200 x 200 rays = 40 ms): one ray count,
         // so no fixed part
         b.record(600, 600, 3, 40_000_000L);
-        // k = 1: 360 ms, k = 2: 90 ms, k = 3: 40 ms, k = 4: 22.5 ms, k = 6: 10 ms
-        assertEquals(4, b.jump(600, 600, 33));
-        assertEquals(3, b.jump(600, 600, 40));
-        assertEquals(2, b.jump(600, 600, 90));
-        assertEquals(1, b.jump(600, 600, 400));
-        assertEquals(6, b.jump(600, 600, 10));
-        // a budget no jump meets takes the coarsest (with no fixed part, every coarser k saves time)
-        assertEquals(FrameBudget.MAX_JUMP, b.jump(600, 600, 0.001));
+        // full step: k = 1: 360 ms, k = 2: 90 ms, k = 3: 40 ms, k = 4: 22.5 ms
+        assertEquals(c(4, 1), b.choose(600, 600, 33, 1));
+        assertEquals(c(3, 1), b.choose(600, 600, 40, 1));
+        assertEquals(c(2, 1), b.choose(600, 600, 90, 1));
+        assertEquals(c(1, 1), b.choose(600, 600, 400, 1));
+        // past k = 4 the step doubles first: (4, x2) 11.25 ms, (5, x2) 7.2 ms, (6, x2) 5 ms, (8, x2) 2.8 ms, (8, x4) 1.4 ms
+        assertEquals(c(4, 2), b.choose(600, 600, 12, 1));
+        assertEquals(c(5, 2), b.choose(600, 600, 10, 1));
+        assertEquals(c(6, 2), b.choose(600, 600, 6, 1));
+        assertEquals(c(8, 2), b.choose(600, 600, 3, 1));
+        assertEquals(c(8, 4), b.choose(600, 600, 2, 1));
+        // a budget nothing meets takes the last rung (with no fixed part, every coarser choice saves time)
+        assertEquals(c(FrameBudget.MAX_JUMP, 4), b.choose(600, 600, 0.001, 1));
         // a smaller view needs less
-        assertEquals(2, b.jump(300, 300, 33));
+        assertEquals(c(2, 1), b.choose(300, 300, 33, 1));
+        // the user's own coarser step halves each ray's cost: k = 3 takes 20 ms
+        assertEquals(c(3, 1), b.choose(600, 600, 33, 2));
+    }
+
+    @Test
+    void framesAtACoarserStepAreCountedAsFewerFullRays() {
+        FrameBudget b = new FrameBudget();
+        // 150 x 150 rays at twice the step in 11.25 ms: 1000 ns per ray at the full step
+        b.record(600, 600, 4, 2, 11_250_000L);
+        assertEquals(1000, b.model()[1], 1e-9);
+        assertEquals(c(4, 1), b.choose(600, 600, 33, 1));
     }
 
     @Test
@@ -47,10 +67,10 @@ class FrameBudgetTest {
         assertEquals(20e6, m[0], 1);
         assertEquals(100, m[1], 1e-6);
         // 33 ms leaves 13 ms for rays: 130000 rays, k = 2 gives 90000
-        assertEquals(2, b.jump(600, 600, 33));
+        assertEquals(c(2, 1), b.choose(600, 600, 33, 1));
         // within the set-up time no jump fits; a coarser picture than where rays cost the set-up saves little:
         // 20 ms / 100 ns = 200000 rays, which k = 2 (90000) meets and k = 1 (360000) does not
-        assertEquals(2, b.jump(600, 600, 10));
+        assertEquals(c(2, 1), b.choose(600, 600, 10, 1));
     }
 
     @Test
@@ -64,7 +84,7 @@ class FrameBudgetTest {
         }
         assertEquals(0, b.model()[0]);
         assertEquals(100, b.model()[1], 1e-9);
-        assertEquals(1, b.jump(100, 100, 1.5));
+        assertEquals(c(1, 1), b.choose(100, 100, 1.5, 1));
     }
 
     @Test

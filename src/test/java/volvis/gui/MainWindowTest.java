@@ -311,11 +311,17 @@ class MainWindowTest {
                 }
             }
             String drag = stages.get(last);
-            k = Integer.parseInt(drag.substring(drag.indexOf("k = ") + 4, drag.indexOf(')')));
+            k = Integer.parseInt(drag.replaceFirst(".*k = (\\d+).*", "$1"));
             after = new ArrayList<>(stages.subList(last + 1, stages.size()));
         }
         // 5 ms is far below a full frame of the phantom at this size: the drag went coarse
         assertTrue(k >= 3, "the drag's jump under a 5 ms budget: " + stages);
+        for (String t : stages) {
+            // the ladder: beyond k = 4 the step is coarser too, and the status says by how much
+            if (t.startsWith("interactive") && Integer.parseInt(t.replaceFirst(".*k = (\\d+).*", "$1")) > 4) {
+                assertTrue(t.matches("interactive \\(k = \\d+, step x \\d+\\)"), "a coarse drag frame names its step: " + stages);
+            }
+        }
         List<String> expected = new ArrayList<>();
         for (int stage : FrameBudget.refinement(k)) {
             expected.add("refining (k = " + stage + ")");
