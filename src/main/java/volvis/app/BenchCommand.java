@@ -53,17 +53,21 @@ final class BenchCommand implements Callable<Integer> {
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             int n = options.size;
             renderer.render(scene, options.camera(scene.volume(), 0), n, n, s);
+            // the process's CPU time over the timed frames: steadier than wall time when other work shares the cores
+            java.lang.management.OperatingSystemMXBean os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+            long cpu0 = os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : -1;
             for (int k = 0; k < frames; k++) {
                 RenderResult r = renderer.render(scene, options.camera(scene.volume(), (k + 1) * 360.0 / frames), n, n, s);
                 ms[k] = r.millis();
                 out.printf(Locale.ROOT, "frame %d azimuth %.1f: %.1f ms%n", k + 1, options.azimuth + (k + 1) * 360.0 / frames, ms[k]);
             }
+            long cpu1 = os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : -1;
             double[] sorted = ms.clone();
             Arrays.sort(sorted);
             out.printf(Locale.ROOT, "%s %dx%dx%d size=%d mode=%s shading=%s interactive=%s%n", options.file.getFileName(),
                     scene.volume().nx(), scene.volume().ny(), scene.volume().nz(), n, s.mode().label(), s.shading(), interactive);
-            out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%n", sorted[frames / 2], sorted[0],
-                    frames, renderer.threads());
+            out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%s%n", sorted[frames / 2], sorted[0],
+                    frames, renderer.threads(), cpu0 >= 0 && cpu1 >= 0 ? String.format(Locale.ROOT, " cpu_ms_per_frame=%.1f", (cpu1 - cpu0) / 1e6 / frames) : "");
         }
         out.flush();
         return 0;
