@@ -176,7 +176,8 @@ final class BlockWalker {
                 return last;
             }
             if (p[0][blk] > running) {
-                runInLevel(0);
+                // sampled whole: its end need not be exact
+                runInBox(bx, bx, by, by, bz, bz, false);
                 return last;
             }
             // the coarsest box around the block that stays at or below the running value
@@ -266,12 +267,26 @@ final class BlockWalker {
         // not empty (−)
         int c = clearance != null ? clearance[b] : 0;
         empty = c > 0;
-        runInCube(Math.max(0, Math.abs(c) - 1));
+        int r = Math.max(0, Math.abs(c) - 1);
+        // only a run passed over must end exactly in its cube; a sampled one may run a sample into the next
+        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r, empty);
         return true;
     }
 
     /** Ends the run started at {@link #first} before it leaves blocks [lx, hx] x [ly, hy] x [lz, hz]. */
     private void runInBox(int lx, int hx, int ly, int hy, int lz, int hz) {
+        runInBox(lx, hx, ly, hy, lz, hz, true);
+    }
+
+    /**
+     * As {@link #runInBox(int, int, int, int, int, int)}; with {@code exact} false, for a run the caller
+     * samples whole, the end is the estimate unchecked: it may be a sample short of the box's exit (the
+     * next run starts in the box again) or a sample past it (one sample of the next box is taken here,
+     * which sampling it anyway makes harmless). Either way each sample is in exactly one run, and every
+     * run passed over is checked, so the skipping stays exact. This spares the check's block look-up on
+     * the runs that are sampled, which on a brain outnumber the skipped ones.
+     */
+    private void runInBox(int lx, int hx, int ly, int hy, int lz, int hz, boolean exact) {
         int s = first;
         // the box's exit plane on each axis in sample units: its far side along the ray; a run ends
         // before the first sample past it. The side comes from the sign bit, not a branch, so that the
@@ -288,6 +303,13 @@ final class BlockWalker {
             // the last sample before the plane: ⌈exit⌉ − 1
             int e = (int) exit;
             end = Math.max(s, e == exit ? e - 1 : e);
+        } else if (!exact && exit != exit) {
+            // NaN (see above): a single sample, as the check would make it
+            end = s;
+        }
+        if (!exact) {
+            end(end);
+            return;
         }
         // the estimate may be off by one either way through rounding; check the run's last sample
         if (end > s && !inBox(end, lx, hx, ly, hy, lz, hz)) {
