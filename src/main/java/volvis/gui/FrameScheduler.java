@@ -21,7 +21,7 @@ final class FrameScheduler implements AutoCloseable {
      * after a drag) is interactive in its settings but may be pre-empted as a full-quality frame is.
      */
     record Request(RenderController owner, Scene scene, VolumeView.ShownFrame view, int width, int height, RenderSettings settings,
-                   boolean refinement, boolean awaitingGradient) {
+                   boolean refinement, boolean awaitingGradient, boolean withoutGradient) {
         /** True if a newer request may cancel this one while it renders. */
         boolean preemptible() {
             return !settings.interactive() || refinement;

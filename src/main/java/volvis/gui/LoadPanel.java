@@ -94,7 +94,7 @@ final class LoadPanel extends JPanel {
         hint.setBorder(BorderFactory.createEmptyBorder(6, 2, 0, 2));
         add(hint, BorderLayout.SOUTH);
         state.addListener(ch -> {
-            if (ch == ViewerState.Change.DATASET) {
+            if (ch == ViewerState.Change.DATASET || ch == ViewerState.Change.GRADIENT) {
                 show(state.dataset());
             }
         });
@@ -168,7 +168,14 @@ final class LoadPanel extends JPanel {
         origin.setText(num(o[0]) + "  " + num(o[1]) + "  " + num(o[2]));
         type.setText(v.type().label());
         range.setText(num(v.min()) + " .. " + num(v.max()));
-        long bytes = v.voxelCount() * (4 + volvis.volume.GradientVolume.BYTES_PER_VOXEL);
-        memory.setText(volvis.volume.MemoryBudget.formatBytes(bytes) + " (volume + gradient)");
+        long values = v.voxelCount() * 4;
+        long gradient = v.voxelCount() * volvis.volume.GradientVolume.BYTES_PER_VOXEL;
+        if (d.gradient() != null) {
+            memory.setText(volvis.volume.MemoryBudget.formatBytes(values + gradient) + " (volume + gradient)");
+        } else {
+            // computed when shading or the 2D transfer function first needs it
+            memory.setText(volvis.volume.MemoryBudget.formatBytes(values) + " (volume; the gradient would add "
+                    + volvis.volume.MemoryBudget.formatBytes(gradient) + ")");
+        }
     }
 }

@@ -21,7 +21,7 @@ import volvis.tf.TransferFunction2D;
 final class RenderController implements AutoCloseable {
     /** Timing of a shown frame, for the status bar. */
     record Stats(double millis, double framesPerSecond, boolean interactive, int width, int height, volvis.volume.Volume volume,
-                 int jump, double stepFactor, boolean refinement, boolean awaitingGradient) {
+                 int jump, double stepFactor, boolean refinement, boolean awaitingGradient, boolean withoutGradient) {
         /**
          * The stage for the status bar: "interactive (k = 3)", "refining (k = 2)" or "full quality", and
          * "unshaded until the gradient is ready" while it is computed.
@@ -29,7 +29,10 @@ final class RenderController implements AutoCloseable {
         String stage() {
             String s = !interactive ? "full quality" : (refinement ? "refining" : "interactive") + " (k = " + jump
                     + (stepFactor != 1 ? ", step x " + LoadPanel.num(stepFactor) : "") + ")";
-            return awaitingGradient ? s + ", unshaded until the gradient is ready" : s;
+            if (awaitingGradient) {
+                return s + ", unshaded until the gradient is ready";
+            }
+            return withoutGradient ? s + ", unshaded (no memory for the gradient)" : s;
         }
     }
 
@@ -113,11 +116,14 @@ final class RenderController implements AutoCloseable {
         }
         RenderSettings.Builder b = state.settings().toBuilder().interactive(interactive).jump(jump);
         boolean awaiting = false;
+        boolean without = false;
         if (state.settings().needsGradient() && d.gradient() == null) {
             Derivatives dv = d.derivatives();
             if (dv.failure() == null) {
                 awaiting = true;
                 dv.request(d.title(), this, () -> gradientArrived(dv));
+            } else {
+                without = true;
             }
             if (state.settings().mode().definition().needsGradient(false)) {
                 // the 2D transfer function classifies by gradient magnitude: nothing to show without it
@@ -137,7 +143,7 @@ final class RenderController implements AutoCloseable {
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
-                b.build(), refinement, awaiting));
+                b.build(), refinement, awaiting, without));
     }
 
     private Consumer<String> waitingListener = s -> { };
@@ -153,11 +159,13 @@ final class RenderController implements AutoCloseable {
         if (d == null || d.derivatives() != dv) {
             return;
         }
-        if (dv.failure() != null) {
-            MainWindow.reportError(view, "Shown without the gradient", dv.failure()
-                    + ". Shading and the 2D transfer function need it; MIP, the slicer and unshaded compositing do not.");
-        }
+        // the frames go on first: the dialog is modal
         state.gradientChanged();
+        if (dv.failure() != null) {
+            String why = dv.failure();
+            SwingUtilities.invokeLater(() -> MainWindow.reportError(view, "Shown without the gradient", why
+                    + ". Shading and the 2D transfer function need it; MIP, the slicer and unshaded compositing do not."));
+        }
     }
 
     /** Marks this pane as the one being dragged (its frames go first), or not. */
@@ -173,7 +181,7 @@ final class RenderController implements AutoCloseable {
             budget.record(result.width(), result.height(), k, r.settings().interactiveStepFactor(), result.nanos());
         }
         Stats stats = stats(result, r.scene().volume(), k, result.interactive() ? r.settings().interactiveStepFactor() : 1, r.refinement(),
-                r.awaitingGradient());
+                r.awaitingGradient(), r.withoutGradient());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
             statsListener.accept(stats);
@@ -199,7 +207,8 @@ final class RenderController implements AutoCloseable {
      * The frame rate over the frames shown in the last second (up to 16 of them): what a user feels
      * while dragging. After a pause, or for a single frame, it is 1000 / the frame's render time.
      */
-    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, double stepFactor, boolean refinement, boolean awaitingGradient) {
+    private Stats stats(RenderResult r, volvis.volume.Volume v, int jump, double stepFactor, boolean refinement, boolean awaitingGradient,
+                        boolean withoutGradient) {
         long now = System.nanoTime();
         double fps;
         synchronized (recent) {
@@ -217,7 +226,8 @@ final class RenderController implements AutoCloseable {
             }
             fps = n > 1 && now > oldest ? (n - 1) / ((now - oldest) / 1e9) : 1000 / Math.max(1, r.millis());
         }
-        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, stepFactor, refinement, awaitingGradient);
+        return new Stats(r.millis(), fps, r.interactive(), r.width(), r.height(), v, jump, stepFactor, refinement, awaitingGradient,
+                withoutGradient);
     }
 
     /**

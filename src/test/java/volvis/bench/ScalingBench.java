@@ -25,6 +25,7 @@ import volvis.volume.Volume;
  * mvn -q -B -o package -DskipTests &amp;&amp; mvn -q -B -o test-compile
  * java -Xmx4g -cp target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :) volvis.bench.ScalingBench [N...]
  * java -cp ... volvis.bench.ScalingBench --write 512 FILE.fld   (the phantom as a short .fld file)
+ * java -cp ... volvis.bench.ScalingBench --write-stack 512 4 FILE.fld   (4 phantoms stacked along z: 512 x 512 x 2048, 1 GiB of shorts)
  * </pre>
  */
 public final class ScalingBench {
@@ -33,7 +34,36 @@ public final class ScalingBench {
     private ScalingBench() {
     }
 
+    /** {@code copies} n^3 phantoms one above the other along z, as one short .fld file, without holding the whole. */
+    private static void writeStack(int n, int copies, Path file) throws java.io.IOException {
+        Path one = java.nio.file.Files.createTempFile("phantom", ".fld");
+        try {
+            AvsWriter.write(Phantoms.sheppLoganHead(n), one, "Shepp-Logan head phantom");
+            byte[] all = java.nio.file.Files.readAllBytes(one);
+            int sep = 0;
+            while (!(all[sep] == 0x0C && all[sep + 1] == 0x0C)) {
+                sep++;
+            }
+            String header = new String(all, 0, sep, java.nio.charset.StandardCharsets.US_ASCII)
+                    .replace("dim3=" + n + "\n", "dim3=" + (n * copies) + "\n")
+                    .replaceAll("max_ext=(\\S+) (\\S+) \\S+", "max_ext=$1 $2 " + (n * copies - 1))
+                    .replace("# Shepp-Logan head phantom", "# " + copies + " Shepp-Logan head phantoms stacked, written by volvis.bench.ScalingBench");
+            try (java.io.OutputStream out = java.nio.file.Files.newOutputStream(file)) {
+                out.write(header.getBytes(java.nio.charset.StandardCharsets.US_ASCII));
+                for (int c = 0; c < copies; c++) {
+                    out.write(all, sep + (c == 0 ? 0 : 2), all.length - sep - (c == 0 ? 0 : 2));
+                }
+            }
+        } finally {
+            java.nio.file.Files.deleteIfExists(one);
+        }
+    }
+
     public static void main(String[] args) throws Exception {
+        if (args.length == 4 && args[0].equals("--write-stack")) {
+            writeStack(Integer.parseInt(args[1]), Integer.parseInt(args[2]), Path.of(args[3]));
+            return;
+        }
         if (args.length == 3 && args[0].equals("--write")) {
             AvsWriter.write(Phantoms.sheppLoganHead(Integer.parseInt(args[1])), Path.of(args[2]),
                     "Shepp-Logan head phantom, written by volvis.bench.ScalingBench");

@@ -1,0 +1,193 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.TreeMap;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import volvis.render.ColourMap;
+import volvis.render.RenderMode;
+import volvis.render.RenderResult;
+import volvis.render.RenderSettings;
+import volvis.tf.TransferFunction;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/** The legend drawn into saved images and over the view, and the PNG writer behind them. */
+class ColourLegendTest {
+    @TempDir
+    Path tmp;
+
+    private static final int W = 400;
+    private static final int H = 300;
+
+    /** 256 colours no antialiased text makes: red = the entry, green = 255 − red, blue 0x80. */
+    private static int[] marked() {
+        int[] c = new int[256];
+        for (int e = 0; e < 256; e++) {
+            c[e] = 0xFF000000 | (e << 16) | ((255 - e) << 8) | 0x80;
+        }
+        return c;
+    }
+
+    private static boolean isBar(int rgb) {
+        int r = (rgb >> 16) & 0xFF;
+        return (rgb & 0xFF) == 0x80 && ((rgb >> 8) & 0xFF) == 255 - r;
+    }
+
+    private static RenderResult flat(int rgb) {
+        int[] px = new int[W * H];
+        Arrays.fill(px, rgb);
+        return new RenderResult(px, W, H, false, 0, 1);
+    }
+
+    @Test
+    void theBarRunsFromTheWindowsFootToItsHeadInTheLowerRightCorner() {
+        ColourLegend legend = new ColourLegend(marked(), 0, 255, "value");
+        BufferedImage img = ColourLegend.image(flat(0xFF000000), legend);
+        // column -> (row -> red) of the bar's pixels
+        TreeMap<Integer, TreeMap<Integer, Integer>> bar = new TreeMap<>();
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int rgb = img.getRGB(x, y);
+                if (isBar(rgb)) {
+                    bar.computeIfAbsent(x, k -> new TreeMap<>()).put(y, (rgb >> 16) & 0xFF);
+                }
+            }
+        }
+        // as wide as a 40th of the shorter side, as tall as a third of the height
+        assertEquals(Math.max(6, H / 40), bar.size(), "bar columns");
+        for (TreeMap<Integer, Integer> col : bar.values()) {
+            assertEquals(H / 3, col.size(), "bar rows");
+            assertEquals(255, col.firstEntry().getValue(), "the head is the window's top");
+            assertEquals(0, col.lastEntry().getValue(), "the foot is its bottom");
+            int prev = 256;
+            for (int red : col.values()) {
+                assertTrue(red <= prev, "the colours fall from head to foot");
+                prev = red;
+            }
+            assertTrue(col.firstKey() > H / 2, "in the lower half");
+        }
+        assertTrue(bar.firstKey() > W / 2, "in the right half");
+        assertTrue(bar.lastKey() < W - 3, "clear of the edge");
+    }
+
+    @Test
+    void theBoxDarkensWhatIsUnderItAndCarriesText() {
+        ColourLegend legend = new ColourLegend(marked(), -1.5, 2000, "density");
+        BufferedImage onWhite = ColourLegend.image(flat(0xFFFFFFFF), legend);
+        assertEquals(0xFFFFFF, onWhite.getRGB(0, 0) & 0xFFFFFF, "the rest of the image is untouched");
+        assertEquals(0xFFFFFF, onWhite.getRGB(W - 1, H - 1) & 0xFFFFFF, "a margin is left at the corner");
+        int barX = -1;
+        int barY = -1;
+        for (int y = 0; y < H && barX < 0; y++) {
+            for (int x = 0; x < W; x++) {
+                if (isBar(onWhite.getRGB(x, y))) {
+                    barX = x;
+                    barY = y;
+                    break;
+                }
+            }
+        }
+        assertTrue(barX > 0, "a bar");
+        int beside = onWhite.getRGB(barX - 2, barY + 5) & 0xFF;
+        assertTrue(beside < 200, "the box behind the bar is dark: " + beside);
+        // on black, the only bright pixels are the labels' text, above and below the bar
+        BufferedImage onBlack = ColourLegend.image(flat(0xFF000000), legend);
+        int above = 0;
+        int below = 0;
+        for (int y = 0; y < H; y++) {
+            for (int x = W / 2; x < W; x++) {
+                int rgb = onBlack.getRGB(x, y);
+                if (!isBar(rgb) && (rgb & 0xFF) > 128 && ((rgb >> 8) & 0xFF) > 128 && ((rgb >> 16) & 0xFF) > 128) {
+                    if (y < barY) {
+                        above++;
+                    } else {
+                        below++;
+                    }
+                }
+            }
+        }
+        assertTrue(above > 20, "the name and the top value above the bar: " + above);
+        assertTrue(below > 5, "the bottom value below it: " + below);
+    }
+
+    @Test
+    void withoutALegendTheImageIsTheFrame() {
+        int[] px = new int[W * H];
+        for (int i = 0; i < px.length; i++) {
+            px[i] = 0xFF000000 | (i * 2654435761L > 0 ? (int) (i * 2654435761L) & 0xFFFFFF : i);
+        }
+        RenderResult r = new RenderResult(px, W, H, false, 0, 1);
+        BufferedImage img = ColourLegend.image(r, null);
+        int[] back = img.getRGB(0, 0, W, H, null, 0, W);
+        assertArrayEquals(px, back);
+    }
+
+    @Test
+    void numbersHaveFourSignificantDigitsWithoutTrailingZeros() {
+        assertEquals("0", ColourLegend.number(0));
+        assertEquals("255", ColourLegend.number(255));
+        assertEquals("-3", ColourLegend.number(-3));
+        assertEquals("9999999", ColourLegend.number(9_999_999));
+        assertEquals("1.000e+07", ColourLegend.number(1e7));
+        assertEquals("1.234e+08", ColourLegend.number(123_400_000.5));
+        assertEquals("0.1", ColourLegend.number(0.1));
+        assertEquals("12.35", ColourLegend.number(12.3456));
+        assertEquals("-0.5", ColourLegend.number(-0.5));
+        assertEquals("1.5", ColourLegend.number(1.5));
+        assertEquals("100.5", ColourLegend.number(100.5));
+    }
+
+    @Test
+    void aLegendIsMadeOnlyForModesThatMapValuesToColoursWhenAskedFor() {
+        float[] f = new float[27];
+        for (int i = 0; i < f.length; i++) {
+            f[i] = 10 + i;
+        }
+        Volume v = new Volume("pressure", DataType.FLOAT, new int[] {3, 3, 3}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        TransferFunction tf = volvis.tf.DefaultTransferFunctions.oneD(v.histogram());
+        RenderSettings mip = RenderSettings.builder().mode(RenderMode.MIP).legend(true).colourMap(ColourMap.VIRIDIS).build();
+        ColourLegend l = ColourLegend.of(v, tf, mip);
+        assertNotNull(l);
+        assertEquals("pressure", l.name());
+        float[] w = ColourMap.window(v);
+        assertEquals(w[0], l.lo());
+        assertEquals(w[1], l.hi());
+        assertEquals(256, l.colours().length);
+        assertArrayEquals(ColourMap.VIRIDIS.legendColours(256, v, tf), l.colours());
+        assertNull(ColourLegend.of(v, tf, mip.toBuilder().legend(false).build()), "not asked for");
+        for (RenderMode m : List.of(RenderMode.COMPOSITE, RenderMode.TF2D, RenderMode.ISO)) {
+            assertNull(ColourLegend.of(v, tf, mip.toBuilder().mode(m).build()), m + " has no colour map");
+        }
+    }
+
+    @Test
+    void pngsHoldTheFramesPixelsAndAMissingFolderIsSaid() throws Exception {
+        int[] px = new int[W * H];
+        for (int i = 0; i < px.length; i++) {
+            px[i] = 0xFF000000 | (i % 251) << 16 | (i % 241) << 8 | (i % 239);
+        }
+        RenderResult r = new RenderResult(px, W, H, false, 0, 1);
+        Path out = tmp.resolve("frame.png");
+        Png.write(r, out);
+        BufferedImage back = ImageIO.read(out.toFile());
+        assertEquals(W, back.getWidth());
+        assertEquals(H, back.getHeight());
+        assertArrayEquals(px, back.getRGB(0, 0, W, H, null, 0, W));
+        Path nowhere = tmp.resolve("missing").resolve("frame.png");
+        java.io.IOException e = assertThrows(java.io.IOException.class, () -> Png.write(r, nowhere));
+        assertTrue(e.getMessage().startsWith(nowhere + ": folder "), e.getMessage());
+        assertTrue(e.getMessage().endsWith("does not exist"), e.getMessage());
+    }
+}
