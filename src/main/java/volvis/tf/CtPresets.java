@@ -35,13 +35,13 @@ public final class CtPresets {
         if (!(t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.UINT) || v.max() - v.min() < 1000) {
             return false;
         }
-        Histogram h = Histogram.of(v.values(), v.min(), v.max(), 100);
+        Histogram h = Histogram.of(v, 100);
         return h.count(0) > 0.1 * h.total();
     }
 
     /** {soft, dense}: the soft-tissue level and the dense level (see the class comment). */
     public static double[] levels(Volume v) {
-        Histogram h = Histogram.of(v.values(), v.min(), v.max(), BINS);
+        Histogram h = Histogram.of(v, BINS);
         double width = (v.max() - v.min()) / BINS;
         // the air spike: the bottom bins while they hold more than their share
         int first = 0;

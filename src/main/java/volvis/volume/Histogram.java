@@ -37,6 +37,34 @@ public final class Histogram {
         return new Histogram(min, max, counts);
     }
 
+    /**
+     * The histogram of {@code v}'s values over [min, max] in {@code bins} bins: the same counts as
+     * {@link #of} over the values, but derived from {@link Volume#histogram()} without another pass
+     * when that holds one bin per integer (integral data of up to 4096 values): each of its bins is then
+     * a single value, whose bin here is computed as {@link #of} would compute it.
+     */
+    public static Histogram of(Volume v, int bins) {
+        Histogram fine = v.histogram();
+        double min = v.min();
+        double max = v.max();
+        int n = fine.counts.length;
+        boolean perInteger = v.type().isIntegral() && fine.min == min && fine.max == max && min == Math.rint(min)
+                && max == Math.rint(max) && n == max - min + 1;
+        if (!perInteger || bins < 1) {
+            return of(v.values(), min, max, bins);
+        }
+        double range = max - min;
+        double scale = range > 0 ? bins / range : 0;
+        long[] counts = new long[bins];
+        for (int k = 0; k < n; k++) {
+            // the value of fine bin k is min + k, as a float sample holds it
+            float value = (float) (min + k);
+            int b = (int) ((value - min) * scale);
+            counts[b < 0 ? 0 : (b >= bins ? bins - 1 : b)] += fine.counts[k];
+        }
+        return new Histogram(min, max, counts);
+    }
+
     /** One histogram of the values of several volumes (the steps of a field) over [min, max]. */
     public static Histogram combined(java.util.List<Volume> volumes, double min, double max, int bins) {
         long[] counts = new long[bins];

@@ -414,4 +414,37 @@ class GridAndHistogramTest {
             assertEquals(avs ? t : null, DataType.fromLabel(t.label()), t.toString());
         }
     }
+
+    @Test
+    void aCoarserHistogramOfIntegralDataIsTheFineOneRebinnedWithTheCountsOfAScan() {
+        java.util.Random rnd = new java.util.Random(3);
+        for (int[] range : new int[][] {{-1024, 3000}, {0, 255}, {5, 6}, {7, 7}}) {
+            float[] f = new float[20000];
+            for (int i = 0; i < f.length; i++) {
+                f[i] = range[0] + rnd.nextInt(range[1] - range[0] + 1);
+            }
+            f[0] = range[0];
+            f[1] = range[1];
+            Volume v = new Volume("ct", DataType.SHORT, new int[] {100, 20, 10}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+            for (int bins : new int[] {1, 7, 100, 512, 5000}) {
+                Histogram scan = Histogram.of(f, v.min(), v.max(), bins);
+                Histogram h = Histogram.of(v, bins);
+                for (int b = 0; b < bins; b++) {
+                    assertEquals(scan.count(b), h.count(b), java.util.Arrays.toString(range) + ", " + bins + " bins, bin " + b);
+                }
+                assertEquals(bins, h.bins());
+            }
+        }
+        // float data: a scan, the same counts
+        float[] g = new float[1000];
+        for (int i = 0; i < g.length; i++) {
+            g[i] = (float) rnd.nextGaussian();
+        }
+        Volume fv = new Volume("f", DataType.FLOAT, new int[] {10, 10, 10}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, g);
+        Histogram scan = Histogram.of(g, fv.min(), fv.max(), 100);
+        Histogram h = Histogram.of(fv, 100);
+        for (int b = 0; b < 100; b++) {
+            assertEquals(scan.count(b), h.count(b));
+        }
+    }
 }
