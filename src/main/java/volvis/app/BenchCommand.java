@@ -14,13 +14,17 @@ import volvis.render.RenderResult;
 import volvis.render.RenderSettings;
 import volvis.render.Scene;
 
-@Command(name = "bench", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Render F frames turning 360/F degrees each after one warm-up; print the median time.")
+@Command(name = "bench", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Render F frames turning 360/F degrees each after W warm-up frames; print the median time.")
 final class BenchCommand implements Callable<Integer> {
     @Mixin
     RenderOptions options;
 
     @Option(names = "--frames", defaultValue = "12", description = "Frames to time (default: ${DEFAULT-VALUE}).")
     int frames;
+
+    @Option(names = "--warmup", defaultValue = "1", description = "Untimed frames first, turning as the timed ones do, so that the JIT has "
+            + "compiled the ray loops (default: ${DEFAULT-VALUE}; 30 or so measures the steady state of a long drag).")
+    int warmup;
 
     @Option(names = "--interactive", description = "Measure interactive mode (resolution jumps).")
     boolean interactive;
@@ -39,6 +43,9 @@ final class BenchCommand implements Callable<Integer> {
             if (frames < 1) {
                 throw new RenderOptions.UsageException("--frames must be at least 1: " + frames);
             }
+            if (warmup < 1) {
+                throw new RenderOptions.UsageException("--warmup must be at least 1: " + warmup);
+            }
             if (jump < 1) {
                 throw new RenderOptions.UsageException("--jump must be at least 1: " + jump);
             }
@@ -52,7 +59,9 @@ final class BenchCommand implements Callable<Integer> {
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             int n = options.size;
-            renderer.render(scene, options.camera(scene.volume(), 0), n, n, s);
+            for (int k = 0; k < warmup; k++) {
+                renderer.render(scene, options.camera(scene.volume(), k * 360.0 / Math.max(frames, warmup)), n, n, s);
+            }
             // the process's CPU time over the timed frames: steadier than wall time when other work shares the cores
             java.lang.management.OperatingSystemMXBean os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
             long cpu0 = os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : -1;

@@ -253,6 +253,17 @@ class CommandLineTest {
     }
 
     @Test
+    void benchWarmsUpAsToldAndRefusesNoWarmUp() {
+        Run r = run("bench", "datasets/shepp-logan-128.fld", "--frames", "2", "--warmup", "4", "--size", "16", "--threads", "1");
+        assertEquals(0, r.code(), r.err());
+        // only the timed frames are listed
+        assertEquals(2, r.out().lines().filter(l -> l.startsWith("frame ")).count(), r.out());
+        Run none = run("bench", "datasets/shepp-logan-128.fld", "--warmup", "0");
+        assertEquals(2, none.code());
+        assertEquals("volvis: --warmup must be at least 1: 0", none.err().strip().lines().findFirst().orElse(""));
+    }
+
+    @Test
     void figureLaysOutOneRowPerFileAndOneColumnPerMode() throws Exception {
         Path png = tmp.resolve("grid.png");
         Run r = run("figure", "datasets/shepp-logan-128.fld", "datasets/marschner-lobb-41.fld", "--modes", "slicer,mip,composite",
