@@ -120,6 +120,33 @@ public final class RaycastRenderer implements AutoCloseable {
                 }
             }));
         }
+        await(work);
+        if (generation.get() != myGeneration) {
+            throw new CancellationException("render superseded or cancelled");
+        }
+        if (jump > 1) {
+            // the fill in bands of rows on the same threads: at k = 3 it is a seventh of a frame's work
+            int bands = (height + FILL_BAND - 1) / FILL_BAND;
+            AtomicInteger nextBand = new AtomicInteger();
+            List<Future<?>> fill = new ArrayList<>(used);
+            for (int t = 0; t < used; t++) {
+                fill.add(pool.submit(() -> {
+                    int band;
+                    while ((band = nextBand.getAndIncrement()) < bands) {
+                        Upsampler.fillRows(image, width, height, jump, band * FILL_BAND, Math.min(height, (band + 1) * FILL_BAND));
+                    }
+                }));
+            }
+            await(fill);
+        }
+        return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, used);
+    }
+
+    /** Rows per band of the interactive fill. */
+    private static final int FILL_BAND = 32;
+
+    /** Waits for {@code work}, rethrowing what a task threw; an interrupt cancels the frame. */
+    private void await(List<Future<?>> work) {
         for (Future<?> f : work) {
             try {
                 f.get();
@@ -138,13 +165,6 @@ public final class RaycastRenderer implements AutoCloseable {
                 throw new IllegalStateException(c);
             }
         }
-        if (generation.get() != myGeneration) {
-            throw new CancellationException("render superseded or cancelled");
-        }
-        if (jump > 1) {
-            Upsampler.fill(image, width, height, jump);
-        }
-        return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, used);
     }
 
     @Override

@@ -10,30 +10,42 @@ final class Upsampler {
     }
 
     static void fill(int[] image, int width, int height, int k) {
+        fillRows(image, width, height, k, 0, height);
+    }
+
+    /**
+     * {@link #fill} for rows [y0, y1) only. Each row reads only grid rows, which no row writes (their
+     * grid pixels are traced, the rest are not read), so bands of rows may be filled at once on several threads.
+     */
+    static void fillRows(int[] image, int width, int height, int k, int y0, int y1) {
         int lastX = (width - 1) / k * k;
         int lastY = (height - 1) / k * k;
-        for (int y = 0; y < height; y++) {
+        for (int y = y0; y < y1; y++) {
             int ya = Math.min(y / k * k, lastY);
             int yb = Math.min(ya + k, lastY);
             float fy = yb > ya ? (y - ya) / (float) (yb - ya) : 0f;
             if (y > lastY) {
                 fy = 0f;
             }
-            for (int x = 0; x < width; x++) {
-                if (x % k == 0 && y % k == 0) {
-                    continue;
-                }
-                int xa = Math.min(x / k * k, lastX);
+            boolean gridRow = y % k == 0;
+            int row = y * width;
+            int rowA = ya * width;
+            int rowB = yb * width;
+            // one grid cell [xa, xa + k) at a time; past the last grid column the nearest one, fx = 0
+            for (int xa = 0; xa <= lastX; xa += k) {
                 int xb = Math.min(xa + k, lastX);
-                float fx = xb > xa && x <= lastX ? (x - xa) / (float) (xb - xa) : 0f;
-                int c00 = image[ya * width + xa];
-                int c10 = image[ya * width + xb];
-                int c01 = image[yb * width + xa];
-                int c11 = image[yb * width + xb];
-                image[y * width + x] = 0xFF000000
-                        | (blend(c00 >> 16, c10 >> 16, c01 >> 16, c11 >> 16, fx, fy) << 16)
-                        | (blend(c00 >> 8, c10 >> 8, c01 >> 8, c11 >> 8, fx, fy) << 8)
-                        | blend(c00, c10, c01, c11, fx, fy);
+                int end = xa < lastX ? xa + k : width;
+                int c00 = image[rowA + xa];
+                int c10 = image[rowA + xb];
+                int c01 = image[rowB + xa];
+                int c11 = image[rowB + xb];
+                for (int x = gridRow ? xa + 1 : xa; x < end; x++) {
+                    float fx = xb > xa ? (x - xa) / (float) (xb - xa) : 0f;
+                    image[row + x] = 0xFF000000
+                            | (blend(c00 >> 16, c10 >> 16, c01 >> 16, c11 >> 16, fx, fy) << 16)
+                            | (blend(c00 >> 8, c10 >> 8, c01 >> 8, c11 >> 8, fx, fy) << 8)
+                            | blend(c00, c10, c01, c11, fx, fy);
+                }
             }
         }
     }

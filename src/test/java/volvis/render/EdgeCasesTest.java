@@ -154,6 +154,41 @@ class EdgeCasesTest {
         }
     }
 
+    @Test
+    void theFillInBandsOfRowsIsTheFillOfTheWholeAndLeavesTracedPixelsAlone() {
+        java.util.Random rnd = new java.util.Random(11);
+        for (int[] size : new int[][] {{71, 64}, {33, 100}, {5, 3}}) {
+            int w = size[0];
+            int h = size[1];
+            for (int k : new int[] {2, 3, 5, 8}) {
+                int[] traced = new int[w * h];
+                for (int i = 0; i < traced.length; i++) {
+                    traced[i] = 0xFF000000 | rnd.nextInt(0x1000000);
+                }
+                int[] whole = traced.clone();
+                Upsampler.fill(whole, w, h, k);
+                int[] banded = traced.clone();
+                // bands of uneven heights, filled last to first
+                java.util.List<int[]> bands = new java.util.ArrayList<>();
+                for (int y = 0; y < h; ) {
+                    int next = Math.min(h, y + 1 + rnd.nextInt(7));
+                    bands.add(new int[] {y, next});
+                    y = next;
+                }
+                java.util.Collections.reverse(bands);
+                for (int[] b : bands) {
+                    Upsampler.fillRows(banded, w, h, k, b[0], b[1]);
+                }
+                assertArrayEquals(whole, banded, w + " x " + h + ", k = " + k);
+                for (int y = 0; y < h; y += k) {
+                    for (int x = 0; x < w; x += k) {
+                        assertEquals(traced[y * w + x], whole[y * w + x], "traced pixel " + x + ", " + y);
+                    }
+                }
+            }
+        }
+    }
+
     private static int linear(int x, int y) {
         return 0xFF000000 | (2 * x) << 16 | (3 * y) << 8 | (x + y);
     }
