@@ -75,8 +75,12 @@ final class BenchCommand implements Callable<Integer> {
             Arrays.sort(sorted);
             out.printf(Locale.ROOT, "%s %dx%dx%d size=%d mode=%s shading=%s interactive=%s%n", options.file.getFileName(),
                     scene.volume().nx(), scene.volume().ny(), scene.volume().nz(), n, s.mode().label(), s.shading(), interactive);
-            out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%s%n", sorted[frames / 2], sorted[0],
-                    frames, renderer.threads(), cpu0 >= 0 && cpu1 >= 0 ? String.format(Locale.ROOT, " cpu_ms_per_frame=%.1f", (cpu1 - cpu0) / 1e6 / frames) : "");
+            if (cpu0 >= 0 && cpu1 >= 0) {
+                // before the contract line, which stays last and as DESIGN.md gives it
+                out.printf(Locale.ROOT, "cpu_ms_per_frame=%.1f (the process's CPU time over the timed frames)%n", (cpu1 - cpu0) / 1e6 / frames);
+            }
+            out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%n", sorted[frames / 2], sorted[0],
+                    frames, renderer.threads());
         }
         out.flush();
         return 0;

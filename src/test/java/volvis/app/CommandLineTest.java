@@ -249,7 +249,9 @@ class CommandLineTest {
         Run r = run("bench", "datasets/shepp-logan-128.fld", "--frames", "3", "--size", "32", "--threads", "2");
         assertEquals(0, r.code(), r.err());
         String[] lines = r.out().strip().split("\n");
-        assertTrue(lines[lines.length - 1].matches("median_ms=\\d+\\.\\d min_ms=\\d+\\.\\d frames=3 threads=2 cpu_ms_per_frame=\\d+\\.\\d"), lines[lines.length - 1]);
+        assertTrue(lines[lines.length - 1].matches("median_ms=\\d+\\.\\d min_ms=\\d+\\.\\d frames=3 threads=2"), lines[lines.length - 1]);
+        assertTrue(lines[lines.length - 2].matches("cpu_ms_per_frame=\\d+\\.\\d \\(the process's CPU time over the timed frames\\)"),
+                lines[lines.length - 2]);
     }
 
     @Test

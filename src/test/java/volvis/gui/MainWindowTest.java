@@ -597,4 +597,32 @@ class MainWindowTest {
         assertTrue(nonBlack(r) > 100, "the 2D mode draws");
         assertSame(d.jointHistogram(), GuiActionRunner.execute(() -> window.tf2dPanel.view.histogram()), "the editor shows the histogram");
     }
+
+    @Test
+    void aFileOpenedOverOneWhoseGradientIsOnItsWayStopsThatGradient() throws Exception {
+        Path first = TestData.dataset("fld/headsq-ct.fld");
+        Path second = TestData.dataset("fld/mri-head.fld");
+        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
+        Derivatives.WORKER.submit(() -> {
+            hold.await();
+            return null;
+        });
+        Dataset a;
+        try {
+            GuiActionRunner.execute(() -> window.load(first));
+            GuiTestSupport.waitFor("the first file shown unshaded", 120, () -> status().startsWith("headsq-ct.fld shown unshaded"), this::status);
+            a = GuiActionRunner.execute(() -> window.state.dataset());
+            assertTrue(onEdt(() -> a.derivatives().isComputing()), "its gradient is queued");
+            GuiActionRunner.execute(() -> window.load(second));
+            GuiTestSupport.waitFor("the second file", 120, () -> onEdt(() -> window.state.dataset() != null
+                    && second.equals(window.state.dataset().file())));
+            assertFalse(onEdt(() -> a.derivatives().isComputing()), "the first file's gradient is given up");
+        } finally {
+            hold.countDown();
+        }
+        GuiTestSupport.waitFor("the second file loaded", 120, () -> status().startsWith("mri-head.fld loaded (read"), this::status);
+        awaitFullFrame();
+        assertNotNull(GuiActionRunner.execute(() -> window.state.dataset().gradient()), "the second file is shaded");
+        assertNull(a.gradient(), "the first file's gradient was never computed");
+    }
 }
