@@ -130,4 +130,72 @@ class BlockWalkerTest {
         }
         assertTrue(runs <= ideal + ideal / 20, "runs " + runs + " against at least " + ideal + " needed");
     }
+
+    @Test
+    void occupiedRunsPassOverOnlyEmptyBlocksAndStartWhereTheWalkCannotPass() {
+        // boxes of 1 in a volume of 0: the isovalue 0.5 leaves the blocks inside a box or outside all empty
+        float[] f = new float[NX * NY * NZ];
+        Random rnd = new Random(5);
+        for (int n = 0; n < 6; n++) {
+            int x0 = rnd.nextInt(NX - 8);
+            int y0 = rnd.nextInt(NY - 8);
+            int z0 = rnd.nextInt(NZ - 8);
+            int sx = 3 + rnd.nextInt(12);
+            int sy = 3 + rnd.nextInt(12);
+            int sz = 3 + rnd.nextInt(10);
+            for (int k = z0; k < Math.min(NZ, z0 + sz); k++) {
+                for (int j = y0; j < Math.min(NY, y0 + sy); j++) {
+                    for (int i = x0; i < Math.min(NX, x0 + sx); i++) {
+                        f[i + NX * (j + NY * k)] = 1;
+                    }
+                }
+            }
+        }
+        Volume v = new Volume("v", DataType.FLOAT, new int[] {NX, NY, NZ}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        EmptyBlocks blocks = EmptyBlocks.ofIsovalues(v.blockBounds(), new float[] {0.5f});
+        BlockWalker w = BlockWalker.overEmptyBlocks(v, blocks);
+        int blocksX = v.blockBounds().blocksX();
+        int blocksY = v.blockBounds().blocksY();
+        java.util.function.Predicate<int[]> empty = b -> b != null && blocks.clearance[b[0] + blocksX * (b[1] + blocksY * b[2])] > 0;
+        long skipped = 0;
+        for (int n = 0; n < 400; n++) {
+            Ray r = new Ray();
+            r.x0 = rnd.nextFloat() * (NX - 1);
+            r.y0 = rnd.nextFloat() * (NY - 1);
+            r.z0 = rnd.nextFloat() * (NZ - 1);
+            double[] d = {rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian()};
+            if (n % 5 == 0) {
+                d[n % 3] = 0;
+            }
+            double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            double step = 0.2 + 0.6 * rnd.nextDouble();
+            r.dx = (float) (d[0] / len * step);
+            r.dy = (float) (d[1] / len * step);
+            r.dz = (float) (d[2] / len * step);
+            r.samples = 1 + rnd.nextInt(200);
+            // as the renderer clips them: rays end where they leave the volume
+            int inside = 0;
+            while (inside < r.samples && blockOf(r, inside) != null) {
+                inside++;
+            }
+            r.samples = Math.max(1, inside);
+            w.start(r);
+            int covered = 0;
+            int end;
+            while ((end = w.nextOccupied()) >= 0) {
+                assertTrue(w.first >= covered && end >= w.first && end < r.samples, "ray " + n + ": runs in order on the ray");
+                for (int s = covered; s < w.first; s++) {
+                    assertTrue(empty.test(blockOf(r, s)), "ray " + n + ": sample " + s + " passed over outside an empty block");
+                    skipped++;
+                }
+                assertTrue(!empty.test(blockOf(r, w.first)), "ray " + n + ": a run starts where the walk cannot pass");
+                covered = end + 1;
+            }
+            for (int s = covered; s < r.samples; s++) {
+                assertTrue(empty.test(blockOf(r, s)), "ray " + n + ": sample " + s + " at the end passed over outside an empty block");
+                skipped++;
+            }
+        }
+        assertTrue(skipped > 1000, "the walk passes over empty blocks: " + skipped + " samples");
+    }
 }
