@@ -749,6 +749,8 @@ public final class MainWindow extends JFrame {
         MainWindow w = new MainWindow();
         w.loadDefault();
         if (file != null) {
+            // the phantom's frames would have compiled the ray loops; the file cancels them
+            Warmup.start();
             w.load(file);
         }
         return w;
