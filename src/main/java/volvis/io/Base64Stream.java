@@ -88,7 +88,7 @@ final class Base64Stream extends InputStream {
             }
             if (c == '=') {
                 if (i < 2) {
-                    throw new IOException("misplaced base64 padding after " + consumed + " characters");
+                    throw new IOException("misplaced base64 padding at character " + consumed);
                 }
                 pad++;
                 quartet[i] = 0;
@@ -96,8 +96,8 @@ final class Base64Stream extends InputStream {
             }
             int v = c < 128 ? VALUE[c] : -1;
             if (v < 0 || pad > 0) {
-                throw new IOException("not base64: character '" + (c < 32 || c >= 127 ? String.format("\\u%04x", c) : String.valueOf((char) c))
-                        + "' after " + consumed + " characters");
+                throw new IOException("not base64: '" + (c < 32 || c >= 127 ? String.format("\\u%04x", c) : String.valueOf((char) c))
+                        + "' at character " + consumed);
             }
             quartet[i] = v;
         }
