@@ -11,11 +11,16 @@ import volvis.volume.Volume;
  * opacity comes from its value and its gradient magnitude, corrected for the step; otherwise as
  * {@link CompositeFunction}. With skipping on, runs of samples in blocks that no widget can reach
  * ({@link EmptyBlocks#of2D}) are passed over: their opacities are all 0, so the sums are unchanged.
+ * With trilinear sampling, a sample whose value no widget reaches at its block's largest gradient
+ * magnitude ({@link TransferFunction2D.Packed#mayReach}) is passed over before its gradient is
+ * interpolated: its opacity is 0 as well.
  */
 final class TransferFunction2DFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("tf2d", "2D transfer function",
             ModeDefinition.Colouring.TRANSFER_FUNCTION_2D, ModeDefinition.Lighting.OPTIONAL, ModeDefinition.Skipping.TRANSPARENT_BLOCKS,
             ModeDefinition.Samples.ALONG_THE_RAY, TransferFunction2DFunction::new);
+
+    private static final int BS = volvis.volume.BlockBounds.SHIFT;
 
     private final Frame f;
     private final Volume volume;
@@ -29,12 +34,27 @@ final class TransferFunction2DFunction implements RayFunction {
     /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
 
+    /** Per block, the largest gradient magnitude of its cells ({@link GradientVolume#blockMaxMagnitude}), for the trilinear path. */
+    private final float[] reach;
+    private final int blocksX;
+    private final int blocksY;
+    private final int ixMax;
+    private final int iyMax;
+    private final int izMax;
+
     TransferFunction2DFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.gradient = f.gradient;
         this.widgets = f.widgets;
         this.walker = BlockWalker.overEmptyBlocks(f.volume, f.emptyBlocks);
+        this.reach = f.trilinear ? f.gradient.blockMaxMagnitude() : null;
+        volvis.volume.BlockBounds bb = f.volume.blockBounds();
+        this.blocksX = bb.blocksX();
+        this.blocksY = bb.blocksY();
+        this.ixMax = Math.max(0, f.volume.nx() - 2);
+        this.iyMax = Math.max(0, f.volume.ny() - 2);
+        this.izMax = Math.max(0, f.volume.nz() - 2);
     }
 
     @Override
@@ -67,6 +87,12 @@ final class TransferFunction2DFunction implements RayFunction {
                     // the cell is found once, for the value and the gradient
                     if (vol.locate(x, y, z, c)) {
                         v = vol.interpolate(c);
+                        // the value alone rules most samples out: no widget reaches it at its block's largest gradient
+                        int blk = (Math.min((int) x, ixMax) >> BS) + blocksX * ((Math.min((int) y, iyMax) >> BS)
+                                + blocksY * (Math.min((int) z, izMax) >> BS));
+                        if (!widgets.mayReach(v, reach[blk])) {
+                            continue;
+                        }
                         gradient.interpolate(c, grad);
                     } else {
                         v = 0f;

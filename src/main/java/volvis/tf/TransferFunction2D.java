@@ -149,6 +149,22 @@ public final class TransferFunction2D {
         }
 
         /**
+         * False only if no widget can give a sample of value {@code f} any opacity while its gradient
+         * magnitude is at most {@code gradBound}: for every widget of non-zero opacity, |f_v − f| exceeds
+         * r · gradBound, computed as {@link #classify} computes |f_v − f| and r |∇f|, so that by the
+         * monotonicity of float multiplication {@link #classify} then returns 0 for every |∇f| up to the
+         * bound. Lets the renderer pass over a sample before interpolating its gradient.
+         */
+        public boolean mayReach(float f, float gradBound) {
+            for (int i = 0; i < base.length; i++) {
+                if (alpha[i] > 0 && Math.abs(base[i] - f) <= radius[i] * gradBound) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /**
          * Levoy's classification (1988, eq. 3) of a sample with value f and gradient magnitude |∇f|: widget
          * n gives α_n = α_v where |∇f| = 0 and f = f_v; α_v (1 − |f_v − f| / (r |∇f|)) where |∇f| > 0 and
          * |f_v − f| ≤ r |∇f|; 0 elsewhere. They combine as α = 1 − Π (1 − α_n), with colour
