@@ -514,7 +514,8 @@ class MainWindowTest {
         var before = window.state.dataset();
         GuiActionRunner.execute(() -> {
             window.load(brain);
-            window.loadPanel.cancel.doClick();
+            // at once: doClick() holds the button down for 68 ms, time enough for a warm JVM to read the brain
+            window.loadPanel.cancel.doClick(0);
         });
         GuiTestSupport.waitFor("the cancelled load to end", 30,
                 () -> onEdt(() -> !window.loadPanel.cancel.isEnabled()));
