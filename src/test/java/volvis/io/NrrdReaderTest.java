@@ -360,6 +360,26 @@ class NrrdReaderTest {
     }
 
     @Test
+    void theMagicsVersionsOneToFiveAreReadAndNoOthers() throws IOException {
+        String fields = "dimension: 3\ntype: uchar\nsizes: 2 2 2\nencoding: raw\n\n";
+        byte[] data = {1, 2, 3, 4, 5, 6, 7, 8};
+        for (char v = '1'; v <= '5'; v++) {
+            Path f = tmp.resolve("v" + v + ".nrrd");
+            Files.write(f, concat(("NRRD000" + v + "\n" + fields).getBytes(StandardCharsets.ISO_8859_1), data));
+            assertEquals(8f, NrrdReader.open(f).readDefault(LoadProgress.NONE).max(), "version " + v);
+            // CR LF line ends as well
+            Path crlf = tmp.resolve("crlf" + v + ".nrrd");
+            Files.write(crlf, concat(("NRRD000" + v + "\r\n" + fields.replace("\n", "\r\n")).getBytes(StandardCharsets.ISO_8859_1), data));
+            assertEquals(8f, NrrdReader.open(crlf).readDefault(LoadProgress.NONE).max(), "version " + v + " with CR LF");
+        }
+        faultRaw("NRRD0000\n" + fields, "is not a NRRD version this reader knows");
+        faultRaw("NRRD0006\n" + fields, "is not a NRRD version this reader knows");
+        faultRaw("NRRD00044\n" + fields, "not a NRRD file");
+        faultRaw("NRRD000", "not a NRRD file");
+        faultRaw("NRRD", "not a NRRD file");
+    }
+
+    @Test
     void headerFaultsAreOneLineMessagesNamingTheFile() throws IOException {
         String ok = "dimension: 3\ntype: uchar\nsizes: 2 2 2\nencoding: raw\n";
         faultAttached("# AVS field file\n", "not a NRRD file");
