@@ -129,6 +129,15 @@ final class RenderController implements AutoCloseable {
                 // the 2D transfer function classifies by gradient magnitude: nothing to show without it
                 String why = dv.failure() != null ? dv.failure() : "computing the gradient for " + state.settings().mode().displayName() + "...";
                 SwingUtilities.invokeLater(() -> waitingListener.accept(why));
+                if (shownVolume != d.volume()) {
+                    // not the last dataset's image under this one's box and label: an empty view until the gradient comes
+                    Dimension size = view.frameSize();
+                    VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
+                    int[] black = new int[size.width * size.height];
+                    java.util.Arrays.fill(black, 0xFF000000);
+                    view.showFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam.modelview(), cam.projection());
+                    shownVolume = d.volume();
+                }
                 return;
             }
             // shown unshaded meanwhile (or for good, if the gradient does not fit in memory)
@@ -173,9 +182,13 @@ final class RenderController implements AutoCloseable {
         scheduler.setPriority(on ? this : null);
     }
 
+    /** The volume of the frame on screen (an empty frame counts as the dataset's it stands in for). */
+    private volatile volvis.volume.Volume shownVolume;
+
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
         view.showFrame(result, r.view().modelview(), r.view().projection());
+        shownVolume = r.scene().volume();
         int k = r.settings().jump();
         if (result.interactive() && !r.refinement()) {
             budget.record(result.width(), result.height(), k, r.settings().interactiveStepFactor(), result.nanos());

@@ -626,4 +626,28 @@ class MainWindowTest {
         assertNotNull(GuiActionRunner.execute(() -> window.state.dataset().gradient()), "the second file is shaded");
         assertNull(a.gradient(), "the first file's gradient was never computed");
     }
+
+    @Test
+    void aModeThatNeedsTheGradientShowsAnEmptyViewUntilItComesNotTheLastFilesImage() throws Exception {
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
+        RenderResult phantom = awaitFullFrame();
+        assertTrue(nonBlack(phantom) > 100, "the phantom in the 2D mode");
+        Path file = TestData.dataset("fld/headsq-ct.fld");
+        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
+        Derivatives.WORKER.submit(() -> {
+            hold.await();
+            return null;
+        });
+        try {
+            GuiActionRunner.execute(() -> window.load(file));
+            GuiTestSupport.waitFor("the 2D mode waiting for the gradient", 120,
+                    () -> status().startsWith("computing the gradient for 2D transfer function"), this::status);
+            GuiTestSupport.waitFor("an empty view", 10, () -> nonBlack(window.view.currentFrame().result()) == 0,
+                    () -> nonBlack(window.view.currentFrame().result()) + " pixels not black");
+        } finally {
+            hold.countDown();
+        }
+        RenderResult r = awaitFullFrame();
+        assertTrue(nonBlack(r) > 100, "the CT once its gradient is there");
+    }
 }
