@@ -398,6 +398,22 @@ class NiftiReaderTest {
     }
 
     @Test
+    void aHalfTurnQuaternionIsNormalisedAsNiftiDoesAndScaledBySpacingAndQfac() {
+        double[] s = {2, 3, 4};
+        // 180 degrees about x: (b, c, d) = (1, 0, 0), a = 0
+        assertArrayEquals(new double[] {2, 0, 0, 0, -3, 0, 0, 0, -4}, NiftiReader.qformLinear(1, 0, 0, 1, s), 1e-12);
+        // 180 degrees about (0.6, 0.8, 0): R = 2uu^T - I; each column scaled by its spacing; qfac -1 flips the third
+        double[] r = NiftiReader.qformLinear(0.6, 0.8, 0, -1, s);
+        assertArrayEquals(new double[] {-0.28 * 2, 0.96 * 3, 0, 0.96 * 2, 0.28 * 3, 0, 0, 0, 1 * 4}, r, 1e-12);
+        // just short of a unit vector (1 - |u|^2 = 1e-8, under the 1e-7 threshold): normalised, a = 0
+        double b = Math.sqrt(1 - 1e-8);
+        assertArrayEquals(NiftiReader.qformLinear(1, 0, 0, 1, s), NiftiReader.qformLinear(b, 0, 0, 1, s), 1e-12);
+        // above the threshold a is kept: a quarter turn about z, b = c = 0, d = sin 45 deg, a = cos 45 deg
+        double h = Math.sqrt(0.5);
+        assertArrayEquals(new double[] {0, -3, 0, 2, 0, 0, 0, 0, 4}, NiftiReader.qformLinear(0, 0, h, 1, s), 1e-12);
+    }
+
+    @Test
     void qformWithQfacMinusOneAndARotation() throws IOException {
         double[][] quats = {{0, 0, Math.sqrt(0.5)}, {0.1, 0.2, 0.3}, {0.5, -0.5, 0.5}};
         for (double qfac : new double[] {-1, 0, 1}) {

@@ -93,4 +93,40 @@ class PresetIOTest {
             }
         }
     }
+
+    @Test
+    void colourAndOpacityListsAtDifferentValuesAreInterpolatedAtEachOthersPoints() throws IOException {
+        Path f = tmp.resolve("mixed.json");
+        // colour from black at 0 to white at 100; opacity 0 at 0, 0.5 at 25, 1 at 200 (beyond the colours' last point)
+        Files.writeString(f, "[{\"Name\": \"mixed\", \"RGBPoints\": [0, 0, 0, 0, 100, 1, 0.5, 0.2],"
+                + " \"Points\": [0, 0, 0.5, 0, 25, 0.5, 0.5, 0, 200, 1, 0.5, 0]}]");
+        TransferFunction tf = PresetIO.read1D(f);
+        List<volvis.tf.ControlPoint> p = tf.points();
+        assertEquals(4, p.size(), "the union of both lists' values: 0, 25, 100, 200");
+        double[][] expected = {
+            // value, r, g, b, a
+            {0, 0, 0, 0, 0},
+            {25, 0.25, 0.125, 0.05, 0.5},
+            {100, 1, 0.5, 0.2, 0.5 + 75.0 / 175 * 0.5},
+            {200, 1, 0.5, 0.2, 1},
+        };
+        for (int i = 0; i < expected.length; i++) {
+            volvis.tf.ControlPoint c = p.get(i);
+            assertEquals(expected[i][0], c.value(), 1e-12, "value " + i);
+            assertEquals(expected[i][1], c.color().r(), 1e-12, "red at " + c.value());
+            assertEquals(expected[i][2], c.color().g(), 1e-12, "green at " + c.value());
+            assertEquals(expected[i][3], c.color().b(), 1e-12, "blue at " + c.value());
+            assertEquals(expected[i][4], c.color().a(), 1e-12, "opacity at " + c.value());
+        }
+        // a colour point below the first opacity point takes the first opacity; two points at one value: the later one's
+        Path g = tmp.resolve("step.json");
+        Files.writeString(g, "[{\"RGBPoints\": [-10, 1, 0, 0, 50, 0, 1, 0, 50, 0, 0, 1, 60, 0, 0, 1], \"Points\": [0, 0.2, 0.5, 0, 60, 0.2, 0.5, 0]}]");
+        TransferFunction t = PresetIO.read1D(g);
+        assertEquals(-10, t.point(0).value(), 0);
+        assertEquals(0.2, t.point(0).color().a(), 1e-12, "below the first opacity point");
+        volvis.tf.ControlPoint at50 = t.points().stream().filter(c -> c.value() == 50).findFirst().orElseThrow();
+        assertEquals(0, at50.color().r(), 1e-12);
+        assertEquals(1, at50.color().g(), 1e-12, "the first of two colour points at 50 is reached first from below");
+        assertEquals("step", t.name(), "named after the file without a Name");
+    }
 }
