@@ -41,6 +41,7 @@ final class Derivatives {
     private volatile JointHistogram joint;
     private volatile String failure;
     private volatile double seconds;
+    private volatile java.util.function.DoubleConsumer progress;
     // written on the event thread only
     private volatile Future<?> task;
     private final Map<Object, Runnable> waiting = new LinkedHashMap<>();
@@ -92,6 +93,21 @@ final class Derivatives {
         return task != null && gradient == null && failure == null;
     }
 
+    /**
+     * Who is told the computation's progress, 0 to 1 (from the worker thread; null for nobody). The
+     * gradient's two passes are most of it, the joint histogram the rest.
+     */
+    void onProgress(java.util.function.DoubleConsumer p) {
+        progress = p;
+    }
+
+    private void report(double f) {
+        java.util.function.DoubleConsumer p = progress;
+        if (p != null) {
+            p.accept(f);
+        }
+    }
+
     /** Seconds the gradient and joint histogram took (0 until they are computed). */
     double seconds() {
         return seconds;
@@ -114,8 +130,9 @@ final class Derivatives {
         task = WORKER.submit(() -> {
             long t0 = System.nanoTime();
             try {
-                GradientVolume g = GradientVolume.of(volume);
+                GradientVolume g = GradientVolume.of(volume, f -> report(0.75 * f));
                 JointHistogram jh = JointHistogram.of(g, DatasetLoader.JOINT_VALUE_BINS, DatasetLoader.JOINT_GRADIENT_BINS);
+                report(1);
                 TransferFunction2D def = null;
                 if (placeholder != null) {
                     double[] s = volume.spacing();

@@ -126,6 +126,13 @@ final class LoadPanel extends JPanel {
         cancel.setEnabled(true);
     }
 
+    /** Work after a load (the gradient) at {@code fraction}: shown like a load's progress, but it has no Cancel. */
+    void showBackground(String what, double fraction) {
+        progress.setString(what);
+        progress.setValue((int) Math.round(1000 * Math.max(0, Math.min(1, fraction))));
+        cancel.setEnabled(false);
+    }
+
     /** No load under way. */
     void showIdle() {
         progress.setValue(0);

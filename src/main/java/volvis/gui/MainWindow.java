@@ -184,6 +184,9 @@ public final class MainWindow extends JFrame {
                     Dataset d = p.state.dataset();
                     p.remember(d);
                     forgetDerivatives(p, d.derivatives());
+                    if (d.gradient() == null) {
+                        d.derivatives().onProgress(f -> gradientProgress(p, d, f));
+                    }
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
@@ -207,6 +210,13 @@ public final class MainWindow extends JFrame {
                     } else {
                         p.controller.refine();
                     }
+                }
+                case GRADIENT -> {
+                    // the gradient arrived or failed: its progress bar goes (a load's own bar stays)
+                    if (p == selected && !loads.isLoading()) {
+                        loadPanel.showIdle();
+                    }
+                    p.controller.requestFrame();
                 }
                 default -> p.controller.requestFrame();
             }
@@ -247,6 +257,28 @@ public final class MainWindow extends JFrame {
                     s.millis(), s.framesPerSecond(), s.stage()));
         });
         WindowActions.installKeys(this, p.view);
+    }
+
+    /** The latest gradient progress in thousandths not yet shown, or −1: progress is shown at most once per event-thread turn. */
+    private final java.util.concurrent.atomic.AtomicInteger gradientShown = new java.util.concurrent.atomic.AtomicInteger(-1);
+
+    /** Called from the gradient's worker threads: shows its progress on the Load tab's bar, unless a load uses the bar. */
+    private void gradientProgress(Pane p, Dataset d, double f) {
+        int permille = (int) Math.round(1000 * f);
+        if (gradientShown.getAndSet(permille) >= 0) {
+            return;
+        }
+        SwingUtilities.invokeLater(() -> {
+            int v = gradientShown.getAndSet(-1);
+            if (loads.isLoading() || p != selected || p.state.dataset() != d) {
+                return;
+            }
+            if (v >= 1000) {
+                loadPanel.showIdle();
+            } else {
+                loadPanel.showBackground("Computing the gradient of " + d.title(), v / 1000.0);
+            }
+        });
     }
 
     /**

@@ -61,7 +61,16 @@ public final class GradientVolume {
      * (a cancelled load stops here too, not only between its stages).
      */
     public static GradientVolume of(Volume v) {
+        return of(v, null);
+    }
+
+    /**
+     * {@link #of(Volume)}, telling {@code progress} (if not null; called from the worker threads, so it must
+     * be thread-safe) the fraction done, 0 to 1, after each slice of each of the two passes.
+     */
+    public static GradientVolume of(Volume v, java.util.function.DoubleConsumer progress) {
         Thread caller = Thread.currentThread();
+        java.util.concurrent.atomic.AtomicInteger slicesDone = new java.util.concurrent.atomic.AtomicInteger();
         long n = v.voxelCount();
         if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
             throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
@@ -84,6 +93,9 @@ public final class GradientVolume {
                         for (int i = 0; i < nx; i++) {
                             m = Math.max(m, Math.max(Math.abs(r.gx[i]), Math.max(Math.abs(r.gy[i]), Math.abs(r.gz[i]))));
                         }
+                    }
+                    if (progress != null) {
+                        progress.accept(slicesDone.incrementAndGet() / (2.0 * nz));
                     }
                     return m;
                 }).max().orElse(0);
@@ -116,6 +128,9 @@ public final class GradientVolume {
                             comps[p + 2] = qz;
                             m = Math.max(m, Math.sqrt((double) qx * qx + (double) qy * qy + (double) qz * qz));
                         }
+                    }
+                    if (progress != null) {
+                        progress.accept(slicesDone.incrementAndGet() / (2.0 * nz));
                     }
                     return m;
                 }).max().orElse(0);

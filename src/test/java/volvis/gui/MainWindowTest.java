@@ -545,6 +545,8 @@ class MainWindowTest {
             return null;
         });
         RenderResult unshaded;
+        List<String> bar = new java.util.concurrent.CopyOnWriteArrayList<>();
+        GuiActionRunner.execute(() -> window.loadPanel.progress.addPropertyChangeListener("string", e -> bar.add((String) e.getNewValue())));
         try {
             GuiActionRunner.execute(() -> window.load(file));
             GuiTestSupport.waitFor("the unshaded first frame", 120, () -> status().startsWith("headsq-ct.fld shown unshaded (read"),
@@ -573,6 +575,11 @@ class MainWindowTest {
         assertArrayEquals(renderShownView(scene, settings).argb(), shaded.argb(), "then the shaded image");
         assertFalse(Arrays.equals(unshaded.argb(), shaded.argb()), "shading changes the image");
         assertFalse(GuiActionRunner.execute(() -> fixture.label("timing").text()).contains("unshaded"));
+        // the gradient's progress on the Load tab's bar, without a Cancel, and the bar cleared after it
+        assertTrue(bar.contains("Computing the gradient of headsq-ct.fld"), "the bar named the gradient: " + bar);
+        GuiTestSupport.waitFor("the bar cleared", 10, () -> GuiActionRunner.execute(() -> window.loadPanel.progress.getString()).isEmpty(),
+                () -> GuiActionRunner.execute(() -> window.loadPanel.progress.getString()));
+        assertFalse(GuiActionRunner.execute(() -> window.loadPanel.cancel.isEnabled()));
     }
 
     @Test

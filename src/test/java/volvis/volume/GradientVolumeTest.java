@@ -222,4 +222,25 @@ class GradientVolumeTest {
             }
         }
     }
+
+    @Test
+    void progressCountsEverySliceOfBothPassesAndEndsAtOne() {
+        Volume v = ramp(6, 5, 7, new double[] {1, 1, 1}, 1, 2, 3);
+        java.util.List<Double> seen = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
+        GradientVolume g = GradientVolume.of(v, seen::add);
+        assertEquals(2 * 7, seen.size(), "one call per slice per pass");
+        assertEquals(1.0, seen.stream().mapToDouble(Double::doubleValue).max().orElse(0), 1e-12);
+        assertEquals(14, seen.stream().distinct().count(), "each call a new fraction");
+        assertTrue(seen.stream().allMatch(f -> f > 0 && f <= 1));
+        // and the same gradient as without a listener
+        float[] a = new float[3];
+        float[] b = new float[3];
+        GradientVolume plain = GradientVolume.of(v);
+        for (int k = 0; k < 7; k++) {
+            g.voxelGradient(2, 3, k, a);
+            plain.voxelGradient(2, 3, k, b);
+            assertEquals(b[0], a[0], 0);
+            assertEquals(b[2], a[2], 0);
+        }
+    }
 }
