@@ -312,6 +312,24 @@ class NrrdReaderTest {
         assertArrayEquals(java.util.Arrays.copyOfRange(all, 24, 32), dg.read("ImageScalars", 3, LoadProgress.NONE).values());
         assertArrayEquals(new double[] {2, 2, 2}, dg.grid().spacing(), 0);
 
+        // times from the axis's min and max when it has no spacing; a max alone gives steps from 0; a bad spacing is refused
+        Path mm = attached("time4.nrrd", header("ushort", "raw", "little", "2 2 2 4", 4) + "kinds: space space space time\n"
+                + "axis mins: 0 0 0 2\naxis maxs: 1 1 1 8\n", data);
+        assertArrayEquals(new double[] {2, 4, 6, 8}, NrrdReader.open(mm).times(), 1e-12);
+        Path maxOnly = attached("time5.nrrd", header("ushort", "raw", "little", "2 2 2 4", 4) + "kinds: space space space time\n"
+                + "axis maxs: 1 1 1 8\n", data);
+        assertArrayEquals(new double[] {0, 1, 2, 3}, NrrdReader.open(maxOnly).times(), 1e-12);
+        Path one = attached("time6.nrrd", header("ushort", "raw", "little", "2 2 2 1", 4) + "kinds: space space space time\n"
+                + "axis mins: 0 0 0 5\naxis maxs: 1 1 1 5\n", java.util.Arrays.copyOf(data, 16));
+        assertArrayEquals(new double[] {5}, NrrdReader.open(one).times(), 1e-12);
+        Path backwards = attached("time7.nrrd", header("ushort", "raw", "little", "2 2 2 4", 4) + "kinds: space space space time\n"
+                + "axis mins: 0 0 0 8\naxis maxs: 1 1 1 2\n", data);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(backwards)), backwards,
+                "the time axis (axis 4) must have a positive spacing, not -2");
+        Path zero = attached("time8.nrrd", header("ushort", "raw", "little", "2 2 2 4", 4) + "kinds: space space space time\n"
+                + "spacings: 1 1 1 0\n", data);
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(zero)), zero, "must have a positive spacing, not 0");
+
         // time on the first axis: each voxel's samples over time are interleaved
         Path h = attached("time3.nrrd", header("ushort", "raw", "little", "4 2 2 2", 4) + "kinds: time space space space\n", data);
         Dataset dh = NrrdReader.open(h);
