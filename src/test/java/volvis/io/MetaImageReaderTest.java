@@ -372,6 +372,35 @@ class MetaImageReaderTest {
     }
 
     @Test
+    void dataSegmentsAtTheirLimits() throws IOException {
+        double[] v = ramp(24, 0, 3);
+        byte[] data = samples(1, true, ByteOrder.LITTLE_ENDIAN, v);
+        // a detached file exactly as long as the header size and the data: read; one byte shorter: refused
+        write("exact.raw", new byte[10], data);
+        Path exact = write("exact.mhd", ascii(DIMS + "HeaderSize = 10\nElementType = MET_UCHAR\nElementDataFile = exact.raw\n"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(exact), "MetaImage", 0));
+        write("short1.raw", new byte[10], Arrays.copyOf(data, data.length - 1));
+        assertHas(fault(write("short1.mhd", ascii(DIMS + "HeaderSize = 10\nElementType = MET_UCHAR\nElementDataFile = short1.raw\n"))),
+                "short1.raw", "truncated data", "needs 24 bytes", "found 23");
+        // HeaderSize -1: the data are the file's last bytes; a file exactly as long as the data, and one byte short
+        write("all.raw", data);
+        Path all = write("all.mhd", ascii(DIMS + "HeaderSize = -1\nElementType = MET_UCHAR\nElementDataFile = all.raw\n"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(all), "MetaImage", 0));
+        write("few.raw", Arrays.copyOf(data, data.length - 1));
+        assertHas(fault(write("few.mhd", ascii(DIMS + "HeaderSize = -1\nElementType = MET_UCHAR\nElementDataFile = few.raw\n"))),
+                "few.raw", "truncated data", "needs 24 bytes");
+        // HeaderSize -1 with compressed data needs the compressed size
+        assertHas(fault(write("zneed.mha", ascii(DIMS + "HeaderSize = -1\nElementType = MET_UCHAR\nCompressedData = True\nElementDataFile = LOCAL\n"),
+                zlib(data))), "zneed.mha", "HeaderSize = -1 with CompressedData needs CompressedDataSize");
+        // HeaderSize -1 with the compressed size: the stream is the file's tail
+        byte[] z = zlib(data);
+        write("ztail.zraw", ascii("a preamble"), z);
+        Path ztail = write("ztail.mhd", ascii(DIMS + "HeaderSize = -1\nElementType = MET_UCHAR\nCompressedData = True\nCompressedDataSize = "
+                + z.length + "\nElementDataFile = ztail.zraw\n"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(ztail), "MetaImage", 0));
+    }
+
+    @Test
     void corruptZlibStream() throws IOException {
         double[] v = new double[32 * 32 * 32];
         Random r = new Random(3);
