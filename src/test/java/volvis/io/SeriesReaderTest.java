@@ -159,4 +159,27 @@ class SeriesReaderTest {
         assertTrue(assertThrows(FileFormatException.class, () -> d.read("rho", 4, LoadProgress.NONE)).getMessage()
                 .contains("no time step 4 (steps 0 to 3)"));
     }
+
+    @Test
+    void aGlobIsANameWithAGlobCharacterAnywhereInIt() {
+        for (String g : new String[] {"*.vti", "step?.vti", "a[0-9].vti", "{a,b}.vti", "run*", "x*y"}) {
+            org.junit.jupiter.api.Assertions.assertTrue(SeriesReader.isGlob(java.nio.file.Path.of("dir", g)), g);
+        }
+        // the first character counts as much as any other
+        org.junit.jupiter.api.Assertions.assertTrue(SeriesReader.isGlob(java.nio.file.Path.of("?")));
+        org.junit.jupiter.api.Assertions.assertTrue(SeriesReader.isGlob(java.nio.file.Path.of("[")));
+        org.junit.jupiter.api.Assertions.assertTrue(SeriesReader.isGlob(java.nio.file.Path.of("{")));
+        for (String n : new String[] {"plain.vti", "step-0001.vti", "a(1).vti"}) {
+            org.junit.jupiter.api.Assertions.assertFalse(SeriesReader.isGlob(java.nio.file.Path.of("dir*", n)), "only the name is looked at: " + n);
+        }
+        org.junit.jupiter.api.Assertions.assertFalse(SeriesReader.isGlob(java.nio.file.Path.of("/")), "a root has no name");
+    }
+
+    @Test
+    void aPvdIsKnownByItsRootAndCollectionType() {
+        java.nio.charset.Charset l1 = java.nio.charset.StandardCharsets.ISO_8859_1;
+        org.junit.jupiter.api.Assertions.assertTrue(SeriesReader.looksLikePvd("<?xml?><VTKFile type=\"Collection\">".getBytes(l1)));
+        org.junit.jupiter.api.Assertions.assertFalse(SeriesReader.looksLikePvd("<VTKFile type=\"ImageData\">".getBytes(l1)));
+        org.junit.jupiter.api.Assertions.assertFalse(SeriesReader.looksLikePvd("<Other type=\"Collection\">".getBytes(l1)));
+    }
 }
