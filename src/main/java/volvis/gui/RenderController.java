@@ -119,13 +119,17 @@ final class RenderController implements AutoCloseable {
         boolean without = false;
         if (state.settings().needsGradient() && d.gradient() == null) {
             Derivatives dv = d.derivatives();
+            boolean drawsUnshaded = !state.settings().mode().definition().needsGradient(false);
             if (dv.failure() == null) {
                 awaiting = true;
-                dv.request(d.title(), this, () -> gradientArrived(dv));
+                // after the first unshaded frame of this dataset is on screen, so that the two do not share the cores
+                if (!drawsUnshaded || shownVolume == d.volume()) {
+                    requestGradient(d);
+                }
             } else {
                 without = true;
             }
-            if (state.settings().mode().definition().needsGradient(false)) {
+            if (!drawsUnshaded) {
                 // the 2D transfer function classifies by gradient magnitude: nothing to show without it
                 String why = dv.failure() != null ? dv.failure() : "computing the gradient for " + state.settings().mode().displayName() + "...";
                 SwingUtilities.invokeLater(() -> waitingListener.accept(why));
@@ -153,6 +157,12 @@ final class RenderController implements AutoCloseable {
         Scene scene = snapshot(d);
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
                 b.build(), refinement, awaiting, without));
+    }
+
+    /** Starts the gradient of {@code d} (if it is not done, running or failed). Event thread. */
+    private void requestGradient(Dataset d) {
+        Derivatives dv = d.derivatives();
+        dv.request(d.title(), this, () -> gradientArrived(dv));
     }
 
     private Consumer<String> waitingListener = s -> { };
@@ -197,6 +207,12 @@ final class RenderController implements AutoCloseable {
                 r.awaitingGradient(), r.withoutGradient());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
+            Dataset shown = state.dataset();
+            if (r.awaitingGradient() && shown != null && shown.volume() == r.scene().volume() && shown.gradient() == null
+                    && shown.derivatives().failure() == null) {
+                // the unshaded frame is on screen: now the gradient
+                requestGradient(shown);
+            }
             statsListener.accept(stats);
             if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
                 // the interaction stopped: the next stage of refinement, each shown, always ending at full quality
@@ -245,11 +261,12 @@ final class RenderController implements AutoCloseable {
 
     /**
      * True when no frame of this pane is waiting or being rendered, and none will follow by itself: the
-     * gradient its settings need is not being computed. Event thread.
+     * gradient its settings need is neither being computed nor about to be. Event thread.
      */
     boolean isIdle() {
         Dataset d = state.dataset();
-        boolean awaiting = d != null && d.gradient() == null && d.derivatives().isComputing() && state.settings().needsGradient();
+        // computing, or to be started once the unshaded frame is shown
+        boolean awaiting = d != null && d.gradient() == null && d.derivatives().failure() == null && state.settings().needsGradient();
         return !awaiting && scheduler.isIdle(this);
     }
 

@@ -54,6 +54,35 @@ final class GuiTestSupport {
         waitFor("the question to close", 10, () -> !GuiActionRunner.execute(button::isShowing), GuiTestSupport::windows);
     }
 
+    /**
+     * Chooses {@code item} in the combo box named {@code name} as a user does, through its popup list;
+     * if the robot's click missed the list (it can close before the click lands), the item is chosen on
+     * the combo box itself, which fires the same action.
+     */
+    static void select(FrameFixture fixture, String name, String item) {
+        var combo = fixture.comboBox(name);
+        try {
+            combo.selectItem(item);
+        } catch (RuntimeException missed) {
+            // the list closed under the robot: chosen below
+        }
+        javax.swing.JComboBox<?> box = combo.target();
+        long end = System.nanoTime() + 3_000_000_000L;
+        while (System.nanoTime() < end && !item.equals(String.valueOf(GuiActionRunner.execute(box::getSelectedItem)))) {
+            pause();
+        }
+        if (!item.equals(String.valueOf(GuiActionRunner.execute(box::getSelectedItem)))) {
+            GuiActionRunner.execute(() -> {
+                box.hidePopup();
+                for (int i = 0; i < box.getItemCount(); i++) {
+                    if (item.equals(String.valueOf(box.getItemAt(i)))) {
+                        box.setSelectedIndex(i);
+                    }
+                }
+            });
+        }
+    }
+
     /** The windows showing now, for a timeout's message. */
     static String windows() {
         return GuiActionRunner.execute(() -> Arrays.stream(Window.getWindows()).filter(Window::isShowing)

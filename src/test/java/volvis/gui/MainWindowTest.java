@@ -425,7 +425,7 @@ class MainWindowTest {
         seen.add(trilinear);
         for (volvis.render.Interpolation in : new volvis.render.Interpolation[] {volvis.render.Interpolation.NEAREST,
             volvis.render.Interpolation.CUBIC_BSPLINE, volvis.render.Interpolation.CATMULL_ROM}) {
-            fixture.comboBox("interpolation").selectItem(in.displayName());
+            GuiTestSupport.select(fixture, "interpolation", in.displayName());
             GuiTestSupport.waitFor(in + " chosen", 30, () -> onEdt(() -> window.state.settings().interpolation() == in));
             int[] img = awaitFullFrame().argb();
             for (int[] other : seen) {
@@ -433,7 +433,7 @@ class MainWindowTest {
             }
             seen.add(img);
         }
-        fixture.comboBox("interpolation").selectItem(volvis.render.Interpolation.TRILINEAR.displayName());
+        GuiTestSupport.select(fixture, "interpolation", volvis.render.Interpolation.TRILINEAR.displayName());
         GuiTestSupport.waitFor("trilinear again", 30, () -> onEdt(() -> window.state.settings().interpolation() == volvis.render.Interpolation.TRILINEAR));
         // jitter and all: the same settings give the same pixels again
         assertArrayEquals(trilinear, awaitFullFrame().argb(), "back to trilinear, the first image");
