@@ -200,8 +200,14 @@ class MainWindowTest {
         robot.moveMouse(editor, new Point((at.x + to.x) / 2, (at.y + to.y) / 2));
         robot.moveMouse(editor, to);
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
-        ControlPoint p1 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().point(index));
-        assertTrue(p1.value() > p0.value() + 50 && p1.color().a() > 0.8, "the point followed the drag: " + p1);
+        // the selected point (the one dragged; its index may change as points stay sorted), once the events are handled
+        java.util.function.Supplier<ControlPoint> dragged0 = () -> GuiActionRunner.execute(
+                () -> window.state.dataset().transferFunction().point(editor.selected()));
+        GuiTestSupport.waitFor("the point to follow the drag", 10, () -> {
+            ControlPoint p1 = dragged0.get();
+            return p1.value() > p0.value() + 50 && p1.color().a() > 0.8;
+        }, () -> "from " + p0 + " (index " + index + ") to " + dragged0.get() + "; points " + GuiActionRunner.execute(
+                () -> window.state.dataset().transferFunction().points()));
         int[] dragged = awaitFullFrame().argb();
         assertFalse(Arrays.equals(added, dragged), "dragging the point changes the image");
         screenshot("window-tf-editor");
@@ -523,6 +529,16 @@ class MainWindowTest {
         fixture.label("status").requireText("Loading cancelled; built-in head phantom stays");
     }
 
+    /** Holds up the gradient worker until the latch is counted down, so that a test can look at what comes before the gradient. */
+    private static java.util.concurrent.CountDownLatch holdGradientWorker() {
+        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
+        Derivatives.WORKER.submit(() -> {
+            hold.await();
+            return null;
+        });
+        return hold;
+    }
+
     private String status() {
         return GuiActionRunner.execute(() -> fixture.label("status").text());
     }
@@ -539,11 +555,7 @@ class MainWindowTest {
     void aFileIsShownUnshadedAtOnceAndShadedWhenItsGradientArrives() throws Exception {
         Path file = TestData.dataset("fld/headsq-ct.fld");
         // the gradient worker is held up, so that the frame before the gradient can be looked at
-        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
-        Derivatives.WORKER.submit(() -> {
-            hold.await();
-            return null;
-        });
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
         RenderResult unshaded;
         List<String> bar = new java.util.concurrent.CopyOnWriteArrayList<>();
         GuiActionRunner.execute(() -> window.loadPanel.progress.addPropertyChangeListener("string", e -> bar.add((String) e.getNewValue())));
@@ -610,11 +622,7 @@ class MainWindowTest {
     void aFileOpenedOverOneWhoseGradientIsOnItsWayStopsThatGradient() throws Exception {
         Path first = TestData.dataset("fld/headsq-ct.fld");
         Path second = TestData.dataset("fld/mri-head.fld");
-        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
-        Derivatives.WORKER.submit(() -> {
-            hold.await();
-            return null;
-        });
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
         Dataset a;
         try {
             GuiActionRunner.execute(() -> window.load(first));
@@ -640,11 +648,7 @@ class MainWindowTest {
         RenderResult phantom = awaitFullFrame();
         assertTrue(nonBlack(phantom) > 100, "the phantom in the 2D mode");
         Path file = TestData.dataset("fld/headsq-ct.fld");
-        java.util.concurrent.CountDownLatch hold = new java.util.concurrent.CountDownLatch(1);
-        Derivatives.WORKER.submit(() -> {
-            hold.await();
-            return null;
-        });
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
         try {
             GuiActionRunner.execute(() -> window.load(file));
             GuiTestSupport.waitFor("the 2D mode waiting for the gradient", 120,

@@ -34,6 +34,25 @@ class BlockWalkerTest {
         return new int[] {i >> BlockBounds.SHIFT, j >> BlockBounds.SHIFT, k >> BlockBounds.SHIFT};
     }
 
+    /** A ray from a random point inside the volume in a random direction (every fifth along a face's plane), 1 to 200 samples. */
+    private static Ray randomRay(Random rnd, int n) {
+        Ray r = new Ray();
+        r.x0 = rnd.nextFloat() * (NX - 1);
+        r.y0 = rnd.nextFloat() * (NY - 1);
+        r.z0 = rnd.nextFloat() * (NZ - 1);
+        double[] d = {rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian()};
+        if (n % 5 == 0) {
+            d[n % 3] = 0;
+        }
+        double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        double step = 0.2 + 0.6 * rnd.nextDouble();
+        r.dx = (float) (d[0] / len * step);
+        r.dy = (float) (d[1] / len * step);
+        r.dz = (float) (d[2] / len * step);
+        r.samples = 1 + rnd.nextInt(200);
+        return r;
+    }
+
     private static boolean inBox(int[] b, int[] box) {
         return b != null && b[0] >= box[0] && b[0] <= box[1] && b[1] >= box[2] && b[1] <= box[3] && b[2] >= box[4] && b[2] <= box[5];
     }
@@ -49,20 +68,7 @@ class BlockWalkerTest {
         long runs = 0;
         long ideal = 0;
         for (int n = 0; n < 400; n++) {
-            Ray r = new Ray();
-            r.x0 = rnd.nextFloat() * (NX - 1);
-            r.y0 = rnd.nextFloat() * (NY - 1);
-            r.z0 = rnd.nextFloat() * (NZ - 1);
-            double[] d = {rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian()};
-            if (n % 5 == 0) {
-                d[n % 3] = 0; // along a face's plane
-            }
-            double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-            double step = 0.2 + 0.6 * rnd.nextDouble();
-            r.dx = (float) (d[0] / len * step);
-            r.dy = (float) (d[1] / len * step);
-            r.dz = (float) (d[2] / len * step);
-            r.samples = 1 + rnd.nextInt(200);
+            Ray r = randomRay(rnd, n);
             int mode = n % 4; // cube of radius 0 or 1, aligned level 1 or 2
             w.start(r);
             int expectedFirst = 0;
@@ -159,20 +165,7 @@ class BlockWalkerTest {
         java.util.function.Predicate<int[]> empty = b -> b != null && blocks.clearance[b[0] + blocksX * (b[1] + blocksY * b[2])] > 0;
         long skipped = 0;
         for (int n = 0; n < 400; n++) {
-            Ray r = new Ray();
-            r.x0 = rnd.nextFloat() * (NX - 1);
-            r.y0 = rnd.nextFloat() * (NY - 1);
-            r.z0 = rnd.nextFloat() * (NZ - 1);
-            double[] d = {rnd.nextGaussian(), rnd.nextGaussian(), rnd.nextGaussian()};
-            if (n % 5 == 0) {
-                d[n % 3] = 0;
-            }
-            double len = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-            double step = 0.2 + 0.6 * rnd.nextDouble();
-            r.dx = (float) (d[0] / len * step);
-            r.dy = (float) (d[1] / len * step);
-            r.dz = (float) (d[2] / len * step);
-            r.samples = 1 + rnd.nextInt(200);
+            Ray r = randomRay(rnd, n);
             // as the renderer clips them: rays end where they leave the volume
             int inside = 0;
             while (inside < r.samples && blockOf(r, inside) != null) {
