@@ -79,10 +79,6 @@ final class Derivatives {
         return joint;
     }
 
-    boolean isReady() {
-        return gradient != null;
-    }
-
     /** Why the gradient could not be computed ("FILE: the gradient needs 3.0 GB ..."), or null. */
     String failure() {
         return failure;

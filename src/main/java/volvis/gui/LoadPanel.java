@@ -121,16 +121,18 @@ final class LoadPanel extends JPanel {
 
     /** Shows a load under way: {@code what}, {@code fraction} done, Cancel enabled. */
     void showProgress(String what, double fraction) {
-        progress.setString(what);
-        progress.setValue((int) Math.round(1000 * Math.max(0, Math.min(1, fraction))));
-        cancel.setEnabled(true);
+        showBar(what, fraction, true);
     }
 
     /** Work after a load (the gradient) at {@code fraction}: shown like a load's progress, but it has no Cancel. */
     void showBackground(String what, double fraction) {
+        showBar(what, fraction, false);
+    }
+
+    private void showBar(String what, double fraction, boolean cancellable) {
         progress.setString(what);
         progress.setValue((int) Math.round(1000 * Math.max(0, Math.min(1, fraction))));
-        cancel.setEnabled(false);
+        cancel.setEnabled(cancellable);
     }
 
     /** No load under way. */

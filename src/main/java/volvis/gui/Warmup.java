@@ -31,7 +31,8 @@ final class Warmup {
 
     private static void run() {
         Volume v = Phantoms.sheppLoganHead(48);
-        Scene scene = new Scene(v, GradientVolume.of(v), TransferFunction.defaultFor(v), TransferFunction2D.defaultFor(GradientVolume.of(v)));
+        GradientVolume g = GradientVolume.of(v);
+        Scene scene = new Scene(v, g, TransferFunction.defaultFor(v), TransferFunction2D.defaultFor(g));
         List<RenderSettings> settings = List.of(
                 RenderSettings.builder().shading(true).jitter(1).build(),
                 RenderSettings.builder().jitter(1).build(),

@@ -234,9 +234,12 @@ final class BlockWalker {
         end(first);
     }
 
-    /** Ends the run before it leaves the cube of blocks within Chebyshev distance r of the located block. */
-    void runInCube(int r) {
-        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r);
+    /**
+     * Ends the run before it leaves the cube of blocks within Chebyshev distance r of the located block:
+     * checked exactly if {@code exact}, otherwise the estimate (see {@link #runInBox(int, int, int, int, int, int, boolean)}).
+     */
+    void runInCube(int r, boolean exact) {
+        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r, exact);
     }
 
     /** Ends the run before it leaves the aligned box of 2^level blocks per axis around the located block. */
@@ -267,9 +270,8 @@ final class BlockWalker {
         // not empty (−)
         int c = clearance != null ? clearance[b] : 0;
         empty = c > 0;
-        int r = Math.max(0, Math.abs(c) - 1);
         // only a run passed over must end exactly in its cube; a sampled one may run a sample into the next
-        runInBox(bx - r, bx + r, by - r, by + r, bz - r, bz + r, empty);
+        runInCube(Math.max(0, Math.abs(c) - 1), empty);
         return true;
     }
 

@@ -138,9 +138,10 @@ public final class GradientVolume {
     }
 
     /**
-     * The differences of {@link #centralDifference} for a whole row (j, k) at once, straight from the
-     * value array: the same operands and the same double arithmetic, so the same bits, without a
-     * per-voxel choice of axis and neighbour. The y and z neighbours and divisors are fixed per row.
+     * The central differences of the class comment (one-sided at a border, 0 along an axis of one
+     * voxel), in double, for a whole row (j, k) at once, straight from the value array: per axis the
+     * neighbours lo = max(0, c − 1) and hi = min(n − 1, c + 1), (f(hi) − f(lo)) / ((hi − lo) s). The y
+     * and z neighbours and divisors are fixed per row.
      */
     static final class Rows {
         final double[] gx;
@@ -206,26 +207,6 @@ public final class GradientVolume {
     static short quantise(double q) {
         long r = Math.round(q);
         return (short) (r > Short.MAX_VALUE ? Short.MAX_VALUE : (r < -Short.MAX_VALUE ? -Short.MAX_VALUE : r));
-    }
-
-    /** The unquantised central (or one-sided) difference at voxel (i, j, k), in double, written into {@code dest}. */
-    static void centralDifference(Volume v, int i, int j, int k, double[] dest) {
-        double[] s = v.spacing();
-        dest[0] = difference(v, i, j, k, 0, v.nx(), s[0]);
-        dest[1] = difference(v, i, j, k, 1, v.ny(), s[1]);
-        dest[2] = difference(v, i, j, k, 2, v.nz(), s[2]);
-    }
-
-    private static double difference(Volume v, int i, int j, int k, int axis, int n, double spacing) {
-        if (n < 2) {
-            return 0;
-        }
-        int c = axis == 0 ? i : axis == 1 ? j : k;
-        int lo = Math.max(0, c - 1);
-        int hi = Math.min(n - 1, c + 1);
-        float fLo = axis == 0 ? v.voxel(lo, j, k) : axis == 1 ? v.voxel(i, lo, k) : v.voxel(i, j, lo);
-        float fHi = axis == 0 ? v.voxel(hi, j, k) : axis == 1 ? v.voxel(i, hi, k) : v.voxel(i, j, hi);
-        return ((double) fHi - fLo) / ((hi - lo) * spacing);
     }
 
     public Volume volume() {

@@ -84,7 +84,7 @@ class BlockWalkerTest {
                 } else {
                     assertEquals(at[0] + blocksX * (at[1] + blocksY * at[2]), b, "the located block");
                     if (mode < 2) {
-                        w.runInCube(mode);
+                        w.runInCube(mode, true);
                         box = new int[] {at[0] - mode, at[0] + mode, at[1] - mode, at[1] + mode, at[2] - mode, at[2] + mode};
                     } else {
                         int l = mode - 1;

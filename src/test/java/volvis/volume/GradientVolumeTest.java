@@ -196,6 +196,24 @@ class GradientVolumeTest {
         org.junit.jupiter.api.Assertions.assertTrue(GradientVolume.of(v).maxMagnitude() > 0);
     }
 
+    /** The definition voxel by voxel, in double: (f(hi) − f(lo)) / ((hi − lo) s) with lo, hi the neighbours within the grid. */
+    private static void centralDifference(Volume v, int i, int j, int k, double[] dest) {
+        double[] s = v.spacing();
+        int[] n = v.dims();
+        int[] c = {i, j, k};
+        for (int axis = 0; axis < 3; axis++) {
+            if (n[axis] < 2) {
+                dest[axis] = 0;
+                continue;
+            }
+            int[] lo = c.clone();
+            int[] hi = c.clone();
+            lo[axis] = Math.max(0, c[axis] - 1);
+            hi[axis] = Math.min(n[axis] - 1, c[axis] + 1);
+            dest[axis] = ((double) v.voxel(hi[0], hi[1], hi[2]) - v.voxel(lo[0], lo[1], lo[2])) / ((hi[axis] - lo[axis]) * s[axis]);
+        }
+    }
+
     @Test
     void theRowKernelGivesTheBitsOfThePerVoxelDifferenceOnEveryShape() {
         Random rnd = new Random(7);
@@ -212,7 +230,7 @@ class GradientVolumeTest {
                 for (int j = 0; j < d[1]; j++) {
                     rows.compute(j, k);
                     for (int i = 0; i < d[0]; i++) {
-                        GradientVolume.centralDifference(v, i, j, k, g);
+                        centralDifference(v, i, j, k, g);
                         String at = java.util.Arrays.toString(d) + " at " + i + "," + j + "," + k;
                         assertEquals(g[0], rows.gx[i], 0, "x " + at);
                         assertEquals(g[1], rows.gy[i], 0, "y " + at);
