@@ -249,6 +249,87 @@ class DefaultTransferFunctionsAnalyticTest {
         assertTrue(Math.abs(w.baseIntensity() - 500) > 100, "not on the lone voxel: " + w.baseIntensity());
     }
 
+    /** The mean gradient of value bin {@code a} of {@code jh}, as the 2D default weighs it. */
+    private static double meanGradient(JointHistogram jh, int a) {
+        double gWidth = jh.maxGradient() / jh.gradientBins();
+        long n = 0;
+        double sum = 0;
+        for (int b = 0; b < jh.gradientBins(); b++) {
+            n += jh.count(a, b);
+            sum += jh.count(a, b) * (b + 0.5) * gWidth;
+        }
+        return sum / n;
+    }
+
+    @Test
+    void aBinCentredOnEitherEndOfTheRangeIsInsideIt() {
+        // the step's sharpest bin is the lowest, centred at 1000 / 512 = 1.953125 (a binary fraction); a
+        // histogram of one value c gives the range [c - 1, c], so c chooses which end sits on that centre
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                step(24, 4, 6));
+        GradientVolume g = GradientVolume.of(vol);
+        JointHistogram jh = JointHistogram.of(g, 256, 128);
+        double centre = 0.5 * 1000 / 256;
+        for (double c : new double[] {centre, centre + 1}) {
+            Histogram one = Histogram.of(new float[] {(float) c, (float) c}, c, c, 16);
+            double[] r = DefaultTransferFunctions.interestingRange(one);
+            assertTrue(r[0] == centre || r[1] == centre, "an end on the centre: " + Arrays.toString(r));
+            TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, one, 1).widget(0);
+            assertEquals(centre, w.baseIntensity(), 0, "the bin on the range's end " + Arrays.toString(r));
+        }
+    }
+
+    @Test
+    void withNoBinInTheRangeTheWidgetSitsInTheRangesMiddle() {
+        // the range [4, 5] holds no bin centre of the step's joint histogram (1.95, 5.86, ...)
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                step(24, 4, 6));
+        GradientVolume g = GradientVolume.of(vol);
+        Histogram one = Histogram.of(new float[] {5, 5}, 5, 5, 16);
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, JointHistogram.of(g, 256, 128), one, 1).widget(0);
+        assertEquals(4.5, w.baseIntensity(), 0);
+    }
+
+    @Test
+    void aBinOfExactlyATenThousandthOfTheVoxelsCounts() {
+        // the lone voxel at 500 of aLoneVoxelOfItsOwnValueIsNoiseNotTheBoundary, weighed against a
+        // histogram of 10 000 values spread over [0, 1000]: its one voxel is exactly 1e-4 of them, enough
+        float[] v = step(24, 24, 12);
+        v[12 + 24 * (12 + 24 * 12)] = 500;
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 24, 24}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        GradientVolume g = GradientVolume.of(vol);
+        JointHistogram jh = JointHistogram.of(g, 256, 128);
+        float[] spread = new float[10_000];
+        for (int i = 0; i < spread.length; i++) {
+            spread[i] = i / 10f;
+        }
+        Histogram h = Histogram.of(spread, 0, 1000, 100);
+        assertEquals(1, 1e-4 * h.total(), 0);
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, h, 1).widget(0);
+        double width = (jh.maxValue() - jh.minValue()) / jh.valueBins();
+        int bin = (int) ((500 - jh.minValue()) / width);
+        assertEquals(jh.minValue() + (bin + 0.5) * width, w.baseIntensity(), 1e-9, "on the lone voxel's bin");
+        // one more value in the histogram and the voxel is under the share; the range excludes the bins
+        // of 0 and 1000, so no bin is left and the widget goes to the middle of the range
+        Histogram more = Histogram.of(Arrays.copyOf(spread, 10_001), 0, 1000, 100);
+        double[] r = DefaultTransferFunctions.interestingRange(more);
+        assertTrue(r[0] > width && r[1] < 1000 - width, "the range leaves out the end bins: " + Arrays.toString(r));
+        TriangleWidget w2 = DefaultTransferFunctions.twoD(g, jh, more, 1).widget(0);
+        assertEquals(0.5 * (r[0] + r[1]), w2.baseIntensity(), 0, "the middle of the range");
+    }
+
+    @Test
+    void ofTwoBinsEquallySharpTheLowerValueIsTaken() {
+        // a step from 0 to 1000 half way along x: both sides hold as many voxels with as large a gradient
+        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                step(24, 4, 12));
+        GradientVolume g = GradientVolume.of(vol);
+        JointHistogram jh = JointHistogram.of(g, 256, 128);
+        assertEquals(meanGradient(jh, 0), meanGradient(jh, 255), 0, "a tie");
+        TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, vol.histogram(), 1).widget(0);
+        assertEquals(0.5 * 1000 / 256, w.baseIntensity(), 1e-9, "the centre of the lowest value bin");
+    }
+
     private static void assertColor(TFColor expected, TFColor actual) {
         assertEquals(expected.r(), actual.r(), 1e-9, "r");
         assertEquals(expected.g(), actual.g(), 1e-9, "g");

@@ -1,8 +1,10 @@
 package volvis.volume;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.Arrays;
 import java.util.Random;
 import java.util.function.DoubleUnaryOperator;
 import org.junit.jupiter.api.Test;
@@ -207,6 +209,30 @@ class TricubicVolumeTest {
         assertEquals(0f, t.sample(3, 3, Float.NaN));
         // the far faces are inside: the last cell at t = 1
         assertEquals(8, t.sample(7, 7, 7), 1e-4);
+    }
+
+    @Test
+    void theGradientSamplerReadsEveryCornerAndNothingPastTheFaces() {
+        // a linear field on 6^3: at each corner both filters give the voxel's value (the gradient there is
+        // the mirror extension's, flat across the face); a hundredth of a voxel past any face, value and
+        // gradient are 0
+        Volume vol = volumeOf(6, (x, y, z) -> 1 + x + 2 * y + 3 * z);
+        float[] work = new float[TricubicVolume.WORK_LENGTH];
+        for (CubicKernel kernel : CubicKernel.values()) {
+            TricubicVolume t = vol.tricubic(kernel);
+            for (int c = 0; c < 8; c++) {
+                int x = (c & 1) * 5;
+                int y = ((c >> 1) & 1) * 5;
+                int z = ((c >> 2) & 1) * 5;
+                assertEquals(1 + x + 2 * y + 3 * z, t.sampleWithGradient(x, y, z, new float[3], work), 1e-4, kernel + " at corner " + c);
+            }
+            float[][] outside = {{-0.01f, 2, 2}, {5.01f, 2, 2}, {2, -0.01f, 2}, {2, 5.01f, 2}, {2, 2, -0.01f}, {2, 2, 5.01f}};
+            for (float[] p : outside) {
+                float[] g = {9, 9, 9};
+                assertEquals(0f, t.sampleWithGradient(p[0], p[1], p[2], g, work), kernel + " at " + Arrays.toString(p));
+                assertArrayEquals(new float[3], g, kernel + " gradient at " + Arrays.toString(p));
+            }
+        }
     }
 
     @Test
