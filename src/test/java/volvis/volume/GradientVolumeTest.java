@@ -196,6 +196,47 @@ class GradientVolumeTest {
         org.junit.jupiter.api.Assertions.assertTrue(GradientVolume.of(v).maxMagnitude() > 0);
     }
 
+    @Test
+    void eachPassStopsAtItsFirstSliceOnceTheCallerIsInterrupted() throws Exception {
+        Volume v = Phantoms.sheppLoganHead(32);
+        // interrupted before the call: no slice of the first pass is done
+        double[] first = cancelledRun(v, false);
+        assertEquals(0, first[1], "slices reported");
+        // interrupted as the first pass ends: the second does no slice either (progress stays at 1/2)
+        double[] second = cancelledRun(v, true);
+        assertEquals(0.5, second[0], 0, "progress when stopped");
+        assertEquals(32, second[1], "slices reported");
+    }
+
+    /** {largest progress reported, slices reported} of a gradient whose caller is interrupted before it, or as the first pass ends. */
+    private static double[] cancelledRun(Volume v, boolean atHalf) throws Exception {
+        double[] seen = {0, 0};
+        Throwable[] thrown = {null};
+        Thread t = new Thread(() -> {
+            Thread caller = Thread.currentThread();
+            if (!atHalf) {
+                caller.interrupt();
+            }
+            try {
+                GradientVolume.of(v, f -> {
+                    synchronized (seen) {
+                        seen[0] = Math.max(seen[0], f);
+                        seen[1]++;
+                        if (atHalf && seen[1] == v.nz()) {
+                            caller.interrupt();
+                        }
+                    }
+                });
+            } catch (Throwable e) {
+                thrown[0] = e;
+            }
+        });
+        t.start();
+        t.join();
+        org.junit.jupiter.api.Assertions.assertTrue(thrown[0] instanceof java.util.concurrent.CancellationException, String.valueOf(thrown[0]));
+        return seen;
+    }
+
     /** The definition voxel by voxel, in double: (f(hi) − f(lo)) / ((hi − lo) s) with lo, hi the neighbours within the grid. */
     private static void centralDifference(Volume v, int i, int j, int k, double[] dest) {
         double[] s = v.spacing();
