@@ -166,8 +166,10 @@ public final class TransferFunction {
         if (newPoints.isEmpty()) {
             throw new IllegalArgumentException("a transfer function needs at least one control point");
         }
+        // copied first: newPoints may be this function's own points()
+        List<ControlPoint> copy = List.copyOf(newPoints);
         points.clear();
-        points.addAll(newPoints);
+        points.addAll(copy);
         points.sort(Comparator.comparingDouble(ControlPoint::value));
         name = presetName;
         changed();

@@ -77,8 +77,9 @@ public final class TransferFunction2D {
     }
 
     public void setWidgets(List<TriangleWidget> ws) {
+        List<TriangleWidget> copy = List.copyOf(ws); // ws may be this function's own widgets()
         widgets.clear();
-        widgets.addAll(ws);
+        widgets.addAll(copy);
         changed();
     }
 
@@ -87,8 +88,9 @@ public final class TransferFunction2D {
      * unsaved (a default that arrives after the function was shown, not an edit). Listeners are told.
      */
     public void resetTo(List<TriangleWidget> ws) {
+        List<TriangleWidget> copy = List.copyOf(ws); // ws may be this function's own widgets()
         widgets.clear();
-        widgets.addAll(ws);
+        widgets.addAll(copy);
         history.reset(List.copyOf(widgets));
         for (Listener l : listeners) {
             l.changed(this);
