@@ -13,12 +13,17 @@ import volvis.volume.Volume;
  * (more than a tenth of the voxels in the lowest hundredth of the range). Two levels are read from
  * the histogram: {@code soft}, the most populous value above that spike (soft tissue, or the
  * scanner's background inside the body's outline), and {@code dense}, the 99.5th percentile of the
- * voxels above the spike (bone, contrast, metal). The presets lie between them:
+ * voxels above the spike (bone, contrast, metal). The presets lie between them; each is transparent
+ * black at the volume's minimum, has its knots at the fractions below of the way from {@code soft}
+ * to {@code dense} (opacity as a share of the top opacity), reaches the top opacity at {@code dense}
+ * and keeps it to the maximum:
  * <ul>
  *   <li>ct-soft-tissue: skin and soft tissue faint and warm just above {@code soft}, bone opaque and
- *       ivory from half way up (the default for CT);
- *   <li>ct-bone: transparent up to 45 % of the way, ivory bone above;
- *   <li>ct-vessels: contrast-filled vessels red from 25 % to 45 %, bone light above.
+ *       ivory from half way up (the default for CT): 0.02 (0), 0.08 (0.08), 0.2 (0.02), 0.4 (0),
+ *       0.55 (0.7);
+ *   <li>ct-bone: transparent up to 45 % of the way, ivory bone above: 0.45 (0), 0.6 (0.6);
+ *   <li>ct-vessels: contrast-filled vessels red from 25 % to 45 %, bone light above: 0.22 (0),
+ *       0.3 (0.5), 0.45 (0.6), 0.6 (0.9).
  * </ul>
  */
 public final class CtPresets {
