@@ -48,6 +48,8 @@ class CtPresetsTest {
         for (DataType t : new DataType[] {DataType.BYTE, DataType.LONG, DataType.FLOAT, DataType.DOUBLE}) {
             assertFalse(CtPresets.looksLikeCt(of(t, new double[] {0, 500, 1000}, new int[] {3, 10, 7})), t.toString());
         }
+        // in Hounsfield units: air at -1024
+        assertTrue(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {-1024, 40, 1000}, new int[] {3, 10, 7})));
         // a range of exactly 1000 units is enough, 999 is not
         assertFalse(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {0, 500, 999}, new int[] {3, 10, 7})));
         // air is more than a tenth of the voxels in the lowest hundredth of the range: 2 of 20 is not
@@ -77,6 +79,13 @@ class CtPresetsTest {
     void withoutAirSpikeTheLowestBinIsStillLeftOut() {
         // no bin is over its share, but the bottom one is never soft tissue
         Volume v = of(DataType.SHORT, new double[] {0, 1002, 1402, 2048}, new int[] {12, 10, 8, 1});
+        assertEquals(1002, CtPresets.levels(v)[0], 1e-9);
+    }
+
+    @Test
+    void theAirSpikeIsEveryBottomBinOverTwiceItsShare() {
+        // air at 0 and at 6 (bins 0 and 1): the second air bin holds more than soft tissue, and is still air
+        Volume v = of(DataType.SHORT, new double[] {0, 6, 1002, 1402, 2048}, new int[] {1500, 1200, 1000, 790, 1});
         assertEquals(1002, CtPresets.levels(v)[0], 1e-9);
     }
 

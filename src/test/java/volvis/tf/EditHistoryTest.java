@@ -112,6 +112,7 @@ class EditHistoryTest {
         tf.history().endEdit();
         assertTrue(tf.history().undo());
         assertEquals(100, tf.point(1).value(), 0, "the step undone is the earlier drag");
+        assertFalse(tf.history().canUndo(), "and it was the only one");
     }
 
     @Test
@@ -176,10 +177,12 @@ class EditHistoryTest {
         assertTrue(f.hasUnsavedEdits());
         assertTrue(f.history().undo());
         assertEquals(List.of(widget(15), widget(20)), f.widgets());
-        assertTrue(f.history().undo());
-        assertEquals(List.of(widget(10), widget(20)), f.widgets());
         int[] told = {0};
         f.addListener(x -> told[0]++);
+        assertTrue(f.history().undo());
+        assertEquals(List.of(widget(10), widget(20)), f.widgets());
+        assertEquals(1, told[0], "listeners see an undo");
+        told[0] = 0;
         f.history().beginEdit();
         f.resetTo(List.of(widget(30)));
         assertEquals(1, told[0], "listeners are told of a reset");
