@@ -418,7 +418,7 @@ class GridAndHistogramTest {
     @Test
     void aCoarserHistogramOfIntegralDataIsTheFineOneRebinnedWithTheCountsOfAScan() {
         java.util.Random rnd = new java.util.Random(3);
-        for (int[] range : new int[][] {{-1024, 3000}, {0, 255}, {5, 6}, {7, 7}}) {
+        for (int[] range : new int[][] {{-1024, 3000}, {0, 255}, {5, 6}, {7, 7}, {-3000, 9000}, {0, 10000}}) {
             float[] f = new float[20000];
             for (int i = 0; i < f.length; i++) {
                 f[i] = range[0] + rnd.nextInt(range[1] - range[0] + 1);
@@ -433,6 +433,22 @@ class GridAndHistogramTest {
                     assertEquals(scan.count(b), h.count(b), java.util.Arrays.toString(range) + ", " + bins + " bins, bin " + b);
                 }
                 assertEquals(bins, h.bins());
+            }
+        }
+        // float data spanning 0 to 255, as many bins as integers but not one value a bin: a scan, the same counts
+        float[] q = new float[20000];
+        for (int i = 0; i < q.length; i++) {
+            q[i] = 255 * rnd.nextFloat();
+        }
+        q[0] = 0;
+        q[1] = 255;
+        Volume qv = new Volume("q", DataType.FLOAT, new int[] {100, 20, 10}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, q);
+        assertEquals(256, qv.histogram().bins());
+        for (int bins : new int[] {3, 7, 100, 1000}) {
+            Histogram scan = Histogram.of(q, 0, 255, bins);
+            Histogram h = Histogram.of(qv, bins);
+            for (int b = 0; b < bins; b++) {
+                assertEquals(scan.count(b), h.count(b), "float, " + bins + " bins, bin " + b);
             }
         }
         // float data: a scan, the same counts
