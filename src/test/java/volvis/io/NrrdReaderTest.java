@@ -221,6 +221,26 @@ class NrrdReaderTest {
     }
 
     @Test
+    void aPatternNamingOneFileReadsIt() throws IOException {
+        float[] v = ramp(8, 3);
+        Files.write(tmp.resolve("only7.raw"), samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, v));
+        Path f = text("one.nhdr", header("short", "raw", "little", "2 2 2") + "data file: only%d.raw 7 7 1 3\n");
+        assertArrayEquals(v, NrrdReader.open(f).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void spaceDirectionsWithoutASpaceAreThreeDimensional() throws IOException {
+        Path f = attached("dirs.nrrd", header("uchar", "raw", null, "2 2 2")
+                + "space directions: (2,0,0) (0,3,0) (0,0,4)\nspace origin: (1,2,3)\n", new byte[8]);
+        Dataset d = NrrdReader.open(f);
+        assertArrayEquals(new double[] {2, 3, 4}, d.grid().spacing(), 0);
+        assertArrayEquals(new double[] {1, 2, 3}, d.grid().origin(), 0);
+        Path g = attached("dim3.nrrd", header("uchar", "raw", null, "2 2 2") + "space dimension: 3\n"
+                + "space directions: (0,2,0) (3,0,0) (0,0,4)\n", new byte[8]);
+        assertArrayEquals(new double[] {2, 3, 4}, NrrdReader.open(g).grid().spacing(), 0);
+    }
+
+    @Test
     void listOfGzipVolumesOneFilePerTimeStep() throws IOException {
         // subdimension 3: each file holds a whole volume, the 4th axis is time
         for (int t = 0; t < 3; t++) {
@@ -430,6 +450,13 @@ class NrrdReaderTest {
         faultAttached(ok + "byte skip: -2\n", "byte skip -2 is out of range");
         faultAttached(ok.replace("raw", "gzip") + "byte skip: -1\n", "byte skip -1 is only defined for raw");
         faultAttached(ok + "this line has no colon\n", "neither 'field: value' nor 'key:=value'");
+        // header lines are counted from the magic, as an editor numbers them
+        faultAttached(ok + "this line has no colon\n", "header line 6 is neither");
+        faultAttached(ok.replace("dimension: 3", "dimension: 4").replace("sizes: 2 2 2", "sizes: 2 2 2 2")
+                + "kinds: vector space space time\n", "axes 1 and 4 are both non-spatial");
+        faultAttached(ok + "kinds: space space list\n", "axis 3 is not spatial");
+        faultAttached(ok + "space dimension: 4\n", "space dimension 4 is not supported");
+        faultAttached(ok + "space: RAS\nspace dimension: 4\n", "space 'RAS' and space dimension 4 disagree");
         faultAttached(ok + "sizes: 3 3 3\n", "given twice");
         faultRaw("NRRD0004\n" + ok, "no data");
     }
