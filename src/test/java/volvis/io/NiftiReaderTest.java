@@ -546,6 +546,105 @@ class NiftiReaderTest {
 
     // ---- faults: one FileFormatException naming the file and what is wrong ----
 
+    @Test
+    void stepsAndComponentsOfAGzipFileAreFoundWhereverTheyStart() throws IOException {
+        // 2 x 2 x 1 voxels, 2 steps, 3 components: volume (c, t) = c * 2 + t holds 100 c + 10 t + i
+        Nii h = new Nii();
+        h.dims(2, 2, 1, 2, 3);
+        double[] vals = new double[24];
+        for (int c = 0; c < 3; c++) {
+            for (int t = 0; t < 2; t++) {
+                for (int i = 0; i < 4; i++) {
+                    vals[(c * 2 + t) * 4 + i] = 100 * c + 10 * t + i;
+                }
+            }
+        }
+        for (String name : new String[] {"st.nii", "st.nii.gz"}) {
+            byte[] file = h.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals));
+            Dataset d = NiftiReader.open(write(name, name.endsWith(".gz") ? gzip(file) : file));
+            assertEquals(2, d.steps());
+            assertArrayEquals(new float[] {210, 211, 212, 213}, d.read("NIFTI:2", 1, LoadProgress.NONE).values(), name);
+            assertArrayEquals(new float[] {100, 101, 102, 103}, d.read("NIFTI:1", 0, LoadProgress.NONE).values(), name);
+            float[] m = d.read("NIFTI:magnitude", 1, LoadProgress.NONE).values();
+            for (int i = 0; i < 4; i++) {
+                double a = 10 + i;
+                assertEquals(Math.sqrt(a * a + (a + 100) * (a + 100) + (a + 200) * (a + 200)), m[i], 1e-3, name + " magnitude " + i);
+            }
+        }
+    }
+
+    @Test
+    void truncatedDataDescribeTheVolumeWithItsStepsAndComponents() throws IOException {
+        Nii h = new Nii();
+        h.dims(2, 2, 1, 2, 3);
+        assertHas(fault(write("short5d.nii", h.file(new byte[40]))), "2 x 2 x 1 float x 2 steps x 3 components need 96 bytes");
+        Nii plain = new Nii();
+        plain.dims(2, 2, 1);
+        String m = fault(write("short3d.nii", plain.file(new byte[8])));
+        assertHas(m, "2 x 2 x 1 float need 16 bytes");
+    }
+
+    @Test
+    void aQformOrSformMakesTheFileOriented() throws IOException {
+        double[] vals = ramp(24, 0, 1);
+        Nii none = new Nii();
+        assertEquals(null, NiftiReader.open(write("none.nii", none.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals)))).anatomicalFrame());
+        Nii q = new Nii();
+        q.qform = 1;
+        q.quat = new double[] {0, 0, 0, 1, 2, 3};
+        assertEquals("RAS", NiftiReader.open(write("q.nii", q.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals)))).anatomicalFrame());
+        Nii sf = new Nii();
+        sf.sform = 1;
+        assertEquals("RAS", NiftiReader.open(write("s.nii", sf.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals)))).anatomicalFrame());
+    }
+
+    @Test
+    void aBadSformOrQformIsNamed() throws IOException {
+        Nii sf = new Nii();
+        sf.sform = 1;
+        sf.srow = new double[12];
+        assertTrue(fault(write("bad-s.nii", sf.file(new byte[96]))).contains(": sform: "), "sform named");
+        Nii q = new Nii();
+        q.qform = 1;
+        q.quat = new double[] {0, 0, 0, Double.NaN, 0, 0};
+        assertTrue(fault(write("bad-q.nii", q.file(new byte[96]))).contains(": qform: "), "qform named");
+    }
+
+    @Test
+    void dimZeroRunsFromThreeToSeven() throws IOException {
+        Nii seven = new Nii();
+        seven.dims(4, 3, 2, 1, 1, 1, 1);
+        assertEquals(7, seven.dim[0]);
+        Dataset d = NiftiReader.open(write("seven.nii", seven.file(samples(16, ByteOrder.LITTLE_ENDIAN, ramp(24, 0, 1)))));
+        assertArrayEquals(new int[] {4, 3, 2}, d.grid().dims());
+        Nii eight = new Nii();
+        eight.dim = new long[] {8, 4, 3, 2, 1, 1, 1, 1};
+        assertHas(fault(write("eight.nii", eight.file(new byte[96]))), "dim[0] = 8 is out of range (1 to 7)");
+        Nii zero = new Nii();
+        zero.dim = new long[] {0, 4, 3, 2, 1, 1, 1, 1};
+        assertHas(fault(write("zero0.nii", zero.file(new byte[96]))), "dim[0] = 0 is out of range (1 to 7)");
+        Nii one = new Nii();
+        one.dim = new long[] {1, 24, 1, 1, 1, 1, 1, 1};
+        assertHas(fault(write("one.nii", one.file(new byte[96]))), "dim[0] = 1: 1D images are not supported");
+    }
+
+    @Test
+    void niftiTwoReadsItsOwnSpacingAndQuaternionFields() throws IOException {
+        double[] vals = ramp(24, 0, 1);
+        Grid[] grids = new Grid[2];
+        for (int version = 1; version <= 2; version++) {
+            Nii h = new Nii();
+            h.version = version;
+            h.pixdim = new double[] {-1, 0.5, 2, 3, 1, 0, 0, 0};
+            h.qform = 1;
+            h.quat = new double[] {0, 0, Math.sqrt(0.5), 10, 20, 30};
+            grids[version - 1] = NiftiReader.open(write("v" + version + ".nii", h.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals)))).grid();
+            assertArrayEquals(new double[] {0.5, 2, 3}, grids[version - 1].spacing(), 1e-6, "NIfTI-" + version);
+            assertArrayEquals(new double[] {10, 20, 30}, grids[version - 1].origin(), 1e-6, "NIfTI-" + version);
+        }
+        assertArrayEquals(grids[0].direction(), grids[1].direction(), 1e-6, "the same turn from both versions' fields");
+    }
+
     private static String fault(Path f) {
         FileFormatException e = assertThrows(FileFormatException.class, () -> NiftiReader.open(f).read("NIFTI", 0, LoadProgress.NONE));
         assertTrue(e.getMessage().contains(f.getFileName().toString()), e.getMessage());
