@@ -286,6 +286,91 @@ class MetaImageReaderTest {
     }
 
     @Test
+    void byteOrderFlagsAreTrueFalseOneOrZero() throws IOException {
+        double[] v = ramp(24, -1000, 97);
+        for (String flag : new String[] {"1", "true", "TRUE"}) {
+            Path f = write("msb" + flag + ".mha", ascii(DIMS + "ElementType = MET_INT\nElementByteOrderMSB = " + flag
+                    + "\nElementDataFile = LOCAL\n"), samples(4, true, ByteOrder.BIG_ENDIAN, v));
+            assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0), flag);
+        }
+        for (String flag : new String[] {"0", "false", "FALSE"}) {
+            Path f = write("lsb" + flag + ".mha", ascii(DIMS + "ElementType = MET_INT\nElementByteOrderMSB = " + flag
+                    + "\nElementDataFile = LOCAL\n"), samples(4, true, ByteOrder.LITTLE_ENDIAN, v));
+            assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0), flag);
+        }
+        assertHas(fault(write("msbyes.mha", ascii(DIMS + "ElementType = MET_INT\nBinaryDataByteOrderMSB = yes\nElementDataFile = LOCAL\n"),
+                new byte[96])), "BinaryDataByteOrderMSB = yes is not True or False");
+    }
+
+    @Test
+    void anAnatomicalOrientationMakesTheFileLps() throws IOException {
+        Path oriented = write("o.mha", ascii(DIMS + "AnatomicalOrientation = RAI\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"),
+                new byte[24]);
+        assertEquals("LPS", MetaImageReader.open(oriented).anatomicalFrame());
+        Path plain = write("p.mha", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n"), new byte[24]);
+        assertEquals(null, MetaImageReader.open(plain).anatomicalFrame());
+    }
+
+    @Test
+    void channelsAndStepsAtTheirLimits() throws IOException {
+        Path one = write("one.mha", ascii(DIMS + "ElementNumberOfChannels = 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"),
+                new byte[24]);
+        assertEquals(List.of("MetaImage"), MetaImageReader.open(one).fields().stream().map(FieldInfo::name).toList());
+        int max = MetaImageReader.MAX_CHANNELS;
+        Path most = write("most.mha", ascii(DIMS + "ElementNumberOfChannels = " + max + "\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24 * max]);
+        assertEquals(max + 1, MetaImageReader.open(most).fields().size(), "each channel and the magnitude");
+        assertHas(fault(write("over.mha", ascii(DIMS + "ElementNumberOfChannels = " + (max + 1) + "\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24])), "ElementNumberOfChannels = " + (max + 1) + " is out of range");
+        assertHas(fault(write("none.mha", ascii(DIMS + "ElementNumberOfChannels = 0\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24])), "ElementNumberOfChannels = 0 is out of range");
+        // as many steps as allowed is only short of data; one more is refused for itself
+        long steps = MetaImageReader.MAX_STEPS;
+        String m = fault(write("steps.mha", ascii("NDims = 4\nDimSize = 4 3 2 " + steps + "\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24]));
+        assertFalse(m.contains("time steps is out of range"), m);
+        assertHas(fault(write("steps2.mha", ascii("NDims = 4\nDimSize = 4 3 2 " + (steps + 1) + "\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24])), "time steps is out of range");
+        assertHas(fault(write("steps0.mha", ascii("NDims = 4\nDimSize = 4 3 2 0\nElementType = MET_UCHAR\n"
+                + "ElementDataFile = LOCAL\n"), new byte[24])), "DimSize");
+    }
+
+    @Test
+    void sliceListsOfWholeVolumesAndStepsReadEachStepFromItsFiles() throws IOException {
+        // 4 x 3 x 2 voxels, 2 steps: as two files of 3 dimensions, and as four 2D slices
+        double[] v = ramp(48, 1, 1);
+        write("vol0.raw", samples(2, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 0, 24)));
+        write("vol1.raw", samples(2, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 24, 48)));
+        for (int s = 0; s < 4; s++) {
+            write("sl" + s + ".raw", samples(2, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 12 * s, 12 * s + 12)));
+        }
+        String h4 = "NDims = 4\nDimSize = 4 3 2 2\nElementType = MET_USHORT\n";
+        Dataset vols = MetaImageReader.open(write("vols.mhd", ascii(h4 + "ElementDataFile = LIST 3D\nvol0.raw\nvol1.raw\n")));
+        Dataset slices = MetaImageReader.open(write("slices.mhd", ascii(h4 + "ElementDataFile = LIST 2D\nsl0.raw\nsl1.raw\nsl2.raw\nsl3.raw\n")));
+        for (Dataset d : new Dataset[] {vols, slices}) {
+            assertArrayEquals(asFloats(Arrays.copyOfRange(v, 24, 48)), values(d, "MetaImage", 1));
+            assertArrayEquals(asFloats(Arrays.copyOfRange(v, 0, 24)), values(d, "MetaImage", 0));
+        }
+        // a 3D image in one file named by a list of one: files of as many dimensions as the image
+        Path whole = write("whole.mhd", ascii(DIMS + "ElementType = MET_USHORT\nElementDataFile = LIST 3D\nvol0.raw\n"));
+        assertArrayEquals(asFloats(Arrays.copyOfRange(v, 0, 24)), values(MetaImageReader.open(whole), "MetaImage", 0));
+        assertHas(fault(write("four.mhd", ascii(DIMS + "ElementType = MET_USHORT\nElementDataFile = LIST 4D\nvol0.raw\n"))),
+                "files of 4 dimensions in an image of 3");
+        assertHas(fault(write("zero.mhd", ascii(DIMS + "ElementType = MET_USHORT\nElementDataFile = LIST 0D\nvol0.raw\n"))),
+                "files of 0 dimensions in an image of 3");
+    }
+
+    @Test
+    void headerSizeMinusOneTakesEachSliceFilesLastBytes() throws IOException {
+        double[] v = ramp(24, 1, 1);
+        for (int z = 0; z < 2; z++) {
+            write("t" + z + ".raw", ascii("junk" + z), samples(2, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 12 * z, 12 * z + 12)));
+        }
+        Path f = write("tails.mhd", ascii(DIMS + "HeaderSize = -1\nElementType = MET_USHORT\nElementDataFile = LIST\nt0.raw\nt1.raw\n"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0));
+    }
+
+    @Test
     void everyElementType() throws IOException {
         Object[][] cases = {
             {"MET_UCHAR", DataType.BYTE, 1, true, new double[] {0, 255, 128, 1, 2, 3}},
