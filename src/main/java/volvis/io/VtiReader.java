@@ -584,7 +584,7 @@ public final class VtiReader {
                         token.setLength(0);
                     }
                 } else {
-                    if (token.length() > 64) {
+                    if (token.length() >= 64) { // this character would be the 65th
                         throw new FileFormatException(file, "array '" + a.name + "' has a value longer than 64 characters");
                     }
                     token.append(c);

@@ -208,6 +208,90 @@ class VtiReaderTest {
         return f;
     }
 
+    /** An inline ascii VTI of 2 x 2 x 1 points with {@code pointData} inside its PointData and {@code around} before it in the Piece. */
+    private Path asciiVti(String name, String around, String pointData) throws IOException {
+        String x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+                + "<ImageData WholeExtent=\"0 1 0 1 0 0\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+                + "<FieldData><DataArray type=\"Float32\" Name=\"time\" NumberOfTuples=\"1\" format=\"ascii\">7</DataArray></FieldData>\n"
+                + "<Piece Extent=\"0 1 0 1 0 0\">\n" + around + "<PointData>\n" + pointData + "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+        return write(name, x.getBytes(StandardCharsets.US_ASCII));
+    }
+
+    private static String ascii(String arrayName, String attributes, String values) {
+        return "<DataArray type=\"Float32\" Name=\"" + arrayName + "\" " + attributes + " format=\"ascii\">" + values + "</DataArray>\n";
+    }
+
+    @Test
+    void otherElementsAndNestedOnesArePassedOver() throws IOException {
+        // FieldData and CellData arrays, and an information key nested in the first point array (as VTK writes them)
+        String cells = "<CellData>" + ascii("cells", "", "5 5") + "</CellData>\n";
+        String first = "<DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1 2 3 4"
+                + "<InformationKey name=\"L2_NORM_RANGE\" location=\"vtkDataArray\"><Value>1</Value><Value>4</Value></InformationKey>"
+                + "</DataArray>\n";
+        Path f = asciiVti("nested.vti", cells, first + ascii("b", "", "10 20 30 40"));
+        Dataset d = VolumeIO.open(f);
+        assertEquals(List.of("a", "b"), d.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new float[] {10, 20, 30, 40}, d.read("b", 0, LoadProgress.NONE).values());
+        assertArrayEquals(new float[] {1, 2, 3, 4}, d.read("a", 0, LoadProgress.NONE).values());
+    }
+
+    @Test
+    void componentsFromOneToSixtyFour() throws IOException {
+        Path one = asciiVti("c1.vti", "", ascii("a", "NumberOfComponents=\"1\"", "1 2 3 4"));
+        assertArrayEquals(new float[] {1, 2, 3, 4}, VolumeIO.open(one).readDefault(LoadProgress.NONE).values());
+        StringBuilder many = new StringBuilder();
+        for (int i = 0; i < 4 * 64; i++) {
+            many.append(i % 64 == 0 ? 1 : 0).append(' ');
+        }
+        Path sixtyFour = asciiVti("c64.vti", "", ascii("a", "NumberOfComponents=\"64\"", many.toString()));
+        assertEquals(65, VolumeIO.open(sixtyFour).fields().size(), "64 components and the magnitude");
+        assertTrue(fails(asciiVti("c65.vti", "", ascii("a", "NumberOfComponents=\"65\"", "1"))).getMessage().contains("65"));
+        assertTrue(fails(asciiVti("c0.vti", "", ascii("a", "NumberOfComponents=\"0\"", "1"))).getMessage().contains("0"));
+    }
+
+    @Test
+    void asciiValuesUpToSixtyFourCharacters() throws IOException {
+        String long64 = "1." + "0".repeat(61) + "1"; // 64 characters
+        assertEquals(64, long64.length());
+        Path ok = asciiVti("v64.vti", "", ascii("a", "", long64 + " 2 3 4"));
+        assertArrayEquals(new float[] {1, 2, 3, 4}, VolumeIO.open(ok).readDefault(LoadProgress.NONE).values());
+        // 65 characters: refused (65 were accepted once, only 66 refused)
+        Path tooLong = asciiVti("v65.vti", "", ascii("a", "", long64 + "0 2 3 4"));
+        assertTrue(fails(tooLong).getMessage().contains("longer than 64 characters"));
+    }
+
+    @Test
+    void anExtentEmptyAlongAnAxisIsNamed() throws IOException {
+        String x = text(small()).replace("WholeExtent=\"0 3 0 3 0 3\"", "WholeExtent=\"0 3 2 1 0 3\"");
+        assertTrue(x.contains("0 3 2 1 0 3"), "the test replaced the extent");
+        assertTrue(fails(write("empty.vti", x.getBytes(StandardCharsets.ISO_8859_1))).getMessage().contains("is empty along axis 2"));
+    }
+
+    @Test
+    void brokenXmlSaysWhatAndOnWhichLine() throws IOException {
+        Path f = asciiVti("broken.vti", "", ascii("a", "", "1 2 3 4").replace("</DataArray>", "</DataArra>"));
+        String m = fails(f).getMessage();
+        assertTrue(m.endsWith("(line 7)"), m);
+        assertFalse(m.contains("Message:") || m.contains("ParseError"), m);
+    }
+
+    @Test
+    void theAppendedDataIsFoundAcrossTheReadersWindows() throws IOException {
+        // the "<AppendedData" tag placed across the 64 kB window of the search, and at its start
+        VtiWriter w = small();
+        String x = text(w);
+        int tag = x.indexOf("<AppendedData");
+        int after = x.indexOf('>', x.indexOf("<VTKFile")) + 1;
+        for (int target : new int[] {(1 << 16) - 5, 1 << 16, (1 << 17) - 12}) {
+            int pad = target - tag - 7;
+            String padded = x.substring(0, after) + "<!--" + "x".repeat(pad) + "-->" + x.substring(after);
+            assertEquals(target, padded.indexOf("<AppendedData"), "the tag's place");
+            Path f = write("pad" + target + ".vti", padded.getBytes(StandardCharsets.ISO_8859_1));
+            assertArrayEquals(VolumeIO.open(w.write(tmp.resolve("plain.vti"))).readDefault(LoadProgress.NONE).values(),
+                    VolumeIO.open(f).readDefault(LoadProgress.NONE).values(), "tag at " + target);
+        }
+    }
+
     // ---- faults: one line naming the file and the problem
 
     private FileFormatException fails(Path f) {
