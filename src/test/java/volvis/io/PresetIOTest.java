@@ -2,6 +2,7 @@ package volvis.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -128,5 +129,51 @@ class PresetIOTest {
         assertEquals(0, at50.color().r(), 1e-12);
         assertEquals(1, at50.color().g(), 1e-12, "the first of two colour points at 50 is reached first from below");
         assertEquals("step", t.name(), "named after the file without a Name");
+    }
+
+    @Test
+    void aColourBeyondTheLastOfThreeColourPointsIsTheLast() throws IOException {
+        Path f = tmp.resolve("three.json");
+        Files.writeString(f, "[{\"RGBPoints\": [0, 0, 0, 0, 10, 0.5, 0.5, 0.5, 20, 1, 0.8, 0.6], \"Points\": [0, 0, 0.5, 0, 40, 1, 0.5, 0]}]");
+        TransferFunction tf = PresetIO.read1D(f);
+        volvis.tf.ControlPoint last = tf.point(tf.size() - 1);
+        assertEquals(40, last.value(), 0);
+        assertEquals(1, last.color().r(), 1e-12);
+        assertEquals(0.8, last.color().g(), 1e-12);
+        assertEquals(0.6, last.color().b(), 1e-12);
+    }
+
+    @Test
+    void aBlankNameIsTheFilesName() throws IOException {
+        Path f = tmp.resolve("Blank.JSON");
+        Files.writeString(f, "[{\"Name\": \"  \", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]}]");
+        assertEquals("Blank", PresetIO.read1D(f).name());
+    }
+
+    @Test
+    void theBundledPresetsReadByName() throws IOException {
+        List<String> names = PresetIO.bundledNames();
+        assertEquals(List.of("asteroid-prs", "asteroid-tev", "asteroid-v02", "asteroid-v03", "ct-stent"),
+                names.stream().sorted().toList());
+        for (String n : names) {
+            TransferFunction byName = PresetIO.read1D(n);
+            assertTrue(byName.size() > 1, n);
+            assertEquals(byName.points(), PresetIO.read1D(Path.of(n)).points(), n + " as a path that is no file");
+        }
+        // a name that is neither a file nor bundled is a missing file
+        java.io.IOException e = assertThrows(java.io.IOException.class, () -> PresetIO.read1D("no-such-preset"));
+        assertTrue(e.getMessage().contains("no-such-preset"), e.getMessage());
+    }
+
+    @Test
+    void writtenPresetsCarryWhatParaViewReads() throws IOException {
+        Path f = tmp.resolve("pv.json");
+        PresetIO.write1D(TransferFunction.greyRamp(0, 1), "grey", f);
+        com.google.gson.JsonObject o = com.google.gson.JsonParser.parseString(Files.readString(f)).getAsJsonArray().get(0).getAsJsonObject();
+        assertEquals("grey", o.get("Name").getAsString());
+        assertEquals("RGB", o.get("ColorSpace").getAsString());
+        Path g = tmp.resolve("w2.json");
+        PresetIO.write2D(List.of(new TriangleWidget(10, 0.5, 0.7, 1, 0.5, 0)), g);
+        assertEquals(1, com.google.gson.JsonParser.parseString(Files.readString(g)).getAsJsonObject().get("version").getAsInt());
     }
 }
