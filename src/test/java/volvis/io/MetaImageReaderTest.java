@@ -361,6 +361,18 @@ class MetaImageReaderTest {
     }
 
     @Test
+    void cutShortCompressedDataSayWhatTheyNeeded() throws IOException {
+        Path vec = write("cutvec.mha", ascii(DIMS + "ElementNumberOfChannels = 3\nCompressedData = True\nElementType = MET_FLOAT\n"
+                + "ElementDataFile = LOCAL\n"), zlib(new byte[40]));
+        for (String field : new String[] {"MetaImage:1", "MetaImage:magnitude"}) {
+            FileFormatException e = assertThrows(FileFormatException.class, () -> MetaImageReader.open(vec).read(field, 0, LoadProgress.NONE));
+            assertHas(e.getMessage(), "4 x 3 x 2 float x 3 components need 288 bytes, found 40");
+        }
+        Path scalar = write("cut.mha", ascii(DIMS + "CompressedData = True\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), zlib(new byte[12]));
+        assertHas(fault(scalar), "4 x 3 x 2 float need 96 bytes, found 12");
+    }
+
+    @Test
     void headerSizeMinusOneTakesEachSliceFilesLastBytes() throws IOException {
         double[] v = ramp(24, 1, 1);
         for (int z = 0; z < 2; z++) {
