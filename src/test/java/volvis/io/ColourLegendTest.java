@@ -122,6 +122,59 @@ class ColourLegendTest {
         assertTrue(below > 5, "the bottom value below it: " + below);
     }
 
+    /** The bounding box {x0, y0, x1, y1} (inclusive) of the pixels of {@code img} for which {@code test} holds, or null. */
+    private static int[] bounds(BufferedImage img, java.util.function.IntPredicate test, int x0, int y0, int x1, int y1) {
+        int[] b = null;
+        for (int y = y0; y <= y1; y++) {
+            for (int x = x0; x <= x1; x++) {
+                if (test.test(img.getRGB(x, y))) {
+                    b = b == null ? new int[] {x, y, x, y} : new int[] {Math.min(b[0], x), Math.min(b[1], y), Math.max(b[2], x), Math.max(b[3], y)};
+                }
+            }
+        }
+        return b;
+    }
+
+    @Test
+    void theBoxSitsAPadFromTheCornerWithItsLinesOfTextInsideIt() {
+        // 400 x 300: a pad of 3 px, a font a 28th of the shorter side (10 px), three lines of it and the bar
+        int pad = 3;
+        java.awt.Font font = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 10);
+        int lineH = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics().getFontMetrics(font).getHeight();
+        for (String name : new String[] {"density", null}) {
+            BufferedImage img = ColourLegend.image(flat(0xFFFFFFFF), new ColourLegend(marked(), -1.5, 2000, name));
+            int[] box = bounds(img, rgb -> (rgb & 0xFFFFFF) != 0xFFFFFF, 0, 0, W - 1, H - 1);
+            assertTrue(box != null, "a legend");
+            assertEquals(W - 1 - pad, box[2], "right edge a pad from the image's");
+            assertEquals(H - 1 - pad, box[3], "bottom edge a pad from the image's");
+            int[] bar = bounds(img, ColourLegendTest::isBar, 0, 0, W - 1, H - 1);
+            assertEquals(bar[0] - box[0], box[2] - bar[2], 1, "the bar centred across the box");
+            int boxH = box[3] - box[1] + 1;
+            int barH = bar[3] - bar[1] + 1;
+            assertEquals(boxH, barH + 3 * lineH + 2 * pad, "three lines of text and two pads besides the bar");
+            assertEquals(box[1] + pad + 2 * lineH, bar[1], "two lines above the bar");
+            // text: brighter than the box's grey (white over 160/255 black gives 95), antialiased at its edges
+            java.util.function.IntPredicate text = rgb -> !isBar(rgb) && (rgb & 0xFF) > 110;
+            int[] title = bounds(img, text, box[0], box[1], box[2], box[1] + pad + lineH - 1);
+            int[] top = bounds(img, text, box[0], box[1] + pad + lineH, box[2], bar[1] - 1);
+            int[] bottom = bounds(img, text, box[0], bar[3] + 1, box[2], box[3]);
+            assertTrue(top != null && bottom != null, "the two values above and below the bar");
+            assertTrue(name == null ? title == null : title != null, "a title line only with a name: " + name);
+            for (int[] t : name == null ? new int[][] {top, bottom} : new int[][] {title, top, bottom}) {
+                assertTrue(t[0] >= box[0] + pad - 1 && t[0] <= box[0] + pad + 2, "text starts a pad into the box: " + t[0] + " in " + box[0]);
+                assertTrue(t[2] <= box[2] - pad + 1, "and ends a pad short of its right edge");
+            }
+            long grey = 0;
+            for (int y = box[1]; y <= box[3]; y++) {
+                for (int x = box[0]; x <= box[2]; x++) {
+                    int v = img.getRGB(x, y) & 0xFF;
+                    grey += !isBar(img.getRGB(x, y)) && v > 110 && v < 240 ? 1 : 0;
+                }
+            }
+            assertTrue(grey > 10, "antialiased text has grey edges: " + grey);
+        }
+    }
+
     @Test
     void withoutALegendTheImageIsTheFrame() {
         int[] px = new int[W * H];
