@@ -90,6 +90,15 @@ class CtPresetsTest {
     }
 
     @Test
+    void aBottomBinOfExactlyTwiceItsShareIsNotAir() {
+        // 2560 voxels: a share of 2 * 2560 / 512 = 10. Bin 1 holds exactly 10, so it is tissue, and with it the
+        // 99.5th percentile of the 209 voxels above the air (207.955) is reached in bin 250, soft tissue's own,
+        // so dense falls back to the maximum; were bin 1 air, 198 of 199 would fall short and dense be bin 511
+        Volume v = of(DataType.SHORT, new double[] {0, 6, 1002, 2048}, new int[] {2351, 10, 198, 1});
+        assertArrayEquals(new double[] {1002, 2048}, CtPresets.levels(v), 1e-9);
+    }
+
+    @Test
     void anAirSpikeStopsAtATenthOfTheBins() {
         // 51 bins (a tenth of 512) over their share, then bin 51 holds the most: it is soft tissue, though over its share too
         int bins = 60;
