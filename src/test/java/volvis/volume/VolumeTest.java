@@ -122,4 +122,37 @@ class VolumeTest {
         assertThrows(IllegalArgumentException.class, () -> new Volume("x", DataType.BYTE,
                 new int[] {2, 2, 2}, new double[] {1, 0, 1}, new double[] {0, 0, 0}, new float[8]));
     }
+
+    @Test
+    void theMarschnerLobbGradientIsTheDerivativeOfItsSignal() {
+        java.util.Random r = new java.util.Random(11);
+        double h = 1e-6;
+        double[] g = new double[3];
+        for (int n = 0; n < 200; n++) {
+            double x = 2 * r.nextDouble() - 1;
+            double y = 2 * r.nextDouble() - 1;
+            double z = 2 * r.nextDouble() - 1;
+            Phantoms.marschnerLobbGradient(x, y, z, g);
+            double[] p = {x, y, z};
+            for (int a = 0; a < 3; a++) {
+                double[] lo = p.clone();
+                double[] hi = p.clone();
+                lo[a] -= h;
+                hi[a] += h;
+                double d = (Phantoms.marschnerLobb(hi[0], hi[1], hi[2]) - Phantoms.marschnerLobb(lo[0], lo[1], lo[2])) / (2 * h);
+                assertEquals(d, g[a], 1e-5 * Math.max(1, Math.abs(d)), "axis " + a + " at " + x + ", " + y + ", " + z);
+            }
+        }
+        // on the axis r = 0 the radial part is 0
+        Phantoms.marschnerLobbGradient(0, 0, 0.5, g);
+        assertEquals(0, g[0], 0);
+        assertEquals(0, g[1], 0);
+    }
+
+    @Test
+    void aPhantomOneVoxelWideHoldsItsCentre() {
+        // a single voxel sits at the centre of [-1, 1]^3, as the middle voxel of three does
+        assertEquals(Phantoms.marschnerLobb(3).voxel(1, 1, 1), Phantoms.marschnerLobb(1).voxel(0, 0, 0), 0);
+        assertEquals((float) Phantoms.marschnerLobb(0, 0, 0), Phantoms.marschnerLobb(1).voxel(0, 0, 0), 1e-6);
+    }
 }
