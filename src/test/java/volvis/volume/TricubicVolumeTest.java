@@ -236,6 +236,17 @@ class TricubicVolumeTest {
     }
 
     @Test
+    void aReconstructionKnowsItsVolumeAndKernelAndIsKeptPerKernel() {
+        Volume vol = volumeOf(4, (x, y, z) -> x);
+        for (CubicKernel k : CubicKernel.values()) {
+            TricubicVolume t = vol.tricubic(k);
+            assertTrue(t.volume() == vol, k.toString());
+            assertEquals(k, t.kernel());
+            assertTrue(vol.tricubic(k) == t, "built once per kernel");
+        }
+    }
+
+    @Test
     void flatAxesSampleTheirOnePlane() {
         float[] v = {1, 2, 3, 4, 5, 6};
         Volume plane = new Volume("plane", DataType.FLOAT, new int[] {3, 2, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
