@@ -118,6 +118,32 @@ class MinimumAndAverageTest {
     }
 
     @Test
+    void minipMeetsTheLowestValueBehindAHigherNegativeOne() {
+        // background 50; a slab of -10 near the eye (high z) and one of -100 further on: every ray through the
+        // faces has -100 as its minimum, though it meets values at or below 0 long before it
+        float[] v = values(50);
+        for (int j = 0; j < NY; j++) {
+            for (int i = 0; i < NX; i++) {
+                for (int k = 14; k <= 16; k++) {
+                    set(v, i, j, k, -10);
+                }
+                for (int k = 3; k <= 5; k++) {
+                    set(v, i, j, k, -100);
+                }
+            }
+        }
+        Volume vol = volume(v);
+        for (Interpolation in : new Interpolation[] {Interpolation.TRILINEAR, Interpolation.CATMULL_ROM}) {
+            RenderResult r = render(vol, RenderMode.MINIP, in, 0.5);
+            for (int y = SIZE / 2 - 5; y <= SIZE / 2 + 5; y++) {
+                for (int x = SIZE / 2 - 5; x <= SIZE / 2 + 5; x++) {
+                    assertEquals(0, grey(r, x, y), in + ": the -100 slab's grey at " + x + ", " + y);
+                }
+            }
+        }
+    }
+
+    @Test
     void aSingleVoxelAlongTheRayFollowsTheTrilinearProfile() {
         int pi = 20;
         int pj = 20;
