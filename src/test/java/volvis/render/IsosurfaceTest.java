@@ -137,6 +137,24 @@ class IsosurfaceTest {
     }
 
     @Test
+    void theOrderTheSurfacesAreGivenInDoesNotMatter() {
+        Scene scene = scene();
+        Isosurface inner = new Isosurface(18, 1, 0, 0, 0.5);
+        Isosurface outer = new Isosurface(9, 0, 0, 1, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            Camera cam = Camera.resetFor(scene.volume(), 63, 21, 1);
+            // cropped through the centre, so that the cut face shows the value inside the inner shell
+            for (CropBox crop : new CropBox[] {CropBox.FULL, new CropBox(0, 1, 0, 1, 0, 0.5)}) {
+                int[] up = r.render(scene, cam, 41, 41, RenderSettings.builder().mode(RenderMode.ISO).crop(crop)
+                        .isosurfaces(List.of(outer, inner)).build()).argb();
+                int[] down = r.render(scene, cam, 41, 41, RenderSettings.builder().mode(RenderMode.ISO).crop(crop)
+                        .isosurfaces(List.of(inner, outer)).build()).argb();
+                org.junit.jupiter.api.Assertions.assertArrayEquals(up, down, crop.toString());
+            }
+        }
+    }
+
+    @Test
     void theSurfaceIsRefinedBetweenSamplesNotSnappedToThem() {
         // a coarse step of 4 voxels: without refinement the shading would band in steps; the rim, where a
         // ray's chord through the sphere is shorter than a step and so may fall between two samples, is left out
