@@ -109,4 +109,29 @@ class LightingTest {
         assertEquals(p.ambient() + p.diffuse() * (0.5 * c + 0.5), half[0], 1e-4);
         assertEquals(0.5 * p.specular() * Math.pow(c, 10), half[1], 1e-3);
     }
+
+    @Test
+    void aUnitNormalIsLitAsAStrongGradientOfItsDirection() {
+        // a cut face's normal is lit as the gradient of the frame's largest magnitude (10) along it: no fade
+        Frame f = frame(new Phong(0.1, 0.7, 0.2, 12));
+        java.util.Random r = new java.util.Random(5);
+        float[] a = new float[2];
+        float[] b = new float[2];
+        for (int k = 0; k < 100; k++) {
+            float[] n = unit(r);
+            float[] d = unit(r);
+            f.lightingUnit(n[0], n[1], n[2], d[0], d[1], d[2], a);
+            f.lighting(10 * n[0], 10 * n[1], 10 * n[2], d[0], d[1], d[2], b);
+            assertEquals(b[0], a[0], 1e-5, "diffuse and ambient");
+            assertEquals(b[1], a[1], 1e-5, "specular");
+        }
+    }
+
+    private static float[] unit(java.util.Random r) {
+        double x = r.nextGaussian();
+        double y = r.nextGaussian();
+        double z = r.nextGaussian();
+        double m = Math.sqrt(x * x + y * y + z * z);
+        return new float[] {(float) (x / m), (float) (y / m), (float) (z / m)};
+    }
 }
