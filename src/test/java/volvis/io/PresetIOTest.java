@@ -176,4 +176,18 @@ class PresetIOTest {
         PresetIO.write2D(List.of(new TriangleWidget(10, 0.5, 0.7, 1, 0.5, 0)), g);
         assertEquals(1, com.google.gson.JsonParser.parseString(Files.readString(g)).getAsJsonObject().get("version").getAsInt());
     }
+
+    @Test
+    void aSinglePresetObjectReadsAsAListOfOneAndAnEmptyListIsRefused() throws IOException {
+        Path one = tmp.resolve("one.json");
+        Files.writeString(one, "{\"Name\": \"solo\", \"RGBPoints\": [0, 0, 0, 0, 10, 1, 1, 1]}");
+        Path list = tmp.resolve("list.json");
+        Files.writeString(list, "[{\"Name\": \"solo\", \"RGBPoints\": [0, 0, 0, 0, 10, 1, 1, 1]}]");
+        assertEquals(PresetIO.read1D(list).points(), PresetIO.read1D(one).points());
+        assertEquals("solo", PresetIO.read1D(one).name());
+        Path empty = tmp.resolve("empty.json");
+        Files.writeString(empty, "[]");
+        FileFormatException e = assertThrows(FileFormatException.class, () -> PresetIO.read1D(empty));
+        assertTrue(e.getMessage().startsWith(empty.toString()) && !e.getMessage().contains("\n"), e.getMessage());
+    }
 }
