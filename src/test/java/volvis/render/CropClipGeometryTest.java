@@ -18,14 +18,9 @@ class CropClipGeometryTest {
 
     /** {tNear, tFar} of the ray eye + t dir inside box [lo, hi] and the half-space n . (p - c) <= d (n null: none). */
     private static double[] interval(double[] eye, double[] dir, double[] lo, double[] hi, double[] n, double[] c, double d) {
-        double tNear = 0;
-        double tFar = Double.POSITIVE_INFINITY;
-        for (int a = 0; a < 3; a++) {
-            double t0 = (lo[a] - eye[a]) / dir[a];
-            double t1 = (hi[a] - eye[a]) / dir[a];
-            tNear = Math.max(tNear, Math.min(t0, t1));
-            tFar = Math.min(tFar, Math.max(t0, t1));
-        }
+        double[] box = RenderTestSupport.slab(eye, dir, lo, hi);
+        double tNear = box[0];
+        double tFar = box[1];
         if (n != null) {
             double a0 = 0;
             double b = 0;

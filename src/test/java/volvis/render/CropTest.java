@@ -23,19 +23,6 @@ class CropTest {
         return RenderTestSupport.scene(RenderTestSupport.constant(N, 100), RenderTestSupport.flat(1, 1, 1, 1), true);
     }
 
-    /** The world interval {tNear, tFar} in which eye + t dir lies in the box [lo, hi] (world), tFar < tNear for a miss. */
-    private static double[] slab(double[] eye, double[] dir, double[] lo, double[] hi) {
-        double tn = 0;
-        double tf = Double.POSITIVE_INFINITY;
-        for (int a = 0; a < 3; a++) {
-            double t0 = (lo[a] - eye[a]) / dir[a];
-            double t1 = (hi[a] - eye[a]) / dir[a];
-            tn = Math.max(tn, Math.min(t0, t1));
-            tf = Math.min(tf, Math.max(t0, t1));
-        }
-        return new double[] {tn, tf};
-    }
-
     /**
      * Cropped to x in [0, 0.5] (voxels 0 to 16 of 32), every mode that shows a constant volume (all but the
      * 2D transfer function, which sees no gradient, and the isosurfaces, which find no crossing) lights
@@ -59,7 +46,7 @@ class CropTest {
                     for (int y = 0; y < n; y++) {
                         for (int x = 0; x < n; x++) {
                             cam.rayDirection(x, y, n, n, dir);
-                            double[] t = slab(cam.eye(), dir, lo, hi);
+                            double[] t = RenderTestSupport.slab(cam.eye(), dir, lo, hi);
                             if (Math.abs(t[1] - t[0]) < 0.01) {
                                 continue;
                             }

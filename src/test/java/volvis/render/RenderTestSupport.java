@@ -54,4 +54,17 @@ final class RenderTestSupport {
         }
         return new double[] {tNear, tFar};
     }
+
+    /** The world interval {tNear, tFar} in which eye + t dir lies in the box [lo, hi] (world), tFar < tNear for a miss. */
+    static double[] slab(double[] eye, double[] dir, double[] lo, double[] hi) {
+        double tn = 0;
+        double tf = Double.POSITIVE_INFINITY;
+        for (int a = 0; a < 3; a++) {
+            double t0 = (lo[a] - eye[a]) / dir[a];
+            double t1 = (hi[a] - eye[a]) / dir[a];
+            tn = Math.max(tn, Math.min(t0, t1));
+            tf = Math.min(tf, Math.max(t0, t1));
+        }
+        return new double[] {tn, tf};
+    }
 }
