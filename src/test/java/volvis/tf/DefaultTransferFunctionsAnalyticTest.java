@@ -210,6 +210,18 @@ class DefaultTransferFunctionsAnalyticTest {
         assertTrue(w.baseIntensity() <= range[1], "inside the range: " + w.baseIntensity());
     }
 
+    /** The step on 24^3 voxels at x = 12, with the one voxel (12, 12, 12) on it at 500. */
+    private static Volume loneVoxelOnAStep() {
+        float[] v = step(24, 24, 12);
+        v[12 + 24 * (12 + 24 * 12)] = 500;
+        return stepVolume(v, 24, 24);
+    }
+
+    /** {@code v} as a float volume of n x m x m voxels of unit spacing. */
+    private static Volume stepVolume(float[] v, int n, int m) {
+        return new Volume("step", DataType.FLOAT, new int[] {n, m, m}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
     /** A step from 0 to 1000 along x at {@code step}, on an n x m x m grid of unit spacing. */
     private static float[] step(int n, int m, int step) {
         float[] v = new float[n * m * m];
@@ -228,8 +240,7 @@ class DefaultTransferFunctionsAnalyticTest {
         // 0 for x < 6, 1000 from x = 6 on: both values are spikes, so the range is all of [0, 1000]; the
         // two columns beside the step have |grad f| = 500, and a sixth of the 0 voxels is there against an
         // eighteenth of the 1000 voxels, so the lowest value bin has the largest mean gradient
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
-                step(24, 4, 6));
+        Volume vol = stepVolume(step(24, 4, 6), 24, 4);
         GradientVolume g = GradientVolume.of(vol);
         JointHistogram jh = JointHistogram.of(g, 256, 128);
         TriangleWidget w = DefaultTransferFunctions.twoD(g, jh, vol.histogram(), 1).widget(0);
@@ -241,9 +252,7 @@ class DefaultTransferFunctionsAnalyticTest {
     void aLoneVoxelOfItsOwnValueIsNoiseNotTheBoundary() {
         // the same step on 24^3 voxels, with one voxel on the step at 500: its value bin holds one voxel
         // (under 1e-4 of 13824) whose gradient (500) beats every other bin's mean
-        float[] v = step(24, 24, 12);
-        v[12 + 24 * (12 + 24 * 12)] = 500;
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 24, 24}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        Volume vol = loneVoxelOnAStep();
         GradientVolume g = GradientVolume.of(vol);
         TriangleWidget w = DefaultTransferFunctions.twoD(g, JointHistogram.of(g, 256, 128), vol.histogram(), 1).widget(0);
         assertTrue(Math.abs(w.baseIntensity() - 500) > 100, "not on the lone voxel: " + w.baseIntensity());
@@ -265,8 +274,7 @@ class DefaultTransferFunctionsAnalyticTest {
     void aBinCentredOnEitherEndOfTheRangeIsInsideIt() {
         // the step's sharpest bin is the lowest, centred at 1000 / 512 = 1.953125 (a binary fraction); a
         // histogram of one value c gives the range [c - 1, c], so c chooses which end sits on that centre
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
-                step(24, 4, 6));
+        Volume vol = stepVolume(step(24, 4, 6), 24, 4);
         GradientVolume g = GradientVolume.of(vol);
         JointHistogram jh = JointHistogram.of(g, 256, 128);
         double centre = 0.5 * 1000 / 256;
@@ -282,8 +290,7 @@ class DefaultTransferFunctionsAnalyticTest {
     @Test
     void withNoBinInTheRangeTheWidgetSitsInTheRangesMiddle() {
         // the range [4, 5] holds no bin centre of the step's joint histogram (1.95, 5.86, ...)
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
-                step(24, 4, 6));
+        Volume vol = stepVolume(step(24, 4, 6), 24, 4);
         GradientVolume g = GradientVolume.of(vol);
         Histogram one = Histogram.of(new float[] {5, 5}, 5, 5, 16);
         TriangleWidget w = DefaultTransferFunctions.twoD(g, JointHistogram.of(g, 256, 128), one, 1).widget(0);
@@ -294,10 +301,7 @@ class DefaultTransferFunctionsAnalyticTest {
     void aBinOfExactlyATenThousandthOfTheVoxelsCounts() {
         // the lone voxel at 500 of aLoneVoxelOfItsOwnValueIsNoiseNotTheBoundary, weighed against a
         // histogram of 10 000 values spread over [0, 1000]: its one voxel is exactly 1e-4 of them, enough
-        float[] v = step(24, 24, 12);
-        v[12 + 24 * (12 + 24 * 12)] = 500;
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 24, 24}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
-        GradientVolume g = GradientVolume.of(vol);
+        GradientVolume g = GradientVolume.of(loneVoxelOnAStep());
         JointHistogram jh = JointHistogram.of(g, 256, 128);
         float[] spread = new float[10_000];
         for (int i = 0; i < spread.length; i++) {
@@ -321,8 +325,7 @@ class DefaultTransferFunctionsAnalyticTest {
     @Test
     void ofTwoBinsEquallySharpTheLowerValueIsTaken() {
         // a step from 0 to 1000 half way along x: both sides hold as many voxels with as large a gradient
-        Volume vol = new Volume("step", DataType.FLOAT, new int[] {24, 4, 4}, new double[] {1, 1, 1}, new double[] {0, 0, 0},
-                step(24, 4, 12));
+        Volume vol = stepVolume(step(24, 4, 12), 24, 4);
         GradientVolume g = GradientVolume.of(vol);
         JointHistogram jh = JointHistogram.of(g, 256, 128);
         assertEquals(meanGradient(jh, 0), meanGradient(jh, 255), 0, "a tie");
