@@ -51,4 +51,16 @@ class FrameStepTest {
         }
         assertEquals(0, f.correctOpacity(0), 0);
     }
+
+    @Test
+    void opacitiesAreCorrectedForTheStepInOpacityUnits() {
+        // the same step of 0.5 world units through a scene whose opacity unit is 2: a quarter of a unit
+        Volume v = box(1, 1, 1);
+        Scene base = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 1), false);
+        Scene scene = new Scene(v, null, base.transferFunction(), base.transferFunction2D(), 2);
+        Frame f = new Frame(scene, Camera.resetFor(v, 0, 0, 1), RenderSettings.builder().step(0.5).build(), 8, 8);
+        for (double a : new double[] {0.1, 0.5, 0.9}) {
+            assertEquals(1 - Math.pow(1 - a, 0.25), f.correctOpacity((float) a), 1e-5, "alpha " + a);
+        }
+    }
 }
