@@ -56,6 +56,21 @@ public final class GradientVolume {
     public static final int BYTES_PER_VOXEL = 6;
 
     /**
+     * Throws, before anything is allocated, if the gradient of {@code n} voxels cannot be held: more
+     * components than one array takes ({@link IllegalArgumentException}), or more bytes than the heap has
+     * free ({@link NotEnoughMemoryException}).
+     */
+    static void checkFits(long n) {
+        if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
+            throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
+        }
+        String refusal = MemoryBudget.refusal(BYTES_PER_VOXEL * n);
+        if (refusal != null) {
+            throw new NotEnoughMemoryException("the gradient " + refusal);
+        }
+    }
+
+    /**
      * Computes the gradient of {@code v} on all cores. Throws if the heap cannot hold it, and
      * {@link java.util.concurrent.CancellationException} if the calling thread is interrupted meanwhile
      * (a cancelled load stops here too, not only between its stages).
@@ -72,13 +87,7 @@ public final class GradientVolume {
         Thread caller = Thread.currentThread();
         java.util.concurrent.atomic.AtomicInteger slicesDone = new java.util.concurrent.atomic.AtomicInteger();
         long n = v.voxelCount();
-        if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
-            throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
-        }
-        String refusal = MemoryBudget.refusal(BYTES_PER_VOXEL * n);
-        if (refusal != null) {
-            throw new NotEnoughMemoryException("the gradient " + refusal);
-        }
+        checkFits(n);
         final int nx = v.nx();
         final int ny = v.ny();
         final int nz = v.nz();

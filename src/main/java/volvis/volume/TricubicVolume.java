@@ -81,20 +81,29 @@ public final class TricubicVolume {
         m30 = m[12]; m31 = m[13]; m32 = m[14]; m33 = m[15];
     }
 
+    /**
+     * Throws, before anything is allocated, if the coefficients of an nx x ny x nz volume for {@code kernel}
+     * cannot be held: the padded (n + 3)³ floats, and for the B-spline a copy of the values to prefilter.
+     */
+    static void checkFits(int nx, int ny, int nz, CubicKernel kernel) {
+        long padded = (long) (nx + 3) * (ny + 3) * (nz + 3);
+        long voxels = (long) nx * ny * nz;
+        if (padded > MemoryBudget.MAX_ARRAY_LENGTH) {
+            throw new IllegalArgumentException("volume too large for tricubic filtering: " + voxels + " voxels");
+        }
+        long bytes = 4 * padded + (kernel == CubicKernel.B_SPLINE ? 4 * voxels : 0);
+        String refusal = MemoryBudget.refusal(bytes);
+        if (refusal != null) {
+            throw new NotEnoughMemoryException("tricubic filtering " + refusal);
+        }
+    }
+
     /** Builds the coefficients of {@code v} for {@code kernel} (prefiltering for the B-spline), on all cores. */
     static TricubicVolume of(Volume v, CubicKernel kernel) {
         int nx = v.nx();
         int ny = v.ny();
         int nz = v.nz();
-        long padded = (long) (nx + 3) * (ny + 3) * (nz + 3);
-        if (padded > MemoryBudget.MAX_ARRAY_LENGTH) {
-            throw new IllegalArgumentException("volume too large for tricubic filtering: " + v.voxelCount() + " voxels");
-        }
-        long bytes = 4 * padded + (kernel == CubicKernel.B_SPLINE ? 4 * v.voxelCount() : 0);
-        String refusal = MemoryBudget.refusal(bytes);
-        if (refusal != null) {
-            throw new NotEnoughMemoryException("tricubic filtering " + refusal);
-        }
+        checkFits(nx, ny, nz, kernel);
         float[] coefficients = v.values();
         if (kernel == CubicKernel.B_SPLINE) {
             coefficients = coefficients.clone();
