@@ -88,14 +88,14 @@ final class IsosurfaceFunction implements RayFunction {
                 // no crossing inside the run: only its ends can bracket one with their neighbours
                 int s = w.first;
                 float v = sample(s);
-                if (prev == prev) {
+                if (!Float.isNaN(prev)) {
                     crossings(prev, v, s);
                 }
                 prev = end > s ? sample(end) : v;
             } else {
                 for (int s = w.first; s <= end; s++) {
                     float v = sample(s);
-                    if (prev == prev && v == v) {
+                    if (!Float.isNaN(prev) && !Float.isNaN(v)) {
                         crossings(prev, v, s);
                         if (a >= stop) {
                             break;
