@@ -60,17 +60,16 @@ class Base64StreamTest {
 
     @Test
     void faultsSayWhatAndWhere() {
-        IOException e = assertThrows(IOException.class, () -> all(Base64Stream.of("QUJD*QUJD")));
-        assertEquals("not base64: '*' at character 5", e.getMessage());
-        IOException u = assertThrows(IOException.class, () -> all(Base64Stream.of("QU\u00e9D")));
-        assertEquals("not base64: '\\u00e9' at character 3", u.getMessage());
-        IOException ctl = assertThrows(IOException.class, () -> all(Base64Stream.of("QU\u0001D")));
-        assertEquals("not base64: '\\u0001' at character 3", ctl.getMessage());
-        IOException early = assertThrows(IOException.class, () -> all(Base64Stream.of("QUJDRA")));
-        assertEquals("base64 text ends inside a group of four characters", early.getMessage());
-        IOException pad = assertThrows(IOException.class, () -> all(Base64Stream.of("Q===")));
-        assertEquals("misplaced base64 padding at character 2", pad.getMessage());
-        IOException afterPad = assertThrows(IOException.class, () -> all(Base64Stream.of("QU=D")));
-        assertEquals("not base64: 'D' at character 4", afterPad.getMessage());
+        assertFault("QUJD*QUJD", "not base64: '*' at character 5");
+        assertFault("QU\u00e9D", "not base64: '\\u00e9' at character 3");
+        assertFault("QU\u0001D", "not base64: '\\u0001' at character 3");
+        assertFault("QUJDRA", "base64 text ends inside a group of four characters");
+        assertFault("Q===", "misplaced base64 padding at character 2");
+        assertFault("QU=D", "not base64: 'D' at character 4");
+    }
+
+    private static void assertFault(String text, String message) {
+        IOException e = assertThrows(IOException.class, () -> all(Base64Stream.of(text)));
+        assertEquals(message, e.getMessage(), text);
     }
 }
