@@ -110,7 +110,7 @@ class LoadProgressTest {
         String header = "NRRD0004\ndimension: 4\ntype: float\nsizes: 2 2 2 3\nencoding: raw\nendian: little\n"
                 + "content: flow\nkinds: domain domain domain 3-vector\n\n";
         Path f = tmp.resolve("blocks.nrrd");
-        Files.write(f, concat(header.getBytes(StandardCharsets.ISO_8859_1), b.array()));
+        Files.write(f, NiftiReaderTest.concat(header.getBytes(StandardCharsets.ISO_8859_1), b.array()));
         Recorder r = read(NrrdReader.open(f), "flow:magnitude");
         r.check("NRRD magnitude", 3);
         assertTrue(r.seen.contains(1.0 / 3) && r.seen.contains(2.0 / 3), "a third for each component: " + r.seen);
@@ -123,12 +123,5 @@ class LoadProgressTest {
         Recorder again = read(d, d.defaultField());
         again.check("cached read", 1);
         assertEquals(List.of(1.0), again.seen, "one step to the end");
-    }
-
-    private static byte[] concat(byte[] a, byte[] b) {
-        byte[] c = new byte[a.length + b.length];
-        System.arraycopy(a, 0, c, 0, a.length);
-        System.arraycopy(b, 0, c, a.length, b.length);
-        return c;
     }
 }
