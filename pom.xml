@@ -253,6 +253,10 @@
       <properties>
         <pit.package>volvis.render</pit.package>
         <pit.threads>1</pit.threads>
+        <!-- narrower runs while killing survivors: -Dpit.classes='volvis.io.NrrdReader*'
+             -Dpit.tests='volvis.io.NrrdReader*' (the report still goes under pit-reports/PACKAGE) -->
+        <pit.classes>${pit.package}.*</pit.classes>
+        <pit.tests>volvis.*</pit.tests>
       </properties>
       <build>
         <plugins>
@@ -269,7 +273,7 @@
             </dependencies>
             <configuration>
               <targetClasses>
-                <param>${pit.package}.*</param>
+                <param>${pit.classes}</param>
               </targetClasses>
               <excludedClasses>
                 <param>volvis.gui.*</param>
@@ -278,10 +282,7 @@
                 <param>volvis.TestData</param>
               </excludedClasses>
               <targetTests>
-                <param>volvis.volume.*</param>
-                <param>volvis.tf.*</param>
-                <param>volvis.render.*</param>
-                <param>volvis.io.*</param>
+                <param>${pit.tests}</param>
               </targetTests>
               <excludedTestClasses>
                 <param>volvis.gui.*</param>
