@@ -253,7 +253,7 @@
       <properties>
         <pit.package>volvis.render</pit.package>
         <pit.threads>1</pit.threads>
-        <!-- narrower runs while killing survivors: -Dpit.classes='volvis.io.NrrdReader*'
+        <!-- narrower runs while killing survivors: -Dpit.classes='volvis.io.NrrdReader*,volvis.io.Base64*'
              -Dpit.tests='volvis.io.NrrdReader*' (the report still goes under pit-reports/PACKAGE) -->
         <pit.classes>${pit.package}.*</pit.classes>
         <pit.tests>volvis.*</pit.tests>
@@ -272,18 +272,14 @@
               </dependency>
             </dependencies>
             <configuration>
-              <targetClasses>
-                <param>${pit.classes}</param>
-              </targetClasses>
+              <targetClasses>${pit.classes}</targetClasses>
               <excludedClasses>
                 <param>volvis.gui.*</param>
                 <param>volvis.app.*</param>
                 <param>volvis.bench.*</param>
                 <param>volvis.TestData</param>
               </excludedClasses>
-              <targetTests>
-                <param>${pit.tests}</param>
-              </targetTests>
+              <targetTests>${pit.tests}</targetTests>
               <excludedTestClasses>
                 <param>volvis.gui.*</param>
                 <param>volvis.app.*</param>

@@ -1,7 +1,6 @@
 package volvis.io;
 
 import java.io.IOException;
-import java.io.InputStream;
 
 /**
  * Base64 text decoded as a stream of bytes, read from a {@link CharSource} a chunk at a time.
@@ -9,7 +8,7 @@ import java.io.InputStream;
  * encodes a compressed array's header and its blocks as two base64 runs, each padded, written one
  * after the other. A character outside the alphabet is an {@link IOException} saying where.
  */
-final class Base64Stream extends InputStream {
+final class Base64Stream extends BulkInputStream {
     /** Characters, a chunk at a time; -1 at the end. */
     interface CharSource {
         int read(char[] buf) throws IOException;
@@ -108,12 +107,6 @@ final class Base64Stream extends InputStream {
         outPos = 0;
         outEnd = 3 - pad;
         return true;
-    }
-
-    @Override
-    public int read() throws IOException {
-        byte[] b = new byte[1];
-        return read(b, 0, 1) < 0 ? -1 : b[0] & 0xFF;
     }
 
     @Override

@@ -115,7 +115,7 @@ final class BlockStream {
     }
 
     /** The uncompressed bytes of the blocks, one block held at a time. */
-    private static final class Decompressing extends InputStream {
+    private static final class Decompressing extends BulkInputStream {
         private final Path file;
         private final String array;
         private final InputStream in;
@@ -192,12 +192,6 @@ final class BlockStream {
             pos = 0;
             end = size;
             return true;
-        }
-
-        @Override
-        public int read() throws IOException {
-            byte[] one = new byte[1];
-            return read(one, 0, 1) < 0 ? -1 : one[0] & 0xFF;
         }
 
         @Override

@@ -34,17 +34,10 @@ final class DataStreams {
 
     /** The segments one after another, each opened when the previous one is used up. */
     static InputStream concatenate(List<Segment> segments) {
-        return new InputStream() {
+        return new BulkInputStream() {
             private int next;
             private FileChannel channel;
             private long left;
-
-            @Override
-            public int read() throws IOException {
-                byte[] one = new byte[1];
-                int r = read(one, 0, 1);
-                return r < 0 ? -1 : one[0] & 0xFF;
-            }
 
             @Override
             public int read(byte[] b, int off, int len) throws IOException {

@@ -208,7 +208,8 @@ public final class NrrdReader {
                 continue;
             }
             int colon = l.indexOf(':');
-            if (colon < 0) {
+            if (colon <= 0) {
+                // no colon, or nothing before it: no field is named
                 throw new FileFormatException(file, "header line " + (i + 1) + " is neither 'field: value' nor 'key:=value': '"
                         + abbreviate(l) + "'");
             }
@@ -452,7 +453,7 @@ public final class NrrdReader {
             long max = parseLong(file, "data file max", m.group(3), Integer.MIN_VALUE, Integer.MAX_VALUE);
             long step = parseLong(file, "data file step", m.group(4), Integer.MIN_VALUE, Integer.MAX_VALUE);
             int subdim = m.group(5) == null ? dim - 1 : (int) parseLong(file, "data file subdimension", m.group(5), 1, dim);
-            if (step == 0 || (max - min) / step < 0) {
+            if (step == 0 || Long.signum(max - min) * Long.signum(step) < 0) {
                 throw new FileFormatException(file, "data file '" + value + "': step " + step + " does not lead from " + min + " to " + max);
             }
             long count = (max - min) / step + 1;
@@ -536,9 +537,6 @@ public final class NrrdReader {
     private static Grid grid(Path file, Map<String, String> f, int dim, int[] spatial, int[] dims, String[] directions)
             throws FileFormatException {
         int spaceDim = spaceDimension(file, f);
-        if (directions != null && spaceDim == 0) {
-            spaceDim = 3;
-        }
         if (spaceDim != 0 && spaceDim != 3) {
             throw new FileFormatException(file, "space dimension " + spaceDim + " is not supported (only 3)");
         }
@@ -876,7 +874,7 @@ public final class NrrdReader {
      * ends early is reported as truncated, naming it; faults of the decompressors become
      * {@link FileFormatException}s.
      */
-    private static final class DataStream extends InputStream {
+    private static final class DataStream extends BulkInputStream {
         private final Path file;
         private final Layout layout;
         private int next;
@@ -985,13 +983,6 @@ public final class NrrdReader {
         }
 
         @Override
-        public int read() throws IOException {
-            byte[] one = new byte[1];
-            int r = read(one, 0, 1);
-            return r < 0 ? -1 : one[0] & 0xFF;
-        }
-
-        @Override
         public int read(byte[] b, int off, int len) throws IOException {
             if (len == 0) {
                 return 0;
@@ -1054,18 +1045,7 @@ public final class NrrdReader {
             } catch (IOException | RuntimeException e) {
                 throw corrupt(what, path, e);
             }
-            return new InputStream() {
-                @Override
-                public int read() throws IOException {
-                    try {
-                        return d.read();
-                    } catch (InterruptedIOException | FileFormatException e) {
-                        throw e;
-                    } catch (IOException | RuntimeException e) {
-                        throw corrupt(what, path, e);
-                    }
-                }
-
+            return new BulkInputStream() {
                 @Override
                 public int read(byte[] b, int off, int len) throws IOException {
                     try {
@@ -1095,7 +1075,7 @@ public final class NrrdReader {
     }
 
     /** Text of whitespace- (or comma-) separated numbers, turned into big-endian samples of the file's type. */
-    private static final class AsciiSamples extends InputStream {
+    private static final class AsciiSamples extends BulkInputStream {
         private final Path file;
         private final Path path;
         private final InputStream in;
@@ -1110,14 +1090,6 @@ public final class NrrdReader {
             this.type = type;
             this.sample = ByteBuffer.allocate(8).order(ByteOrder.BIG_ENDIAN);
             sample.limit(0);
-        }
-
-        @Override
-        public int read() throws IOException {
-            if (!sample.hasRemaining() && !nextSample()) {
-                return -1;
-            }
-            return sample.get() & 0xFF;
         }
 
         @Override
@@ -1202,7 +1174,7 @@ public final class NrrdReader {
     }
 
     /** Two hexadecimal digits per byte, whitespace between them ignored. */
-    private static final class HexBytes extends InputStream {
+    private static final class HexBytes extends BulkInputStream {
         private final Path file;
         private final Path path;
         private final InputStream in;
@@ -1214,27 +1186,19 @@ public final class NrrdReader {
         }
 
         @Override
-        public int read() throws IOException {
-            int hi = digit();
-            if (hi < 0) {
-                return -1;
-            }
-            int lo = digit();
-            if (lo < 0) {
-                return -1;
-            }
-            return hi << 4 | lo;
-        }
-
-        @Override
         public int read(byte[] b, int off, int len) throws IOException {
             int n = 0;
             while (n < len) {
-                int v = read();
-                if (v < 0) {
+                int hi = digit();
+                if (hi < 0) {
                     break;
                 }
-                b[off + n++] = (byte) v;
+                int lo = digit();
+                if (lo < 0) {
+                    // an odd digit at the end: the byte it starts is missing, as is the rest
+                    break;
+                }
+                b[off + n++] = (byte) (hi << 4 | lo);
             }
             return n == 0 && len > 0 ? -1 : n;
         }

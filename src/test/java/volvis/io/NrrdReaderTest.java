@@ -579,6 +579,82 @@ class NrrdReaderTest {
     }
 
     // ---------------------------------------------------------------------------------------------
+    // the header's text at its edges
+
+    @Test
+    void aFileThatCannotBeOpenedSaysWhyWithTheSystemsOwnWords() throws IOException {
+        Path missing = tmp.resolve("missing.nhdr");
+        Exception e = assertThrows(FileFormatException.class, () -> NrrdReader.open(missing));
+        assertMessage(e, missing, "cannot read: NoSuchFileException " + missing);
+    }
+
+    @Test
+    void whatIsNotNrrdIsSaidSoWhateverItsShape() throws IOException {
+        // a blank first line (a line ending at the file's first byte), a short file, and a long one
+        // without any line end, which is refused from its first bytes instead of read up to the header's limit
+        for (byte[] content : new byte[][] {"\nNRRD0004\n".getBytes(StandardCharsets.ISO_8859_1), "\nab".getBytes(StandardCharsets.ISO_8859_1),
+                "x".repeat(NrrdReader.MAX_HEADER_BYTES + 10).getBytes(StandardCharsets.ISO_8859_1)}) {
+            Path f = tmp.resolve("not.nrrd");
+            Files.write(f, content);
+            assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f)), f, "not a NRRD file");
+        }
+    }
+
+    @Test
+    void keyValuePairsAndEmptyValuesAreNotFaults() throws IOException {
+        // key:=value pairs are not fields, whatever their key (a field's name, or twice the same); a field may be empty
+        Path f = attached("pairs.nrrd", header("uchar", "raw", null, "2 1 1") + "type:=not a field\nnote:=1\nnote:=2\n"
+                + "content:\n", new byte[] {7, 9});
+        assertArrayEquals(new float[] {7, 9}, NrrdReader.open(f).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void aLineWithNothingBeforeItsColonIsNoField() throws IOException {
+        faultAttached(header("uchar", "raw", null, "2 1 1") + ": 3\n", "header line 6 is neither 'field: value' nor 'key:=value': ': 3'");
+    }
+
+    @Test
+    void aQuotedLineIsShortenedPastSixtyCharacters() throws IOException {
+        String sixty = "a".repeat(60);
+        faultAttached(header("uchar", "raw", null, "2 1 1") + sixty + "\n", "'" + sixty + "'");
+        faultAttached(header("uchar", "raw", null, "2 1 1") + sixty + "b\n", "'" + sixty + "...'");
+    }
+
+    @Test
+    void aNumberedDataFileListMustLeadFromItsFirstToItsLast() throws IOException {
+        // a step of the wrong sign is refused even when it is larger than the distance (1 to 0 by 5)
+        faultAttached(header("uchar", "raw", null, "2 1 1") + "data file: f%d.raw 1 0 5\n", "step 5 does not lead from 1 to 0");
+        faultAttached(header("uchar", "raw", null, "2 1 1") + "data file: f%d.raw 0 1 -5\n", "step -5 does not lead from 0 to 1");
+        // up to the limit of files the list is taken (and then compared with the axis it covers), one more is refused
+        int max = NrrdReader.MAX_DATA_FILES;
+        Path atLimit = attached("limit.nrrd", header("uchar", "raw", null, "2 1 1") + "data file: f%d.raw 1 " + max + " 1 2\n", new byte[0]);
+        String m = assertThrows(FileFormatException.class, () -> NrrdReader.open(atLimit)).getMessage();
+        assertFalse(m.contains("more than " + max), m);
+        faultAttached(header("uchar", "raw", null, "2 1 1") + "data file: f%d.raw 1 " + (max + 1) + " 1 2\n",
+                "names " + (max + 1) + " files, more than " + max);
+    }
+
+    @Test
+    void spaceDirectionsForEveryAxisOfA4DFileLeaveNoneForTime() throws IOException {
+        faultAttached("dimension: 4\ntype: uchar\nsizes: 2 1 1 2\nencoding: raw\nspace dimension: 3\n"
+                + "space directions: (1,0,0) (0,1,0) (0,0,1) (1,1,1)\n", "space directions give four spatial axes");
+    }
+
+    @Test
+    void spaceDirectionsInASpaceOfTwoDimensionsAreRefusedAsSuch() throws IOException {
+        faultAttached(header("uchar", "raw", null, "2 1 1") + "space dimension: 2\nspace directions: (1,0) (0,1) (1,1)\n",
+                "space dimension 2 is not supported");
+    }
+
+    @Test
+    void negativeSpacingsOnEveryAxisTurnTheGrid() throws IOException {
+        Path f = attached("turned.nrrd", header("uchar", "raw", null, "2 2 2") + "spacings: -1 -2 -0.5\n", new byte[8]);
+        Grid g = NrrdReader.open(f).grid();
+        assertArrayEquals(new double[] {1, 2, 0.5}, g.spacing(), 0);
+        assertArrayEquals(new double[] {-1, 0, 0, 0, -1, 0, 0, 0, -1}, g.direction(), 0);
+    }
+
+    // ---------------------------------------------------------------------------------------------
     // helpers
 
     private static String header(String type, String encoding, String endian, String sizes) {
