@@ -579,6 +579,127 @@ class NrrdReaderTest {
     }
 
     // ---------------------------------------------------------------------------------------------
+    // time steps and components found by skipping through the data files
+
+    /** {@code n} floats, value {@code base + i}. */
+    private static byte[] floats(int n, int base) {
+        return samples(DataType.FLOAT, ByteOrder.LITTLE_ENDIAN, ramp(n, base));
+    }
+
+    @Test
+    void aStepOfASeriesOpensOnlyItsOwnFile() throws IOException {
+        for (int t = 0; t < 3; t++) {
+            Files.write(tmp.resolve("s" + t + ".raw"), floats(8, 100 * t));
+        }
+        Path f = text("steps.nhdr", header("float", "raw", "little", "2 2 2 3", 4) + "kinds: domain domain domain time\n"
+                + "data file: LIST 3\ns0.raw\ns1.raw\ns2.raw\n");
+        Dataset d = NrrdReader.open(f);
+        Files.delete(tmp.resolve("s0.raw"));
+        Files.delete(tmp.resolve("s1.raw"));
+        assertArrayEquals(ramp(8, 200), d.read("ImageFile", 2, LoadProgress.NONE).values());
+    }
+
+    @Test
+    void aStepInsideOneCompressedFileIsReachedBySkipping() throws IOException {
+        // gzip's skip gives a few hundred bytes a call: the skip goes round many times
+        int n = 16 * 16 * 16;
+        byte[] all = concat(concat(floats(n, 0), floats(n, 10_000)), floats(n, 20_000));
+        Path f = attached("steps.nrrd", header("float", "gzip", "little", "16 16 16 3", 4) + "kinds: domain domain domain time\n", gzip(all));
+        Dataset d = NrrdReader.open(f);
+        String name = d.fields().get(0).name();
+        assertArrayEquals(ramp(n, 20_000), d.read(name, 2, LoadProgress.NONE).values());
+        assertArrayEquals(ramp(n, 10_000), d.read(name, 1, LoadProgress.NONE).values());
+    }
+
+    @Test
+    void longSkipsCrossDataFilesAtAnyAlignmentAndLeaveNoFileOpen() throws IOException {
+        // slices of 0.75 MiB, steps of two slices; the reader skips in bounded steps of 1 MiB, so the skip to
+        // step 2 ends some of its steps inside a slice, some at a slice's end and some over whole slices
+        int nx = 384;
+        int ny = 512;
+        int slice = nx * ny;
+        StringBuilder list = new StringBuilder();
+        for (int s = 0; s < 6; s++) {
+            Files.write(tmp.resolve("z" + s + ".raw"), floats(slice, 1000 * s));
+            list.append("z").append(s).append(".raw\n");
+        }
+        Path f = text("slices.nhdr", header("float", "raw", "little", nx + " " + ny + " 2 3", 4)
+                + "kinds: domain domain domain time\ndata file: LIST 2\n" + list);
+        Dataset d = NrrdReader.open(f);
+        long before = OpenFiles.count();
+        float[] v = d.read("ImageFile", 2, LoadProgress.NONE).values();
+        assertEquals(before, OpenFiles.count(), "every data file closed again");
+        assertArrayEquals(ramp(slice, 4000), java.util.Arrays.copyOfRange(v, 0, slice));
+        assertArrayEquals(ramp(slice, 5000), java.util.Arrays.copyOfRange(v, slice, 2 * slice));
+    }
+
+    @Test
+    void everyEncodingsStreamsAreClosedAfterAReadAndAFault() throws IOException {
+        Path ascii = attached("a.nrrd", header("float", "ascii", null, "2 2 2"), "1 2 3 4 5 6 7 8".getBytes(StandardCharsets.ISO_8859_1));
+        Path hex = attached("h.nrrd", header("uchar", "hex", null, "2 2 2"), "0102030405060708".getBytes(StandardCharsets.ISO_8859_1));
+        Path gz = attached("g.nrrd", header("float", "gzip", "little", "2 2 2"), gzip(floats(8, 1)));
+        Path gzShort = attached("gs.nrrd", header("float", "gzip", "little", "2 2 2"), gzip(floats(7, 1)));
+        for (Path f : List.of(ascii, hex, gz, gzShort)) {
+            Dataset d = NrrdReader.open(f);
+            long before = OpenFiles.count();
+            try {
+                d.readDefault(LoadProgress.NONE);
+            } catch (FileFormatException e) {
+                assertTrue(f == gzShort, e.getMessage());
+            }
+            assertEquals(before, OpenFiles.count(), f.getFileName() + " closed again");
+        }
+    }
+
+    @Test
+    void aDataFileCutShortAfterItWasOpenedIsReportedWhenRead() throws IOException {
+        // the file's size was right when the header was read; someone shortened it since
+        Files.write(tmp.resolve("tail.raw"), concat(new byte[] {1, 2, 3}, floats(8, 0)));
+        Path tail = text("tail.nhdr", header("float", "raw", "little", "2 2 2") + "byte skip: -1\ndata file: tail.raw\n");
+        Dataset dt = NrrdReader.open(tail);
+        Files.write(tmp.resolve("tail.raw"), floats(5, 0));
+        assertMessage(assertThrows(FileFormatException.class, () -> dt.readDefault(LoadProgress.NONE)), tail,
+                "truncated data in tail.raw: expected 32 bytes, found 20");
+        // three steps in one file, cut inside the second: the skip to the third runs out
+        Files.write(tmp.resolve("steps.raw"), concat(concat(floats(8, 0), floats(8, 10)), floats(8, 20)));
+        Path steps = text("steps.nhdr", header("float", "raw", "little", "2 2 2 3", 4) + "kinds: domain domain domain time\n"
+                + "data file: steps.raw\n");
+        Dataset ds = NrrdReader.open(steps);
+        Files.write(tmp.resolve("steps.raw"), concat(floats(8, 0), floats(3, 10)));
+        assertMessage(assertThrows(FileFormatException.class, () -> ds.read("ImageFile", 2, LoadProgress.NONE)), steps,
+                "truncated data in steps.raw: expected 96 bytes, found 44");
+    }
+
+    @Test
+    void rawDataBehindSkippedLinesAreMeasuredWhenRead() throws IOException {
+        // how long the skipped lines are is known only when they are read: the truncation is found then, with
+        // the data's own bytes counted
+        Files.write(tmp.resolve("lines.raw"), "a line\n\u0001\u0002\u0003".getBytes(StandardCharsets.ISO_8859_1));
+        Path f = text("lines.nhdr", header("uchar", "raw", null, "2 2 2") + "line skip: 1\ndata file: lines.raw\n");
+        Dataset d = NrrdReader.open(f);
+        assertMessage(assertThrows(FileFormatException.class, () -> d.readDefault(LoadProgress.NONE)), f,
+                "truncated data in lines.raw: expected 8 bytes, found 3");
+    }
+
+    @Test
+    void skippedLinesMayHoldAnyByteAndAByteSkipAppliesToText() throws IOException {
+        // a NUL inside a skipped line is part of it
+        Path nul = attached("nul.nrrd", header("uchar", "raw", null, "2 2 1") + "line skip: 1\n",
+                concat("one\u0000line\n".getBytes(StandardCharsets.ISO_8859_1), new byte[] {5, 6, 7, 8}));
+        assertArrayEquals(new float[] {5, 6, 7, 8}, NrrdReader.open(nul).readDefault(LoadProgress.NONE).values());
+        // for ascii data the byte skip counts the text's bytes, after the line skip
+        Path ascii = attached("skip.nrrd", header("float", "ascii", null, "2 2 1") + "line skip: 1\nbyte skip: 3\n",
+                "header of the text\n9999.5 -1 2 3".getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {9.5f, -1, 2, 3}, NrrdReader.open(ascii).readDefault(LoadProgress.NONE).values());
+    }
+
+    @Test
+    void byteSkipMinusOneFitsDataThatFillTheFileExactly() throws IOException {
+        Path f = attached("exact.nrrd", header("float", "raw", "little", "2 2 2") + "byte skip: -1\n", floats(8, 3));
+        assertArrayEquals(ramp(8, 3), NrrdReader.open(f).readDefault(LoadProgress.NONE).values());
+    }
+
+    // ---------------------------------------------------------------------------------------------
     // the header's text at its edges
 
     @Test
