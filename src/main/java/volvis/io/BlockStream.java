@@ -48,6 +48,8 @@ final class BlockStream {
     private static final long MAX_BLOCK = 1L << 28;
     /** XZ for Java refuses streams that would need more memory than this (KiB) for their dictionary. */
     private static final int XZ_MEMORY_LIMIT_KIB = 256 * 1024;
+    /** What a block decompresses to when it holds more bytes than its header says. */
+    private static final int MORE = -1;
 
     private BlockStream() {
     }
@@ -170,12 +172,14 @@ final class BlockStream {
                             }
                             n += r;
                         }
-                        yield n;
+                        // a block that inflates to more than the header says is as corrupt as one that inflates to less
+                        yield n == size && !inflater.finished() && inflater.inflate(new byte[1]) > 0 ? MORE : n;
                     }
                     case LZ4 -> lz4.decompress(packed, 0, packed.length, block, 0, size);
                     case LZMA -> {
                         try (InputStream x = new XZInputStream(new ByteArrayInputStream(packed), XZ_MEMORY_LIMIT_KIB)) {
-                            yield x.readNBytes(block, 0, size);
+                            int n = x.readNBytes(block, 0, size);
+                            yield n == size && x.read() >= 0 ? MORE : n;
                         }
                     }
                     case NONE -> throw new AssertionError();
@@ -186,8 +190,8 @@ final class BlockStream {
             }
             if (got != size) {
                 throw new FileFormatException(file, String.format(Locale.ROOT,
-                        "corrupt %s block %d of array '%s': it holds %d bytes, the header says %d",
-                        compressor.name().toLowerCase(Locale.ROOT), b, array, got, size));
+                        "corrupt %s block %d of array '%s': it holds %s bytes, the header says %d",
+                        compressor.name().toLowerCase(Locale.ROOT), b, array, got == MORE ? "more" : Integer.toString(got), size));
             }
             pos = 0;
             end = size;

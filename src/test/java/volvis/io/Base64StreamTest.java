@@ -43,6 +43,28 @@ class Base64StreamTest {
     }
 
     @Test
+    void aSourceGivingFewCharactersAtATimeOrNoneAtTimesDecodesTheSame() throws IOException {
+        byte[] data = new byte[1000];
+        new Random(4).nextBytes(data);
+        String text = Base64.getMimeEncoder().encodeToString(data);
+        int[] at = {0};
+        int[] calls = {0};
+        Base64Stream in = new Base64Stream(buf -> {
+            if (at[0] == text.length()) {
+                return -1;
+            }
+            if (++calls[0] % 3 == 0) {
+                return 0;
+            }
+            int n = Math.min(7, text.length() - at[0]);
+            text.getChars(at[0], at[0] + n, buf, 0);
+            at[0] += n;
+            return n;
+        });
+        assertArrayEquals(data, all(in));
+    }
+
+    @Test
     void textLongerThanOneChunkOfCharactersDecodesWhole() throws IOException {
         byte[] data = new byte[200_000];
         new Random(1).nextBytes(data);
@@ -66,6 +88,11 @@ class Base64StreamTest {
         assertFault("QUJDRA", "base64 text ends inside a group of four characters");
         assertFault("Q===", "misplaced base64 padding at character 2");
         assertFault("QU=D", "not base64: 'D' at character 4");
+        // the ends of the ranges: NUL is a character, not the end; DEL and 0x80 are quoted by number
+        assertFault("QU\u0000D", "not base64: '\\u0000' at character 3");
+        assertFault("QU\u007fD", "not base64: '\\u007f' at character 3");
+        assertFault("QU\u0080D", "not base64: '\\u0080' at character 3");
+        assertFault("QU~D", "not base64: '~' at character 3");
     }
 
     private static void assertFault(String text, String message) {

@@ -12,6 +12,7 @@ import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.zip.Deflater;
 import org.junit.jupiter.api.Test;
 
@@ -84,7 +85,10 @@ class BlockStreamTest {
     }
 
     private static byte[] deflate(byte[] raw) {
-        Deflater d = new Deflater();
+        return deflate(raw, new Deflater());
+    }
+
+    private static byte[] deflate(byte[] raw, Deflater d) {
         d.setInput(raw);
         d.finish();
         ByteArrayOutputStream out = new ByteArrayOutputStream();
@@ -201,6 +205,109 @@ class BlockStreamTest {
         byte[] cut = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {1, 16, 0, 10}, new byte[4]);
         IOException e = assertThrows(IOException.class, () -> open(BlockStream.Compressor.ZLIB, 8, cut, 16, -1).readAllBytes());
         assertTrue(e.getMessage().endsWith("truncated data: block 0 of array 'v' needs 10 bytes, found 4"), e.getMessage());
+    }
+
+    @Test
+    void aFileWithNothingLeftHoldsNoArray() throws IOException {
+        byte[] plain = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {8}, new byte[8]);
+        assertTrue(refusal(BlockStream.Compressor.NONE, 8, plain, 8, 0).endsWith("array 'v' needs 8 bytes, the file has 0 left"));
+        byte[] packed = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {2, 16, 5, 3, 4}, new byte[7]);
+        assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, packed, 21, 0).endsWith("array 'v' claims 2 compressed blocks, more than the file can hold"));
+        // room for the header words and nothing after them
+        assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, packed, 21, 5 * 8)
+                .endsWith("truncated data: the compressed blocks of array 'v' need 7 bytes, the file has 0 left"));
+    }
+
+    /** A stream of {@code blocks} (each given as its raw bytes) compressed by {@code c}, with a last block of {@code last}. */
+    private static InputStream blocks(BlockStream.Compressor c, VtiWriter.Compressor w, long blockSize, long last, byte[]... raw)
+            throws IOException {
+        VtiWriter writer = new VtiWriter();
+        writer.compressor = w;
+        long[] header = new long[3 + raw.length];
+        header[0] = raw.length;
+        header[1] = blockSize;
+        header[2] = last;
+        byte[] payload = new byte[0];
+        for (int b = 0; b < raw.length; b++) {
+            byte[] z = writer.compress(raw[b]);
+            header[3 + b] = z.length;
+            payload = concat(payload, z);
+        }
+        byte[] data = bytes(8, ByteOrder.LITTLE_ENDIAN, header, payload);
+        long size = (raw.length - 1) * blockSize + (last == 0 ? blockSize : last);
+        return open(c, 8, data, size, data.length);
+    }
+
+    private static byte[] counting(int n, int from) {
+        byte[] b = new byte[n];
+        for (int i = 0; i < n; i++) {
+            b[i] = (byte) (from + i);
+        }
+        return b;
+    }
+
+    @Test
+    void readsOfAnySizeGiveTheBlocksInOrderThenTheEnd() throws IOException {
+        for (VtiWriter.Compressor w : VtiWriter.Compressor.values()) {
+            if (w == VtiWriter.Compressor.NONE) {
+                continue;
+            }
+            BlockStream.Compressor c = BlockStream.Compressor.valueOf(w.name());
+            try (InputStream in = blocks(c, w, 16, 5, counting(16, 0), counting(16, 16), counting(5, 32))) {
+                byte[] got = new byte[37];
+                int at = 0;
+                for (int r; (r = in.read(got, at, Math.min(3, got.length - at))) > 0; ) {
+                    assertTrue(r <= 3, w + ": at most what was asked");
+                    at += r;
+                }
+                assertEquals(37, at, w.toString());
+                assertArrayEquals(counting(37, 0), got, w.toString());
+                assertEquals(-1, in.read(new byte[4], 0, 4), w + ": the end stays the end");
+            }
+        }
+    }
+
+    @Test
+    void aBlockHoldingMoreOrLessThanItsHeaderSaysIsCorrupt() throws IOException {
+        // more: the last block is said to hold 5 bytes, its data hold 16 (zlib and lzma read on; lz4 stops itself)
+        for (VtiWriter.Compressor w : List.of(VtiWriter.Compressor.ZLIB, VtiWriter.Compressor.LZMA, VtiWriter.Compressor.LZ4)) {
+            BlockStream.Compressor c = BlockStream.Compressor.valueOf(w.name());
+            IOException e = assertThrows(IOException.class, () -> blocks(c, w, 16, 5, counting(16, 0), counting(16, 0)).readAllBytes());
+            String name = w.name().toLowerCase(java.util.Locale.ROOT);
+            assertTrue(e.getMessage().startsWith(FILE + ": corrupt " + name + " block 1 of array 'v': "), e.getMessage());
+            if (w != VtiWriter.Compressor.LZ4) {
+                assertTrue(e.getMessage().endsWith("it holds more bytes, the header says 5"), e.getMessage());
+            }
+        }
+        // less: zlib data cut short (a stored block, so that the bytes before the cut come out whole) ...
+        byte[] stored = deflate(counting(16, 0), new Deflater(Deflater.NO_COMPRESSION));
+        byte[] cut = java.util.Arrays.copyOf(stored, 2 + 5 + 10);
+        byte[] cutData = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {1, 16, 0, cut.length}, cut);
+        IOException e = assertThrows(IOException.class, () -> open(BlockStream.Compressor.ZLIB, 8, cutData, 16, cutData.length).readAllBytes());
+        assertTrue(e.getMessage().endsWith("corrupt zlib block 0 of array 'v': it holds 10 bytes, the header says 16"), e.getMessage());
+        // ... or compressed against a dictionary the file does not give
+        Deflater withDictionary = new Deflater();
+        withDictionary.setDictionary(new byte[] {1, 2, 3});
+        byte[] z = deflate(counting(16, 0), withDictionary);
+        byte[] dictData = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {1, 16, 0, z.length}, z);
+        e = assertThrows(IOException.class, () -> open(BlockStream.Compressor.ZLIB, 8, dictData, 16, dictData.length).readAllBytes());
+        assertTrue(e.getMessage().endsWith("corrupt zlib block 0 of array 'v': it holds 0 bytes, the header says 16"), e.getMessage());
+    }
+
+    @Test
+    void closingTheBlocksClosesTheFile() throws IOException {
+        for (BlockStream.Compressor c : List.of(BlockStream.Compressor.ZLIB, BlockStream.Compressor.LZ4)) {
+            boolean[] closed = {false};
+            byte[] data = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {0, 0, 0}, new byte[0]);
+            InputStream file = new ByteArrayInputStream(data) {
+                @Override
+                public void close() {
+                    closed[0] = true;
+                }
+            };
+            BlockStream.open(FILE, "v", file, c, 8, ByteOrder.LITTLE_ENDIAN, 0, data.length).close();
+            assertTrue(closed[0], c.toString());
+        }
     }
 
     @Test

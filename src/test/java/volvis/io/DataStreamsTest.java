@@ -58,6 +58,35 @@ class DataStreamsTest {
     }
 
     @Test
+    void skipGoesOnWhereAStreamSkipsLessThanAsked() throws IOException {
+        byte[] data = new byte[100];
+        for (int i = 0; i < data.length; i++) {
+            data[i] = (byte) i;
+        }
+        InputStream in = new FilterInputStream(new ByteArrayInputStream(data)) {
+            @Override
+            public long skip(long n) throws IOException {
+                return super.skip(Math.min(n, 3));
+            }
+        };
+        assertEquals(50, DataStreams.skip(in, 50));
+        assertEquals(50, in.read());
+    }
+
+    @Test
+    void segmentsCloseEveryFileTheyOpened() throws IOException {
+        Path a = tmp.resolve("a.raw");
+        Files.write(a, new byte[] {1, 2, 3, 4, 5, 6});
+        long before = OpenFiles.count();
+        try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(a, 0, 2), new DataStreams.Segment(a, 2, 2),
+                new DataStreams.Segment(a, 4, 2)))) {
+            assertArrayEquals(new byte[] {1, 2, 3, 4, 5, 6}, in.readNBytes(6));
+            assertEquals(before + 1, OpenFiles.count(), "one segment's file open at a time");
+        }
+        assertEquals(before, OpenFiles.count(), "none open after close");
+    }
+
+    @Test
     void skipStopsWhenTheLoadIsCancelled() {
         Thread.currentThread().interrupt();
         try {
@@ -80,7 +109,11 @@ class DataStreamsTest {
         }
         try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(b, 1, 10), new DataStreams.Segment(a, 0, 2)))) {
             // b holds 2 bytes from 1, not 10: the data end there, the next segment is not read
-            assertArrayEquals(new byte[] {8, 9}, in.readAllBytes());
+            byte[] got = new byte[4];
+            assertEquals(2, in.read(got, 0, 4));
+            assertArrayEquals(new byte[] {8, 9, 0, 0}, got);
+            assertEquals(-1, in.read(got, 0, 4));
+            assertEquals(-1, in.read());
         }
         try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(a, 0, 2)))) {
             assertEquals(1, in.read());

@@ -116,7 +116,8 @@ public final class VtiWriter {
         return new byte[][] {h.toByteArray(), d.toByteArray()};
     }
 
-    private byte[] compress(byte[] block) throws IOException {
+    /** One block compressed with this writer's compressor, as VTK writes it. */
+    byte[] compress(byte[] block) throws IOException {
         return switch (compressor) {
             case ZLIB -> {
                 Deflater def = new Deflater();
