@@ -699,6 +699,68 @@ class NrrdReaderTest {
         assertArrayEquals(ramp(8, 3), NrrdReader.open(f).readDefault(LoadProgress.NONE).values());
     }
 
+    @Test
+    void asciiAndHexDataAtTheirEdges() throws IOException {
+        // more values than the sizes need: the rest is not read (for hex a byte past the asked ones would overrun)
+        Path extraAscii = attached("extra.nrrd", header("float", "ascii", null, "2 2 1"), "1 2 3 4 5 6".getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {1, 2, 3, 4}, NrrdReader.open(extraAscii).readDefault(LoadProgress.NONE).values());
+        Path extraHex = attached("extra-hex.nrrd", header("uchar", "hex", null, "2 2 1"), "0a0b0c0d0e0f".getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {10, 11, 12, 13}, NrrdReader.open(extraHex).readDefault(LoadProgress.NONE).values());
+        // more text than one read of the decoder takes: 70 x 64 x 64 values, over 1 MiB decoded
+        int n = 70 * 64 * 64;
+        StringBuilder text = new StringBuilder();
+        for (int i = 0; i < n; i++) {
+            text.append(i % 1000).append(i % 17 == 0 ? '\n' : ' ');
+        }
+        Path big = attached("big.nrrd", header("float", "ascii", null, "70 64 64"), text.toString().getBytes(StandardCharsets.ISO_8859_1));
+        float[] v = NrrdReader.open(big).readDefault(LoadProgress.NONE).values();
+        for (int i = 0; i < n; i++) {
+            if (v[i] != i % 1000) {
+                throw new AssertionError("value " + i + ": " + v[i]);
+            }
+        }
+        // unsigned 64-bit values past the signed range, as text
+        Path ulong = attached("ulong.nrrd", header("uint64", "ascii", null, "2 1 1"), "18446744073709551615 9223372036854775808"
+                .getBytes(StandardCharsets.ISO_8859_1));
+        assertArrayEquals(new float[] {1.8446744e19f, 9.223372e18f}, NrrdReader.open(ulong).readDefault(LoadProgress.NONE).values());
+        // a NUL is not a separator, nor the end of the data
+        faultAttachedData(header("float", "ascii", null, "2 2 1"), "1 2\u00003 4", "is not a number");
+        faultAttachedData(header("uchar", "hex", null, "2 2 1"), "0102\u00000304", "not a hexadecimal digit");
+        // hex cut inside its last byte, and a byte skip past the end of text data
+        faultAttachedData(header("uchar", "hex", null, "2 2 1"), "0102030", "expected 4 bytes, found 3");
+        faultAttachedData(header("uchar", "ascii", null, "2 2 1") + "byte skip: 100\n", "1 2 3 4", "ends within its byte skip of 100");
+    }
+
+    private void faultAttachedData(String fields, String data, String phrase) throws IOException {
+        Path f = attached("fault-data.nrrd", fields, data.getBytes(StandardCharsets.ISO_8859_1));
+        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
+    }
+
+    @Test
+    void timeStepsAndComponentsUpToTheirLimits() throws IOException {
+        int steps = NrrdReader.MAX_STEPS;
+        Path atSteps = attached("steps.nrrd", header("uchar", "raw", null, "1 1 1 " + steps, 4) + "kinds: domain domain domain time\n",
+                new byte[steps]);
+        Dataset d = NrrdReader.open(atSteps);
+        assertEquals(steps, d.steps());
+        assertEquals(atSteps, d.file());
+        faultAttached(header("uchar", "raw", null, "1 1 1 " + (steps + 1), 4) + "kinds: domain domain domain time\n",
+                "axis 4 has " + (steps + 1) + " time steps, more than " + steps);
+        int comps = NrrdReader.MAX_COMPONENTS;
+        Path atComps = attached("comps.nrrd", header("uchar", "raw", null, comps + " 1 1 1", 4) + "kinds: list domain domain domain\n",
+                new byte[comps]);
+        assertEquals(comps + 1, NrrdReader.open(atComps).fields().size(), "each component and the magnitude");
+        faultAttached(header("uchar", "raw", null, (comps + 1) + " 1 1 1", 4) + "kinds: list domain domain domain\n",
+                "axis 1 has " + (comps + 1) + " components, more than " + comps);
+    }
+
+    @Test
+    void aListOfTooFewFilesSaysHowManyItNames() throws IOException {
+        Files.write(tmp.resolve("p0.raw"), new byte[4]);
+        Files.write(tmp.resolve("p1.raw"), new byte[4]);
+        faultRaw("NRRD0004\n" + header("uchar", "raw", null, "2 2 3") + "data file: LIST\np0.raw\np1.raw\n", "names 2 files");
+    }
+
     // ---------------------------------------------------------------------------------------------
     // the header's text at its edges
 
