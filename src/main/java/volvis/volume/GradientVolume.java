@@ -70,6 +70,12 @@ public final class GradientVolume {
         }
     }
 
+    /** The failure of an allocation of {@code n} voxels' components that {@link #checkFits} let through. */
+    static NotEnoughMemoryException noContiguousBlock(long n) {
+        return new NotEnoughMemoryException("the gradient needs " + MemoryBudget.formatBytes(BYTES_PER_VOXEL * n)
+                + ", more than the heap can give in one block (raise -Xmx)");
+    }
+
     /**
      * Computes the gradient of {@code v} on all cores. Throws if the heap cannot hold it, and
      * {@link java.util.concurrent.CancellationException} if the calling thread is interrupted meanwhile
@@ -116,8 +122,7 @@ public final class GradientVolume {
             comps = new short[(int) (3 * n)];
         } catch (OutOfMemoryError e) {
             // free bytes were counted above, but the heap may lack one contiguous block that large
-            throw new NotEnoughMemoryException("the gradient needs " + MemoryBudget.formatBytes(BYTES_PER_VOXEL * n)
-                    + ", more than the heap can give in one block (raise -Xmx)");
+            throw noContiguousBlock(n);
         }
         // pass 2: quantise, and the largest magnitude of the stored gradients
         double maxMag = IntStream.range(0, nz).parallel()

@@ -1,5 +1,7 @@
 package volvis.volume;
 
+import java.util.function.LongSupplier;
+
 /** Checks, before a large allocation, that the heap can hold it, so that a bad size fails with a message. */
 public final class MemoryBudget {
     /** The largest number of elements a Java array may hold on common VMs. */
@@ -19,12 +21,17 @@ public final class MemoryBudget {
      * "needs 1.5 GB but the heap has 0.9 GB free".
      */
     public static String refusal(long bytes) {
-        long free = available();
+        return refusal(bytes, MemoryBudget::available, System::gc);
+    }
+
+    /** {@link #refusal(long)} with the free heap read from {@code available} and collected by {@code collect}. */
+    static String refusal(long bytes, LongSupplier available, Runnable collect) {
+        long free = available.getAsLong();
         if (bytes <= free) {
             return null;
         }
-        System.gc();
-        free = available();
+        collect.run();
+        free = available.getAsLong();
         if (bytes <= free) {
             return null;
         }

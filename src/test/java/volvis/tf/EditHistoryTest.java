@@ -116,6 +116,23 @@ class EditHistoryTest {
     }
 
     @Test
+    void anOuterEditIsOneStepWhenItsChangesComeAfterAnInnerEditThatChangedNothing() {
+        // the inner edit ends where the outer one started; only the outer end makes the step
+        TransferFunction tf = ramp();
+        tf.history().endEdit(); // an end without a begin changes nothing
+        tf.history().beginEdit();
+        tf.history().beginEdit();
+        tf.history().endEdit();
+        tf.set(1, p(80, 1));
+        tf.set(1, p(70, 1));
+        assertFalse(tf.history().canUndo(), "still inside the outer edit");
+        tf.history().endEdit();
+        assertTrue(tf.history().undo());
+        assertEquals(ramp().points(), tf.points(), "back before the outer edit's changes");
+        assertFalse(tf.history().canUndo(), "in one step");
+    }
+
+    @Test
     void theOldestStepsGoPastTheLimit() {
         TransferFunction tf = ramp();
         for (int i = 1; i <= EditHistory.LIMIT + 1; i++) {

@@ -302,4 +302,52 @@ class GradientVolumeTest {
             assertEquals(b[2], a[2], 0);
         }
     }
+
+    /**
+     * Each block's bound (cells of BlockBounds.SIZE voxels a side, one voxel more on the far side) is at least
+     * the largest magnitude of its voxels, which interpolation at a voxel gives back, and within a little of it.
+     */
+    @Test
+    void aBlocksMagnitudeBoundHoldsItsLargestVoxelAndEverySampleInIt() {
+        Random rnd = new Random(5);
+        int[] n = {11, 9, 7};
+        float[] vals = new float[n[0] * n[1] * n[2]];
+        for (int i = 0; i < vals.length; i++) {
+            vals[i] = 100 * rnd.nextFloat();
+        }
+        GradientVolume g = GradientVolume.of(new Volume("noise", DataType.FLOAT, n, new double[] {1, 0.5, 2}, new double[] {0, 0, 0}, vals));
+        float[] bound = g.blockMaxMagnitude();
+        int bx = BlockBounds.blocks(n[0]);
+        int by = BlockBounds.blocks(n[1]);
+        int bz = BlockBounds.blocks(n[2]);
+        assertEquals(bx * by * bz, bound.length);
+        float[] d = new float[3];
+        for (int kb = 0; kb < bz; kb++) {
+            for (int jb = 0; jb < by; jb++) {
+                for (int ib = 0; ib < bx; ib++) {
+                    int[] lo = {ib * BlockBounds.SIZE, jb * BlockBounds.SIZE, kb * BlockBounds.SIZE};
+                    int[] hi = new int[3];
+                    for (int a = 0; a < 3; a++) {
+                        hi[a] = Math.min(n[a] - 1, lo[a] + BlockBounds.SIZE);
+                    }
+                    float largest = 0;
+                    for (int k = lo[2]; k <= hi[2]; k++) {
+                        for (int j = lo[1]; j <= hi[1]; j++) {
+                            for (int i = lo[0]; i <= hi[0]; i++) {
+                                largest = Math.max(largest, g.voxelMagnitude(i, j, k));
+                            }
+                        }
+                    }
+                    float b = bound[ib + bx * (jb + by * kb)];
+                    String at = "block " + ib + "," + jb + "," + kb;
+                    assertTrue(largest > 0 && largest <= b && b <= largest * 1.001f, at + ": " + b + " for a largest voxel of " + largest);
+                    for (int s = 0; s < 200; s++) {
+                        g.sampleTrilinearVoxel(lo[0] + (hi[0] - lo[0]) * rnd.nextFloat(), lo[1] + (hi[1] - lo[1]) * rnd.nextFloat(),
+                                lo[2] + (hi[2] - lo[2]) * rnd.nextFloat(), d);
+                        assertTrue((float) Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= b, at);
+                    }
+                }
+            }
+        }
+    }
 }

@@ -94,6 +94,38 @@ class GridAndHistogramTest {
                 new double[] {1, 1e-7, 0, -1e-7, 1, 0, 0, 0, 1})));
     }
 
+    /**
+     * Each tolerance met exactly, with numbers whose products and differences are exact in doubles: a tolerance
+     * is a strict bound (a value at it is out for the orthonormality, singularity and shear tests, in for the
+     * same-grid test).
+     */
+    @Test
+    void aValueExactlyAtATolerancesBoundTakesTheStrictSide() {
+        double[] origin = {0, 0, 0};
+        int[] dims = {4, 4, 4};
+        // the first two direction columns' dot product is exactly 1e-4 (1e-4 times 1, plus zeros): not orthonormal
+        assertThrows(IllegalArgumentException.class, () -> new Grid(dims, new double[] {1, 1, 1}, origin,
+                columns(new double[] {1, 0, 0}, new double[] {1e-4, 1, 0}, new double[] {0, 0, 1})));
+        // a second column (1, 1e-9, 0): its length rounds to 1, and what is left of it after taking out the
+        // first axis is exactly 1e-9 of that length, the singular bound
+        IllegalArgumentException singular = assertThrows(IllegalArgumentException.class, () -> Grid.fromAffine(dims,
+                columns(new double[] {1, 0, 0}, new double[] {1, 1e-9, 0}, new double[] {0, 0, 1}), origin));
+        assertTrue(singular.getMessage().contains("singular"), singular.getMessage());
+        // 1e-4 squared plus 0.999999995 squared is 1 + 2.5e-17, which rounds to 1: two unit columns whose dot
+        // product is exactly 1e-4 of their lengths' product, not shear
+        assertEquals(1.0, 1e-4 * 1e-4 + 0.999999995 * 0.999999995, 0.0, "the second column's squared length rounds to 1");
+        assertFalse(Grid.isSheared(columns(new double[] {1, 0, 0}, new double[] {1e-4, 0.999999995, 0}, new double[] {0, 0, 1})));
+        // same grid: the tolerance is 1e-6 of the largest spacing (1 here); 2e-6 - 1e-6 is exactly 1e-6
+        Grid g = Grid.of(dims, new double[] {1e-6, 1, 1}, origin);
+        assertTrue(g.sameAs(Grid.of(dims, new double[] {2e-6, 1, 1}, origin)), "a spacing off by exactly the tolerance");
+        assertTrue(g.sameAs(Grid.of(dims, new double[] {1e-6, 1, 1}, new double[] {0, 0, 4e-6})),
+                "an origin off by exactly the tolerance times the dimension");
+        assertFalse(g.sameAs(Grid.of(dims, new double[] {1e-6, 1, 1}, new double[] {0, 0, 5e-6})));
+        assertTrue(g.sameAs(new Grid(dims, new double[] {1e-6, 1, 1}, origin,
+                columns(new double[] {1, 0, 0}, new double[] {1e-6, 1, 0}, new double[] {0, 0, 1}))),
+                "a direction entry off by exactly 1e-6");
+    }
+
     @Test
     void localFromWorldUndoesTheDirectionAboutTheOrigin() {
         // direction: voxel axis x along world +y, voxel y along world -x
@@ -401,6 +433,29 @@ class GridAndHistogramTest {
         assertEquals(String.format("%.1f MB", 1.5), MemoryBudget.formatBytes(3L << 19));
         assertEquals(String.format("%.1f GB", 1.0), MemoryBudget.formatBytes(1L << 30));
         assertEquals(String.format("%.1f GB", 2.5), MemoryBudget.formatBytes(5L << 29));
+    }
+
+    /**
+     * The refusal against a heap whose free bytes the test sets: exactly the free bytes fit, before and after
+     * the collection, which is asked for only when the first look falls short, and whose gain is counted.
+     */
+    @Test
+    void aBudgetFitsExactlyTheFreeBytesAndCollectsOnceBeforeRefusing() {
+        long[] free = {1000};
+        int[] collections = {0};
+        Runnable collect = () -> {
+            collections[0]++;
+            free[0] += 24;
+        };
+        assertNull(MemoryBudget.refusal(1000, () -> free[0], collect), "exactly the free bytes");
+        assertEquals(0, collections[0], "no collection when the bytes fit at once");
+        assertNull(MemoryBudget.refusal(1024, () -> free[0], collect), "exactly the free bytes after the collection");
+        assertEquals(1, collections[0]);
+        free[0] = 1L << 20;
+        String r = MemoryBudget.refusal(5L << 29, () -> free[0], () -> collections[0]++);
+        assertEquals(2, collections[0], "collected once before refusing");
+        assertEquals("needs " + String.format("%.1f GB", 2.5) + " but the heap has " + String.format("%.1f MB", 1.0)
+                + " free (raise -Xmx)", r);
     }
 
     @Test

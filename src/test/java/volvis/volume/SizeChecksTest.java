@@ -1,6 +1,7 @@
 package volvis.volume;
 
 import static org.junit.jupiter.api.Assertions.assertDoesNotThrow;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
@@ -36,6 +37,13 @@ class SizeChecksTest {
     }
 
     @Test
+    void aGradientTheHeapCannotGiveInOneBlockSaysHowManyBytesItNeeds() {
+        // six bytes a voxel: 2^20 voxels need 6 MB
+        assertEquals("the gradient needs " + String.format("%.1f MB", 6.0) + ", more than the heap can give in one block (raise -Xmx)",
+                GradientVolume.noContiguousBlock(1L << 20).getMessage());
+    }
+
+    @Test
     void tricubicCoefficientsPaddedPastAnArrayAreTooLarge() {
         // (1288 + 3)^3 = 2.15e9 padded floats, past the array limit; 1285 x 1291^2 would be within it
         for (CubicKernel k : CubicKernel.values()) {
@@ -48,6 +56,13 @@ class SizeChecksTest {
                 assertThrows(NotEnoughMemoryException.class, () -> TricubicVolume.checkFits(n[0], n[1], n[2], k));
             }
         }
+    }
+
+    @Test
+    void tricubicCoefficientsFillingAnArrayExactlyAreNotTooLarge() {
+        // 7 x 17 x 18046081 = 2^31 - 9, the array limit itself: refused for memory (8 GB), not for the array
+        assertEquals(MemoryBudget.MAX_ARRAY_LENGTH, 7L * 17 * 18046081);
+        assertThrows(NotEnoughMemoryException.class, () -> TricubicVolume.checkFits(4, 14, 18046078, CubicKernel.CATMULL_ROM));
     }
 
     @Test

@@ -257,6 +257,13 @@ class TricubicVolumeTest {
         }
     }
 
+    /** The block of {@code b} whose cells hold the point (x, y, z) of a grid of {@code dims}: its cell clamped to the last. */
+    private static int blockOf(BlockBounds b, int[] dims, float x, float y, float z) {
+        return (Math.min((int) x, dims[0] - 2) >> BlockBounds.SHIFT)
+                + b.blocksX() * ((Math.min((int) y, dims[1] - 2) >> BlockBounds.SHIFT)
+                + b.blocksY() * (Math.min((int) z, dims[2] - 2) >> BlockBounds.SHIFT));
+    }
+
     /** Every sample (and gradient magnitude) at random points of a block lies within that block's bounds. */
     @Test
     void blockBoundsHoldEverySampleIncludingTheOvershoot() {
@@ -279,9 +286,7 @@ class TricubicVolumeTest {
                 float x = (dims[0] - 1) * rnd.nextFloat();
                 float y = (dims[1] - 1) * rnd.nextFloat();
                 float z = (dims[2] - 1) * rnd.nextFloat();
-                int cell = (Math.min((int) x, dims[0] - 2) >> BlockBounds.SHIFT)
-                        + b.blocksX() * ((Math.min((int) y, dims[1] - 2) >> BlockBounds.SHIFT)
-                        + b.blocksY() * (Math.min((int) z, dims[2] - 2) >> BlockBounds.SHIFT));
+                int cell = blockOf(b, dims, x, y, z);
                 float f = t.sampleWithGradient(x, y, z, g, work);
                 overshoots |= f < 0;
                 assertTrue(b.lower()[cell] <= f && f <= b.upper()[cell], k + ": " + f + " outside block bounds");
@@ -290,6 +295,32 @@ class TricubicVolumeTest {
                 assertTrue(m <= gmax[cell], k + ": gradient " + m + " above its bound " + gmax[cell]);
             }
             assertTrue(overshoots, k + ": spikes on zero ring below zero (prefiltered B-spline and Catmull-Rom alike)");
+        }
+    }
+
+    /**
+     * A constant 1e9 (a float whose ulp is 64): its bounds' ranges collapse onto the value, and the weights'
+     * sum, 1 only up to float rounding, puts samples some ulps off it; the rounding slack must cover them.
+     */
+    @Test
+    void theBoundsOfAConstantFieldHoldItsSamplesRoundingIncluded() {
+        float c = 1e9f;
+        Volume vol = volumeOf(9, (x, y, z) -> c);
+        Random rnd = new Random(3);
+        for (CubicKernel k : CubicKernel.values()) {
+            TricubicVolume t = vol.tricubic(k);
+            BlockBounds b = t.blockBounds();
+            boolean offTheValue = false;
+            for (int s = 0; s < 20_000; s++) {
+                float x = 8 * rnd.nextFloat();
+                float y = 8 * rnd.nextFloat();
+                float z = 8 * rnd.nextFloat();
+                int cell = blockOf(b, vol.dims(), x, y, z);
+                float f = t.sample(x, y, z);
+                offTheValue |= f != c;
+                assertTrue(b.lower()[cell] <= f && f <= b.upper()[cell], k + ": " + f + " outside [" + b.lower()[cell] + ", " + b.upper()[cell] + "]");
+            }
+            assertTrue(offTheValue, k + ": some samples round off the constant");
         }
     }
 
