@@ -28,7 +28,12 @@ public final class CachedDataset implements Dataset {
     private long heldBytes;
 
     public CachedDataset(Dataset source) {
-        this(source, Runtime.getRuntime().maxMemory() / 6);
+        this(source, defaultBudget(Runtime.getRuntime().maxMemory()));
+    }
+
+    /** The budget of a cache in a heap of at most {@code maxHeap} bytes: a sixth of it. */
+    static long defaultBudget(long maxHeap) {
+        return maxHeap / 6;
     }
 
     public CachedDataset(Dataset source, long budgetBytes) {

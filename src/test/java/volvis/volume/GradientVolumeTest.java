@@ -349,5 +349,11 @@ class GradientVolumeTest {
                 }
             }
         }
+        // a constant field: no gradient anywhere, and bounds that hold its magnitudes of 0
+        GradientVolume flat = GradientVolume.of(new Volume("flat", DataType.FLOAT, n, new double[] {1, 1, 1}, new double[] {0, 0, 0},
+                new float[vals.length]));
+        for (float b : flat.blockMaxMagnitude()) {
+            assertTrue(b >= 0, "bound " + b);
+        }
     }
 }

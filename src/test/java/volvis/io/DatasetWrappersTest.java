@@ -1,0 +1,160 @@
+package volvis.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import volvis.volume.DataType;
+import volvis.volume.Grid;
+import volvis.volume.Volume;
+
+/**
+ * The datasets that wrap another (the cache, the anatomical frame) pass on what the wrapped one says, and the
+ * cache's limits (its byte budget, its entries) are met exactly, on a source whose reads the test counts.
+ */
+class DatasetWrappersTest {
+    /** A dataset of {@code steps} steps of 2 x 2 x 2 voxels whose fields are {@code fields}, counting its reads. */
+    private static final class Source implements Dataset {
+        final Grid grid = Grid.of(new int[] {2, 2, 2}, new double[] {1, 1, 1}, new double[] {0, 0, 0});
+        final List<FieldInfo> fields;
+        final int steps;
+        int reads;
+
+        Source(int steps, String... fields) {
+            this.steps = steps;
+            this.fields = java.util.Arrays.stream(fields).map(f -> FieldInfo.scalar(f, DataType.FLOAT)).toList();
+        }
+
+        @Override
+        public Path file() {
+            return Path.of("source.vti");
+        }
+
+        @Override
+        public String format() {
+            return "vti";
+        }
+
+        @Override
+        public Grid grid() {
+            return grid;
+        }
+
+        @Override
+        public List<FieldInfo> fields() {
+            return fields;
+        }
+
+        @Override
+        public double[] times() {
+            double[] t = new double[steps];
+            for (int s = 0; s < steps; s++) {
+                t[s] = 0.5 * s;
+            }
+            return t;
+        }
+
+        @Override
+        public String anatomicalFrame() {
+            return "LPS";
+        }
+
+        /** Any step, even one past the last: the checks are the wrapper's. */
+        @Override
+        public Volume read(String field, int step, LoadProgress progress) {
+            reads++;
+            return new Volume(field + step, DataType.FLOAT, grid, new float[8]);
+        }
+    }
+
+    private static void assertPassesOn(Dataset wrapped, Dataset d) {
+        assertEquals(wrapped.file(), d.file());
+        assertEquals(wrapped.format(), d.format());
+        assertSame(wrapped.grid(), d.grid());
+        assertSame(wrapped.fields(), d.fields());
+        assertEquals(wrapped.steps(), d.steps());
+        assertEquals(wrapped.defaultField(), d.defaultField());
+    }
+
+    @Test
+    void theFirstFieldThatIsNotBookkeepingComesFirstAndTheFirstOfAllWhenAllAre() {
+        assertEquals("rho", new Source(1, "vtkGhostType", "rho", "tev").defaultField());
+        assertEquals("vtkValidPointMask", new Source(1, "vtkValidPointMask", "vtkGhostType").defaultField());
+    }
+
+    @Test
+    void theWrappersPassOnTheWrappedDatasetsAnswers() throws Exception {
+        Source s = new Source(3, "vtkGhostType", "rho");
+        CachedDataset c = new CachedDataset(s);
+        assertPassesOn(s, c);
+        assertEquals("LPS", c.anatomicalFrame());
+        Dataset framed = Dataset.withAnatomicalFrame(s, "RAS");
+        assertPassesOn(s, framed);
+        assertEquals("RAS", framed.anatomicalFrame(), "the frame given, not the wrapped one's");
+        assertEquals("rho2", framed.read("rho", 2, LoadProgress.NONE).name());
+        assertSame(s, Dataset.withAnatomicalFrame(s, null), "no frame: the dataset itself");
+    }
+
+    @Test
+    void theDefaultBudgetIsASixthOfTheHeap() {
+        assertEquals(1000, CachedDataset.defaultBudget(6000));
+        assertEquals(1000, CachedDataset.defaultBudget(6005));
+    }
+
+    @Test
+    void theCacheReadsEveryStepFromTheFirstToTheLastAndNoneBeyond() throws Exception {
+        Source s = new Source(2, "rho");
+        CachedDataset c = new CachedDataset(s, 1000);
+        assertEquals("rho0", c.read("rho", 0, LoadProgress.NONE).name());
+        assertEquals("rho1", c.read("rho", 1, LoadProgress.NONE).name());
+        assertEquals(2, s.reads);
+        for (int step : new int[] {-1, 2}) {
+            FileFormatException e = assertThrows(FileFormatException.class, () -> c.read("rho", step, LoadProgress.NONE));
+            assertEquals(Path.of("source.vti") + ": no time step " + step + " (steps 0 to 1)", e.getMessage());
+        }
+        assertEquals(2, s.reads, "a step that is not there is not asked of the source");
+    }
+
+    @Test
+    void aVolumeOfExactlyTheBudgetIsKeptAndTwoThatFillItExactlyAreBoth() throws Exception {
+        // a step is 8 float voxels, 32 bytes
+        Source s = new Source(4, "rho");
+        CachedDataset one = new CachedDataset(s, 32);
+        Volume v = one.read("rho", 0, LoadProgress.NONE);
+        assertTrue(one.isCached("rho", 0), "32 bytes in a budget of 32");
+        assertSame(v, one.read("rho", 0, LoadProgress.NONE));
+        assertEquals(1, s.reads, "read once");
+        CachedDataset smaller = new CachedDataset(s, 31);
+        smaller.read("rho", 0, LoadProgress.NONE);
+        assertFalse(smaller.isCached("rho", 0), "32 bytes in a budget of 31");
+        CachedDataset two = new CachedDataset(s, 64);
+        two.read("rho", 0, LoadProgress.NONE);
+        two.read("rho", 1, LoadProgress.NONE);
+        assertTrue(two.isCached("rho", 0) && two.isCached("rho", 1), "64 bytes in a budget of 64");
+        two.read("rho", 2, LoadProgress.NONE);
+        assertTrue(!two.isCached("rho", 0) && two.isCached("rho", 1) && two.isCached("rho", 2), "the oldest made room");
+    }
+
+    @Test
+    void theCacheHoldsAtMostItsEntriesDroppingTheLeastRecentlyUsed() throws Exception {
+        int n = CachedDataset.MAX_ENTRIES;
+        Source s = new Source(n + 1, "rho");
+        CachedDataset c = new CachedDataset(s, 1 << 20);
+        for (int step = 0; step < n; step++) {
+            c.read("rho", step, LoadProgress.NONE);
+        }
+        for (int step = 0; step < n; step++) {
+            assertTrue(c.isCached("rho", step), n + " entries all held: step " + step);
+        }
+        c.read("rho", 0, LoadProgress.NONE);
+        c.read("rho", n, LoadProgress.NONE);
+        assertTrue(c.isCached("rho", 0), "used again just before");
+        assertFalse(c.isCached("rho", 1), "the least recently used went");
+        assertTrue(c.isCached("rho", n));
+    }
+}
