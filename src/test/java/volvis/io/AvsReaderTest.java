@@ -65,20 +65,35 @@ class AvsReaderTest {
 
     @Test
     void writerAndReaderRoundTripEveryType() throws IOException {
-        for (DataType t : java.util.Arrays.stream(DataType.values()).filter(DataType::isAvs).toList()) {
-            float[] vals = new float[3 * 4 * 2];
-            for (int i = 0; i < vals.length; i++) {
-                vals[i] = t == DataType.FLOAT ? i * 0.25f - 2 : (t == DataType.SHORT || t == DataType.INT ? i * 3 - 20 : i * 7);
+        // a small volume, and one of 72000 samples: more than the writer's 64 KB buffer holds even of bytes
+        for (int[] dims : new int[][] {{3, 4, 2}, {50, 40, 36}}) {
+            for (DataType t : java.util.Arrays.stream(DataType.values()).filter(DataType::isAvs).toList()) {
+                float[] vals = new float[dims[0] * dims[1] * dims[2]];
+                for (int i = 0; i < vals.length; i++) {
+                    vals[i] = t == DataType.FLOAT ? i * 0.25f - 2 : (t == DataType.SHORT || t == DataType.INT ? i * 3 % 200 - 20 : i * 7 % 250);
+                }
+                Volume v = new Volume("rt", t, dims, new double[] {0.5, 2, 1.5}, new double[] {1, -2, 3}, vals);
+                Path f = tmp.resolve("rt-" + t.label() + "-" + vals.length + ".fld");
+                AvsWriter.write(v, f, "round trip");
+                Volume back = VolumeIO.read(f);
+                assertEquals(t, back.type());
+                assertArrayEquals(vals, back.values(), t.label());
+                assertArrayEquals(v.spacing(), back.spacing(), 1e-12);
+                assertArrayEquals(v.origin(), back.origin(), 1e-12);
             }
-            Volume v = new Volume("rt", t, new int[] {3, 4, 2}, new double[] {0.5, 2, 1.5}, new double[] {1, -2, 3}, vals);
-            Path f = tmp.resolve("rt-" + t.label() + ".fld");
-            AvsWriter.write(v, f, "round trip");
-            Volume back = VolumeIO.read(f);
-            assertEquals(t, back.type());
-            assertArrayEquals(vals, back.values(), t.label());
-            assertArrayEquals(v.spacing(), back.spacing(), 1e-12);
-            assertArrayEquals(v.origin(), back.origin(), 1e-12);
         }
+    }
+
+    @Test
+    void theWriterPutsIntegralExtentsBareBelow1e15AndOthersAsJavaDoubles() throws IOException {
+        Volume v = new Volume("x", DataType.BYTE, new int[] {2, 2, 2}, new double[] {1, 0.5, 1}, new double[] {-7, 0.25, 1e15}, new float[8]);
+        Path f = tmp.resolve("ext.fld");
+        AvsWriter.write(v, f, null);
+        String text = Files.readString(f, StandardCharsets.ISO_8859_1);
+        assertTrue(text.contains("\nmin_ext=-7 0.25 1.0E15\n") && text.contains("\nmax_ext=-6 0.75 1.000000000000001E15\n"), text);
+        Volume small = new Volume("x", DataType.BYTE, new int[] {2, 2, 2}, new double[] {1, 1, 1}, new double[] {0, 0, 999999999999998.0}, new float[8]);
+        AvsWriter.write(small, f, null);
+        assertTrue(Files.readString(f, StandardCharsets.ISO_8859_1).contains("\nmax_ext=1 1 999999999999999\n"));
     }
 
     @Test
@@ -194,6 +209,41 @@ class AvsReaderTest {
         String text = "# AVS field file\n" + String.join("\n", GOOD) + "\n";
         String m = message(avs(text, new byte[] {1, 2, 3, 4, 5, 6, 7, 8}));
         assertTrue(m.startsWith("no form feeds (0x0C 0x0C) end the header"), m);
+    }
+
+    @Test
+    void aSingleFormFeedAtTheEndOfTheFileEndsNoHeader() throws IOException {
+        String text = "# AVS field file\n" + String.join("\n", GOOD) + "\n\f";
+        String m = message(avs(text, new byte[0]));
+        assertTrue(m.startsWith("no form feeds (0x0C 0x0C) end the header"), m);
+    }
+
+    @Test
+    void aLineWithAnEmptyKeyIsAKeyLikeAnyOther() throws IOException {
+        // "=x" has its '=' first: an unknown (empty) key, ignored as unknown keys are
+        assertEquals(8, VolumeIO.read(avs(header(GOOD, "=x"), new byte[] {1, 2, 3, 4, 5, 6, 7, 8})).max());
+    }
+
+    @Test
+    void dimsAtTheIntAndArrayLimitsAreTakenAndOneMoreIsRefused() throws IOException {
+        // 2^31 - 1 is a whole int: refused as too many voxels, not as too large a number; 2^31 is too large
+        String m = message(avs(header(with("dim1", "dim1=2147483647"), "dim2=1", "dim3=1"), new byte[8]));
+        assertTrue(m.startsWith("dims 2147483647 x 1 x 1 give more voxels than a volume can hold (at most 2147483639)"), m);
+        assertEquals("dim1=2147483648 is too large", message(avs(header(with("dim1", "dim1=2147483648"), "dim2=1", "dim3=1"), new byte[8])));
+        // exactly the array limit of voxels opens (the header only) and is refused on reading for its missing bytes
+        Path limit = avs(header(with("dim1", "dim1=2147483639"), "dim2=1", "dim3=1"), new byte[8]);
+        Dataset d = AvsReader.open(limit);
+        assertEquals(limit, d.file());
+        assertArrayEquals(new int[] {2147483639, 1, 1}, d.grid().dims());
+        assertEquals("truncated data: 2147483639 x 1 x 1 byte samples need 2147483639 bytes, found 8", message(limit));
+        String past = message(avs(header(with("dim1", "dim1=2147483640"), "dim2=1", "dim3=1"), new byte[8]));
+        assertTrue(past.startsWith("dims 2147483640 x 1 x 1 give more voxels"), past);
+    }
+
+    @Test
+    void equalExtentsAlongAnAxisOfMoreThanOneVoxelAreRefused() throws IOException {
+        assertEquals("max_ext must exceed min_ext along axis 2 by a finite amount",
+                message(avs(header(GOOD, "min_ext=0 1 0", "max_ext=1 1 1"), new byte[8])));
     }
 
     @Test

@@ -29,6 +29,13 @@ class NamesAndStepsTest {
         assertEquals("vti", VolumeIO.extension(Path.of("x.vti")));
     }
 
+    @Test
+    void aFaultWithoutAMessageIsNamedByItsClassAndAMessageIsPutOnOneLine() {
+        assertEquals("EOFException", VolumeIO.oneLine(new java.io.EOFException()));
+        assertEquals("IllegalStateException", VolumeIO.oneLine(new IllegalStateException(" \n ")), "a blank message");
+        assertEquals("bad header at line 2", VolumeIO.oneLine(new IOException("bad header\r\n   at line 2 \n")));
+    }
+
     private Path fld(String name, String label) throws IOException {
         String h = "# AVS field file\nndim=3\ndim1=2\ndim2=2\ndim3=1\nnspace=3\nveclen=1\ndata=byte\nfield=uniform\n"
                 + (label == null ? "" : "label=" + label + "\n");
@@ -45,6 +52,7 @@ class NamesAndStepsTest {
         assertEquals("density", VolumeIO.read(fld("a.b.fld", "density")).name());
         assertEquals("a.b", VolumeIO.read(fld("a.b.fld", null)).name(), "the name without its last extension");
         assertEquals("blank", VolumeIO.read(fld("blank.fld", "  ")).name(), "a blank label names nothing");
+        assertEquals(".fld", AvsReader.read(fld(".fld", null), LoadProgress.NONE).name(), "a hidden file's leading dot is no extension");
         // the writer's label reads back as the name
         Volume v = new Volume("tissue", DataType.BYTE, new int[] {2, 2, 1}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, new float[4]);
         Path w = tmp.resolve("w.fld");
@@ -80,5 +88,7 @@ class NamesAndStepsTest {
         }
         FileFormatException e = assertThrows(FileFormatException.class, () -> VolumeIO.open(dir));
         assertTrue(e.getMessage().contains("two files have step number 1 (a"), e.getMessage());
+        assertTrue(e.getMessage().contains("a1.vti") && e.getMessage().contains("a01.vti") && !e.getMessage().contains("a2.vti"),
+                "the two files of that number, not the next: " + e.getMessage());
     }
 }

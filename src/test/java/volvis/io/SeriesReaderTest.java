@@ -134,6 +134,77 @@ class SeriesReaderTest {
         assertTrue(fail(tmp.resolve("nothing/*.vti")).contains("match *.vti"));
     }
 
+    @Test
+    void aCollectionTakesPartZeroOfEachStepAPartThatIsBlankOrMissingIncluded() throws IOException {
+        for (int s = 0; s < 4; s++) {
+            step(tmp, "s" + s + ".vti", s, s, 4);
+        }
+        // part 1 of step 0 is a further piece (its file is not even there); " 0 ", "" and no part are part 0
+        Path p = Files.writeString(tmp.resolve("parts.pvd"), "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n<Collection>\n"
+                + "<DataSet timestep=\"0\" part=\"0\" file=\"s0.vti\"/>\n"
+                + "<DataSet timestep=\"0\" part=\"1\" file=\"piece.vti\"/>\n"
+                + "<DataSet timestep=\"1\" part=\" 0 \" file=\"s1.vti\"/>\n"
+                + "<DataSet timestep=\"2\" part=\"\" file=\"s2.vti\"/>\n"
+                + "<DataSet timestep=\"3\" file=\"s3.vti\"/>\n</Collection>\n</VTKFile>\n");
+        Dataset d = VolumeIO.open(p);
+        assertArrayEquals(new double[] {0, 1, 2, 3}, d.times(), 0);
+        for (int s = 0; s < 4; s++) {
+            assertEquals(s + 1f, d.read("rho", s, LoadProgress.NONE).max(), "step " + s + " is s" + s + ".vti");
+        }
+    }
+
+    @Test
+    void anUncachedSeriesPassesOnItsFirstStepsFieldsAndRefusesAStepItLacks() throws IOException {
+        Path dir = Files.createDirectories(tmp.resolve("u"));
+        for (int s = 0; s < 3; s++) {
+            step(dir, "u" + s + ".vti", s, 10 * s, 4);
+        }
+        Dataset d = VolumeIO.openUncached(dir);
+        assertEquals("series", d.format());
+        assertEquals("rho", d.defaultField());
+        assertEquals(null, d.anatomicalFrame(), "VTK image data says no frame");
+        assertEquals(1f, d.read("rho", 0, LoadProgress.NONE).max(), "the first step");
+        assertEquals(21f, d.read("rho", 2, LoadProgress.NONE).max(), "the last step");
+        for (int step : new int[] {-1, 3}) {
+            FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("rho", step, LoadProgress.NONE));
+            assertEquals(dir + ": no time step " + step + " (steps 0 to 2)", e.getMessage());
+        }
+    }
+
+    @Test
+    void aCollectionOfExactly64MbIsParsedAndOneByteMoreIsRefusedUnread() throws IOException {
+        // sparse files of zeros: the limit itself is read (and is no XML), a byte past it is refused by its size
+        Path atLimit = tmp.resolve("limit.pvd");
+        Path past = tmp.resolve("past.pvd");
+        try (java.io.RandomAccessFile f = new java.io.RandomAccessFile(atLimit.toFile(), "rw")) {
+            f.setLength(64L << 20);
+        }
+        try (java.io.RandomAccessFile f = new java.io.RandomAccessFile(past.toFile(), "rw")) {
+            f.setLength((64L << 20) + 1);
+        }
+        String read = assertThrows(FileFormatException.class, () -> SeriesReader.openPvd(atLimit)).getMessage();
+        assertTrue(read.contains("not well-formed XML"), read);
+        assertEquals(past + ": is larger than 64 MB: not a ParaView collection",
+                assertThrows(FileFormatException.class, () -> SeriesReader.openPvd(past)).getMessage());
+    }
+
+    @Test
+    void aFolderWithoutNumberedFilesNamesTheExtensionsLookedFor() throws IOException {
+        Path none = Files.createDirectories(tmp.resolve("none"));
+        Files.writeString(none.resolve("notes.txt"), "x");
+        String m = fail(none);
+        for (String x : VolumeIO.EXTENSIONS) {
+            assertTrue(m.contains("." + x), x + " in " + m);
+        }
+    }
+
+    @Test
+    void timesAreWrittenAsIntegersBelow1e15AndAsDoublesFromThere() throws IOException {
+        step(tmp, "x.vti", 0, 1, 4);
+        assertTrue(fail(pvd("big.pvd", "999999999999999", "x.vti", "999999999999999", "x.vti")).contains("timestep 999999999999999 (x.vti"));
+        assertTrue(fail(pvd("huge.pvd", "1e15", "x.vti", "1e15", "x.vti")).contains("timestep 1.0E15 (x.vti"));
+    }
+
     private static String fail(Path p) {
         FileFormatException e = assertThrows(FileFormatException.class, () -> VolumeIO.open(p).readDefault(LoadProgress.NONE));
         assertTrue(e.getMessage().startsWith(p.toString()) && !e.getMessage().contains("\n"), e.getMessage());
