@@ -46,9 +46,13 @@ class ColourLegendTest {
     }
 
     private static RenderResult flat(int rgb) {
-        int[] px = new int[W * H];
+        return flat(rgb, W, H);
+    }
+
+    private static RenderResult flat(int rgb, int w, int h) {
+        int[] px = new int[w * h];
         Arrays.fill(px, rgb);
-        return new RenderResult(px, W, H, false, 0, 1);
+        return new RenderResult(px, w, h, false, 0, 1);
     }
 
     @Test
@@ -137,33 +141,51 @@ class ColourLegendTest {
 
     @Test
     void theBoxSitsAPadFromTheCornerWithItsLinesOfTextInsideIt() {
-        // 400 x 300: a pad of 3 px, a font a 28th of the shorter side (10 px), three lines of it and the bar
-        int pad = 3;
-        java.awt.Font font = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 10);
-        int lineH = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics().getFontMetrics(font).getHeight();
+        // 400 x 300: a pad of 3 px, a font a 28th of the shorter side (10 px), a bar 7 x 100
+        assertLayout(W, H, 3, 10, 7, 100);
+        // 1600 x 1200: a pad of a hundredth (12), the font at its largest (16), a bar a 40th wide and a third high
+        assertLayout(1600, 1200, 12, 16, 30, 400);
+        // 120 x 70: the least pad (3), font (9), bar width (6) and bar height (24, more than a third of 70)
+        assertLayout(120, 70, 3, 9, 6, 24);
+    }
+
+    /**
+     * The legend drawn into a white w x h image: its box a pad from the corner, three lines of text in a font of
+     * {@code fontSize} beside a bar of barW x barH centred across the box, the text a pad into it.
+     */
+    private static void assertLayout(int w, int h, int pad, int fontSize, int barW, int barH) {
+        java.awt.Font font = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, fontSize);
+        java.awt.FontMetrics fm = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics().getFontMetrics(font);
+        int lineH = fm.getHeight();
         for (String name : new String[] {"density", null}) {
-            BufferedImage img = ColourLegend.image(flat(0xFFFFFFFF), new ColourLegend(marked(), -1.5, 2000, name));
-            int[] box = bounds(img, rgb -> (rgb & 0xFFFFFF) != 0xFFFFFF, 0, 0, W - 1, H - 1);
+            String at = w + " x " + h + ", " + name + ": ";
+            BufferedImage img = ColourLegend.image(flat(0xFFFFFFFF, w, h), new ColourLegend(marked(), -1.5, 2000, name));
+            int[] box = bounds(img, rgb -> (rgb & 0xFFFFFF) != 0xFFFFFF, 0, 0, w - 1, h - 1);
             assertTrue(box != null, "a legend");
-            assertEquals(W - 1 - pad, box[2], "right edge a pad from the image's");
-            assertEquals(H - 1 - pad, box[3], "bottom edge a pad from the image's");
-            int[] bar = bounds(img, ColourLegendTest::isBar, 0, 0, W - 1, H - 1);
-            assertEquals(bar[0] - box[0], box[2] - bar[2], 1, "the bar centred across the box");
-            int boxH = box[3] - box[1] + 1;
-            int barH = bar[3] - bar[1] + 1;
-            assertEquals(boxH, barH + 3 * lineH + 2 * pad, "three lines of text and two pads besides the bar");
-            assertEquals(box[1] + pad + 2 * lineH, bar[1], "two lines above the bar");
+            assertEquals(w - 1 - pad, box[2], at + "right edge a pad from the image's");
+            assertEquals(h - 1 - pad, box[3], at + "bottom edge a pad from the image's");
+            int textW = Math.max(fm.stringWidth(name == null ? "" : name), Math.max(fm.stringWidth("2000"), fm.stringWidth("-1.5")));
+            assertEquals(Math.max(barW, textW) + 2 * pad, box[2] - box[0] + 1, at + "as wide as the widest line and two pads");
+            int[] bar = bounds(img, ColourLegendTest::isBar, 0, 0, w - 1, h - 1);
+            assertEquals(barW, bar[2] - bar[0] + 1, at + "bar width");
+            assertEquals(barH, bar[3] - bar[1] + 1, at + "bar height");
+            assertEquals(bar[0] - box[0], box[2] - bar[2], 1, at + "the bar centred across the box");
+            assertEquals(box[3] - box[1] + 1, barH + 3 * lineH + 2 * pad, at + "three lines of text and two pads besides the bar");
+            assertEquals(box[1] + pad + 2 * lineH, bar[1], at + "two lines above the bar");
             // text: brighter than the box's grey (white over 160/255 black gives 95), antialiased at its edges
             java.util.function.IntPredicate text = rgb -> !isBar(rgb) && (rgb & 0xFF) > 110;
             int[] title = bounds(img, text, box[0], box[1], box[2], box[1] + pad + lineH - 1);
             int[] top = bounds(img, text, box[0], box[1] + pad + lineH, box[2], bar[1] - 1);
             int[] bottom = bounds(img, text, box[0], bar[3] + 1, box[2], box[3]);
-            assertTrue(top != null && bottom != null, "the two values above and below the bar");
-            assertTrue(name == null ? title == null : title != null, "a title line only with a name: " + name);
+            assertTrue(top != null && bottom != null, at + "the two values above and below the bar");
+            assertTrue(name == null ? title == null : title != null, at + "a title line only with a name");
             for (int[] t : name == null ? new int[][] {top, bottom} : new int[][] {title, top, bottom}) {
-                assertTrue(t[0] >= box[0] + pad - 1 && t[0] <= box[0] + pad + 2, "text starts a pad into the box: " + t[0] + " in " + box[0]);
-                assertTrue(t[2] <= box[2] - pad + 1, "and ends a pad short of its right edge");
+                assertTrue(t[0] >= box[0] + pad - 1 && t[0] <= box[0] + pad + 2, at + "text starts a pad into the box: " + t[0] + " in " + box[0]);
+                assertTrue(t[2] <= box[2] - pad + 1, at + "and ends a pad short of its right edge");
             }
+            // each line's ink lies within its line: from the line's top to its descent below the baseline
+            assertTrue(top[1] >= box[1] + pad + lineH && top[3] < box[1] + pad + 2 * lineH, at + "the top value on the second line");
+            assertTrue(bottom[1] >= bar[3] + 1 && bottom[3] <= bar[3] + lineH, at + "the bottom value on the line below the bar");
             long grey = 0;
             for (int y = box[1]; y <= box[3]; y++) {
                 for (int x = box[0]; x <= box[2]; x++) {
@@ -171,7 +193,25 @@ class ColourLegendTest {
                     grey += !isBar(img.getRGB(x, y)) && v > 110 && v < 240 ? 1 : 0;
                 }
             }
-            assertTrue(grey > 10, "antialiased text has grey edges: " + grey);
+            assertTrue(grey > 10, at + "antialiased text has grey edges: " + grey);
+        }
+    }
+
+    @Test
+    void aLegendDrawnIntoAnAreaSitsInThatAreasCorner() {
+        // the area 300 x 200 at (50, 40) of a 400 x 300 image: the legend is where it would be in a 300 x 200 image, moved by (50, 40)
+        ColourLegend legend = new ColourLegend(marked(), 0, 255, "value");
+        BufferedImage alone = ColourLegend.image(flat(0xFFFFFFFF, 300, 200), legend);
+        BufferedImage big = ColourLegend.image(flat(0xFFFFFFFF, W, H), null);
+        java.awt.Graphics2D g = big.createGraphics();
+        legend.draw(g, 50, 40, 300, 200);
+        g.dispose();
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                boolean inArea = x >= 50 && x < 350 && y >= 40 && y < 240;
+                int expected = inArea ? alone.getRGB(x - 50, y - 40) : 0xFFFFFFFF;
+                assertEquals(expected, big.getRGB(x, y), "at " + x + ", " + y);
+            }
         }
     }
 

@@ -166,6 +166,20 @@ class PresetIOTest {
     }
 
     @Test
+    void invalidJsonIsPlacedByLineAndColumn() throws IOException {
+        // an unterminated string on the second line: the parser stops at its sixth column
+        Path f = Files.writeString(tmp.resolve("cut.json"), "[1,\n  \"x]");
+        assertEquals(f + ": not valid JSON (line 2, column 6)", assertThrows(FileFormatException.class, () -> PresetIO.read1D(f)).getMessage());
+    }
+
+    @Test
+    void aPresetFileIsReadByItsPathGivenAsText() throws IOException {
+        Path f = tmp.resolve("mine.json");
+        PresetIO.write1D(TransferFunction.greyRamp(0, 10), "mine", f);
+        assertEquals(PresetIO.read1D(f).points(), PresetIO.read1D(f.toString()).points());
+    }
+
+    @Test
     void writtenPresetsCarryWhatParaViewReads() throws IOException {
         Path f = tmp.resolve("pv.json");
         PresetIO.write1D(TransferFunction.greyRamp(0, 1), "grey", f);
