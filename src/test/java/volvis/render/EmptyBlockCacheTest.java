@@ -1,6 +1,8 @@
 package volvis.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -9,6 +11,7 @@ import volvis.tf.TFColor;
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.tf.TriangleWidget;
+import volvis.volume.BlockBounds;
 import volvis.volume.GradientVolume;
 import volvis.volume.Phantoms;
 import volvis.volume.Volume;
@@ -70,5 +73,47 @@ class EmptyBlockCacheTest {
                 assertArrayEquals(fresh(scenes[0], cam, s), kept, s.isosurfaces().toString());
             }
         }
+    }
+    /**
+     * Each key holds only for what it was made from: the same bounds object and the same opacities, widgets and
+     * gradient bounds, or isovalues; never for another kind of key whose numbers happen to be the same.
+     */
+    @Test
+    void aKeyMatchesOnlyWhatItWasMadeFrom() {
+        Volume a = Phantoms.sheppLoganHead(24);
+        Volume b = Phantoms.sheppLoganHead(24);
+        BlockBounds ba = a.blockBounds();
+        BlockBounds bb = b.blockBounds();
+        TransferFunction.Table table = band(100, 300).table();
+        float[] alpha = table.opacityForStep(1);
+        float[] otherAlpha = band(900, 1100).table().opacityForStep(1);
+        EmptyBlocks oneD = EmptyBlocks.of(ba, table, alpha);
+        assertTrue(oneD.isFor(ba, alpha.clone()));
+        assertFalse(oneD.isFor(bb, alpha), "another volume's bounds");
+        assertFalse(oneD.isFor(ba, otherAlpha), "other opacities");
+
+        float[] iso = {200, 1000};
+        EmptyBlocks isoBlocks = EmptyBlocks.ofIsovalues(ba, iso);
+        assertTrue(isoBlocks.isForIsovalues(ba, iso.clone()));
+        assertFalse(isoBlocks.isForIsovalues(bb, iso), "another volume's bounds");
+        assertFalse(isoBlocks.isForIsovalues(ba, new float[] {200, 1001}), "other isovalues");
+        // the same numbers as a key of another kind: the opacity table read as isovalues, and back
+        assertFalse(oneD.isForIsovalues(ba, alpha), "opacities taken for isovalues");
+        assertFalse(EmptyBlocks.ofIsovalues(ba, alpha).isFor(ba, alpha), "isovalues taken for opacities");
+
+        float[] g = GradientVolume.of(a).blockMaxMagnitude();
+        TransferFunction2D.Packed w = new TransferFunction2D(List.of(new TriangleWidget(1000, 2, 0.8, 1, 0.9, 0.7))).pack();
+        TransferFunction2D.Packed otherW = new TransferFunction2D(List.of(new TriangleWidget(200, 2, 0.8, 1, 0.9, 0.7))).pack();
+        EmptyBlocks twoD = EmptyBlocks.of2D(ba, g, w);
+        assertTrue(twoD.isFor2D(ba, g, new TransferFunction2D(List.of(new TriangleWidget(1000, 2, 0.8, 1, 0.9, 0.7))).pack()));
+        assertFalse(twoD.isFor2D(bb, g, w), "another volume's bounds");
+        assertFalse(twoD.isFor2D(ba, g.clone(), w), "another gradient's bounds");
+        assertFalse(twoD.isFor2D(ba, g, otherW), "other widgets");
+        // a key of 2D widgets is three numbers a widget: as opacities it holds for nothing
+        float[] asNumbers = {1000, 2, 0.8f};
+        assertFalse(twoD.isFor(ba, asNumbers));
+        assertFalse(twoD.isForIsovalues(ba, asNumbers));
+        assertFalse(oneD.isFor2D(ba, g, w));
+        assertFalse(isoBlocks.isFor2D(ba, g, w));
     }
 }
