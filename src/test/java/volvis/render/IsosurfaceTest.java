@@ -186,4 +186,153 @@ class IsosurfaceTest {
             assertArrayEquals(one.render(scene, cam, 70, 54, s).argb(), two.render(scene, cam, 70, 54, s).argb());
         }
     }
+    /** k_a + k_d c + k_s c^n: a white opaque surface lit at the eye, c = |N·V|. */
+    private static double litWhite(double c) {
+        Phong p = Phong.DEFAULT;
+        return p.ambient() + p.diffuse() * c + p.specular() * Math.pow(c, p.shininess());
+    }
+
+    /**
+     * The sphere's distance field cut in half on each axis, from either side, seen from the side cut away: where a
+     * ray enters the kept half through the cut face at a point outside the sphere (at or above the isovalue: the
+     * inside of the surface), the face is drawn white, lit with the face's normal (c = |dir| along the cut axis);
+     * the volume's own faces, also at or above the isovalue, are never drawn as faces. The eye is set off the cut
+     * axis by a tilt, so that c differs from face to face.
+     */
+    @Test
+    void aCropFaceOnEveryAxisAndSideIsLitWithItsOwnNormal() {
+        Scene scene = scene();
+        int n = 64;
+        double[] dir = new double[3];
+        double[] tilt = {0.45, 0.3, 0.35};
+        double mid = C;
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (int axis = 0; axis < 3; axis++) {
+                for (int side : new int[] {-1, 1}) {
+                    // keep the half on side -side, look from side `side`
+                    double[] f = {0, 1, 0, 1, 0, 1};
+                    f[2 * axis + (side > 0 ? 1 : 0)] = 0.5;
+                    CropBox crop = new CropBox(f[0], f[1], f[2], f[3], f[4], f[5]);
+                    double[] eye = new double[3];
+                    for (int a = 0; a < 3; a++) {
+                        eye[a] = C + 150 * (a == axis ? side : tilt[a]);
+                    }
+                    double[] upHint = axis == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0};
+                    Camera cam = Camera.lookAt(eye, new double[] {C, C, C}, upHint, 30, 1);
+                    RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).crop(crop).jitter(0)
+                            .isosurfaces(List.of(Isosurface.at(15))).build();
+                    int[] img = r.render(scene, cam, n, n, s).argb();
+                    int faces = 0;
+                    int ownFaces = 0;
+                    double[] lo = new double[3];
+                    double[] hi = new double[3];
+                    for (int a = 0; a < 3; a++) {
+                        lo[a] = f[2 * a] * (N - 1);
+                        hi[a] = f[2 * a + 1] * (N - 1);
+                    }
+                    for (int y = 0; y < n; y++) {
+                        for (int x = 0; x < n; x++) {
+                            cam.rayDirection(x, y, n, n, dir);
+                            double t = (mid - eye[axis]) / dir[axis];
+                            boolean onFace = t > 0;
+                            double d2 = 0;
+                            for (int a = 0; a < 3; a++) {
+                                double q = eye[a] + t * dir[a];
+                                onFace &= a == axis || (q > 1 && q < N - 2);
+                                d2 += (q - C) * (q - C);
+                            }
+                            String at = "axis " + axis + " side " + side + " pixel " + x + "," + y;
+                            double[] span = RenderTestSupport.slab(eye, dir, lo, hi);
+                            if (onFace && Math.sqrt(d2) > 15.5) {
+                                assertEquals(litWhite(Math.abs(dir[axis])), grey(img[y * n + x]), 0.02, at);
+                                faces++;
+                            } else if (span[1] > span[0] && Math.abs(eye[axis] + span[0] * dir[axis] - mid) > 0.5
+                                    && closest(eye, dir, span) > 16) {
+                                assertEquals(0, img[y * n + x] & 0xFFFFFF, at + ": in through the volume's own face, never near the sphere");
+                                ownFaces++;
+                            }
+                        }
+                    }
+                    assertTrue(faces > 300 && ownFaces > 50, "the faces seen: " + faces + " cut, " + ownFaces + " the volume's own");
+                }
+            }
+        }
+    }
+
+    /** The least distance from the sphere's centre of eye + t dir for t in span. */
+    private static double closest(double[] eye, double[] dir, double[] span) {
+        double t = 0;
+        for (int a = 0; a < 3; a++) {
+            t += (C - eye[a]) * dir[a];
+        }
+        t = Math.max(span[0], Math.min(span[1], t));
+        double d2 = 0;
+        for (int a = 0; a < 3; a++) {
+            d2 += Math.pow(eye[a] + t * dir[a] - C, 2);
+        }
+        return Math.sqrt(d2);
+    }
+
+    /**
+     * A volume one voxel thick is a solid cut on both sides along its flat axis: where its value is at or above the
+     * isovalue it is drawn as a face lit with the flat axis' normal (c = |dir| along it), elsewhere it is black.
+     */
+    @Test
+    void aSheetIsDrawnAsAFaceLitWithItsFlatAxisNormal() {
+        int m = 33;
+        double mc = (m - 1) / 2.0;
+        int size = 48;
+        double[] dir = new double[3];
+        for (int flat = 0; flat < 3; flat++) {
+            int[] dims = {m, m, m};
+            dims[flat] = 1;
+            float[] v = new float[dims[0] * dims[1] * dims[2]];
+            for (int k = 0; k < dims[2]; k++) {
+                for (int j = 0; j < dims[1]; j++) {
+                    for (int i = 0; i < dims[0]; i++) {
+                        double[] q = {i, j, k};
+                        double d2 = 0;
+                        for (int a = 0; a < 3; a++) {
+                            d2 += a == flat ? 0 : (q[a] - mc) * (q[a] - mc);
+                        }
+                        v[i + dims[0] * (j + dims[1] * k)] = (float) Math.sqrt(d2);
+                    }
+                }
+            }
+            Volume sheet = new Volume("sheet", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+            Scene scene = RenderTestSupport.scene(sheet, RenderTestSupport.flat(1, 1, 1, 0), true);
+            double[] eye = {mc + 30, mc + 20, mc + 25};
+            eye[flat] = 70;
+            Camera cam = Camera.lookAt(eye, new double[] {mc, mc, mc}, flat == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0}, 30, 1);
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(10))).build();
+            int[] img;
+            try (RaycastRenderer r = new RaycastRenderer(2)) {
+                img = r.render(scene, cam, size, size, s).argb();
+            }
+            int faces = 0;
+            int holes = 0;
+            for (int y = 0; y < size; y++) {
+                for (int x = 0; x < size; x++) {
+                    cam.rayDirection(x, y, size, size, dir);
+                    double t = -eye[flat] / dir[flat];
+                    boolean onSheet = true;
+                    double d2 = 0;
+                    for (int a = 0; a < 3; a++) {
+                        double q = eye[a] + t * dir[a];
+                        onSheet &= a == flat || (q > 0.5 && q < m - 1.5);
+                        d2 += a == flat ? 0 : (q - mc) * (q - mc);
+                    }
+                    String at = "flat axis " + flat + " pixel " + x + "," + y;
+                    if (onSheet && Math.sqrt(d2) > 10.5) {
+                        assertEquals(litWhite(Math.abs(dir[flat])), grey(img[y * size + x]), 0.02, at);
+                        faces++;
+                    } else if (onSheet && Math.sqrt(d2) < 9.5) {
+                        assertEquals(0, img[y * size + x] & 0xFFFFFF, at + " below the isovalue");
+                        holes++;
+                    }
+                }
+            }
+            assertTrue(faces > 200 && holes > 50, faces + " on the face, " + holes + " in the hole");
+        }
+    }
 }
