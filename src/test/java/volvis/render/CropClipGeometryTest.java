@@ -96,6 +96,47 @@ class CropClipGeometryTest {
         }
     }
 
+    /**
+     * A ray exactly parallel to the clipping plane (the middle column of an odd-sized view straight down z, the
+     * plane across x) is kept or dropped whole by the side its eye is on: with the eye on the plane (d = 0, the
+     * boundary, which the half-space n . (p - c) <= d includes) the column shows the box; with the eye outside
+     * (d = -1) it is opaque black.
+     */
+    @Test
+    void aRayParallelToThePlaneIsKeptOrDroppedByItsEyesSide() {
+        int[] dims = {21, 17, 13};
+        float[] v = new float[dims[0] * dims[1] * dims[2]];
+        java.util.Arrays.fill(v, 100);
+        Volume vol = new Volume("box", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        Scene scene = RenderTestSupport.scene(vol, RenderTestSupport.flat(1, 1, 1, 1), false);
+        int size = 65;
+        int column = size / 2;
+        Camera cam = Camera.resetFor(vol, 0, 0, 1);
+        double[] dir = new double[3];
+        cam.rayDirection(column, 0, size, size, dir);
+        assertEquals(0.0, dir[0], 0.0, "the middle column runs parallel to the plane");
+        assertEquals(0.5 * (dims[0] - 1), cam.eye()[0], 0.0, "the eye lies on the plane through the centre");
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (double d : new double[] {0, -1}) {
+                RenderSettings s = RenderSettings.builder().mode(RenderMode.COMPOSITE).jitter(0).clip(new ClipPlane(true, 1, 0, 0, d)).build();
+                RenderResult img = r.render(scene, cam, size, size, s);
+                int lit = 0;
+                for (int y = 0; y < size; y++) {
+                    cam.rayDirection(column, y, size, size, dir);
+                    double[] t = RenderTestSupport.clip(vol, cam.eye(), dir);
+                    int p = img.pixel(column, y);
+                    if (d < 0) {
+                        assertEquals(0xFF000000, p, "row " + y + ": the eye is on the side cut away");
+                    } else if (t[1] - t[0] > MARGIN) {
+                        assertEquals(255, Pixels.green(p), 1, "row " + y + ": the ray lies in the plane, which is kept");
+                        lit++;
+                    }
+                }
+                assertTrue(d < 0 || lit > 10, "the box is seen in the column: " + lit);
+            }
+        }
+    }
+
     private static double[] sub(double[] a, double m) {
         return new double[] {a[0] - m, a[1] - m, a[2] - m};
     }
