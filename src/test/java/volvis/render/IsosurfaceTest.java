@@ -335,4 +335,84 @@ class IsosurfaceTest {
             assertTrue(faces > 200 && holes > 50, faces + " on the face, " + holes + " in the hole");
         }
     }
+    private static void assertImagesWithin(int[] expected, int[] actual, int levels, String what) {
+        for (int p = 0; p < expected.length; p++) {
+            for (int shift = 0; shift <= 16; shift += 8) {
+                int e = (expected[p] >> shift) & 0xFF;
+                int a = (actual[p] >> shift) & 0xFF;
+                assertTrue(Math.abs(e - a) <= levels, what + ": pixel " + p + " channel at bit " + shift + ": " + a + " instead of " + e);
+            }
+        }
+    }
+
+    /**
+     * Inside is at or above the isovalue: a shell whose values are exactly the isovalue (nearest neighbour, a core of
+     * 20 in a shell of 10 in 0) is one surface at its outer edge, as for an isovalue just below 10, with no crossing
+     * between the equal samples of the shell, and its cut face (values exactly 10) is drawn. Semi-transparent and
+     * at a coarse step, so that every surface crossed, and where, shows.
+     */
+    @Test
+    void valuesExactlyAtTheIsovalueAreInside() {
+        float[] v = new float[N * N * N];
+        for (int k = 0; k < N; k++) {
+            for (int j = 0; j < N; j++) {
+                for (int i = 0; i < N; i++) {
+                    double d = Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C));
+                    v[i + N * (j + N * k)] = d < 8 ? 20 : d < 16 ? 10 : 0;
+                }
+            }
+        }
+        Volume shell = new Volume("shell", DataType.FLOAT, new int[] {N, N, N}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        Scene scene = RenderTestSupport.scene(shell, RenderTestSupport.flat(1, 1, 1, 0), true);
+        Camera cam = Camera.resetFor(shell, 63, 21, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (CropBox crop : new CropBox[] {CropBox.FULL, new CropBox(0, 1, 0, 1, 0, 0.5)}) {
+                RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).interpolation(Interpolation.NEAREST)
+                        .step(2).jitter(0).crop(crop);
+                int[] at = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(new Isosurface(10, 1, 0.6, 0.2, 0.5))).build()).argb();
+                int[] below = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(new Isosurface(9.99, 1, 0.6, 0.2, 0.5))).build()).argb();
+                assertImagesWithin(below, at, 1, crop.toString());
+            }
+        }
+    }
+
+    /**
+     * Compositing stops once the opacity reaches the early-termination threshold, also between two crossings in one
+     * step: two shells a voxel apart crossed in one step of 4, the outer (nearer) red at opacity 0.5, the inner blue,
+     * with the threshold 0.5, give the image of the red shell alone. The nearer crossing is composited first though the
+     * blue isovalue comes first in value.
+     */
+    @Test
+    void compositingStopsAtTheThresholdBetweenCrossingsOfOneStep() {
+        Scene scene = scene();
+        Isosurface red = new Isosurface(15, 1, 0, 0, 0.5);
+        Isosurface blue = new Isosurface(14, 0, 0, 1, 1);
+        Camera cam = Camera.resetFor(scene.volume(), 30, 20, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).step(4).jitter(0).earlyTermination(0.5);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] both = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(red, blue)).build()).argb();
+            int[] alone = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(red)).build()).argb();
+            assertArrayEquals(alone, both);
+            int lit = 0;
+            for (int p : both) {
+                lit += Pixels.red(p) > 0 ? 1 : 0;
+            }
+            assertTrue(lit > 150, "the red shell is seen: " + lit);
+        }
+    }
+
+    /** A surface of opacity 0 changes nothing: not its crossings, nor the cut face inside it, which shows the next surface out. */
+    @Test
+    void aSurfaceOfOpacityZeroChangesNothing() {
+        Scene scene = scene();
+        Camera cam = Camera.resetFor(scene.volume(), 63, 21, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).crop(new CropBox(0, 1, 0, 1, 0, 0.5)).jitter(0);
+        Isosurface shown = new Isosurface(15, 0.2, 0.9, 0.4, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] alone = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(shown)).build()).argb();
+            int[] with = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(shown, new Isosurface(20, 1, 0, 0, 0), new Isosurface(8, 1, 0, 0, 0)))
+                    .build()).argb();
+            assertArrayEquals(alone, with);
+        }
+    }
 }
