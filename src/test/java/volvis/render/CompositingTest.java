@@ -121,4 +121,24 @@ class CompositingTest {
             assertEquals(255 * expected, Pixels.red(img.pixel(5, 5)), 1.0);
         }
     }
+    /**
+     * The threshold itself stops compositing: a constant volume of opacity 0.5 per sample (step 1, so no correction
+     * changes it) with the threshold 0.5 stops after the first sample, C = 0.5 c, in the 1D and the 2D transfer
+     * function's compositing alike (a widget at the volume's value, where |∇f| = 0 gives its full opacity).
+     */
+    @Test
+    void reachingTheThresholdExactlyStops() {
+        Volume v = RenderTestSupport.constant(11, 500);
+        Scene scene = new Scene(v, volvis.volume.GradientVolume.of(v), RenderTestSupport.flat(1, 0.6, 0.2, 0.5),
+                new volvis.tf.TransferFunction2D(List.of(new volvis.tf.TriangleWidget(500, 10, 0.5, 1, 0.6, 0.2))));
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (RenderMode mode : new RenderMode[] {RenderMode.COMPOSITE, RenderMode.TF2D}) {
+                RenderSettings s = RenderSettings.builder().mode(mode).step(1).jitter(0).earlyTermination(0.5).build();
+                int px = r.render(scene, Camera.resetFor(v, 0, 0, 1), 11, 11, s).pixel(5, 5);
+                assertEquals(Pixels.channel(0.5f), Pixels.red(px), mode.toString());
+                assertEquals(Pixels.channel(0.3f), Pixels.green(px), mode.toString());
+                assertEquals(Pixels.channel(0.1f), Pixels.blue(px), mode.toString());
+            }
+        }
+    }
 }
