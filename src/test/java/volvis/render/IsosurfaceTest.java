@@ -68,7 +68,6 @@ class IsosurfaceTest {
         RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(radius))).build();
         int n = 96;
         Random rnd = new Random(12);
-        Phong p = Phong.DEFAULT;
         double[] dir = new double[3];
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (int view = 0; view < 5; view++) {
@@ -101,7 +100,7 @@ class IsosurfaceTest {
                                 c += normal * dir[a];
                             }
                             c = Math.abs(c);
-                            double expected = p.ambient() + p.diffuse() * c + p.specular() * Math.pow(c, p.shininess());
+                            double expected = litWhite(c);
                             worst = Math.max(worst, Math.abs(grey(px) - expected));
                             inside++;
                         }

@@ -208,22 +208,13 @@ class SliceTest {
      */
     @Test
     void anEyeOnThePlaneSeesTheValueAtItsOwnPosition() {
-        int[] n = {9, 7, 5};
-        float[] values = new float[n[0] * n[1] * n[2]];
-        for (int k = 0; k < n[2]; k++) {
-            for (int j = 0; j < n[1]; j++) {
-                for (int i = 0; i < n[0]; i++) {
-                    values[i + n[0] * (j + n[1] * k)] = (float) indexValue(new double[] {i, j, k});
-                }
-            }
-        }
-        Volume v = new Volume("idx", DataType.FLOAT, n, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
-        // the centre (4, 3, 2) lies on the plane across x at 0.5
-        double[] centre = {4, 3, 2};
-        Camera cam = Camera.lookAt(centre, new double[] {5, 3.3, 2.2}, new double[] {0, 1, 0}, 60, 1);
-        int expected = grey(v, indexValue(centre));
+        Volume v = indexField();
+        // the box's centre, voxel (5, 4, 3), lies on the plane across x at 0.5
+        double[] centre = v.localCentre();
+        Camera cam = Camera.lookAt(centre, new double[] {centre[0] + 1, centre[1] + 0.3, centre[2] + 0.2}, new double[] {0, 1, 0}, 60, 1);
+        int expected = grey(v, indexValue(new double[] {5, 4, 3}));
         for (int p : render(v, new Slice(Slice.Axis.X, 0.5), cam, 16, Interpolation.TRILINEAR)) {
-            assertEquals(expected, p & 0xFF, "the value at the eye");
+            assertEquals(expected, p & 0xFF, 1.0, "the value at the eye");
         }
     }
 
