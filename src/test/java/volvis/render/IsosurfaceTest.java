@@ -68,7 +68,6 @@ class IsosurfaceTest {
         RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(radius))).build();
         int n = 96;
         Random rnd = new Random(12);
-        Phong p = Phong.DEFAULT;
         double[] dir = new double[3];
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             for (int view = 0; view < 5; view++) {
@@ -101,7 +100,7 @@ class IsosurfaceTest {
                                 c += normal * dir[a];
                             }
                             c = Math.abs(c);
-                            double expected = p.ambient() + p.diffuse() * c + p.specular() * Math.pow(c, p.shininess());
+                            double expected = litWhite(c);
                             worst = Math.max(worst, Math.abs(grey(px) - expected));
                             inside++;
                         }
@@ -184,6 +183,235 @@ class IsosurfaceTest {
         try (RaycastRenderer one = new RaycastRenderer(1); RaycastRenderer two = new RaycastRenderer(2)) {
             Camera cam = Camera.resetFor(scene.volume(), 40, 25, 1.3);
             assertArrayEquals(one.render(scene, cam, 70, 54, s).argb(), two.render(scene, cam, 70, 54, s).argb());
+        }
+    }
+    /** k_a + k_d c + k_s c^n: a white opaque surface lit at the eye, c = |N·V|. */
+    private static double litWhite(double c) {
+        Phong p = Phong.DEFAULT;
+        return p.ambient() + p.diffuse() * c + p.specular() * Math.pow(c, p.shininess());
+    }
+
+    /**
+     * The sphere's distance field cut in half on each axis, from either side, seen from the side cut away: where a
+     * ray enters the kept half through the cut face at a point outside the sphere (at or above the isovalue: the
+     * inside of the surface), the face is drawn white, lit with the face's normal (c = |dir| along the cut axis);
+     * the volume's own faces, also at or above the isovalue, are never drawn as faces. The eye is set off the cut
+     * axis by a tilt, so that c differs from face to face.
+     */
+    @Test
+    void aCropFaceOnEveryAxisAndSideIsLitWithItsOwnNormal() {
+        Scene scene = scene();
+        int n = 64;
+        double[] dir = new double[3];
+        double[] tilt = {0.45, 0.3, 0.35};
+        double mid = C;
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (int axis = 0; axis < 3; axis++) {
+                for (int side : new int[] {-1, 1}) {
+                    // keep the half on side -side, look from side `side`
+                    double[] f = {0, 1, 0, 1, 0, 1};
+                    f[2 * axis + (side > 0 ? 1 : 0)] = 0.5;
+                    CropBox crop = new CropBox(f[0], f[1], f[2], f[3], f[4], f[5]);
+                    double[] eye = new double[3];
+                    for (int a = 0; a < 3; a++) {
+                        eye[a] = C + 150 * (a == axis ? side : tilt[a]);
+                    }
+                    double[] upHint = axis == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0};
+                    Camera cam = Camera.lookAt(eye, new double[] {C, C, C}, upHint, 30, 1);
+                    RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).crop(crop).jitter(0)
+                            .isosurfaces(List.of(Isosurface.at(15))).build();
+                    int[] img = r.render(scene, cam, n, n, s).argb();
+                    int faces = 0;
+                    int ownFaces = 0;
+                    double[] lo = new double[3];
+                    double[] hi = new double[3];
+                    for (int a = 0; a < 3; a++) {
+                        lo[a] = f[2 * a] * (N - 1);
+                        hi[a] = f[2 * a + 1] * (N - 1);
+                    }
+                    for (int y = 0; y < n; y++) {
+                        for (int x = 0; x < n; x++) {
+                            cam.rayDirection(x, y, n, n, dir);
+                            double t = (mid - eye[axis]) / dir[axis];
+                            boolean onFace = t > 0;
+                            double d2 = 0;
+                            for (int a = 0; a < 3; a++) {
+                                double q = eye[a] + t * dir[a];
+                                onFace &= a == axis || (q > 1 && q < N - 2);
+                                d2 += (q - C) * (q - C);
+                            }
+                            String at = "axis " + axis + " side " + side + " pixel " + x + "," + y;
+                            double[] span = RenderTestSupport.slab(eye, dir, lo, hi);
+                            if (onFace && Math.sqrt(d2) > 15.5) {
+                                assertEquals(litWhite(Math.abs(dir[axis])), grey(img[y * n + x]), 0.02, at);
+                                faces++;
+                            } else if (span[1] > span[0] && Math.abs(eye[axis] + span[0] * dir[axis] - mid) > 0.5
+                                    && closest(eye, dir, span) > 16) {
+                                assertEquals(0, img[y * n + x] & 0xFFFFFF, at + ": in through the volume's own face, never near the sphere");
+                                ownFaces++;
+                            }
+                        }
+                    }
+                    assertTrue(faces > 300 && ownFaces > 50, "the faces seen: " + faces + " cut, " + ownFaces + " the volume's own");
+                }
+            }
+        }
+    }
+
+    /** The least distance from the sphere's centre of eye + t dir for t in span. */
+    private static double closest(double[] eye, double[] dir, double[] span) {
+        double t = 0;
+        for (int a = 0; a < 3; a++) {
+            t += (C - eye[a]) * dir[a];
+        }
+        t = Math.max(span[0], Math.min(span[1], t));
+        double d2 = 0;
+        for (int a = 0; a < 3; a++) {
+            d2 += Math.pow(eye[a] + t * dir[a] - C, 2);
+        }
+        return Math.sqrt(d2);
+    }
+
+    /**
+     * A volume one voxel thick is a solid cut on both sides along its flat axis: where its value is at or above the
+     * isovalue it is drawn as a face lit with the flat axis' normal (c = |dir| along it), elsewhere it is black.
+     */
+    @Test
+    void aSheetIsDrawnAsAFaceLitWithItsFlatAxisNormal() {
+        int m = 33;
+        double mc = (m - 1) / 2.0;
+        int size = 48;
+        double[] dir = new double[3];
+        for (int flat = 0; flat < 3; flat++) {
+            int[] dims = {m, m, m};
+            dims[flat] = 1;
+            float[] v = new float[dims[0] * dims[1] * dims[2]];
+            for (int k = 0; k < dims[2]; k++) {
+                for (int j = 0; j < dims[1]; j++) {
+                    for (int i = 0; i < dims[0]; i++) {
+                        double[] q = {i, j, k};
+                        double d2 = 0;
+                        for (int a = 0; a < 3; a++) {
+                            d2 += a == flat ? 0 : (q[a] - mc) * (q[a] - mc);
+                        }
+                        v[i + dims[0] * (j + dims[1] * k)] = (float) Math.sqrt(d2);
+                    }
+                }
+            }
+            Volume sheet = new Volume("sheet", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+            Scene scene = RenderTestSupport.scene(sheet, RenderTestSupport.flat(1, 1, 1, 0), true);
+            double[] eye = {mc + 30, mc + 20, mc + 25};
+            eye[flat] = 70;
+            Camera cam = Camera.lookAt(eye, new double[] {mc, mc, mc}, flat == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0}, 30, 1);
+            RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(10))).build();
+            int[] img;
+            try (RaycastRenderer r = new RaycastRenderer(2)) {
+                img = r.render(scene, cam, size, size, s).argb();
+            }
+            int faces = 0;
+            int holes = 0;
+            for (int y = 0; y < size; y++) {
+                for (int x = 0; x < size; x++) {
+                    cam.rayDirection(x, y, size, size, dir);
+                    double t = -eye[flat] / dir[flat];
+                    boolean onSheet = true;
+                    double d2 = 0;
+                    for (int a = 0; a < 3; a++) {
+                        double q = eye[a] + t * dir[a];
+                        onSheet &= a == flat || (q > 0.5 && q < m - 1.5);
+                        d2 += a == flat ? 0 : (q - mc) * (q - mc);
+                    }
+                    String at = "flat axis " + flat + " pixel " + x + "," + y;
+                    if (onSheet && Math.sqrt(d2) > 10.5) {
+                        assertEquals(litWhite(Math.abs(dir[flat])), grey(img[y * size + x]), 0.02, at);
+                        faces++;
+                    } else if (onSheet && Math.sqrt(d2) < 9.5) {
+                        assertEquals(0, img[y * size + x] & 0xFFFFFF, at + " below the isovalue");
+                        holes++;
+                    }
+                }
+            }
+            assertTrue(faces > 200 && holes > 50, faces + " on the face, " + holes + " in the hole");
+        }
+    }
+    private static void assertImagesWithin(int[] expected, int[] actual, int levels, String what) {
+        for (int p = 0; p < expected.length; p++) {
+            for (int shift = 0; shift <= 16; shift += 8) {
+                int e = (expected[p] >> shift) & 0xFF;
+                int a = (actual[p] >> shift) & 0xFF;
+                assertTrue(Math.abs(e - a) <= levels, what + ": pixel " + p + " channel at bit " + shift + ": " + a + " instead of " + e);
+            }
+        }
+    }
+
+    /**
+     * Inside is at or above the isovalue: a shell whose values are exactly the isovalue (nearest neighbour, a core of
+     * 20 in a shell of 10 in 0) is one surface at its outer edge, as for an isovalue just below 10, with no crossing
+     * between the equal samples of the shell, and its cut face (values exactly 10) is drawn. Semi-transparent and
+     * at a coarse step, so that every surface crossed, and where, shows.
+     */
+    @Test
+    void valuesExactlyAtTheIsovalueAreInside() {
+        float[] v = new float[N * N * N];
+        for (int k = 0; k < N; k++) {
+            for (int j = 0; j < N; j++) {
+                for (int i = 0; i < N; i++) {
+                    double d = Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C));
+                    v[i + N * (j + N * k)] = d < 8 ? 20 : d < 16 ? 10 : 0;
+                }
+            }
+        }
+        Volume shell = new Volume("shell", DataType.FLOAT, new int[] {N, N, N}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+        Scene scene = RenderTestSupport.scene(shell, RenderTestSupport.flat(1, 1, 1, 0), true);
+        Camera cam = Camera.resetFor(shell, 63, 21, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (CropBox crop : new CropBox[] {CropBox.FULL, new CropBox(0, 1, 0, 1, 0, 0.5)}) {
+                RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).interpolation(Interpolation.NEAREST)
+                        .step(2).jitter(0).crop(crop);
+                int[] at = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(new Isosurface(10, 1, 0.6, 0.2, 0.5))).build()).argb();
+                int[] below = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(new Isosurface(9.99, 1, 0.6, 0.2, 0.5))).build()).argb();
+                assertImagesWithin(below, at, 1, crop.toString());
+            }
+        }
+    }
+
+    /**
+     * Compositing stops once the opacity reaches the early-termination threshold, also between two crossings in one
+     * step: two shells a voxel apart crossed in one step of 4, the outer (nearer) red at opacity 0.5, the inner blue,
+     * with the threshold 0.5, give the image of the red shell alone. The nearer crossing is composited first though the
+     * blue isovalue comes first in value.
+     */
+    @Test
+    void compositingStopsAtTheThresholdBetweenCrossingsOfOneStep() {
+        Scene scene = scene();
+        Isosurface red = new Isosurface(15, 1, 0, 0, 0.5);
+        Isosurface blue = new Isosurface(14, 0, 0, 1, 1);
+        Camera cam = Camera.resetFor(scene.volume(), 30, 20, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).step(4).jitter(0).earlyTermination(0.5);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] both = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(red, blue)).build()).argb();
+            int[] alone = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(red)).build()).argb();
+            assertArrayEquals(alone, both);
+            int lit = 0;
+            for (int p : both) {
+                lit += Pixels.red(p) > 0 ? 1 : 0;
+            }
+            assertTrue(lit > 150, "the red shell is seen: " + lit);
+        }
+    }
+
+    /** A surface of opacity 0 changes nothing: not its crossings, nor the cut face inside it, which shows the next surface out. */
+    @Test
+    void aSurfaceOfOpacityZeroChangesNothing() {
+        Scene scene = scene();
+        Camera cam = Camera.resetFor(scene.volume(), 63, 21, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).crop(new CropBox(0, 1, 0, 1, 0, 0.5)).jitter(0);
+        Isosurface shown = new Isosurface(15, 0.2, 0.9, 0.4, 1);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] alone = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(shown)).build()).argb();
+            int[] with = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(shown, new Isosurface(20, 1, 0, 0, 0), new Isosurface(8, 1, 0, 0, 0)))
+                    .build()).argb();
+            assertArrayEquals(alone, with);
         }
     }
 }
