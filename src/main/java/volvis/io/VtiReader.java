@@ -217,9 +217,6 @@ public final class VtiReader {
                 return "a byte that is not UTF-8 text" + (e.getLocation() != null ? " (line " + e.getLocation().getLineNumber() + ")" : "");
             }
         }
-        if (e.getNestedException() instanceof java.nio.charset.CharacterCodingException) {
-            return "a byte that is not UTF-8 text";
-        }
         String m = e.getMessage() == null ? "" : e.getMessage();
         // the JDK's messages start with "ParseError at [row,col]:[r,c]\nMessage: ..."
         int at = m.indexOf("Message:");
@@ -565,8 +562,7 @@ public final class VtiReader {
             if (all > volvis.volume.MemoryBudget.MAX_ARRAY_LENGTH) {
                 throw new FileFormatException(file, "array '" + a.name + "' has more values than VolVis can hold in ascii");
             }
-            // the tuples and the field picked from them are held together for a moment
-            FieldDecoder.checkFits(file, grid, 4 * all + 4 * grid.voxelCount());
+            FieldDecoder.checkFits(file, grid, asciiBytes(grid.voxelCount(), a.components));
             tuples = new float[(int) all];
         }
         long needed = tuples.length;
@@ -603,6 +599,14 @@ public final class VtiReader {
                     "array '%s' has %d values, shorter than the %d its extent needs", a.name, count, needed));
         }
         return FieldDecoder.fromInterleaved(file, grid, f, tuples);
+    }
+
+    /**
+     * The bytes an ascii array of {@code components} floats a voxel needs while it is read: its tuples and
+     * the field picked from them, held together for a moment.
+     */
+    static long asciiBytes(long voxels, int components) {
+        return 4 * (voxels * components) + 4 * voxels;
     }
 
     private static float number(Path file, ArrayInfo a, CharSequence s) throws FileFormatException {

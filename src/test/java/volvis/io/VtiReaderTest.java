@@ -277,12 +277,12 @@ class VtiReaderTest {
 
     @Test
     void theAppendedDataIsFoundAcrossTheReadersWindows() throws IOException {
-        // the "<AppendedData" tag placed across the 64 kB window of the search, and at its start
+        // the "<AppendedData" tag placed across the 64 kB window of the search, ending on its last byte, and at its start
         VtiWriter w = small();
         String x = text(w);
         int tag = x.indexOf("<AppendedData");
         int after = x.indexOf('>', x.indexOf("<VTKFile")) + 1;
-        for (int target : new int[] {(1 << 16) - 5, 1 << 16, (1 << 17) - 12}) {
+        for (int target : new int[] {(1 << 16) - 5, (1 << 16) - 13, 1 << 16, (1 << 17) - 12}) {
             int pad = target - tag - 7;
             String padded = x.substring(0, after) + "<!--" + "x".repeat(pad) + "-->" + x.substring(after);
             assertEquals(target, padded.indexOf("<AppendedData"), "the tag's place");
@@ -439,5 +439,134 @@ class VtiReaderTest {
         }
         // the JDK's parser prints "[Fatal Error] ..." when it decodes a bad byte itself
         assertEquals("", err.toString(StandardCharsets.UTF_8), "nothing but the reader's message");
+    }
+
+    // ---- the header's elements and attributes, one by one
+
+    /** An inline ascii VTI of 2 x 2 x 1 points: {@code imageData} is the ImageData element's inside. */
+    private Path vti(String name, String imageData) throws IOException {
+        String x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\">\n"
+                + "<ImageData WholeExtent=\"0 1 0 1 0 0\">\n" + imageData + "</ImageData>\n</VTKFile>\n";
+        return write(name, x.getBytes(StandardCharsets.US_ASCII));
+    }
+
+    private static String names(Dataset d) {
+        return String.join(" ", d.fields().stream().map(FieldInfo::name).toList());
+    }
+
+    @Test
+    void elementsAtAnyDepthInsideAnArrayAndAfterThePointDataAreNotArrays() throws IOException {
+        // a DataArray nested two deep in array a (after a's values), an unknown element between a and b,
+        // and a cell-data array after the point data: only a and b are point arrays, each with its own values
+        String a = "<DataArray type=\"Float32\" Name=\"a\" format=\"ascii\">1 2 3 4"
+                + "<InformationKey name=\"K\"><DataArray type=\"Float32\" Name=\"inner\" format=\"ascii\">9 9 9 9</DataArray>"
+                + "</InformationKey></DataArray>\n";
+        Path f = vti("deep.vti", "<Piece Extent=\"0 1 0 1 0 0\">\n<PointData>\n" + a + "<Note>n</Note>\n" + ascii("b", "", "10 20 30 40")
+                + "</PointData>\n<CellData>" + ascii("cells", "", "5") + "</CellData>\n</Piece>\n");
+        Dataset d = VolumeIO.open(f);
+        assertEquals("a b", names(d));
+        assertArrayEquals(new float[] {10, 20, 30, 40}, d.read("b", 0, LoadProgress.NONE).values());
+        assertArrayEquals(new float[] {1, 2, 3, 4}, d.read("a", 0, LoadProgress.NONE).values());
+    }
+
+    @Test
+    void asciiValuesAroundACommentAndPastTheExtentAreReadAsTheyStand() throws IOException {
+        Path comment = asciiVti("comment.vti", "", ascii("a", "", "1 2 <!-- two more --> 3 4"));
+        assertArrayEquals(new float[] {1, 2, 3, 4}, VolumeIO.open(comment).readDefault(LoadProgress.NONE).values());
+        // more values than the extent needs: the first four are the field, the rest are not read
+        Path extra = asciiVti("extra.vti", "", ascii("a", "", "1 2 3 4 5 6 "));
+        assertArrayEquals(new float[] {1, 2, 3, 4}, VolumeIO.open(extra).readDefault(LoadProgress.NONE).values());
+        // too few, followed by blank space and another array: counted within the array only
+        Path few = asciiVti("few.vti", "", ascii("a", "", "1 2 3 \n ") + ascii("b", "", "7 8 9 10"));
+        assertEquals(few + ": array 'a' has 3 values, shorter than the 4 its extent needs", fails(few).getMessage());
+    }
+
+    @Test
+    void aStepOtherThanZeroOrAnUnknownFieldIsRefused() throws IOException {
+        Path f = asciiVti("one.vti", "", ascii("a", "", "1 2 3 4"));
+        Dataset d = VtiReader.open(f);
+        assertEquals(f + ": has one time step, not step 1",
+                assertThrows(FileFormatException.class, () -> d.read("a", 1, LoadProgress.NONE)).getMessage());
+        assertEquals(f + ": no field 'b'", assertThrows(FileFormatException.class, () -> d.read("b", 0, LoadProgress.NONE)).getMessage());
+    }
+
+    @Test
+    void theImageDataMustBeInsideTheVtkFileElement() throws IOException {
+        Path f = write("outside.vti", ("<?xml version=\"1.0\"?>\n<Root><ImageData WholeExtent=\"0 0 0 0 0 0\"><Piece><PointData>"
+                + ascii("a", "", "1") + "</PointData></Piece></ImageData></Root>\n").getBytes(StandardCharsets.US_ASCII));
+        assertEquals(f + ": ImageData outside a VTKFile element", assertThrows(FileFormatException.class, () -> VtiReader.open(f)).getMessage());
+    }
+
+    @Test
+    void thePieceExtentIsTheWholeExtentOrMissing() throws IOException {
+        String points = "<PointData>\n" + ascii("a", "", "1 2 3 4") + "</PointData>\n";
+        Path missing = vti("noextent.vti", "<Piece>\n" + points + "</Piece>\n");
+        assertArrayEquals(new float[] {1, 2, 3, 4}, VolumeIO.open(missing).readDefault(LoadProgress.NONE).values());
+        Path other = vti("other.vti", "<Piece Extent=\"0 1 0 0 0 0\">\n" + points + "</Piece>\n");
+        assertEquals(other + ": the piece's Extent differs from the WholeExtent", fails(other).getMessage());
+        // a piece without an Extent has the WholeExtent before it; a second ImageData that changes it is refused
+        String x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 1 0 1 0 0\">\n<Piece>\n" + points
+                + "</Piece>\n</ImageData>\n<ImageData WholeExtent=\"0 3 0 3 0 3\"></ImageData>\n</VTKFile>\n";
+        Path second = write("second.vti", x.getBytes(StandardCharsets.US_ASCII));
+        assertEquals(second + ": the piece's Extent differs from the WholeExtent", fails(second).getMessage());
+    }
+
+    @Test
+    void extentsAreWholeNumbersUpToTenToTheFifteen() throws IOException {
+        // 1e15 is the largest index taken (the grid starts there, one voxel wide); 1e15 + 1 is refused
+        String points = "<Piece>\n<PointData>\n" + ascii("a", "", "1 2") + "</PointData>\n</Piece>\n";
+        String atLimit = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"1000000000000000 1000000000000000 0 1 0 0\">\n"
+                + points + "</ImageData>\n</VTKFile>\n";
+        Dataset d = VolumeIO.open(write("limit.vti", atLimit.getBytes(StandardCharsets.US_ASCII)));
+        assertArrayEquals(new int[] {1, 2, 1}, d.grid().dims());
+        assertEquals(1e15, d.grid().origin()[0], 0);
+        assertArrayEquals(new float[] {1, 2}, d.readDefault(LoadProgress.NONE).values());
+        Path over = write("over.vti", atLimit.replace("1000000000000000 1000000000000000", "1000000000000000 1000000000000001")
+                .getBytes(StandardCharsets.US_ASCII));
+        assertEquals(over + ": WholeExtent needs whole numbers: '1000000000000000 1000000000000001 0 1 0 0'", fails(over).getMessage());
+    }
+
+    @Test
+    void theUnknownAppendedEncodingQuotesItsStartTagOnly() throws IOException {
+        Path f = write("hex.vti", text(small()).replace("encoding=\"raw\"", "encoding=\"hex\"").getBytes(StandardCharsets.ISO_8859_1));
+        assertEquals(f + ": unknown appended data encoding in <AppendedData encoding=\"hex\"> (raw or base64)", fails(f).getMessage());
+    }
+
+    @Test
+    void xmlFaultsGiveTheParsersWordsAndTheLine() throws IOException {
+        Path f = asciiVti("broken.vti", "", ascii("a", "", "1 2 3 4").replace("</DataArray>", "</DataArra>"));
+        String m = fails(f).getMessage();
+        String prefix = f + ": not well-formed XML: ";
+        assertTrue(m.startsWith(prefix) && m.endsWith(" (line 7)"), m);
+        String words = m.substring(prefix.length(), m.length() - " (line 7)".length());
+        // the JDK's text on the mismatched end tag, without its "ParseError at" prefix
+        assertTrue(words.contains("DataArray") && words.contains("end-tag"), words);
+        assertFalse(words.contains("UTF-8"), words);
+        // a message that starts with the JDK's "Message:" loses it; one without it is kept whole
+        assertEquals("bad thing", VtiReader.xmlMessage(new javax.xml.stream.XMLStreamException("Message: bad thing")));
+        assertEquals("no prefix here", VtiReader.xmlMessage(new javax.xml.stream.XMLStreamException("no  prefix\nhere")));
+    }
+
+    @Test
+    void theBytesAnAsciiArrayNeedsAreItsTuplesAndTheFieldPickedFromThem() {
+        // floats: 10 voxels of 3 components, then the 10 of the field
+        assertEquals(4 * 30 + 4 * 10, VtiReader.asciiBytes(10, 3));
+        assertEquals(4 * 35 + 4 * 5, VtiReader.asciiBytes(5, 7));
+    }
+
+    @Test
+    void asciiTuplesUpToTheLargestArrayAreCheckedAgainstTheHeapBeforeAllocating() throws IOException {
+        // 7 components of 306783377 voxels are 2147483639 values, the largest array: counted, then refused
+        // for the heap before anything is allocated; one voxel more is refused for the count
+        long max = volvis.volume.MemoryBudget.MAX_ARRAY_LENGTH;
+        assertEquals(0, max % 7);
+        long nx = max / 7;
+        String x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\">\n<ImageData WholeExtent=\"0 " + (nx - 1) + " 0 0 0 0\">\n<Piece>\n"
+                + "<PointData>\n" + ascii("v", "NumberOfComponents=\"7\"", "1 2 3") + "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+        Path atMost = write("most.vti", x.getBytes(StandardCharsets.US_ASCII));
+        String m = fails(atMost).getMessage();
+        assertTrue(m.startsWith(atMost + ": " + nx + " x 1 x 1 voxels need"), m);
+        Path over = write("over7.vti", x.replace("0 " + (nx - 1) + " 0 0", "0 " + nx + " 0 0").getBytes(StandardCharsets.US_ASCII));
+        assertEquals(over + ": array 'v' has more values than VolVis can hold in ascii", fails(over).getMessage());
     }
 }
