@@ -100,6 +100,16 @@ class LoadProgressTest {
     }
 
     @Test
+    void oneNiftiComponentReportsItsOwnBytesUpToOne() throws IOException {
+        NiftiReaderTest.Nii h = new NiftiReaderTest.Nii();
+        h.dims(2, 2, 1, 1, 3);
+        Path f = tmp.resolve("vec1.nii");
+        Files.write(f, h.file(NiftiReaderTest.samples(16, ByteOrder.LITTLE_ENDIAN, new double[12])));
+        // the last component alone is the whole of its read: from 0 to 1, not a third of it or past it
+        read(NiftiReader.open(f), "NIFTI:2").check("NIfTI component 2", 1);
+    }
+
+    @Test
     void nrrdComponentsStoredAsVolumesReportOneThirdEach() throws IOException {
         // the vector axis last: each component is a whole volume, summed block by block
         int voxels = 8;

@@ -772,4 +772,178 @@ class NiftiReaderTest {
             }
         }
     }
+
+    // ---- limits met exactly and the messages at them
+
+    @Test
+    void headersTooShortOrWithoutTheMagicAreNamedForWhatTheyAre() throws IOException {
+        // four bytes are enough to read sizeof_hdr; three are not
+        Path four = write("four.nii", ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN).putInt(348).array());
+        assertEquals(four + ": truncated header: sizeof_hdr says 348 bytes, found 4", fault(four));
+        Path three = write("three.nii", new byte[] {92, 1, 0});
+        assertEquals(three + ": not a NIfTI file: 3 bytes, too short for a header", fault(three));
+        // a whole NIfTI-1 header, exactly 348 bytes, without its magic
+        Nii one = new Nii();
+        one.magic = "ni1";
+        byte[] h1 = one.header();
+        h1[344] = 'x';
+        Path analyze = write("exact.hdr", h1);
+        assertEquals(analyze + ": not a NIfTI file: sizeof_hdr is 348 but the magic is not n+1 or ni1 (an Analyze 7.5 header, which is not supported)",
+                fault(analyze));
+        // NIfTI-2: cut short of 540 bytes, and exactly 540 without its magic
+        Nii two = new Nii();
+        two.version = 2;
+        two.magic = "ni2";
+        byte[] h2 = two.header();
+        h2[4] = 'x';
+        Path cut = write("cut2.hdr", Arrays.copyOf(h2, 300));
+        assertEquals(cut + ": truncated header: sizeof_hdr says 540 bytes, found 300", fault(cut));
+        Path noMagic = write("exact2.hdr", h2);
+        assertEquals(noMagic + ": not a NIfTI file: sizeof_hdr is 540 but the magic is not n+2 or ni2", fault(noMagic));
+    }
+
+    @Test
+    void aVoxOffsetInsideTheHeaderNamesTheVersionsMinimum() throws IOException {
+        Nii one = new Nii();
+        one.voxOffset = 100;
+        Path f1 = write("in1.nii", concat(one.header(), new byte[400]));
+        assertEquals(f1 + ": vox_offset 100 points into the header (a single-file NIfTI-1 needs at least 352)", fault(f1));
+        Nii two = new Nii();
+        two.version = 2;
+        two.voxOffset = 543;
+        Path f2 = write("in2.nii", concat(two.header(), new byte[400]));
+        assertEquals(f2 + ": vox_offset 543 points into the header (a single-file NIfTI-2 needs at least 544)", fault(f2));
+    }
+
+    @Test
+    void voxOffsetsBelowTwoToTheFiftyAreOffsets() throws IOException {
+        // the largest float below 2^50 is an offset (past the end of this image file); 2^50 is not
+        Nii h = new Nii();
+        h.magic = "ni1";
+        h.voxOffset = (1L << 50) - (1L << 26);
+        Path below = write("below.hdr", h.header());
+        write("below.img", new byte[96]);
+        FileFormatException e = assertThrows(FileFormatException.class, () -> NiftiReader.open(below));
+        assertEquals(tmp.resolve("below.img") + ": truncated data: 4 x 3 x 2 float need 96 bytes from offset 1125899839733760, found 0",
+                e.getMessage());
+        h.voxOffset = 1L << 50;
+        Path at = write("at.hdr", h.header());
+        write("at.img", new byte[96]);
+        assertEquals(at + ": vox_offset 1.125899906842624E15 is not a byte offset", fault(at));
+    }
+
+    @Test
+    void spaceDimensionsPastTheLargestIntAreTooLargeOnEveryAxis() throws IOException {
+        for (int axis = 1; axis <= 3; axis++) {
+            long[] d = {1, 1, 1};
+            d[axis - 1] = Integer.MAX_VALUE;
+            Nii h = new Nii();
+            h.version = 2;
+            h.dims(d);
+            Path most = write("most" + axis + ".nii", h.header());
+            String dims = d[0] + " x " + d[1] + " x " + d[2];
+            assertEquals(most + ": dims " + dims + " give more voxels than a volume can hold (at most 2147483639)", fault(most));
+            d[axis - 1] = Integer.MAX_VALUE + 1L;
+            h.dims(d);
+            Path over = write("over" + axis + ".nii", h.header());
+            assertEquals(over + ": dim[" + axis + "] = 2147483648 is too large", fault(over));
+        }
+    }
+
+    @Test
+    void stepsAndComponentsUpToTheirLimits() throws IOException {
+        // as many as allowed is only short of data; one more is refused for itself
+        Nii steps = new Nii();
+        steps.version = 2;
+        steps.dims(2, 2, 1, NiftiReader.MAX_STEPS);
+        assertHas(fault(write("steps.nii", steps.file(new byte[16]))), "truncated data", "1048576 steps");
+        steps.dims(2, 2, 1, NiftiReader.MAX_STEPS + 1);
+        Path tooMany = write("steps2.nii", steps.file(new byte[16]));
+        assertEquals(tooMany + ": dim[4] = 1048577 time steps is out of range (1 to 1048576)", fault(tooMany));
+        Nii comps = new Nii();
+        comps.version = 2;
+        comps.dims(2, 2, 1, 1, NiftiReader.MAX_COMPONENTS);
+        assertHas(fault(write("comps.nii", comps.file(new byte[16]))), "truncated data", "1024 components");
+        comps.dims(2, 2, 1, 1, NiftiReader.MAX_COMPONENTS + 1);
+        Path tooWide = write("comps2.nii", comps.file(new byte[16]));
+        assertEquals(tooWide + ": dim[5] = 1025 components is out of range (1 to 1024)", fault(tooWide));
+    }
+
+    @Test
+    void aGzippedStepThatStartsPastTheDataSaysWhereTheyEnd() throws IOException {
+        // 2 x 2 x 1 floats (16 bytes a volume), 2 steps, 2 components; the data hold one volume
+        Nii h = new Nii();
+        h.dims(2, 2, 1, 2, 2);
+        Dataset d = NiftiReader.open(write("short.nii.gz", gzip(h.file(new byte[16]))));
+        Path f = tmp.resolve("short.nii.gz");
+        // component 1 of step 1 is volume 1 * 2 + 1 = 3, at 352 + 3 * 16
+        FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("NIFTI:1", 1, LoadProgress.NONE));
+        assertEquals(f + ": truncated data: step 1 component 1 starts at byte 400, but the data end at byte 368", e.getMessage());
+        Nii one = new Nii();
+        one.dims(2, 2, 1, 3);
+        Dataset d1 = NiftiReader.open(write("short1.nii.gz", gzip(one.file(new byte[16]))));
+        e = assertThrows(FileFormatException.class, () -> d1.read("NIFTI", 2, LoadProgress.NONE));
+        assertEquals(tmp.resolve("short1.nii.gz") + ": truncated data: step 2 starts at byte 384, but the data end at byte 368", e.getMessage());
+    }
+
+    @Test
+    void theMagnitudeNeedsItsSumAndAComponentAtOnceAndIsRefusedForBoth() throws IOException {
+        // two components of n voxels: the magnitude holds a sum and a component, 8 n bytes, more than the free heap
+        System.gc();
+        long n = Math.min(volvis.volume.MemoryBudget.available() / 6, Integer.MAX_VALUE - 8L);
+        Nii h = new Nii();
+        h.version = 2;
+        h.dims(n, 1, 1, 1, 2);
+        Path f = write("wide.nii.gz", gzip(h.header()));
+        Dataset d = NiftiReader.open(f);
+        FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("NIFTI:magnitude", 0, LoadProgress.NONE));
+        assertTrue(e.getMessage().startsWith(f + ": " + n + " x 1 x 1 voxels needs " + volvis.volume.MemoryBudget.formatBytes(8 * n) + " but"),
+                e.getMessage());
+    }
+
+    @Test
+    void aHalfTurnAboutAnyAxisIsNormalisedInAllThreeComponents() {
+        double[] s = {2, 3, 4};
+        // u = (0.48, 0.6, 0.64) is a unit vector; R = 2 u u^T - I, column j scaled by spacing j
+        double[] u = {0.48, 0.6, 0.64};
+        double[] expected = new double[9];
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                expected[3 * r + c] = (2 * u[r] * u[c] - (r == c ? 1 : 0)) * s[c];
+            }
+        }
+        assertArrayEquals(expected, NiftiReader.qformLinear(u[0], u[1], u[2], 1, s), 1e-12);
+        // just short of unit length (1 - |u|^2 = 1e-8): each of b, c and d is scaled up to it
+        double k = Math.sqrt(1 - 1e-8);
+        assertArrayEquals(expected, NiftiReader.qformLinear(k * u[0], k * u[1], k * u[2], 1, s), 1e-12);
+    }
+
+    @Test
+    void aNameThatIsOnlyAnExtensionKeepsIt() throws IOException {
+        // ".img" is a hidden file's whole name, not an extension: its header would be ".img.hdr"
+        Nii h = new Nii();
+        h.magic = "ni1";
+        write(".hdr", h.header());
+        Path img = write(".img", new byte[96]);
+        assertEquals(img + ": missing header file: neither .img.hdr nor .img.hdr.gz is beside it", fault(img));
+    }
+
+    @Test
+    void aGzipOfManySmallBlocksIsRecognisedFromItsFirstBytes() throws IOException {
+        // flushed after every byte: each inflate call gives a few bytes, so the header comes in many reads
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try (GZIPOutputStream gz = new GZIPOutputStream(out, true)) {
+            for (byte b : new Nii().header()) {
+                gz.write(b);
+                gz.flush();
+            }
+        }
+        assertTrue(NiftiReader.looksLikeNifti(out.toByteArray()));
+    }
+
+    @Test
+    void theDatasetNamesTheFileItWasOpenedFrom() throws IOException {
+        Path f = write("named.nii", new Nii().file(samples(16, ByteOrder.LITTLE_ENDIAN, ramp(24, 0, 1))));
+        assertEquals(f, NiftiReader.open(f).file());
+    }
 }
