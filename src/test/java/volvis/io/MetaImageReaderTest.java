@@ -584,4 +584,128 @@ class MetaImageReaderTest {
             }
         }
     }
+
+    // ---- limits met exactly and the messages at them
+
+    @Test
+    void aHeaderWhoseLastLineHasNoLineBreakIsRead() throws IOException {
+        double[] v = ramp(24, 0, 1);
+        write("nobreak.raw", samples(1, true, ByteOrder.LITTLE_ENDIAN, v));
+        Path f = write("nobreak.mhd", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = nobreak.raw"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0));
+    }
+
+    @Test
+    void aLineWithoutEqualsIsQuotedUpToSixtyCharacters() throws IOException {
+        String sixty = "x".repeat(60);
+        Path whole = write("q60.mha", ascii("NDims = 3\n" + sixty + "\n"));
+        assertEquals(whole + ": header line without '=': '" + sixty + "'", fault(whole));
+        Path cut = write("q61.mha", ascii("NDims = 3\n" + sixty + "y\n"));
+        assertEquals(cut + ": header line without '=': '" + sixty + "...'", fault(cut));
+    }
+
+    @Test
+    void dimSizesPastTheLargestIntAreTooLargeOnEveryAxis() throws IOException {
+        for (int axis = 1; axis <= 4; axis++) {
+            long[] d = {1, 1, 1, 1};
+            d[axis - 1] = Integer.MAX_VALUE + 1L;
+            String sizes = d[0] + " " + d[1] + " " + d[2] + " " + d[3];
+            Path over = write("over" + axis + ".mha", ascii("NDims = 4\nDimSize = " + sizes + "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"));
+            assertEquals(over + ": DimSize " + axis + " = 2147483648 is too large", fault(over));
+        }
+        // the largest int itself passes this check and is then too many voxels
+        Path most = write("most.mha", ascii("NDims = 3\nDimSize = 1 2147483647 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"));
+        assertEquals(most + ": dims 1 x 2147483647 x 1 give more voxels than a volume can hold (at most 2147483639)", fault(most));
+    }
+
+    @Test
+    void anElementSizeOfTooFewNumbersIsNamedAsSuch() throws IOException {
+        Path f = write("es.mha", ascii(DIMS + "ElementSize = 1 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"), new byte[24]);
+        assertEquals(f + ": ElementSize needs 3 numbers: '1 2'", fault(f));
+    }
+
+    @Test
+    void anArrayElementTypeIsItsScalarType() throws IOException {
+        double[] v = ramp(24, -12, 1);
+        Path f = write("arr.mha", ascii(DIMS + "ElementType = MET_SHORT_ARRAY\nElementDataFile = LOCAL\n"),
+                samples(2, true, ByteOrder.LITTLE_ENDIAN, v));
+        Dataset d = MetaImageReader.open(f);
+        assertEquals(DataType.SHORT, d.fields().get(0).type());
+        assertArrayEquals(asFloats(v), values(d, "MetaImage", 0));
+    }
+
+    @Test
+    void aStepPastTheLastIsRefusedInTheRightNumber() throws IOException {
+        Path one = write("one.mha", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n"), new byte[24]);
+        Dataset d = MetaImageReader.open(one);
+        assertEquals(one, d.file());
+        assertEquals(one + ": has 1 time step, not step 1",
+                assertThrows(FileFormatException.class, () -> d.read("MetaImage", 1, LoadProgress.NONE)).getMessage());
+        Path three = write("three.mha", ascii("NDims = 4\nDimSize = 4 3 2 3\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"), new byte[72]);
+        Dataset d3 = MetaImageReader.open(three);
+        assertEquals(three + ": has 3 time steps, not step 3",
+                assertThrows(FileFormatException.class, () -> d3.read("MetaImage", 3, LoadProgress.NONE)).getMessage());
+    }
+
+    @Test
+    void aCompressedSizeOfZeroIsNoData() throws IOException {
+        byte[] z = zlib(floats(ramp(24, 0, 1)));
+        // from the end of the file (HeaderSize -1) and after the header: zero bytes of stream either way
+        for (String headerSize : new String[] {"HeaderSize = -1\n", ""}) {
+            Path f = write("z0.mha", ascii(DIMS + headerSize + "ElementType = MET_FLOAT\nCompressedData = True\nCompressedDataSize = 0\n"
+                    + "ElementDataFile = LOCAL\n"), z);
+            String m = fault(f);
+            assertHas(m, "z0.mha", "truncated data");
+            assertFalse(m.contains("needs CompressedDataSize"), m);
+        }
+    }
+
+    @Test
+    void patternsOfThreeTokensAndTheirLastNumberAreRefused() throws IOException {
+        Path three = write("p3.mhd", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = s%d.raw 1 2\n"));
+        assertEquals(three + ": ElementDataFile pattern needs 'pattern min max step': 's%d.raw 1 2'", fault(three));
+        // three tokens whose last looks like a dimension count are still too few
+        Path nineD = write("p9.mhd", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = s%d.raw 1 9D\n"));
+        assertEquals(nineD + ": ElementDataFile pattern needs 'pattern min max step': 's%d.raw 1 9D'", fault(nineD));
+    }
+
+    @Test
+    void aPatternThatStepsFromOneNamesItsFilesByTheStep() throws IOException {
+        double[] v = ramp(24, 1, 1);
+        // 1 to 4 by 3: two files, s1 and s4
+        write("s1.raw", samples(1, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 0, 12)));
+        write("s4.raw", samples(1, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 12, 24)));
+        Path f = write("step3.mhd", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = s%d.raw 1 4 3\n"));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0));
+    }
+
+    @Test
+    void filesOfOneDimensionAreRows() throws IOException {
+        double[] v = ramp(24, 1, 1);
+        StringBuilder list = new StringBuilder();
+        for (int row = 0; row < 6; row++) {
+            write("row" + row + ".raw", samples(1, true, ByteOrder.LITTLE_ENDIAN, Arrays.copyOfRange(v, 4 * row, 4 * row + 4)));
+            list.append("row").append(row).append(".raw\n");
+        }
+        Path f = write("rows.mhd", ascii(DIMS + "ElementType = MET_UCHAR\nElementDataFile = LIST 1D\n" + list));
+        assertArrayEquals(asFloats(v), values(MetaImageReader.open(f), "MetaImage", 0));
+    }
+
+    @Test
+    void aPatternOfAsManyFilesAsAllowedIsNamedInFull() throws IOException {
+        long max = MetaImageReader.MAX_SLICE_FILES;
+        Path most = write("most.mhd", ascii("NDims = 3\nDimSize = 1 1 " + max + "\nElementType = MET_UCHAR\nElementDataFile = s%d.raw 1 " + max + " 1\n"));
+        assertHas(fault(most), "most.mhd", "missing data file 's1.raw'");
+        Path over = write("over.mhd", ascii("NDims = 3\nDimSize = 1 1 " + (max + 1) + "\nElementType = MET_UCHAR\nElementDataFile = s%d.raw 1 "
+                + (max + 1) + " 1\n"));
+        assertEquals(over + ": ElementDataFile pattern would name 1048577 files, more than 1048576", fault(over));
+    }
+
+    @Test
+    void aShortSliceFileAfterAHeaderSizeSaysWhatFollowsTheHeader() throws IOException {
+        write("h1.raw", new byte[10 + 12]);
+        write("h2.raw", new byte[10 + 5]);
+        Path f = write("hs.mhd", ascii(DIMS + "HeaderSize = 10\nElementType = MET_UCHAR\nElementDataFile = LIST\nh1.raw\nh2.raw\n"));
+        assertEquals(tmp.resolve("h2.raw").toAbsolutePath() + ": truncated data: the header needs 12 bytes from offset 10, found 5", fault(f));
+    }
 }
