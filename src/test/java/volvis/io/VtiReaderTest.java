@@ -569,4 +569,98 @@ class VtiReaderTest {
         Path over = write("over7.vti", x.replace("0 " + (nx - 1) + " 0 0", "0 " + nx + " 0 0").getBytes(StandardCharsets.US_ASCII));
         assertEquals(over + ": array 'v' has more values than VolVis can hold in ascii", fails(over).getMessage());
     }
+
+    // ---- appended data: where it starts and how much the rest of the file can hold
+
+    /** The position of the first byte after the appended data's '_' in {@code x}. */
+    private static int appendedStart(String x) {
+        return x.indexOf('_', x.indexOf("<AppendedData")) + 1;
+    }
+
+    @Test
+    void theXmlBeforeTheAppendedDataMayBeSixtyFourMegabytes() throws IOException {
+        // the tag at exactly 64 MiB is read (the XML before it padded by a comment); a byte further is refused
+        VtiWriter w = small();
+        String x = text(w);
+        int after = x.indexOf('>', x.indexOf("<VTKFile")) + 1;
+        byte[] head = x.substring(0, after).getBytes(StandardCharsets.ISO_8859_1);
+        byte[] tail = x.substring(after).getBytes(StandardCharsets.ISO_8859_1);
+        int tagInTail = x.indexOf("<AppendedData") - after;
+        float[] expected = VolumeIO.open(w.write(tmp.resolve("plain.vti"))).readDefault(LoadProgress.NONE).values();
+        for (int extra : new int[] {0, 1}) {
+            int pad = (64 << 20) + extra - head.length - tagInTail - 7;
+            byte[] b = new byte[head.length + pad + 7 + tail.length];
+            System.arraycopy(head, 0, b, 0, head.length);
+            System.arraycopy("<!--".getBytes(StandardCharsets.US_ASCII), 0, b, head.length, 4);
+            Arrays.fill(b, head.length + 4, head.length + 4 + pad, (byte) 'x');
+            System.arraycopy("-->".getBytes(StandardCharsets.US_ASCII), 0, b, head.length + 4 + pad, 3);
+            System.arraycopy(tail, 0, b, head.length + pad + 7, tail.length);
+            Path f = write("big" + extra + ".vti", b);
+            b = null;
+            if (extra == 0) {
+                assertArrayEquals(expected, VolumeIO.open(f).readDefault(LoadProgress.NONE).values());
+            } else {
+                assertEquals(f + ": the XML before the appended data is larger than 64 MB", fails(f).getMessage());
+            }
+            Files.delete(f);
+        }
+    }
+
+    @Test
+    void anArrayThatStartsAtTheEndOfTheFileIsPastIt() throws IOException {
+        String x = text(small());
+        int rest = x.length() - appendedStart(x);
+        // the offset changes the file's length and the data's start alike
+        Path atEnd = write("atend.vti", x.replace("offset=\"0\"", "offset=\"" + rest + "\"").getBytes(StandardCharsets.ISO_8859_1));
+        long size = Files.size(atEnd);
+        assertEquals(atEnd + ": truncated data: array 'a' starts at byte " + size + ", past the end of the file (" + size + " bytes)",
+                fails(atEnd).getMessage());
+        Path lastByte = write("last.vti", x.replace("offset=\"0\"", "offset=\"" + (rest - 1) + "\"").getBytes(StandardCharsets.ISO_8859_1));
+        assertEquals(lastByte + ": truncated data: the header of array 'a' ends early", fails(lastByte).getMessage());
+    }
+
+    @Test
+    void rawAppendedDataAreCheckedAgainstTheBytesLeftInTheFile() throws IOException {
+        byte[] b = small().bytes();
+        int start = appendedStart(new String(b, StandardCharsets.ISO_8859_1));
+        // the 4-byte header and the 128 bytes of data end the file: read; one byte less is refused before reading
+        Path exact = write("exact.vti", Arrays.copyOf(b, start + 4 + 128));
+        assertEquals(64, VolumeIO.open(exact).readDefault(LoadProgress.NONE).values().length);
+        Path cut = write("cut1.vti", Arrays.copyOf(b, start + 4 + 127));
+        assertEquals(cut + ": truncated data: array 'a' needs 128 bytes, the file has 127 left", fails(cut).getMessage());
+    }
+
+    @Test
+    void base64AppendedDataAreCheckedAgainstWhatTheRestOfTheFileCanDecodeTo() throws IOException {
+        VtiWriter w = small();
+        w.encoding = VtiWriter.Encoding.APPENDED_BASE64;
+        byte[] b = w.bytes();
+        int start = appendedStart(new String(b, StandardCharsets.ISO_8859_1));
+        // 100 characters decode to at most 75 bytes (3 more for a group the file cuts): 78, less the 4-byte header
+        Path cut = write("cut64.vti", Arrays.copyOf(b, start + 100));
+        assertEquals(cut + ": truncated data: array 'a' needs 128 bytes, the file has 74 left", fails(cut).getMessage());
+    }
+
+    @Test
+    void base64AppendedDataThatEndAtTheClosingTagAreTruncated() throws IOException {
+        // the header says 128 bytes, 60 follow, then the closing tag and enough text after it for the bound to pass
+        VtiWriter w = small();
+        w.encoding = VtiWriter.Encoding.APPENDED_BASE64;
+        String x = text(w);
+        int start = appendedStart(x);
+        int end = x.indexOf("\n  </AppendedData>");
+        byte[] payload = java.nio.ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN).putInt(128).array();
+        String damaged = x.substring(0, start) + java.util.Base64.getEncoder().encodeToString(payload) + x.substring(end)
+                + "<!--" + " ".repeat(200) + "-->\n";
+        Path f = write("short64.vti", damaged.getBytes(StandardCharsets.ISO_8859_1));
+        assertEquals(f + ": truncated data for 'a': 4 x 4 x 4 short need 128 bytes, found 60", fails(f).getMessage());
+    }
+
+    @Test
+    void aVectorArrayIsCheckedForAllItsComponents() throws IOException {
+        // 4 voxels of 3 floats need 48 bytes; the array holds 9 floats
+        VtiWriter w = new VtiWriter().dims(2, 2, 1).add("v", DataType.FLOAT, 3, new double[9]);
+        Path f = w.write(tmp.resolve("shortvec.vti"));
+        assertEquals(f + ": array 'v' holds 36 bytes, shorter than the 48 its extent needs", fails(f).getMessage());
+    }
 }
