@@ -268,11 +268,27 @@ class BlockStreamTest {
     }
 
     @Test
+    void largeBlocksOfIncompressibleDataComeOutWhole() throws IOException {
+        // zlib fills the block before it has read the end of its stream: that is not data beyond the block
+        byte[] a = new byte[100_000];
+        byte[] b = new byte[30_000];
+        java.util.Random rnd = new java.util.Random(3);
+        rnd.nextBytes(a);
+        rnd.nextBytes(b);
+        for (VtiWriter.Compressor w : List.of(VtiWriter.Compressor.ZLIB, VtiWriter.Compressor.LZMA, VtiWriter.Compressor.LZ4)) {
+            try (InputStream in = blocks(BlockStream.Compressor.valueOf(w.name()), w, a.length, b.length, a, b)) {
+                assertArrayEquals(concat(a, b), in.readAllBytes(), w.toString());
+            }
+        }
+    }
+
+    @Test
     void aBlockHoldingMoreOrLessThanItsHeaderSaysIsCorrupt() throws IOException {
         // more: the last block is said to hold 5 bytes, its data hold 16 (zlib and lzma read on; lz4 stops itself)
         for (VtiWriter.Compressor w : List.of(VtiWriter.Compressor.ZLIB, VtiWriter.Compressor.LZMA, VtiWriter.Compressor.LZ4)) {
             BlockStream.Compressor c = BlockStream.Compressor.valueOf(w.name());
-            IOException e = assertThrows(IOException.class, () -> blocks(c, w, 16, 5, counting(16, 0), counting(16, 0)).readAllBytes());
+            // the byte past the header's five is 0, which is a byte like any other
+            IOException e = assertThrows(IOException.class, () -> blocks(c, w, 16, 5, counting(16, 0), counting(16, -5)).readAllBytes());
             String name = w.name().toLowerCase(java.util.Locale.ROOT);
             assertTrue(e.getMessage().startsWith(FILE + ": corrupt " + name + " block 1 of array 'v': "), e.getMessage());
             if (w != VtiWriter.Compressor.LZ4) {

@@ -601,7 +601,7 @@ class NrrdReaderTest {
 
     @Test
     void aStepInsideOneCompressedFileIsReachedBySkipping() throws IOException {
-        // gzip's skip gives a few hundred bytes a call: the skip goes round many times
+        // the skip runs through the decompressed stream, inside the one data file
         int n = 16 * 16 * 16;
         byte[] all = concat(concat(floats(n, 0), floats(n, 10_000)), floats(n, 20_000));
         Path f = attached("steps.nrrd", header("float", "gzip", "little", "16 16 16 3", 4) + "kinds: domain domain domain time\n", gzip(all));
@@ -668,13 +668,34 @@ class NrrdReaderTest {
         Files.write(tmp.resolve("steps.raw"), concat(floats(8, 0), floats(3, 10)));
         assertMessage(assertThrows(FileFormatException.class, () -> ds.read("ImageFile", 2, LoadProgress.NONE)), steps,
                 "truncated data in steps.raw: expected 96 bytes, found 44");
+        // attached data taken from the end of the file: what is left after the header is counted
+        Path attachedTail = attached("tail.nrrd", header("float", "raw", "little", "2 2 2") + "byte skip: -1\n", floats(8, 0));
+        long headerBytes = Files.size(attachedTail) - 32;
+        Dataset da = NrrdReader.open(attachedTail);
+        byte[] all = Files.readAllBytes(attachedTail);
+        Files.write(attachedTail, java.util.Arrays.copyOf(all, (int) headerBytes + 12));
+        assertMessage(assertThrows(FileFormatException.class, () -> da.readDefault(LoadProgress.NONE)), attachedTail,
+                "truncated data in tail.nrrd: expected 32 bytes, found 12");
+    }
+
+    @Test
+    void aStepAfterSkippedLinesIsReachedThroughWhatTheLinesLeftBuffered() throws IOException {
+        // reading the skipped line fills the file's buffer; the skip to the step takes what is buffered first
+        int n = 32 * 32 * 32;
+        byte[] steps = concat(concat(floats(n, 0), floats(n, 50_000)), floats(n, 100_000));
+        Files.write(tmp.resolve("lined.raw"), concat("a text line\n".getBytes(StandardCharsets.ISO_8859_1), steps));
+        Path f = text("lined.nhdr", header("float", "raw", "little", "32 32 32 3", 4) + "kinds: domain domain domain time\n"
+                + "line skip: 1\ndata file: lined.raw\n");
+        Dataset d = NrrdReader.open(f);
+        assertArrayEquals(ramp(n, 100_000), d.read("ImageFile", 2, LoadProgress.NONE).values());
+        assertArrayEquals(ramp(n, 50_000), d.read("ImageFile", 1, LoadProgress.NONE).values());
     }
 
     @Test
     void rawDataBehindSkippedLinesAreMeasuredWhenRead() throws IOException {
         // how long the skipped lines are is known only when they are read: the truncation is found then, with
         // the data's own bytes counted
-        Files.write(tmp.resolve("lines.raw"), "a line\n\u0001\u0002\u0003".getBytes(StandardCharsets.ISO_8859_1));
+        Files.write(tmp.resolve("lines.raw"), "x\n\u0001\u0002\u0003".getBytes(StandardCharsets.ISO_8859_1));
         Path f = text("lines.nhdr", header("uchar", "raw", null, "2 2 2") + "line skip: 1\ndata file: lines.raw\n");
         Dataset d = NrrdReader.open(f);
         assertMessage(assertThrows(FileFormatException.class, () -> d.readDefault(LoadProgress.NONE)), f,
@@ -827,6 +848,11 @@ class NrrdReaderTest {
     void spaceDirectionsInASpaceOfTwoDimensionsAreRefusedAsSuch() throws IOException {
         faultAttached(header("uchar", "raw", null, "2 1 1") + "space dimension: 2\nspace directions: (1,0) (0,1) (1,1)\n",
                 "space dimension 2 is not supported");
+    }
+
+    @Test
+    void aSpacingOfZeroIsRefusedAsSuch() throws IOException {
+        faultAttached(header("uchar", "raw", null, "2 2 2") + "spacings: 1 0 1\n", "spacing 2 must be positive: 0.0");
     }
 
     @Test
