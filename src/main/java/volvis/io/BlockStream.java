@@ -173,7 +173,7 @@ final class BlockStream {
                             n += r;
                         }
                         // a block that inflates to more than the header says is as corrupt as one that inflates to less
-                        yield n == size && !inflater.finished() && inflater.inflate(new byte[1]) > 0 ? MORE : n;
+                        yield n == size && inflater.inflate(new byte[1]) > 0 ? MORE : n;
                     }
                     case LZ4 -> lz4.decompress(packed, 0, packed.length, block, 0, size);
                     case LZMA -> {
