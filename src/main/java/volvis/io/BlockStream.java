@@ -46,6 +46,11 @@ final class BlockStream {
 
     /** Largest block size accepted; VTK writes 32 KiB blocks by default. */
     private static final long MAX_BLOCK = 1L << 28;
+    /**
+     * The most blocks an array may have: VTK writes blocks of 32 KiB, so the largest array VolVis holds
+     * (2^31 doubles) takes 2^19 of them; this leaves room for blocks down to 4 KiB.
+     */
+    static final long MAX_BLOCKS = 1L << 22;
     /** XZ for Java refuses streams that would need more memory than this (KiB) for their dictionary. */
     private static final int XZ_MEMORY_LIMIT_KIB = 256 * 1024;
     /** What a block decompresses to when it holds more bytes than its header says. */
@@ -75,8 +80,8 @@ final class BlockStream {
         long blocks = word(file, array, in, wordSize, order);
         long blockSize = word(file, array, in, wordSize, order);
         long last = word(file, array, in, wordSize, order);
-        long headerLimit = available >= 0 ? (available - 3L * wordSize) / wordSize : Integer.MAX_VALUE / 8;
-        if (blocks < 0 || blocks > headerLimit || blocks > Integer.MAX_VALUE / 8) {
+        long headerLimit = available >= 0 ? (available - 3L * wordSize) / wordSize : MAX_BLOCKS;
+        if (blocks < 0 || blocks > headerLimit || blocks > MAX_BLOCKS) {
             throw new FileFormatException(file, String.format(Locale.ROOT,
                     "array '%s' claims %d compressed blocks, more than the file can hold", array, blocks));
         }

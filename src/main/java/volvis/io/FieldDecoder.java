@@ -65,10 +65,15 @@ public final class FieldDecoder {
             return new float[(int) n];
         } catch (OutOfMemoryError e) {
             // the check above counts free bytes, but the heap may still lack one contiguous block that large
-            throw new FileFormatException(file, String.format(Locale.ROOT,
-                    "%d x %d x %d voxels need %s, more than the heap can give in one block (raise -Xmx)",
-                    grid.nx(), grid.ny(), grid.nz(), MemoryBudget.formatBytes(4 * n)));
+            throw noContiguousBlock(file, grid);
         }
+    }
+
+    /** The failure of an allocation of {@code grid}'s floats that {@link #checkFits} let through. */
+    static FileFormatException noContiguousBlock(Path file, Grid grid) {
+        return new FileFormatException(file, String.format(Locale.ROOT,
+                "%d x %d x %d voxels need %s, more than the heap can give in one block (raise -Xmx)",
+                grid.nx(), grid.ny(), grid.nz(), MemoryBudget.formatBytes(4 * grid.voxelCount())));
     }
 
     /**

@@ -40,10 +40,10 @@ public final class MemoryBudget {
 
     public static String formatBytes(long bytes) {
         if (bytes >= 1L << 30) {
-            return String.format("%.1f GB", bytes / (double) (1L << 30));
+            return String.format(java.util.Locale.ROOT, "%.1f GB", bytes / (double) (1L << 30));
         }
         if (bytes >= 1L << 20) {
-            return String.format("%.1f MB", bytes / (double) (1L << 20));
+            return String.format(java.util.Locale.ROOT, "%.1f MB", bytes / (double) (1L << 20));
         }
         return bytes + " bytes";
     }

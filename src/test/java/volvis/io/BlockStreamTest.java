@@ -155,8 +155,13 @@ class BlockStreamTest {
         assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, three, 32, avail)
                 .endsWith("array 'v' claims 3 compressed blocks, more than the file can hold"));
         // without a known length, a count past what an int array could index
-        byte[] many = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {Integer.MAX_VALUE / 8 + 1, 16, 0}, new byte[0]);
-        assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, many, 0, -1).contains("claims " + (Integer.MAX_VALUE / 8 + 1) + " compressed blocks"));
+        long max = BlockStream.MAX_BLOCKS;
+        byte[] many = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {max + 1, 16, 0}, new byte[0]);
+        assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, many, 0, -1).contains("claims " + (max + 1) + " compressed blocks"));
+        // and as many as allowed, with the file's length known and large enough: taken, so the block sizes are read next
+        byte[] most = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {max, 16, 0}, new byte[0]);
+        assertTrue(refusal(BlockStream.Compressor.ZLIB, 8, most, 0, (3 + max) * 8 + 1000)
+                .endsWith("truncated data: the header of array 'v' ends early"));
         // no blocks, no bytes: an empty array
         byte[] none = bytes(8, ByteOrder.LITTLE_ENDIAN, new long[] {0, 0, 0}, new byte[0]);
         try (InputStream in = open(BlockStream.Compressor.ZLIB, 8, none, 0, 24)) {

@@ -27,4 +27,12 @@ class FieldDecoderTest {
         assertEquals(FILE + ": dims " + big + " x " + big + " x " + big + " give more voxels than a volume can hold (at most "
                 + MemoryBudget.MAX_ARRAY_LENGTH + ")", e.getMessage());
     }
+
+    @Test
+    void aHeapWithoutOneBlockThatLargeIsSaidWithTheSize() {
+        // what allocate says when the free bytes were counted but no block of them is large enough
+        volvis.volume.Grid g = volvis.volume.Grid.of(new int[] {1024, 1024, 512}, new double[] {1, 1, 1}, new double[] {0, 0, 0});
+        assertEquals(FILE + ": 1024 x 1024 x 512 voxels need 2.0 GB, more than the heap can give in one block (raise -Xmx)",
+                FieldDecoder.noContiguousBlock(FILE, g).getMessage());
+    }
 }

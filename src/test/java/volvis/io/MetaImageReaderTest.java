@@ -204,6 +204,28 @@ class MetaImageReaderTest {
     }
 
     @Test
+    void everyReadClosesTheFilesItOpenedAndSoDoesAStepPastTheData() throws IOException {
+        double[] v = ramp(24, 1, 1);
+        byte[] z = zlib(floats(v));
+        Path plain = write("c.mha", ascii(DIMS + "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), floats(v));
+        Path packed = write("cz.mha", ascii(DIMS + "ElementType = MET_FLOAT\nCompressedData = True\nElementDataFile = LOCAL\n"), z);
+        for (Path f : List.of(plain, packed)) {
+            Dataset d = MetaImageReader.open(f);
+            long before = OpenFiles.count();
+            values(d, "MetaImage", 0);
+            assertEquals(before, OpenFiles.count(), f.getFileName() + ": closed again");
+        }
+        // four steps said, the compressed data hold one: the skip to step 3 runs out, and the file is closed
+        Path short4 = write("c4.mha", ascii("NDims = 4\nDimSize = 4 3 2 4\nElementType = MET_FLOAT\nCompressedData = True\n"
+                + "ElementDataFile = LOCAL\n"), z);
+        Dataset d = MetaImageReader.open(short4);
+        long before = OpenFiles.count();
+        FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("MetaImage", 3, LoadProgress.NONE));
+        assertTrue(e.getMessage().contains("truncated data: step 3 starts at byte 288"), e.getMessage());
+        assertEquals(before, OpenFiles.count(), "closed after the fault");
+    }
+
+    @Test
     void fourDimensionsAreTimeSteps() throws IOException {
         double[] v = ramp(72, 0, 1);
         String head = "NDims = 4\nDimSize = 4 3 2 3\nElementSpacing = 1 1 1 0.25\nOffset = 0 0 0 10\nElementType = MET_FLOAT\n";

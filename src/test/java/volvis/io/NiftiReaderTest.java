@@ -288,6 +288,20 @@ class NiftiReaderTest {
     }
 
     @Test
+    void readsCloseTheFileTheyOpenedPlainAndCompressed() throws IOException {
+        double[] vals = ramp(24, 0, 1);
+        Nii h = new Nii();
+        Path plain = write("c.nii", h.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals)));
+        Path packed = write("c.nii.gz", gzip(h.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals))));
+        for (Path f : List.of(plain, packed)) {
+            Dataset d = NiftiReader.open(f);
+            long before = OpenFiles.count();
+            assertArrayEquals(floats(vals), d.read("NIFTI", 0, LoadProgress.NONE).values(), f.getFileName().toString());
+            assertEquals(before, OpenFiles.count(), f.getFileName() + ": closed again");
+        }
+    }
+
+    @Test
     void nifti2WithSformAndInt16() throws IOException {
         Nii h = new Nii();
         h.version = 2;
