@@ -7,7 +7,9 @@ for each package P; see docs/RELIABILITY.md):
     python3 tools/mutants.py [--write docs/MUTANTS.md] [REPORT_DIR[@COMMIT] ...]
 
 REPORT_DIR defaults to every target/pit-reports/volvis.*/ directory; @COMMIT names the tree the run was made
-on, whose source lines the rules are matched against (git show), when the working tree has moved on. Each survivor (SURVIVED or
+on, whose source lines the rules are matched against (git show), when the working tree has moved on.
+REPORT_DIR@COMMIT+LATER_DIR@LATER_COMMIT reads a package's run and a later, narrower run over some of its classes
+(-Dpit.classes, with the package's tests): each class the later run mutated takes its mutants from there. Each survivor (SURVIVED or
 NO_COVERAGE) is matched against the rules of tools/mutant-verdicts.tsv, in order, by its class, method,
 PIT's description and the text of its source line (regular expressions, searched), so a rule holds
 when lines move. The first matching rule gives the verdict:
@@ -65,10 +67,23 @@ def source_line(cls, line, rev=None, cache={}):
     return lines[line - 1].strip() if 0 < line <= len(lines) else ""
 
 
-def survivors(report_dir, rev=None):
+def mutations(arg):
+    """(mutation element, commit) of a report, or of a report with later runs over some of its classes after '+'."""
+    runs = []
+    for part in arg.split("+"):
+        d, _, rev = part.partition("@")
+        runs.append(([m for m in ET.parse(os.path.join(d, "mutations.xml")).getroot()], rev or None))
+    out = []
+    for i, (ms, rev) in enumerate(runs):
+        later = {m.find("mutatedClass").text.split("$")[0] for later_ms, _ in runs[i + 1:] for m in later_ms}
+        out += [(m, rev) for m in ms if m.find("mutatedClass").text.split("$")[0] not in later]
+    return out
+
+
+def survivors(arg):
     out = []
     counts = collections.Counter()
-    for m in ET.parse(os.path.join(report_dir, "mutations.xml")).getroot():
+    for m, rev in mutations(arg):
         status = m.get("status")
         counts[status] += 1
         if status not in ("SURVIVED", "NO_COVERAGE"):
@@ -102,9 +117,14 @@ def main(argv):
              "it from the original) or what would kill it (open). Lines are those of the tree each run was made on.", ""]
     unexplained = 0
     for arg in dirs:
-        d, _, rev = arg.partition("@")
+        parts = [p.partition("@") for p in arg.split("+")]
+        d, _, rev = parts[0]
         package = os.path.basename(d.rstrip("/"))
-        found, counts = survivors(d, rev or None)
+        found, counts = survivors(arg)
+        later = "".join(f"; classes run again on commit `{r}`: "
+                        + ", ".join(sorted({m.find("mutatedClass").text.split(".")[-1].split("$")[0]
+                                            for m in ET.parse(os.path.join(dd, "mutations.xml")).getroot()}))
+                        for dd, _, r in parts[1:])
         total = sum(counts.values())
         killed = total - counts["SURVIVED"] - counts["NO_COVERAGE"]
         by_verdict = collections.Counter()
@@ -119,7 +139,7 @@ def main(argv):
             by_verdict[verdict] += 1
             rows.append((short, s["method"], s["line"], s["mutator"], s["status"], verdict, reason))
         unexplained += by_verdict["unexplained"]
-        lines += [f"## `{package}`", "", f"Run on {'commit `' + rev + '`' if rev else 'the working tree'}.", "",
+        lines += [f"## `{package}`", "", f"Run on {'commit `' + rev + '`' if rev else 'the working tree'}{later}.", "",
                   f"{killed} of {total} mutants killed ({100.0 * killed / total:.1f} %); of the {len(found)} left, "
                   f"{by_verdict['equivalent']} equivalent, {by_verdict['open']} open, {by_verdict['unexplained']} unexplained.", "",
                   "| class | method | line | mutant | PIT | verdict | why |", "|---|---|---|---|---|---|---|"]
