@@ -4,7 +4,9 @@
 Usage (after `mvn -o -B test-compile org.pitest:pitest-maven:mutationCoverage -Pmutation -Dpit.package=P`
 for each package P; see docs/RELIABILITY.md):
 
-    python3 tools/mutants.py [--write docs/MUTANTS.md] [REPORT_DIR[@COMMIT] ...]
+    python3 tools/mutants.py [--write docs/MUTANTS.md] [--unused] [REPORT_DIR[@COMMIT] ...]
+
+(--unused lists the rules that no survivor of the reports given matched: their mutants are killed.)
 
 REPORT_DIR defaults to every target/pit-reports/volvis.*/ directory; @COMMIT names the tree the run was made
 on, whose source lines the rules are matched against (git show), when the working tree has moved on.
@@ -103,6 +105,7 @@ def survivors(arg):
 
 def main(argv):
     write = None
+    argv = [a for a in argv if a != "--unused"]
     if "--write" in argv:
         i = argv.index("--write")
         write = argv[i + 1]
@@ -116,6 +119,7 @@ def main(argv):
              "`tools/mutant-verdicts.tsv`: every mutant PIT could not kill, with why it is equivalent (no input can tell",
              "it from the original) or what would kill it (open). Lines are those of the tree each run was made on.", ""]
     unexplained = 0
+    used = set()
     for arg in dirs:
         parts = [p.partition("@") for p in arg.split("+")]
         d, _, rev = parts[0]
@@ -132,9 +136,10 @@ def main(argv):
         for s in found:
             short = s["class"].split(".")[-1]
             verdict, reason = "unexplained", ""
-            for cls, method, mutator, source, v, r in rules:
+            for i, (cls, method, mutator, source, v, r) in enumerate(rules):
                 if cls.search(short) and method.search(s["method"]) and mutator.search(s["mutator"]) and source.search(s["source"]):
                     verdict, reason = v, r
+                    used.add(i)
                     break
             by_verdict[verdict] += 1
             rows.append((short, s["method"], s["line"], s["mutator"], s["status"], verdict, reason))
@@ -153,6 +158,11 @@ def main(argv):
         lines.append("")
         print(f"{package}: {killed}/{total} killed ({100.0 * killed / total:.1f} %), left {len(found)}: "
               f"{by_verdict['equivalent']} equivalent, {by_verdict['open']} open, {by_verdict['unexplained']} unexplained")
+    if "--unused" in sys.argv:
+        # rules no survivor of these reports matched: killed since, or for a package not given
+        for i, rule in enumerate(rules):
+            if i not in used:
+                print(f"unused rule: {rule[0].pattern} {rule[1].pattern} {rule[3].pattern[:60]} ({rule[4]})")
     if write:
         with open(write, "w", encoding="utf-8") as f:
             f.write("\n".join(lines))
