@@ -47,8 +47,9 @@ final class BlockStream {
     /** Largest block size accepted; VTK writes 32 KiB blocks by default. */
     private static final long MAX_BLOCK = 1L << 28;
     /**
-     * The most blocks an array may have: VTK writes blocks of 32 KiB, so the largest array VolVis holds
-     * (2^31 doubles) takes 2^19 of them; this leaves room for blocks down to 4 KiB.
+     * The most blocks an array may have: VTK writes blocks of 32 KiB, so the largest volume VolVis holds
+     * (2^31 voxels) as three components of doubles (48 GiB) takes 1.5 x 2^20 of them; a scalar array of
+     * floats takes 2^18, which leaves room for blocks down to 2 KiB.
      */
     static final long MAX_BLOCKS = 1L << 22;
     /** XZ for Java refuses streams that would need more memory than this (KiB) for their dictionary. */
