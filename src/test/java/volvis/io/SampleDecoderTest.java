@@ -71,8 +71,8 @@ class SampleDecoderTest {
             case USHORT -> new double[] {0, 1, 32767, 32768, 65535};
             case INT -> new double[] {-2147483648.0, -65536, -1, 0, 1 << 30};
             case UINT -> new double[] {0, 1, 2147483648.0, 4294967040.0, 65536};
-            case LONG -> new double[] {-9.223372036854775808E18, -1, 0, 1L << 40, 4.6116860184273879E18};
-            case ULONG -> new double[] {0, 1, 9.223372036854775808E18, 1.8446742974197924E19, 1L << 40};
+            case LONG -> new double[] {-0x1p63, -1, 0, 1L << 40, 0x1p62};
+            case ULONG -> new double[] {0, 1, 0x1p63, 0x1p64 - 0x1p40, 1L << 40};
             case FLOAT -> new double[] {-1.5, 0, 0.25, 3.4028234663852886E38, Float.MIN_VALUE};
             case DOUBLE -> new double[] {-1.5, 0, 0.25, 1e30, -2e-3};
         };
