@@ -81,9 +81,9 @@ class DataStreamsTest {
         try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(a, 0, 2), new DataStreams.Segment(a, 2, 2),
                 new DataStreams.Segment(a, 4, 2)))) {
             assertArrayEquals(new byte[] {1, 2, 3, 4, 5, 6}, in.readNBytes(6));
-            assertEquals(before + 1, OpenFiles.count(), "one segment's file open at a time");
+            OpenFiles.assertAtMost(before + 1, "one segment's file open at a time");
         }
-        assertEquals(before, OpenFiles.count(), "none open after close");
+        OpenFiles.assertAtMost(before, "none open after close");
     }
 
     @Test

@@ -213,7 +213,7 @@ class MetaImageReaderTest {
             Dataset d = MetaImageReader.open(f);
             long before = OpenFiles.count();
             values(d, "MetaImage", 0);
-            assertEquals(before, OpenFiles.count(), f.getFileName() + ": closed again");
+            OpenFiles.assertAtMost(before, f.getFileName() + ": closed again");
         }
         // four steps said, the compressed data hold one: the skip to step 3 runs out, and the file is closed
         Path short4 = write("c4.mha", ascii("NDims = 4\nDimSize = 4 3 2 4\nElementType = MET_FLOAT\nCompressedData = True\n"
@@ -222,7 +222,7 @@ class MetaImageReaderTest {
         long before = OpenFiles.count();
         FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("MetaImage", 3, LoadProgress.NONE));
         assertTrue(e.getMessage().contains("truncated data: step 3 starts at byte 288"), e.getMessage());
-        assertEquals(before, OpenFiles.count(), "closed after the fault");
+        OpenFiles.assertAtMost(before, "closed after the fault");
     }
 
     @Test

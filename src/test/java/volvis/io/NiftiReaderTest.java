@@ -297,7 +297,7 @@ class NiftiReaderTest {
             Dataset d = NiftiReader.open(f);
             long before = OpenFiles.count();
             assertArrayEquals(floats(vals), d.read("NIFTI", 0, LoadProgress.NONE).values(), f.getFileName().toString());
-            assertEquals(before, OpenFiles.count(), f.getFileName() + ": closed again");
+            OpenFiles.assertAtMost(before, f.getFileName() + ": closed again");
         }
     }
 

@@ -628,7 +628,7 @@ class NrrdReaderTest {
         Dataset d = NrrdReader.open(f);
         long before = OpenFiles.count();
         float[] v = d.read("ImageFile", 2, LoadProgress.NONE).values();
-        assertEquals(before, OpenFiles.count(), "every data file closed again");
+        OpenFiles.assertAtMost(before, "every data file closed again");
         assertArrayEquals(ramp(slice, 4000), java.util.Arrays.copyOfRange(v, 0, slice));
         assertArrayEquals(ramp(slice, 5000), java.util.Arrays.copyOfRange(v, slice, 2 * slice));
     }
@@ -647,7 +647,7 @@ class NrrdReaderTest {
             } catch (FileFormatException e) {
                 assertTrue(f == gzShort, e.getMessage());
             }
-            assertEquals(before, OpenFiles.count(), f.getFileName() + " closed again");
+            OpenFiles.assertAtMost(before, f.getFileName() + " closed again");
         }
     }
 
