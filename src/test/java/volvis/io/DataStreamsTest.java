@@ -77,13 +77,12 @@ class DataStreamsTest {
     void segmentsCloseEveryFileTheyOpened() throws IOException {
         Path a = tmp.resolve("a.raw");
         Files.write(a, new byte[] {1, 2, 3, 4, 5, 6});
-        long before = OpenFiles.count();
-        try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(a, 0, 2), new DataStreams.Segment(a, 2, 2),
+                try (InputStream in = DataStreams.concatenate(List.of(new DataStreams.Segment(a, 0, 2), new DataStreams.Segment(a, 2, 2),
                 new DataStreams.Segment(a, 4, 2)))) {
             assertArrayEquals(new byte[] {1, 2, 3, 4, 5, 6}, in.readNBytes(6));
-            OpenFiles.assertAtMost(before + 1, "one segment's file open at a time");
+            assertEquals(1, OpenFiles.under(tmp), "one segment's file open at a time");
         }
-        OpenFiles.assertAtMost(before, "none open after close");
+        assertEquals(0, OpenFiles.under(tmp), "none open after close");
     }
 
     @Test

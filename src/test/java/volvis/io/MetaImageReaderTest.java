@@ -211,18 +211,16 @@ class MetaImageReaderTest {
         Path packed = write("cz.mha", ascii(DIMS + "ElementType = MET_FLOAT\nCompressedData = True\nElementDataFile = LOCAL\n"), z);
         for (Path f : List.of(plain, packed)) {
             Dataset d = MetaImageReader.open(f);
-            long before = OpenFiles.count();
-            values(d, "MetaImage", 0);
-            OpenFiles.assertAtMost(before, f.getFileName() + ": closed again");
+                        values(d, "MetaImage", 0);
+            assertEquals(0, OpenFiles.under(tmp), f.getFileName() + ": closed again");
         }
         // four steps said, the compressed data hold one: the skip to step 3 runs out, and the file is closed
         Path short4 = write("c4.mha", ascii("NDims = 4\nDimSize = 4 3 2 4\nElementType = MET_FLOAT\nCompressedData = True\n"
                 + "ElementDataFile = LOCAL\n"), z);
         Dataset d = MetaImageReader.open(short4);
-        long before = OpenFiles.count();
-        FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("MetaImage", 3, LoadProgress.NONE));
+                FileFormatException e = assertThrows(FileFormatException.class, () -> d.read("MetaImage", 3, LoadProgress.NONE));
         assertTrue(e.getMessage().contains("truncated data: step 3 starts at byte 288"), e.getMessage());
-        OpenFiles.assertAtMost(before, "closed after the fault");
+        assertEquals(0, OpenFiles.under(tmp), "closed after the fault");
     }
 
     @Test

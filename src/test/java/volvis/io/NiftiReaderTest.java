@@ -295,9 +295,8 @@ class NiftiReaderTest {
         Path packed = write("c.nii.gz", gzip(h.file(samples(16, ByteOrder.LITTLE_ENDIAN, vals))));
         for (Path f : List.of(plain, packed)) {
             Dataset d = NiftiReader.open(f);
-            long before = OpenFiles.count();
-            assertArrayEquals(floats(vals), d.read("NIFTI", 0, LoadProgress.NONE).values(), f.getFileName().toString());
-            OpenFiles.assertAtMost(before, f.getFileName() + ": closed again");
+                        assertArrayEquals(floats(vals), d.read("NIFTI", 0, LoadProgress.NONE).values(), f.getFileName().toString());
+            assertEquals(0, OpenFiles.under(tmp), f.getFileName() + ": closed again");
         }
     }
 

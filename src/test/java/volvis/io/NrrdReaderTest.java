@@ -626,9 +626,8 @@ class NrrdReaderTest {
         Path f = text("slices.nhdr", header("float", "raw", "little", nx + " " + ny + " 2 3", 4)
                 + "kinds: domain domain domain time\ndata file: LIST 2\n" + list);
         Dataset d = NrrdReader.open(f);
-        long before = OpenFiles.count();
-        float[] v = d.read("ImageFile", 2, LoadProgress.NONE).values();
-        OpenFiles.assertAtMost(before, "every data file closed again");
+                float[] v = d.read("ImageFile", 2, LoadProgress.NONE).values();
+        assertEquals(0, OpenFiles.under(tmp), "every data file closed again");
         assertArrayEquals(ramp(slice, 4000), java.util.Arrays.copyOfRange(v, 0, slice));
         assertArrayEquals(ramp(slice, 5000), java.util.Arrays.copyOfRange(v, slice, 2 * slice));
     }
@@ -641,13 +640,12 @@ class NrrdReaderTest {
         Path gzShort = attached("gs.nrrd", header("float", "gzip", "little", "2 2 2"), gzip(floats(7, 1)));
         for (Path f : List.of(ascii, hex, gz, gzShort)) {
             Dataset d = NrrdReader.open(f);
-            long before = OpenFiles.count();
-            try {
+                        try {
                 d.readDefault(LoadProgress.NONE);
             } catch (FileFormatException e) {
                 assertTrue(f == gzShort, e.getMessage());
             }
-            OpenFiles.assertAtMost(before, f.getFileName() + " closed again");
+            assertEquals(0, OpenFiles.under(tmp), f.getFileName() + " closed again");
         }
     }
 

@@ -1,44 +1,38 @@
 package volvis.io;
 
 import java.io.IOException;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.stream.Stream;
 import org.junit.jupiter.api.Assumptions;
 
-/** The process's open file descriptors (Linux's /proc/self/fd), for tests that a read leaves no file open. */
+/**
+ * The files of a folder the process holds open, from Linux's /proc/self/fd, for tests that a read leaves
+ * none of its files open. Only descriptors that point into the folder count, so that what other threads
+ * of the test run open (fonts, class files) cannot disturb the count.
+ */
 final class OpenFiles {
     private static final Path FDS = Path.of("/proc/self/fd");
 
     private OpenFiles() {
     }
 
-    /**
-     * Asserts that no more descriptors are open than {@code expected}. Another thread of the test run may
-     * hold one for a moment (a font, a class file), so a count above it is looked at again for up to a
-     * second before it fails; a file left open stays open.
-     */
-    static void assertAtMost(long expected, String what) throws IOException {
-        long n = count();
-        for (int i = 0; i < 50 && n > expected; i++) {
-            try {
-                Thread.sleep(20);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                break;
-            }
-            n = count();
-        }
-        if (n > expected) {
-            throw new AssertionError(what + ": " + n + " files open, expected at most " + expected);
-        }
-    }
-
-    /** The number of open descriptors; the test is skipped where the system does not list them. */
-    static long count() throws IOException {
+    /** The open descriptors of files under {@code dir}; the test is skipped where the system does not list them. */
+    static long under(Path dir) throws IOException {
         Assumptions.assumeTrue(Files.isDirectory(FDS), "no /proc/self/fd on this system");
-        try (Stream<Path> s = Files.list(FDS)) {
-            return s.count();
+        Path real = dir.toRealPath();
+        long n = 0;
+        try (DirectoryStream<Path> fds = Files.newDirectoryStream(FDS)) {
+            for (Path fd : fds) {
+                try {
+                    if (Files.readSymbolicLink(fd).startsWith(real)) {
+                        n++;
+                    }
+                } catch (IOException e) {
+                    // closed while listed: not open
+                }
+            }
         }
+        return n;
     }
 }
