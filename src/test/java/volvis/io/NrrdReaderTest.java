@@ -750,11 +750,6 @@ class NrrdReaderTest {
         faultAttachedData(header("uchar", "ascii", null, "2 2 1") + "byte skip: 100\n", "1 2 3 4", "ends within its byte skip of 100");
     }
 
-    private void faultAttachedData(String fields, String data, String phrase) throws IOException {
-        Path f = attached("fault-data.nrrd", fields, data.getBytes(StandardCharsets.ISO_8859_1));
-        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
-    }
-
     @Test
     void timeStepsAndComponentsUpToTheirLimits() throws IOException {
         int steps = NrrdReader.MAX_STEPS;
@@ -891,12 +886,22 @@ class NrrdReaderTest {
         if (fields.startsWith("#")) {
             Files.write(f, concat(fields.getBytes(StandardCharsets.ISO_8859_1), new byte[64]));
         }
-        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
+        assertReadRefused(f, phrase);
+    }
+
+    /** As {@link #faultAttached}, with the given text as the data. */
+    private void faultAttachedData(String fields, String data, String phrase) throws IOException {
+        assertReadRefused(attached("fault-data.nrrd", fields, data.getBytes(StandardCharsets.ISO_8859_1)), phrase);
     }
 
     private void faultRaw(String content, String phrase) throws IOException {
         Path f = tmp.resolve("fault-raw.nrrd");
         Files.writeString(f, content, StandardCharsets.ISO_8859_1);
+        assertReadRefused(f, phrase);
+    }
+
+    /** Opening and reading {@code f} is refused with a one-line message naming it and saying {@code phrase}. */
+    private static void assertReadRefused(Path f, String phrase) {
         assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(f).readDefault(LoadProgress.NONE), phrase), f, phrase);
     }
 
