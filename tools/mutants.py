@@ -69,23 +69,32 @@ def source_line(cls, line, rev=None, cache={}):
     return lines[line - 1].strip() if 0 < line <= len(lines) else ""
 
 
-def mutations(arg):
-    """(mutation element, commit) of a report, or of a report with later runs over some of its classes after '+'."""
+def read_runs(arg):
+    """[(mutation elements, commit)] of a report, and of the later runs over some of its classes after '+'."""
     runs = []
     for part in arg.split("+"):
         d, _, rev = part.partition("@")
         runs.append(([m for m in ET.parse(os.path.join(d, "mutations.xml")).getroot()], rev or None))
+    return runs
+
+
+def top_class(m):
+    return m.find("mutatedClass").text.split("$")[0]
+
+
+def mutations(runs):
+    """(mutation element, commit) of each mutant, taken from the latest run that mutated its class."""
     out = []
     for i, (ms, rev) in enumerate(runs):
-        later = {m.find("mutatedClass").text.split("$")[0] for later_ms, _ in runs[i + 1:] for m in later_ms}
-        out += [(m, rev) for m in ms if m.find("mutatedClass").text.split("$")[0] not in later]
+        later = {top_class(m) for later_ms, _ in runs[i + 1:] for m in later_ms}
+        out += [(m, rev) for m in ms if top_class(m) not in later]
     return out
 
 
-def survivors(arg):
+def survivors(runs):
     out = []
     counts = collections.Counter()
-    for m, rev in mutations(arg):
+    for m, rev in mutations(runs):
         status = m.get("status")
         counts[status] += 1
         if status not in ("SURVIVED", "NO_COVERAGE"):
@@ -121,14 +130,13 @@ def main(argv):
     unexplained = 0
     used = set()
     for arg in dirs:
-        parts = [p.partition("@") for p in arg.split("+")]
-        d, _, rev = parts[0]
+        d, _, rev = arg.split("+")[0].partition("@")
         package = os.path.basename(d.rstrip("/"))
-        found, counts = survivors(arg)
+        runs = read_runs(arg)
+        found, counts = survivors(runs)
         later = "".join(f"; classes run again on commit `{r}`: "
-                        + ", ".join(sorted({m.find("mutatedClass").text.split(".")[-1].split("$")[0]
-                                            for m in ET.parse(os.path.join(dd, "mutations.xml")).getroot()}))
-                        for dd, _, r in parts[1:])
+                        + ", ".join(sorted({top_class(m).split(".")[-1] for m in ms}))
+                        for ms, r in runs[1:])
         total = sum(counts.values())
         killed = total - counts["SURVIVED"] - counts["NO_COVERAGE"]
         by_verdict = collections.Counter()
