@@ -1,5 +1,6 @@
 package volvis.volume;
 
+import java.util.function.LongFunction;
 import java.util.stream.IntStream;
 
 /**
@@ -58,15 +59,15 @@ public final class GradientVolume {
     /**
      * Throws, before anything is allocated, if the gradient of {@code n} voxels cannot be held: more
      * components than one array takes ({@link IllegalArgumentException}), or more bytes than the heap has
-     * free ({@link NotEnoughMemoryException}).
+     * free by {@code refusal} ({@link NotEnoughMemoryException}; {@link MemoryBudget#refusal(long)} in the product).
      */
-    static void checkFits(long n) {
+    static void checkFits(long n, LongFunction<String> refusal) {
         if (3 * n > MemoryBudget.MAX_ARRAY_LENGTH) {
             throw new IllegalArgumentException("volume too large for a gradient: " + n + " voxels");
         }
-        String refusal = MemoryBudget.refusal(BYTES_PER_VOXEL * n);
-        if (refusal != null) {
-            throw new NotEnoughMemoryException("the gradient " + refusal);
+        String refused = refusal.apply(BYTES_PER_VOXEL * n);
+        if (refused != null) {
+            throw new NotEnoughMemoryException("the gradient " + refused);
         }
     }
 
@@ -90,10 +91,15 @@ public final class GradientVolume {
      * be thread-safe) the fraction done, 0 to 1, after each slice of each of the two passes.
      */
     public static GradientVolume of(Volume v, java.util.function.DoubleConsumer progress) {
+        return of(v, progress, MemoryBudget::refusal);
+    }
+
+    /** {@link #of(Volume, java.util.function.DoubleConsumer)} with the heap's room judged by {@code refusal}. */
+    static GradientVolume of(Volume v, java.util.function.DoubleConsumer progress, LongFunction<String> refusal) {
         Thread caller = Thread.currentThread();
         java.util.concurrent.atomic.AtomicInteger slicesDone = new java.util.concurrent.atomic.AtomicInteger();
         long n = v.voxelCount();
-        checkFits(n);
+        checkFits(n, refusal);
         final int nx = v.nx();
         final int ny = v.ny();
         final int nz = v.nz();

@@ -1,5 +1,6 @@
 package volvis.volume;
 
+import java.util.function.LongFunction;
 import java.util.stream.IntStream;
 
 /**
@@ -83,27 +84,33 @@ public final class TricubicVolume {
 
     /**
      * Throws, before anything is allocated, if the coefficients of an nx x ny x nz volume for {@code kernel}
-     * cannot be held: the padded (n + 3)³ floats, and for the B-spline a copy of the values to prefilter.
+     * cannot be held: the padded (n + 3)³ floats, and for the B-spline a copy of the values to prefilter. The
+     * heap's room is judged by {@code refusal} ({@link MemoryBudget#refusal(long)} in the product).
      */
-    static void checkFits(int nx, int ny, int nz, CubicKernel kernel) {
+    static void checkFits(int nx, int ny, int nz, CubicKernel kernel, LongFunction<String> refusal) {
         long padded = (long) (nx + 3) * (ny + 3) * (nz + 3);
         long voxels = (long) nx * ny * nz;
         if (padded > MemoryBudget.MAX_ARRAY_LENGTH) {
             throw new IllegalArgumentException("volume too large for tricubic filtering: " + voxels + " voxels");
         }
         long bytes = 4 * padded + (kernel == CubicKernel.B_SPLINE ? 4 * voxels : 0);
-        String refusal = MemoryBudget.refusal(bytes);
-        if (refusal != null) {
-            throw new NotEnoughMemoryException("tricubic filtering " + refusal);
+        String refused = refusal.apply(bytes);
+        if (refused != null) {
+            throw new NotEnoughMemoryException("tricubic filtering " + refused);
         }
     }
 
     /** Builds the coefficients of {@code v} for {@code kernel} (prefiltering for the B-spline), on all cores. */
     static TricubicVolume of(Volume v, CubicKernel kernel) {
+        return of(v, kernel, MemoryBudget::refusal);
+    }
+
+    /** {@link #of(Volume, CubicKernel)} with the heap's room judged by {@code refusal}. */
+    static TricubicVolume of(Volume v, CubicKernel kernel, LongFunction<String> refusal) {
         int nx = v.nx();
         int ny = v.ny();
         int nz = v.nz();
-        checkFits(nx, ny, nz, kernel);
+        checkFits(nx, ny, nz, kernel, refusal);
         float[] coefficients = v.values();
         if (kernel == CubicKernel.B_SPLINE) {
             coefficients = coefficients.clone();
