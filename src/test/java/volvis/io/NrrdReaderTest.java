@@ -26,6 +26,7 @@ import org.junit.jupiter.api.io.TempDir;
 import volvis.TestData;
 import volvis.volume.DataType;
 import volvis.volume.Grid;
+import volvis.volume.MemoryBudget;
 import volvis.volume.Volume;
 
 class NrrdReaderTest {
@@ -304,6 +305,19 @@ class NrrdReaderTest {
         assertArrayEquals(c0, db.read("ImageScalars:0", 0, LoadProgress.NONE).values());
         assertArrayEquals(c1, db.read("ImageScalars:1", 0, LoadProgress.NONE).values());
         assertArrayEquals(new float[] {5, 10, 0, 1, 5, 15, 5, 5}, db.read("ImageScalars:magnitude", 0, LoadProgress.NONE).values(), 1e-6f);
+    }
+
+    @Test
+    void theMagnitudeOfWholeVolumeComponentsAsksRoomForTwoVolumesBeforeAllocating() throws IOException {
+        // the sum of squares and one component block at a time: 8 bytes a voxel. A fifth of the free heap in
+        // voxels fits one float volume (4 bytes a voxel) but not the two
+        System.gc();
+        long n = Math.min(MemoryBudget.available() / 5, Integer.MAX_VALUE - 8L);
+        Path f = attached("two-volumes.nrrd", header("float", "gzip", "little", n + " 1 1 2", 4)
+                + "kinds: space space space list\n", gzip(new byte[16]));
+        FileFormatException e = assertThrows(FileFormatException.class,
+                () -> NrrdReader.open(f).read("ImageScalars:magnitude", 0, LoadProgress.NONE));
+        assertMessage(e, f, n + " x 1 x 1 voxels needs " + MemoryBudget.formatBytes(8 * n) + " but the heap has ");
     }
 
     @Test
