@@ -11,9 +11,9 @@ import volvis.volume.Volume;
  * opacity comes from its value and its gradient magnitude, corrected for the step; otherwise as
  * {@link CompositeFunction}. With skipping on, runs of samples in blocks that no widget can reach
  * ({@link EmptyBlocks#of2D}) are passed over: their opacities are all 0, so the sums are unchanged.
- * With trilinear sampling, a sample whose value no widget reaches at its block's largest gradient
- * magnitude ({@link TransferFunction2D.Packed#mayReach}) is passed over before its gradient is
- * interpolated: its opacity is 0 as well.
+ * With trilinear sampling, a sample whose value no widget reaches at its cell's bound of the gradient
+ * magnitude ({@link GradientVolume#cellLevels}, {@link TransferFunction2D.Packed#mayReach}) is passed over
+ * before its gradient is interpolated: its opacity is 0 as well.
  */
 final class TransferFunction2DFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("tf2d", "2D transfer function",
@@ -36,6 +36,8 @@ final class TransferFunction2DFunction implements RayFunction {
 
     /** Per block, the largest gradient magnitude of its cells ({@link GradientVolume#blockMaxMagnitude}), for the trilinear path. */
     private final float[] reach;
+    /** Per cell, its level under its block's bound ({@link GradientVolume#cellLevels}), for the trilinear path; null without room. */
+    private final byte[] cellLevels;
     private final int blocksX;
     private final int blocksY;
     private final int ixMax;
@@ -49,6 +51,7 @@ final class TransferFunction2DFunction implements RayFunction {
         this.widgets = f.widgets;
         this.walker = BlockWalker.overEmptyBlocks(f.volume, f.emptyBlocks);
         this.reach = f.trilinear ? f.gradient.blockMaxMagnitude() : null;
+        this.cellLevels = f.trilinear ? f.gradient.cellLevels() : null;
         volvis.volume.BlockBounds bb = f.volume.blockBounds();
         this.blocksX = bb.blocksX();
         this.blocksY = bb.blocksY();
@@ -70,6 +73,7 @@ final class TransferFunction2DFunction implements RayFunction {
         final float dirZ = (float) ray.dirZ;
         final BlockWalker w = walker;
         final Cell c = cell;
+        final byte[] levels = cellLevels;
         float r = 0;
         float g = 0;
         float b = 0;
@@ -87,10 +91,11 @@ final class TransferFunction2DFunction implements RayFunction {
                     // the cell is found once, for the value and the gradient
                     if (vol.locate(x, y, z, c)) {
                         v = vol.interpolate(c);
-                        // the value alone rules most samples out: no widget reaches it at its block's largest gradient
+                        // the value alone rules most samples out: no widget reaches it at its cell's largest gradient
                         int blk = (Math.min((int) x, ixMax) >> BS) + blocksX * ((Math.min((int) y, iyMax) >> BS)
                                 + blocksY * (Math.min((int) z, izMax) >> BS));
-                        if (!widgets.mayReach(v, reach[blk])) {
+                        float bound = levels != null ? GradientVolume.cellBound(reach[blk], levels[c.index]) : reach[blk];
+                        if (!widgets.mayReach(v, bound)) {
                             continue;
                         }
                         gradient.interpolate(c, grad);

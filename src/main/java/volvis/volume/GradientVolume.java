@@ -43,6 +43,25 @@ public final class GradientVolume {
     }
 
     private volatile float[] blockMaxMagnitude;
+    private volatile byte[] cellLevels;
+    /** {@link #cellLevels} once the heap had no room for them. */
+    private static final byte[] NO_LEVELS = new byte[0];
+
+    /**
+     * The fractions of a block's bound the cell levels stand for: the floats 2^e (1 + t / 16) (t = 0..15, the
+     * top four bits of the mantissa) from about 2^-16 up to 1 (level 255), so that a level is the float's bit
+     * pattern shifted, found without a logarithm.
+     */
+    private static final float[] FRACTION = new float[256];
+    /** Bits of a float below the four mantissa bits a level keeps. */
+    private static final int LEVEL_SHIFT = 19;
+    private static final int TOP_LEVEL = Float.floatToRawIntBits(1f) >> LEVEL_SHIFT;
+
+    static {
+        for (int q = 0; q < 256; q++) {
+            FRACTION[q] = Float.intBitsToFloat((TOP_LEVEL - 255 + q) << LEVEL_SHIFT);
+        }
+    }
 
     /** The largest component magnitude stored: magnitudes up to √3 times this stay below Float.MAX_VALUE. */
     public static final double MAX_COMPONENT = Float.MAX_VALUE / 2.0;
@@ -257,6 +276,100 @@ public final class GradientVolume {
             }
         }
         return m;
+    }
+
+    /**
+     * For each cell (indexed by its low corner's voxel index, as {@link Volume#locate} gives it; length the
+     * voxel count), a level q such that {@link #cellBound}(b, q), with b the bound of the cell's block in
+     * {@link #blockMaxMagnitude()} (the block of its low corner), is an upper bound of the interpolated
+     * gradient's magnitude anywhere in the cell: the largest of its eight corners' magnitudes, widened for
+     * rounding as the block's is, rounded up to the next level. A cell's corners lie in its block's voxels,
+     * so level 255 (the block's bound) always holds. Built on first use, on all cores. Lets the 2D transfer
+     * function pass over a sample before interpolating its gradient, as the block's bound does, but tighter;
+     * null if the heap has no room for them.
+     */
+    public byte[] cellLevels() {
+        return cellLevels(MemoryBudget::refusal);
+    }
+
+    /**
+     * {@link #cellLevels()} with the heap's room for them (a byte a voxel) judged by {@code refusal}: null if
+     * it refuses, and from then on (the levels only save time; without them the blocks' bounds serve).
+     */
+    public byte[] cellLevels(LongFunction<String> refusal) {
+        byte[] m = cellLevels;
+        if (m == null) {
+            synchronized (this) {
+                m = cellLevels;
+                if (m == null) {
+                    m = refusal.apply(volume.voxelCount()) == null ? computeCellLevels(blockMaxMagnitude()) : NO_LEVELS;
+                    cellLevels = m;
+                }
+            }
+        }
+        return m == NO_LEVELS ? null : m;
+    }
+
+    /** The bound of a cell at {@code level} ({@link #cellLevels}) in a block bounded by {@code blockBound}. */
+    public static float cellBound(float blockBound, byte level) {
+        return blockBound * FRACTION[level & 0xFF];
+    }
+
+    /** The smallest level q with {@code cellBound(blockBound, q) >= widened}; {@code widened <= blockBound}. */
+    static int level(float widened, float blockBound) {
+        // the ends first: a cell as steep as its block (an empty block's cells too, both the least bound), and
+        // a cell far below its block's bound (no gradient), whose ratio could be a subnormal float, slow to divide
+        if (widened >= blockBound) {
+            return 255;
+        }
+        if (widened <= blockBound * FRACTION[0]) {
+            return 0;
+        }
+        // the ratio's bit pattern rounded up to a level (monotone in the float), then corrected for the
+        // rounding of the ratio itself, which can put it a level off at most
+        int bits = Float.floatToRawIntBits(widened / blockBound);
+        int q = Math.max(0, Math.min(255, ((bits + (1 << LEVEL_SHIFT) - 1) >> LEVEL_SHIFT) - (TOP_LEVEL - 255)));
+        if (q < 255 && blockBound * FRACTION[q] < widened) {
+            q++;
+        } else if (q > 0 && blockBound * FRACTION[q - 1] >= widened) {
+            q--;
+        }
+        return q;
+    }
+
+    private byte[] computeCellLevels(float[] blocks) {
+        final Volume v = volume;
+        final int nx = v.nx();
+        final int ny = v.ny();
+        final int nz = v.nz();
+        final int bx = BlockBounds.blocks(nx);
+        final int by = BlockBounds.blocks(ny);
+        final int shift = BlockBounds.SHIFT;
+        final byte[] out = new byte[nx * ny * nz];
+        final int cz = Math.max(1, nz - 1);
+        final int cy = Math.max(1, ny - 1);
+        final int cx = Math.max(1, nx - 1);
+        IntStream.range(0, cz).parallel().forEach(k -> {
+            // the largest magnitude of each (i, j) column over the cell's two slices, then over its 2 x 2 in (i, j)
+            int slice = nx * ny;
+            int p0 = slice * k;
+            int p1 = slice * Math.min(k + 1, nz - 1);
+            float[] col = new float[slice];
+            for (int p = 0; p < slice; p++) {
+                col[p] = Math.max(magnitudeAt(p0 + p), magnitudeAt(p1 + p));
+            }
+            for (int j = 0; j < cy; j++) {
+                int j1 = Math.min(j + 1, ny - 1);
+                int blockRow = bx * ((j >> shift) + by * (k >> shift));
+                for (int i = 0; i < cx; i++) {
+                    int i1 = Math.min(i + 1, nx - 1);
+                    float m = Math.max(Math.max(col[i + nx * j], col[i1 + nx * j]), Math.max(col[i + nx * j1], col[i1 + nx * j1]));
+                    float widened = m * (1 + 1e-5f) + Float.MIN_NORMAL;
+                    out[i + nx * (j + ny * k)] = (byte) level(widened, blocks[(i >> shift) + blockRow]);
+                }
+            }
+        });
+        return out;
     }
 
     private float[] computeBlockMaxMagnitude() {

@@ -3,7 +3,9 @@ package volvis.render;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.assertNull;
 
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
@@ -99,6 +101,32 @@ class SkippingTest {
         Volume head = Phantoms.sheppLoganHead(64);
         Scene scene = RenderTestSupport.scene(head, TransferFunction.defaultFor(head), true);
         assertSameImages(scene, RenderSettings.builder().mode(RenderMode.TF2D).shading(true).jitter(1).build(), 64, 64);
+    }
+
+    @Test
+    void the2DTransferFunctionWithoutRoomForCellLevelsDrawsTheSameThroughItsBlocksBounds() {
+        Volume v = blobs();
+        Scene base = RenderTestSupport.scene(v, threshold(60), true);
+        volvis.volume.GradientVolume tight = volvis.volume.GradientVolume.of(v);
+        List<Long> asked = new ArrayList<>();
+        assertNull(tight.cellLevels(bytes -> {
+            asked.add(bytes);
+            return "no room (the test's refusal)";
+        }));
+        assertEquals(List.of((long) v.nx() * v.ny() * v.nz()), asked, "a byte a voxel");
+        assertNull(tight.cellLevels(), "refused once, not asked again");
+        TransferFunction2D widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
+                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1)));
+        Scene withLevels = new Scene(v, base.gradient(), base.transferFunction(), widgets);
+        Scene without = new Scene(v, tight, base.transferFunction(), widgets);
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).step(0.41).build();
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            for (double[] view : new double[][] {{0, 0}, {37, 21}, {123, 64}}) {
+                Camera cam = Camera.resetFor(v, view[0], view[1], 61.0 / 47);
+                assertArrayEquals(r.render(withLevels, cam, 61, 47, s).argb(), r.render(without, cam, 61, 47, s).argb(),
+                        "azimuth " + view[0] + ", elevation " + view[1]);
+            }
+        }
     }
 
     @Test

@@ -356,4 +356,85 @@ class GradientVolumeTest {
             assertTrue(b >= 0, "bound " + b);
         }
     }
+
+    /**
+     * Each cell's level (its low corner's index; its block the block of that corner) gives a bound at least the
+     * largest of its eight corners' magnitudes, widened for rounding as a block's is, and the lowest level that
+     * does; every sample in the cell stays under it. Values of mixed scale, so that cells of one block differ.
+     */
+    @Test
+    void aCellsLevelIsTheLowestThatHoldsItsCornersAndBoundsEverySampleInIt() {
+        Random rnd = new Random(9);
+        for (int[] n : new int[][] {{11, 9, 7}, {1, 6, 9}, {8, 1, 5}, {6, 7, 1}}) {
+            float[] vals = new float[n[0] * n[1] * n[2]];
+            for (int i = 0; i < vals.length; i++) {
+                vals[i] = 100 * rnd.nextFloat() * (i % 7 == 0 ? 1 : 0.01f);
+            }
+            GradientVolume g = GradientVolume.of(new Volume("mixed", DataType.FLOAT, n, new double[] {1, 0.5, 2}, new double[] {0, 0, 0}, vals));
+            byte[] levels = g.cellLevels();
+            float[] blocks = g.blockMaxMagnitude();
+            assertEquals(vals.length, levels.length);
+            int bx = BlockBounds.blocks(n[0]);
+            int by = BlockBounds.blocks(n[1]);
+            int below = 0;
+            int cells = 0;
+            float[] d = new float[3];
+            for (int k = 0; k < Math.max(1, n[2] - 1); k++) {
+                for (int j = 0; j < Math.max(1, n[1] - 1); j++) {
+                    for (int i = 0; i < Math.max(1, n[0] - 1); i++) {
+                        float largest = 0;
+                        for (int c = 0; c < 8; c++) {
+                            largest = Math.max(largest, g.voxelMagnitude(Math.min(i + (c & 1), n[0] - 1),
+                                    Math.min(j + (c >> 1 & 1), n[1] - 1), Math.min(k + (c >> 2), n[2] - 1)));
+                        }
+                        float widened = largest * (1 + 1e-5f) + Float.MIN_NORMAL;
+                        float block = blocks[(i >> BlockBounds.SHIFT) + bx * ((j >> BlockBounds.SHIFT) + by * (k >> BlockBounds.SHIFT))];
+                        byte q = levels[i + n[0] * (j + n[1] * k)];
+                        float bound = GradientVolume.cellBound(block, q);
+                        String at = java.util.Arrays.toString(n) + " cell " + i + "," + j + "," + k + " level " + (q & 0xFF);
+                        assertTrue(bound >= widened, at + ": " + bound + " under " + widened);
+                        assertTrue((q & 0xFF) == 0 || GradientVolume.cellBound(block, (byte) (q - 1)) < widened, at + ": not the lowest");
+                        for (int s = 0; s < 40; s++) {
+                            float x = Math.min(i + rnd.nextFloat(), n[0] - 1);
+                            float y = Math.min(j + rnd.nextFloat(), n[1] - 1);
+                            float z = Math.min(k + rnd.nextFloat(), n[2] - 1);
+                            g.sampleTrilinearVoxel(x, y, z, d);
+                            assertTrue((float) Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= bound, at);
+                        }
+                        cells++;
+                        below += bound < 0.5f * block ? 1 : 0;
+                    }
+                }
+            }
+            assertTrue(below > cells / 4, "the cells' bounds are tighter than their blocks': " + below + " of " + cells + " under half");
+        }
+    }
+
+    @Test
+    void theLevelOfABoundIsTheLowestThatReachesIt() {
+        Random rnd = new Random(13);
+        for (int t = 0; t < 20000; t++) {
+            float block = (float) Math.pow(10, 8 * rnd.nextDouble() - 4);
+            float w = block * (float) Math.pow(2, -18 * rnd.nextDouble());
+            int q = GradientVolume.level(w, block);
+            assertTrue(q >= 0 && q <= 255);
+            assertTrue(GradientVolume.cellBound(block, (byte) q) >= w, w + " in " + block + ": level " + q);
+            assertTrue(q == 0 || GradientVolume.cellBound(block, (byte) (q - 1)) < w, w + " in " + block + ": level " + q + " not the lowest");
+        }
+        assertEquals(255, GradientVolume.level(3.5f, 3.5f), "the block's own bound");
+        assertEquals(0, GradientVolume.level(Float.MIN_NORMAL, 1f), "far below the lowest level");
+        assertEquals(0, GradientVolume.level(0f, 1f));
+        // 16 levels an octave, 1/16 of the octave's base apart: 1/2 is 16 under the block's bound, 31/32 one
+        assertEquals(255 - 16, GradientVolume.level(0.5f, 1f));
+        assertEquals(255 - 15, GradientVolume.level(Math.nextUp(0.5f), 1f));
+        assertEquals(255 - 15, GradientVolume.level(0.5f * (1 + 1 / 16f), 1f));
+        assertEquals(254, GradientVolume.level(31 / 32f, 1f));
+        assertEquals(255, GradientVolume.level(Math.nextUp(31 / 32f), 1f));
+        // the lowest level, 2^-16 (1 + 1/16) of the block's bound, and the next, 2^-16 (1 + 2/16)
+        float lowest = (float) Math.pow(2, -16) * 17 / 16;
+        assertEquals(0, GradientVolume.level(4 * lowest, 4f));
+        assertEquals(1, GradientVolume.level(Math.nextUp(4 * lowest), 4f));
+        assertEquals(1, GradientVolume.level(4 * (float) Math.pow(2, -16) * 18 / 16, 4f));
+        assertEquals(2, GradientVolume.level(Math.nextUp(4 * (float) Math.pow(2, -16) * 18 / 16), 4f));
+    }
 }
