@@ -54,6 +54,11 @@ class FieldDecoderTest {
             public int read() throws IOException {
                 throw new IOException("read past the field");
             }
+
+            @Override
+            public int read(byte[] b, int off, int len) throws IOException {
+                throw new IOException("read past the field");
+            }
         };
         return new SequenceInputStream(new ByteArrayInputStream(b.array()), damaged);
     }
