@@ -120,6 +120,41 @@ class CropTest {
         }
     }
 
+    /**
+     * The kept region is closed: an eye exactly on a crop face (x, y or z) or on the clipping plane, looking
+     * straight in, is inside it, so its ray enters through no face and its first sample is lit by the
+     * gradient (zero in the constant cube: k_a + k_d = 0.8), not as the cut's face (k_a + k_d + k_s = 1,
+     * as for the same eye one voxel further out). The eye, the faces and the ray's direction are exact
+     * in double (a one-pixel image looks along its camera's axis), so the entry distance is exactly 0.
+     */
+    @Test
+    void anEyeExactlyOnACutFaceIsInsideTheKeptBoxAndSeesNoFace() {
+        Scene scene = cube();
+        // voxels 8 to 24 of 32 on every axis: the low faces at 8, and the plane z = centre + 4 = 20 keeps z <= 20
+        CropBox middle = new CropBox(0.25, 0.75, 0.25, 0.75, 0.25, 0.75);
+        ClipPlane clip = new ClipPlane(true, 0, 0, 1, 4);
+        RenderSettings shaded = RenderSettings.builder().shading(true).jitter(0).build();
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (int a = 0; a < 4; a++) {
+                // a = 0, 1, 2: in through the low crop face of that axis; 3: in through the clipping plane, along -z
+                int axis = Math.min(a, 2);
+                double sign = a == 3 ? -1 : 1;
+                double onFace = a == 3 ? 20 : 8;
+                RenderSettings s = a == 3 ? shaded.toBuilder().clip(clip).build() : shaded.toBuilder().crop(middle).build();
+                for (double back : new double[] {0, 1}) {
+                    double[] eye = {16, 16, 16};
+                    eye[axis] = onFace - sign * back;
+                    double[] centre = eye.clone();
+                    centre[axis] += sign * 5;
+                    Camera cam = Camera.lookAt(eye, centre, axis == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0}, 30, 1);
+                    int g = Pixels.green(r.render(scene, cam, 1, 1, s).pixel(0, 0));
+                    String what = (a == 3 ? "the clipping plane" : "the crop face across axis " + axis) + ", eye " + back + " out";
+                    assertEquals(back == 0 ? Pixels.channel(0.8f) : 255, g, what);
+                }
+            }
+        }
+    }
+
     @Test
     void oneThreadGivesTheImageOfTwoWithCropping() {
         Volume head = volvis.volume.Phantoms.sheppLoganHead(48);
