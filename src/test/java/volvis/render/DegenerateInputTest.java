@@ -113,6 +113,38 @@ class DegenerateInputTest {
         }
     }
 
+    /**
+     * An axis of 32773 voxels: from 2^15 on, floats are 1/256 apart, so the first sample of a ray entering
+     * through the far face (clipped 0.001 voxel inside it) rounds onto the face itself, x = n − 1 = 32772.
+     * Its cell is the last one, n − 2, in the last block; the face's own index, a multiple of the block size
+     * (4), would lie in a block past the end. The 2D mode's value pre-test reads that block's gradient bound:
+     * the pixel is the widget's colour at full opacity (the constant value is the widget's own, at gradient 0),
+     * on each axis.
+     */
+    @Test
+    void aSampleRoundedOntoTheFarFaceOfALongAxisIsClassifiedInTheLastBlock() {
+        int[] dims = {2, 2, 2};
+        for (int axis = 0; axis < 3; axis++) {
+            dims[axis] = 32773;
+            float[] values = new float[dims[0] * dims[1] * dims[2]];
+            java.util.Arrays.fill(values, 100f);
+            Volume v = new Volume("long", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+            Scene scene = new Scene(v, volvis.volume.GradientVolume.of(v), RenderTestSupport.flat(1, 1, 1, 1),
+                    new volvis.tf.TransferFunction2D(List.of(new volvis.tf.TriangleWidget(100, 1, 1, 1, 0.6, 0.2))));
+            // from 8 voxels beyond the far face, straight back along the axis
+            double[] eye = {0.5, 0.5, 0.5};
+            eye[axis] = dims[axis] - 1 + 8;
+            double[] centre = eye.clone();
+            centre[axis] = 0;
+            Camera cam = Camera.lookAt(eye, centre, axis == 1 ? new double[] {0, 0, 1} : new double[] {0, 1, 0}, 30, 1);
+            try (RaycastRenderer r = new RaycastRenderer(1)) {
+                int p = r.render(scene, cam, 1, 1, RenderSettings.builder().mode(RenderMode.TF2D).jitter(0).build()).pixel(0, 0);
+                assertEquals(0xFFFF9933, p, "along " + "xyz".charAt(axis) + ": " + Integer.toHexString(p));
+            }
+            dims[axis] = 2;
+        }
+    }
+
     @Test
     void aStepTooSmallForTheVolumeIsRefusedInOneLine() {
         Volume v = RenderTestSupport.constant(11, 1);
