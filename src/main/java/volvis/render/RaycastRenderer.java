@@ -145,8 +145,12 @@ public final class RaycastRenderer implements AutoCloseable {
     /** Rows per band of the interactive fill. */
     private static final int FILL_BAND = 32;
 
-    /** Waits for {@code work}, rethrowing what a task threw; an interrupt cancels the frame. */
-    private void await(List<Future<?>> work) {
+    /**
+     * Waits for {@code work}, rethrowing what a task threw (an unchecked exception or an error as itself, a
+     * checked one inside an {@link IllegalStateException}); an interrupt cancels the frame. Package-private
+     * for the test of a task's fault, which no input to a render makes.
+     */
+    void await(List<? extends Future<?>> work) {
         for (Future<?> f : work) {
             try {
                 f.get();

@@ -4,14 +4,18 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import java.util.concurrent.CancellationException;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.FutureTask;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import volvis.tf.TransferFunction;
@@ -201,6 +205,60 @@ class RendererTest {
             assertTrue(e2.getCause() instanceof CancellationException);
         } finally {
             ex.shutdownNow();
+        }
+    }
+
+    /**
+     * close() while a frame renders on another thread ends that render as a cancel does, at its next tile,
+     * with a CancellationException, instead of letting its workers finish the frame (a 512 x 512 frame of
+     * the 2D mode at a step of 0.05 voxel, seconds of work on one thread). The close comes once the render
+     * waits for its workers, all its tasks handed to them.
+     */
+    @Test
+    void closingTheRendererCancelsTheRenderInProgress() throws Exception {
+        Volume big = Phantoms.sheppLoganHead(96);
+        Scene scene = RenderTestSupport.scene(big, TransferFunction.defaultFor(big), true);
+        RenderSettings slow = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).step(0.05).earlyTermination(1.0).build();
+        RaycastRenderer r = new RaycastRenderer(1);
+        FutureTask<RenderResult> render = new FutureTask<>(() -> r.render(scene, Camera.resetFor(big, 0, 0, 1), 512, 512, slow));
+        Thread caller = new Thread(render, "closing-test-render");
+        caller.start();
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        while (!waitsForWorkers(caller) && !render.isDone() && System.nanoTime() < deadline) {
+            Thread.sleep(2);
+        }
+        assertTrue(waitsForWorkers(caller), "the render is under way");
+        r.close();
+        java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
+                () -> render.get(60, TimeUnit.SECONDS));
+        assertTrue(e.getCause() instanceof CancellationException, String.valueOf(e.getCause()));
+    }
+
+    private static boolean waitsForWorkers(Thread t) {
+        for (StackTraceElement e : t.getStackTrace()) {
+            if (e.getClassName().equals(RaycastRenderer.class.getName()) && e.getMethodName().equals("await")) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * A task's fault reaches the caller of a render as itself: an unchecked exception or an error unwrapped
+     * from the ExecutionException, a checked exception (which a task cannot throw, but a future may hold)
+     * inside an IllegalStateException.
+     */
+    @Test
+    void aFaultInAWorkerIsRethrownAsItself() {
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            RuntimeException unchecked = new IllegalArgumentException("a fault in a ray function");
+            assertSame(unchecked, assertThrows(IllegalArgumentException.class,
+                    () -> r.await(List.of(CompletableFuture.completedFuture(null), CompletableFuture.failedFuture(unchecked)))));
+            Error error = new OutOfMemoryError("a worker's scratch arrays");
+            assertSame(error, assertThrows(OutOfMemoryError.class, () -> r.await(List.of(CompletableFuture.failedFuture(error)))));
+            Exception checked = new java.io.IOException("a checked fault");
+            assertSame(checked, assertThrows(IllegalStateException.class,
+                    () -> r.await(List.of(CompletableFuture.failedFuture(checked)))).getCause());
         }
     }
 }
