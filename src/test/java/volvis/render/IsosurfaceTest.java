@@ -414,4 +414,48 @@ class IsosurfaceTest {
             assertArrayEquals(alone, with);
         }
     }
+
+    /**
+     * A crop slab 3.2e-6 voxel thick across z, inside the solid (a constant 100, the isovalue 50), seen from
+     * above: without jitter every ray entering through its top face takes one sample there and draws the cut
+     * face; with jitter a ray whose jittered start lies past its span through the slab takes no sample, and
+     * shows nothing, not the face of a solid it never samples.
+     */
+    @Test
+    void aRayThatTakesNoSampleInAThinCropSlabDrawsNoFace() {
+        Volume v = RenderTestSupport.constant(33, 100);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0), true);
+        double thin = 1e-7;
+        double[] lo = {0, 0, 16};
+        double[] hi = {32, 32, 16 + 32 * thin};
+        Camera cam = Camera.resetFor(v, 20, 50, 1);
+        int n = 48;
+        double step = 0.5;
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).crop(new CropBox(0, 1, 0, 1, 0.5, 0.5 + thin))
+                .step(step).seed(7).isosurfaces(List.of(Isosurface.at(50)));
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            int[] plain = r.render(scene, cam, n, n, b.jitter(0).build()).argb();
+            int[] jittered = r.render(scene, cam, n, n, b.jitter(1).build()).argb();
+            double[] dir = new double[3];
+            int throughTop = 0;
+            for (int y = 0; y < n; y++) {
+                for (int x = 0; x < n; x++) {
+                    cam.rayDirection(x, y, n, n, dir);
+                    double[] span = RenderTestSupport.slab(cam.eye(), dir, lo, hi);
+                    double px = cam.eye()[0] + span[0] * dir[0];
+                    double py = cam.eye()[1] + span[0] * dir[1];
+                    if (!(span[1] > span[0]) || px < 1 || px > 31 || py < 1 || py > 31) {
+                        continue;
+                    }
+                    String at = "pixel " + x + "," + y;
+                    assertTrue(Pixels.green(plain[y * n + x]) > 100, at + ": one sample, at the top face, draws it");
+                    if (step * RaycastRenderer.jitterFraction(x, y, 7) > span[1] - span[0] + 1e-9) {
+                        assertEquals(0, jittered[y * n + x] & 0xFFFFFF, at + ": its jittered start lies past the slab");
+                        throughTop++;
+                    }
+                }
+            }
+            assertTrue(throughTop > 250, "rays in through the top face: " + throughTop);
+        }
+    }
 }
