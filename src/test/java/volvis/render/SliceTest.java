@@ -218,6 +218,37 @@ class SliceTest {
         }
     }
 
+    /**
+     * The plane is kept where the ray meets it within the clipped span widened by the rounding tolerance,
+     * 1e-9 (tExit + 1) world units, at either end, the tolerance included: an axial plane just above a crop
+     * box's top (met that far before the ray's entry) or just below its bottom (that far past its exit) shows,
+     * one double further does not. The ray runs straight down z from z = 32 through a constant 100 (white in
+     * the grey map) cropped to z in [4, 8], entering at t = 24 and leaving at 28; the plane at voxel 32 − t
+     * is met at exactly t, as every number here is exact in double.
+     */
+    @Test
+    void aPlaneMetExactlyAtTheToleranceBeyondTheSpanIsKept() {
+        Volume v = RenderTestSupport.constant(17, 100);
+        Scene scene = new Scene(v, null, RenderTestSupport.flat(1, 1, 1, 1), new TransferFunction2D(List.of()));
+        Camera down = Camera.lookAt(new double[] {8, 8, 32}, new double[] {8, 8, 0}, new double[] {0, 1, 0}, 30, 1);
+        double tEnter = 24;
+        double tExit = 28;
+        double tolerance = 1e-9 * (tExit + 1);
+        double first = tEnter - tolerance;
+        double last = tExit + tolerance;
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            // {t at which the plane is met, shown (1) or not (0)}
+            double[][] planes = {{first, 1}, {Math.nextDown(first), 0}, {last, 1}, {Math.nextUp(last), 0}, {26, 1}};
+            for (double[] plane : planes) {
+                double z = 32 - plane[0];
+                RenderSettings s = RenderSettings.builder().mode(RenderMode.SLICER).crop(new CropBox(0, 1, 0, 1, 0.25, 0.5))
+                        .slice(new Slice(Slice.Axis.Z, z / 16)).build();
+                int p = r.render(scene, down, 1, 1, s).pixel(0, 0);
+                assertEquals(plane[1] > 0 ? 0xFFFFFFFF : 0xFF000000, p, "the plane met at t = " + plane[0] + ": " + Integer.toHexString(p));
+            }
+        }
+    }
+
     @Test
     void anAxialSliceShowsTheValuesOfItsPlane() {
         Volume v = indexField();
