@@ -84,7 +84,10 @@ public final class Camera {
             c[1] + d * Math.sin(ph),
             c[2] + d * Math.cos(ph) * Math.cos(th),
         };
-        double[] upHint = Math.abs(Math.cos(ph)) < 1e-9 ? new double[] {0, 0, -Math.signum(Math.sin(ph))} : new double[] {0, 1, 0};
+        // straight above or below, +y is the view direction: the up vector is then the limit of the up vectors just
+        // short of the pole at this azimuth, −(sin θ, 0, cos θ) from above and +(sin θ, 0, cos θ) from below
+        double pole = -Math.signum(Math.sin(ph));
+        double[] upHint = Math.abs(Math.cos(ph)) < 1e-9 ? new double[] {pole * Math.sin(th), 0, pole * Math.cos(th)} : new double[] {0, 1, 0};
         return lookAt(eye, c, upHint, DEFAULT_FOV_Y, aspect);
     }
 

@@ -315,15 +315,21 @@ class EdgeCasesTest {
                 Camera.cross(new double[] {1, 2, 3}, new double[] {4, 5, 6}), 0);
     }
 
+    /**
+     * Straight above or below, at any azimuth, the up and right vectors are the limits of those just short of
+     * the pole: the view does not turn as the elevation reaches ±90 (the reference renderer's camera, right =
+     * +y × back normalised, has the same limit).
+     */
     @Test
     void straightDownTheUpVectorTurnsSmoothlyIntoTheView() {
         Volume v = RenderTestSupport.constant(4, 1);
-        for (double el : new double[] {90, -90}) {
-            Camera at = Camera.resetFor(v, 0, el, 1);
-            Camera near = Camera.resetFor(v, 0, el - Math.signum(el) * 1e-4, 1);
-            // straight above or below, the up vector is the limit of the up vectors just short of it
-            assertArrayEquals(near.up(), at.up(), 1e-3, "up at elevation " + el);
-            assertArrayEquals(near.right(), at.right(), 1e-3, "right at elevation " + el);
+        for (double az : new double[] {0, 30, 90, 135, 250, -60}) {
+            for (double el : new double[] {90, -90}) {
+                Camera at = Camera.resetFor(v, az, el, 1);
+                Camera near = Camera.resetFor(v, az, el - Math.signum(el) * 1e-4, 1);
+                assertArrayEquals(near.up(), at.up(), 1e-3, "up at azimuth " + az + ", elevation " + el);
+                assertArrayEquals(near.right(), at.right(), 1e-3, "right at azimuth " + az + ", elevation " + el);
+            }
         }
     }
 }
