@@ -14,7 +14,8 @@ import volvis.volume.Volume;
  * piecewise cubic (its pieces change at every cell face) and the bracket must never be lost, as a
  * secant alone may on such a curve; the final secant step brings the error from step / 2^10 to well
  * below it where the field is smooth. Several crossings between the same two samples are composited
- * in the order of their refined positions. NaN samples break the ray: no crossing is sought across one.
+ * in the order of their refined positions, surfaces given one value (met at one point) in the order given.
+ * NaN samples break the ray: no crossing is sought across one.
  *
  * <p>Where the ray enters through a cut ({@link Ray#cut}: a crop face or the clipping plane) with its
  * first sample already inside a surface, at or above its isovalue (inside is the side of the larger

@@ -153,6 +153,26 @@ class IsosurfaceTest {
         }
     }
 
+    /**
+     * Two surfaces given one value are met at one point, and composited there in the order given: opaque, the
+     * first hides the second, so the pair shows as the first alone, in either order.
+     */
+    @Test
+    void twoSurfacesAtOneValueCompositeInTheOrderGiven() {
+        Scene scene = scene();
+        Isosurface red = new Isosurface(15, 1, 0, 0, 1);
+        Isosurface blue = new Isosurface(15, 0, 0, 1, 1);
+        Camera cam = Camera.resetFor(scene.volume(), 63, 21, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).jitter(0);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] redAlone = r.render(scene, cam, 32, 32, b.isosurfaces(List.of(red)).build()).argb();
+            int[] blueAlone = r.render(scene, cam, 32, 32, b.isosurfaces(List.of(blue)).build()).argb();
+            assertTrue(!java.util.Arrays.equals(redAlone, blueAlone), "the two surfaces look different");
+            assertArrayEquals(redAlone, r.render(scene, cam, 32, 32, b.isosurfaces(List.of(red, blue)).build()).argb(), "red first");
+            assertArrayEquals(blueAlone, r.render(scene, cam, 32, 32, b.isosurfaces(List.of(blue, red)).build()).argb(), "blue first");
+        }
+    }
+
     @Test
     void theSurfaceIsRefinedBetweenSamplesNotSnappedToThem() {
         // a coarse step of 4 voxels: without refinement the shading would band in steps; the rim, where a
