@@ -17,11 +17,16 @@ class IsosurfaceTest {
 
     /** The distance from the grid's centre, in world units (spacing 1, origin 0): f = |p − c|. */
     private static Volume distanceField() {
+        return distanceField(0);
+    }
+
+    /** The distance from the grid's centre less {@code offset}: f = |p − c| − offset, negative inside that sphere. */
+    private static Volume distanceField(double offset) {
         float[] v = new float[N * N * N];
         for (int k = 0; k < N; k++) {
             for (int j = 0; j < N; j++) {
                 for (int i = 0; i < N; i++) {
-                    v[i + N * (j + N * k)] = (float) Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C));
+                    v[i + N * (j + N * k)] = (float) (Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C)) - offset);
                 }
             }
         }
@@ -29,7 +34,11 @@ class IsosurfaceTest {
     }
 
     private static Scene scene() {
-        return RenderTestSupport.scene(distanceField(), RenderTestSupport.flat(1, 1, 1, 0), true);
+        return scene(0);
+    }
+
+    private static Scene scene(double offset) {
+        return RenderTestSupport.scene(distanceField(offset), RenderTestSupport.flat(1, 1, 1, 0), true);
     }
 
     /** The nearest t ≥ 0 at which eye + t dir meets the sphere of radius r about the centre, or NaN. */
@@ -63,9 +72,23 @@ class IsosurfaceTest {
      */
     @Test
     void aSpheresDistanceFieldGivesItsSilhouetteAndNormalsAtAnyView() {
+        assertTheSphereOfRadius15(scene(), 15, 0);
+    }
+
+    /**
+     * The same sphere as the zero level set of the signed distance field |p − c| − 15, at a step of 2 voxels:
+     * the values either side of a crossing have opposite signs, so the refinement's secant divides by their
+     * difference, nearly twice their size, where their sum is near 0.
+     */
+    @Test
+    void aSignedDistanceFieldsZeroLevelSetGivesTheSameSphere() {
+        assertTheSphereOfRadius15(scene(15), 0, 2);
+    }
+
+    /** The checks of {@link #aSpheresDistanceFieldGivesItsSilhouetteAndNormalsAtAnyView} on the sphere of radius 15 at {@code isovalue}. */
+    private static void assertTheSphereOfRadius15(Scene scene, double isovalue, double step) {
         double radius = 15;
-        Scene scene = scene();
-        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(radius))).build();
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).step(step).isosurfaces(List.of(Isosurface.at(isovalue))).build();
         int n = 96;
         Random rnd = new Random(12);
         double[] dir = new double[3];
