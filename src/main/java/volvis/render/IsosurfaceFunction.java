@@ -166,8 +166,12 @@ final class IsosurfaceFunction implements RayFunction {
             }
         }
         float d = vhi - vlo;
-        // vlo and vhi lie on either side of c, so the secant point lies in the bracket; d = 0 only if both equal c
-        return d != 0f ? lo + (hi - lo) * ((c - vlo) / d) : 0.5f * (lo + hi);
+        if (d == 0f) {
+            // a guard only: vlo and vhi lie strictly on either side of c (vlo < c <= vhi or the reverse), so d is not 0
+            return 0.5f * (lo + hi);
+        }
+        // and the secant point lies in the bracket
+        return lo + (hi - lo) * ((c - vlo) / d);
     }
 
     /** Composites surface j lit at s steps along the ray. */
