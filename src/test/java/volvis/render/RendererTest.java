@@ -219,19 +219,21 @@ class RendererTest {
         Volume big = Phantoms.sheppLoganHead(96);
         Scene scene = RenderTestSupport.scene(big, TransferFunction.defaultFor(big), true);
         RenderSettings slow = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).step(0.05).earlyTermination(1.0).build();
-        RaycastRenderer r = new RaycastRenderer(1);
-        FutureTask<RenderResult> render = new FutureTask<>(() -> r.render(scene, Camera.resetFor(big, 0, 0, 1), 512, 512, slow));
-        Thread caller = new Thread(render, "closing-test-render");
-        caller.start();
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
-        while (!waitsForWorkers(caller) && !render.isDone() && System.nanoTime() < deadline) {
-            Thread.sleep(2);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            FutureTask<RenderResult> render = new FutureTask<>(() -> r.render(scene, Camera.resetFor(big, 0, 0, 1), 512, 512, slow));
+            Thread caller = new Thread(render, "closing-test-render");
+            caller.setDaemon(true);
+            caller.start();
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+            while (!waitsForWorkers(caller) && !render.isDone() && System.nanoTime() < deadline) {
+                Thread.sleep(2);
+            }
+            assertTrue(waitsForWorkers(caller), "the render is under way");
+            r.close();
+            java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
+                    () -> render.get(60, TimeUnit.SECONDS));
+            assertTrue(e.getCause() instanceof CancellationException, String.valueOf(e.getCause()));
         }
-        assertTrue(waitsForWorkers(caller), "the render is under way");
-        r.close();
-        java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
-                () -> render.get(60, TimeUnit.SECONDS));
-        assertTrue(e.getCause() instanceof CancellationException, String.valueOf(e.getCause()));
     }
 
     private static boolean waitsForWorkers(Thread t) {
