@@ -171,10 +171,19 @@ public final class RaycastRenderer implements AutoCloseable {
         }
     }
 
+    /**
+     * Stops the render in progress and the worker threads. A render whose tasks still wait in the pool's queue
+     * (behind the tile of a render it superseded) throws {@link CancellationException} too: those tasks are
+     * cancelled, as they will never run.
+     */
     @Override
     public void close() {
         cancel();
-        pool.shutdownNow();
+        for (Runnable queued : pool.shutdownNow()) {
+            if (queued instanceof Future<?> f) {
+                f.cancel(false);
+            }
+        }
     }
 
     /** One thread's ray set-up: clips each pixel's ray to the volume and hands it to the ray function. */

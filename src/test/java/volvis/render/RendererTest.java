@@ -263,4 +263,46 @@ class RendererTest {
                     () -> r.await(List.of(CompletableFuture.failedFuture(checked)))).getCause());
         }
     }
+
+    /**
+     * close() also ends a render whose tasks still wait in the pool's queue (one thread, still busy with the tile
+     * of the render this one superseded): the render throws a CancellationException instead of waiting for ever
+     * for tasks that will never run. The superseded render is one slow tile: a 32 x 32 view from a corner inside
+     * the volume along its diagonal, every ray over 10^4 samples long (the tile takes about a second).
+     */
+    @Test
+    void closingTheRendererCancelsARenderWhoseTasksAreStillQueued() throws Exception {
+        Volume v = RenderTestSupport.constant(16, 100);
+        // faint everywhere: no block is passed over and no ray stops early
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 1e-4), false);
+        Camera inside = Camera.lookAt(new double[] {0.5, 0.5, 0.5}, new double[] {15, 15, 15}, new double[] {0, 1, 0}, 30, 1);
+        // rays of some 25 world units at a step of 2e-3
+        RenderSettings slow = RenderSettings.builder().mode(RenderMode.COMPOSITE).step(2e-3).build();
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            FutureTask<RenderResult> first = new FutureTask<>(() -> r.render(scene, inside, 32, 32, slow));
+            FutureTask<RenderResult> second = new FutureTask<>(() -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults()));
+            Thread a = new Thread(first, "superseded-render");
+            Thread b = new Thread(second, "queued-render");
+            a.setDaemon(true);
+            b.setDaemon(true);
+            a.start();
+            awaitWaitingForWorkers(a);
+            b.start();
+            awaitWaitingForWorkers(b);
+            r.close();
+            for (FutureTask<RenderResult> f : List.of(first, second)) {
+                java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
+                        () -> f.get(30, TimeUnit.SECONDS), f == first ? "the superseded render ends" : "the queued render ends");
+                assertTrue(e.getCause() instanceof CancellationException, (f == first ? "superseded: " : "queued: ") + e.getCause());
+            }
+        }
+    }
+
+    private static void awaitWaitingForWorkers(Thread t) throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        while (!waitsForWorkers(t) && t.isAlive() && System.nanoTime() < deadline) {
+            Thread.sleep(2);
+        }
+        assertTrue(waitsForWorkers(t), t.getName() + " is under way");
+    }
 }
