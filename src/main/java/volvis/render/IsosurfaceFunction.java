@@ -14,7 +14,8 @@ import volvis.volume.Volume;
  * piecewise cubic (its pieces change at every cell face) and the bracket must never be lost, as a
  * secant alone may on such a curve; the final secant step brings the error from step / 2^10 to well
  * below it where the field is smooth. Several crossings between the same two samples are composited
- * in the order of their refined positions. NaN samples break the ray: no crossing is sought across one.
+ * in the order of their refined positions, surfaces given one value (met at one point) in the order given.
+ * NaN samples break the ray: no crossing is sought across one.
  *
  * <p>Where the ray enters through a cut ({@link Ray#cut}: a crop face or the clipping plane) with its
  * first sample already inside a surface, at or above its isovalue (inside is the side of the larger
@@ -165,8 +166,12 @@ final class IsosurfaceFunction implements RayFunction {
             }
         }
         float d = vhi - vlo;
-        // vlo and vhi lie on either side of c, so the secant point lies in the bracket; d = 0 only if both equal c
-        return d != 0f ? lo + (hi - lo) * ((c - vlo) / d) : 0.5f * (lo + hi);
+        if (d == 0f) {
+            // a guard only: vlo and vhi lie strictly on either side of c (vlo < c <= vhi or the reverse), so d is not 0
+            return 0.5f * (lo + hi);
+        }
+        // and the secant point lies in the bracket
+        return lo + (hi - lo) * ((c - vlo) / d);
     }
 
     /** Composites surface j lit at s steps along the ray. */

@@ -145,8 +145,12 @@ public final class RaycastRenderer implements AutoCloseable {
     /** Rows per band of the interactive fill. */
     private static final int FILL_BAND = 32;
 
-    /** Waits for {@code work}, rethrowing what a task threw; an interrupt cancels the frame. */
-    private void await(List<Future<?>> work) {
+    /**
+     * Waits for {@code work}, rethrowing what a task threw (an unchecked exception or an error as itself, a
+     * checked one inside an {@link IllegalStateException}); an interrupt cancels the frame. Package-private
+     * for the test of a task's fault, which no input to a render makes.
+     */
+    void await(List<? extends Future<?>> work) {
         for (Future<?> f : work) {
             try {
                 f.get();
@@ -167,10 +171,19 @@ public final class RaycastRenderer implements AutoCloseable {
         }
     }
 
+    /**
+     * Stops the render in progress and the worker threads. A render whose tasks still wait in the pool's queue
+     * (behind the tile of a render it superseded) throws {@link CancellationException} too: those tasks are
+     * cancelled, as they will never run.
+     */
     @Override
     public void close() {
         cancel();
-        pool.shutdownNow();
+        for (Runnable queued : pool.shutdownNow()) {
+            if (queued instanceof Future<?> f) {
+                f.cancel(false);
+            }
+        }
     }
 
     /** One thread's ray set-up: clips each pixel's ray to the volume and hands it to the ray function. */

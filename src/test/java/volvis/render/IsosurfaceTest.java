@@ -17,11 +17,16 @@ class IsosurfaceTest {
 
     /** The distance from the grid's centre, in world units (spacing 1, origin 0): f = |p − c|. */
     private static Volume distanceField() {
+        return distanceField(0);
+    }
+
+    /** The distance from the grid's centre less {@code offset}: f = |p − c| − offset, negative inside that sphere. */
+    private static Volume distanceField(double offset) {
         float[] v = new float[N * N * N];
         for (int k = 0; k < N; k++) {
             for (int j = 0; j < N; j++) {
                 for (int i = 0; i < N; i++) {
-                    v[i + N * (j + N * k)] = (float) Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C));
+                    v[i + N * (j + N * k)] = (float) (Math.sqrt((i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C)) - offset);
                 }
             }
         }
@@ -29,7 +34,11 @@ class IsosurfaceTest {
     }
 
     private static Scene scene() {
-        return RenderTestSupport.scene(distanceField(), RenderTestSupport.flat(1, 1, 1, 0), true);
+        return scene(0);
+    }
+
+    private static Scene scene(double offset) {
+        return RenderTestSupport.scene(distanceField(offset), RenderTestSupport.flat(1, 1, 1, 0), true);
     }
 
     /** The nearest t ≥ 0 at which eye + t dir meets the sphere of radius r about the centre, or NaN. */
@@ -63,9 +72,23 @@ class IsosurfaceTest {
      */
     @Test
     void aSpheresDistanceFieldGivesItsSilhouetteAndNormalsAtAnyView() {
+        assertTheSphereOfRadius15(scene(), 15, 0);
+    }
+
+    /**
+     * The same sphere as the zero level set of the signed distance field |p − c| − 15, at a step of 2 voxels:
+     * the values either side of a crossing have opposite signs, so the refinement's secant divides by their
+     * difference, nearly twice their size, where their sum is near 0.
+     */
+    @Test
+    void aSignedDistanceFieldsZeroLevelSetGivesTheSameSphere() {
+        assertTheSphereOfRadius15(scene(15), 0, 2);
+    }
+
+    /** The checks of {@link #aSpheresDistanceFieldGivesItsSilhouetteAndNormalsAtAnyView} on the sphere of radius 15 at {@code isovalue}. */
+    private static void assertTheSphereOfRadius15(Scene scene, double isovalue, double step) {
         double radius = 15;
-        Scene scene = scene();
-        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(Isosurface.at(radius))).build();
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.ISO).step(step).isosurfaces(List.of(Isosurface.at(isovalue))).build();
         int n = 96;
         Random rnd = new Random(12);
         double[] dir = new double[3];
@@ -150,6 +173,26 @@ class IsosurfaceTest {
                         .isosurfaces(List.of(inner, outer)).build()).argb();
                 org.junit.jupiter.api.Assertions.assertArrayEquals(up, down, crop.toString());
             }
+        }
+    }
+
+    /**
+     * Two surfaces given one value are met at one point, and composited there in the order given: opaque, the
+     * first hides the second, so the pair shows as the first alone, in either order.
+     */
+    @Test
+    void twoSurfacesAtOneValueCompositeInTheOrderGiven() {
+        Scene scene = scene();
+        Isosurface red = new Isosurface(15, 1, 0, 0, 1);
+        Isosurface blue = new Isosurface(15, 0, 0, 1, 1);
+        Camera cam = Camera.resetFor(scene.volume(), 63, 21, 1);
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).jitter(0);
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            int[] redAlone = r.render(scene, cam, 32, 32, b.isosurfaces(List.of(red)).build()).argb();
+            int[] blueAlone = r.render(scene, cam, 32, 32, b.isosurfaces(List.of(blue)).build()).argb();
+            assertTrue(!java.util.Arrays.equals(redAlone, blueAlone), "the two surfaces look different");
+            assertArrayEquals(redAlone, r.render(scene, cam, 32, 32, b.isosurfaces(List.of(red, blue)).build()).argb(), "red first");
+            assertArrayEquals(blueAlone, r.render(scene, cam, 32, 32, b.isosurfaces(List.of(blue, red)).build()).argb(), "blue first");
         }
     }
 
@@ -412,6 +455,50 @@ class IsosurfaceTest {
             int[] with = r.render(scene, cam, 48, 48, b.isosurfaces(List.of(shown, new Isosurface(20, 1, 0, 0, 0), new Isosurface(8, 1, 0, 0, 0)))
                     .build()).argb();
             assertArrayEquals(alone, with);
+        }
+    }
+
+    /**
+     * A crop slab 3.2e-6 voxel thick across z, inside the solid (a constant 100, the isovalue 50), seen from
+     * above: without jitter every ray entering through its top face takes one sample there and draws the cut
+     * face; with jitter a ray whose jittered start lies past its span through the slab takes no sample, and
+     * shows nothing, not the face of a solid it never samples.
+     */
+    @Test
+    void aRayThatTakesNoSampleInAThinCropSlabDrawsNoFace() {
+        Volume v = RenderTestSupport.constant(33, 100);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0), true);
+        double thin = 1e-7;
+        double[] lo = {0, 0, 16};
+        double[] hi = {32, 32, 16 + 32 * thin};
+        Camera cam = Camera.resetFor(v, 20, 50, 1);
+        int n = 48;
+        double step = 0.5;
+        RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).crop(new CropBox(0, 1, 0, 1, 0.5, 0.5 + thin))
+                .step(step).seed(7).isosurfaces(List.of(Isosurface.at(50)));
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            int[] plain = r.render(scene, cam, n, n, b.jitter(0).build()).argb();
+            int[] jittered = r.render(scene, cam, n, n, b.jitter(1).build()).argb();
+            double[] dir = new double[3];
+            int throughTop = 0;
+            for (int y = 0; y < n; y++) {
+                for (int x = 0; x < n; x++) {
+                    cam.rayDirection(x, y, n, n, dir);
+                    double[] span = RenderTestSupport.slab(cam.eye(), dir, lo, hi);
+                    double px = cam.eye()[0] + span[0] * dir[0];
+                    double py = cam.eye()[1] + span[0] * dir[1];
+                    if (!(span[1] > span[0]) || px < 1 || px > 31 || py < 1 || py > 31) {
+                        continue;
+                    }
+                    String at = "pixel " + x + "," + y;
+                    assertTrue(Pixels.green(plain[y * n + x]) > 100, at + ": one sample, at the top face, draws it");
+                    if (step * RaycastRenderer.jitterFraction(x, y, 7) > span[1] - span[0] + 1e-9) {
+                        assertEquals(0, jittered[y * n + x] & 0xFFFFFF, at + ": its jittered start lies past the slab");
+                        throughTop++;
+                    }
+                }
+            }
+            assertTrue(throughTop > 250, "rays in through the top face: " + throughTop);
         }
     }
 }
