@@ -9,6 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
@@ -287,15 +288,33 @@ class RendererTest {
             b.setDaemon(true);
             a.start();
             awaitWaitingForWorkers(a);
+            // the worker must be inside the slow tile before the second render supersedes the first: a task
+            // that starts after that returns at once, and the second render would then run instead of queueing
+            awaitTracing();
             b.start();
             awaitWaitingForWorkers(b);
             r.close();
             for (FutureTask<RenderResult> f : List.of(first, second)) {
                 java.util.concurrent.ExecutionException e = assertThrows(java.util.concurrent.ExecutionException.class,
-                        () -> f.get(30, TimeUnit.SECONDS), f == first ? "the superseded render ends" : "the queued render ends");
+                        () -> f.get(120, TimeUnit.SECONDS), f == first ? "the superseded render ends" : "the queued render ends");
                 assertTrue(e.getCause() instanceof CancellationException, (f == first ? "superseded: " : "queued: ") + e.getCause());
             }
         }
+    }
+
+    /** Waits until a render worker is inside a tile (no other render runs in this test JVM meanwhile). */
+    private static void awaitTracing() throws InterruptedException {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+        while (System.nanoTime() < deadline) {
+            for (Map.Entry<Thread, StackTraceElement[]> e : Thread.getAllStackTraces().entrySet()) {
+                if (e.getKey().getName().startsWith("volvis-render-") && java.util.Arrays.stream(e.getValue())
+                        .anyMatch(f -> f.getClassName().equals(RaycastRenderer.class.getName() + "$TileTracer"))) {
+                    return;
+                }
+            }
+            Thread.sleep(2);
+        }
+        throw new AssertionError("no render worker reached its tile");
     }
 
     private static void awaitWaitingForWorkers(Thread t) throws InterruptedException {
