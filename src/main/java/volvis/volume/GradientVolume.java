@@ -325,13 +325,14 @@ public final class GradientVolume {
         if (widened <= blockBound * FRACTION[0]) {
             return 0;
         }
-        // the ratio's bit pattern rounded up to a level (monotone in the float), then corrected for the
-        // rounding of the ratio itself, which can put it a level off at most
+        // an estimate, the ratio's bit pattern rounded up to a level (monotone in the float), then the levels
+        // checked as the renderer computes them: the ratio's own rounding can put the estimate a level off
         int bits = Float.floatToRawIntBits(widened / blockBound);
         int q = Math.max(0, Math.min(255, ((bits + (1 << LEVEL_SHIFT) - 1) >> LEVEL_SHIFT) - (TOP_LEVEL - 255)));
-        if (q < 255 && blockBound * FRACTION[q] < widened) {
+        while (q < 255 && blockBound * FRACTION[q] < widened) {
             q++;
-        } else if (q > 0 && blockBound * FRACTION[q - 1] >= widened) {
+        }
+        while (q > 0 && blockBound * FRACTION[q - 1] >= widened) {
             q--;
         }
         return q;

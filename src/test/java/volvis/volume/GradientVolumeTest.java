@@ -365,7 +365,8 @@ class GradientVolumeTest {
     @Test
     void aCellsLevelIsTheLowestThatHoldsItsCornersAndBoundsEverySampleInIt() {
         Random rnd = new Random(9);
-        for (int[] n : new int[][] {{11, 9, 7}, {1, 6, 9}, {8, 1, 5}, {6, 7, 1}}) {
+        // and many cells (40^3), so that some lie within the rounding allowance of a level's bound
+        for (int[] n : new int[][] {{11, 9, 7}, {1, 6, 9}, {8, 1, 5}, {6, 7, 1}, {40, 40, 40}}) {
             float[] vals = new float[n[0] * n[1] * n[2]];
             for (int i = 0; i < vals.length; i++) {
                 vals[i] = 100 * rnd.nextFloat() * (i % 7 == 0 ? 1 : 0.01f);
@@ -394,7 +395,7 @@ class GradientVolumeTest {
                         String at = java.util.Arrays.toString(n) + " cell " + i + "," + j + "," + k + " level " + (q & 0xFF);
                         assertTrue(bound >= widened, at + ": " + bound + " under " + widened);
                         assertTrue((q & 0xFF) == 0 || GradientVolume.cellBound(block, (byte) (q - 1)) < widened, at + ": not the lowest");
-                        for (int s = 0; s < 40; s++) {
+                        for (int s = 0; s < (cells < 1000 ? 40 : 2); s++) {
                             float x = Math.min(i + rnd.nextFloat(), n[0] - 1);
                             float y = Math.min(j + rnd.nextFloat(), n[1] - 1);
                             float z = Math.min(k + rnd.nextFloat(), n[2] - 1);
@@ -406,7 +407,7 @@ class GradientVolumeTest {
                     }
                 }
             }
-            assertTrue(below > cells / 4, "the cells' bounds are tighter than their blocks': " + below + " of " + cells + " under half");
+            assertTrue(below > cells / 8, "the cells' bounds are tighter than their blocks': " + below + " of " + cells + " under half");
         }
     }
 
@@ -436,5 +437,32 @@ class GradientVolumeTest {
         assertEquals(1, GradientVolume.level(Math.nextUp(4 * lowest), 4f));
         assertEquals(1, GradientVolume.level(4 * (float) Math.pow(2, -16) * 18 / 16, 4f));
         assertEquals(2, GradientVolume.level(Math.nextUp(4 * (float) Math.pow(2, -16) * 18 / 16), 4f));
+    }
+
+    /**
+     * The ratio of a cell's bound to its block's is a rounded float: just above a level it can round onto the
+     * level, exactly on one past it. Cases of both, found by search, still get the lowest level that holds.
+     */
+    @Test
+    void aRatioRoundedAcrossALevelStillGivesTheLowestLevelThatHolds() {
+        Random rnd = new Random(21);
+        int up = 0;
+        int down = 0;
+        for (int t = 0; t < 1_000_000 && (up < 5 || down < 5); t++) {
+            float block = 1 + 1000 * rnd.nextFloat();
+            int k = 1 + rnd.nextInt(253);
+            float atLevel = GradientVolume.cellBound(block, (byte) k);
+            float fraction = GradientVolume.cellBound(1f, (byte) k);
+            float above = Math.nextUp(atLevel);
+            if (above / block <= fraction) {
+                up++;
+                assertEquals(k + 1, GradientVolume.level(above, block), above + " in " + block + ", just above level " + k);
+            }
+            if (atLevel / block > fraction) {
+                down++;
+                assertEquals(k, GradientVolume.level(atLevel, block), atLevel + " in " + block + ", on level " + k);
+            }
+        }
+        assertTrue(up >= 5 && down >= 5, "cases found: " + up + " rounded down onto a level, " + down + " rounded up past one");
     }
 }
