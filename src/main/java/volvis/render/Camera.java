@@ -84,10 +84,10 @@ public final class Camera {
             c[1] + d * Math.sin(ph),
             c[2] + d * Math.cos(ph) * Math.cos(th),
         };
-        // straight above or below, +y is the view direction: the up vector is then the limit of the up vectors just
-        // short of the pole at this azimuth, −(sin θ, 0, cos θ) from above and +(sin θ, 0, cos θ) from below
-        double pole = -Math.signum(Math.sin(ph));
-        double[] upHint = Math.abs(Math.cos(ph)) < 1e-9 ? new double[] {pole * Math.sin(th), 0, pole * Math.cos(th)} : new double[] {0, 1, 0};
+        // up is the direction the eye moves in as the elevation rises, (−sin φ sin θ, cos φ, −sin φ cos θ): it gives
+        // the right vector +y gives, (cos θ, 0, −sin θ), at every elevation, and at the poles, where +y is the view
+        // direction, the limit of the up vectors just short of them at this azimuth
+        double[] upHint = {-Math.sin(ph) * Math.sin(th), Math.cos(ph), -Math.sin(ph) * Math.cos(th)};
         return lookAt(eye, c, upHint, DEFAULT_FOV_Y, aspect);
     }
 

@@ -332,4 +332,19 @@ class EdgeCasesTest {
             }
         }
     }
+
+    /** At every azimuth θ and elevation (the poles too) the right vector is level, (cos θ, 0, −sin θ), and up rises. */
+    @Test
+    void theRightVectorStaysLevelAtEveryElevation() {
+        Volume v = RenderTestSupport.constant(4, 1);
+        for (double az : new double[] {0, 30, 90, 135, 250, -60}) {
+            double th = Math.toRadians(az);
+            for (double el : new double[] {-90, -89.9, -45, -3, 0, 7, 60, 89.99, 90}) {
+                Camera c = Camera.resetFor(v, az, el, 1);
+                String at = "azimuth " + az + ", elevation " + el;
+                assertArrayEquals(new double[] {Math.cos(th), 0, -Math.sin(th)}, c.right(), 1e-12, at);
+                assertEquals(Math.cos(Math.toRadians(el)), c.up()[1], 1e-12, at + ": up's rise");
+            }
+        }
+    }
 }
