@@ -98,7 +98,10 @@ final class CompositeFunction implements RayFunction {
                         // the cubic value was found without its gradient: most samples are transparent
                         cubic.sampleWithGradient(x, y, z, grad, cubicWork);
                     } else if (trilinear) {
-                        gradient.sampleTrilinearVoxel(x, y, z, grad);
+                        // outside the volume by rounding (the cell was not found): 0, as the trilinear sampler gives it there
+                        grad[0] = 0f;
+                        grad[1] = 0f;
+                        grad[2] = 0f;
                     } else {
                         gradient.sampleNearestVoxel(x, y, z, grad);
                     }
