@@ -16,6 +16,10 @@ public record Phong(double ambient, double diffuse, double specular, double shin
         if (!(ambient >= 0 && diffuse >= 0 && specular >= 0 && shininess >= 0)) {
             throw new IllegalArgumentException("Phong coefficients must be zero or positive");
         }
+        // the ray loops light in float: a larger coefficient would be infinite there, and 0 times it NaN
+        if (!(ambient <= Float.MAX_VALUE && diffuse <= Float.MAX_VALUE && specular <= Float.MAX_VALUE && shininess <= Float.MAX_VALUE)) {
+            throw new IllegalArgumentException("Phong coefficients must be finite floats (at most " + Float.MAX_VALUE + ")");
+        }
     }
 
     /** A table of c^n for c = N·V in [0, 1], {@code size} entries, for the inner loop. */

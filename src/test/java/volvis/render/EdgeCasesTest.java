@@ -227,6 +227,16 @@ class EdgeCasesTest {
         assertThrows(IllegalArgumentException.class, () -> new Phong(0, -1e-9, 0, 0));
         assertThrows(IllegalArgumentException.class, () -> new Phong(0, 0, -1e-9, 0));
         assertThrows(IllegalArgumentException.class, () -> new Phong(0, 0, 0, -1e-9));
+        // finite as floats, which the ray loops light in: the largest float is legal, the next double past it not
+        assertEquals(Float.MAX_VALUE, new Phong(Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE).shininess());
+        double past = Math.nextUp((double) Float.MAX_VALUE);
+        for (int i = 0; i < 4; i++) {
+            double[] c = {0.1, 0.7, 0.2, 10};
+            c[i] = past;
+            assertThrows(IllegalArgumentException.class, () -> new Phong(c[0], c[1], c[2], c[3]), "coefficient " + i);
+            c[i] = Double.POSITIVE_INFINITY;
+            assertThrows(IllegalArgumentException.class, () -> new Phong(c[0], c[1], c[2], c[3]), "coefficient " + i);
+        }
     }
 
     @Test
