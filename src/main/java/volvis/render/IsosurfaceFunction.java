@@ -9,11 +9,11 @@ import volvis.volume.Volume;
  * surfaces show through one another), each lit by {@link Frame#lighting} with the gradient at the hit.
  *
  * <p>A crossing of isovalue c lies between consecutive samples v0, v1 with (v0 &lt; c) ≠ (v1 &lt; c).
- * It is refined by {@link #BISECTIONS} bisections of that step on the reconstructed field, then one
- * secant (linear) step in the last bracket: bisection because along a ray the trilinear field is only
- * piecewise cubic (its pieces change at every cell face) and the bracket must never be lost, as a
- * secant alone may on such a curve; the final secant step brings the error from step / 2^10 to well
- * below it where the field is smooth. Several crossings between the same two samples are composited
+ * It is refined by bisection of that step on the reconstructed field until the bracket holds no float
+ * between its ends (23 halvings, see {@link #refine}): bisection because along a ray the trilinear field is only piecewise
+ * cubic (its pieces change at every cell face) and the bracket must never be lost, as a secant may lose it
+ * on such a curve; to float precision, because then the hit is the crossing itself, not one of many points
+ * near it. Several crossings between the same two samples are composited
  * in the order of their refined positions, surfaces given one value (met at one point) in the order given.
  * NaN samples break the ray: no crossing is sought across one.
  *
@@ -35,8 +35,6 @@ final class IsosurfaceFunction implements RayFunction {
             ModeDefinition.Lighting.ALWAYS, ModeDefinition.Skipping.TRANSPARENT_BLOCKS, ModeDefinition.Samples.ALONG_THE_RAY,
             IsosurfaceFunction::new);
 
-    /** Bisections of the bracketing step before the final secant step. */
-    static final int BISECTIONS = 10;
 
     private final Frame f;
     private final Volume volume;
@@ -92,7 +90,8 @@ final class IsosurfaceFunction implements RayFunction {
                 if (!Float.isNaN(prev)) {
                     crossings(prev, v, s);
                 }
-                prev = end > s ? sample(end) : v;
+                // its last sample (the first again for a run of one)
+                prev = sample(end);
             } else {
                 for (int s = w.first; s <= end; s++) {
                     float v = sample(s);
@@ -131,7 +130,7 @@ final class IsosurfaceFunction implements RayFunction {
         for (int j = 0; j < iso.length; j++) {
             float c = iso[j];
             if ((v0 < c) != (v1 < c) && f.isoAlpha[j] > 0f) {
-                float t = refine(c, v0 < c, v0, v1, s - 1);
+                float t = refine(c, v0 < c, s - 1);
                 // insertion by position, for front-to-back order
                 int k = n++;
                 while (k > 0 && hitT[k - 1] > t) {
@@ -148,30 +147,26 @@ final class IsosurfaceFunction implements RayFunction {
         }
     }
 
-    /** Where in (0, 1) steps past sample s0 the field crosses c, given the values v0, v1 at the step's ends. */
-    private float refine(float c, boolean below0, float v0, float v1, int s0) {
-        float lo = 0f;
-        float hi = 1f;
-        float vlo = v0;
-        float vhi = v1;
-        for (int i = 0; i < BISECTIONS; i++) {
+    /**
+     * Where in [0, 1) steps past sample s0 the field crosses c, given that it lies on the side {@code below0}
+     * says at 0 and on the other at 1. The bracket is kept as 1 + t, in [1, 2), where floats lie evenly 2^-23
+     * apart, and halved until no float lies strictly inside it (23 halvings): its near end is the crossing, to
+     * that precision, whatever the field does between.
+     */
+    private float refine(float c, boolean below0, int s0) {
+        float lo = 1f;
+        float hi = 2f;
+        while (true) {
             float mid = 0.5f * (lo + hi);
-            float vm = sample(s0 + mid);
-            if ((vm < c) == below0) {
+            if (!(mid > lo && mid < hi)) {
+                return lo - 1f;
+            }
+            if ((sample(s0 + (mid - 1f)) < c) == below0) {
                 lo = mid;
-                vlo = vm;
             } else {
                 hi = mid;
-                vhi = vm;
             }
         }
-        float d = vhi - vlo;
-        if (d == 0f) {
-            // a guard only: vlo and vhi lie strictly on either side of c (vlo < c <= vhi or the reverse), so d is not 0
-            return 0.5f * (lo + hi);
-        }
-        // and the secant point lies in the bracket
-        return lo + (hi - lo) * ((c - vlo) / d);
     }
 
     /** Composites surface j lit at s steps along the ray. */
