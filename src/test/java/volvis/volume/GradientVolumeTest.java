@@ -366,10 +366,13 @@ class GradientVolumeTest {
     void aCellsLevelIsTheLowestThatHoldsItsCornersAndBoundsEverySampleInIt() {
         Random rnd = new Random(9);
         // and many cells (40^3), so that some lie within the rounding allowance of a level's bound
-        for (int[] n : new int[][] {{11, 9, 7}, {1, 6, 9}, {8, 1, 5}, {6, 7, 1}, {40, 40, 40}}) {
+        // and values near the float's least normal (1e-36), where the widening's absolute term counts
+        for (int[] n : new int[][] {{11, 9, 7}, {1, 6, 9}, {8, 1, 5}, {6, 7, 1}, {40, 40, 40}, {7, 6, 5, -36}}) {
+            float scale = n.length > 3 ? (float) Math.pow(10, n[3]) : 100;
+            n = java.util.Arrays.copyOf(n, 3);
             float[] vals = new float[n[0] * n[1] * n[2]];
             for (int i = 0; i < vals.length; i++) {
-                vals[i] = 100 * rnd.nextFloat() * (i % 7 == 0 ? 1 : 0.01f);
+                vals[i] = scale * rnd.nextFloat() * (i % 7 == 0 ? 1 : 0.01f);
             }
             GradientVolume g = GradientVolume.of(new Volume("mixed", DataType.FLOAT, n, new double[] {1, 0.5, 2}, new double[] {0, 0, 0}, vals));
             byte[] levels = g.cellLevels();
