@@ -147,6 +147,9 @@ public final class Frame {
         }
         java.util.List<Isosurface> surfaces = new java.util.ArrayList<>(settings.isosurfaces().isEmpty()
                 ? java.util.List.of(Isosurface.at(0.5 * ((double) volume.min() + volume.max()))) : settings.isosurfaces());
+        // a surface of opacity 0 (as the float the ray loops use) never shows: it is not sought, nor are its blocks
+        // kept from skipping
+        surfaces.removeIf(iso -> !((float) iso.opacity() > 0f));
         surfaces.sort(java.util.Comparator.comparingDouble(Isosurface::value));
         int n = surfaces.size();
         this.isoValues = new float[n];

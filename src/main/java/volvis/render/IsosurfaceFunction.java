@@ -129,7 +129,7 @@ final class IsosurfaceFunction implements RayFunction {
         int n = 0;
         for (int j = 0; j < iso.length; j++) {
             float c = iso[j];
-            if ((v0 < c) != (v1 < c) && f.isoAlpha[j] > 0f) {
+            if ((v0 < c) != (v1 < c)) {
                 float t = refine(c, v0 < c, s - 1);
                 // insertion by position, for front-to-back order
                 int k = n++;
@@ -192,7 +192,7 @@ final class IsosurfaceFunction implements RayFunction {
         final float[] iso = f.isoValues;
         int j = iso.length - 1;
         // ascending isovalues: the last at or below v is the innermost surface v is inside of
-        while (j >= 0 && !(iso[j] <= v && f.isoAlpha[j] > 0f)) {
+        while (j >= 0 && !(iso[j] <= v)) {
             j--;
         }
         if (j >= 0) {

@@ -456,6 +456,12 @@ class IsosurfaceTest {
                     .build()).argb();
             assertArrayEquals(alone, with);
         }
+        // nor is it sought: the frame keeps only the surfaces that show, by their opacity as a float (the least
+        // double is 0 there, the least float is not)
+        Frame f = new Frame(scene, cam, b.isosurfaces(List.of(new Isosurface(20, 1, 0, 0, 0), shown, new Isosurface(8, 1, 0, 0, 0),
+                new Isosurface(30, 1, 1, 1, Double.MIN_VALUE), new Isosurface(40, 1, 1, 1, Float.MIN_VALUE))).build(), 48, 48);
+        assertArrayEquals(new float[] {15, 40}, f.isoValues);
+        assertArrayEquals(new float[] {1, Float.MIN_VALUE}, f.isoAlpha);
     }
 
     /**
