@@ -15,12 +15,10 @@ class IsosurfaceTest {
     private static final int N = 48;
     private static final double C = (N - 1) / 2.0;
 
-    /** The distance from the grid's centre, in world units (spacing 1, origin 0): f = |p − c|. */
-    private static Volume distanceField() {
-        return distanceField(0);
-    }
-
-    /** The distance from the grid's centre less {@code offset}: f = |p − c| − offset, negative inside that sphere. */
+    /**
+     * The distance from the grid's centre, in world units (spacing 1, origin 0), less {@code offset}:
+     * f = |p − c| − offset, negative inside that sphere.
+     */
     private static Volume distanceField(double offset) {
         float[] v = new float[N * N * N];
         for (int k = 0; k < N; k++) {
