@@ -26,10 +26,11 @@ import volvis.volume.Volume;
 public final class RaycastRenderer implements AutoCloseable {
     static final int TILE = 32;
     /**
-     * Rays are clipped to the volume shrunk by this many voxels on each side, far more than the float
-     * rounding of sample positions (about 1e-5 voxel), so that no sample rounds to outside the volume:
-     * that case would be a branch the JIT first meets late and recompiles the ray loop for, and the
-     * samples lost are within a thousandth of a voxel of a face.
+     * Rays are clipped to the volume shrunk by this many voxels on each side, more than the float rounding
+     * of sample positions on axes of up to some 8000 voxels (a float's spacing there is 5e-4), so that no
+     * sample rounds to outside the volume: that case would be a branch the JIT first meets late and
+     * recompiles the ray loop for, and the samples lost are within a thousandth of a voxel of a face. On
+     * longer axes a sample can round onto the far face or past it; the samplers clamp and test for it.
      */
     static final double INSET = 1e-3;
 
