@@ -338,6 +338,14 @@ public final class GradientVolume {
         return q;
     }
 
+    /**
+     * A largest corner magnitude widened for the rounding of the interpolated magnitude: the block bounds and
+     * the cell levels share it, so that a cell's widened maximum never exceeds its block's bound.
+     */
+    private static float widened(float largest) {
+        return largest * (1 + 1e-5f) + Float.MIN_NORMAL;
+    }
+
     private byte[] computeCellLevels(float[] blocks) {
         final Volume v = volume;
         final int nx = v.nx();
@@ -365,7 +373,7 @@ public final class GradientVolume {
                 for (int i = 0; i < cx; i++) {
                     int i1 = Math.min(i + 1, nx - 1);
                     float m = Math.max(Math.max(col[i + nx * j], col[i1 + nx * j]), Math.max(col[i + nx * j1], col[i1 + nx * j1]));
-                    float widened = m * (1 + 1e-5f) + Float.MIN_NORMAL;
+                    float widened = widened(m);
                     out[i + nx * (j + ny * k)] = (byte) level(widened, blocks[(i >> shift) + blockRow]);
                 }
             }
@@ -401,7 +409,7 @@ public final class GradientVolume {
                             }
                         }
                     }
-                    out[ib + bx * (jb + by * kb)] = mx * (1 + 1e-5f) + Float.MIN_NORMAL;
+                    out[ib + bx * (jb + by * kb)] = widened(mx);
                 }
             }
         });
@@ -418,11 +426,7 @@ public final class GradientVolume {
 
     /** The gradient magnitude at voxel (i, j, k). */
     public float voxelMagnitude(int i, int j, int k) {
-        int p = 3 * volume.index(i, j, k);
-        float x = components[p];
-        float y = components[p + 1];
-        float z = components[p + 2];
-        return (float) Math.sqrt(x * x + y * y + z * z) * scale;
+        return magnitudeAt(volume.index(i, j, k));
     }
 
     /** Gradient magnitude at flat voxel index {@code index}. */
