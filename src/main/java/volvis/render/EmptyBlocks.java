@@ -19,6 +19,10 @@ import volvis.volume.BlockBounds;
  * one run, with no block look-ups on the way. Blocks beyond the grid count as neither: no sample lies
  * there.
  *
+ * <p>For the 2D transfer function and trilinear samples it may also hold, per block, which of its cells a widget
+ * may show ({@link #cells}), judged from each cell's own value bounds and gradient bound: a finer test a ray
+ * function makes per sample before interpolating. A block none of whose cells shows is empty.
+ *
  * <p>Derived from the volume's {@link BlockBounds} (kept with the volume) and the transfer function's
  * table; the renderer keeps the last one and re-derives it only when the volume, the table or the step
  * change: O(1) per block for the flags, by a prefix count over the table, and O(cap) per block for the
@@ -35,14 +39,20 @@ final class EmptyBlocks {
     /** What the flags were derived from, compared by content: the step-corrected opacities (1D) or the widgets (2D). */
     private final float[] key;
     final byte[] clearance;
+    /**
+     * Per block, the mask of its cells that may show ({@link BlockBounds#cellMasks}, bit {@link BlockBounds#cellBit}),
+     * for trilinear samples; null where not built. A ray function may pass over a sample whose cell's bit is 0.
+     */
+    final long[] cells;
     /** The marker in {@link #gradientBounds} of clearances derived from isovalues, so that no other key matches them. */
     private static final float[] ISOVALUES = new float[0];
 
-    private EmptyBlocks(BlockBounds bounds, float[] gradientBounds, float[] key, byte[] clearance) {
+    private EmptyBlocks(BlockBounds bounds, float[] gradientBounds, float[] key, byte[] clearance, long[] cells) {
         this.bounds = bounds;
         this.gradientBounds = gradientBounds;
         this.key = key;
         this.clearance = clearance;
+        this.cells = cells;
     }
 
     /** The clearances for {@code bounds} under {@code table}, whose step-corrected opacities are {@code alpha}. */
@@ -58,7 +68,23 @@ final class EmptyBlocks {
         for (int b = 0; b < lo.length; b++) {
             empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
         }
-        return new EmptyBlocks(bounds, null, alpha.clone(), clearances(bounds, empty));
+        return new EmptyBlocks(bounds, null, alpha.clone(), clearances(bounds, empty), null);
+    }
+
+    /**
+     * The masks of the cells {@code filter} lets show in the blocks not {@code empty}; a block where none
+     * does is made empty.
+     */
+    private static long[] cellMasks(volvis.volume.Volume v, boolean[] empty, BlockBounds.CellFilter filter) {
+        boolean[] scan = new boolean[empty.length];
+        for (int b = 0; b < empty.length; b++) {
+            scan[b] = !empty[b];
+        }
+        long[] cells = BlockBounds.cellMasks(v, scan, filter);
+        for (int b = 0; b < empty.length; b++) {
+            empty[b] = cells[b] == 0;
+        }
+        return cells;
     }
 
     /**
@@ -69,18 +95,41 @@ final class EmptyBlocks {
      * touch is empty.
      */
     static EmptyBlocks of2D(BlockBounds bounds, float[] gradientBounds, TransferFunction2D.Packed widgets) {
+        return of2D(bounds, gradientBounds, widgets, null, null);
+    }
+
+    /**
+     * {@link #of2D(BlockBounds, float[], TransferFunction2D.Packed)} with the {@link #cells} of {@code cellsOf},
+     * the volume whose trilinear bounds {@code bounds} are, and {@code levels} its gradient's cell levels
+     * ({@link volvis.volume.GradientVolume#cellLevels}) under {@code gradientBounds} (either null: none): a cell
+     * shows if some widget reaches its bounds at its level's gradient bound. A block none of whose cells shows is empty.
+     */
+    static EmptyBlocks of2D(BlockBounds bounds, float[] gradientBounds, TransferFunction2D.Packed widgets,
+            volvis.volume.Volume cellsOf, byte[] levels) {
         float[] lo = bounds.lower();
         float[] hi = bounds.upper();
         boolean[] empty = new boolean[lo.length];
         for (int b = 0; b < lo.length; b++) {
-            boolean touched = false;
-            for (int w = 0; w < widgets.size() && !touched; w++) {
-                float reach = widgets.radius[w] * gradientBounds[b];
-                touched = widgets.alpha[w] > 0f && widgets.base[w] + reach >= lo[b] && widgets.base[w] - reach <= hi[b];
-            }
-            empty[b] = !touched;
+            empty[b] = !touches(widgets, lo[b], hi[b], gradientBounds[b]);
         }
-        return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty));
+        long[] cells = cellsOf == null || levels == null ? null : cellMasks(cellsOf, empty, (l, h, b, c) ->
+                touches(widgets, l, h, volvis.volume.GradientVolume.cellBound(gradientBounds[b], levels[c])));
+        return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty), cells);
+    }
+
+    /**
+     * True if some widget may be non-zero at a value in [lo, hi] with a gradient magnitude up to {@code gradBound}:
+     * a widget is non-zero only where |f − f_v| ≤ r |∇f| (eq. 3), so it cannot touch values outside
+     * [f_v − r g, f_v + r g].
+     */
+    private static boolean touches(TransferFunction2D.Packed widgets, float lo, float hi, float gradBound) {
+        for (int w = 0; w < widgets.size(); w++) {
+            float reach = widgets.radius[w] * gradBound;
+            if (widgets.alpha[w] > 0f && widgets.base[w] + reach >= lo && widgets.base[w] - reach <= hi) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
@@ -102,7 +151,7 @@ final class EmptyBlocks {
             }
             empty[b] = free;
         }
-        return new EmptyBlocks(bounds, ISOVALUES, iso.clone(), clearances(bounds, empty));
+        return new EmptyBlocks(bounds, ISOVALUES, iso.clone(), clearances(bounds, empty), null);
     }
 
     /** True if these clearances were derived from the same bounds and isovalues. */

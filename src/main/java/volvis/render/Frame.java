@@ -175,8 +175,11 @@ public final class Frame {
         } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D && gradient != null) {
             var bounds = sampleBounds();
             float[] g = cubic != null ? cubic.blockMaxGradient() : gradient.blockMaxMagnitude();
-            this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets)
-                    ? previous : EmptyBlocks.of2D(bounds, g, widgets);
+            // the cells' masks, for trilinear samples, cost a pass over the occupied blocks' cells (some 30 ms on
+            // mni-t1's 8.7 M voxels): a full-quality frame builds them, the interactive frames of a widget's drag do not
+            byte[] levels = trilinear && !settings.interactive() ? gradient.cellLevels() : null;
+            this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets) && (previous.cells != null || levels == null)
+                    ? previous : EmptyBlocks.of2D(bounds, g, widgets, levels != null ? volume : null, levels);
         } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.ISOSURFACES) {
             // the filter's own bounds: a cubic one reaches further and overshoots
             var bounds = sampleBounds();

@@ -1,6 +1,7 @@
 package volvis.render;
 
 import volvis.tf.TransferFunction2D;
+import volvis.volume.BlockBounds;
 import volvis.volume.Cell;
 import volvis.volume.GradientVolume;
 import volvis.volume.TricubicVolume;
@@ -11,16 +12,18 @@ import volvis.volume.Volume;
  * opacity comes from its value and its gradient magnitude, corrected for the step; otherwise as
  * {@link CompositeFunction}. With skipping on, runs of samples in blocks that no widget can reach
  * ({@link EmptyBlocks#of2D}) are passed over: their opacities are all 0, so the sums are unchanged.
- * With trilinear sampling, a sample whose value no widget reaches at its cell's bound of the gradient
- * magnitude ({@link GradientVolume#cellLevels}, {@link TransferFunction2D.Packed#mayReach}) is passed over
- * before its gradient is interpolated: its opacity is 0 as well.
+ * With trilinear sampling, a sample in a cell that no widget reaches over the cell's value bounds at its
+ * gradient bound ({@link EmptyBlocks#cells}, in full-quality frames) is passed over before it is interpolated, and a
+ * sample whose value no widget reaches at its cell's bound of the gradient magnitude
+ * ({@link GradientVolume#cellLevels}, {@link TransferFunction2D.Packed#mayReach}) before its gradient is: their
+ * opacities are 0 as well.
  */
 final class TransferFunction2DFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("tf2d", "2D transfer function",
             ModeDefinition.Colouring.TRANSFER_FUNCTION_2D, ModeDefinition.Lighting.OPTIONAL, ModeDefinition.Skipping.TRANSPARENT_BLOCKS,
             ModeDefinition.Samples.ALONG_THE_RAY, TransferFunction2DFunction::new);
 
-    private static final int BS = volvis.volume.BlockBounds.SHIFT;
+    private static final int BS = BlockBounds.SHIFT;
 
     private final Frame f;
     private final Volume volume;
@@ -38,6 +41,8 @@ final class TransferFunction2DFunction implements RayFunction {
     private final float[] reach;
     /** Per cell, its level under its block's bound ({@link GradientVolume#cellLevels}), for the trilinear path; null without room. */
     private final byte[] cellLevels;
+    /** Per block, its cells that may show ({@link EmptyBlocks#cells}), for the trilinear path; null when the frame has none. */
+    private final long[] cells;
     private final int blocksX;
     private final int blocksY;
     private final int ixMax;
@@ -52,7 +57,8 @@ final class TransferFunction2DFunction implements RayFunction {
         this.walker = BlockWalker.overEmptyBlocks(f.volume, f.emptyBlocks);
         this.reach = f.trilinear ? f.gradient.blockMaxMagnitude() : null;
         this.cellLevels = f.trilinear ? f.gradient.cellLevels() : null;
-        volvis.volume.BlockBounds bb = f.volume.blockBounds();
+        this.cells = f.trilinear && f.emptyBlocks != null ? f.emptyBlocks.cells : null;
+        BlockBounds bb = f.volume.blockBounds();
         this.blocksX = bb.blocksX();
         this.blocksY = bb.blocksY();
         this.ixMax = Math.max(0, f.volume.nx() - 2);
@@ -74,6 +80,7 @@ final class TransferFunction2DFunction implements RayFunction {
         final BlockWalker w = walker;
         final Cell c = cell;
         final byte[] levels = cellLevels;
+        final long[] shows = cells;
         float r = 0;
         float g = 0;
         float b = 0;
@@ -90,10 +97,16 @@ final class TransferFunction2DFunction implements RayFunction {
                 if (trilinear) {
                     // the cell is found once, for the value and the gradient
                     if (vol.locate(x, y, z, c)) {
+                        int ci = Math.min((int) x, ixMax);
+                        int cj = Math.min((int) y, iyMax);
+                        int ck = Math.min((int) z, izMax);
+                        int blk = (ci >> BS) + blocksX * ((cj >> BS) + blocksY * (ck >> BS));
+                        // the cell's bounds rule many samples out before they are interpolated
+                        if (shows != null && (shows[blk] & 1L << BlockBounds.cellBit(ci, cj, ck)) == 0) {
+                            continue;
+                        }
                         v = vol.interpolate(c);
-                        // the value alone rules most samples out: no widget reaches it at its cell's largest gradient
-                        int blk = (Math.min((int) x, ixMax) >> BS) + blocksX * ((Math.min((int) y, iyMax) >> BS)
-                                + blocksY * (Math.min((int) z, izMax) >> BS));
+                        // the value alone rules most others out: no widget reaches it at its cell's largest gradient
                         float bound = levels != null ? GradientVolume.cellBound(reach[blk], levels[c.index]) : reach[blk];
                         if (!widgets.mayReach(v, bound)) {
                             continue;

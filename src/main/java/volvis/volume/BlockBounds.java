@@ -111,14 +111,114 @@ public final class BlockBounds {
                     k0, Math.min(nz - 1, k1 + 1));
             float mn = range[0];
             float mx = range[1];
-            // the float interpolation's rounding error is a few ulps of the largest magnitude
-            // involved; a constant block interpolates exactly (a + f·0 = a), so it needs none,
-            // which lets MIP pass over a uniform background at the background's value
-            float slack = mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
-            // kept finite: the widening may pass the float range for values near its limits
-            lo[b] = Math.max(mn - slack, -Float.MAX_VALUE);
-            hi[b] = Math.min(mx + slack, Float.MAX_VALUE);
+            lo[b] = widenedLow(mn, mx);
+            hi[b] = widenedHigh(mn, mx);
         });
+    }
+
+    /**
+     * The float interpolation's rounding error is a few ulps of the largest magnitude involved; a constant
+     * range interpolates exactly (a + f·0 = a), so it needs none, which lets MIP pass over a uniform
+     * background at the background's value.
+     */
+    private static float slack(float mn, float mx) {
+        return mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
+    }
+
+    /** The lower bound on every float interpolation of values in [mn, mx]; kept finite near the float limits. */
+    static float widenedLow(float mn, float mx) {
+        return Math.max(mn - slack(mn, mx), -Float.MAX_VALUE);
+    }
+
+    /** The upper bound on every float interpolation of values in [mn, mx]; kept finite near the float limits. */
+    static float widenedHigh(float mn, float mx) {
+        return Math.min(mx + slack(mn, mx), Float.MAX_VALUE);
+    }
+
+    /** Which cells may show, judged by {@link #cellMasks} from a cell's bounds. */
+    public interface CellFilter {
+        /**
+         * True if a sample in cell {@code cell} (the flat index of its low corner voxel), of block {@code block},
+         * whose value lies in [lo, hi], may show.
+         */
+        boolean mayShow(float lo, float hi, int block, int cell);
+    }
+
+    /** The bit of a cell (i, j, k) in its block's {@link #cellMasks cell mask}. */
+    public static int cellBit(int i, int j, int k) {
+        return (i & (SIZE - 1)) | (j & (SIZE - 1)) << SHIFT | (k & (SIZE - 1)) << (2 * SHIFT);
+    }
+
+    /**
+     * Per block of {@code v}'s bounds, a mask of the block's cells that may show: bit {@link #cellBit}(i, j, k)
+     * is set for cell (i, j, k) when {@code filter} says so of the cell's bounds, its eight corners' range
+     * widened as the blocks' bounds are, so that every sample whose cell it is lies in them. Only the blocks
+     * with {@code scan[b]} are judged (the others get 0: none of their cells shows). Cells past the grid's
+     * get 0. On all cores; {@code filter} is called from several threads.
+     */
+    public static long[] cellMasks(Volume v, boolean[] scan, CellFilter filter) {
+        final int nx = v.nx();
+        final int ny = v.ny();
+        final int nz = v.nz();
+        final int bx = blocks(nx);
+        final int by = blocks(ny);
+        final int bz = blocks(nz);
+        if (scan.length != bx * by * bz) {
+            throw new IllegalArgumentException("expected " + bx * by * bz + " blocks, got " + scan.length);
+        }
+        final int cx = Math.max(0, nx - 2);
+        final int cy = Math.max(0, ny - 2);
+        final int cz = Math.max(0, nz - 2);
+        // the +1 neighbours' offsets, 0 along a flat axis, as the trilinear sampler takes them
+        final int sx = nx > 1 ? 1 : 0;
+        final int sy = ny > 1 ? nx : 0;
+        final int sz = nz > 1 ? nx * ny : 0;
+        final float[] values = v.values();
+        final float[] lo = v.blockBounds().lower();
+        final float[] hi = v.blockBounds().upper();
+        final long[] masks = new long[scan.length];
+        IntStream.range(0, bz).parallel().forEach(kb -> {
+            for (int jb = 0; jb < by; jb++) {
+                for (int ib = 0; ib < bx; ib++) {
+                    int b = ib + bx * (jb + by * kb);
+                    if (!scan[b]) {
+                        continue;
+                    }
+                    long mask = 0;
+                    // the block's widening covers its cells' (the ulp grows with the magnitude), found once a block
+                    float blockSlack = slack(lo[b], hi[b]);
+                    for (int k = kb << SHIFT; k <= Math.min(cz, (kb << SHIFT) + SIZE - 1); k++) {
+                        for (int j = jb << SHIFT; j <= Math.min(cy, (jb << SHIFT) + SIZE - 1); j++) {
+                            for (int i = ib << SHIFT; i <= Math.min(cx, (ib << SHIFT) + SIZE - 1); i++) {
+                                int p = i + nx * (j + ny * k);
+                                float a = values[p];
+                                float c = values[p + sx];
+                                float mn = Math.min(a, c);
+                                float mx = Math.max(a, c);
+                                a = values[p + sy];
+                                c = values[p + sy + sx];
+                                mn = Math.min(mn, Math.min(a, c));
+                                mx = Math.max(mx, Math.max(a, c));
+                                a = values[p + sz];
+                                c = values[p + sz + sx];
+                                mn = Math.min(mn, Math.min(a, c));
+                                mx = Math.max(mx, Math.max(a, c));
+                                a = values[p + sz + sy];
+                                c = values[p + sz + sy + sx];
+                                mn = Math.min(mn, Math.min(a, c));
+                                mx = Math.max(mx, Math.max(a, c));
+                                float slack = mn == mx ? 0f : blockSlack;
+                                if (filter.mayShow(Math.max(mn - slack, -Float.MAX_VALUE), Math.min(mx + slack, Float.MAX_VALUE), b, p)) {
+                                    mask |= 1L << cellBit(i, j, k);
+                                }
+                            }
+                        }
+                    }
+                    masks[b] = mask;
+                }
+            }
+        });
+        return masks;
     }
 
     /** What a block scan computes for block {@code b}, whose cells are i0..i1, j0..j1, k0..k1 (clamped to the grid's cells). */

@@ -290,4 +290,75 @@ class SkippingTest {
             }
         }
     }
+
+    /**
+     * The 2D function's cell masks pass over only samples no widget shows: every sample in a cell whose bit
+     * is 0 classifies to opacity 0 at its interpolated gradient, on a volume where many cells of blocks that
+     * are not empty are passed over; a block is empty exactly when none of its cells shows.
+     */
+    @Test
+    void the2DCellMasksPassOverOnlySamplesNoWidgetShows() {
+        Volume v = blobs();
+        volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
+        BlockBounds bb = v.blockBounds();
+        TransferFunction2D.Packed widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
+                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
+        EmptyBlocks e = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets, v, g.cellLevels());
+        EmptyBlocks blocksOnly = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets);
+        assertNull(blocksOnly.cells);
+        for (int b = 0; b < bb.blockCount(); b++) {
+            assertEquals(e.cells[b] == 0, e.clearance[b] > 0, "block " + b + ": empty exactly when no cell shows");
+            assertTrue(blocksOnly.clearance[b] < 0 || e.clearance[b] > 0, "block " + b + ": empty by its bounds, empty still");
+        }
+        Random rnd = new Random(8);
+        float[] d = new float[3];
+        float[] rgba = new float[4];
+        int passedOver = 0;
+        int passedOverInOccupiedBlocks = 0;
+        for (int n = 0; n < 200_000; n++) {
+            float x = rnd.nextFloat() * (v.nx() - 1);
+            float y = rnd.nextFloat() * (v.ny() - 1);
+            float z = rnd.nextFloat() * (v.nz() - 1);
+            int i = Math.min((int) x, v.nx() - 2);
+            int j = Math.min((int) y, v.ny() - 2);
+            int k = Math.min((int) z, v.nz() - 2);
+            int b = (i >> 2) + bb.blocksX() * ((j >> 2) + bb.blocksY() * (k >> 2));
+            if ((e.cells[b] >>> BlockBounds.cellBit(i, j, k) & 1L) != 0) {
+                continue;
+            }
+            passedOver++;
+            passedOverInOccupiedBlocks += blocksOnly.clearance[b] < 0 ? 1 : 0;
+            float s = v.sampleTrilinearVoxel(x, y, z);
+            g.sampleTrilinearVoxel(x, y, z, d);
+            float m = (float) Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            assertEquals(0f, widgets.classify(s, m, rgba), "value " + s + ", magnitude " + m + " at " + x + ", " + y + ", " + z);
+        }
+        assertTrue(passedOverInOccupiedBlocks > 5000, "samples passed over in blocks their bounds keep: " + passedOverInOccupiedBlocks
+                + " of " + passedOver);
+    }
+
+    /**
+     * A full-quality 2D frame builds the cell masks and keeps them for the frames after it; an interactive frame
+     * (a widget's drag) builds none, and one that finds masks for its widgets uses them.
+     */
+    @Test
+    void fullQuality2DFramesBuildTheCellMasksAndInteractiveOnesReuseThem() {
+        Volume v = blobs();
+        Scene base = RenderTestSupport.scene(v, threshold(60), true);
+        Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
+                new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3))));
+        Camera cam = Camera.resetFor(v, 30, 20, 1);
+        RenderSettings full = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).build();
+        RenderSettings interactive = full.toBuilder().interactive(true).jump(2).build();
+        Frame drag = new Frame(scene, cam, interactive, 32, 32, true, null);
+        assertNull(drag.emptyBlocks.cells, "an interactive frame builds no masks");
+        Frame still = new Frame(scene, cam, full, 32, 32, true, drag.emptyBlocks);
+        assertTrue(still.emptyBlocks != drag.emptyBlocks && still.emptyBlocks.cells != null, "a full frame builds them");
+        assertTrue(new Frame(scene, cam, interactive, 32, 32, true, still.emptyBlocks).emptyBlocks == still.emptyBlocks,
+                "an interactive frame reuses them");
+        assertTrue(new Frame(scene, cam, full, 32, 32, true, still.emptyBlocks).emptyBlocks == still.emptyBlocks,
+                "so does a full frame");
+        RenderSettings nearest = full.toBuilder().interpolation(Interpolation.NEAREST).build();
+        assertNull(new Frame(scene, cam, nearest, 32, 32, true, null).emptyBlocks.cells, "nearest samples use no masks");
+    }
 }

@@ -1,6 +1,9 @@
 package volvis.volume;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
@@ -108,5 +111,103 @@ class BlockBoundsTest {
             }
         }
         assertEquals(1, p[p.length - 1].length, what + ": one box at the top");
+    }
+
+    /**
+     * {@link BlockBounds#cellMasks} asks its filter once for each cell of each block it scans, with that block,
+     * the cell's index and bounds that hold every trilinear sample in the cell and are its corners' range
+     * widened by no more than the block's widening; it sets the cell's bit exactly when the filter says so,
+     * and leaves the blocks it does not scan at 0 without asking.
+     */
+    @Test
+    void cellMasksJudgeEachCellOnceByBoundsHoldingItsSamples() {
+        for (int[] n : new int[][] {{11, 7, 6}, {1, 5, 3}, {9, 2, 13}}) {
+            Volume v = random(n[0], n[1], n[2], n[1] * 17L + n[0]);
+            BlockBounds b = v.blockBounds();
+            boolean[] scan = new boolean[b.blockCount()];
+            for (int i = 0; i < scan.length; i++) {
+                scan[i] = i % 3 != 1;
+            }
+            java.util.Map<Integer, float[]> asked = new java.util.concurrent.ConcurrentHashMap<>();
+            java.util.Map<Integer, Integer> blockOf = new java.util.concurrent.ConcurrentHashMap<>();
+            long[] masks = BlockBounds.cellMasks(v, scan, (lo, hi, block, cell) -> {
+                assertEquals(null, asked.put(cell, new float[] {lo, hi}), "cell " + cell + " asked twice");
+                blockOf.put(cell, block);
+                // a decision no simple rule reproduces: the filter's answer must land on the cell's own bit
+                return Integer.hashCode(cell * 0x9E3779B1) % 5 < 3;
+            });
+            assertEquals(b.blockCount(), masks.length);
+            Random r = new Random(3);
+            int cx = Math.max(1, n[0] - 1);
+            int cy = Math.max(1, n[1] - 1);
+            int cz = Math.max(1, n[2] - 1);
+            int cells = 0;
+            for (int k = 0; k < cz; k++) {
+                for (int j = 0; j < cy; j++) {
+                    for (int i = 0; i < cx; i++) {
+                        int block = (i >> 2) + b.blocksX() * ((j >> 2) + b.blocksY() * (k >> 2));
+                        int cell = i + n[0] * (j + n[1] * k);
+                        long bit = masks[block] >>> BlockBounds.cellBit(i, j, k) & 1L;
+                        String at = "cell " + i + "," + j + "," + k + " of " + n[0] + "x" + n[1] + "x" + n[2];
+                        if (!scan[block]) {
+                            assertFalse(asked.containsKey(cell), at + " of an unscanned block was asked");
+                            continue;
+                        }
+                        cells++;
+                        float[] bounds = asked.get(cell);
+                        assertTrue(bounds != null, at + " not asked");
+                        assertEquals(block, blockOf.get(cell), at + ": its block");
+                        assertEquals(Integer.hashCode(cell * 0x9E3779B1) % 5 < 3 ? 1L : 0L, bit, at + ": its bit");
+                        float mn = Float.POSITIVE_INFINITY;
+                        float mx = Float.NEGATIVE_INFINITY;
+                        for (int c = 0; c < 8; c++) {
+                            float x = v.voxel(Math.min(n[0] - 1, i + (c & 1)), Math.min(n[1] - 1, j + (c >> 1 & 1)),
+                                    Math.min(n[2] - 1, k + (c >> 2)));
+                            mn = Math.min(mn, x);
+                            mx = Math.max(mx, x);
+                        }
+                        float slack = 16 * Math.ulp(Math.max(Math.abs(b.lower()[block]), Math.abs(b.upper()[block])));
+                        assertTrue(bounds[0] <= mn && bounds[0] >= mn - slack, at + ": lower " + bounds[0] + " for " + mn);
+                        assertTrue(bounds[1] >= mx && bounds[1] <= mx + slack, at + ": upper " + bounds[1] + " for " + mx);
+                        for (int t = 0; t < 20; t++) {
+                            float s = v.sampleTrilinearVoxel(n[0] > 1 ? i + r.nextFloat() : 0, n[1] > 1 ? j + r.nextFloat() : 0,
+                                    n[2] > 1 ? k + r.nextFloat() : 0);
+                            assertTrue(s >= bounds[0] && s <= bounds[1], at + ": sample " + s + " outside " + bounds[0] + ".." + bounds[1]);
+                        }
+                    }
+                }
+            }
+            assertEquals(cells, asked.size(), "only the scanned blocks' cells are asked");
+            for (int blk = 0; blk < masks.length; blk++) {
+                if (!scan[blk]) {
+                    assertEquals(0L, masks[blk], "an unscanned block's mask");
+                }
+            }
+        }
+    }
+
+    /** A cell whose corners are equal interpolates exactly: its bounds are that value, not widened. */
+    @Test
+    void aConstantCellsBoundsAreItsValue() {
+        float[] values = new float[3 * 3 * 3];
+        java.util.Arrays.fill(values, 7.25f);
+        // one voxel off the value: the cells that touch it vary, the cell (0, 0, 0) does not
+        values[2 + 3 * (2 + 3 * 2)] = 9f;
+        Volume v = new Volume("c", DataType.FLOAT, new int[] {3, 3, 3}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+        java.util.Map<Integer, float[]> asked = new java.util.concurrent.ConcurrentHashMap<>();
+        BlockBounds.cellMasks(v, new boolean[] {true}, (lo, hi, block, cell) -> {
+            asked.put(cell, new float[] {lo, hi});
+            return true;
+        });
+        assertArrayEquals(new float[] {7.25f, 7.25f}, asked.get(0));
+        float[] varying = asked.get(1 + 3 * (1 + 3 * 1));
+        assertTrue(varying[0] < 7.25f && varying[1] > 9f, "the cell at (1, 1, 1) is widened: " + java.util.Arrays.toString(varying));
+    }
+
+    @Test
+    void cellMasksRefuseAScanOfAnotherGrid() {
+        Volume v = random(11, 7, 6, 1);
+        assertThrows(IllegalArgumentException.class, () -> BlockBounds.cellMasks(v, new boolean[v.blockBounds().blockCount() + 1],
+                (lo, hi, block, cell) -> true));
     }
 }
