@@ -8,7 +8,9 @@ import volvis.volume.Volume;
  * ({@link Frame#mapColour}). With skipping on, a run of samples
  * in a box of blocks whose upper bound ({@link BlockBounds#upper(int)}) does not exceed the maximum so
  * far is passed over, none of its samples could raise the maximum; the coarsest such box of the pyramid
- * is taken, so that a ray crosses a large region below its maximum in one run.
+ * is taken, so that a ray crosses a large region below its maximum in one run. The ray first takes its
+ * sample where the last ray had its maximum ({@link DepthHint}), so that the running maximum starts near
+ * its end and more boxes are passed over.
  */
 final class MipFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("mip", "MIP", ModeDefinition.Colouring.COLOUR_MAP,
@@ -18,11 +20,14 @@ final class MipFunction implements RayFunction {
     private final Volume volume;
     /** Hands out the runs that may exceed the maximum so far (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
+    /** Where the last ray had its maximum, with skipping on (without it the order would save nothing); else null. */
+    private final DepthHint hint;
 
     MipFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.walker = BlockWalker.overBounds(volume, f.skipping ? f.sampleBounds().upperPyramid() : null);
+        this.hint = f.skipping ? new DepthHint(f) : null;
     }
 
     @Override
@@ -30,22 +35,33 @@ final class MipFunction implements RayFunction {
         final float ceiling = f.sampleCeiling();
         final BlockWalker w = walker;
         float max = Float.NEGATIVE_INFINITY;
+        // the sample where the last ray had its maximum first (see DepthHint), when skipping can use it
+        int at = hint != null ? hint.sampleOf(ray) : -1;
+        if (at >= 0) {
+            max = f.sample(ray.x0 + at * ray.dx, ray.y0 + at * ray.dy, ray.z0 + at * ray.dz);
+        }
         w.start(ray);
         int end;
         march:
-        while ((end = w.nextAbove(max)) >= 0) {
-            for (int s = w.first; s <= end; s++) {
-                float x = ray.x0 + s * ray.dx;
-                float y = ray.y0 + s * ray.dy;
-                float z = ray.z0 + s * ray.dz;
-                float v = f.sample(x, y, z);
-                if (v > max) {
-                    max = v;
-                    if (v >= ceiling) {
-                        break march;
+        if (max < ceiling) {
+            while ((end = w.nextAbove(max)) >= 0) {
+                for (int s = w.first; s <= end; s++) {
+                    float x = ray.x0 + s * ray.dx;
+                    float y = ray.y0 + s * ray.dy;
+                    float z = ray.z0 + s * ray.dz;
+                    float v = f.sample(x, y, z);
+                    if (v > max) {
+                        max = v;
+                        at = s;
+                        if (v >= ceiling) {
+                            break march;
+                        }
                     }
                 }
             }
+        }
+        if (hint != null) {
+            hint.record(ray, at);
         }
         return max == Float.NEGATIVE_INFINITY ? Pixels.argb(0, 0, 0) : f.mapColour(max);
     }
