@@ -33,8 +33,13 @@ class DepthHintTest {
         assertEquals(-1, h.sampleOf(ray(5.7, 40)), "a ray entering past the distance has no sample there");
         assertEquals(-1, h.sampleOf(ray(0, 22)), "nor one ending before it (sample 22 of 22)");
         assertEquals(21, h.sampleOf(ray(0.25, 22)), "its last sample is");
+        // half a step before the first sample rounds to it: 5.5 is exactly half of 0.25 before 5.625
+        assertEquals(0, h.sampleOf(ray(5.625, 40)), "the first sample, at half a step's distance");
+        assertEquals(-1, h.sampleOf(ray(5.6251, 40)), "just past half a step, none");
         h.record(ray(1, 5), -1);
         assertEquals(10, h.sampleOf(ray(3, 40)), "a ray without a sample leaves the hint");
+        h.record(ray(7, 5), 0);
+        assertEquals(4, h.sampleOf(ray(6, 40)), "a maximum at a ray's first sample is recorded: 7 from the eye");
     }
 
     /**

@@ -207,7 +207,9 @@ class BlockBoundsTest {
     @Test
     void cellMasksRefuseAScanOfAnotherGrid() {
         Volume v = random(11, 7, 6, 1);
-        assertThrows(IllegalArgumentException.class, () -> BlockBounds.cellMasks(v, new boolean[v.blockBounds().blockCount() + 1],
+        // 3 x 2 x 2 blocks
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> BlockBounds.cellMasks(v, new boolean[13],
                 (lo, hi, block, cell) -> true));
+        assertEquals("expected 12 blocks, got 13", e.getMessage());
     }
 }
