@@ -11,7 +11,8 @@ for each package P; see docs/RELIABILITY.md):
 REPORT_DIR defaults to every target/pit-reports/volvis.*/ directory; @COMMIT names the tree the run was made
 on, whose source lines the rules are matched against (git show), when the working tree has moved on.
 REPORT_DIR@COMMIT+LATER_DIR@LATER_COMMIT reads a package's run and a later, narrower run over some of its classes
-(-Dpit.classes, with the package's tests): each class the later run mutated takes its mutants from there. Each survivor (SURVIVED or
+(-Dpit.classes, with the package's tests): each class of the package the later run mutated takes its mutants
+from there (a narrow run over classes of two packages can be laid over both). Each survivor (SURVIVED or
 NO_COVERAGE) is matched against the rules of tools/mutant-verdicts.tsv, in order, by its class, method,
 PIT's description and the text of its source line (regular expressions, searched), so a rule holds
 when lines move. The first matching rule gives the verdict:
@@ -70,11 +71,18 @@ def source_line(cls, line, rev=None, cache={}):
 
 
 def read_runs(arg):
-    """[(mutation elements, commit)] of a report, and of the later runs over some of its classes after '+'."""
+    """[(mutation elements, commit)] of a report, and of the later runs over some of its classes after '+' (only
+    their classes of the first report's package: a narrow run may have mutated classes of several packages)."""
     runs = []
+    package = None
     for part in arg.split("+"):
         d, _, rev = part.partition("@")
-        runs.append(([m for m in ET.parse(os.path.join(d, "mutations.xml")).getroot()], rev or None))
+        ms = [m for m in ET.parse(os.path.join(d, "mutations.xml")).getroot()]
+        if package is None:
+            package = os.path.basename(d.rstrip("/"))
+        else:
+            ms = [m for m in ms if top_class(m).rpartition(".")[0] == package]
+        runs.append((ms, rev or None))
     return runs
 
 
