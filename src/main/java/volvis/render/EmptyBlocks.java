@@ -1,6 +1,7 @@
 package volvis.render;
 
 import java.util.Arrays;
+import java.util.function.BooleanSupplier;
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.volume.BlockBounds;
@@ -75,12 +76,12 @@ final class EmptyBlocks {
      * The masks of the cells {@code filter} lets show in the blocks not {@code empty}; a block where none
      * does is made empty.
      */
-    private static long[] cellMasks(volvis.volume.Volume v, boolean[] empty, BlockBounds.CellFilter filter) {
+    private static long[] cellMasks(volvis.volume.Volume v, boolean[] empty, BlockBounds.CellFilter filter, BooleanSupplier stop) {
         boolean[] scan = new boolean[empty.length];
         for (int b = 0; b < empty.length; b++) {
             scan[b] = !empty[b];
         }
-        long[] cells = BlockBounds.cellMasks(v, scan, filter);
+        long[] cells = BlockBounds.cellMasks(v, scan, filter, stop);
         for (int b = 0; b < empty.length; b++) {
             empty[b] = cells[b] == 0;
         }
@@ -95,7 +96,7 @@ final class EmptyBlocks {
      * touch is empty.
      */
     static EmptyBlocks of2D(BlockBounds bounds, float[] gradientBounds, TransferFunction2D.Packed widgets) {
-        return of2D(bounds, gradientBounds, widgets, null, null);
+        return of2D(bounds, gradientBounds, widgets, null, null, () -> false);
     }
 
     /**
@@ -103,9 +104,10 @@ final class EmptyBlocks {
      * the volume whose trilinear bounds {@code bounds} are, and {@code levels} its gradient's cell levels
      * ({@link volvis.volume.GradientVolume#cellLevels}) under {@code gradientBounds} (either null: none): a cell
      * shows if some widget reaches its bounds at its level's gradient bound. A block none of whose cells shows is empty.
+     * Building the masks throws {@link java.util.concurrent.CancellationException} once {@code stop} says so.
      */
     static EmptyBlocks of2D(BlockBounds bounds, float[] gradientBounds, TransferFunction2D.Packed widgets,
-            volvis.volume.Volume cellsOf, byte[] levels) {
+            volvis.volume.Volume cellsOf, byte[] levels, BooleanSupplier stop) {
         float[] lo = bounds.lower();
         float[] hi = bounds.upper();
         boolean[] empty = new boolean[lo.length];
@@ -113,7 +115,7 @@ final class EmptyBlocks {
             empty[b] = !touches(widgets, lo[b], hi[b], gradientBounds[b]);
         }
         long[] cells = cellsOf == null || levels == null ? null : cellMasks(cellsOf, empty, (l, h, b, c) ->
-                touches(widgets, l, h, volvis.volume.GradientVolume.cellBound(gradientBounds[b], levels[c])));
+                touches(widgets, l, h, volvis.volume.GradientVolume.cellBound(gradientBounds[b], levels[c])), stop);
         return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty), cells);
     }
 

@@ -1,5 +1,7 @@
 package volvis.render;
 
+import java.util.function.BooleanSupplier;
+
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.volume.BlockBounds;
@@ -97,12 +99,20 @@ public final class Frame {
         this(scene, camera, settings, width, height, false, null);
     }
 
-    /**
-     * A frame that, with {@code skipping}, passes over blocks that cannot contribute; {@code previous}
-     * (may be null) is the last frame's {@link EmptyBlocks}, reused if it still applies.
-     */
+    /** {@link #Frame(Scene, Camera, RenderSettings, int, int, boolean, EmptyBlocks, BooleanSupplier)}, never superseded. */
     Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height, boolean skipping,
           EmptyBlocks previous) {
+        this(scene, camera, settings, width, height, skipping, previous, () -> false);
+    }
+
+    /**
+     * A frame that, with {@code skipping}, passes over blocks that cannot contribute; {@code previous}
+     * (may be null) is the last frame's {@link EmptyBlocks}, reused if it still applies. Building the 2D
+     * function's cell masks stops with {@link java.util.concurrent.CancellationException} once {@code superseded}
+     * says so (a newer render has started).
+     */
+    Frame(Scene scene, Camera camera, RenderSettings settings, int width, int height, boolean skipping,
+          EmptyBlocks previous, BooleanSupplier superseded) {
         this.volume = scene.volume();
         this.gradient = scene.gradient();
         // rays march in the grid's own frame, where it is axis aligned (a rigid motion: lengths and shading unchanged)
@@ -179,7 +189,7 @@ public final class Frame {
             // mni-t1's 8.7 M voxels): a full-quality frame builds them, the interactive frames of a widget's drag do not
             byte[] levels = trilinear && !settings.interactive() ? gradient.cellLevels() : null;
             this.emptyBlocks = previous != null && previous.isFor2D(bounds, g, widgets) && (previous.cells != null || levels == null)
-                    ? previous : EmptyBlocks.of2D(bounds, g, widgets, levels != null ? volume : null, levels);
+                    ? previous : EmptyBlocks.of2D(bounds, g, widgets, levels != null ? volume : null, levels, superseded);
         } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.ISOSURFACES) {
             // the filter's own bounds: a cubic one reaches further and overshoots
             var bounds = sampleBounds();

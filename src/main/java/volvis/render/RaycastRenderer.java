@@ -95,7 +95,8 @@ public final class RaycastRenderer implements AutoCloseable {
         }
         long start = System.nanoTime();
         final long myGeneration = generation.incrementAndGet();
-        Frame frame = new Frame(scene, camera, settings, width, height, skipping, lastEmptyBlocks);
+        Frame frame = new Frame(scene, camera, settings, width, height, skipping, lastEmptyBlocks,
+                () -> generation.get() != myGeneration);
         if (frame.emptyBlocks != null) {
             lastEmptyBlocks = frame.emptyBlocks;
         }

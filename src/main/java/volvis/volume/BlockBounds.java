@@ -154,9 +154,10 @@ public final class BlockBounds {
      * is set for cell (i, j, k) when {@code filter} says so of the cell's bounds, its eight corners' range
      * widened as the blocks' bounds are, so that every sample whose cell it is lies in them. Only the blocks
      * with {@code scan[b]} are judged (the others get 0: none of their cells shows). Cells past the grid's
-     * get 0. On all cores; {@code filter} is called from several threads.
+     * get 0. On all cores; {@code filter} and {@code stop} are called from several threads. Throws
+     * {@link java.util.concurrent.CancellationException} once {@code stop} says so (asked a row of blocks at a time).
      */
-    public static long[] cellMasks(Volume v, boolean[] scan, CellFilter filter) {
+    public static long[] cellMasks(Volume v, boolean[] scan, CellFilter filter, java.util.function.BooleanSupplier stop) {
         final int nx = v.nx();
         final int ny = v.ny();
         final int nz = v.nz();
@@ -179,6 +180,9 @@ public final class BlockBounds {
         final long[] masks = new long[scan.length];
         IntStream.range(0, bz).parallel().forEach(kb -> {
             for (int jb = 0; jb < by; jb++) {
+                if (stop.getAsBoolean()) {
+                    throw new java.util.concurrent.CancellationException("cell masks: superseded");
+                }
                 for (int ib = 0; ib < bx; ib++) {
                     int b = ib + bx * (jb + by * kb);
                     if (!scan[b]) {

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -303,7 +304,7 @@ class SkippingTest {
         BlockBounds bb = v.blockBounds();
         TransferFunction2D.Packed widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
                 new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
-        EmptyBlocks e = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets, v, g.cellLevels());
+        EmptyBlocks e = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets, v, g.cellLevels(), () -> false);
         EmptyBlocks blocksOnly = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets);
         assertNull(blocksOnly.cells);
         for (int b = 0; b < bb.blockCount(); b++) {
@@ -358,6 +359,9 @@ class SkippingTest {
                 "an interactive frame reuses them");
         assertTrue(new Frame(scene, cam, full, 32, 32, true, still.emptyBlocks).emptyBlocks == still.emptyBlocks,
                 "so does a full frame");
+        // a frame superseded while it builds the masks stops; one that finds them builds nothing and is not stopped
+        assertThrows(java.util.concurrent.CancellationException.class, () -> new Frame(scene, cam, full, 32, 32, true, drag.emptyBlocks, () -> true));
+        assertTrue(new Frame(scene, cam, full, 32, 32, true, still.emptyBlocks, () -> true).emptyBlocks == still.emptyBlocks);
         RenderSettings nearest = full.toBuilder().interpolation(Interpolation.NEAREST).build();
         assertNull(new Frame(scene, cam, nearest, 32, 32, true, null).emptyBlocks.cells, "nearest samples use no masks");
     }

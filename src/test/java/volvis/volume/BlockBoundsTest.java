@@ -135,7 +135,7 @@ class BlockBoundsTest {
                 blockOf.put(cell, block);
                 // a decision no simple rule reproduces: the filter's answer must land on the cell's own bit
                 return Integer.hashCode(cell * 0x9E3779B1) % 5 < 3;
-            });
+            }, () -> false);
             assertEquals(b.blockCount(), masks.length);
             Random r = new Random(3);
             int cx = Math.max(1, n[0] - 1);
@@ -198,7 +198,7 @@ class BlockBoundsTest {
         BlockBounds.cellMasks(v, new boolean[] {true}, (lo, hi, block, cell) -> {
             asked.put(cell, new float[] {lo, hi});
             return true;
-        });
+        }, () -> false);
         assertArrayEquals(new float[] {7.25f, 7.25f}, asked.get(0));
         float[] varying = asked.get(1 + 3 * (1 + 3 * 1));
         assertTrue(varying[0] < 7.25f && varying[1] > 9f, "the cell at (1, 1, 1) is widened: " + java.util.Arrays.toString(varying));
@@ -209,7 +209,25 @@ class BlockBoundsTest {
         Volume v = random(11, 7, 6, 1);
         // 3 x 2 x 2 blocks
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> BlockBounds.cellMasks(v, new boolean[13],
-                (lo, hi, block, cell) -> true));
+                (lo, hi, block, cell) -> true, () -> false));
         assertEquals("expected 12 blocks, got 13", e.getMessage());
+    }
+
+    /** A superseded build stops: with {@code stop} true from the start no cell is judged; true later, it throws on the way. */
+    @Test
+    void cellMasksStopWhenToldTo() {
+        Volume v = random(30, 30, 30, 2);
+        boolean[] scan = new boolean[v.blockBounds().blockCount()];
+        java.util.Arrays.fill(scan, true);
+        java.util.concurrent.atomic.AtomicInteger judged = new java.util.concurrent.atomic.AtomicInteger();
+        assertThrows(java.util.concurrent.CancellationException.class, () -> BlockBounds.cellMasks(v, scan, (lo, hi, block, cell) -> {
+            judged.incrementAndGet();
+            return true;
+        }, () -> true));
+        assertEquals(0, judged.get(), "no cell judged");
+        java.util.concurrent.atomic.AtomicInteger asked = new java.util.concurrent.atomic.AtomicInteger();
+        assertThrows(java.util.concurrent.CancellationException.class, () -> BlockBounds.cellMasks(v, scan, (lo, hi, block, cell) -> true,
+                () -> asked.incrementAndGet() > 20));
+        assertTrue(asked.get() > 20, "asked as it goes");
     }
 }
