@@ -42,8 +42,8 @@ final class MipFunction implements RayFunction {
         }
         w.start(ray);
         int end;
-        march:
         if (max < ceiling) {
+            march:
             while ((end = w.nextAbove(max)) >= 0) {
                 for (int s = w.first; s <= end; s++) {
                     float x = ray.x0 + s * ray.dx;
