@@ -20,7 +20,11 @@ final class DepthHint {
         this.invStep = 1 / f.step;
     }
 
-    /** The index of {@code ray}'s sample nearest the last extreme's distance, or −1 if it has none there (or no hint yet). */
+    /**
+     * The index of {@code ray}'s sample nearest the last extreme's distance, counted from the ray's entry
+     * ({@link Ray#tEnter}; with jitter the samples start a fraction of a step later, so the index may be one off
+     * the nearest, which only orders the samples differently), or −1 if it has none there (or no hint yet).
+     */
     int sampleOf(Ray ray) {
         double u = (distance - ray.tEnter) * invStep + 0.5;
         // NaN (no hint yet) fails the test too; the cast saturates

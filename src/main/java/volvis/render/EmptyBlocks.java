@@ -29,6 +29,7 @@ import volvis.volume.BlockBounds;
  * change: O(1) per block for the flags, by a prefix count over the table, and O(cap) per block for the
  * distances, by the separable form of the L∞ distance transform,
  * d(p) = min_qz max(|pz − qz|, min_qy max(|py − qy|, min_qx max(|px − qx|, [q not empty] ? 0 : ∞))).
+ * The 2D function's cell masks add a pass over the cells of the blocks not empty by their bounds (64 a block).
  */
 final class EmptyBlocks {
     /** The largest clearance stored: bigger cubes pay little more, and the cap bounds the transform's cost. */

@@ -35,27 +35,32 @@ final class MipFunction implements RayFunction {
         final float ceiling = f.sampleCeiling();
         final BlockWalker w = walker;
         float max = Float.NEGATIVE_INFINITY;
-        // the sample where the last ray had its maximum first (see DepthHint), when skipping can use it
+        // the sample where the last ray had its maximum first (see DepthHint), when skipping can use it; only below
+        // the ceiling: at or above it (trilinear rounding can pass the volume's maximum by an ulp) the march must
+        // still stop at its own first such sample, as without the hint; and a NaN is passed over, as the march does
         int at = hint != null ? hint.sampleOf(ray) : -1;
         if (at >= 0) {
-            max = f.sample(ray.x0 + at * ray.dx, ray.y0 + at * ray.dy, ray.z0 + at * ray.dz);
+            float v = f.sample(ray.x0 + at * ray.dx, ray.y0 + at * ray.dy, ray.z0 + at * ray.dz);
+            if (v < ceiling) {
+                max = v;
+            } else {
+                at = -1;
+            }
         }
         w.start(ray);
         int end;
-        if (max < ceiling) {
-            march:
-            while ((end = w.nextAbove(max)) >= 0) {
-                for (int s = w.first; s <= end; s++) {
-                    float x = ray.x0 + s * ray.dx;
-                    float y = ray.y0 + s * ray.dy;
-                    float z = ray.z0 + s * ray.dz;
-                    float v = f.sample(x, y, z);
-                    if (v > max) {
-                        max = v;
-                        at = s;
-                        if (v >= ceiling) {
-                            break march;
-                        }
+        march:
+        while ((end = w.nextAbove(max)) >= 0) {
+            for (int s = w.first; s <= end; s++) {
+                float x = ray.x0 + s * ray.dx;
+                float y = ray.y0 + s * ray.dy;
+                float z = ray.z0 + s * ray.dz;
+                float v = f.sample(x, y, z);
+                if (v > max) {
+                    max = v;
+                    at = s;
+                    if (v >= ceiling) {
+                        break march;
                     }
                 }
             }

@@ -152,7 +152,8 @@ public final class BlockBounds {
     /**
      * Per block of {@code v}'s bounds, a mask of the block's cells that may show: bit {@link #cellBit}(i, j, k)
      * is set for cell (i, j, k) when {@code filter} says so of the cell's bounds, its eight corners' range
-     * widened as the blocks' bounds are, so that every sample whose cell it is lies in them. Only the blocks
+     * widened by its block's rounding slack (at least the cell's own: the ulp grows with the magnitude; none for
+     * equal corners), so that every sample whose cell it is lies in them. Only the blocks
      * with {@code scan[b]} are judged (the others get 0: none of their cells shows). Cells past the grid's
      * get 0. On all cores; {@code filter} and {@code stop} are called from several threads. Throws
      * {@link java.util.concurrent.CancellationException} once {@code stop} says so (asked a row of blocks at a time).
