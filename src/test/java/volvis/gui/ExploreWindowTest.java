@@ -121,7 +121,7 @@ class ExploreWindowTest {
         selectTab("Explore");
         Pane p = window.panes.get(0);
         GuiActionRunner.execute(() -> explore().speed.setValue(8.0));
-        fixture.toggleButton("explore-play").click();
+        GuiTestSupport.click(fixture.toggleButton("explore-play"));
         Set<Integer> seen = new HashSet<>();
         boolean[] interactive = {false};
         AtomicLong worst = new AtomicLong();
@@ -156,7 +156,7 @@ class ExploreWindowTest {
         // (the event thread paints each frame through software OpenGL), so the bound is on the 95th percentile
         assertTrue(p95 < 100_000_000L, "event thread latency while playing: 95th percentile " + p95 / 1e6 + " ms");
         assertTrue(worst.get() < 1_000_000_000L, "event thread latency while playing: worst " + worst.get() / 1e6 + " ms");
-        fixture.toggleButton("explore-play").click();
+        GuiTestSupport.click(fixture.toggleButton("explore-play"));
         assertFalse(GuiActionRunner.execute(() -> window.isPlaying()));
         assertFalse(awaitFull(p).interactive(), "the full frame when it stops");
     }

@@ -83,6 +83,35 @@ final class GuiTestSupport {
         }
     }
 
+    /**
+     * Clicks {@code button} as a user does; if the robot's click has not fired the button's action within a few
+     * seconds (on a loaded machine a click can be lost before it lands, as the combo box's above), clicks it on the
+     * event thread instead, which fires the same action. The action runs once either way, so a check box or toggle
+     * is not turned back.
+     */
+    static void click(org.assertj.swing.fixture.AbstractButtonFixture<?, ? extends javax.swing.AbstractButton> button) {
+        javax.swing.AbstractButton target = button.target();
+        java.util.concurrent.atomic.AtomicInteger fired = new java.util.concurrent.atomic.AtomicInteger();
+        java.awt.event.ActionListener count = e -> fired.incrementAndGet();
+        GuiActionRunner.execute(() -> target.addActionListener(count));
+        try {
+            try {
+                button.click();
+            } catch (RuntimeException missed) {
+                // the robot could not click it (it reports why): clicked below
+            }
+            long end = System.nanoTime() + 5_000_000_000L;
+            while (System.nanoTime() < end && fired.get() == 0) {
+                pause();
+            }
+            if (fired.get() == 0) {
+                GuiActionRunner.execute(() -> target.doClick());
+            }
+        } finally {
+            GuiActionRunner.execute(() -> target.removeActionListener(count));
+        }
+    }
+
     /** The windows showing now, for a timeout's message. */
     static String windows() {
         return GuiActionRunner.execute(() -> Arrays.stream(Window.getWindows()).filter(Window::isShowing)

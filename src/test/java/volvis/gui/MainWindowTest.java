@@ -141,7 +141,7 @@ class MainWindowTest {
         selectTab("Raycaster");
         List<int[]> images = new ArrayList<>();
         for (RenderMode m : RenderMode.values()) {
-            fixture.radioButton("mode-" + m.label()).click();
+            GuiTestSupport.click(fixture.radioButton("mode-" + m.label()));
             GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
             RenderResult r = awaitFullFrame();
             for (int[] before : images) {
@@ -156,7 +156,7 @@ class MainWindowTest {
     void theColourMapIsOfferedForTheModesThatUseItAndViridisBringsItsLegend() throws Exception {
         selectTab("Raycaster");
         for (RenderMode m : RenderMode.values()) {
-            fixture.radioButton("mode-" + m.label()).click();
+            GuiTestSupport.click(fixture.radioButton("mode-" + m.label()));
             GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
             if (m.usesColourMap()) {
                 fixture.comboBox("colour-map").requireEnabled();
@@ -164,7 +164,7 @@ class MainWindowTest {
                 fixture.comboBox("colour-map").requireDisabled();
             }
         }
-        fixture.radioButton("mode-mip").click();
+        GuiTestSupport.click(fixture.radioButton("mode-mip"));
         GuiTestSupport.waitFor("MIP", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.MIP));
         fixture.checkBox("legend").requireNotSelected();
         fixture.comboBox("colour-map").selectItem(java.util.regex.Pattern.compile("Viridis"));
@@ -175,7 +175,7 @@ class MainWindowTest {
         int top = volvis.render.ColourMap.VIRIDIS.argb(1);
         assertTrue(Arrays.stream(r.argb()).anyMatch(p -> p == top) || Arrays.stream(r.argb()).anyMatch(p -> Pixels.green(p) > 150
                 && Pixels.blue(p) < 100), "the frame is in viridis' colours");
-        fixture.checkBox("legend").click();
+        GuiTestSupport.click(fixture.checkBox("legend"));
         GuiTestSupport.waitFor("no legend", 30, () -> onEdt(() -> !window.state.settings().legend() && window.view.legend() == null));
     }
 
@@ -403,7 +403,7 @@ class MainWindowTest {
     @Test
     void theIsosurfaceEditorAddsEditsAndRemovesSurfaces() throws Exception {
         selectTab("Raycaster");
-        fixture.radioButton("mode-iso").click();
+        GuiTestSupport.click(fixture.radioButton("mode-iso"));
         GuiTestSupport.waitFor("iso", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.ISO));
         int[] before = awaitFullFrame().argb();
         // the default surface is shown, and the first edit makes it explicit
@@ -416,9 +416,9 @@ class MainWindowTest {
                 && Math.abs(window.state.settings().isosurfaces().get(0).value() - bigger) < 1e-9));
         int[] edited = awaitFullFrame().argb();
         assertFalse(Arrays.equals(before, edited), "another isovalue gives another image");
-        fixture.button("iso-add").click();
+        GuiTestSupport.click(fixture.button("iso-add"));
         GuiTestSupport.waitFor("two surfaces", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 2));
-        fixture.button("iso-remove").requireEnabled().click();
+        GuiTestSupport.click(fixture.button("iso-remove").requireEnabled());
         GuiTestSupport.waitFor("one surface again", 30, () -> onEdt(() -> window.state.settings().isosurfaces().size() == 1));
         awaitFullFrame();
     }
@@ -464,13 +464,13 @@ class MainWindowTest {
         fixture.spinner("crop-x0").enterTextAndCommit("0.9");
         GuiTestSupport.waitFor("an empty box is refused", 30, () -> onEdt(() -> window.state.settings().crop().x0() == 0
                 && ((Number) window.raycasterPanel.cropping.crop[0].getValue()).doubleValue() == 0));
-        fixture.button("crop-reset").click();
+        GuiTestSupport.click(fixture.button("crop-reset"));
         GuiTestSupport.waitFor("the whole volume", 30, () -> onEdt(() -> window.state.settings().crop().isFull()));
-        fixture.checkBox("clip").click();
+        GuiTestSupport.click(fixture.checkBox("clip"));
         GuiTestSupport.waitFor("the clipping plane", 30, () -> onEdt(() -> window.state.settings().clip().enabled()));
         int[] clipped = awaitFullFrame().argb();
         assertFalse(Arrays.equals(whole, clipped), "the clipping plane changes the image");
-        fixture.checkBox("clip").click();
+        GuiTestSupport.click(fixture.checkBox("clip"));
         GuiTestSupport.waitFor("no clipping plane", 30, () -> onEdt(() -> !window.state.settings().clip().enabled()));
         awaitFullFrame();
     }

@@ -168,7 +168,7 @@ class TransferFunctionEditorTest {
         TriangleWidget w = tf2().widget(0);
         assertEquals(w.radius(), on(() -> window.tf2dPanel.radius.number()));
         assertEquals(w.baseIntensity(), on(() -> window.tf2dPanel.base.number()));
-        fixture.button("tf2d-remove").click();
+        GuiTestSupport.click(fixture.button("tf2d-remove"));
         fixture.spinner("tf2d-radius").requireDisabled();
         fixture.spinner("tf2d-intensity").requireDisabled();
         fixture.slider("tf2d-opacity").requireDisabled();
@@ -236,7 +236,7 @@ class TransferFunctionEditorTest {
 
         // the 2D side counts too
         selectTab("2D transfer function");
-        fixture.button("tf2d-add").click();
+        GuiTestSupport.click(fixture.button("tf2d-add"));
         assertTrue(on(() -> window.tf2dPanel.hasUnsavedEdits()));
         assertTrue(on(() -> window.state.dataset().hasUnsavedEdits()));
 
@@ -316,13 +316,13 @@ class TransferFunctionEditorTest {
         robot.waitForIdle();
         assertFalse(widgets().equals(ws.get(0)), "the drag moved the base");
         ws.add(widgets());
-        fixture.button("tf2d-add").click();
+        GuiTestSupport.click(fixture.button("tf2d-add"));
         GuiTestSupport.waitFor("a widget added", 10, () -> widgets().size() == ws.get(1).size() + 1);
         ws.add(widgets());
         fixture.spinner("tf2d-opacity-value").enterTextAndCommit("0.25");
         GuiTestSupport.waitFor("opacity 0.25", 10, () -> widgets().stream().anyMatch(w -> w.opacity() == 0.25));
         ws.add(widgets());
-        fixture.button("tf2d-remove").click();
+        GuiTestSupport.click(fixture.button("tf2d-remove"));
         GuiTestSupport.waitFor("a widget removed", 10, () -> widgets().size() == ws.get(3).size() - 1);
         ws.add(widgets());
         robot.focusAndWaitForFocusGain(v2);
@@ -482,7 +482,8 @@ class TransferFunctionEditorTest {
         selectTab("Transfer function");
         TransferFunctionView v = window.tfPanel.view;
         assertTrue(on(v::isLogScale), "log is the default");
-        fixture.checkBox("tf-log").uncheck();
+        // checked, so a click unchecks it
+        GuiTestSupport.click(fixture.checkBox("tf-log").requireSelected());
         GuiTestSupport.waitFor("linear", 10, () -> !on(v::isLogScale));
         HistogramBars bars = on(v::bars);
         assertTrue(bars.clipped, "the phantom's background is a spike");
