@@ -358,27 +358,46 @@ public final class GradientVolume {
         final int cz = Math.max(1, nz - 1);
         final int cy = Math.max(1, ny - 1);
         final int cx = Math.max(1, nx - 1);
-        IntStream.range(0, cz).parallel().forEach(k -> {
-            // the largest magnitude of each (i, j) column over the cell's two slices, then over its 2 x 2 in (i, j)
-            int slice = nx * ny;
-            int p0 = slice * k;
-            int p1 = slice * Math.min(k + 1, nz - 1);
+        // runs of slices, a few per core, each walked in order so that a slice's magnitudes serve both cells it bounds
+        final int runs = Math.min(cz, 4 * Runtime.getRuntime().availableProcessors());
+        final int slice = nx * ny;
+        IntStream.range(0, runs).parallel().forEach(r -> {
+            int kFrom = (int) ((long) cz * r / runs);
+            int kTo = (int) ((long) cz * (r + 1) / runs);
+            float[] lower = magnitudesOf(kFrom, new float[slice]);
+            float[] upper = new float[slice];
             float[] col = new float[slice];
-            for (int p = 0; p < slice; p++) {
-                col[p] = Math.max(magnitudeAt(p0 + p), magnitudeAt(p1 + p));
-            }
-            for (int j = 0; j < cy; j++) {
-                int j1 = Math.min(j + 1, ny - 1);
-                int blockRow = bx * ((j >> shift) + by * (k >> shift));
-                for (int i = 0; i < cx; i++) {
-                    int i1 = Math.min(i + 1, nx - 1);
-                    float m = Math.max(Math.max(col[i + nx * j], col[i1 + nx * j]), Math.max(col[i + nx * j1], col[i1 + nx * j1]));
-                    float widened = widened(m);
-                    out[i + nx * (j + ny * k)] = (byte) level(widened, blocks[(i >> shift) + blockRow]);
+            for (int k = kFrom; k < kTo; k++) {
+                // the largest magnitude of each (i, j) column over the cell's two slices, then over its 2 x 2 in (i, j)
+                magnitudesOf(Math.min(k + 1, nz - 1), upper);
+                for (int p = 0; p < slice; p++) {
+                    col[p] = Math.max(lower[p], upper[p]);
                 }
+                for (int j = 0; j < cy; j++) {
+                    int j1 = Math.min(j + 1, ny - 1);
+                    int blockRow = bx * ((j >> shift) + by * (k >> shift));
+                    for (int i = 0; i < cx; i++) {
+                        int i1 = Math.min(i + 1, nx - 1);
+                        float m = Math.max(Math.max(col[i + nx * j], col[i1 + nx * j]), Math.max(col[i + nx * j1], col[i1 + nx * j1]));
+                        float widened = widened(m);
+                        out[i + nx * (j + ny * k)] = (byte) level(widened, blocks[(i >> shift) + blockRow]);
+                    }
+                }
+                float[] t = lower;
+                lower = upper;
+                upper = t;
             }
         });
         return out;
+    }
+
+    /** The magnitude of every voxel of slice {@code k} ({@link #magnitudeAt}), into {@code dest}; returns it. */
+    private float[] magnitudesOf(int k, float[] dest) {
+        int p0 = dest.length * k;
+        for (int p = 0; p < dest.length; p++) {
+            dest[p] = magnitudeAt(p0 + p);
+        }
+        return dest;
     }
 
     private float[] computeBlockMaxMagnitude() {
@@ -392,9 +411,19 @@ public final class GradientVolume {
         final int size = BlockBounds.SIZE;
         final int shift = BlockBounds.SHIFT;
         final float[] out = new float[bx * by * bz];
+        final int slice = nx * ny;
         IntStream.range(0, bz).parallel().forEach(kb -> {
             int k0 = kb << shift;
             int k1 = Math.min(nz - 1, k0 + size);
+            // the largest magnitude of each (i, j) column over the blocks' slices, each voxel's magnitude found once
+            float[] col = magnitudesOf(k0, new float[slice]);
+            float[] next = new float[slice];
+            for (int k = k0 + 1; k <= k1; k++) {
+                magnitudesOf(k, next);
+                for (int p = 0; p < slice; p++) {
+                    col[p] = Math.max(col[p], next[p]);
+                }
+            }
             for (int jb = 0; jb < by; jb++) {
                 int j0 = jb << shift;
                 int j1 = Math.min(ny - 1, j0 + size);
@@ -402,11 +431,9 @@ public final class GradientVolume {
                     int i0 = ib << shift;
                     int i1 = Math.min(nx - 1, i0 + size);
                     float mx = 0f;
-                    for (int k = k0; k <= k1; k++) {
-                        for (int j = j0; j <= j1; j++) {
-                            for (int i = i0; i <= i1; i++) {
-                                mx = Math.max(mx, voxelMagnitude(i, j, k));
-                            }
+                    for (int j = j0; j <= j1; j++) {
+                        for (int i = i0; i <= i1; i++) {
+                            mx = Math.max(mx, col[i + nx * j]);
                         }
                     }
                     out[ib + bx * (jb + by * kb)] = widened(mx);
