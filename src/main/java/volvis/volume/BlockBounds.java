@@ -111,8 +111,9 @@ public final class BlockBounds {
                     k0, Math.min(nz - 1, k1 + 1));
             float mn = range[0];
             float mx = range[1];
-            lo[b] = widenedLow(mn, mx);
-            hi[b] = widenedHigh(mn, mx);
+            float slack = slack(mn, mx);
+            lo[b] = lowered(mn, slack);
+            hi[b] = raised(mx, slack);
         });
     }
 
@@ -125,14 +126,14 @@ public final class BlockBounds {
         return mn == mx ? 0f : 16 * Math.ulp(Math.max(Math.abs(mn), Math.abs(mx)));
     }
 
-    /** The lower bound on every float interpolation of values in [mn, mx]; kept finite near the float limits. */
-    static float widenedLow(float mn, float mx) {
-        return Math.max(mn - slack(mn, mx), -Float.MAX_VALUE);
+    /** A range's least value lowered by {@code slack}: kept finite, as the widening may pass the float range near its limits. */
+    private static float lowered(float mn, float slack) {
+        return Math.max(mn - slack, -Float.MAX_VALUE);
     }
 
-    /** The upper bound on every float interpolation of values in [mn, mx]; kept finite near the float limits. */
-    static float widenedHigh(float mn, float mx) {
-        return Math.min(mx + slack(mn, mx), Float.MAX_VALUE);
+    /** A range's largest value raised by {@code slack}, kept finite. */
+    private static float raised(float mx, float slack) {
+        return Math.min(mx + slack, Float.MAX_VALUE);
     }
 
     /** Which cells may show, judged by {@link #cellMasks} from a cell's bounds. */
@@ -213,7 +214,7 @@ public final class BlockBounds {
                                 mn = Math.min(mn, Math.min(a, c));
                                 mx = Math.max(mx, Math.max(a, c));
                                 float slack = mn == mx ? 0f : blockSlack;
-                                if (filter.mayShow(Math.max(mn - slack, -Float.MAX_VALUE), Math.min(mx + slack, Float.MAX_VALUE), b, p)) {
+                                if (filter.mayShow(lowered(mn, slack), raised(mx, slack), b, p)) {
                                     mask |= 1L << cellBit(i, j, k);
                                 }
                             }
