@@ -136,7 +136,7 @@ final class BlockWalker {
         farY = (Float.floatToRawIntBits(dy) >>> 31) ^ 1;
         farZ = (Float.floatToRawIntBits(dz) >>> 31) ^ 1;
         samples = r.samples;
-        nextSample = 0;
+        nextSample = r.firstSample;
     }
 
     /**

@@ -157,6 +157,39 @@ final class EmptyBlocks {
         return new EmptyBlocks(bounds, ISOVALUES, iso.clone(), clearances(bounds, empty), null);
     }
 
+    /** {@link #boundaryBlocks}, made on first use. */
+    private int[] boundary;
+
+    /**
+     * The blocks that are not empty and have a face neighbour that is empty or beyond the grid, in index
+     * order: where a ray can first meet a block that is not empty ({@link FirstHits}). Made once, on first use.
+     */
+    synchronized int[] boundaryBlocks() {
+        if (boundary == null) {
+            int nx = bounds.blocksX();
+            int ny = bounds.blocksY();
+            int nz = bounds.blocksZ();
+            byte[] c = clearance;
+            int[] list = new int[c.length];
+            int n = 0;
+            for (int k = 0, b = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++, b++) {
+                        // a block that is not empty with an empty block within one has clearance −1
+                        if (c[b] == -1 ? i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1
+                                || c[b - 1] > 0 || c[b + 1] > 0 || c[b - nx] > 0 || c[b + nx] > 0
+                                || c[b - nx * ny] > 0 || c[b + nx * ny] > 0
+                                : c[b] < 0 && (i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1)) {
+                            list[n++] = b;
+                        }
+                    }
+                }
+            }
+            boundary = Arrays.copyOf(list, n);
+        }
+        return boundary;
+    }
+
     /** True if these clearances were derived from the same bounds and isovalues. */
     boolean isForIsovalues(BlockBounds b, float[] iso) {
         return bounds == b && gradientBounds == ISOVALUES && Arrays.equals(key, iso);

@@ -13,6 +13,11 @@ public final class Ray {
     public float dy;
     public float dz;
     public int samples;
+    /**
+     * The first sample a ray function need look at: those before it lie in blocks the frame's transfer function
+     * leaves transparent ({@link FirstHits}); 0 where the frame does not know.
+     */
+    public int firstSample;
     /** Unit direction in world space. */
     public double dirX;
     public double dirY;

@@ -102,6 +102,7 @@ public final class RaycastRenderer implements AutoCloseable {
         }
         int[] image = new int[width * height];
         int jump = settings.interactive() ? settings.jump() : 1;
+        FirstHits hits = FirstHits.of(frame, jump);
         int tilesX = (width + TILE - 1) / TILE;
         int tilesY = (height + TILE - 1) / TILE;
         int tileCount = tilesX * tilesY;
@@ -110,7 +111,7 @@ public final class RaycastRenderer implements AutoCloseable {
         List<Future<?>> work = new ArrayList<>(used);
         for (int t = 0; t < used; t++) {
             work.add(pool.submit(() -> {
-                TileTracer tracer = new TileTracer(frame, image, jump);
+                TileTracer tracer = new TileTracer(frame, image, jump, hits);
                 int tile;
                 while ((tile = next.getAndIncrement()) < tileCount) {
                     if (generation.get() != myGeneration) {
@@ -193,6 +194,8 @@ public final class RaycastRenderer implements AutoCloseable {
         private final Frame f;
         private final int[] image;
         private final int jump;
+        /** Where each ray may first take a sample that is not transparent, or null. */
+        private final FirstHits hits;
         private final RayFunction function;
         private final Ray ray = new Ray();
         private final double[] dir = new double[3];
@@ -233,8 +236,9 @@ public final class RaycastRenderer implements AutoCloseable {
          */
         private final double jitter;
 
-        TileTracer(Frame f, int[] image, int jump) {
+        TileTracer(Frame f, int[] image, int jump, FirstHits hits) {
             this.f = f;
+            this.hits = hits;
             this.image = image;
             this.jump = jump;
             this.function = f.settings.mode().create(f);
@@ -289,6 +293,10 @@ public final class RaycastRenderer implements AutoCloseable {
         }
 
         private int tracePixel(int px, int py) {
+            if (hits != null && hits.missesAll(px, py)) {
+                // the ray meets no block that is not empty: no sample of it shows, so it is what a ray of no samples gives
+                return Pixels.argb(0, 0, 0);
+            }
             f.camera.rayDirection(px, py, f.width, f.height, dir);
             // direction in voxel units per world unit of travel
             double vx = dir[0] * isx;
@@ -393,6 +401,12 @@ public final class RaycastRenderer implements AutoCloseable {
             r.cutNy = (float) (nearAxis == 3 ? clipNy : nearAxis == 1 ? 1 : 0);
             r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
+            if (hits != null) {
+                r.samples = hits.sampleCount(px, py, tStart, step, r.samples);
+                r.firstSample = hits.firstSample(px, py, tStart, step, r.samples);
+            } else {
+                r.firstSample = 0;
+            }
             r.x0 = (float) (ex + tStart * vx);
             r.y0 = (float) (ey + tStart * vy);
             r.z0 = (float) (ez + tStart * vz);

@@ -1,0 +1,297 @@
+package volvis.render;
+
+import java.util.Arrays;
+import volvis.volume.BlockBounds;
+import volvis.volume.Volume;
+
+/**
+ * Per traced pixel of a frame, bounds on the world distances from the eye between which its ray can take a
+ * sample in a block that is not empty ({@link EmptyBlocks}): the samples before the first bound and after the
+ * second are never handed to the ray function, and a ray that meets no such block takes no sample at all. On a
+ * brain under its preset most rays cross the volume's box without meeting one, and nine in ten of the walker's
+ * empty runs lay before a ray's first sampled one.
+ *
+ * <p>Built per frame by casting the blocks forward: each block that is not empty and has a face neighbour that
+ * is empty or beyond the grid (a boundary block) writes its least and greatest distance from the eye, rounded
+ * outwards, into every traced pixel of the bounding rectangle of its eight projected corners, widened by a pixel;
+ * each pixel keeps the least and the greatest. Exact (the same samples contribute, in the same order) because:
+ * <ul>
+ *   <li>A sample lies in the closed box of its cell's block. Let U be the union of the closed boxes of the blocks
+ *       that are not empty, and P the first point of the ray (from the eye) in U, or the last. Unless P is the eye
+ *       itself, P is on U's boundary, so one of the (up to eight) blocks around P is empty or beyond the grid;
+ *       walking the face adjacencies among them from it to one that is not empty passes a boundary block that holds
+ *       P. That block's distances bound P's, and P's ray goes through the block's projection, which lies in the
+ *       hull of its projected corners (all in front of the eye; a box with a corner not in front covers the whole
+ *       image). An eye in U (or within a hundredth of a voxel of it) sets every first bound to 0.</li>
+ *   <li>The samples' float positions are within 3.1e-4 voxels of the exact ray points when no axis is longer
+ *       than {@link #MAX_AXIS} voxels (the start and step rounded to float, and two float operations, at
+ *       coordinates under 2048), which {@link #margin} covers many times; the same bound keeps every sample
+ *       inside [0, n − 1] on each axis (the rays are clipped {@link RaycastRenderer#INSET} inside), so none
+ *       of the samples passed over is a lone sample outside the volume that the walker would take.</li>
+ * </ul>
+ * Only for the modes that take nothing from a transparent sample, compositing and the 2D transfer function (not
+ * isosurfaces, which compare neighbouring samples), and not on a volume one voxel thick, whose flat axis the
+ * rays do not follow. About a millisecond a frame on mni-t1 (4.7 k boundary blocks, a 512² frame).
+ */
+final class FirstHits {
+    /** The longest axis, in voxels, for which the rounding bound above holds. */
+    static final int MAX_AXIS = 2048;
+
+    private final float[] nearest;
+    /** Per traced pixel, an upper bound on the distance of the ray's last sample in a block that is not empty. */
+    private final float[] farthest;
+    private final int columns;
+    private final int jump;
+    /** World distance the float positions may lie off the exact ray, many times over. */
+    private final double margin;
+
+    private FirstHits(float[] nearest, float[] farthest, int columns, int jump, double margin) {
+        this.nearest = nearest;
+        this.farthest = farthest;
+        this.columns = columns;
+        this.jump = jump;
+        this.margin = margin;
+    }
+
+    /** Whether frame {@code f} passes over the samples before its rays' first hits. */
+    static boolean applies(Frame f) {
+        if (f.emptyBlocks == null) {
+            return false;
+        }
+        ModeDefinition.Colouring c = f.settings.mode().definition().colouring();
+        if (c != ModeDefinition.Colouring.TRANSFER_FUNCTION_1D && c != ModeDefinition.Colouring.TRANSFER_FUNCTION_2D) {
+            return false;
+        }
+        Volume v = f.volume;
+        return fits(v.nx()) && fits(v.ny()) && fits(v.nz());
+    }
+
+    private static boolean fits(int n) {
+        return n >= 2 && n <= MAX_AXIS;
+    }
+
+    /**
+     * The first hits of the rays of {@code f} through the pixels a frame of resolution jump {@code jump} traces
+     * (every {@code jump}-th of each row and column), or null where they do not apply.
+     */
+    static FirstHits of(Frame f, int jump) {
+        if (!applies(f)) {
+            return null;
+        }
+        Volume v = f.volume;
+        BlockBounds bb = v.blockBounds();
+        int[] boundary = f.emptyBlocks.boundaryBlocks();
+        int columns = (f.width + jump - 1) / jump;
+        int rows = (f.height + jump - 1) / jump;
+        float[] nearest = new float[columns * rows];
+        Arrays.fill(nearest, Float.POSITIVE_INFINITY);
+        float[] farthest = new float[columns * rows];
+        double[] o = v.origin();
+        double[] s = v.spacing();
+        Camera cam = f.camera;
+        double[] eye = cam.eye();
+        double[] right = cam.right();
+        double[] up = cam.up();
+        double[] fwd = cam.forward();
+        double ex = (eye[0] - o[0]) / s[0];
+        double ey = (eye[1] - o[1]) / s[1];
+        double ez = (eye[2] - o[2]) / s[2];
+        // a voxel point q lies at o + q∘s: its offset from the eye is (q − e)∘s, so these carry the spacing
+        double rx = s[0] * right[0];
+        double ry = s[1] * right[1];
+        double rz = s[2] * right[2];
+        double ux = s[0] * up[0];
+        double uy = s[1] * up[1];
+        double uz = s[2] * up[2];
+        double fx = s[0] * fwd[0];
+        double fy = s[1] * fwd[1];
+        double fz = s[2] * fwd[2];
+        double halfW = 0.5 * f.width;
+        double halfH = 0.5 * f.height;
+        double scaleX = halfW / cam.tanHalfFovX();
+        double scaleY = halfH / cam.tanHalfFovY();
+        int bx = bb.blocksX();
+        int by = bb.blocksY();
+        double xMax = v.nx() - 1;
+        double yMax = v.ny() - 1;
+        double zMax = v.nz() - 1;
+        int size = 1 << BlockBounds.SHIFT;
+        double[] cr = new double[6];
+        double[] cu = new double[6];
+        double[] cf = new double[6];
+        for (int b : boundary) {
+            int i = b % bx;
+            int j = (b / bx) % by;
+            int k = b / (bx * by);
+            double x0 = i * size;
+            double x1 = Math.min(x0 + size, xMax);
+            double y0 = j * size;
+            double y1 = Math.min(y0 + size, yMax);
+            double z0 = k * size;
+            double z1 = Math.min(z0 + size, zMax);
+            double dx = (clamp(ex, x0, x1) - ex) * s[0];
+            double dy = (clamp(ey, y0, y1) - ey) * s[1];
+            double dz = (clamp(ez, z0, z1) - ez) * s[2];
+            double m = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            float mf = (float) m;
+            if (mf > m) {
+                mf = Math.nextDown(mf);
+            }
+            // the farthest point of the box: its far corner on each axis
+            double gx = Math.max(ex - x0, x1 - ex) * s[0];
+            double gy = Math.max(ey - y0, y1 - ey) * s[1];
+            double gz = Math.max(ez - z0, z1 - ez) * s[2];
+            double g = Math.sqrt(gx * gx + gy * gy + gz * gz);
+            float gf = (float) g;
+            if (gf < g) {
+                gf = Math.nextUp(gf);
+            }
+            // each axis's two contributions to the corners' camera coordinates
+            axis(cr, cu, cf, 0, x0 - ex, x1 - ex, rx, ux, fx);
+            axis(cr, cu, cf, 2, y0 - ey, y1 - ey, ry, uy, fy);
+            axis(cr, cu, cf, 4, z0 - ez, z1 - ez, rz, uz, fz);
+            double loX = Double.POSITIVE_INFINITY;
+            double hiX = Double.NEGATIVE_INFINITY;
+            double loY = Double.POSITIVE_INFINITY;
+            double hiY = Double.NEGATIVE_INFINITY;
+            boolean inFront = true;
+            for (int c = 0; c < 8; c++) {
+                // the corner's x, y and z ends
+                int a = c & 1;
+                int b2 = 2 + (c >> 1 & 1);
+                int b3 = 4 + (c >> 2 & 1);
+                double depth = cf[a] + cf[b2] + cf[b3];
+                if (!(depth > 0)) {
+                    inFront = false;
+                    break;
+                }
+                double px = halfW + scaleX * (cr[a] + cr[b2] + cr[b3]) / depth;
+                double py = halfH - scaleY * (cu[a] + cu[b2] + cu[b3]) / depth;
+                loX = Math.min(loX, px);
+                hiX = Math.max(hiX, px);
+                loY = Math.min(loY, py);
+                hiY = Math.max(hiY, py);
+            }
+            int pxLo;
+            int pxHi;
+            int pyLo;
+            int pyHi;
+            if (inFront && loX <= hiX && loY <= hiY) {
+                // pixel p's ray goes through image point p + 0.5; a pixel more on each side for the rounding
+                pxLo = (int) Math.max(0, Math.ceil(loX - 0.5) - 1);
+                pxHi = (int) Math.min(f.width - 1, Math.floor(hiX - 0.5) + 1);
+                pyLo = (int) Math.max(0, Math.ceil(loY - 0.5) - 1);
+                pyHi = (int) Math.min(f.height - 1, Math.floor(hiY - 0.5) + 1);
+            } else {
+                pxLo = 0;
+                pxHi = f.width - 1;
+                pyLo = 0;
+                pyHi = f.height - 1;
+            }
+            int cLo = (pxLo + jump - 1) / jump;
+            int cHi = pxHi / jump;
+            int rLo = (pyLo + jump - 1) / jump;
+            int rHi = pyHi / jump;
+            for (int r = rLo; r <= rHi; r++) {
+                int row = r * columns;
+                for (int q = row + cLo, end = row + cHi; q <= end; q++) {
+                    if (mf < nearest[q]) {
+                        nearest[q] = mf;
+                    }
+                    if (gf > farthest[q]) {
+                        farthest[q] = gf;
+                    }
+                }
+            }
+        }
+        if (eyeInBlockNotEmpty(f.emptyBlocks.clearance, bb, ex, ey, ez, xMax, yMax, zMax)) {
+            // a ray from inside the union of those blocks meets it at its start, not at its boundary
+            Arrays.fill(nearest, 0f);
+        }
+        double spacing = Math.max(s[0], Math.max(s[1], s[2]));
+        return new FirstHits(nearest, farthest, columns, jump, 0.01 * spacing);
+    }
+
+    /**
+     * How many of the ray's first samples (through traced pixel ({@code px}, {@code py}), at {@code tStart} +
+     * s·{@code step} for s below {@code samples}) a ray function need look at: those after lie beyond every
+     * block that is not empty on the ray.
+     */
+    int sampleCount(int px, int py, double tStart, double step, int samples) {
+        float g = farthest[(py / jump) * columns + px / jump];
+        // a sample more for the rounding of this division
+        double count = Math.ceil((g + margin - tStart) / step) + 2;
+        return count >= samples ? samples : count <= 0 ? 0 : (int) count;
+    }
+
+    /** True if the eye (voxel coordinates) lies in, or within a hundredth of a voxel of, the box of a block that is not empty. */
+    private static boolean eyeInBlockNotEmpty(byte[] clearance, BlockBounds bb, double ex, double ey, double ez,
+            double xMax, double yMax, double zMax) {
+        double near = 0.01;
+        if (!(ex >= -near && ey >= -near && ez >= -near && ex <= xMax + near && ey <= yMax + near && ez <= zMax + near)) {
+            return false;
+        }
+        int[] lo = new int[3];
+        int[] hi = new int[3];
+        double[] e = {ex, ey, ez};
+        int[] n = {bb.blocksX(), bb.blocksY(), bb.blocksZ()};
+        int size = 1 << BlockBounds.SHIFT;
+        for (int a = 0; a < 3; a++) {
+            lo[a] = Math.max(0, Math.min(n[a] - 1, (int) Math.floor((e[a] - near) / size)));
+            hi[a] = Math.max(0, Math.min(n[a] - 1, (int) Math.floor((e[a] + near) / size)));
+        }
+        for (int k = lo[2]; k <= hi[2]; k++) {
+            for (int j = lo[1]; j <= hi[1]; j++) {
+                for (int i = lo[0]; i <= hi[0]; i++) {
+                    if (clearance[i + n[0] * (j + n[1] * k)] < 0) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
+    }
+
+    private static void axis(double[] r, double[] u, double[] f, int at, double lo, double hi, double ra, double ua, double fa) {
+        r[at] = lo * ra;
+        r[at + 1] = hi * ra;
+        u[at] = lo * ua;
+        u[at + 1] = hi * ua;
+        f[at] = lo * fa;
+        f[at + 1] = hi * fa;
+    }
+
+    private static double clamp(double x, double lo, double hi) {
+        return x < lo ? lo : x > hi ? hi : x;
+    }
+
+    /** The lower bound of the ray through traced pixel ({@code px}, {@code py}): +∞ if it meets no block that is not empty. */
+    float nearest(int px, int py) {
+        return nearest[(py / jump) * columns + px / jump];
+    }
+
+    /** The upper bound of the ray through traced pixel ({@code px}, {@code py}) (0 if it meets no block that is not empty). */
+    float farthest(int px, int py) {
+        return farthest[(py / jump) * columns + px / jump];
+    }
+
+    /** True if the ray through traced pixel ({@code px}, {@code py}) meets no block that is not empty. */
+    boolean missesAll(int px, int py) {
+        return nearest[(py / jump) * columns + px / jump] == Float.POSITIVE_INFINITY;
+    }
+
+    /**
+     * The first sample the ray through traced pixel ({@code px}, {@code py}) may take, its samples at
+     * {@code tStart} + s·{@code step} from the eye for s below {@code samples}: {@code samples} if it meets no
+     * block that is not empty.
+     */
+    int firstSample(int px, int py, double tStart, double step, int samples) {
+        float m = nearest[(py / jump) * columns + px / jump];
+        if (m == Float.POSITIVE_INFINITY) {
+            return samples;
+        }
+        // a sample more for the rounding of this division
+        double first = Math.floor((m - margin - tStart) / step) - 1;
+        return first <= 0 ? 0 : first >= samples ? samples : (int) first;
+    }
+}

@@ -1,0 +1,384 @@
+package volvis.render;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import volvis.tf.ControlPoint;
+import volvis.tf.TFColor;
+import volvis.tf.TransferFunction;
+import volvis.tf.TransferFunction2D;
+import volvis.tf.TriangleWidget;
+import volvis.volume.BlockBounds;
+import volvis.volume.DataType;
+import volvis.volume.Volume;
+
+/**
+ * The rays' first and last hits ({@link FirstHits}): bounds that hold for every point of the ray in a block that is
+ * not empty, from any eye (outside, close, inside the volume), close enough to pass over most of what lies before
+ * and after, and the same pixels as marching every sample.
+ */
+class FirstHitsTest {
+    private static final int W = 48;
+    private static final int H = 40;
+
+    /**
+     * A few small blobs and single bright voxels in zero, a sheet one voxel thick on the grid's far x face, on an
+     * odd grid with unequal spacing and an offset origin, so that the blocks at the far faces are partial.
+     */
+    private static Volume sparse() {
+        int nx = 37;
+        int ny = 30;
+        int nz = 42;
+        float[] v = new float[nx * ny * nz];
+        Random rnd = new Random(5);
+        for (int b = 0; b < 4; b++) {
+            int cx = 3 + rnd.nextInt(nx - 6);
+            int cy = 3 + rnd.nextInt(ny - 6);
+            int cz = 3 + rnd.nextInt(nz - 6);
+            double rad = 2 + rnd.nextInt(3);
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++) {
+                        double d = Math.sqrt((i - cx) * (i - cx) + (j - cy) * (j - cy) + (k - cz) * (k - cz));
+                        if (d < rad) {
+                            v[i + nx * (j + ny * k)] = (float) (220 * (1 - d / rad) + 30);
+                        }
+                    }
+                }
+            }
+        }
+        for (int n = 0; n < 5; n++) {
+            v[rnd.nextInt(v.length)] = 255;
+        }
+        for (int k = 10; k < 25; k++) {
+            for (int j = 5; j < 20; j++) {
+                v[nx - 1 + nx * (j + ny * k)] = 180;
+            }
+        }
+        return new Volume("sparse", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {0.9, 1.2, 0.7},
+                new double[] {3, -5, 1}, v);
+    }
+
+    private static TransferFunction ramp() {
+        return new TransferFunction(List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)),
+                new ControlPoint(60, new TFColor(0.8, 0.4, 0.2, 0)),
+                new ControlPoint(120, new TFColor(0.9, 0.7, 0.5, 0.3)),
+                new ControlPoint(255, new TFColor(1, 1, 1, 0.8))));
+    }
+
+    /** Views of the volume: as render frames them, close enough that corners lie behind the eye, and from inside. */
+    private static List<Camera> cameras(Volume v) {
+        List<Camera> c = new ArrayList<>();
+        double aspect = (double) W / H;
+        for (double[] view : new double[][] {{0, 0}, {90, 0}, {37, 21}, {180, -45}, {123, 64}, {270, 89}}) {
+            c.add(Camera.resetFor(v, view[0], view[1], aspect));
+        }
+        double[] centre = v.centre();
+        double[] o = v.origin();
+        double[] e = v.extent();
+        // just outside the low corner, looking across the volume with a wide field of view
+        c.add(Camera.lookAt(new double[] {o[0] - 0.5, o[1] - 0.3, o[2] - 0.4}, centre, new double[] {0, 1, 0}, 100, aspect));
+        // inside, near a blob-free corner and near the centre, looking each way
+        c.add(Camera.lookAt(new double[] {o[0] + 0.2 * e[0], o[1] + 0.8 * e[1], o[2] + 0.3 * e[2]}, centre, new double[] {0, 1, 0}, 70, aspect));
+        c.add(Camera.lookAt(centre, new double[] {centre[0] + 1, centre[1] - 0.4, centre[2] + 0.2}, new double[] {0, 1, 0}, 90, aspect));
+        c.add(Camera.lookAt(centre, new double[] {centre[0] - 0.3, centre[1], centre[2] - 1}, new double[] {0, 1, 0}, 90, aspect));
+        return c;
+    }
+
+    private static Frame frame(Scene scene, Camera cam, RenderSettings s) {
+        return new Frame(scene, cam, s, W, H, true, null);
+    }
+
+    /** The world distances along the ray through pixel (px, py) of the first and last points in a block that is not empty. */
+    private static double[] hitsByMarching(Frame f, int px, int py) {
+        Volume v = f.volume;
+        BlockBounds bb = v.blockBounds();
+        byte[] clearance = f.emptyBlocks.clearance;
+        double[] eye = f.camera.eye();
+        double[] dir = new double[3];
+        f.camera.rayDirection(px, py, W, H, dir);
+        double[] o = v.origin();
+        double[] s = v.spacing();
+        double dt = 0.04 * Math.min(s[0], Math.min(s[1], s[2]));
+        double reach = 4 * Camera.boundingRadius(v) + Math.sqrt(
+                Math.pow(eye[0] - v.centre()[0], 2) + Math.pow(eye[1] - v.centre()[1], 2) + Math.pow(eye[2] - v.centre()[2], 2));
+        double first = Double.NaN;
+        double last = Double.NaN;
+        for (double t = 0; t < reach; t += dt) {
+            double x = (eye[0] + t * dir[0] - o[0]) / s[0];
+            double y = (eye[1] + t * dir[1] - o[1]) / s[1];
+            double z = (eye[2] + t * dir[2] - o[2]) / s[2];
+            if (x < 0 || y < 0 || z < 0 || x > v.nx() - 1 || y > v.ny() - 1 || z > v.nz() - 1) {
+                continue;
+            }
+            int i = Math.min((int) x, v.nx() - 2) >> BlockBounds.SHIFT;
+            int j = Math.min((int) y, v.ny() - 2) >> BlockBounds.SHIFT;
+            int k = Math.min((int) z, v.nz() - 2) >> BlockBounds.SHIFT;
+            if (clearance[i + bb.blocksX() * (j + bb.blocksY() * k)] < 0) {
+                if (Double.isNaN(first)) {
+                    first = t;
+                }
+                last = t;
+            }
+        }
+        return new double[] {first, last};
+    }
+
+    @Test
+    void everyPointOfARayInABlockThatIsNotEmptyLiesBetweenItsBounds() {
+        RenderSettings s = RenderSettings.builder().step(0.4).build();
+        int hit = 0;
+        int missed = 0;
+        // the solid volume's centre view has its eye inside a block that is not empty
+        for (Volume v : new Volume[] {sparse(), solid()}) {
+            Scene scene = RenderTestSupport.scene(v, ramp(), false);
+            for (Camera cam : cameras(v)) {
+                Frame f = frame(scene, cam, s);
+                FirstHits hits = FirstHits.of(f, 1);
+                assertNotNull(hits);
+                for (int py = 0; py < H; py++) {
+                    for (int px = 0; px < W; px++) {
+                        double[] marched = hitsByMarching(f, px, py);
+                        if (Double.isNaN(marched[0])) {
+                            missed++;
+                            continue;
+                        }
+                        hit++;
+                        String at = "pixel " + px + ", " + py + " from " + java.util.Arrays.toString(f.camera.eye());
+                        assertFalse(hits.missesAll(px, py), at);
+                        assertTrue(hits.nearest(px, py) <= marched[0], at + ": first hit " + marched[0] + " before " + hits.nearest(px, py));
+                        assertTrue(hits.farthest(px, py) >= marched[1], at + ": last hit " + marched[1] + " after " + hits.farthest(px, py));
+                    }
+                }
+            }
+        }
+        assertTrue(hit > 2000 && missed > 2000, "rays that hit (" + hit + ") and rays that miss (" + missed + ")");
+    }
+
+    /**
+     * The bounds are close: most rays that meet nothing are known to, and nine in ten rays' bounds lie within two
+     * blocks of their first and last hits (a bounding rectangle is wider than a block's outline, so a few rays near
+     * a block's image but not through it take its distance). This is what makes them worth their cost; a bound of 0,
+     * or of the whole image for every block, would be exact and useless.
+     */
+    @Test
+    void theBoundsAreCloseToTheHitsTheyBound() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        RenderSettings s = RenderSettings.builder().step(0.4).build();
+        double block = (1 << BlockBounds.SHIFT) * 1.2 * Math.sqrt(3);
+        for (Camera cam : cameras(v).subList(0, 6)) {
+            Frame f = frame(scene, cam, s);
+            FirstHits hits = FirstHits.of(f, 1);
+            int known = 0;
+            int missed = 0;
+            List<Double> before = new ArrayList<>();
+            List<Double> after = new ArrayList<>();
+            for (int py = 0; py < H; py++) {
+                for (int px = 0; px < W; px++) {
+                    double[] marched = hitsByMarching(f, px, py);
+                    if (Double.isNaN(marched[0])) {
+                        missed++;
+                        known += hits.missesAll(px, py) ? 1 : 0;
+                        continue;
+                    }
+                    before.add(marched[0] - hits.nearest(px, py));
+                    after.add(hits.farthest(px, py) - marched[1]);
+                }
+            }
+            String at = "from " + java.util.Arrays.toString(f.camera.eye());
+            assertTrue(known > 0.6 * missed, known + " of " + missed + " rays that meet nothing known to " + at);
+            before.sort(null);
+            after.sort(null);
+            assertTrue(before.get(before.size() * 9 / 10) < 2 * block, "first hits' 90th percentile " + before.get(before.size() * 9 / 10) + " " + at);
+            assertTrue(after.get(after.size() * 9 / 10) < 2 * block, "last hits' 90th percentile " + after.get(after.size() * 9 / 10) + " " + at);
+        }
+    }
+
+    /**
+     * The samples a ray function is told to look at hold every sample in a block that is not empty, for rays set
+     * up as the renderer sets them up (samples at tStart + s·step, positions rounded to float), with a jump.
+     */
+    @Test
+    void theSamplesLookedAtHoldEverySampleInABlockThatIsNotEmpty() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        BlockBounds bb = v.blockBounds();
+        int jump = 3;
+        RenderSettings s = RenderSettings.builder().step(0.4).interactive(true).jump(jump).interactiveStepFactor(1).build();
+        double[] o = v.origin();
+        double[] sp = v.spacing();
+        int passedOver = 0;
+        int looked = 0;
+        for (Camera cam : cameras(v)) {
+            Frame f = frame(scene, cam, s);
+            FirstHits hits = FirstHits.of(f, jump);
+            byte[] clearance = f.emptyBlocks.clearance;
+            double[] eye = f.camera.eye();
+            double[] dir = new double[3];
+            for (int py = 0; py < H; py += jump) {
+                for (int px = 0; px < W; px += jump) {
+                    f.camera.rayDirection(px, py, W, H, dir);
+                    double[] t = RenderTestSupport.clip(v, eye, dir, RaycastRenderer.INSET);
+                    if (!(t[1] >= t[0])) {
+                        continue;
+                    }
+                    int samples = (int) Math.floor((t[1] - t[0]) / f.step) + 1;
+                    int count = hits.sampleCount(px, py, t[0], f.step, samples);
+                    int first = hits.firstSample(px, py, t[0], f.step, count);
+                    assertTrue(0 <= first && first <= count && count <= samples, first + ", " + count + ", " + samples);
+                    double ex = (eye[0] - o[0]) / sp[0];
+                    double ey = (eye[1] - o[1]) / sp[1];
+                    double ez = (eye[2] - o[2]) / sp[2];
+                    double vx = dir[0] / sp[0];
+                    double vy = dir[1] / sp[1];
+                    double vz = dir[2] / sp[2];
+                    float x0 = (float) (ex + t[0] * vx);
+                    float y0 = (float) (ey + t[0] * vy);
+                    float z0 = (float) (ez + t[0] * vz);
+                    float dx = (float) (f.step * vx);
+                    float dy = (float) (f.step * vy);
+                    float dz = (float) (f.step * vz);
+                    for (int k = 0; k < samples; k++) {
+                        if (k >= first && k < count) {
+                            looked++;
+                            continue;
+                        }
+                        passedOver++;
+                        float x = x0 + k * dx;
+                        float y = y0 + k * dy;
+                        float z = z0 + k * dz;
+                        int i = Math.min((int) x, v.nx() - 2) >> BlockBounds.SHIFT;
+                        int j = Math.min((int) y, v.ny() - 2) >> BlockBounds.SHIFT;
+                        int kk = Math.min((int) z, v.nz() - 2) >> BlockBounds.SHIFT;
+                        assertTrue(clearance[i + bb.blocksX() * (j + bb.blocksY() * kk)] > 0,
+                                "sample " + k + " of pixel " + px + ", " + py + " (looked at " + first + " to " + count + ")");
+                    }
+                }
+            }
+        }
+        assertTrue(passedOver > looked / 2, passedOver + " samples passed over, " + looked + " looked at");
+    }
+
+    @Test
+    void theBoundaryBlocksAreTheBlocksThatAreNotEmptyWithAFaceNeighbourEmptyOrBeyondTheGrid() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        Frame f = frame(scene, Camera.resetFor(v, 0, 0, 1), RenderSettings.builder().build());
+        BlockBounds bb = v.blockBounds();
+        int nx = bb.blocksX();
+        int ny = bb.blocksY();
+        int nz = bb.blocksZ();
+        byte[] c = f.emptyBlocks.clearance;
+        List<Integer> expected = new ArrayList<>();
+        int inner = 0;
+        for (int k = 0; k < nz; k++) {
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++) {
+                    int b = i + nx * (j + ny * k);
+                    if (c[b] > 0) {
+                        continue;
+                    }
+                    boolean open = false;
+                    int[][] faces = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+                    for (int[] d : faces) {
+                        int a = i + d[0];
+                        int e = j + d[1];
+                        int g = k + d[2];
+                        open |= a < 0 || e < 0 || g < 0 || a >= nx || e >= ny || g >= nz || c[a + nx * (e + ny * g)] > 0;
+                    }
+                    if (open) {
+                        expected.add(b);
+                    } else {
+                        inner++;
+                    }
+                }
+            }
+        }
+        assertTrue(inner > 0 && expected.size() > 10, "blocks inside (" + inner + ") and on the boundary (" + expected.size() + ")");
+        assertArrayEquals(expected.stream().mapToInt(Integer::intValue).toArray(), f.emptyBlocks.boundaryBlocks());
+    }
+
+    /** A block of solid values fills the grid's middle and two thin slabs touch its faces, so blocks inside are not on the boundary. */
+    private static Volume solid() {
+        int n = 33;
+        float[] v = new float[n * n * n];
+        for (int k = 0; k < n; k++) {
+            for (int j = 0; j < n; j++) {
+                for (int i = 0; i < n; i++) {
+                    boolean core = i >= 6 && i < 27 && j >= 6 && j < 27 && k >= 6 && k < 27;
+                    boolean slab = i <= 1 || k >= 31;
+                    v[i + n * (j + n * k)] = core ? 200 : slab && (j % 9 < 4) ? 150 : 0;
+                }
+            }
+        }
+        return new Volume("solid", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    private static void assertSameImages(Scene scene, RenderSettings s, List<Camera> cams) {
+        try (RaycastRenderer skip = new RaycastRenderer(2); RaycastRenderer plain = new RaycastRenderer(2)) {
+            plain.setSkipping(false);
+            int showing = 0;
+            for (Camera cam : cams) {
+                int[] a = skip.render(scene, cam, W, H, s).argb();
+                int[] b = plain.render(scene, cam, W, H, s).argb();
+                assertArrayEquals(b, a, s.mode().label() + " from " + java.util.Arrays.toString(cam.eye()));
+                int lit = 0;
+                for (int p : b) {
+                    lit += (p & 0xffffff) != 0 ? 1 : 0;
+                }
+                showing += lit > 0 ? 1 : 0;
+            }
+            assertTrue(showing >= cams.size() - 2, "something shows in " + showing + " of " + cams.size() + " views");
+        }
+    }
+
+    /** From every eye, with jitter, crops, a clipping plane and resolution jumps: the images marching every sample gives. */
+    @Test
+    void compositingAndThe2DFunctionGiveTheImagesOfMarchingEverySample() {
+        for (Volume v : new Volume[] {sparse(), solid()}) {
+            Scene base = RenderTestSupport.scene(v, ramp(), true);
+            Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
+                    new TriangleWidget(150, 0.5, 0.8, 1, 0.6, 0.4), new TriangleWidget(220, 2, 0.2, 0.3, 0.5, 1))));
+            List<Camera> cams = cameras(v);
+            for (RenderMode mode : new RenderMode[] {RenderMode.COMPOSITE, RenderMode.TF2D}) {
+                assertSameImages(scene, RenderSettings.builder().mode(mode).shading(true).step(0.37).build(), cams);
+                assertSameImages(scene, RenderSettings.builder().mode(mode).jitter(1).step(0.5).build(), cams);
+                assertSameImages(scene, RenderSettings.builder().mode(mode).interactive(true).jump(3).build(), cams);
+                assertSameImages(scene, RenderSettings.builder().mode(mode).shading(true)
+                        .crop(new CropBox(0.1, 0.9, 0.2, 1, 0, 0.7)).clip(new ClipPlane(true, 0.6, 0, 0.8, 2)).build(), cams);
+            }
+        }
+    }
+
+    @Test
+    void onlyCompositingAndThe2DFunctionOnVolumesItsBoundsHoldForPassOverSamples() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), true);
+        Camera cam = Camera.resetFor(v, 30, 20, 1);
+        for (RenderMode mode : RenderMode.values()) {
+            Frame f = frame(scene, cam, RenderSettings.builder().mode(mode).build());
+            boolean expected = mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D;
+            assertEquals(expected, FirstHits.applies(f), mode.label());
+            assertEquals(expected, FirstHits.of(f, 1) != null, mode.label());
+        }
+        // without skipping there are no empty blocks to pass over
+        assertNull(FirstHits.of(new Frame(scene, cam, RenderSettings.builder().build(), W, H, false, null), 1));
+        // a flat axis, which the rays do not follow, and an axis longer than the rounding bound allows
+        for (int[] dims : new int[][] {{8, 1, 8}, {FirstHits.MAX_AXIS + 1, 2, 2}, {FirstHits.MAX_AXIS, 2, 2}}) {
+            float[] values = new float[dims[0] * dims[1] * dims[2]];
+            values[values.length / 2] = 255;
+            Volume w = new Volume("w", DataType.FLOAT, dims, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+            Frame f = frame(RenderTestSupport.scene(w, ramp(), false), Camera.resetFor(w, 30, 20, 1), RenderSettings.builder().build());
+            assertEquals(dims[1] > 1 && dims[0] <= FirstHits.MAX_AXIS, FirstHits.applies(f), java.util.Arrays.toString(dims));
+        }
+    }
+}
