@@ -213,12 +213,12 @@ final class FirstHits {
     }
 
     /**
-     * How many of the ray's first samples (through traced pixel ({@code px}, {@code py}), at {@code tStart} +
+     * How many of the ray's first samples (the ray of {@code cell}, at {@code tStart} +
      * s·{@code step} for s below {@code samples}) a ray function need look at: those after lie beyond every
      * block that is not empty on the ray.
      */
-    int sampleCount(int px, int py, double tStart, double step, int samples) {
-        float g = farthest[(py / jump) * columns + px / jump];
+    int sampleCount(int cell, double tStart, double step, int samples) {
+        float g = farthest[cell];
         // a sample more for the rounding of this division
         double count = Math.ceil((g + margin - tStart) / step) + 2;
         return count >= samples ? samples : count <= 0 ? 0 : (int) count;
@@ -265,28 +265,36 @@ final class FirstHits {
         return x < lo ? lo : x > hi ? hi : x;
     }
 
-    /** The lower bound of the ray through traced pixel ({@code px}, {@code py}): +∞ if it meets no block that is not empty. */
-    float nearest(int px, int py) {
-        return nearest[(py / jump) * columns + px / jump];
+    /**
+     * Where the bounds of traced pixel ({@code px}, {@code py}) are kept: the {@code cell} of the methods below. The
+     * traced pixels of a row have consecutive cells.
+     */
+    int cell(int px, int py) {
+        return (py / jump) * columns + px / jump;
     }
 
-    /** The upper bound of the ray through traced pixel ({@code px}, {@code py}) (0 if it meets no block that is not empty). */
-    float farthest(int px, int py) {
-        return farthest[(py / jump) * columns + px / jump];
+    /** The lower bound of the ray of {@code cell}: +∞ if it meets no block that is not empty. */
+    float nearest(int cell) {
+        return nearest[cell];
     }
 
-    /** True if the ray through traced pixel ({@code px}, {@code py}) meets no block that is not empty. */
-    boolean missesAll(int px, int py) {
-        return nearest[(py / jump) * columns + px / jump] == Float.POSITIVE_INFINITY;
+    /** The upper bound of the ray of {@code cell} (0 if it meets no block that is not empty). */
+    float farthest(int cell) {
+        return farthest[cell];
+    }
+
+    /** True if the ray of {@code cell} meets no block that is not empty. */
+    boolean missesAll(int cell) {
+        return nearest[cell] == Float.POSITIVE_INFINITY;
     }
 
     /**
-     * The first sample the ray through traced pixel ({@code px}, {@code py}) may take, its samples at
+     * The first sample the ray of {@code cell} may take, its samples at
      * {@code tStart} + s·{@code step} from the eye for s below {@code samples}: {@code samples} if it meets no
      * block that is not empty.
      */
-    int firstSample(int px, int py, double tStart, double step, int samples) {
-        float m = nearest[(py / jump) * columns + px / jump];
+    int firstSample(int cell, double tStart, double step, int samples) {
+        float m = nearest[cell];
         if (m == Float.POSITIVE_INFINITY) {
             return samples;
         }

@@ -286,14 +286,17 @@ public final class RaycastRenderer implements AutoCloseable {
             int startY = (y0 + jump - 1) / jump * jump;
             int startX = (x0 + jump - 1) / jump * jump;
             for (int y = startY; y < y1; y += jump) {
-                for (int x = startX; x < x1; x += jump) {
-                    image[y * w + x] = tracePixel(x, y);
+                // the bounds of a row's traced pixels lie side by side
+                int cell = hits != null ? hits.cell(startX, y) : 0;
+                for (int x = startX; x < x1; x += jump, cell++) {
+                    image[y * w + x] = tracePixel(x, y, cell);
                 }
             }
         }
 
-        private int tracePixel(int px, int py) {
-            if (hits != null && hits.missesAll(px, py)) {
+        /** The ray through pixel ({@code px}, {@code py}), whose bounds are {@code cell} of {@link #hits} (if any). */
+        private int tracePixel(int px, int py, int cell) {
+            if (hits != null && hits.missesAll(cell)) {
                 // the ray meets no block that is not empty: no sample of it shows, so it is what a ray of no samples gives
                 return Pixels.argb(0, 0, 0);
             }
@@ -402,8 +405,8 @@ public final class RaycastRenderer implements AutoCloseable {
             r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
             if (hits != null) {
-                r.samples = hits.sampleCount(px, py, tStart, step, r.samples);
-                r.firstSample = hits.firstSample(px, py, tStart, step, r.samples);
+                r.samples = hits.sampleCount(cell, tStart, step, r.samples);
+                r.firstSample = hits.firstSample(cell, tStart, step, r.samples);
             } else {
                 r.firstSample = 0;
             }

@@ -153,9 +153,9 @@ class FirstHitsTest {
                         }
                         hit++;
                         String at = "pixel " + px + ", " + py + " from " + java.util.Arrays.toString(f.camera.eye());
-                        assertFalse(hits.missesAll(px, py), at);
-                        assertTrue(hits.nearest(px, py) <= marched[0], at + ": first hit " + marched[0] + " before " + hits.nearest(px, py));
-                        assertTrue(hits.farthest(px, py) >= marched[1], at + ": last hit " + marched[1] + " after " + hits.farthest(px, py));
+                        assertFalse(hits.missesAll(hits.cell(px, py)), at);
+                        assertTrue(hits.nearest(hits.cell(px, py)) <= marched[0], at + ": first hit " + marched[0] + " before " + hits.nearest(hits.cell(px, py)));
+                        assertTrue(hits.farthest(hits.cell(px, py)) >= marched[1], at + ": last hit " + marched[1] + " after " + hits.farthest(hits.cell(px, py)));
                     }
                 }
             }
@@ -187,11 +187,11 @@ class FirstHitsTest {
                     double[] marched = hitsByMarching(f, px, py);
                     if (Double.isNaN(marched[0])) {
                         missed++;
-                        known += hits.missesAll(px, py) ? 1 : 0;
+                        known += hits.missesAll(hits.cell(px, py)) ? 1 : 0;
                         continue;
                     }
-                    before.add(marched[0] - hits.nearest(px, py));
-                    after.add(hits.farthest(px, py) - marched[1]);
+                    before.add(marched[0] - hits.nearest(hits.cell(px, py)));
+                    after.add(hits.farthest(hits.cell(px, py)) - marched[1]);
                 }
             }
             String at = "from " + java.util.Arrays.toString(f.camera.eye());
@@ -232,8 +232,8 @@ class FirstHitsTest {
                         continue;
                     }
                     int samples = (int) Math.floor((t[1] - t[0]) / f.step) + 1;
-                    int count = hits.sampleCount(px, py, t[0], f.step, samples);
-                    int first = hits.firstSample(px, py, t[0], f.step, count);
+                    int count = hits.sampleCount(hits.cell(px, py), t[0], f.step, samples);
+                    int first = hits.firstSample(hits.cell(px, py), t[0], f.step, count);
                     assertTrue(0 <= first && first <= count && count <= samples, first + ", " + count + ", " + samples);
                     double ex = (eye[0] - o[0]) / sp[0];
                     double ey = (eye[1] - o[1]) / sp[1];
