@@ -225,7 +225,7 @@ final class FirstHits {
     }
 
     /** True if the eye (voxel coordinates) lies in, or within a hundredth of a voxel of, the box of a block that is not empty. */
-    private static boolean eyeInBlockNotEmpty(byte[] clearance, BlockBounds bb, double ex, double ey, double ez,
+    static boolean eyeInBlockNotEmpty(byte[] clearance, BlockBounds bb, double ex, double ey, double ez,
             double xMax, double yMax, double zMax) {
         double near = 0.01;
         if (!(ex >= -near && ey >= -near && ez >= -near && ex <= xMax + near && ey <= yMax + near && ez <= zMax + near)) {
@@ -295,10 +295,7 @@ final class FirstHits {
      */
     int firstSample(int cell, double tStart, double step, int samples) {
         float m = nearest[cell];
-        if (m == Float.POSITIVE_INFINITY) {
-            return samples;
-        }
-        // a sample more for the rounding of this division
+        // a sample more for the rounding of this division; a ray that meets none (+∞) passes over all of them
         double first = Math.floor((m - margin - tStart) / step) - 1;
         return first <= 0 ? 0 : first >= samples ? samples : (int) first;
     }

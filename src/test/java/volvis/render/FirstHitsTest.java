@@ -268,6 +268,59 @@ class FirstHitsTest {
         assertTrue(passedOver > looked / 2, passedOver + " samples passed over, " + looked + " looked at");
     }
 
+    /**
+     * An eye in (or within a hundredth of a voxel of) a block that is not empty is known to be, on each side of the
+     * block and at the volume's far face; an eye beyond that, in an empty block or outside the volume, is not.
+     */
+    @Test
+    void anEyeIsInABlockThatIsNotEmptyWithinAHundredthOfAVoxel() {
+        int n = 17;
+        float[] values = new float[n * n * n];
+        // one bright voxel inside block (2, 1, 3): every cell that holds it is in that block, the box [8, 12] x [4, 8] x [12, 16]
+        values[10 + n * (6 + n * 14)] = 255;
+        Volume v = new Volume("one", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+        Frame f = frame(RenderTestSupport.scene(v, ramp(), false), Camera.resetFor(v, 0, 0, 1), RenderSettings.builder().build());
+        byte[] c = f.emptyBlocks.clearance;
+        BlockBounds bb = v.blockBounds();
+        assertTrue(c[2 + bb.blocksX() * (1 + bb.blocksY() * 3)] < 0, "the block is not empty");
+        double[][] in = {{10, 6, 14}, {12.005, 6, 14}, {7.995, 6, 14}, {10, 3.995, 14}, {10, 8.005, 14}, {10, 6, 11.995},
+            {10, 6, 16.005}, {12, 8, 16}, {8, 4, 12}};
+        double[][] out = {{12.02, 6, 14}, {7.98, 6, 14}, {10, 3.98, 14}, {10, 8.02, 14}, {10, 6, 11.98}, {10, 6, 16.02},
+            {2, 2, 2}, {14, 14, 2}, {-5, 6, 14}, {10, -0.5, 14}, {10, 6, 30}};
+        for (double[] e : in) {
+            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+        }
+        for (double[] e : out) {
+            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+        }
+        // an eye at the volume's far corner beside the bright block's neighbours, all empty: not in one
+        assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, 16, 16, 16, n - 1, n - 1, n - 1));
+    }
+
+    /** From an eye inside the volume but in no block that is not empty, the rays' first bounds are not all 0. */
+    @Test
+    void anEyeInsideTheVolumeButOutsideEveryBlockNotEmptyKeepsItsFirstBounds() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        Camera inside = cameras(v).get(7);
+        Frame f = frame(scene, inside, RenderSettings.builder().build());
+        double[] e = f.camera.eye();
+        double[] o = v.origin();
+        double[] s = v.spacing();
+        double ex = (e[0] - o[0]) / s[0];
+        double ey = (e[1] - o[1]) / s[1];
+        double ez = (e[2] - o[2]) / s[2];
+        assertTrue(ex > 0 && ey > 0 && ez > 0 && ex < v.nx() - 1 && ey < v.ny() - 1 && ez < v.nz() - 1, "inside the volume");
+        FirstHits hits = FirstHits.of(f, 1);
+        int far = 0;
+        for (int py = 0; py < H; py++) {
+            for (int px = 0; px < W; px++) {
+                far += hits.nearest(hits.cell(px, py)) > 4 * s[1] ? 1 : 0;
+            }
+        }
+        assertTrue(far > W * H / 2, far + " of " + W * H + " rays' first bounds more than a block away");
+    }
+
     @Test
     void theBoundaryBlocksAreTheBlocksThatAreNotEmptyWithAFaceNeighbourEmptyOrBeyondTheGrid() {
         Volume v = sparse();
