@@ -84,6 +84,12 @@ class FirstHitsTest {
         double[] centre = v.centre();
         double[] o = v.origin();
         double[] e = v.extent();
+        // rolled about the view direction, so that the image's axes mix all three grid axes (the window's trackball does this)
+        double d = 2.2 * Camera.boundingRadius(v);
+        c.add(Camera.lookAt(new double[] {centre[0] + 0.6 * d, centre[1] + 0.5 * d, centre[2] + 0.62 * d}, centre,
+                new double[] {0.5, 1, -0.3}, 30, aspect));
+        c.add(Camera.lookAt(new double[] {centre[0] - 0.3 * d, centre[1] - 0.8 * d, centre[2] + 0.5 * d}, centre,
+                new double[] {-0.7, 0.2, 1}, 30, aspect));
         // just outside the low corner, looking across the volume with a wide field of view
         c.add(Camera.lookAt(new double[] {o[0] - 0.5, o[1] - 0.3, o[2] - 0.4}, centre, new double[] {0, 1, 0}, 100, aspect));
         // inside, near a blob-free corner and near the centre, looking each way
@@ -175,7 +181,7 @@ class FirstHitsTest {
         Scene scene = RenderTestSupport.scene(v, ramp(), false);
         RenderSettings s = RenderSettings.builder().step(0.4).build();
         double block = (1 << BlockBounds.SHIFT) * 1.2 * Math.sqrt(3);
-        for (Camera cam : cameras(v).subList(0, 6)) {
+        for (Camera cam : cameras(v).subList(0, 8)) {
             Frame f = frame(scene, cam, s);
             FirstHits hits = FirstHits.of(f, 1);
             int known = 0;
@@ -278,6 +284,9 @@ class FirstHitsTest {
         float[] values = new float[n * n * n];
         // one bright voxel inside block (2, 1, 3): every cell that holds it is in that block, the box [8, 12] x [4, 8] x [12, 16]
         values[10 + n * (6 + n * 14)] = 255;
+        // and one in each of the blocks at the grid's two far corners, (0, 0, 0) and (3, 3, 3)
+        values[1 + n * (1 + n * 1)] = 255;
+        values[15 + n * (15 + n * 15)] = 255;
         Volume v = new Volume("one", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
         Frame f = frame(RenderTestSupport.scene(v, ramp(), false), Camera.resetFor(v, 0, 0, 1), RenderSettings.builder().build());
         byte[] c = f.emptyBlocks.clearance;
@@ -286,15 +295,25 @@ class FirstHitsTest {
         double[][] in = {{10, 6, 14}, {12.005, 6, 14}, {7.995, 6, 14}, {10, 3.995, 14}, {10, 8.005, 14}, {10, 6, 11.995},
             {10, 6, 16.005}, {12, 8, 16}, {8, 4, 12}};
         double[][] out = {{12.02, 6, 14}, {7.98, 6, 14}, {10, 3.98, 14}, {10, 8.02, 14}, {10, 6, 11.98}, {10, 6, 16.02},
-            {2, 2, 2}, {14, 14, 2}, {-5, 6, 14}, {10, -0.5, 14}, {10, 6, 30}};
+            {6, 6, 6}, {14, 14, 2}, {-5, 6, 14}, {10, -0.5, 14}, {10, 6, 30}};
         for (double[] e : in) {
             assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
         }
         for (double[] e : out) {
             assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
         }
-        // an eye at the volume's far corner beside the bright block's neighbours, all empty: not in one
-        assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, 16, 16, 16, n - 1, n - 1, n - 1));
+        // at the volume's faces, where the corner blocks are: within a hundredth of a voxel (exactly at it too) and not beyond
+        double near = 0.01;
+        double far = n - 1 + near;
+        double[][] atFaces = {{-near, 2, 2}, {2, -near, 2}, {2, 2, -near}, {-0.005, 1, 1}, {1, -0.005, 1}, {1, 1, -0.005},
+            {far, 14, 14}, {14, far, 14}, {14, 14, far}, {16.005, 15, 15}, {15, 16.005, 15}, {15, 15, 16.005}};
+        for (double[] e : atFaces) {
+            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+        }
+        double[][] beyondFaces = {{-0.02, 2, 2}, {2, -0.02, 2}, {2, 2, -0.02}, {16.02, 14, 14}, {14, 16.02, 14}, {14, 14, 16.02}};
+        for (double[] e : beyondFaces) {
+            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+        }
     }
 
     /** From an eye inside the volume but in no block that is not empty, the rays' first bounds are not all 0. */
@@ -302,7 +321,7 @@ class FirstHitsTest {
     void anEyeInsideTheVolumeButOutsideEveryBlockNotEmptyKeepsItsFirstBounds() {
         Volume v = sparse();
         Scene scene = RenderTestSupport.scene(v, ramp(), false);
-        Camera inside = cameras(v).get(7);
+        Camera inside = cameras(v).get(9);
         Frame f = frame(scene, inside, RenderSettings.builder().build());
         double[] e = f.camera.eye();
         double[] o = v.origin();
