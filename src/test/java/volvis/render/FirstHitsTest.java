@@ -219,54 +219,57 @@ class FirstHitsTest {
         Scene scene = RenderTestSupport.scene(v, ramp(), false);
         BlockBounds bb = v.blockBounds();
         int jump = 3;
-        RenderSettings s = RenderSettings.builder().step(0.4).interactive(true).jump(jump).interactiveStepFactor(1).build();
         double[] o = v.origin();
         double[] sp = v.spacing();
         int passedOver = 0;
         int looked = 0;
-        for (Camera cam : cameras(v)) {
-            Frame f = frame(scene, cam, s);
-            FirstHits hits = FirstHits.of(f, jump);
-            byte[] clearance = f.emptyBlocks.clearance;
-            double[] eye = f.camera.eye();
-            double[] dir = new double[3];
-            for (int py = 0; py < H; py += jump) {
-                for (int px = 0; px < W; px += jump) {
-                    f.camera.rayDirection(px, py, W, H, dir);
-                    double[] t = RenderTestSupport.clip(v, eye, dir, RaycastRenderer.INSET);
-                    if (!(t[1] >= t[0])) {
-                        continue;
-                    }
-                    int samples = (int) Math.floor((t[1] - t[0]) / f.step) + 1;
-                    int count = hits.sampleCount(hits.cell(px, py), t[0], f.step, samples);
-                    int first = hits.firstSample(hits.cell(px, py), t[0], f.step, count);
-                    assertTrue(0 <= first && first <= count && count <= samples, first + ", " + count + ", " + samples);
-                    double ex = (eye[0] - o[0]) / sp[0];
-                    double ey = (eye[1] - o[1]) / sp[1];
-                    double ez = (eye[2] - o[2]) / sp[2];
-                    double vx = dir[0] / sp[0];
-                    double vy = dir[1] / sp[1];
-                    double vz = dir[2] / sp[2];
-                    float x0 = (float) (ex + t[0] * vx);
-                    float y0 = (float) (ey + t[0] * vy);
-                    float z0 = (float) (ez + t[0] * vz);
-                    float dx = (float) (f.step * vx);
-                    float dy = (float) (f.step * vy);
-                    float dz = (float) (f.step * vz);
-                    for (int k = 0; k < samples; k++) {
-                        if (k >= first && k < count) {
-                            looked++;
+        // a step under a world unit and one over it (a distance divided by the step either way)
+        for (double step : new double[] {0.4, 2.5}) {
+            RenderSettings s = RenderSettings.builder().step(step).interactive(true).jump(jump).interactiveStepFactor(1).build();
+            for (Camera cam : cameras(v)) {
+                Frame f = frame(scene, cam, s);
+                FirstHits hits = FirstHits.of(f, jump);
+                byte[] clearance = f.emptyBlocks.clearance;
+                double[] eye = f.camera.eye();
+                double[] dir = new double[3];
+                for (int py = 0; py < H; py += jump) {
+                    for (int px = 0; px < W; px += jump) {
+                        f.camera.rayDirection(px, py, W, H, dir);
+                        double[] t = RenderTestSupport.clip(v, eye, dir, RaycastRenderer.INSET);
+                        if (!(t[1] >= t[0])) {
                             continue;
                         }
-                        passedOver++;
-                        float x = x0 + k * dx;
-                        float y = y0 + k * dy;
-                        float z = z0 + k * dz;
-                        int i = Math.min((int) x, v.nx() - 2) >> BlockBounds.SHIFT;
-                        int j = Math.min((int) y, v.ny() - 2) >> BlockBounds.SHIFT;
-                        int kk = Math.min((int) z, v.nz() - 2) >> BlockBounds.SHIFT;
-                        assertTrue(clearance[i + bb.blocksX() * (j + bb.blocksY() * kk)] > 0,
-                                "sample " + k + " of pixel " + px + ", " + py + " (looked at " + first + " to " + count + ")");
+                        int samples = (int) Math.floor((t[1] - t[0]) / f.step) + 1;
+                        int count = hits.sampleCount(hits.cell(px, py), t[0], f.step, samples);
+                        int first = hits.firstSample(hits.cell(px, py), t[0], f.step, count);
+                        assertTrue(0 <= first && first <= count && count <= samples, first + ", " + count + ", " + samples);
+                        double ex = (eye[0] - o[0]) / sp[0];
+                        double ey = (eye[1] - o[1]) / sp[1];
+                        double ez = (eye[2] - o[2]) / sp[2];
+                        double vx = dir[0] / sp[0];
+                        double vy = dir[1] / sp[1];
+                        double vz = dir[2] / sp[2];
+                        float x0 = (float) (ex + t[0] * vx);
+                        float y0 = (float) (ey + t[0] * vy);
+                        float z0 = (float) (ez + t[0] * vz);
+                        float dx = (float) (f.step * vx);
+                        float dy = (float) (f.step * vy);
+                        float dz = (float) (f.step * vz);
+                        for (int k = 0; k < samples; k++) {
+                            if (k >= first && k < count) {
+                                looked++;
+                                continue;
+                            }
+                            passedOver++;
+                            float x = x0 + k * dx;
+                            float y = y0 + k * dy;
+                            float z = z0 + k * dz;
+                            int i = Math.min((int) x, v.nx() - 2) >> BlockBounds.SHIFT;
+                            int j = Math.min((int) y, v.ny() - 2) >> BlockBounds.SHIFT;
+                            int kk = Math.min((int) z, v.nz() - 2) >> BlockBounds.SHIFT;
+                            assertTrue(clearance[i + bb.blocksX() * (j + bb.blocksY() * kk)] > 0,
+                                    "sample " + k + " of pixel " + px + ", " + py + " (looked at " + first + " to " + count + ")");
+                        }
                     }
                 }
             }
@@ -287,6 +290,8 @@ class FirstHitsTest {
         // and one in each of the blocks at the grid's two far corners, (0, 0, 0) and (3, 3, 3)
         values[1 + n * (1 + n * 1)] = 255;
         values[15 + n * (15 + n * 15)] = 255;
+        // and in block (0, 1, 1), which a block index past the far x face (4, 0, 1) would alias in the flat array
+        values[1 + n * (5 + n * 5)] = 255;
         Volume v = new Volume("one", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
         Frame f = frame(RenderTestSupport.scene(v, ramp(), false), Camera.resetFor(v, 0, 0, 1), RenderSettings.builder().build());
         byte[] c = f.emptyBlocks.clearance;
@@ -310,6 +315,8 @@ class FirstHitsTest {
         for (double[] e : atFaces) {
             assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
         }
+        // at the far x face, where 16 + 0.01 rounds to block 4, one past the grid: the empty block (3, 0, 1), not its alias
+        assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, 16.005, 2, 6, n - 1, n - 1, n - 1));
         double[][] beyondFaces = {{-0.02, 2, 2}, {2, -0.02, 2}, {2, 2, -0.02}, {16.02, 14, 14}, {14, 16.02, 14}, {14, 14, 16.02}};
         for (double[] e : beyondFaces) {
             assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
