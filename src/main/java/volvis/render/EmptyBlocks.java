@@ -166,28 +166,35 @@ final class EmptyBlocks {
      */
     synchronized int[] boundaryBlocks() {
         if (boundary == null) {
-            int nx = bounds.blocksX();
-            int ny = bounds.blocksY();
-            int nz = bounds.blocksZ();
-            byte[] c = clearance;
-            int[] list = new int[c.length];
-            int n = 0;
-            for (int k = 0, b = 0; k < nz; k++) {
-                for (int j = 0; j < ny; j++) {
-                    for (int i = 0; i < nx; i++, b++) {
-                        // a block that is not empty with an empty block within one has clearance −1
-                        if (c[b] == -1 ? i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1
-                                || c[b - 1] > 0 || c[b + 1] > 0 || c[b - nx] > 0 || c[b + nx] > 0
-                                || c[b - nx * ny] > 0 || c[b + nx * ny] > 0
-                                : c[b] < 0 && (i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1)) {
-                            list[n++] = b;
-                        }
+            boundary = boundaryOf(clearance, bounds);
+        }
+        return boundary;
+    }
+
+    /**
+     * The blocks of {@code bounds}'s grid that {@code c} marks as not empty (negative, as {@link #clearance}; −1 where an
+     * empty block is within one) with a face neighbour that it marks empty (positive) or beyond the grid, in index order.
+     */
+    static int[] boundaryOf(byte[] c, BlockBounds bounds) {
+        int nx = bounds.blocksX();
+        int ny = bounds.blocksY();
+        int nz = bounds.blocksZ();
+        int[] list = new int[c.length];
+        int n = 0;
+        for (int k = 0, b = 0; k < nz; k++) {
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++, b++) {
+                    // a block that is not empty with an empty block within one has clearance −1
+                    if (c[b] == -1 ? i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1
+                            || c[b - 1] > 0 || c[b + 1] > 0 || c[b - nx] > 0 || c[b + nx] > 0
+                            || c[b - nx * ny] > 0 || c[b + nx * ny] > 0
+                            : c[b] < 0 && (i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1)) {
+                        list[n++] = b;
                     }
                 }
             }
-            boundary = Arrays.copyOf(list, n);
         }
-        return boundary;
+        return Arrays.copyOf(list, n);
     }
 
     /** True if these clearances were derived from the same bounds and isovalues. */

@@ -44,8 +44,10 @@ final class FirstHits {
     private final int jump;
     /** World distance the float positions may lie off the exact ray, many times over. */
     private final double margin;
+    private final boolean blackWhenMissed;
 
-    private FirstHits(float[] nearest, float[] farthest, int columns, int jump, double margin) {
+    private FirstHits(float[] nearest, float[] farthest, int columns, int jump, double margin, boolean blackWhenMissed) {
+        this.blackWhenMissed = blackWhenMissed;
         this.nearest = nearest;
         this.farthest = farthest;
         this.columns = columns;
@@ -53,17 +55,74 @@ final class FirstHits {
         this.margin = margin;
     }
 
-    /** Whether frame {@code f} passes over the samples before its rays' first hits. */
+    /**
+     * Whether frame {@code f} passes over the samples before its rays' first hits: compositing and the 2D function
+     * with their empty blocks, and MIP with trilinear or nearest samples and skipping on, whose blocks at the volume's
+     * minimum hold only samples of exactly that value (a cubic filter's samples there may dip below it).
+     */
     static boolean applies(Frame f) {
+        Volume v = f.volume;
+        if (!(fits(v.nx()) && fits(v.ny()) && fits(v.nz()))) {
+            return false;
+        }
+        if (isMip(f)) {
+            return true;
+        }
         if (f.emptyBlocks == null) {
             return false;
         }
         ModeDefinition.Colouring c = f.settings.mode().definition().colouring();
-        if (c != ModeDefinition.Colouring.TRANSFER_FUNCTION_1D && c != ModeDefinition.Colouring.TRANSFER_FUNCTION_2D) {
-            return false;
+        return c == ModeDefinition.Colouring.TRANSFER_FUNCTION_1D || c == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D;
+    }
+
+    /**
+     * MIP's bounds pay for their cost (a cast of the boundary blocks each frame, a look-up a ray) only where many
+     * blocks are at the minimum: on mni-t1 (75 % of its blocks) MIP took 23 % less time with them, on stent-ct (20 %)
+     * 7 % more. They are used where at least this share of the blocks is at the minimum.
+     */
+    static final double MIP_FLOOR_SHARE = 0.5;
+
+    private static boolean isMip(Frame f) {
+        return f.settings.mode() == RenderMode.MIP && f.skipping && f.cubic == null
+                && mipBlocks(f.volume).floorShare() >= MIP_FLOOR_SHARE;
+    }
+
+    /**
+     * A frame's blocks as {@link EmptyBlocks#clearance} would mark them (negative: may show), with its boundary blocks
+     * and the share of its blocks that may not.
+     */
+    record Blocks(BlockBounds bounds, byte[] marks, int[] boundary, double floorShare) {
+    }
+
+    /** MIP's blocks of the last volume asked for: the same for every frame of it. */
+    private static volatile Blocks lastMip;
+
+    /**
+     * MIP's blocks: a block may change a pixel unless its samples' upper bound is the volume's minimum, where every
+     * corner of every cell is that value and so is every trilinear (or nearest) sample, exactly.
+     */
+    static Blocks mipBlocks(Volume v) {
+        BlockBounds bb = v.blockBounds();
+        Blocks last = lastMip;
+        if (last != null && last.bounds == bb) {
+            return last;
         }
-        Volume v = f.volume;
-        return fits(v.nx()) && fits(v.ny()) && fits(v.nz());
+        float[] hi = bb.upper();
+        float floor = v.min();
+        byte[] marks = new byte[hi.length];
+        int atFloor = 0;
+        for (int b = 0; b < hi.length; b++) {
+            marks[b] = hi[b] > floor ? (byte) -1 : (byte) 1;
+            atFloor += marks[b] > 0 ? 1 : 0;
+        }
+        Blocks made = new Blocks(bb, marks, EmptyBlocks.boundaryOf(marks, bb), atFloor / (double) hi.length);
+        lastMip = made;
+        return made;
+    }
+
+    /** True if the rays that meet no block that may show are black (compositing's and the 2D function's). */
+    boolean blackWhenMissed() {
+        return blackWhenMissed;
     }
 
     private static boolean fits(int n) {
@@ -80,7 +139,17 @@ final class FirstHits {
         }
         Volume v = f.volume;
         BlockBounds bb = v.blockBounds();
-        int[] boundary = f.emptyBlocks.boundaryBlocks();
+        boolean mip = isMip(f);
+        byte[] marks;
+        int[] boundary;
+        if (mip) {
+            Blocks blocks = mipBlocks(v);
+            marks = blocks.marks();
+            boundary = blocks.boundary();
+        } else {
+            marks = f.emptyBlocks.clearance;
+            boundary = f.emptyBlocks.boundaryBlocks();
+        }
         int columns = (f.width + jump - 1) / jump;
         int rows = (f.height + jump - 1) / jump;
         float[] nearest = new float[columns * rows];
@@ -204,12 +273,12 @@ final class FirstHits {
                 }
             }
         }
-        if (eyeInBlockNotEmpty(f.emptyBlocks.clearance, bb, ex, ey, ez, xMax, yMax, zMax)) {
+        if (eyeInBlockNotEmpty(marks, bb, ex, ey, ez, xMax, yMax, zMax)) {
             // a ray from inside the union of those blocks meets it at its start, not at its boundary
             Arrays.fill(nearest, 0f);
         }
         double spacing = Math.max(s[0], Math.max(s[1], s[2]));
-        return new FirstHits(nearest, farthest, columns, jump, 0.01 * spacing);
+        return new FirstHits(nearest, farthest, columns, jump, 0.01 * spacing, !mip);
     }
 
     /**

@@ -23,25 +23,30 @@ final class MipFunction implements RayFunction {
     /** Where the last ray had its maximum, with skipping on (without it the order would save nothing); else null. */
     private final DepthHint hint;
 
+    /** The volume's minimum: the value of every sample {@link FirstHits} passes over. */
+    private final float floor;
+
     MipFunction(Frame f) {
         this.f = f;
         this.volume = f.volume;
         this.walker = BlockWalker.overBounds(volume, f.skipping ? f.sampleBounds().upperPyramid() : null);
         this.hint = f.skipping ? new DepthHint(f) : null;
+        this.floor = f.volume.min();
     }
 
     @Override
     public int trace(Ray ray) {
         final float ceiling = f.sampleCeiling();
         final BlockWalker w = walker;
-        float max = Float.NEGATIVE_INFINITY;
+        // samples passed over by the rays' bounds (FirstHits) are the volume's minimum, exactly
+        float max = ray.passedOver ? floor : Float.NEGATIVE_INFINITY;
         // the sample where the last ray had its maximum first (see DepthHint), when skipping can use it; only below
         // the ceiling: at or above it (trilinear rounding can pass the volume's maximum by an ulp) the march must
         // still stop at its own first such sample, as without the hint; and a NaN is passed over, as the march does
         int at = hint != null ? hint.sampleOf(ray) : -1;
         if (at >= 0) {
             float v = f.sample(ray.x0 + at * ray.dx, ray.y0 + at * ray.dy, ray.z0 + at * ray.dz);
-            if (v < ceiling) {
+            if (v < ceiling && v > max) {
                 max = v;
             } else {
                 at = -1;

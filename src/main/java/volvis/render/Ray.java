@@ -18,6 +18,11 @@ public final class Ray {
      * leaves transparent ({@link FirstHits}); 0 where the frame does not know.
      */
     public int firstSample;
+    /**
+     * True if {@link FirstHits} passed over some of the ray's samples (before {@link #firstSample}, or past
+     * {@link #samples}): for MIP, samples of exactly the volume's minimum.
+     */
+    public boolean passedOver;
     /** Unit direction in world space. */
     public double dirX;
     public double dirY;

@@ -296,7 +296,7 @@ public final class RaycastRenderer implements AutoCloseable {
 
         /** The ray through pixel ({@code px}, {@code py}), whose bounds are {@code cell} of {@link #hits} (if any). */
         private int tracePixel(int px, int py, int cell) {
-            if (hits != null && hits.missesAll(cell)) {
+            if (hits != null && hits.missesAll(cell) && hits.blackWhenMissed()) {
                 // the ray meets no block that is not empty: no sample of it shows, so it is what a ray of no samples gives
                 return Pixels.argb(0, 0, 0);
             }
@@ -405,10 +405,13 @@ public final class RaycastRenderer implements AutoCloseable {
             r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
             if (hits != null) {
-                r.samples = hits.sampleCount(cell, tStart, step, r.samples);
+                int all = r.samples;
+                r.samples = hits.sampleCount(cell, tStart, step, all);
                 r.firstSample = hits.firstSample(cell, tStart, step, r.samples);
+                r.passedOver = r.firstSample > 0 || r.samples < all;
             } else {
                 r.firstSample = 0;
+                r.passedOver = false;
             }
             r.x0 = (float) (ex + tStart * vx);
             r.y0 = (float) (ey + tStart * vy);

@@ -388,12 +388,17 @@ class FirstHitsTest {
 
     /** A block of solid values fills the grid's middle and two thin slabs touch its faces, so blocks inside are not on the boundary. */
     private static Volume solid() {
+        return solid(6, 27);
+    }
+
+    /** As {@link #solid()}, the solid block over [lo, hi) on each axis. */
+    private static Volume solid(int lo, int hi) {
         int n = 33;
         float[] v = new float[n * n * n];
         for (int k = 0; k < n; k++) {
             for (int j = 0; j < n; j++) {
                 for (int i = 0; i < n; i++) {
-                    boolean core = i >= 6 && i < 27 && j >= 6 && j < 27 && k >= 6 && k < 27;
+                    boolean core = i >= lo && i < hi && j >= lo && j < hi && k >= lo && k < hi;
                     boolean slab = i <= 1 || k >= 31;
                     v[i + n * (j + n * k)] = core ? 200 : slab && (j % 9 < 4) ? 150 : 0;
                 }
@@ -438,17 +443,90 @@ class FirstHitsTest {
         }
     }
 
+    /** The sparse volume raised by 37, so that its minimum's colour in viridis is not black. */
+    private static Volume raised() {
+        Volume v = sparse();
+        float[] values = new float[v.nx() * v.ny() * v.nz()];
+        for (int k = 0, p = 0; k < v.nz(); k++) {
+            for (int j = 0; j < v.ny(); j++) {
+                for (int i = 0; i < v.nx(); i++, p++) {
+                    values[p] = v.voxel(i, j, k) + 37;
+                }
+            }
+        }
+        return new Volume("raised", DataType.FLOAT, new int[] {v.nx(), v.ny(), v.nz()}, v.spacing(), v.origin(), values);
+    }
+
+    /**
+     * MIP passes over the samples in blocks at the volume's minimum: the same images as marching every sample, a ray
+     * that meets only such blocks in the minimum's colour (not black, in viridis), from every eye, with jitter, crops, a
+     * clip, nearest samples and resolution jumps.
+     */
     @Test
-    void onlyCompositingAndThe2DFunctionOnVolumesItsBoundsHoldForPassOverSamples() {
+    void mipGivesTheImagesOfMarchingEverySample() {
+        // the smaller solid holds the centre view's eye, with most blocks at the minimum
+        for (Volume v : new Volume[] {raised(), solid(11, 22)}) {
+            Scene scene = RenderTestSupport.scene(v, ramp(), false);
+            List<Camera> cams = cameras(v);
+            RenderSettings.Builder mip = RenderSettings.builder().mode(RenderMode.MIP).colourMap(ColourMap.VIRIDIS);
+            assertTrue(FirstHits.applies(frame(scene, cams.get(0), mip.build())), "MIP's bounds are used on " + v.name());
+            assertSameImages(scene, mip.step(0.37).build(), cams);
+            assertSameImages(scene, mip.jitter(1).step(0.5).build(), cams);
+            assertSameImages(scene, mip.jitter(0).interpolation(Interpolation.NEAREST).build(), cams);
+            assertSameImages(scene, mip.interpolation(Interpolation.TRILINEAR).interactive(true).jump(3).build(), cams);
+            assertSameImages(scene, mip.interactive(false)
+                    .crop(new CropBox(0.1, 0.9, 0.2, 1, 0, 0.7)).clip(new ClipPlane(true, 0.6, 0, 0.8, 2)).build(), cams);
+        }
+    }
+
+    /**
+     * MIP's blocks that may change a pixel are those whose upper bound is above the volume's minimum, their boundary
+     * the same rule as compositing's; the bounds are used only where at least half the blocks are at the minimum.
+     */
+    @Test
+    void mipsBlocksAreThoseAboveTheMinimum() {
+        Volume v = raised();
+        BlockBounds bb = v.blockBounds();
+        FirstHits.Blocks blocks = FirstHits.mipBlocks(v);
+        int atFloor = 0;
+        for (int b = 0; b < bb.blockCount(); b++) {
+            boolean above = bb.upper()[b] > v.min();
+            assertEquals(above, blocks.marks()[b] < 0, "block " + b);
+            atFloor += above ? 0 : 1;
+        }
+        assertEquals(atFloor / (double) bb.blockCount(), blocks.floorShare(), 1e-12);
+        assertTrue(blocks.floorShare() > FirstHits.MIP_FLOOR_SHARE, "mostly blocks at the minimum: " + blocks.floorShare());
+        assertArrayEquals(EmptyBlocks.boundaryOf(blocks.marks(), bb), blocks.boundary());
+        assertTrue(blocks.boundary().length > 0);
+        // noise over the whole grid leaves no block at the minimum: MIP's bounds would cost more than they spare
+        Random rnd = new Random(3);
+        float[] noise = new float[20 * 20 * 20];
+        for (int p = 0; p < noise.length; p++) {
+            noise[p] = rnd.nextFloat();
+        }
+        Volume noisy = new Volume("noise", DataType.FLOAT, new int[] {20, 20, 20}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, noise);
+        Frame f = frame(RenderTestSupport.scene(noisy, ramp(), false), Camera.resetFor(noisy, 30, 20, 1),
+                RenderSettings.builder().mode(RenderMode.MIP).build());
+        assertTrue(FirstHits.mipBlocks(noisy).floorShare() < 0.01);
+        assertFalse(FirstHits.applies(f));
+    }
+
+    @Test
+    void onlyCompositingThe2DFunctionAndMipOnVolumesItsBoundsHoldForPassOverSamples() {
         Volume v = sparse();
         Scene scene = RenderTestSupport.scene(v, ramp(), true);
         Camera cam = Camera.resetFor(v, 30, 20, 1);
         for (RenderMode mode : RenderMode.values()) {
             Frame f = frame(scene, cam, RenderSettings.builder().mode(mode).build());
-            boolean expected = mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D;
+            boolean expected = mode == RenderMode.COMPOSITE || mode == RenderMode.TF2D || mode == RenderMode.MIP;
             assertEquals(expected, FirstHits.applies(f), mode.label());
             assertEquals(expected, FirstHits.of(f, 1) != null, mode.label());
+            assertEquals(mode != RenderMode.MIP, !expected || FirstHits.of(f, 1).blackWhenMissed(), mode.label());
         }
+        // MIP with a cubic filter, whose samples in blocks at the minimum may dip below it, and without skipping
+        assertFalse(FirstHits.applies(frame(scene, cam, RenderSettings.builder().mode(RenderMode.MIP)
+                .interpolation(Interpolation.CUBIC_BSPLINE).build())));
+        assertNull(FirstHits.of(new Frame(scene, cam, RenderSettings.builder().mode(RenderMode.MIP).build(), W, H, false, null), 1));
         // without skipping there are no empty blocks to pass over
         assertNull(FirstHits.of(new Frame(scene, cam, RenderSettings.builder().build(), W, H, false, null), 1));
         // a flat axis, which the rays do not follow, and an axis longer than the rounding bound allows
