@@ -91,7 +91,30 @@ final class FirstHits {
      * A frame's blocks as {@link EmptyBlocks#clearance} would mark them (negative: may show), with its boundary blocks
      * and the share of its blocks that may not.
      */
-    record Blocks(BlockBounds bounds, byte[] marks, int[] boundary, double floorShare) {
+    static final class Blocks {
+        private final BlockBounds bounds;
+        private final byte[] marks;
+        private final int[] boundary;
+        private final double floorShare;
+
+        Blocks(BlockBounds bounds, byte[] marks, int[] boundary, double floorShare) {
+            this.bounds = bounds;
+            this.marks = marks;
+            this.boundary = boundary;
+            this.floorShare = floorShare;
+        }
+
+        byte[] marks() {
+            return marks;
+        }
+
+        int[] boundary() {
+            return boundary;
+        }
+
+        double floorShare() {
+            return floorShare;
+        }
     }
 
     /** MIP's blocks of the last volume asked for: the same for every frame of it. */
