@@ -92,13 +92,14 @@ final class FirstHits {
      * and the share of its blocks that may not.
      */
     static final class Blocks {
-        private final BlockBounds bounds;
+        /** Held weakly, so that the last volume's bounds do not outlive it here (the marks are a byte a block). */
+        private final java.lang.ref.WeakReference<BlockBounds> bounds;
         private final byte[] marks;
         private final int[] boundary;
         private final double floorShare;
 
         Blocks(BlockBounds bounds, byte[] marks, int[] boundary, double floorShare) {
-            this.bounds = bounds;
+            this.bounds = new java.lang.ref.WeakReference<>(bounds);
             this.marks = marks;
             this.boundary = boundary;
             this.floorShare = floorShare;
@@ -127,7 +128,7 @@ final class FirstHits {
     static Blocks mipBlocks(Volume v) {
         BlockBounds bb = v.blockBounds();
         Blocks last = lastMip;
-        if (last != null && last.bounds == bb) {
+        if (last != null && last.bounds.get() == bb) {
             return last;
         }
         float[] hi = bb.upper();
