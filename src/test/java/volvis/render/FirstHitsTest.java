@@ -443,6 +443,49 @@ class FirstHitsTest {
         }
     }
 
+    /**
+     * On an oblique grid (turned 30 degrees about z and tilted 20 about x, as NIfTI and NRRD files with direction
+     * matrices give), the rays march in the grid's own frame; the bounds are cast in it too, and compositing, the 2D
+     * function and MIP draw what marching every sample draws.
+     */
+    @Test
+    void anObliqueGridGivesTheImagesOfMarchingEverySample() {
+        double c = Math.cos(Math.toRadians(30));
+        double sn = Math.sin(Math.toRadians(30));
+        double cx = Math.cos(Math.toRadians(20));
+        double sx = Math.sin(Math.toRadians(20));
+        double[] rz = {c, -sn, 0, sn, c, 0, 0, 0, 1};
+        double[] rx = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
+        double[] d = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                for (int k = 0; k < 3; k++) {
+                    d[3 * i + j] += rx[3 * i + k] * rz[3 * k + j];
+                }
+            }
+        }
+        Volume axis = raised();
+        float[] values = new float[axis.nx() * axis.ny() * axis.nz()];
+        for (int k = 0, p = 0; k < axis.nz(); k++) {
+            for (int j = 0; j < axis.ny(); j++) {
+                for (int i = 0; i < axis.nx(); i++, p++) {
+                    values[p] = axis.voxel(i, j, k);
+                }
+            }
+        }
+        Volume v = new Volume("oblique", DataType.FLOAT,
+                new volvis.volume.Grid(new int[] {axis.nx(), axis.ny(), axis.nz()}, axis.spacing(), axis.origin(), d), values);
+        Scene base = RenderTestSupport.scene(v, ramp(), true);
+        Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
+                new TriangleWidget(150, 0.5, 0.8, 1, 0.6, 0.4))));
+        List<Camera> cams = cameras(v);
+        for (RenderMode mode : new RenderMode[] {RenderMode.COMPOSITE, RenderMode.TF2D, RenderMode.MIP}) {
+            RenderSettings s = RenderSettings.builder().mode(mode).shading(true).colourMap(ColourMap.VIRIDIS).build();
+            assertTrue(FirstHits.applies(frame(scene, cams.get(0), s)), mode.label());
+            assertSameImages(scene, s, cams);
+        }
+    }
+
     /** The sparse volume raised by 37, so that its minimum's colour in viridis is not black. */
     private static Volume raised() {
         Volume v = sparse();
