@@ -37,6 +37,13 @@ final class FirstHits {
     /** The longest axis, in voxels, for which the rounding bound above holds. */
     static final int MAX_AXIS = 2048;
 
+    /**
+     * The bounds are cast only for at most one boundary block per this many traced pixels. Casting a block costs about
+     * a ray's set-up; on the 512³ phantom (63 k boundary blocks) the bounds took 95 -> 81 ms from a full 512² frame
+     * (262 k rays) but made a k = 3 frame (29 k rays) 21 -> 27 ms.
+     */
+    static final int PIXELS_PER_BLOCK = 4;
+
     private final float[] nearest;
     /** Per traced pixel, an upper bound on the distance of the ray's last sample in a block that is not empty. */
     private final float[] farthest;
@@ -176,6 +183,10 @@ final class FirstHits {
         }
         int columns = (f.width + jump - 1) / jump;
         int rows = (f.height + jump - 1) / jump;
+        if (boundary.length > (long) columns * rows / PIXELS_PER_BLOCK) {
+            // casting more blocks than this costs more than the rays it can spare: the frame does without
+            return null;
+        }
         float[] nearest = new float[columns * rows];
         Arrays.fill(nearest, Float.POSITIVE_INFINITY);
         float[] farthest = new float[columns * rows];

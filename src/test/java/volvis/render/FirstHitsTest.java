@@ -227,14 +227,15 @@ class FirstHitsTest {
         for (double step : new double[] {0.4, 2.5}) {
             RenderSettings s = RenderSettings.builder().step(step).interactive(true).jump(jump).interactiveStepFactor(1).build();
             for (Camera cam : cameras(v)) {
-                Frame f = frame(scene, cam, s);
+                // three times the size, so that a frame traced at every third pixel still casts its bounds
+                Frame f = new Frame(scene, cam, s, 3 * W, 3 * H, true, null);
                 FirstHits hits = FirstHits.of(f, jump);
                 byte[] clearance = f.emptyBlocks.clearance;
                 double[] eye = f.camera.eye();
                 double[] dir = new double[3];
-                for (int py = 0; py < H; py += jump) {
-                    for (int px = 0; px < W; px += jump) {
-                        f.camera.rayDirection(px, py, W, H, dir);
+                for (int py = 0; py < 3 * H; py += jump) {
+                    for (int px = 0; px < 3 * W; px += jump) {
+                        f.camera.rayDirection(px, py, 3 * W, 3 * H, dir);
                         double[] t = RenderTestSupport.clip(v, eye, dir, RaycastRenderer.INSET);
                         if (!(t[1] >= t[0])) {
                             continue;
@@ -408,12 +409,17 @@ class FirstHitsTest {
     }
 
     private static void assertSameImages(Scene scene, RenderSettings s, List<Camera> cams) {
+        assertSameImages(scene, s, cams, W, H);
+    }
+
+    /** At w x h: a frame traced at every third pixel needs a larger image to cast its bounds (see PIXELS_PER_BLOCK). */
+    private static void assertSameImages(Scene scene, RenderSettings s, List<Camera> cams, int w, int h) {
         try (RaycastRenderer skip = new RaycastRenderer(2); RaycastRenderer plain = new RaycastRenderer(2)) {
             plain.setSkipping(false);
             int showing = 0;
             for (Camera cam : cams) {
-                int[] a = skip.render(scene, cam, W, H, s).argb();
-                int[] b = plain.render(scene, cam, W, H, s).argb();
+                int[] a = skip.render(scene, cam, w, h, s).argb();
+                int[] b = plain.render(scene, cam, w, h, s).argb();
                 assertArrayEquals(b, a, s.mode().label() + " from " + java.util.Arrays.toString(cam.eye()));
                 int lit = 0;
                 for (int p : b) {
@@ -436,7 +442,7 @@ class FirstHitsTest {
             for (RenderMode mode : new RenderMode[] {RenderMode.COMPOSITE, RenderMode.TF2D}) {
                 assertSameImages(scene, RenderSettings.builder().mode(mode).shading(true).step(0.37).build(), cams);
                 assertSameImages(scene, RenderSettings.builder().mode(mode).jitter(1).step(0.5).build(), cams);
-                assertSameImages(scene, RenderSettings.builder().mode(mode).interactive(true).jump(3).build(), cams);
+                assertSameImages(scene, RenderSettings.builder().mode(mode).interactive(true).jump(3).build(), cams, 3 * W, 3 * H);
                 assertSameImages(scene, RenderSettings.builder().mode(mode).shading(true)
                         .crop(new CropBox(0.1, 0.9, 0.2, 1, 0, 0.7)).clip(new ClipPlane(true, 0.6, 0, 0.8, 2)).build(), cams);
             }
@@ -486,6 +492,34 @@ class FirstHitsTest {
         }
     }
 
+    /** A frame with more boundary blocks than a quarter of its traced pixels does without the bounds (they would cost more than they spare). */
+    @Test
+    void aFrameOfFewRaysForItsBoundaryBlocksDoesWithoutTheBounds() {
+        Volume v = sparse();
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        Camera cam = Camera.resetFor(v, 30, 20, 1);
+        Frame big = new Frame(scene, cam, RenderSettings.builder().build(), W, H, true, null);
+        int boundary = big.emptyBlocks.boundaryBlocks().length;
+        assertTrue(boundary * FirstHits.PIXELS_PER_BLOCK <= W * H, boundary + " boundary blocks");
+        assertNotNull(FirstHits.of(big, 1));
+        // the same frame traced at every third pixel, and a frame just too small for them
+        int side = (int) Math.ceil(Math.sqrt(boundary * FirstHits.PIXELS_PER_BLOCK)) - 1;
+        Frame small = new Frame(scene, cam, RenderSettings.builder().build(), side, side, true, null);
+        assertNull(FirstHits.of(small, 1), side + " x " + side + " for " + boundary + " blocks");
+        Frame enough = new Frame(scene, cam, RenderSettings.builder().build(), side + 2, side + 2, true, null);
+        assertNotNull(FirstHits.of(enough, 1), (side + 2) + " x " + (side + 2) + " for " + boundary + " blocks");
+        int jump = 3;
+        boolean fits = boundary * FirstHits.PIXELS_PER_BLOCK <= ((W + jump - 1) / jump) * ((H + jump - 1) / jump);
+        assertEquals(fits, FirstHits.of(new Frame(scene, cam, RenderSettings.builder().interactive(true).jump(jump).build(),
+                W, H, true, null), jump) != null);
+        // and it draws the same without them
+        try (RaycastRenderer skip = new RaycastRenderer(2); RaycastRenderer plain = new RaycastRenderer(2)) {
+            plain.setSkipping(false);
+            RenderSettings s = RenderSettings.builder().build();
+            assertArrayEquals(plain.render(scene, cam, side, side, s).argb(), skip.render(scene, cam, side, side, s).argb());
+        }
+    }
+
     /** The sparse volume raised by 37, so that its minimum's colour in viridis is not black. */
     private static Volume raised() {
         Volume v = sparse();
@@ -516,7 +550,7 @@ class FirstHitsTest {
             assertSameImages(scene, mip.step(0.37).build(), cams);
             assertSameImages(scene, mip.jitter(1).step(0.5).build(), cams);
             assertSameImages(scene, mip.jitter(0).interpolation(Interpolation.NEAREST).build(), cams);
-            assertSameImages(scene, mip.interpolation(Interpolation.TRILINEAR).interactive(true).jump(3).build(), cams);
+            assertSameImages(scene, mip.interpolation(Interpolation.TRILINEAR).interactive(true).jump(3).build(), cams, 3 * W, 3 * H);
             assertSameImages(scene, mip.interactive(false)
                     .crop(new CropBox(0.1, 0.9, 0.2, 1, 0, 0.7)).clip(new ClipPlane(true, 0.6, 0, 0.8, 2)).build(), cams);
         }
