@@ -6,15 +6,19 @@ import volvis.volume.Volume;
 
 /**
  * Per traced pixel of a frame, bounds on the world distances from the eye between which its ray can take a
- * sample in a block that is not empty ({@link EmptyBlocks}): the samples before the first bound and after the
- * second are never handed to the ray function, and a ray that meets no such block takes no sample at all. On a
- * brain under its preset most rays cross the volume's box without meeting one, and nine in ten of the walker's
- * empty runs lay before a ray's first sampled one.
+ * sample in a block that is not empty ({@link EmptyBlocks}; for MIP, a block above the volume's minimum): the walk of
+ * the ray's samples starts at the first bound and ends at the second, and a compositing or 2D-function ray that meets no
+ * such block is black without a sample (a MIP ray keeps the few samples its rounding margins leave, and MIP's depth hint
+ * may still take one sample outside the bounds, which can only be the minimum there). On a brain under its preset most
+ * rays cross the volume's box without meeting one, and nine in ten of the walker's empty runs lay before a ray's first
+ * sampled one.
  *
  * <p>Built per frame by casting the blocks forward: each block that is not empty and has a face neighbour that
  * is empty or beyond the grid (a boundary block) writes its least and greatest distance from the eye, rounded
  * outwards, into every traced pixel of the bounding rectangle of its eight projected corners, widened by a pixel;
- * each pixel keeps the least and the greatest. Exact (the same samples contribute, in the same order) because:
+ * each pixel keeps the least and the greatest. The corners are projected through the inverse of the camera's basis, so
+ * that a basis that is not exactly orthonormal (an oblique grid's) projects where its rays go. Exact (the same samples
+ * contribute, in the same order) because:
  * <ul>
  *   <li>A sample lies in the closed box of its cell's block. Let U be the union of the closed boxes of the blocks
  *       that are not empty, and P the first point of the ray (from the eye) in U, or the last. Unless P is the eye
@@ -22,16 +26,21 @@ import volvis.volume.Volume;
  *       walking the face adjacencies among them from it to one that is not empty passes a boundary block that holds
  *       P. That block's distances bound P's, and P's ray goes through the block's projection, which lies in the
  *       hull of its projected corners (all in front of the eye; a box with a corner not in front covers the whole
- *       image). An eye in U (or within a hundredth of a voxel of it) sets every first bound to 0.</li>
+ *       image).</li>
  *   <li>The samples' float positions are within 3.1e-4 voxels of the exact ray points when no axis is longer
  *       than {@link #MAX_AXIS} voxels (the start and step rounded to float, and two float operations, at
- *       coordinates under 2048), which {@link #margin} covers many times; the same bound keeps every sample
- *       inside [0, n − 1] on each axis (the rays are clipped {@link RaycastRenderer#INSET} inside), so none
- *       of the samples passed over is a lone sample outside the volume that the walker would take.</li>
+ *       coordinates under 2048), which {@link #margin} covers many times along the ray; the same bound keeps every
+ *       sample inside [0, n − 1] on each axis (the rays are clipped {@link RaycastRenderer#INSET} inside), so none
+ *       of the samples passed over is a lone sample outside the volume that the walker would take. Sideways, the
+ *       pixel of widening covers that error wherever a pixel spans more than it, which is everywhere farther from the
+ *       eye than a quarter of the distance below which a frame does without the bounds.</li>
+ *   <li>A frame whose eye lies in U, within a voxel of it, or within four times the distance at which one pixel spans
+ *       the sideways error, does without the bounds (null): the first bullet needs P off the eye, the second a pixel
+ *       wider than the error.</li>
  * </ul>
- * Only for the modes that take nothing from a transparent sample, compositing and the 2D transfer function (not
- * isosurfaces, which compare neighbouring samples), and not on a volume one voxel thick, whose flat axis the
- * rays do not follow. About a millisecond a frame on mni-t1 (4.7 k boundary blocks, a 512² frame).
+ * For compositing, the 2D transfer function and MIP (not isosurfaces, which compare neighbouring samples), and not on a
+ * volume one voxel thick, whose flat axis the rays do not follow. About a millisecond a frame on mni-t1 (4.7 k boundary
+ * blocks, a 512² frame).
  */
 final class FirstHits {
     /** The longest axis, in voxels, for which the rounding bound above holds. */
@@ -194,12 +203,31 @@ final class FirstHits {
         double[] s = v.spacing();
         Camera cam = f.camera;
         double[] eye = cam.eye();
-        double[] right = cam.right();
-        double[] up = cam.up();
-        double[] fwd = cam.forward();
+        // a pixel's ray runs along u·right + v·up + forward (Camera.rayDirection): a point is seen at (u, v) = (a / t, b / t)
+        // where (a, b, t) solves [right up forward] (a, b, t) = its offset from the eye. The rows of that matrix's inverse
+        // give them, which for an exactly orthonormal basis are the basis itself; an oblique grid's (Grid allows
+        // directions orthonormal to 1e-4) is not quite, and its pixels would be off by up to a pixel at 4096².
+        double[][] dual = dualRows(cam.right(), cam.up(), cam.forward());
+        if (dual == null) {
+            return null;
+        }
+        double[] right = dual[0];
+        double[] up = dual[1];
+        double[] fwd = dual[2];
         double ex = (eye[0] - o[0]) / s[0];
         double ey = (eye[1] - o[1]) / s[1];
         double ez = (eye[2] - o[2]) / s[2];
+        // A ray from inside the union of those blocks meets it at its start, not on its boundary; and close to the eye a
+        // pixel's widening is narrower than the float positions' sideways error (3.1e-4 voxels). So a frame whose eye is
+        // within a voxel of such a block, or within four times the distance at which a pixel spans that error, does
+        // without the bounds.
+        double lateral = 3.1e-4 * Math.sqrt(3) * Math.max(s[0], Math.max(s[1], s[2]));
+        double pixel = Math.min(2 * cam.tanHalfFovX() / f.width, 2 * cam.tanHalfFovY() / f.height);
+        double nearWorld = Math.max(Math.max(s[0], Math.max(s[1], s[2])), 4 * lateral / pixel);
+        double nearVoxels = nearWorld / Math.min(s[0], Math.min(s[1], s[2]));
+        if (eyeInBlockNotEmpty(marks, bb, ex, ey, ez, v.nx() - 1, v.ny() - 1, v.nz() - 1, nearVoxels)) {
+            return null;
+        }
         // a voxel point q lies at o + q∘s: its offset from the eye is (q − e)∘s, so these carry the spacing
         double rx = s[0] * right[0];
         double ry = s[1] * right[1];
@@ -308,10 +336,6 @@ final class FirstHits {
                 }
             }
         }
-        if (eyeInBlockNotEmpty(marks, bb, ex, ey, ez, xMax, yMax, zMax)) {
-            // a ray from inside the union of those blocks meets it at its start, not at its boundary
-            Arrays.fill(nearest, 0f);
-        }
         double spacing = Math.max(s[0], Math.max(s[1], s[2]));
         return new FirstHits(nearest, farthest, columns, jump, 0.01 * spacing, !mip);
     }
@@ -328,10 +352,9 @@ final class FirstHits {
         return count >= samples ? samples : count <= 0 ? 0 : (int) count;
     }
 
-    /** True if the eye (voxel coordinates) lies in, or within a hundredth of a voxel of, the box of a block that is not empty. */
+    /** True if the eye (voxel coordinates) lies in, or within {@code near} voxels of, the box of a block that is not empty. */
     static boolean eyeInBlockNotEmpty(byte[] clearance, BlockBounds bb, double ex, double ey, double ez,
-            double xMax, double yMax, double zMax) {
-        double near = 0.01;
+            double xMax, double yMax, double zMax, double near) {
         if (!(ex >= -near && ey >= -near && ez >= -near && ex <= xMax + near && ey <= yMax + near && ez <= zMax + near)) {
             return false;
         }
@@ -354,6 +377,25 @@ final class FirstHits {
             }
         }
         return false;
+    }
+
+    /** The rows of the inverse of the matrix whose columns are {@code a}, {@code b}, {@code c}; null if it is singular. */
+    static double[][] dualRows(double[] a, double[] b, double[] c) {
+        // the inverse's rows are the cross products of pairs of columns over the determinant
+        double[] bc = Camera.cross(b, c);
+        double[] ca = Camera.cross(c, a);
+        double[] ab = Camera.cross(a, b);
+        double det = Camera.dot(a, bc);
+        if (!(Math.abs(det) > 1e-12)) {
+            return null;
+        }
+        double[][] rows = {bc, ca, ab};
+        for (double[] r : rows) {
+            for (int i = 0; i < 3; i++) {
+                r[i] /= det;
+            }
+        }
+        return rows;
     }
 
     private static void axis(double[] r, double[] u, double[] f, int at, double lo, double hi, double ra, double ua, double fa) {

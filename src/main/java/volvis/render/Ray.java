@@ -15,7 +15,7 @@ public final class Ray {
     public int samples;
     /**
      * The first sample a ray function need look at: those before it lie in blocks the frame's transfer function
-     * leaves transparent ({@link FirstHits}); 0 where the frame does not know.
+     * leaves transparent, or for MIP in blocks at the volume's minimum ({@link FirstHits}); 0 where the frame does not know.
      */
     public int firstSample;
     /**

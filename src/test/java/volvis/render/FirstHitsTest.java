@@ -143,13 +143,19 @@ class FirstHitsTest {
         RenderSettings s = RenderSettings.builder().step(0.4).build();
         int hit = 0;
         int missed = 0;
+        int without = 0;
         // the solid volume's centre view has its eye inside a block that is not empty
         for (Volume v : new Volume[] {sparse(), solid()}) {
             Scene scene = RenderTestSupport.scene(v, ramp(), false);
             for (Camera cam : cameras(v)) {
                 Frame f = frame(scene, cam, s);
                 FirstHits hits = FirstHits.of(f, 1);
-                assertNotNull(hits);
+                if (hits == null) {
+                    // only a frame whose eye is in or beside a block that is not empty does without the bounds
+                    assertTrue(hitsByMarching(f, W / 2, H / 2)[0] < 1.5, "the eye is by such a block");
+                    without++;
+                    continue;
+                }
                 for (int py = 0; py < H; py++) {
                     for (int px = 0; px < W; px++) {
                         double[] marched = hitsByMarching(f, px, py);
@@ -167,6 +173,56 @@ class FirstHitsTest {
             }
         }
         assertTrue(hit > 2000 && missed > 2000, "rays that hit (" + hit + ") and rays that miss (" + missed + ")");
+        // the solid volume's two eyes at its centre, its inside-corner eye and its outside-corner one, all by its blocks
+        assertTrue(without >= 1 && without <= 4, without + " frames without the bounds");
+    }
+
+    /**
+     * The corners are projected through the inverse of the camera's basis: a point on the ray of image position (u, v),
+     * along u·right + v·up + forward, projects back to (u, v) even for a basis that is not quite orthonormal (Grid
+     * accepts directions orthonormal to 1e-4, and an oblique grid's camera carries that skew).
+     */
+    @Test
+    void aPointOnARayProjectsBackToItsImagePositionThroughASkewedBasis() {
+        double[] right = {1, 2e-4, -1e-4};
+        double[] up = {-1.5e-4, 1, 3e-4};
+        double[] forward = {2e-4, -1e-4, 1};
+        double[][] dual = FirstHits.dualRows(right, up, forward);
+        assertNotNull(dual);
+        for (double[] uvt : new double[][] {{0.3, -0.2, 5}, {-1.7, 0.9, 40}, {0, 0, 1}, {2.5, 2.5, 0.01}}) {
+            double[] p = new double[3];
+            for (int i = 0; i < 3; i++) {
+                p[i] = uvt[2] * (uvt[0] * right[i] + uvt[1] * up[i] + forward[i]);
+            }
+            double a = Camera.dot(dual[0], p);
+            double b = Camera.dot(dual[1], p);
+            double t = Camera.dot(dual[2], p);
+            assertEquals(uvt[2], t, 1e-12 * uvt[2]);
+            assertEquals(uvt[0], a / t, 1e-12);
+            assertEquals(uvt[1], b / t, 1e-12);
+        }
+        // a singular basis has no inverse, and the frame does without the bounds
+        assertNull(FirstHits.dualRows(right, right, forward));
+    }
+
+    /** A frame whose eye is inside a block that is not empty, or within a voxel of one, does without the bounds; one two voxels off keeps them. */
+    @Test
+    void aFrameWhoseEyeIsByABlockThatIsNotEmptyDoesWithoutTheBounds() {
+        int n = 17;
+        float[] values = new float[n * n * n];
+        values[10 + n * (6 + n * 14)] = 255;
+        Volume v = new Volume("one", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+        Scene scene = RenderTestSupport.scene(v, ramp(), false);
+        RenderSettings s = RenderSettings.builder().build();
+        // the block (2, 1, 3) is the box [8, 12] x [4, 8] x [12, 16]; the eyes look away from it, along -z
+        for (double[] eye : new double[][] {{10, 6, 14}, {12.5, 6, 14}, {10, 8.9, 14}}) {
+            Camera cam = Camera.lookAt(eye, new double[] {eye[0], eye[1], eye[2] - 1}, new double[] {0, 1, 0}, 60, 1);
+            assertNull(FirstHits.of(frame(scene, cam, s), 1), java.util.Arrays.toString(eye));
+        }
+        for (double[] eye : new double[][] {{14.5, 6, 14}, {10, 10.5, 14}, {10, 6, 9.5}}) {
+            Camera cam = Camera.lookAt(eye, new double[] {eye[0], eye[1], eye[2] - 1}, new double[] {0, 1, 0}, 60, 1);
+            assertNotNull(FirstHits.of(frame(scene, cam, s), 1), java.util.Arrays.toString(eye));
+        }
     }
 
     /**
@@ -303,10 +359,10 @@ class FirstHitsTest {
         double[][] out = {{12.02, 6, 14}, {7.98, 6, 14}, {10, 3.98, 14}, {10, 8.02, 14}, {10, 6, 11.98}, {10, 6, 16.02},
             {6, 6, 6}, {14, 14, 2}, {-5, 6, 14}, {10, -0.5, 14}, {10, 6, 30}};
         for (double[] e : in) {
-            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1, 0.01), java.util.Arrays.toString(e));
         }
         for (double[] e : out) {
-            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1, 0.01), java.util.Arrays.toString(e));
         }
         // at the volume's faces, where the corner blocks are: within a hundredth of a voxel (exactly at it too) and not beyond
         double near = 0.01;
@@ -314,13 +370,13 @@ class FirstHitsTest {
         double[][] atFaces = {{-near, 2, 2}, {2, -near, 2}, {2, 2, -near}, {-0.005, 1, 1}, {1, -0.005, 1}, {1, 1, -0.005},
             {far, 14, 14}, {14, far, 14}, {14, 14, far}, {16.005, 15, 15}, {15, 16.005, 15}, {15, 15, 16.005}};
         for (double[] e : atFaces) {
-            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+            assertTrue(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1, 0.01), java.util.Arrays.toString(e));
         }
         // at the far x face, where 16 + 0.01 rounds to block 4, one past the grid: the empty block (3, 0, 1), not its alias
-        assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, 16.005, 2, 6, n - 1, n - 1, n - 1));
+        assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, 16.005, 2, 6, n - 1, n - 1, n - 1, 0.01));
         double[][] beyondFaces = {{-0.02, 2, 2}, {2, -0.02, 2}, {2, 2, -0.02}, {16.02, 14, 14}, {14, 16.02, 14}, {14, 14, 16.02}};
         for (double[] e : beyondFaces) {
-            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1), java.util.Arrays.toString(e));
+            assertFalse(FirstHits.eyeInBlockNotEmpty(c, bb, e[0], e[1], e[2], n - 1, n - 1, n - 1, 0.01), java.util.Arrays.toString(e));
         }
     }
 
