@@ -223,6 +223,15 @@ class FirstHitsTest {
             Camera cam = Camera.lookAt(eye, new double[] {eye[0], eye[1], eye[2] - 1}, new double[] {0, 1, 0}, 60, 1);
             assertNotNull(FirstHits.of(frame(scene, cam, s), 1), java.util.Arrays.toString(eye));
         }
+        // at 1024 x 1024 a pixel spans the samples' sideways rounding (3.1e-4 voxels) at about half a voxel from the eye,
+        // so an eye 1.5 voxels from the block does without the bounds there, and keeps them at 48 x 40 and 256 x 256
+        double[] eye = {13.5, 6, 14};
+        Camera cam = Camera.lookAt(eye, new double[] {eye[0], eye[1], eye[2] - 1}, new double[] {0, 1, 0}, 60, 1);
+        assertNotNull(FirstHits.of(frame(scene, cam, s), 1));
+        assertNotNull(FirstHits.of(new Frame(scene, cam, s, 256, 256, true, null), 1));
+        assertNull(FirstHits.of(new Frame(scene, cam, s, 1024, 1024, true, null), 1));
+        assertNull(FirstHits.of(new Frame(scene, cam, s, 1024, 300, true, null), 1), "the narrower of the pixel's two sides");
+        assertNull(FirstHits.of(new Frame(scene, cam, s, 300, 1024, true, null), 1), "the narrower of the pixel's two sides");
     }
 
     /**
