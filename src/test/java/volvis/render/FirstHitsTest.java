@@ -232,6 +232,14 @@ class FirstHitsTest {
         assertNull(FirstHits.of(new Frame(scene, cam, s, 1024, 1024, true, null), 1));
         assertNull(FirstHits.of(new Frame(scene, cam, s, 1024, 300, true, null), 1), "the narrower of the pixel's two sides");
         assertNull(FirstHits.of(new Frame(scene, cam, s, 300, 1024, true, null), 1), "the narrower of the pixel's two sides");
+        // the same at a spacing of 2: the sideways error and the rule's distance scale with it (1.9 voxels at 1024², a
+        // voxel at 256²), so an eye 1.5 voxels (3 world units) from the block does without them at 1024² only
+        Volume wide = new Volume("one", DataType.FLOAT, new int[] {n, n, n}, new double[] {2, 2, 2}, new double[] {0, 0, 0}, values);
+        Scene wideScene = RenderTestSupport.scene(wide, ramp(), false);
+        double[] far = {27, 12, 28};
+        Camera wideCam = Camera.lookAt(far, new double[] {far[0], far[1], far[2] - 1}, new double[] {0, 1, 0}, 60, 1);
+        assertNotNull(FirstHits.of(new Frame(wideScene, wideCam, s, 256, 256, true, null), 1));
+        assertNull(FirstHits.of(new Frame(wideScene, wideCam, s, 1024, 1024, true, null), 1));
     }
 
     /**
