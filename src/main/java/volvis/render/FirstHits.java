@@ -77,13 +77,15 @@ final class FirstHits {
      * minimum hold only samples of exactly that value (a cubic filter's samples there may dip below it).
      */
     static boolean applies(Frame f) {
-        Volume v = f.volume;
-        if (!(fits(v.nx()) && fits(v.ny()) && fits(v.nz()))) {
-            return false;
-        }
-        if (isMip(f)) {
-            return true;
-        }
+        return fits(f.volume) && (isMip(f) || hasTransferFunctionBlocks(f));
+    }
+
+    private static boolean fits(Volume v) {
+        return fits(v.nx()) && fits(v.ny()) && fits(v.nz());
+    }
+
+    /** Compositing's or the 2D function's frame with its empty blocks. */
+    private static boolean hasTransferFunctionBlocks(Frame f) {
         if (f.emptyBlocks == null) {
             return false;
         }
@@ -174,21 +176,22 @@ final class FirstHits {
      * (every {@code jump}-th of each row and column), or null where they do not apply.
      */
     static FirstHits of(Frame f, int jump) {
-        if (!applies(f)) {
+        Volume v = f.volume;
+        if (!fits(v)) {
             return null;
         }
-        Volume v = f.volume;
-        BlockBounds bb = v.blockBounds();
-        boolean mip = isMip(f);
         byte[] marks;
         int[] boundary;
+        boolean mip = isMip(f);
         if (mip) {
             Blocks blocks = mipBlocks(v);
             marks = blocks.marks();
             boundary = blocks.boundary();
-        } else {
+        } else if (hasTransferFunctionBlocks(f)) {
             marks = f.emptyBlocks.clearance;
             boundary = f.emptyBlocks.boundaryBlocks();
+        } else {
+            return null;
         }
         int columns = (f.width + jump - 1) / jump;
         int rows = (f.height + jump - 1) / jump;
@@ -196,11 +199,13 @@ final class FirstHits {
             // casting more blocks than this costs more than the rays it can spare: the frame does without
             return null;
         }
-        float[] nearest = new float[columns * rows];
-        Arrays.fill(nearest, Float.POSITIVE_INFINITY);
-        float[] farthest = new float[columns * rows];
+        BlockBounds bb = v.blockBounds();
         double[] o = v.origin();
         double[] s = v.spacing();
+        double maxSpacing = Math.max(s[0], Math.max(s[1], s[2]));
+        double xMax = v.nx() - 1;
+        double yMax = v.ny() - 1;
+        double zMax = v.nz() - 1;
         Camera cam = f.camera;
         double[] eye = cam.eye();
         // a pixel's ray runs along u·right + v·up + forward (Camera.rayDirection): a point is seen at (u, v) = (a / t, b / t)
@@ -221,13 +226,16 @@ final class FirstHits {
         // pixel's widening is narrower than the float positions' sideways error (3.1e-4 voxels). So a frame whose eye is
         // within a voxel of such a block, or within four times the distance at which a pixel spans that error, does
         // without the bounds.
-        double lateral = 3.1e-4 * Math.sqrt(3) * Math.max(s[0], Math.max(s[1], s[2]));
+        double lateral = 3.1e-4 * Math.sqrt(3) * maxSpacing;
         double pixel = Math.min(2 * cam.tanHalfFovX() / f.width, 2 * cam.tanHalfFovY() / f.height);
-        double nearWorld = Math.max(Math.max(s[0], Math.max(s[1], s[2])), 4 * lateral / pixel);
+        double nearWorld = Math.max(maxSpacing, 4 * lateral / pixel);
         double nearVoxels = nearWorld / Math.min(s[0], Math.min(s[1], s[2]));
-        if (eyeInBlockNotEmpty(marks, bb, ex, ey, ez, v.nx() - 1, v.ny() - 1, v.nz() - 1, nearVoxels)) {
+        if (eyeInBlockNotEmpty(marks, bb, ex, ey, ez, xMax, yMax, zMax, nearVoxels)) {
             return null;
         }
+        float[] nearest = new float[columns * rows];
+        Arrays.fill(nearest, Float.POSITIVE_INFINITY);
+        float[] farthest = new float[columns * rows];
         // a voxel point q lies at o + q∘s: its offset from the eye is (q − e)∘s, so these carry the spacing
         double rx = s[0] * right[0];
         double ry = s[1] * right[1];
@@ -244,9 +252,6 @@ final class FirstHits {
         double scaleY = halfH / cam.tanHalfFovY();
         int bx = bb.blocksX();
         int by = bb.blocksY();
-        double xMax = v.nx() - 1;
-        double yMax = v.ny() - 1;
-        double zMax = v.nz() - 1;
         int size = 1 << BlockBounds.SHIFT;
         double[] cr = new double[6];
         double[] cu = new double[6];
@@ -336,8 +341,7 @@ final class FirstHits {
                 }
             }
         }
-        double spacing = Math.max(s[0], Math.max(s[1], s[2]));
-        return new FirstHits(nearest, farthest, columns, jump, 0.01 * spacing, !mip);
+        return new FirstHits(nearest, farthest, columns, jump, 0.01 * maxSpacing, !mip);
     }
 
     /**
