@@ -529,31 +529,9 @@ class FirstHitsTest {
      */
     @Test
     void anObliqueGridGivesTheImagesOfMarchingEverySample() {
-        double c = Math.cos(Math.toRadians(30));
-        double sn = Math.sin(Math.toRadians(30));
-        double cx = Math.cos(Math.toRadians(20));
-        double sx = Math.sin(Math.toRadians(20));
-        double[] rz = {c, -sn, 0, sn, c, 0, 0, 0, 1};
-        double[] rx = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
-        double[] d = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                for (int k = 0; k < 3; k++) {
-                    d[3 * i + j] += rx[3 * i + k] * rz[3 * k + j];
-                }
-            }
-        }
         Volume axis = raised();
-        float[] values = new float[axis.nx() * axis.ny() * axis.nz()];
-        for (int k = 0, p = 0; k < axis.nz(); k++) {
-            for (int j = 0; j < axis.ny(); j++) {
-                for (int i = 0; i < axis.nx(); i++, p++) {
-                    values[p] = axis.voxel(i, j, k);
-                }
-            }
-        }
-        Volume v = new Volume("oblique", DataType.FLOAT,
-                new volvis.volume.Grid(new int[] {axis.nx(), axis.ny(), axis.nz()}, axis.spacing(), axis.origin(), d), values);
+        Volume v = new Volume("oblique", DataType.FLOAT, new volvis.volume.Grid(new int[] {axis.nx(), axis.ny(), axis.nz()},
+                axis.spacing(), axis.origin(), RenderTestSupport.obliqueDirection()), axis.values().clone());
         Scene base = RenderTestSupport.scene(v, ramp(), true);
         Scene scene = new Scene(v, base.gradient(), base.transferFunction(), new TransferFunction2D(List.of(
                 new TriangleWidget(150, 0.5, 0.8, 1, 0.6, 0.4))));
@@ -596,13 +574,9 @@ class FirstHitsTest {
     /** The sparse volume raised by 37, so that its minimum's colour in viridis is not black. */
     private static Volume raised() {
         Volume v = sparse();
-        float[] values = new float[v.nx() * v.ny() * v.nz()];
-        for (int k = 0, p = 0; k < v.nz(); k++) {
-            for (int j = 0; j < v.ny(); j++) {
-                for (int i = 0; i < v.nx(); i++, p++) {
-                    values[p] = v.voxel(i, j, k) + 37;
-                }
-            }
+        float[] values = v.values().clone();
+        for (int p = 0; p < values.length; p++) {
+            values[p] += 37;
         }
         return new Volume("raised", DataType.FLOAT, new int[] {v.nx(), v.ny(), v.nz()}, v.spacing(), v.origin(), values);
     }

@@ -131,21 +131,8 @@ class OrientationTest {
 
     @Test
     void anObliqueGridRendersWhereItsBoxProjects() {
-        double c = Math.cos(Math.toRadians(30));
-        double s = Math.sin(Math.toRadians(30));
         // turned 30 degrees about z, then tilted 20 degrees about x
-        double cx = Math.cos(Math.toRadians(20));
-        double sx = Math.sin(Math.toRadians(20));
-        double[] rz = {c, -s, 0, s, c, 0, 0, 0, 1};
-        double[] rx = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
-        double[] d = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                for (int k = 0; k < 3; k++) {
-                    d[3 * i + j] += rx[3 * i + k] * rz[3 * k + j];
-                }
-            }
-        }
+        double[] d = RenderTestSupport.obliqueDirection();
         float[] ones = new float[NX * NY * NZ];
         for (int i = 0; i < ones.length; i++) {
             ones[i] = 100 + i % 7; // not constant: the grey map of MIP and the slicer needs a range

@@ -24,6 +24,28 @@ final class RenderTestSupport {
         return new TransferFunction(List.of(new ControlPoint(0, new TFColor(r, g, b, a)), new ControlPoint(1000, new TFColor(r, g, b, a))));
     }
 
+    /**
+     * The direction matrix (row-major, columns the grid axes in world space) of a grid turned 30 degrees about z and
+     * then tilted 20 degrees about x: every axis oblique, as files with direction matrices give.
+     */
+    static double[] obliqueDirection() {
+        double c = Math.cos(Math.toRadians(30));
+        double s = Math.sin(Math.toRadians(30));
+        double cx = Math.cos(Math.toRadians(20));
+        double sx = Math.sin(Math.toRadians(20));
+        double[] rz = {c, -s, 0, s, c, 0, 0, 0, 1};
+        double[] rx = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
+        double[] d = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                for (int k = 0; k < 3; k++) {
+                    d[3 * i + j] += rx[3 * i + k] * rz[3 * k + j];
+                }
+            }
+        }
+        return d;
+    }
+
     static Scene scene(Volume v, TransferFunction tf, boolean withGradient) {
         GradientVolume g = withGradient ? GradientVolume.of(v) : null;
         TransferFunction2D t2 = g != null ? TransferFunction2D.defaultFor(g) : new TransferFunction2D(List.of());
