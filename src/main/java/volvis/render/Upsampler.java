@@ -20,6 +20,12 @@ final class Upsampler {
     static void fillRows(int[] image, int width, int height, int k, int y0, int y1) {
         int lastX = (width - 1) / k * k;
         int lastY = (height - 1) / k * k;
+        // a cell's blend weights along x, the same expression per pixel as per cell: every cell left of the last grid
+        // column spans k pixels (lastX is a multiple of k), the last one none (fx = 0)
+        float[] fxs = new float[k];
+        for (int d = 0; d < k; d++) {
+            fxs[d] = d / (float) k;
+        }
         for (int y = y0; y < y1; y++) {
             int ya = Math.min(y / k * k, lastY);
             int yb = Math.min(ya + k, lastY);
@@ -33,14 +39,21 @@ final class Upsampler {
             int rowB = yb * width;
             // one grid cell [xa, xa + k) at a time; past the last grid column the nearest one, fx = 0
             for (int xa = 0; xa <= lastX; xa += k) {
-                int xb = Math.min(xa + k, lastX);
-                int end = xa < lastX ? xa + k : width;
+                boolean last = xa == lastX;
+                int xb = last ? xa : xa + k;
+                int end = last ? width : xa + k;
                 int c00 = image[rowA + xa];
                 int c10 = image[rowA + xb];
                 int c01 = image[rowB + xa];
                 int c11 = image[rowB + xb];
-                for (int x = gridRow ? xa + 1 : xa; x < end; x++) {
-                    float fx = xb > xa ? (x - xa) / (float) (xb - xa) : 0f;
+                int from = gridRow ? xa + 1 : xa;
+                if (c00 == c10 && c00 == c01 && c00 == c11) {
+                    // four equal corners (the background, most of all): every blend is their colour, exactly
+                    java.util.Arrays.fill(image, row + from, row + end, 0xFF000000 | c00);
+                    continue;
+                }
+                for (int x = from; x < end; x++) {
+                    float fx = last ? 0f : fxs[x - xa];
                     image[row + x] = 0xFF000000
                             | (blend(c00 >> 16, c10 >> 16, c01 >> 16, c11 >> 16, fx, fy) << 16)
                             | (blend(c00 >> 8, c10 >> 8, c01 >> 8, c11 >> 8, fx, fy) << 8)

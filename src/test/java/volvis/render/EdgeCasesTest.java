@@ -189,6 +189,66 @@ class EdgeCasesTest {
         }
     }
 
+    @Test
+    void aCellOfFourEqualCornersTakesTheirColourAndAMixedOneBlendsWithinItsCorners() {
+        java.util.Random rnd = new java.util.Random(23);
+        // three colours on the traced grid, so that most cells have equal corners (as the background makes them); the
+        // first without alpha, which the fill makes opaque
+        int[] palette = {0x00000000, 0xFF10C080, 0xFFFFFFFF};
+        int uniform = 0;
+        int pixels = 0;
+        for (int[] size : new int[][] {{71, 64}, {13, 29}, {4, 4}}) {
+            int w = size[0];
+            int h = size[1];
+            for (int k : new int[] {2, 3, 5, 8}) {
+                int lastX = (w - 1) / k * k;
+                int lastY = (h - 1) / k * k;
+                int[] image = new int[w * h];
+                java.util.Arrays.fill(image, 0x00ABCDEF);
+                for (int y = 0; y < h; y += k) {
+                    for (int x = 0; x < w; x += k) {
+                        image[y * w + x] = palette[rnd.nextInt(4) == 0 ? 1 + rnd.nextInt(2) : 0];
+                    }
+                }
+                int[] traced = image.clone();
+                Upsampler.fill(image, w, h, k);
+                pixels += w * h;
+                for (int y = 0; y < h; y++) {
+                    for (int x = 0; x < w; x++) {
+                        int xa = Math.min(x / k * k, lastX);
+                        int ya = Math.min(y / k * k, lastY);
+                        int xb = Math.min(xa + k, lastX);
+                        int yb = Math.min(ya + k, lastY);
+                        int[] corners = {traced[ya * w + xa], traced[ya * w + xb], traced[yb * w + xa], traced[yb * w + xb]};
+                        int p = image[y * w + x];
+                        String where = w + " x " + h + ", k = " + k + ", pixel " + x + ", " + y;
+                        if (x % k == 0 && y % k == 0) {
+                            assertEquals(traced[y * w + x], p, where + " is traced: left alone");
+                            continue;
+                        }
+                        assertEquals(0xFF, p >>> 24, where);
+                        if (corners[0] == corners[1] && corners[0] == corners[2] && corners[0] == corners[3]) {
+                            uniform++;
+                            assertEquals(Integer.toHexString(0xFF000000 | corners[0]), Integer.toHexString(p), where);
+                            continue;
+                        }
+                        for (int shift = 0; shift <= 16; shift += 8) {
+                            int c = p >> shift & 0xFF;
+                            int lo = 255;
+                            int hi = 0;
+                            for (int q : corners) {
+                                lo = Math.min(lo, q >> shift & 0xFF);
+                                hi = Math.max(hi, q >> shift & 0xFF);
+                            }
+                            assertTrue(c >= lo && c <= hi, where + ": channel " + c + " outside " + lo + ".." + hi);
+                        }
+                    }
+                }
+            }
+        }
+        assertTrue(uniform > pixels / 4 && uniform < pixels, "the test images have cells of equal corners and mixed ones: " + uniform + " of " + pixels);
+    }
+
     private static int linear(int x, int y) {
         return 0xFF000000 | (2 * x) << 16 | (3 * y) << 8 | (x + y);
     }
