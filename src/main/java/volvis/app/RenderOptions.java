@@ -160,7 +160,6 @@ final class RenderOptions {
         return loadScene(file, field, time, tf, tf2d, settings);
     }
 
-    /** The scene for {@code file}: its volume, the given or default transfer functions, and the gradient if needed. */
     /** The filter {@code name} names on the command line, or a usage error that lists them. */
     static Interpolation interpolation(String name) throws UsageException {
         Interpolation interp = Interpolation.byCliName(name);
@@ -170,6 +169,10 @@ final class RenderOptions {
         return interp;
     }
 
+    /**
+     * The scene for {@code file}: its volume, the given or default transfer functions, and the gradient if needed. The
+     * 2D function's default (a pass over the joint histogram) is made only for a mode that colours by it.
+     */
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Dataset d = VolumeIO.open(file);
         Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);
@@ -183,7 +186,7 @@ final class RenderOptions {
         TransferFunction2D t2;
         if (tf2d != null) {
             t2 = new TransferFunction2D(PresetIO.read2D(tf2d));
-        } else if (g != null) {
+        } else if (g != null && settings.mode().definition().colouring() == volvis.render.ModeDefinition.Colouring.TRANSFER_FUNCTION_2D) {
             t2 = TransferFunction2D.defaultFor(g);
         } else {
             t2 = new TransferFunction2D(java.util.List.of());

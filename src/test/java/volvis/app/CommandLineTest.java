@@ -33,6 +33,23 @@ class CommandLineTest {
     }
 
     /**
+     * The command line's scene makes the 2D function's default (a pass over the joint histogram) only for the mode
+     * that colours by it; every mode that needs the gradient still gets it.
+     */
+    @Test
+    void theSceneHasThe2DDefaultOnlyWhenTheModeColoursByIt() throws Exception {
+        Path file = tmp.resolve("head.fld");
+        volvis.io.AvsWriter.write(volvis.volume.Phantoms.sheppLoganHead(24), file, "test");
+        for (volvis.render.RenderMode mode : volvis.render.RenderMode.values()) {
+            volvis.render.RenderSettings s = volvis.render.RenderSettings.builder().mode(mode).shading(true).build();
+            volvis.render.Scene scene = RenderOptions.loadScene(file, null, 0, null, null, s);
+            boolean twoD = mode.definition().colouring() == volvis.render.ModeDefinition.Colouring.TRANSFER_FUNCTION_2D;
+            assertEquals(twoD ? 1 : 0, scene.transferFunction2D().widgets().size(), mode.label());
+            assertEquals(s.needsGradient(), scene.gradient() != null, mode.label());
+        }
+    }
+
+    /**
      * {@code info --json} for every file of the shared datasets against expected.json (VTK's readers),
      * field by field. VTK's NIfTI reader keeps the sform apart and reports origin 0; we put the sform
      * into the grid, so NIfTI origins are checked by the reader's own test instead.
