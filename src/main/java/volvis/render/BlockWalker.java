@@ -305,7 +305,7 @@ final class BlockWalker {
             // the last sample before the plane: ⌈exit⌉ − 1
             int e = (int) exit;
             end = Math.max(s, e == exit ? e - 1 : e);
-        } else if (!exact && Float.isNaN(exit)) {
+        } else if (Float.isNaN(exit) && !exact) {
             // NaN (see above): a single sample, as the check would make it
             end = s;
         }

@@ -84,7 +84,9 @@ final class CompositeFunction implements RayFunction {
                 float cr = lr[i];
                 float cg = lg[i];
                 float cb = lb[i];
-                if (shading && s == 0 && ray.cut) {
+                // ray.cut before s == 0: a frame without a cut then never takes this branch, whichever samples show first,
+                // so that the compiled loop is not thrown away when the view turns
+                if (shading && ray.cut && s == 0) {
                     // the ray enters through a crop face or the clipping plane into material: the cut's face, not
                     // the gradient (which says nothing of it), gives the normal
                     fr.lightingUnit(ray.cutNx, ray.cutNy, ray.cutNz, dirX, dirY, dirZ, light);

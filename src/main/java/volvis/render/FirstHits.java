@@ -353,7 +353,8 @@ final class FirstHits {
         float g = farthest[cell];
         // a sample more for the rounding of this division
         double count = Math.ceil((g + margin - tStart) / step) + 2;
-        return count >= samples ? samples : count <= 0 ? 0 : (int) count;
+        // clamped as ints (NaN gives 0, ±∞ saturate): no branch whose side depends on the view
+        return Math.max(0, Math.min(samples, (int) count));
     }
 
     /** True if the eye (voxel coordinates) lies in, or within {@code near} voxels of, the box of a block that is not empty. */
@@ -447,6 +448,6 @@ final class FirstHits {
         float m = nearest[cell];
         // a sample more for the rounding of this division; a ray that meets none (+∞) passes over all of them
         double first = Math.floor((m - margin - tStart) / step) - 1;
-        return first <= 0 ? 0 : first >= samples ? samples : (int) first;
+        return Math.max(0, Math.min(samples, (int) first));
     }
 }

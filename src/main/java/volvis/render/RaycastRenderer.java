@@ -223,6 +223,8 @@ public final class RaycastRenderer implements AutoCloseable {
         private final boolean cutHiX;
         private final boolean cutHiY;
         private final boolean cutHiZ;
+        /** True if any face of the box is a crop face: only then does a ray ask which face it enters by. */
+        private final boolean anyCut;
         /** The clipping plane: kept where a + b·t ≤ d along a ray, a = n·(eye − centre), b = n·dir; off if not {@link #clipOn}. */
         private final boolean clipOn;
         private final double clipA;
@@ -270,6 +272,7 @@ public final class RaycastRenderer implements AutoCloseable {
             this.cutHiX = xMax > 0 && hiX < xMax - INSET;
             this.cutHiY = yMax > 0 && hiY < yMax - INSET;
             this.cutHiZ = zMax > 0 && hiZ < zMax - INSET;
+            this.anyCut = cutLoX || cutLoY || cutLoZ || cutHiX || cutHiY || cutHiZ;
             ClipPlane clip = f.settings.clip();
             this.clipOn = clip.enabled();
             this.clipNx = clip.nx();
@@ -307,7 +310,11 @@ public final class RaycastRenderer implements AutoCloseable {
             double vz = dir[2] * isz;
             double tNear = 0;
             double tFar = Double.POSITIVE_INFINITY;
-            // which face the ray enters by: an axis (0, 1, 2) or 3 for the clipping plane, and whether it is a cut
+            // which face the ray enters by: an axis (0, 1, 2) or 3 for the clipping plane, and whether it is a cut. Only
+            // frames with a cut face ask which axis it is; each axis's order, tNear and tFar come from Math.min and max,
+            // not branches. A branch whose side turns with the view is compiled out after the first frames' views, and
+            // the first view to take it throws the compiled ray loop away. Math.min and max differ from comparisons
+            // only in the sign of a zero (no operand is NaN), which no use of these tells apart
             int nearAxis = -1;
             boolean nearCut = false;
             // slab test against [0, n − 1] on each axis, in voxel coordinates
@@ -317,54 +324,45 @@ public final class RaycastRenderer implements AutoCloseable {
             if (vx != 0) {
                 t0 = (loX - ex) / vx;
                 t1 = (hiX - ex) / vx;
-                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
-                if (t0 > t1) {
-                    double t = t0;
-                    t0 = t1;
-                    t1 = t;
-                }
-                if (t0 > tNear) {
-                    tNear = t0;
+                double t = Math.min(t0, t1);
+                t1 = Math.max(t0, t1);
+                t0 = t;
+                if (anyCut && t0 > tNear) {
                     nearAxis = 0;
                     nearCut = vx > 0 ? cutLoX : cutHiX;
                 }
-                tFar = t1 < tFar ? t1 : tFar;
+                tNear = Math.max(tNear, t0);
+                tFar = Math.min(tFar, t1);
             } else if (ex < loX || ex > hiX) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vy != 0) {
                 t0 = (loY - ey) / vy;
                 t1 = (hiY - ey) / vy;
-                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
-                if (t0 > t1) {
-                    double t = t0;
-                    t0 = t1;
-                    t1 = t;
-                }
-                if (t0 > tNear) {
-                    tNear = t0;
+                double t = Math.min(t0, t1);
+                t1 = Math.max(t0, t1);
+                t0 = t;
+                if (anyCut && t0 > tNear) {
                     nearAxis = 1;
                     nearCut = vy > 0 ? cutLoY : cutHiY;
                 }
-                tFar = t1 < tFar ? t1 : tFar;
+                tNear = Math.max(tNear, t0);
+                tFar = Math.min(tFar, t1);
             } else if (ey < loY || ey > hiY) {
                 return Pixels.argb(0, 0, 0);
             }
             if (vz != 0) {
                 t0 = (loZ - ez) / vz;
                 t1 = (hiZ - ez) / vz;
-                // plain comparisons: Math.min and max on doubles pay for NaN and −0 rules not needed here
-                if (t0 > t1) {
-                    double t = t0;
-                    t0 = t1;
-                    t1 = t;
-                }
-                if (t0 > tNear) {
-                    tNear = t0;
+                double t = Math.min(t0, t1);
+                t1 = Math.max(t0, t1);
+                t0 = t;
+                if (anyCut && t0 > tNear) {
                     nearAxis = 2;
                     nearCut = vz > 0 ? cutLoZ : cutHiZ;
                 }
-                tFar = t1 < tFar ? t1 : tFar;
+                tNear = Math.max(tNear, t0);
+                tFar = Math.min(tFar, t1);
             } else if (ez < loZ || ez > hiZ) {
                 return Pixels.argb(0, 0, 0);
             }
@@ -400,9 +398,12 @@ public final class RaycastRenderer implements AutoCloseable {
             r.dirY = dir[1];
             r.dirZ = dir[2];
             r.cut = nearCut;
-            r.cutNx = (float) (nearAxis == 3 ? clipNx : nearAxis == 0 ? 1 : 0);
-            r.cutNy = (float) (nearAxis == 3 ? clipNy : nearAxis == 1 ? 1 : 0);
-            r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
+            if (nearCut) {
+                // read only where the ray is cut
+                r.cutNx = (float) (nearAxis == 3 ? clipNx : nearAxis == 0 ? 1 : 0);
+                r.cutNy = (float) (nearAxis == 3 ? clipNy : nearAxis == 1 ? 1 : 0);
+                r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
+            }
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
             if (hits != null) {
                 int all = r.samples;
