@@ -165,6 +165,7 @@ final class FigureCommand implements Callable<Integer> {
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
+            RenderOptions.checkAngles(azimuth, elevation);
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }

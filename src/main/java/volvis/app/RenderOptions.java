@@ -106,6 +106,7 @@ final class RenderOptions {
         if (threads < 0) {
             throw new UsageException("--threads must be positive: " + threads);
         }
+        checkAngles(azimuth, elevation);
         ColourMap map = colourMap(colourMap, colour);
         return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
                 .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
@@ -158,6 +159,16 @@ final class RenderOptions {
     /** Loads the volume and the transfer functions, and the gradient if {@code settings} need it. */
     Scene scene(RenderSettings settings) throws IOException {
         return loadScene(file, field, time, tf, tf2d, settings);
+    }
+
+    /** A usage error unless the camera's angles are finite: picocli takes NaN and Infinity for a double. */
+    static void checkAngles(double azimuth, double elevation) {
+        if (!Double.isFinite(azimuth)) {
+            throw new UsageException("--azimuth must be a finite number of degrees: " + azimuth);
+        }
+        if (!Double.isFinite(elevation)) {
+            throw new UsageException("--elevation must be a finite number of degrees: " + elevation);
+        }
     }
 
     /** The filter {@code name} names on the command line, or a usage error that lists them. */

@@ -21,9 +21,10 @@ final class Upsampler {
         int lastX = (width - 1) / k * k;
         int lastY = (height - 1) / k * k;
         // a cell's blend weights along x, the same expression per pixel as per cell: every cell left of the last grid
-        // column spans k pixels (lastX is a multiple of k), the last one none (fx = 0)
-        float[] fxs = new float[k];
-        for (int d = 0; d < k; d++) {
+        // column spans k pixels (lastX is a multiple of k), the last one none (fx = 0). Read only where there is such a
+        // cell, and then k <= lastX < width: the table is never longer than a row, whatever k is asked
+        float[] fxs = new float[lastX > 0 ? k : 0];
+        for (int d = 0; d < fxs.length; d++) {
             fxs[d] = d / (float) k;
         }
         for (int y = y0; y < y1; y++) {

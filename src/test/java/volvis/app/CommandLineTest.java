@@ -145,6 +145,8 @@ class CommandLineTest {
             {"--crop", "0.6,0.5,0,1,0,1", "--crop: the crop box's x range must satisfy 0 <= x0 < x1 <= 1: 0.6, 0.5"},
             {"--clip", "0,0,0,1", "--clip: the clipping plane's normal must be a finite non-zero vector: 0.0, 0.0, 0.0"},
             {"--clip", "1,0,0", "--clip takes 4 numbers nx,ny,nz,d, not '1,0,0'"},
+            {"--azimuth", "NaN", "--azimuth must be a finite number of degrees: NaN"},
+            {"--elevation", "-Infinity", "--elevation must be a finite number of degrees: -Infinity"},
         };
         for (String command : new String[] {"render", "figure"}) {
             for (String[] b : bad) {

@@ -190,12 +190,13 @@ class EdgeCasesTest {
     }
 
     @Test
-    void aCellOfFourEqualCornersTakesTheirColourAndAMixedOneBlendsWithinItsCorners() {
+    void aCellOfFourEqualCornersTakesTheirColourAndAMixedOneTheirBilinearBlend() {
         java.util.Random rnd = new java.util.Random(23);
         // three colours on the traced grid, so that most cells have equal corners (as the background makes them); the
         // first without alpha, which the fill makes opaque
         int[] palette = {0x00000000, 0xFF10C080, 0xFFFFFFFF};
         int uniform = 0;
+        int mixed = 0;
         int pixels = 0;
         for (int[] size : new int[][] {{71, 64}, {13, 29}, {4, 4}}) {
             int w = size[0];
@@ -232,21 +233,27 @@ class EdgeCasesTest {
                             assertEquals(Integer.toHexString(0xFF000000 | corners[0]), Integer.toHexString(p), where);
                             continue;
                         }
+                        mixed++;
+                        // the bilinear blend in exact arithmetic, rounded: the fill may differ by its float rounding only
+                        double fx = xb > xa ? (x - xa) / (double) (xb - xa) : 0;
+                        double fy = yb > ya && y <= lastY ? (y - ya) / (double) (yb - ya) : 0;
                         for (int shift = 0; shift <= 16; shift += 8) {
+                            int c00 = corners[0] >> shift & 0xFF;
+                            int c10 = corners[1] >> shift & 0xFF;
+                            int c01 = corners[2] >> shift & 0xFF;
+                            int c11 = corners[3] >> shift & 0xFF;
+                            double top = c00 + fx * (c10 - c00);
+                            double bottom = c01 + fx * (c11 - c01);
+                            double expected = top + fy * (bottom - top);
                             int c = p >> shift & 0xFF;
-                            int lo = 255;
-                            int hi = 0;
-                            for (int q : corners) {
-                                lo = Math.min(lo, q >> shift & 0xFF);
-                                hi = Math.max(hi, q >> shift & 0xFF);
-                            }
-                            assertTrue(c >= lo && c <= hi, where + ": channel " + c + " outside " + lo + ".." + hi);
+                            assertTrue(Math.abs(c - expected) <= 0.51, where + ": channel " + c + ", bilinear " + expected);
                         }
                     }
                 }
             }
         }
-        assertTrue(uniform > pixels / 4 && uniform < pixels, "the test images have cells of equal corners and mixed ones: " + uniform + " of " + pixels);
+        assertTrue(uniform > pixels / 4 && mixed > pixels / 4, "the test images have cells of equal corners and mixed ones: "
+                + uniform + " and " + mixed + " of " + pixels);
     }
 
     private static int linear(int x, int y) {
