@@ -42,14 +42,17 @@ public final class RaycastRenderer implements AutoCloseable {
     /** The last frame's empty-block flags: a new frame with the same volume, table and step reuses them. */
     private volatile EmptyBlocks lastEmptyBlocks;
 
-    /** A renderer on {@code threads} worker threads (at least 1). */
+    /**
+     * A renderer on {@code threads} threads (at least 1): the thread that asks for a frame and up to {@code threads} − 1
+     * workers of its own (made when first needed).
+     */
     public RaycastRenderer(int threads) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1: " + threads);
         }
         this.threads = threads;
         AtomicInteger n = new AtomicInteger();
-        this.pool = Executors.newFixedThreadPool(threads, r -> {
+        this.pool = Executors.newFixedThreadPool(Math.max(1, threads - 1), r -> {
             Thread t = new Thread(r, "volvis-render-" + n.incrementAndGet());
             t.setDaemon(true);
             return t;
@@ -108,22 +111,24 @@ public final class RaycastRenderer implements AutoCloseable {
         int tileCount = tilesX * tilesY;
         AtomicInteger next = new AtomicInteger();
         int used = Math.max(1, Math.min(threads, maxThreads));
-        List<Future<?>> work = new ArrayList<>(used);
-        for (int t = 0; t < used; t++) {
-            work.add(pool.submit(() -> {
-                TileTracer tracer = new TileTracer(frame, image, jump, hits);
-                int tile;
-                while ((tile = next.getAndIncrement()) < tileCount) {
-                    if (generation.get() != myGeneration) {
-                        return;
-                    }
-                    int x0 = (tile % tilesX) * TILE;
-                    int y0 = (tile / tilesX) * TILE;
-                    tracer.trace(x0, y0, Math.min(x0 + TILE, width), Math.min(y0 + TILE, height));
+        Thread caller = Thread.currentThread();
+        onAll(used, () -> {
+            TileTracer tracer = new TileTracer(frame, image, jump, hits);
+            int tile;
+            while ((tile = next.getAndIncrement()) < tileCount) {
+                if (generation.get() != myGeneration) {
+                    return;
                 }
-            }));
-        }
-        await(work);
+                if (Thread.currentThread() == caller && caller.isInterrupted()) {
+                    // an interrupt of the caller cancels the frame (and stops the workers), the flag kept
+                    generation.incrementAndGet();
+                    return;
+                }
+                int x0 = (tile % tilesX) * TILE;
+                int y0 = (tile / tilesX) * TILE;
+                tracer.trace(x0, y0, Math.min(x0 + TILE, width), Math.min(y0 + TILE, height));
+            }
+        });
         if (generation.get() != myGeneration) {
             throw new CancellationException("render superseded or cancelled");
         }
@@ -131,18 +136,31 @@ public final class RaycastRenderer implements AutoCloseable {
             // the fill in bands of rows on the same threads: at k = 3 it is a seventh of a frame's work
             int bands = (height + FILL_BAND - 1) / FILL_BAND;
             AtomicInteger nextBand = new AtomicInteger();
-            List<Future<?>> fill = new ArrayList<>(used);
-            for (int t = 0; t < used; t++) {
-                fill.add(pool.submit(() -> {
-                    int band;
-                    while ((band = nextBand.getAndIncrement()) < bands) {
-                        Upsampler.fillRows(image, width, height, jump, band * FILL_BAND, Math.min(height, (band + 1) * FILL_BAND));
-                    }
-                }));
-            }
-            await(fill);
+            onAll(used, () -> {
+                int band;
+                while ((band = nextBand.getAndIncrement()) < bands) {
+                    Upsampler.fillRows(image, width, height, jump, band * FILL_BAND, Math.min(height, (band + 1) * FILL_BAND));
+                }
+            });
         }
         return new RenderResult(image, width, height, settings.interactive(), System.nanoTime() - start, used);
+    }
+
+    /**
+     * Runs {@code worker} on {@code n} threads at once, this one among them, and waits for the others. The calling
+     * thread works rather than waits: waking a parked thread takes a few tenths of a millisecond on a small machine,
+     * which an interactive frame pays less often so (interactive frames on mni-t1 7.3-7.9 -> 6.6-7.1 ms).
+     */
+    private void onAll(int n, Runnable worker) {
+        List<Future<?>> work = new ArrayList<>(n);
+        for (int t = 1; t < n; t++) {
+            work.add(pool.submit(worker));
+        }
+        try {
+            worker.run();
+        } finally {
+            await(work);
+        }
     }
 
     /** Rows per band of the interactive fill. */

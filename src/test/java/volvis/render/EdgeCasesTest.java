@@ -277,7 +277,8 @@ class EdgeCasesTest {
                     assertTrue(t.isDaemon(), t.getName() + " is a daemon thread");
                 }
             }
-            assertTrue(workers >= 2, "the renderer's workers are found by name: " + workers);
+            // two threads: the caller and one worker of the renderer's own
+            assertTrue(workers >= 1, "the renderer's workers are found by name: " + workers);
         }
     }
 

@@ -237,9 +237,11 @@ class RendererTest {
         }
     }
 
+    /** True if {@code t} is inside a render: tracing its share of the tiles, or waiting for the workers' shares. */
     private static boolean waitsForWorkers(Thread t) {
         for (StackTraceElement e : t.getStackTrace()) {
-            if (e.getClassName().equals(RaycastRenderer.class.getName()) && e.getMethodName().equals("await")) {
+            if (e.getClassName().equals(RaycastRenderer.class.getName()) && e.getMethodName().equals("await")
+                    || e.getClassName().equals(RaycastRenderer.class.getName() + "$TileTracer")) {
                 return true;
             }
         }
@@ -266,10 +268,11 @@ class RendererTest {
     }
 
     /**
-     * close() also ends a render whose tasks still wait in the pool's queue (one thread, still busy with the tile
-     * of the render this one superseded): the render throws a CancellationException instead of waiting for ever
-     * for tasks that will never run. The superseded render is one slow tile: a 32 x 32 view from a corner inside
-     * the volume along its diagonal, every ray over 10^4 samples long (the tile takes about a second).
+     * close() also ends a render whose tasks still wait in the pool's queue (a renderer of two threads has one worker,
+     * still busy with a tile of the render this one superseded): the render throws a CancellationException instead of
+     * waiting for ever for tasks that will never run. The superseded render is two slow tiles, one for its caller and
+     * one for the worker: a 64 x 32 view from a corner inside the volume along its diagonal, every ray over 10^4
+     * samples long (a tile takes about a second).
      */
     @Test
     void closingTheRendererCancelsARenderWhoseTasksAreStillQueued() throws Exception {
@@ -279,8 +282,8 @@ class RendererTest {
         Camera inside = Camera.lookAt(new double[] {0.5, 0.5, 0.5}, new double[] {15, 15, 15}, new double[] {0, 1, 0}, 30, 1);
         // rays of some 25 world units at a step of 2e-3
         RenderSettings slow = RenderSettings.builder().mode(RenderMode.COMPOSITE).step(2e-3).build();
-        try (RaycastRenderer r = new RaycastRenderer(1)) {
-            FutureTask<RenderResult> first = new FutureTask<>(() -> r.render(scene, inside, 32, 32, slow));
+        try (RaycastRenderer r = new RaycastRenderer(2)) {
+            FutureTask<RenderResult> first = new FutureTask<>(() -> r.render(scene, inside, 64, 32, slow));
             FutureTask<RenderResult> second = new FutureTask<>(() -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.defaults()));
             Thread a = new Thread(first, "superseded-render");
             Thread b = new Thread(second, "queued-render");
