@@ -149,7 +149,7 @@ public final class RaycastRenderer implements AutoCloseable {
     /**
      * Runs {@code worker} on {@code n} threads at once, this one among them, and waits for the others. The calling
      * thread works rather than waits: waking a parked thread takes a few tenths of a millisecond on a small machine,
-     * which an interactive frame pays less often so (interactive frames on mni-t1 7.3-7.9 -> 6.6-7.1 ms).
+     * which an interactive frame pays less often so (on mni-t1 interactive frames 6.2-6.5 -> 5.5-6.5 ms, MIP 52-55 -> 47-51).
      */
     private void onAll(int n, Runnable worker) {
         List<Future<?>> work = new ArrayList<>(n);

@@ -111,17 +111,21 @@ class EdgeCasesTest {
     void aRenderOnAnInterruptedThreadIsCancelledAndTheInterruptIsKept() {
         Volume v = RenderTestSupport.constant(16, 100);
         Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.01), false);
-        try (RaycastRenderer r = new RaycastRenderer(2)) {
-            Camera cam = Camera.resetFor(v, 10, 10, 1);
-            Thread.currentThread().interrupt();
-            try {
-                assertThrows(CancellationException.class, () -> r.render(scene, cam, 256, 256, RenderSettings.builder().build()));
-                assertTrue(Thread.currentThread().isInterrupted(), "the caller's interrupt is restored");
-            } finally {
-                Thread.interrupted();
+        // one thread: the caller renders alone and must see its own interrupt; two: it shares the tiles with a worker
+        for (int threads : new int[] {1, 2}) {
+            try (RaycastRenderer r = new RaycastRenderer(threads)) {
+                Camera cam = Camera.resetFor(v, 10, 10, 1);
+                Thread.currentThread().interrupt();
+                try {
+                    assertThrows(CancellationException.class, () -> r.render(scene, cam, 256, 256, RenderSettings.builder().build()),
+                            threads + " threads");
+                    assertTrue(Thread.currentThread().isInterrupted(), "the caller's interrupt is restored");
+                } finally {
+                    Thread.interrupted();
+                }
+                // and the renderer still works afterwards
+                assertEquals(64 * 64, r.render(scene, cam, 64, 64, RenderSettings.builder().build()).argb().length);
             }
-            // and the renderer still works afterwards
-            assertEquals(64 * 64, r.render(scene, cam, 64, 64, RenderSettings.builder().build()).argb().length);
         }
     }
 
