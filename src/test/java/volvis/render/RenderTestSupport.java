@@ -29,21 +29,7 @@ final class RenderTestSupport {
      * then tilted 20 degrees about x: every axis oblique, as files with direction matrices give.
      */
     static double[] obliqueDirection() {
-        double c = Math.cos(Math.toRadians(30));
-        double s = Math.sin(Math.toRadians(30));
-        double cx = Math.cos(Math.toRadians(20));
-        double sx = Math.sin(Math.toRadians(20));
-        double[] rz = {c, -s, 0, s, c, 0, 0, 0, 1};
-        double[] rx = {1, 0, 0, 0, cx, -sx, 0, sx, cx};
-        double[] d = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                for (int k = 0; k < 3; k++) {
-                    d[3 * i + j] += rx[3 * i + k] * rz[3 * k + j];
-                }
-            }
-        }
-        return d;
+        return volvis.TestMatrices.times(volvis.TestMatrices.rotationX(20), volvis.TestMatrices.rotationZ(30));
     }
 
     static Scene scene(Volume v, TransferFunction tf, boolean withGradient) {

@@ -10,6 +10,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import volvis.TestMatrices;
 
 /**
  * The data model's small parts on cases worked out by hand: shear detection, grid identity and its
@@ -372,16 +373,7 @@ class GridAndHistogramTest {
     @Test
     void localFromWorldIsTheInverseRotationForAnObliqueGrid() {
         // a rotation by 30 degrees about z, then by 40 degrees about x, then by 25 about y: every entry nonzero
-        double c1 = Math.cos(Math.toRadians(30));
-        double s1 = Math.sin(Math.toRadians(30));
-        double c2 = Math.cos(Math.toRadians(40));
-        double s2 = Math.sin(Math.toRadians(40));
-        double c3 = Math.cos(Math.toRadians(25));
-        double s3 = Math.sin(Math.toRadians(25));
-        double[] rz = {c1, -s1, 0, s1, c1, 0, 0, 0, 1};
-        double[] rx = {1, 0, 0, 0, c2, -s2, 0, s2, c2};
-        double[] ry = {c3, 0, s3, 0, 1, 0, -s3, 0, c3};
-        double[] d = times(ry, times(rx, rz));
+        double[] d = TestMatrices.times(TestMatrices.rotationY(25), TestMatrices.times(TestMatrices.rotationX(40), TestMatrices.rotationZ(30)));
         for (double e : d) {
             assertTrue(Math.abs(e) > 0.05, "every entry nonzero: " + java.util.Arrays.toString(d));
         }
@@ -390,18 +382,6 @@ class GridAndHistogramTest {
         assertArrayEquals(new double[] {-10 + 1.5, 20 + 8, 7 + 15}, local, 1e-9);
         double[] dir = g.localFromWorldDirection(new double[] {d[0], d[3], d[6]});
         assertArrayEquals(new double[] {1, 0, 0}, dir, 1e-12, "the grid's first axis");
-    }
-
-    private static double[] times(double[] a, double[] b) {
-        double[] d = new double[9];
-        for (int r = 0; r < 3; r++) {
-            for (int c = 0; c < 3; c++) {
-                for (int k = 0; k < 3; k++) {
-                    d[3 * r + c] += a[3 * r + k] * b[3 * k + c];
-                }
-            }
-        }
-        return d;
     }
 
     @Test
