@@ -7,6 +7,8 @@
 #   python3 -m venv ../vtkvenv && ../vtkvenv/bin/pip install -q vtk numpy
 #   mvn -q -B package -DskipTests && mvn -q -B test-compile
 #   java -cp "target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :)" volvis.bench.ScalingBench --write 256 /tmp/shepp-256.fld
+# The window's own default transfer functions (the data's default, far more translucent than the presets)
+# are written as presets for both renderers at each run, into target/.
 # Run:
 #   tools/vtk_side_by_side.sh [ROUNDS]
 set -euo pipefail
@@ -18,6 +20,9 @@ d=../shared/datasets/fld
 brain=../shared/bench/tf-mni-brain.json
 ct=src/main/resources/volvis/presets/ct-stent.json
 phantom=${PHANTOM:-/tmp/shepp-256.fld}
+cp="target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :)"
+java -cp "$cp" volvis.bench.DefaultPreset $d/mni-t1.fld target/default-mni-t1.json >/dev/null
+java -cp "$cp" volvis.bench.DefaultPreset $d/mri-head.fld target/default-mri-head.json >/dev/null
 
 # name | file | preset | mode (composite = with shading, mip)
 cases=(
@@ -26,6 +31,8 @@ cases=(
   "phantom-256 composite|$phantom|$ct|composite"
   "headsq-ct composite|$d/headsq-ct.fld|$ct|composite"
   "mri-head composite|$d/mri-head.fld|$brain|composite"
+  "mni-t1 window default|$d/mni-t1.fld|target/default-mni-t1.json|composite"
+  "mri-head window default|$d/mri-head.fld|target/default-mri-head.json|composite"
   "mni-t1 mip|$d/mni-t1.fld|$brain|mip"
   "stent-ct mip|$d/stent-ct.fld|$ct|mip"
 )
@@ -44,10 +51,11 @@ for r in $(seq 1 "$rounds"); do
       v=$($py $vtk "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 | median)
       o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 --shading | median)
     fi
-    awk -v n="$name" -v o="$o" -v v="$v" 'BEGIN { printf "  %-22s ours %7.1f ms  VTK %7.1f ms  ratio %.2f\n", n, o, v, o / v }'
+    awk -v n="$name" -v o="$o" -v v="$v" 'BEGIN { printf "  %-24s ours %7.1f ms  VTK %7.1f ms  ratio %.2f\n", n, o, v, o / v }'
   done
   i=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --step 0.5 --shading --interactive | median)
   t=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --step 0.5 --shading | median)
+  ti=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --step 0.5 --shading --interactive | median)
   m=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --step 0.5 --shading | median)
-  echo "  mni-t1 interactive (k = 3, shaded): $i ms; full: composite+shading $m ms, tf2d+shading $t ms"
+  echo "  mni-t1 interactive (k = 3, shaded): $i ms, tf2d $ti ms; full: composite+shading $m ms, tf2d+shading $t ms"
 done
