@@ -178,7 +178,8 @@ final class LoadPanel extends JPanel {
         type.setText(v.type().label());
         range.setText(num(v.min()) + " .. " + num(v.max()));
         long values = v.voxelCount() * 4;
-        long gradient = v.voxelCount() * volvis.volume.GradientVolume.BYTES_PER_VOXEL;
+        long gradient = v.voxelCount() * (d.gradient() != null ? d.gradient().bytesPerVoxel()
+                : volvis.volume.GradientVolume.bytesPerVoxel(v.voxelCount()));
         if (d.gradient() != null) {
             memory.setText(volvis.volume.MemoryBudget.formatBytes(values + gradient) + " (volume + gradient)");
         } else {

@@ -10,9 +10,13 @@ import java.util.stream.IntStream;
  * linear ramp has its exact slope everywhere.
  *
  * <p>Storage: the three components of each voxel are quantised to 16-bit integers against the largest
- * component magnitude in the volume, interleaved (x, y, z) per voxel: 6 bytes per voxel, a quarter of
- * what three floats and a magnitude would cost, with a relative error under 2^-15 of the largest
- * component, far below what shading or a transfer function can show. Computed on all cores.
+ * component magnitude in the volume, interleaved (x, y, z) per voxel, with a relative error under 2^-15 of
+ * the largest component, far below what shading or a transfer function can show. Up to
+ * {@link #WIDE_MAX_BYTES} (volumes of up to 22 M voxels, about 280³) and while the heap has twice that free,
+ * the same integers are held as floats, 12 bytes per voxel, since a shaded sample then loads its 24
+ * corner components without converting each; above, as shorts, 6 bytes per voxel. Both give the same
+ * gradients bit for bit: every stored integer, and the difference of two, is exact in a float, and the
+ * interpolation does the same float operations in the same order. Computed on all cores.
  *
  * <p>The quantisation cannot wrap, however steep the field: the differences are taken in double (a
  * difference of two floats may exceed the float range), the scale is the largest component over
@@ -23,7 +27,10 @@ import java.util.stream.IntStream;
  */
 public final class GradientVolume {
     private final Volume volume;
+    /** The quantised components as shorts, or null when {@link #wide} holds them. */
     private final short[] components;
+    /** The same integers as floats (see the class comment), or null when {@link #components} holds them. */
+    private final float[] wide;
     private final float scale;
     private final float maxMagnitude;
 
@@ -32,9 +39,10 @@ public final class GradientVolume {
     private final int strideY;
     private final int strideZ;
 
-    private GradientVolume(Volume volume, short[] components, float scale, float maxMagnitude) {
+    private GradientVolume(Volume volume, short[] components, float[] wide, float scale, float maxMagnitude) {
         this.volume = volume;
         this.components = components;
+        this.wide = wide;
         this.scale = scale;
         this.maxMagnitude = maxMagnitude;
         this.strideX = volume.nx() > 1 ? 3 : 0;
@@ -72,8 +80,30 @@ public final class GradientVolume {
         }
     }
 
-    /** Bytes per voxel this class stores. */
+    /** Bytes per voxel of the components held as shorts. */
     public static final int BYTES_PER_VOXEL = 6;
+    /** Bytes per voxel of the components held as floats. */
+    public static final int WIDE_BYTES_PER_VOXEL = 12;
+    /** The most bytes the components take as floats; larger gradients are held as shorts (see the class comment). */
+    public static final long WIDE_MAX_BYTES = 256L << 20;
+
+    /**
+     * Whether the components of {@code n} voxels are held as floats: at most {@link #WIDE_MAX_BYTES}, and
+     * {@code refusal} grants twice that (so that floats do not take the room a short gradient would leave).
+     */
+    static boolean wide(long n, LongFunction<String> refusal) {
+        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && refusal.apply(2 * WIDE_BYTES_PER_VOXEL * n) == null;
+    }
+
+    /** Bytes per voxel of the gradient of {@code n} voxels, as {@link #of(Volume)} would hold it with room in the heap. */
+    public static int bytesPerVoxel(long n) {
+        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES ? WIDE_BYTES_PER_VOXEL : BYTES_PER_VOXEL;
+    }
+
+    /** Bytes per voxel this gradient holds: {@link #WIDE_BYTES_PER_VOXEL} or {@link #BYTES_PER_VOXEL}. */
+    public int bytesPerVoxel() {
+        return wide != null ? WIDE_BYTES_PER_VOXEL : BYTES_PER_VOXEL;
+    }
 
     /**
      * Throws, before anything is allocated, if the gradient of {@code n} voxels cannot be held: more
@@ -142,9 +172,19 @@ public final class GradientVolume {
         maxComponent = Math.min(maxComponent, MAX_COMPONENT);
         float scale = maxComponent > 0 ? (float) (maxComponent / Short.MAX_VALUE) : 1f;
         double inv = 1.0 / scale;
-        short[] comps;
+        float[] asFloats = null;
+        if (wide(n, refusal)) {
+            try {
+                asFloats = new float[(int) (3 * n)];
+            } catch (OutOfMemoryError e) {
+                // no block that large after all: shorts, in half the room
+                asFloats = null;
+            }
+        }
+        final float[] floats = asFloats;
+        final short[] comps;
         try {
-            comps = new short[(int) (3 * n)];
+            comps = floats == null ? new short[(int) (3 * n)] : null;
         } catch (OutOfMemoryError e) {
             // free bytes were counted above, but the heap may lack one contiguous block that large
             throw noContiguousBlock(n);
@@ -162,9 +202,15 @@ public final class GradientVolume {
                             short qx = quantise(r.gx[i] * inv);
                             short qy = quantise(r.gy[i] * inv);
                             short qz = quantise(r.gz[i] * inv);
-                            comps[p] = qx;
-                            comps[p + 1] = qy;
-                            comps[p + 2] = qz;
+                            if (floats != null) {
+                                floats[p] = qx;
+                                floats[p + 1] = qy;
+                                floats[p + 2] = qz;
+                            } else {
+                                comps[p] = qx;
+                                comps[p + 1] = qy;
+                                comps[p + 2] = qz;
+                            }
                             m = Math.max(m, Math.sqrt((double) qx * qx + (double) qy * qy + (double) qz * qz));
                         }
                     }
@@ -173,7 +219,7 @@ public final class GradientVolume {
                     }
                     return m;
                 }).max().orElse(0);
-        return new GradientVolume(v, comps, scale, (float) (maxMag * scale));
+        return new GradientVolume(v, comps, floats, scale, (float) (maxMag * scale));
     }
 
     /**
@@ -446,9 +492,14 @@ public final class GradientVolume {
     /** The gradient at voxel (i, j, k), written into {@code dest} (length 3). */
     public void voxelGradient(int i, int j, int k, float[] dest) {
         int p = 3 * volume.index(i, j, k);
-        dest[0] = components[p] * scale;
-        dest[1] = components[p + 1] * scale;
-        dest[2] = components[p + 2] * scale;
+        dest[0] = component(p) * scale;
+        dest[1] = component(p + 1) * scale;
+        dest[2] = component(p + 2) * scale;
+    }
+
+    /** Stored component {@code p} (3 per voxel), as a float: exact either way. */
+    private float component(int p) {
+        return wide != null ? wide[p] : components[p];
     }
 
     /** The gradient magnitude at voxel (i, j, k). */
@@ -459,9 +510,9 @@ public final class GradientVolume {
     /** Gradient magnitude at flat voxel index {@code index}. */
     public float magnitudeAt(int index) {
         int p = 3 * index;
-        float x = components[p];
-        float y = components[p + 1];
-        float z = components[p + 2];
+        float x = component(p);
+        float y = component(p + 1);
+        float z = component(p + 2);
         return (float) Math.sqrt(x * x + y * y + z * z) * scale;
     }
 
@@ -496,6 +547,10 @@ public final class GradientVolume {
 
     // kept small (under the JIT's inlining limit for hot methods), so that it inlines into ray loops
     private void interpolate(int voxel, float fx, float fy, float fz, float[] dest) {
+        if (wide != null) {
+            interpolateWide(voxel, fx, fy, fz, dest);
+            return;
+        }
         short[] g = components;
         int x1 = strideX;
         int y1 = strideY;
@@ -506,6 +561,25 @@ public final class GradientVolume {
         float w11 = fy * fz;
         for (int c = 0, q = 3 * voxel; c < 3; c++, q++) {
             // along x first, then the four edges weighted in (y, z)
+            float e00 = g[q] + fx * (g[q + x1] - g[q]);
+            float e10 = g[q + y1] + fx * (g[q + y1 + x1] - g[q + y1]);
+            float e01 = g[q + z1] + fx * (g[q + z1 + x1] - g[q + z1]);
+            float e11 = g[q + y1 + z1] + fx * (g[q + y1 + z1 + x1] - g[q + y1 + z1]);
+            dest[c] = scale * (w00 * e00 + w10 * e10 + w01 * e01 + w11 * e11);
+        }
+    }
+
+    /** {@link #interpolate(int, float, float, float, float[])} from the floats: the same operations in the same order. */
+    private void interpolateWide(int voxel, float fx, float fy, float fz, float[] dest) {
+        float[] g = wide;
+        int x1 = strideX;
+        int y1 = strideY;
+        int z1 = strideZ;
+        float w00 = (1 - fy) * (1 - fz);
+        float w10 = fy * (1 - fz);
+        float w01 = (1 - fy) * fz;
+        float w11 = fy * fz;
+        for (int c = 0, q = 3 * voxel; c < 3; c++, q++) {
             float e00 = g[q] + fx * (g[q + x1] - g[q]);
             float e10 = g[q + y1] + fx * (g[q + y1 + x1] - g[q + y1]);
             float e01 = g[q + z1] + fx * (g[q + z1 + x1] - g[q + z1]);

@@ -79,7 +79,7 @@ public final class ScalingBench {
             TransferFunction tf = TransferFunction.defaultFor(v);
             Scene scene = new Scene(v, g, tf, new TransferFunction2D(List.of()));
             long blocks = v.blockBounds().bytes();
-            double perVoxel = 4 + GradientVolume.BYTES_PER_VOXEL + (double) blocks / v.voxelCount();
+            double perVoxel = 4 + g.bytesPerVoxel() + (double) blocks / v.voxelCount();
             RenderSettings composite = RenderSettings.builder().step(0.5).shading(true).build();
             RenderSettings mip = RenderSettings.builder().step(0.5).mode(RenderMode.MIP).build();
             try (RaycastRenderer r = new RaycastRenderer()) {

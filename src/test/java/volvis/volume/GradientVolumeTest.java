@@ -468,4 +468,75 @@ class GradientVolumeTest {
         }
         assertTrue(up >= 5 && down >= 5, "cases found: " + up + " rounded down onto a level, " + down + " rounded up past one");
     }
+
+    /**
+     * A gradient held as floats (small volumes) and the same gradient held as shorts (what a heap without room
+     * for floats, or a large volume, gets) give the same numbers bit for bit: interpolated through a located
+     * cell as the renderer asks, at voxels, their magnitudes, and the bounds built on them. Noise over a
+     * large range, anisotropic spacing, and a volume one voxel thick (a stride of 0).
+     */
+    @Test
+    void aGradientHeldAsFloatsGivesTheSameBitsAsOneHeldAsShorts() {
+        Random rnd = new Random(31);
+        for (int[] n : new int[][] {{13, 10, 9}, {7, 1, 6}}) {
+            int count = n[0] * n[1] * n[2];
+            float[] vals = new float[count];
+            for (int i = 0; i < count; i++) {
+                vals[i] = (float) (Math.pow(10, 4 * rnd.nextDouble()) * (rnd.nextBoolean() ? 1 : -1));
+            }
+            Volume v = new Volume("noise", DataType.FLOAT, n, new double[] {0.7, 1, 2.5}, new double[] {0, 0, 0}, vals);
+            GradientVolume floats = GradientVolume.of(v, null, bytes -> null);
+            // room for shorts only: the floats ask for twice their 12 bytes a voxel
+            GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > GradientVolume.BYTES_PER_VOXEL * count ? "no room" : null);
+            assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, floats.bytesPerVoxel());
+            assertEquals(GradientVolume.BYTES_PER_VOXEL, shorts.bytesPerVoxel());
+            assertEquals(Float.floatToIntBits(shorts.maxMagnitude()), Float.floatToIntBits(floats.maxMagnitude()));
+            assertTrue(java.util.Arrays.equals(shorts.blockMaxMagnitude(), floats.blockMaxMagnitude()), "block bounds");
+            assertTrue(java.util.Arrays.equals(shorts.cellLevels(), floats.cellLevels()), "cell levels");
+            float[] a = new float[3];
+            float[] b = new float[3];
+            for (int k = 0; k < n[2]; k++) {
+                for (int j = 0; j < n[1]; j++) {
+                    for (int i = 0; i < n[0]; i++) {
+                        floats.voxelGradient(i, j, k, a);
+                        shorts.voxelGradient(i, j, k, b);
+                        assertTrue(java.util.Arrays.equals(a, b), "voxel " + i + "," + j + "," + k);
+                        assertEquals(Float.floatToIntBits(shorts.voxelMagnitude(i, j, k)), Float.floatToIntBits(floats.voxelMagnitude(i, j, k)));
+                    }
+                }
+            }
+            Cell c = new Cell();
+            int differentCells = 0;
+            for (int t = 0; t < 5000; t++) {
+                float x = (n[0] - 1) * rnd.nextFloat();
+                float y = (n[1] - 1) * rnd.nextFloat();
+                float z = (n[2] - 1) * rnd.nextFloat();
+                assertTrue(v.locate(x, y, z, c));
+                floats.interpolate(c, a);
+                shorts.interpolate(c, b);
+                assertTrue(java.util.Arrays.equals(a, b), "at " + x + "," + y + "," + z + ": " + java.util.Arrays.toString(a) + " against "
+                        + java.util.Arrays.toString(b));
+                differentCells += a[0] != 0 || a[1] != 0 || a[2] != 0 ? 1 : 0;
+            }
+            assertTrue(differentCells > 4000, "the samples see a gradient: " + differentCells);
+        }
+    }
+
+    /** Floats only up to WIDE_MAX_BYTES and while the heap grants twice their size; else shorts. Nothing is allocated. */
+    @Test
+    void theGradientIsHeldAsFloatsOnlyWhenSmallAndTheHeapHasTwiceTheirRoom() {
+        long limit = GradientVolume.WIDE_MAX_BYTES / GradientVolume.WIDE_BYTES_PER_VOXEL;
+        assertTrue(GradientVolume.wide(limit, bytes -> null));
+        assertTrue(!GradientVolume.wide(limit + 1, bytes -> null), "above the size limit, whatever the heap");
+        assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, GradientVolume.bytesPerVoxel(limit));
+        assertEquals(GradientVolume.BYTES_PER_VOXEL, GradientVolume.bytesPerVoxel(limit + 1));
+        long n = 1000;
+        long[] asked = new long[1];
+        assertTrue(!GradientVolume.wide(n, bytes -> {
+            asked[0] = bytes;
+            return "no room";
+        }), "a heap that refuses");
+        assertEquals(2 * GradientVolume.WIDE_BYTES_PER_VOXEL * n, asked[0], "twice the floats' room asked for");
+        assertTrue(GradientVolume.wide(n, bytes -> bytes <= 2 * GradientVolume.WIDE_BYTES_PER_VOXEL * n ? null : "no room"));
+    }
 }
