@@ -20,9 +20,9 @@ d=../shared/datasets/fld
 brain=../shared/bench/tf-mni-brain.json
 ct=src/main/resources/volvis/presets/ct-stent.json
 phantom=${PHANTOM:-/tmp/shepp-256.fld}
-cp="target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :)"
-java -cp "$cp" volvis.bench.DefaultPreset $d/mni-t1.fld target/default-mni-t1.json >/dev/null
-java -cp "$cp" volvis.bench.DefaultPreset $d/mri-head.fld target/default-mri-head.json >/dev/null
+classpath="target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :)"
+java -cp "$classpath" volvis.bench.DefaultPreset $d/mni-t1.fld target/default-mni-t1.json >/dev/null
+java -cp "$classpath" volvis.bench.DefaultPreset $d/mri-head.fld target/default-mri-head.json >/dev/null
 
 # name | file | preset | mode (composite = with shading, mip)
 cases=(

@@ -12,7 +12,7 @@ import java.util.stream.IntStream;
  * <p>Storage: the three components of each voxel are quantised to 16-bit integers against the largest
  * component magnitude in the volume, interleaved (x, y, z) per voxel, with a relative error under 2^-15 of
  * the largest component, far below what shading or a transfer function can show. Up to
- * {@link #WIDE_MAX_BYTES} (volumes of up to 22 M voxels, about 280³) and while the heap has twice that free,
+ * {@link #WIDE_MAX_BYTES} (volumes of up to 22 M voxels, about 280³) and while the heap has twice the floats' size free,
  * the same integers are held as floats, 12 bytes per voxel, since a shaded sample then loads its 24
  * corner components without converting each; above, as shorts, 6 bytes per voxel. Both give the same
  * gradients bit for bit: every stored integer, and the difference of two, is exact in a float, and the
@@ -88,11 +88,14 @@ public final class GradientVolume {
     public static final long WIDE_MAX_BYTES = 256L << 20;
 
     /**
-     * Whether the components of {@code n} voxels are held as floats: at most {@link #WIDE_MAX_BYTES}, and
-     * {@code refusal} grants twice that (so that floats do not take the room a short gradient would leave).
+     * Whether the components of {@code n} voxels are held as floats: at most {@link #WIDE_MAX_BYTES}, and twice
+     * the floats' size free, both in the heap as it is now (so that asking never collects the heap, which
+     * {@link MemoryBudget#refusal(long)} does before it refuses) and by {@code refusal} (so that floats do not
+     * take the room a short gradient would leave).
      */
     static boolean wide(long n, LongFunction<String> refusal) {
-        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && refusal.apply(2 * WIDE_BYTES_PER_VOXEL * n) == null;
+        long room = 2 * WIDE_BYTES_PER_VOXEL * n;
+        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && room <= MemoryBudget.available() && refusal.apply(room) == null;
     }
 
     /** Bytes per voxel of the gradient of {@code n} voxels, as {@link #of(Volume)} would hold it with room in the heap. */

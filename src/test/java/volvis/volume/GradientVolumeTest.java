@@ -102,7 +102,16 @@ class GradientVolumeTest {
         // its own slope, so a weight applied to the wrong axis shows.
         double[] s = {1, 0.8, 1.25};
         Volume v = quadratic(12, s, 1.5, -0.7, 0.4);
-        GradientVolume g = GradientVolume.of(v);
+        // both storages: floats (this small volume's) and shorts (a large volume's, or a heap without room)
+        GradientVolume floats = GradientVolume.of(v);
+        GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > GradientVolume.BYTES_PER_VOXEL * v.voxelCount() ? "no room" : null);
+        assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, floats.bytesPerVoxel());
+        assertEquals(GradientVolume.BYTES_PER_VOXEL, shorts.bytesPerVoxel());
+        exactInside(v, floats, s);
+        exactInside(v, shorts, s);
+    }
+
+    private static void exactInside(Volume v, GradientVolume g, double[] s) {
         double tol = 2e-4 * g.maxMagnitude();
         Random rnd = new Random(9);
         Cell cell = new Cell();
@@ -487,7 +496,7 @@ class GradientVolumeTest {
             Volume v = new Volume("noise", DataType.FLOAT, n, new double[] {0.7, 1, 2.5}, new double[] {0, 0, 0}, vals);
             GradientVolume floats = GradientVolume.of(v, null, bytes -> null);
             // room for shorts only: the floats ask for twice their 12 bytes a voxel
-            GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > GradientVolume.BYTES_PER_VOXEL * count ? "no room" : null);
+            GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > (long) GradientVolume.BYTES_PER_VOXEL * count ? "no room" : null);
             assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, floats.bytesPerVoxel());
             assertEquals(GradientVolume.BYTES_PER_VOXEL, shorts.bytesPerVoxel());
             assertEquals(Float.floatToIntBits(shorts.maxMagnitude()), Float.floatToIntBits(floats.maxMagnitude()));
