@@ -89,13 +89,13 @@ public final class GradientVolume {
 
     /**
      * Whether the components of {@code n} voxels are held as floats: at most {@link #WIDE_MAX_BYTES}, and twice
-     * the floats' size free, both in the heap as it is now (so that asking never collects the heap, which
-     * {@link MemoryBudget#refusal(long)} does before it refuses) and by {@code refusal} (so that floats do not
-     * take the room a short gradient would leave).
+     * the floats' size free, both in {@code free} bytes (the heap as it is now, {@link MemoryBudget#available()}:
+     * so that asking never collects the heap, which {@link MemoryBudget#refusal(long)} does before it refuses)
+     * and by {@code refusal} (so that floats do not take the room a short gradient would leave).
      */
-    static boolean wide(long n, LongFunction<String> refusal) {
+    static boolean wide(long n, long free, LongFunction<String> refusal) {
         long room = 2 * WIDE_BYTES_PER_VOXEL * n;
-        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && room <= MemoryBudget.available() && refusal.apply(room) == null;
+        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && room <= free && refusal.apply(room) == null;
     }
 
     /** Bytes per voxel of the gradient of {@code n} voxels, as {@link #of(Volume)} would hold it with room in the heap. */
@@ -176,7 +176,7 @@ public final class GradientVolume {
         float scale = maxComponent > 0 ? (float) (maxComponent / Short.MAX_VALUE) : 1f;
         double inv = 1.0 / scale;
         float[] asFloats = null;
-        if (wide(n, refusal)) {
+        if (wide(n, MemoryBudget.available(), refusal)) {
             try {
                 asFloats = new float[(int) (3 * n)];
             } catch (OutOfMemoryError e) {

@@ -531,21 +531,31 @@ class GradientVolumeTest {
         }
     }
 
-    /** Floats only up to WIDE_MAX_BYTES and while the heap grants twice their size; else shorts. Nothing is allocated. */
+    /** Floats only up to WIDE_MAX_BYTES and while the heap has, and the budget grants, twice their size; else shorts. Nothing is allocated. */
     @Test
     void theGradientIsHeldAsFloatsOnlyWhenSmallAndTheHeapHasTwiceTheirRoom() {
         long limit = GradientVolume.WIDE_MAX_BYTES / GradientVolume.WIDE_BYTES_PER_VOXEL;
-        assertTrue(GradientVolume.wide(limit, bytes -> null));
-        assertTrue(!GradientVolume.wide(limit + 1, bytes -> null), "above the size limit, whatever the heap");
+        long plenty = Long.MAX_VALUE;
+        assertTrue(GradientVolume.wide(limit, plenty, bytes -> null));
+        assertTrue(!GradientVolume.wide(limit + 1, plenty, bytes -> null), "above the size limit, whatever the heap");
         assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, GradientVolume.bytesPerVoxel(limit));
         assertEquals(GradientVolume.BYTES_PER_VOXEL, GradientVolume.bytesPerVoxel(limit + 1));
         long n = 1000;
+        long room = 2 * GradientVolume.WIDE_BYTES_PER_VOXEL * n;
         long[] asked = new long[1];
-        assertTrue(!GradientVolume.wide(n, bytes -> {
+        assertTrue(!GradientVolume.wide(n, plenty, bytes -> {
             asked[0] = bytes;
             return "no room";
-        }), "a heap that refuses");
-        assertEquals(2 * GradientVolume.WIDE_BYTES_PER_VOXEL * n, asked[0], "twice the floats' room asked for");
-        assertTrue(GradientVolume.wide(n, bytes -> bytes <= 2 * GradientVolume.WIDE_BYTES_PER_VOXEL * n ? null : "no room"));
+        }), "a budget that refuses");
+        assertEquals(room, asked[0], "twice the floats' room asked for");
+        assertTrue(GradientVolume.wide(n, plenty, bytes -> bytes <= room ? null : "no room"));
+        // the heap's free room, read before the budget is asked (which would collect it)
+        assertTrue(GradientVolume.wide(n, room, bytes -> null));
+        asked[0] = 0;
+        assertTrue(!GradientVolume.wide(n, room - 1, bytes -> {
+            asked[0] = bytes;
+            return null;
+        }), "too little free in the heap as it is");
+        assertEquals(0, asked[0], "the budget is not asked once the heap's free room is too small");
     }
 }
