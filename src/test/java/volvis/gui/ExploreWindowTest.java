@@ -55,9 +55,7 @@ class ExploreWindowTest {
 
     @AfterEach
     void close() {
-        if (fixture != null) {
-            fixture.cleanUp();
-        }
+        GuiTestSupport.cleanUp(fixture, robot);
     }
 
     private static boolean onEdt(java.util.function.BooleanSupplier s) {

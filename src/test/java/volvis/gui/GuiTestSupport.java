@@ -22,6 +22,20 @@ final class GuiTestSupport {
     }
 
     /** Skips without a display, except under CI, where a missing display is a failure. */
+    /**
+     * Ends a GUI test: the fixture's clean-up (its window disposed, the robot and the screen lock released), or,
+     * when the set-up failed after the robot and before the fixture (a dataset missing under CI, a window that
+     * would not open), the robot's own. Without it the screen lock stays held and the next test's robot waits for
+     * it for ever: the run hangs instead of failing.
+     */
+    static void cleanUp(FrameFixture fixture, org.assertj.swing.core.Robot robot) {
+        if (fixture != null) {
+            fixture.cleanUp();
+        } else if (robot != null) {
+            robot.cleanUp();
+        }
+    }
+
     static void requireDisplay() {
         if (GraphicsEnvironment.isHeadless()) {
             if (TestData.underCi()) {

@@ -57,9 +57,7 @@ class MainWindowTest {
 
     @AfterEach
     void close() {
-        if (fixture != null) {
-            fixture.cleanUp();
-        }
+        GuiTestSupport.cleanUp(fixture, robot);
     }
 
     /** Waits until the view shows a full-quality frame of the latest state. */

@@ -58,9 +58,7 @@ class TransferFunctionEditorTest {
 
     @AfterEach
     void close() {
-        if (fixture != null) {
-            fixture.cleanUp();
-        }
+        GuiTestSupport.cleanUp(fixture, robot);
     }
 
     private static <T> T on(Supplier<T> s) {

@@ -42,9 +42,7 @@ class WindowLayoutTest {
 
     @AfterEach
     void close() {
-        if (fixture != null) {
-            fixture.cleanUp();
-        }
+        GuiTestSupport.cleanUp(fixture, robot);
     }
 
     private static boolean onEdt(java.util.function.BooleanSupplier s) {
