@@ -139,6 +139,8 @@ class MainWindowTest {
         selectTab("Raycaster");
         List<int[]> images = new ArrayList<>();
         for (RenderMode m : RenderMode.values()) {
+            // a robot click that missed its radio button can land on a tab's title (seen once in CI): the tab again
+            selectTab("Raycaster");
             GuiTestSupport.click(fixture.radioButton("mode-" + m.label()));
             GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
             RenderResult r = awaitFullFrame();
@@ -154,8 +156,11 @@ class MainWindowTest {
     void theColourMapIsOfferedForTheModesThatUseItAndViridisBringsItsLegend() throws Exception {
         selectTab("Raycaster");
         for (RenderMode m : RenderMode.values()) {
+            selectTab("Raycaster");
             GuiTestSupport.click(fixture.radioButton("mode-" + m.label()));
             GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
+            // a robot click that missed its radio button can land on a tab's title (seen once in CI): the tab again
+            selectTab("Raycaster");
             if (m.usesColourMap()) {
                 fixture.comboBox("colour-map").requireEnabled();
             } else {
@@ -164,6 +169,7 @@ class MainWindowTest {
         }
         GuiTestSupport.click(fixture.radioButton("mode-mip"));
         GuiTestSupport.waitFor("MIP", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.MIP));
+        selectTab("Raycaster");
         fixture.checkBox("legend").requireNotSelected();
         fixture.comboBox("colour-map").selectItem(java.util.regex.Pattern.compile("Viridis"));
         GuiTestSupport.waitFor("viridis", 30, () -> onEdt(() -> window.state.settings().colourMap() == volvis.render.ColourMap.VIRIDIS));
