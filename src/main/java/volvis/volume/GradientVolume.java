@@ -95,7 +95,7 @@ public final class GradientVolume {
      */
     static boolean wide(long n, long free, LongFunction<String> refusal) {
         long room = 2 * WIDE_BYTES_PER_VOXEL * n;
-        return WIDE_BYTES_PER_VOXEL * n <= WIDE_MAX_BYTES && room <= free && refusal.apply(room) == null;
+        return bytesPerVoxel(n) == WIDE_BYTES_PER_VOXEL && room <= free && refusal.apply(room) == null;
     }
 
     /** Bytes per voxel of the gradient of {@code n} voxels, as {@link #of(Volume)} would hold it with room in the heap. */

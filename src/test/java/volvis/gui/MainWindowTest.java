@@ -136,7 +136,6 @@ class MainWindowTest {
 
     @Test
     void switchingEachModeChangesTheImage() throws Exception {
-        selectTab("Raycaster");
         List<int[]> images = new ArrayList<>();
         for (RenderMode m : RenderMode.values()) {
             // a robot click that missed its radio button can land on a tab's title (seen once in CI): the tab again
@@ -156,7 +155,6 @@ class MainWindowTest {
     void theColourMapIsOfferedForTheModesThatUseItAndViridisBringsItsLegend() throws Exception {
         selectTab("Raycaster");
         for (RenderMode m : RenderMode.values()) {
-            selectTab("Raycaster");
             GuiTestSupport.click(fixture.radioButton("mode-" + m.label()));
             GuiTestSupport.waitFor("mode " + m, 30, () -> onEdt(() -> window.state.settings().mode() == m));
             // a robot click that missed its radio button can land on a tab's title (seen once in CI): the tab again

@@ -104,11 +104,16 @@ class GradientVolumeTest {
         Volume v = quadratic(12, s, 1.5, -0.7, 0.4);
         // both storages: floats (this small volume's) and shorts (a large volume's, or a heap without room)
         GradientVolume floats = GradientVolume.of(v);
-        GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > GradientVolume.BYTES_PER_VOXEL * v.voxelCount() ? "no room" : null);
+        GradientVolume shorts = asShorts(v);
         assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, floats.bytesPerVoxel());
         assertEquals(GradientVolume.BYTES_PER_VOXEL, shorts.bytesPerVoxel());
         exactInside(v, floats, s);
         exactInside(v, shorts, s);
+    }
+
+    /** The gradient of {@code v} as a heap with room for shorts only gets it (the floats ask for twice their 12 bytes a voxel). */
+    private static GradientVolume asShorts(Volume v) {
+        return GradientVolume.of(v, null, bytes -> bytes > GradientVolume.BYTES_PER_VOXEL * v.voxelCount() ? "no room" : null);
     }
 
     private static void exactInside(Volume v, GradientVolume g, double[] s) {
@@ -495,8 +500,7 @@ class GradientVolumeTest {
             }
             Volume v = new Volume("noise", DataType.FLOAT, n, new double[] {0.7, 1, 2.5}, new double[] {0, 0, 0}, vals);
             GradientVolume floats = GradientVolume.of(v, null, bytes -> null);
-            // room for shorts only: the floats ask for twice their 12 bytes a voxel
-            GradientVolume shorts = GradientVolume.of(v, null, bytes -> bytes > (long) GradientVolume.BYTES_PER_VOXEL * count ? "no room" : null);
+            GradientVolume shorts = asShorts(v);
             assertEquals(GradientVolume.WIDE_BYTES_PER_VOXEL, floats.bytesPerVoxel());
             assertEquals(GradientVolume.BYTES_PER_VOXEL, shorts.bytesPerVoxel());
             assertEquals(Float.floatToIntBits(shorts.maxMagnitude()), Float.floatToIntBits(floats.maxMagnitude()));
