@@ -34,6 +34,8 @@ import volvis.volume.Volume;
  */
 final class BlockWalker {
     private static final int SHIFT = BlockBounds.SHIFT;
+    /** The most blocks {@link #nextAbove} takes into one sampled run. */
+    static final int CHAIN = 16;
 
     private final byte[] clearance;
     /** Bounds per box of each level ({@link BlockBounds#upperPyramid} and the like), or null. */
@@ -43,6 +45,10 @@ final class BlockWalker {
     private final int[] levelY;
     private final int blocksX;
     private final int blocksY;
+    /** The last block coordinate on each axis (of the last cell, as {@link #blockOf} clamps it). */
+    private final int lastBx;
+    private final int lastBy;
+    private final int lastBz;
     private final float xMax;
     private final float yMax;
     private final float zMax;
@@ -114,6 +120,9 @@ final class BlockWalker {
         }
         this.blocksX = b != null ? b.blocksX() : 0;
         this.blocksY = b != null ? b.blocksY() : 0;
+        this.lastBx = Math.max(0, v.nx() - 2) >> SHIFT;
+        this.lastBy = Math.max(0, v.ny() - 2) >> SHIFT;
+        this.lastBz = Math.max(0, v.nz() - 2) >> SHIFT;
         this.xMax = v.nx() - 1;
         this.yMax = v.ny() - 1;
         this.zMax = v.nz() - 1;
@@ -176,8 +185,8 @@ final class BlockWalker {
                 return last;
             }
             if (p[0][blk] > running) {
-                // sampled whole: its end need not be exact
-                runInBox(bx, bx, by, by, bz, bz, false);
+                // sampled whole, with the blocks after it that are above the running value too
+                chainAbove(p[0], running);
                 return last;
             }
             // the coarsest box around the block that stays at or below the running value
@@ -300,15 +309,7 @@ final class BlockWalker {
         float ez = (((lz + farZ * (hz + 1 - lz)) << SHIFT) - z0) * invDz;
         float exit = ex < ey ? ex : ey;
         exit = exit < ez ? exit : ez;
-        int end = samples - 1;
-        if (exit <= end) {
-            // the last sample before the plane: ⌈exit⌉ − 1
-            int e = (int) exit;
-            end = Math.max(s, e == exit ? e - 1 : e);
-        } else if (Float.isNaN(exit) && !exact) {
-            // NaN (see above): a single sample, as the check would make it
-            end = s;
-        }
+        int end = endBefore(exit, exact);
         if (!exact) {
             end(end);
             return;
@@ -321,6 +322,73 @@ final class BlockWalker {
             }
         }
         end(end);
+    }
+
+    /**
+     * The last sample before exit plane {@code exit} (in sample units): ⌈exit⌉ − 1, at least the run's first
+     * and at most the ray's last. A NaN exit (see {@link #runInBox(int, int, int, int, int, int, boolean)}) gives
+     * the ray's last sample if {@code exact} (the check then makes the run a single sample), else the first.
+     */
+    private int endBefore(float exit, boolean exact) {
+        int end = samples - 1;
+        if (exit <= end) {
+            int e = (int) exit;
+            end = Math.max(first, e == exit ? e - 1 : e);
+        } else if (Float.isNaN(exit) && !exact) {
+            end = first;
+        }
+        return end;
+    }
+
+    /**
+     * Ends a sampled run that starts in the located block, whose bound is above {@code running}: through
+     * that block and on through the blocks the ray enters next, while theirs are above it too, up to
+     * {@link #CHAIN} blocks. A ray through bright matter crosses many such blocks in a row (on the stent's MIP
+     * three of four sampled blocks follow another); one run for them spares a block's location and a return
+     * to the ray function each. The next block is the neighbour across the face by which the exit planes say
+     * the ray leaves, and the end is their estimate, unchecked: rounding may make either differ from the
+     * samples' own blocks, which only means that a few more samples are taken than the bounds require. A run
+     * passed over is never formed here, so the skipping stays exact, and the pixels are those of one run per
+     * block. The running value is the one when the run starts: later blocks are not judged against the
+     * maximum the run itself raises.
+     */
+    private void chainAbove(float[] p0, float running) {
+        int x = bx;
+        int y = by;
+        int z = bz;
+        // each axis's exit plane from the current block in sample units, as runInBox finds it for one block
+        float ex = (((x + farX) << SHIFT) - x0) * invDx;
+        float ey = (((y + farY) << SHIFT) - y0) * invDy;
+        float ez = (((z + farZ) << SHIFT) - z0) * invDz;
+        int sx = 2 * farX - 1;
+        int sy = 2 * farY - 1;
+        int sz = 2 * farZ - 1;
+        int lastSample = samples - 1;
+        float exit = Math.min(ex, Math.min(ey, ez));
+        // a NaN or an exit past the ray's last sample ends the chain
+        for (int n = 1; n < CHAIN && exit < lastSample; n++) {
+            if (ex == exit) {
+                x += sx;
+                if (x < 0 || x > lastBx || p0[x + blocksX * (y + blocksY * z)] <= running) {
+                    break;
+                }
+                ex = (((x + farX) << SHIFT) - x0) * invDx;
+            } else if (ey == exit) {
+                y += sy;
+                if (y < 0 || y > lastBy || p0[x + blocksX * (y + blocksY * z)] <= running) {
+                    break;
+                }
+                ey = (((y + farY) << SHIFT) - y0) * invDy;
+            } else {
+                z += sz;
+                if (z < 0 || z > lastBz || p0[x + blocksX * (y + blocksY * z)] <= running) {
+                    break;
+                }
+                ez = (((z + farZ) << SHIFT) - z0) * invDz;
+            }
+            exit = Math.min(ex, Math.min(ey, ez));
+        }
+        end(endBefore(exit, false));
     }
 
     private void end(int end) {

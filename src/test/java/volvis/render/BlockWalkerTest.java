@@ -191,4 +191,103 @@ class BlockWalkerTest {
         }
         assertTrue(skipped > 1000, "the walk passes over empty blocks: " + skipped + " samples");
     }
+
+    /** A volume of 0 with boxes of 1, as {@link #occupiedRunsPassOverOnlyEmptyBlocksAndStartWhereTheWalkCannotPass} builds it. */
+    private static Volume boxes(Random rnd) {
+        float[] f = new float[NX * NY * NZ];
+        for (int n = 0; n < 6; n++) {
+            int x0 = rnd.nextInt(NX - 8);
+            int y0 = rnd.nextInt(NY - 8);
+            int z0 = rnd.nextInt(NZ - 8);
+            for (int k = z0; k < Math.min(NZ, z0 + 3 + rnd.nextInt(10)); k++) {
+                for (int j = y0; j < Math.min(NY, y0 + 3 + rnd.nextInt(12)); j++) {
+                    for (int i = x0; i < Math.min(NX, x0 + 3 + rnd.nextInt(12)); i++) {
+                        f[i + NX * (j + NY * k)] = 1;
+                    }
+                }
+            }
+        }
+        return new Volume("v", DataType.FLOAT, new int[] {NX, NY, NZ}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+    }
+
+    /** Walks {@code r} with {@link BlockWalker#nextAbove} at {@code running}; checks each run and returns how many were sampled. */
+    private static int walkAbove(BlockWalker w, Ray r, float running, float[] bound, int blocksX, int blocksY, int n) {
+        w.start(r);
+        int covered = 0;
+        int sampled = 0;
+        int end;
+        while ((end = w.nextAbove(running)) >= 0) {
+            assertTrue(w.first >= covered && end >= w.first && end < r.samples, "ray " + n + ": runs in order on the ray");
+            for (int s = covered; s < w.first; s++) {
+                int[] b = blockOf(r, s);
+                assertTrue(b != null && bound[b[0] + blocksX * (b[1] + blocksY * b[2])] <= running,
+                        "ray " + n + ": sample " + s + " passed over in a block above the running value");
+            }
+            int[] b = blockOf(r, w.first);
+            assertTrue(b == null || bound[b[0] + blocksX * (b[1] + blocksY * b[2])] > running,
+                    "ray " + n + ": a sampled run starts in a block above the running value");
+            sampled++;
+            covered = end + 1;
+        }
+        for (int s = covered; s < r.samples; s++) {
+            int[] b = blockOf(r, s);
+            assertTrue(b != null && bound[b[0] + blocksX * (b[1] + blocksY * b[2])] <= running,
+                    "ray " + n + ": sample " + s + " at the end passed over in a block above the running value");
+        }
+        return sampled;
+    }
+
+    /** Rays clipped to the volume, as the renderer clips them. */
+    private static Ray clippedRay(Random rnd, int n) {
+        Ray r = randomRay(rnd, n);
+        int inside = 0;
+        while (inside < r.samples && blockOf(r, inside) != null) {
+            inside++;
+        }
+        r.samples = Math.max(1, inside);
+        return r;
+    }
+
+    @Test
+    void runsAboveARunningValuePassOverOnlyBlocksAtOrBelowIt() {
+        Random rnd = new Random(11);
+        Volume v = boxes(rnd);
+        BlockBounds bb = v.blockBounds();
+        BlockWalker w = BlockWalker.overBounds(v, bb.upperPyramid());
+        long sampled = 0;
+        for (int n = 0; n < 400; n++) {
+            sampled += walkAbove(w, clippedRay(rnd, n), 0.5f, bb.upper(), bb.blocksX(), bb.blocksY(), n);
+        }
+        assertTrue(sampled > 100, "rays meet the boxes: " + sampled + " sampled runs");
+    }
+
+    @Test
+    void aSampledRunGoesOnThroughTheBlocksAboveTheRunningValueThatFollowIt() {
+        // every block above the running value: a run for many blocks crossed (up to CHAIN), not one per block
+        float[] f = new float[NX * NY * NZ];
+        java.util.Arrays.fill(f, 1f);
+        Volume v = new Volume("v", DataType.FLOAT, new int[] {NX, NY, NZ}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        BlockBounds bb = v.blockBounds();
+        BlockWalker w = BlockWalker.overBounds(v, bb.upperPyramid());
+        Random rnd = new Random(13);
+        long runs = 0;
+        long crossed = 0;
+        for (int n = 0; n < 400; n++) {
+            Ray r = clippedRay(rnd, n);
+            runs += walkAbove(w, r, 0.5f, bb.upper(), bb.blocksX(), bb.blocksY(), n);
+            // the blocks the ray's samples enter, one after another
+            int blocks = 0;
+            int[] at = null;
+            for (int s = 0; s < r.samples; s++) {
+                int[] b = blockOf(r, s);
+                if (b != null && !java.util.Arrays.equals(b, at)) {
+                    blocks++;
+                    at = b;
+                }
+            }
+            crossed += blocks;
+        }
+        assertTrue(crossed > 3 * 400, "rays cross several blocks: " + crossed);
+        assertTrue(4 * runs <= crossed, "runs " + runs + " for " + crossed + " blocks crossed: fewer than 4 blocks a run");
+    }
 }
