@@ -227,56 +227,103 @@ final class EmptyBlocks {
         int nx = bounds.blocksX();
         int ny = bounds.blocksY();
         int nz = bounds.blocksZ();
-        boolean[] full = new boolean[empty.length];
-        for (int b = 0; b < empty.length; b++) {
-            full[b] = !empty[b];
-        }
-        byte[] toFull = distances(full, nx, ny, nz);
-        byte[] toEmpty = distances(empty, nx, ny, nz);
+        int words = (nx + 63) >>> 6;
+        // one bit a block, a row of blocks in whole words; a row's last word keeps the bits past the grid clear
+        long lastWord = (nx & 63) == 0 ? -1L : (1L << nx) - 1;
+        long[] emptyBits = new long[ny * nz * words];
+        long[] fullBits = new long[emptyBits.length];
         byte[] clearance = new byte[empty.length];
-        for (int b = 0; b < empty.length; b++) {
-            clearance[b] = empty[b] ? toFull[b] : (byte) -toEmpty[b];
+        for (int row = 0, b = 0; row < ny * nz; row++) {
+            for (int i = 0; i < nx; i++, b++) {
+                emptyBits[row * words + (i >>> 6)] |= (empty[b] ? 1L : 0L) << i;
+                clearance[b] = (byte) (empty[b] ? MAX_CLEARANCE : -MAX_CLEARANCE);
+            }
+            for (int w = 0; w < words; w++) {
+                fullBits[row * words + w] = ~emptyBits[row * words + w] & (w == words - 1 ? lastWord : -1L);
+            }
         }
+        // the empty blocks' distances to the nearest full one, then the full blocks' to the nearest empty one
+        distances(fullBits, clearance, 1, nx, ny, nz);
+        distances(emptyBits, clearance, -1, nx, ny, nz);
         return clearance;
     }
 
-    /** The L∞ distance in blocks from each block to the nearest {@code feature} block, capped. */
-    private static byte[] distances(boolean[] feature, int nx, int ny, int nz) {
-        byte[] d = new byte[feature.length];
-        // along x: the distance to the nearest feature in the row, by a sweep each way
-        for (int row = 0; row < ny * nz; row++) {
-            int p0 = row * nx;
-            int run = MAX_CLEARANCE;
-            for (int i = 0; i < nx; i++) {
-                run = feature[p0 + i] ? 0 : Math.min(MAX_CLEARANCE, run + 1);
-                d[p0 + i] = (byte) run;
-            }
-            run = MAX_CLEARANCE;
-            for (int i = nx - 1; i >= 0; i--) {
-                run = feature[p0 + i] ? 0 : Math.min(MAX_CLEARANCE, run + 1);
-                d[p0 + i] = (byte) Math.min(d[p0 + i], run);
-            }
-        }
-        d = minMaxPass(d, nx, ny);
-        return minMaxPass(d, nx * ny, nz);
-    }
-
-    /** out(p) = min over |δ| < cap of max(|δ|, in(p + δ·stride)), along an axis of {@code n} blocks. */
-    private static byte[] minMaxPass(byte[] in, int stride, int n) {
-        byte[] out = new byte[in.length];
-        for (int p = 0; p < in.length; p++) {
-            int c = (p / stride) % n;
-            int best = in[p];
-            for (int delta = 1; delta < best; delta++) {
-                if (c - delta >= 0) {
-                    best = Math.min(best, Math.max(delta, in[p - delta * stride]));
-                }
-                if (c + delta < n) {
-                    best = Math.min(best, Math.max(delta, in[p + delta * stride]));
+    /**
+     * Writes {@code sign} · the L∞ distance in blocks to the nearest {@code features} block (bits as
+     * {@link #clearances} lays them out) for the blocks within {@link #MAX_CLEARANCE} − 1 of one but not features
+     * themselves, into {@code out}; the others keep what they hold. The blocks within distance t of a feature are the
+     * features dilated t times by the 3 x 3 x 3 cube, and a dilation is an OR of shifted bit sets: each block's
+     * distance is the first t whose dilation holds it. The dilations are separable (x, then y, then z), and their
+     * partial results stay on the grid's rows and slices, so no block outside it is needed (a row's bits past its
+     * last block join in the x shifts only, as points of no feature). O(cap) word operations per 64 blocks and one
+     * write per block: a few milliseconds for the 2.1 M blocks of a 512³ volume, which each step of a transfer
+     * function's drag pays before its frame.
+     */
+    private static void distances(long[] features, byte[] out, int sign, int nx, int ny, int nz) {
+        int words = (nx + 63) >>> 6;
+        int rows = ny * nz;
+        long[] covered = features.clone();
+        long[] alongX = new long[covered.length];
+        long[] alongY = new long[covered.length];
+        long[] next = new long[covered.length];
+        for (int t = 1; t < MAX_CLEARANCE; t++) {
+            for (int row = 0; row < rows; row++) {
+                int w0 = row * words;
+                for (int w = 0; w < words; w++) {
+                    long c = covered[w0 + w];
+                    long below = w > 0 ? covered[w0 + w - 1] >>> 63 : 0L;
+                    long above = w + 1 < words ? covered[w0 + w + 1] << 63 : 0L;
+                    alongX[w0 + w] = c | c << 1 | below | c >>> 1 | above;
                 }
             }
-            out[p] = (byte) best;
+            for (int k = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    int w0 = (k * ny + j) * words;
+                    for (int w = 0; w < words; w++) {
+                        long c = alongX[w0 + w];
+                        if (j > 0) {
+                            c |= alongX[w0 - words + w];
+                        }
+                        if (j + 1 < ny) {
+                            c |= alongX[w0 + words + w];
+                        }
+                        alongY[w0 + w] = c;
+                    }
+                }
+            }
+            int slice = ny * words;
+            for (int k = 0; k < nz; k++) {
+                for (int w = k * slice; w < (k + 1) * slice; w++) {
+                    long c = alongY[w];
+                    if (k > 0) {
+                        c |= alongY[w - slice];
+                    }
+                    if (k + 1 < nz) {
+                        c |= alongY[w + slice];
+                    }
+                    next[w] = c;
+                }
+            }
+            // the blocks this dilation reached first (none of them a feature: those were covered at t = 0)
+            byte d = (byte) (sign * t);
+            for (int w = 0; w < next.length; w++) {
+                long fresh = next[w] & ~covered[w];
+                if (fresh != 0) {
+                    int row = w / words;
+                    int b0 = row * nx + ((w - row * words) << 6);
+                    int end = (row + 1) * nx;
+                    do {
+                        int b = b0 + Long.numberOfTrailingZeros(fresh);
+                        if (b < end) {
+                            out[b] = d;
+                        }
+                        fresh &= fresh - 1;
+                    } while (fresh != 0);
+                }
+            }
+            long[] swap = covered;
+            covered = next;
+            next = swap;
         }
-        return out;
     }
 }

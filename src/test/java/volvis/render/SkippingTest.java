@@ -254,7 +254,31 @@ class SkippingTest {
 
     @Test
     void clearanceIsTheChebyshevDistanceToTheNearestBlockOfTheOtherKind() {
-        Volume v = blobs();
+        assertClearancesByBruteForce(blobs());
+    }
+
+    @Test
+    void clearanceHoldsOverRowsOfMoreBlocksThanAWordHasBits() {
+        // 130 x 3 x 2 blocks: rows of three 64-bit words. Lone bright voxels, so that distances reach the cap: a few
+        // at random in the first 37 blocks, and two beside the words' boundaries, far from the others, whose
+        // neighbours across the boundary learn their distance only across it: x = 253 lies in block 63 alone (the
+        // last bit of a word), x = 513 in block 128 alone (the first bit of the third word)
+        int nx = 4 * 130 + 1;
+        int ny = 4 * 3 + 1;
+        int nz = 4 * 2 + 1;
+        float[] f = new float[nx * ny * nz];
+        Random rnd = new Random(29);
+        for (int n = 0; n < 6; n++) {
+            f[rnd.nextInt(150) + nx * (rnd.nextInt(ny) + ny * rnd.nextInt(nz))] = 250;
+        }
+        f[253 + nx * (5 + ny * 4)] = 250;
+        f[513 + nx * (1 + ny * 1)] = 250;
+        assertClearancesByBruteForce(new Volume("row", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, f));
+    }
+
+    /** Checks {@link EmptyBlocks#clearance} of {@code v} under {@link #threshold}(60) against a brute-force distance. */
+    private static void assertClearancesByBruteForce(Volume v) {
         TransferFunction tf = threshold(60);
         BlockBounds bb = v.blockBounds();
         TransferFunction.Table t = tf.table();
