@@ -179,22 +179,30 @@ final class EmptyBlocks {
         int nx = bounds.blocksX();
         int ny = bounds.blocksY();
         int nz = bounds.blocksZ();
-        int[] list = new int[c.length];
-        int n = 0;
-        for (int k = 0, b = 0; k < nz; k++) {
-            for (int j = 0; j < ny; j++) {
-                for (int i = 0; i < nx; i++, b++) {
-                    // a block that is not empty with an empty block within one has clearance −1
-                    if (c[b] == -1 ? i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1
-                            || c[b - 1] > 0 || c[b + 1] > 0 || c[b - nx] > 0 || c[b + nx] > 0
-                            || c[b - nx * ny] > 0 || c[b + nx * ny] > 0
-                            : c[b] < 0 && (i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1)) {
-                        list[n++] = b;
+        // counted first, so that the list is allocated at its size (a 512³ volume has 2.1 M blocks, a few % of them boundary)
+        int[] list = null;
+        for (int pass = 0, n = 0; pass < 2; pass++, n = 0) {
+            for (int k = 0, b = 0; k < nz; k++) {
+                for (int j = 0; j < ny; j++) {
+                    for (int i = 0; i < nx; i++, b++) {
+                        // a block that is not empty with an empty block within one has clearance −1
+                        if (c[b] == -1 ? i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1
+                                || c[b - 1] > 0 || c[b + 1] > 0 || c[b - nx] > 0 || c[b + nx] > 0
+                                || c[b - nx * ny] > 0 || c[b + nx * ny] > 0
+                                : c[b] < 0 && (i == 0 || i == nx - 1 || j == 0 || j == ny - 1 || k == 0 || k == nz - 1)) {
+                            if (list != null) {
+                                list[n] = b;
+                            }
+                            n++;
+                        }
                     }
                 }
             }
+            if (list == null) {
+                list = new int[n];
+            }
         }
-        return Arrays.copyOf(list, n);
+        return list;
     }
 
     /** True if these clearances were derived from the same bounds and isovalues. */
@@ -234,12 +242,14 @@ final class EmptyBlocks {
         long[] fullBits = new long[emptyBits.length];
         byte[] clearance = new byte[empty.length];
         for (int row = 0, b = 0; row < ny * nz; row++) {
-            for (int i = 0; i < nx; i++, b++) {
-                emptyBits[row * words + (i >>> 6)] |= (empty[b] ? 1L : 0L) << i;
-                clearance[b] = (byte) (empty[b] ? MAX_CLEARANCE : -MAX_CLEARANCE);
-            }
             for (int w = 0; w < words; w++) {
-                fullBits[row * words + w] = ~emptyBits[row * words + w] & (w == words - 1 ? lastWord : -1L);
+                long bits = 0;
+                for (int i = w << 6; i < Math.min(nx, (w + 1) << 6); i++, b++) {
+                    bits |= (empty[b] ? 1L : 0L) << i;
+                    clearance[b] = (byte) (empty[b] ? MAX_CLEARANCE : -MAX_CLEARANCE);
+                }
+                emptyBits[row * words + w] = bits;
+                fullBits[row * words + w] = ~bits & (w == words - 1 ? lastWord : -1L);
             }
         }
         // the empty blocks' distances to the nearest full one, then the full blocks' to the nearest empty one
