@@ -20,8 +20,12 @@ import volvis.render.Phong;
 import volvis.render.RenderMode;
 import volvis.render.RenderSettings;
 
-/** Mode, shading and sampling controls; every change goes straight into the {@link ViewerState}. */
-final class RaycasterPanel extends JPanel {
+/**
+ * Mode, shading and sampling controls; every change goes straight into the {@link ViewerState}. In its tab's
+ * scroll pane it takes the pane's width whenever that holds its controls at their least (the fields then
+ * narrow or widen with the panel), and scrolls sideways only below that.
+ */
+final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
     private final ViewerState state;
     private final java.util.Map<RenderMode, JRadioButton> modes = new java.util.EnumMap<>(RenderMode.class);
     private final JCheckBox shading = new JCheckBox("Phong shading");
@@ -32,7 +36,7 @@ final class RaycasterPanel extends JPanel {
     private final JSpinner budget = new JSpinner(new SpinnerNumberModel(FrameBudget.DEFAULT_MILLIS, 5, 1000, 1));
     private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
     private final JSpinner interactiveStep = spinner(1, 1, 8, 0.5);
-    private final JCheckBox autoStep = new JCheckBox("half the smallest voxel spacing", true);
+    private final JCheckBox autoStep = new JCheckBox("half the smallest spacing", true);
     /** The filters in the order the combo lists them: trilinear (the default) first. */
     private static final Interpolation[] FILTERS = {Interpolation.TRILINEAR, Interpolation.NEAREST,
             Interpolation.CUBIC_BSPLINE, Interpolation.CATMULL_ROM};
@@ -133,12 +137,12 @@ final class RaycasterPanel extends JPanel {
         add(section("Sampling"), c);
         c.gridwidth = 1;
         budget.setName("frame-budget");
-        row(c, "Frame time while dragging (ms)", budget);
+        row(c, "Drag frame time (ms)", budget);
         budget.setToolTipText("While you drag, each frame traces every k-th pixel in x and y (and interpolates the rest), "
                 + "k chosen so that the frame takes at most this long; when you let go it refines to full quality");
         row(c, "Step while dragging (x)", interactiveStep);
         interactiveStep.setToolTipText("While you drag, multiply the sample step by this as well (1 keeps full depth quality)");
-        row(c, "Sample step (world units)", step);
+        row(c, "Step (world units)", step);
         c.gridy++;
         c.gridx = 1;
         add(autoStep, c);
@@ -189,6 +193,31 @@ final class RaycasterPanel extends JPanel {
             }
         });
         show(state.settings());
+    }
+
+    @Override
+    public java.awt.Dimension getPreferredScrollableViewportSize() {
+        return getPreferredSize();
+    }
+
+    @Override
+    public int getScrollableUnitIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+        return 16;
+    }
+
+    @Override
+    public int getScrollableBlockIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+        return Math.max(16, (orientation == javax.swing.SwingConstants.VERTICAL ? visible.height : visible.width) - 16);
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportWidth() {
+        return getParent() instanceof javax.swing.JViewport v && v.getWidth() >= getMinimumSize().width;
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportHeight() {
+        return false;
     }
 
     private static JLabel section(String text) {
@@ -283,7 +312,7 @@ final class RaycasterPanel extends JPanel {
         }
         int a = slice.axis().index();
         if (a < 0) {
-            return String.format(java.util.Locale.ROOT, "%.0f %% of the way from the near side", 100 * slice.position());
+            return String.format(java.util.Locale.ROOT, "%.0f %% from the near side", 100 * slice.position());
         }
         int n = d.volume().dims()[a];
         double voxel = slice.voxel(n);

@@ -402,6 +402,57 @@ class MainWindowTest {
         awaitFullFrame();
     }
 
+    /**
+     * At the window's first size every tab shows its controls whole: none needs a sideways scroll, and no control
+     * reaches past its tab's visible width.
+     */
+    @Test
+    void everyTabFitsThePanelsWidthAtTheWindowsFirstSize() {
+        int tabs = GuiActionRunner.execute(() -> window.tabs.getTabCount());
+        assertTrue(tabs >= 5, "the window's tabs: " + tabs);
+        for (int t = 0; t < tabs; t++) {
+            int index = t;
+            GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(index));
+            robot.waitForIdle();
+            String problem = GuiActionRunner.execute(() -> {
+                java.awt.Component c = window.tabs.getComponentAt(index);
+                String title = window.tabs.getTitleAt(index);
+                java.awt.Container content = (java.awt.Container) c;
+                int visible = c.getWidth();
+                if (c instanceof javax.swing.JScrollPane sp) {
+                    if (sp.getHorizontalScrollBar().isShowing()) {
+                        return title + ": scrolls sideways";
+                    }
+                    content = (java.awt.Container) sp.getViewport().getView();
+                    visible = sp.getViewport().getExtentSize().width;
+                }
+                return reachesPast(content, content, visible, title);
+            });
+            assertNull(problem, problem);
+        }
+    }
+
+    /** The first visible control inside {@code c} whose right edge, in {@code root}'s coordinates, lies past {@code width}; null if none. */
+    private static String reachesPast(java.awt.Container root, java.awt.Container c, int width, String title) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (!k.isVisible()) {
+                continue;
+            }
+            Point p = SwingUtilities.convertPoint(k.getParent(), k.getX() + k.getWidth(), 0, root);
+            if (p.x > width) {
+                return title + ": " + k.getClass().getSimpleName() + (k instanceof javax.swing.JLabel l ? " '" + l.getText() + "'"
+                        : k instanceof javax.swing.AbstractButton b ? " '" + b.getText() + "'" : "") + " reaches " + p.x + " of " + width + " px";
+            }
+            if (k instanceof java.awt.Container inner && !(k instanceof javax.swing.JComboBox) && !(k instanceof javax.swing.JSpinner)) {
+                String r = reachesPast(root, inner, width, title);
+                if (r != null) {
+                    return r;
+                }
+            }
+        }
+        return null;
+    }
+
     @Test
     void theIsosurfaceEditorAddsEditsAndRemovesSurfaces() throws Exception {
         selectTab("Raycaster");
