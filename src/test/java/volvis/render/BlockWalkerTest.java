@@ -288,6 +288,11 @@ class BlockWalkerTest {
             crossed += blocks;
         }
         assertTrue(crossed > 3 * 400, "rays cross several blocks: " + crossed);
+        // rays that go on past the grid: a run through the last blocks stops at the grid's faces (its next block
+        // would lie outside, past the arrays' ends at the grid's corners); the samples outside are sampled singly
+        for (int n = 0; n < 4000; n++) {
+            walkAbove(w, randomRay(rnd, n), 0.5f, bb.upper(), bb.blocksX(), bb.blocksY(), n);
+        }
         assertTrue(4 * runs <= crossed, "runs " + runs + " for " + crossed + " blocks crossed: fewer than 4 blocks a run");
     }
 }

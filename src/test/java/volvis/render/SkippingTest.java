@@ -258,6 +258,24 @@ class SkippingTest {
     }
 
     @Test
+    void clearanceHoldsOverRowsOfWholeWords() {
+        // 128 x 3 x 2 blocks: each row fills two 64-bit words exactly, so no bit of its last word lies past the grid
+        int nx = 4 * 128 + 1;
+        int ny = 4 * 3 + 1;
+        int nz = 4 * 2 + 1;
+        float[] f = new float[nx * ny * nz];
+        Random rnd = new Random(31);
+        for (int n = 0; n < 6; n++) {
+            f[rnd.nextInt(150) + nx * (rnd.nextInt(ny) + ny * rnd.nextInt(nz))] = 250;
+        }
+        // the last blocks of rows, whose bits are the last of their words
+        f[nx - 2 + nx * (5 + ny * 4)] = 250;
+        f[nx - 1 + nx * (ny - 1 + ny * (nz - 1))] = 250;
+        assertClearancesByBruteForce(new Volume("words", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
+                new double[] {0, 0, 0}, f));
+    }
+
+    @Test
     void clearanceHoldsOverRowsOfMoreBlocksThanAWordHasBits() {
         // 130 x 3 x 2 blocks: rows of three 64-bit words. Lone bright voxels, so that distances reach the cap: a few
         // at random in the first 37 blocks, and two beside the words' boundaries, far from the others, whose
