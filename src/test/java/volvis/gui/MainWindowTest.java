@@ -228,8 +228,10 @@ class MainWindowTest {
         robot.moveMouse(editor, new Point((base.x + to.x) / 2, base.y));
         robot.moveMouse(editor, to);
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
-        TriangleWidget w1 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
-        assertTrue(w1.baseIntensity() < w0.baseIntensity() - 150, "the base followed the drag: " + w1);
+        // once the events are handled (they may reach the event thread after the release returns, as in the 1D test)
+        java.util.function.Supplier<TriangleWidget> w1 = () -> GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
+        GuiTestSupport.waitFor("the base to follow the drag", 10, () -> w1.get().baseIntensity() < w0.baseIntensity() - 150,
+                () -> "from " + w0 + " to " + w1.get());
         int[] after = awaitFullFrame().argb();
         assertFalse(Arrays.equals(before, after));
         screenshot("window-tf2d-editor");
