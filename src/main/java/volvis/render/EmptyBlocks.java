@@ -67,9 +67,11 @@ final class EmptyBlocks {
         float[] lo = bounds.lower();
         float[] hi = bounds.upper();
         boolean[] empty = new boolean[lo.length];
-        for (int b = 0; b < lo.length; b++) {
-            empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
-        }
+        java.util.stream.IntStream.range(0, bounds.blocksZ()).parallel().forEach(k -> {
+            for (int b = k * bounds.blocksX() * bounds.blocksY(), end = b + bounds.blocksX() * bounds.blocksY(); b < end; b++) {
+                empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
+            }
+        });
         return new EmptyBlocks(bounds, null, alpha.clone(), clearances(bounds, empty), null);
     }
 
@@ -112,9 +114,11 @@ final class EmptyBlocks {
         float[] lo = bounds.lower();
         float[] hi = bounds.upper();
         boolean[] empty = new boolean[lo.length];
-        for (int b = 0; b < lo.length; b++) {
-            empty[b] = !touches(widgets, lo[b], hi[b], gradientBounds[b]);
-        }
+        java.util.stream.IntStream.range(0, bounds.blocksZ()).parallel().forEach(k -> {
+            for (int b = k * bounds.blocksX() * bounds.blocksY(), end = b + bounds.blocksX() * bounds.blocksY(); b < end; b++) {
+                empty[b] = !touches(widgets, lo[b], hi[b], gradientBounds[b]);
+            }
+        });
         long[] cells = cellsOf == null || levels == null ? null : cellMasks(cellsOf, empty, (l, h, b, c) ->
                 touches(widgets, l, h, volvis.volume.GradientVolume.cellBound(gradientBounds[b], levels[c])), stop);
         return new EmptyBlocks(bounds, gradientBounds, key2D(widgets), clearances(bounds, empty), cells);
@@ -252,9 +256,13 @@ final class EmptyBlocks {
                 fullBits[row * words + w] = ~bits & (w == words - 1 ? lastWord : -1L);
             }
         }
-        // the empty blocks' distances to the nearest full one, then the full blocks' to the nearest empty one
-        distances(fullBits, clearance, 1, nx, ny, nz);
+        // the empty blocks' distances to the nearest full one and the full blocks' to the nearest empty one, on two
+        // cores when there are: each map writes only its own blocks (a dilation of the full blocks reaches empty ones
+        // only), so they share the array without a race (a byte array's elements are written singly)
+        java.util.concurrent.CompletableFuture<Void> toFull = java.util.concurrent.CompletableFuture.runAsync(
+                () -> distances(fullBits, clearance, 1, nx, ny, nz));
         distances(emptyBits, clearance, -1, nx, ny, nz);
+        toFull.join();
         return clearance;
     }
 
