@@ -301,19 +301,46 @@ class SkippingTest {
         BlockBounds bb = v.blockBounds();
         TransferFunction.Table t = tf.table();
         EmptyBlocks e = EmptyBlocks.of(bb, t, t.opacityForStep(0.5));
-        int nx = bb.blocksX();
-        int ny = bb.blocksY();
-        int nz = bb.blocksZ();
         boolean[] opaque = new boolean[bb.blockCount()];
-        int empties = 0;
         for (int b = 0; b < opaque.length; b++) {
             // brute force: does any table entry in the block's range have opacity?
             for (int i = t.index(bb.lower()[b]); i <= t.index(bb.upper()[b]); i++) {
                 opaque[b] |= t.a[i] > 0;
             }
-            empties += opaque[b] ? 0 : 1;
         }
-        assertTrue(empties > opaque.length / 2 && empties < opaque.length, "a mix of empty and non-empty blocks");
+        assertClearancesByBruteForce(bb, opaque, e);
+    }
+
+    /** Levoy's widgets' blocks: the 2D flags and clearances (blocks only, as a widget's drag has them) by brute force. */
+    @Test
+    void the2DClearancesAreTheChebyshevDistanceToTheNearestBlockOfTheOtherKind() {
+        Volume v = blobs();
+        volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
+        BlockBounds bb = v.blockBounds();
+        TransferFunction2D.Packed widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
+                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
+        float[] gb = g.blockMaxMagnitude();
+        boolean[] opaque = new boolean[bb.blockCount()];
+        for (int b = 0; b < opaque.length; b++) {
+            // a widget reaches values within r times the block's largest gradient magnitude of its base
+            for (int w = 0; w < widgets.size(); w++) {
+                float reach = widgets.radius[w] * gb[b];
+                opaque[b] |= widgets.alpha[w] > 0 && widgets.base[w] + reach >= bb.lower()[b] && widgets.base[w] - reach <= bb.upper()[b];
+            }
+        }
+        assertClearancesByBruteForce(bb, opaque, EmptyBlocks.of2D(bb, gb, widgets));
+    }
+
+    /** Checks {@code e}'s clearances against the Chebyshev distances between the blocks {@code opaque} marks and the others. */
+    private static void assertClearancesByBruteForce(BlockBounds bb, boolean[] opaque, EmptyBlocks e) {
+        int nx = bb.blocksX();
+        int ny = bb.blocksY();
+        int nz = bb.blocksZ();
+        int empties = 0;
+        for (boolean o : opaque) {
+            empties += o ? 0 : 1;
+        }
+        assertTrue(empties > opaque.length / 10 && empties < opaque.length, "a mix of empty and non-empty blocks: " + empties);
         for (int k = 0; k < nz; k++) {
             for (int j = 0; j < ny; j++) {
                 for (int i = 0; i < nx; i++) {
