@@ -140,24 +140,8 @@ class BlockWalkerTest {
     @Test
     void occupiedRunsPassOverOnlyEmptyBlocksAndStartWhereTheWalkCannotPass() {
         // boxes of 1 in a volume of 0: the isovalue 0.5 leaves the blocks inside a box or outside all empty
-        float[] f = new float[NX * NY * NZ];
         Random rnd = new Random(5);
-        for (int n = 0; n < 6; n++) {
-            int x0 = rnd.nextInt(NX - 8);
-            int y0 = rnd.nextInt(NY - 8);
-            int z0 = rnd.nextInt(NZ - 8);
-            int sx = 3 + rnd.nextInt(12);
-            int sy = 3 + rnd.nextInt(12);
-            int sz = 3 + rnd.nextInt(10);
-            for (int k = z0; k < Math.min(NZ, z0 + sz); k++) {
-                for (int j = y0; j < Math.min(NY, y0 + sy); j++) {
-                    for (int i = x0; i < Math.min(NX, x0 + sx); i++) {
-                        f[i + NX * (j + NY * k)] = 1;
-                    }
-                }
-            }
-        }
-        Volume v = new Volume("v", DataType.FLOAT, new int[] {NX, NY, NZ}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
+        Volume v = boxes(rnd);
         EmptyBlocks blocks = EmptyBlocks.ofIsovalues(v.blockBounds(), new float[] {0.5f});
         BlockWalker w = BlockWalker.overEmptyBlocks(v, blocks);
         int blocksX = v.blockBounds().blocksX();
@@ -192,16 +176,19 @@ class BlockWalkerTest {
         assertTrue(skipped > 1000, "the walk passes over empty blocks: " + skipped + " samples");
     }
 
-    /** A volume of 0 with boxes of 1, as {@link #occupiedRunsPassOverOnlyEmptyBlocksAndStartWhereTheWalkCannotPass} builds it. */
+    /** A volume of 0 with six boxes of 1, 3 to 14 voxels a side, placed and sized by {@code rnd}. */
     private static Volume boxes(Random rnd) {
         float[] f = new float[NX * NY * NZ];
         for (int n = 0; n < 6; n++) {
             int x0 = rnd.nextInt(NX - 8);
             int y0 = rnd.nextInt(NY - 8);
             int z0 = rnd.nextInt(NZ - 8);
-            for (int k = z0; k < Math.min(NZ, z0 + 3 + rnd.nextInt(10)); k++) {
-                for (int j = y0; j < Math.min(NY, y0 + 3 + rnd.nextInt(12)); j++) {
-                    for (int i = x0; i < Math.min(NX, x0 + 3 + rnd.nextInt(12)); i++) {
+            int sx = 3 + rnd.nextInt(12);
+            int sy = 3 + rnd.nextInt(12);
+            int sz = 3 + rnd.nextInt(10);
+            for (int k = z0; k < Math.min(NZ, z0 + sz); k++) {
+                for (int j = y0; j < Math.min(NY, y0 + sy); j++) {
+                    for (int i = x0; i < Math.min(NX, x0 + sx); i++) {
                         f[i + NX * (j + NY * k)] = 1;
                     }
                 }

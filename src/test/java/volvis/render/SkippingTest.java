@@ -259,40 +259,37 @@ class SkippingTest {
 
     @Test
     void clearanceHoldsOverRowsOfWholeWords() {
-        // 128 x 3 x 2 blocks: each row fills two 64-bit words exactly, so no bit of its last word lies past the grid
+        // 128 x 3 x 2 blocks: each row fills two 64-bit words exactly, so no bit of its last word lies past the grid;
+        // bright voxels in the last blocks of rows, whose bits are the last of their words
         int nx = 4 * 128 + 1;
-        int ny = 4 * 3 + 1;
-        int nz = 4 * 2 + 1;
-        float[] f = new float[nx * ny * nz];
-        Random rnd = new Random(31);
-        for (int n = 0; n < 6; n++) {
-            f[rnd.nextInt(150) + nx * (rnd.nextInt(ny) + ny * rnd.nextInt(nz))] = 250;
-        }
-        // the last blocks of rows, whose bits are the last of their words
-        f[nx - 2 + nx * (5 + ny * 4)] = 250;
-        f[nx - 1 + nx * (ny - 1 + ny * (nz - 1))] = 250;
-        assertClearancesByBruteForce(new Volume("words", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
-                new double[] {0, 0, 0}, f));
+        assertClearancesByBruteForce(rowsOfBlocks(128, 31, new int[][] {{nx - 2, 5, 4}, {nx - 1, 4 * 3, 4 * 2}}));
     }
 
     @Test
     void clearanceHoldsOverRowsOfMoreBlocksThanAWordHasBits() {
-        // 130 x 3 x 2 blocks: rows of three 64-bit words. Lone bright voxels, so that distances reach the cap: a few
-        // at random in the first 37 blocks, and two beside the words' boundaries, far from the others, whose
-        // neighbours across the boundary learn their distance only across it: x = 253 lies in block 63 alone (the
-        // last bit of a word), x = 513 in block 128 alone (the first bit of the third word)
-        int nx = 4 * 130 + 1;
+        // 130 x 3 x 2 blocks: rows of three 64-bit words. Two bright voxels beside the words' boundaries, far from the
+        // random ones, whose neighbours across the boundary learn their distance only across it: x = 253 lies in
+        // block 63 alone (the last bit of a word), x = 513 in block 128 alone (the first bit of the third word)
+        assertClearancesByBruteForce(rowsOfBlocks(130, 29, new int[][] {{253, 5, 4}, {513, 1, 1}}));
+    }
+
+    /**
+     * A volume of {@code blocks} x 3 x 2 blocks of 0 with lone bright voxels, so that distances reach the cap: six
+     * at random (from {@code seed}) in the first 37 blocks, and one at each {x, y, z} of {@code lit}.
+     */
+    private static Volume rowsOfBlocks(int blocks, long seed, int[][] lit) {
+        int nx = 4 * blocks + 1;
         int ny = 4 * 3 + 1;
         int nz = 4 * 2 + 1;
         float[] f = new float[nx * ny * nz];
-        Random rnd = new Random(29);
+        Random rnd = new Random(seed);
         for (int n = 0; n < 6; n++) {
             f[rnd.nextInt(150) + nx * (rnd.nextInt(ny) + ny * rnd.nextInt(nz))] = 250;
         }
-        f[253 + nx * (5 + ny * 4)] = 250;
-        f[513 + nx * (1 + ny * 1)] = 250;
-        assertClearancesByBruteForce(new Volume("row", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1},
-                new double[] {0, 0, 0}, f));
+        for (int[] p : lit) {
+            f[p[0] + nx * (p[1] + ny * p[2])] = 250;
+        }
+        return new Volume("rows", DataType.FLOAT, new int[] {nx, ny, nz}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, f);
     }
 
     /** Checks {@link EmptyBlocks#clearance} of {@code v} under {@link #threshold}(60) against a brute-force distance. */
