@@ -308,14 +308,19 @@ class SkippingTest {
         assertClearancesByBruteForce(bb, opaque, e);
     }
 
+    /** Two of Levoy's widgets over the blobs: a narrow opaque one at 120 and a wide faint one at 40. */
+    private static TransferFunction2D.Packed twoWidgets() {
+        return new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
+                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
+    }
+
     /** Levoy's widgets' blocks: the 2D flags and clearances (blocks only, as a widget's drag has them) by brute force. */
     @Test
     void the2DClearancesAreTheChebyshevDistanceToTheNearestBlockOfTheOtherKind() {
         Volume v = blobs();
         volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
         BlockBounds bb = v.blockBounds();
-        TransferFunction2D.Packed widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
-                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
+        TransferFunction2D.Packed widgets = twoWidgets();
         float[] gb = g.blockMaxMagnitude();
         boolean[] opaque = new boolean[bb.blockCount()];
         for (int b = 0; b < opaque.length; b++) {
@@ -368,8 +373,7 @@ class SkippingTest {
         Volume v = blobs();
         volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
         BlockBounds bb = v.blockBounds();
-        TransferFunction2D.Packed widgets = new TransferFunction2D(List.of(new TriangleWidget(120, 0.4, 0.8, 1, 0.6, 0.3),
-                new TriangleWidget(40, 1.5, 0.2, 0.3, 0.5, 1))).pack();
+        TransferFunction2D.Packed widgets = twoWidgets();
         EmptyBlocks e = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets, v, g.cellLevels(), () -> false);
         EmptyBlocks blocksOnly = EmptyBlocks.of2D(bb, g.blockMaxMagnitude(), widgets);
         assertNull(blocksOnly.cells);
