@@ -171,7 +171,7 @@ class ExploreWindowTest {
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         // open the other run into the right pane
-        robot.click(right.view, new Point(20, 20));
+        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
         assertSame(right, GuiActionRunner.execute(() -> window.selectedPane()));
         Path b = TestData.dataset("series/impact-b.pvd");
         GuiActionRunner.execute(() -> window.load(b));

@@ -3,7 +3,9 @@ package volvis.gui;
 import static org.junit.jupiter.api.Assertions.fail;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
+import java.awt.Component;
 import java.awt.GraphicsEnvironment;
+import java.awt.Point;
 import java.awt.Window;
 import java.util.Arrays;
 import java.util.function.BooleanSupplier;
@@ -11,6 +13,7 @@ import java.util.regex.Pattern;
 import java.util.stream.Collectors;
 import javax.swing.JButton;
 import javax.swing.JDialog;
+import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.fixture.FrameFixture;
 import org.assertj.swing.fixture.JOptionPaneFixture;
@@ -124,6 +127,42 @@ final class GuiTestSupport {
         } finally {
             GuiActionRunner.execute(() -> target.removeActionListener(count));
         }
+    }
+
+    /**
+     * Clicks {@code c} at {@code at} with the robot, as {@link #click} does for buttons: if no press
+     * reaches {@code c} within 5 s (a robot click can be lost while the window is still settling), the
+     * robot clicks once more. A press that arrives and does the wrong thing is left for the test to see;
+     * this only makes sure that the component heard the click. Fails if neither click arrived.
+     */
+    static void clickAt(org.assertj.swing.core.Robot robot, Component c, Point at, MouseButton button, int times) {
+        java.util.List<String> presses = new java.util.concurrent.CopyOnWriteArrayList<>();
+        java.awt.event.MouseListener heard = new java.awt.event.MouseAdapter() {
+            @Override
+            public void mousePressed(java.awt.event.MouseEvent e) {
+                presses.add(e.getX() + "," + e.getY());
+            }
+        };
+        GuiActionRunner.execute(() -> c.addMouseListener(heard));
+        try {
+            for (int attempt = 0; attempt < 2 && presses.isEmpty(); attempt++) {
+                robot.click(c, at, button, times);
+                long end = System.nanoTime() + 5_000_000_000L;
+                while (System.nanoTime() < end && presses.isEmpty()) {
+                    pause();
+                }
+            }
+            if (presses.isEmpty()) {
+                fail("two robot clicks at " + at.x + "," + at.y + " never reached " + c.getName() + " (" + windows() + ")");
+            }
+        } finally {
+            GuiActionRunner.execute(() -> c.removeMouseListener(heard));
+        }
+    }
+
+    /** {@link #clickAt(org.assertj.swing.core.Robot, Component, Point, MouseButton, int)} once with the left button. */
+    static void clickAt(org.assertj.swing.core.Robot robot, Component c, Point at) {
+        clickAt(robot, c, at, MouseButton.LEFT_BUTTON, 1);
     }
 
     /** The windows showing now, for a timeout's message. */

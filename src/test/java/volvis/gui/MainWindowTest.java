@@ -188,7 +188,7 @@ class MainWindowTest {
         TransferFunctionView editor = window.tfPanel.view;
         int count = GuiActionRunner.execute(() -> window.state.dataset().transferFunction().size());
         Point at = GuiActionRunner.execute(() -> new Point(editor.xOf(600), editor.yOf(0.3)));
-        robot.click(editor, at);
+        GuiTestSupport.clickAt(robot, editor, at);
         GuiTestSupport.waitFor("a new point", 10, () -> onEdt(() -> window.state.dataset().transferFunction().size() == count + 1));
         int[] added = awaitFullFrame().argb();
         assertFalse(Arrays.equals(before, added), "adding a point changes the image");

@@ -93,8 +93,21 @@ class TransferFunctionEditorTest {
             ControlPoint p = tf().point(i);
             return new Point(v.xOf(p.value()), v.yOf(p.color().a()));
         });
-        robot.click(v, at);
-        GuiTestSupport.waitFor("point " + i + " selected", 10, () -> on(() -> v.selected() == i));
+        String before = on(() -> describe(v));
+        GuiTestSupport.clickAt(robot, v, at);
+        GuiTestSupport.waitFor("point " + i + " selected", 10, () -> on(() -> v.selected() == i),
+                () -> "clicked at " + at.x + "," + at.y + " with " + before + "; now " + on(() -> describe(v)) + "; " + GuiTestSupport.windows());
+    }
+
+    /** The editor's size, selection and points on screen, for a failure's message. */
+    private static String describe(TransferFunctionView v) {
+        StringBuilder s = new StringBuilder().append(v.getWidth()).append('x').append(v.getHeight())
+                .append(", selected ").append(v.selected()).append(", points");
+        TransferFunction f = v.transferFunction();
+        for (int k = 0; f != null && k < f.size(); k++) {
+            s.append(' ').append(v.xOf(f.point(k).value())).append(',').append(v.yOf(f.point(k).color().a()));
+        }
+        return s.toString();
     }
 
     private void ctrl(int key, boolean shift) {
@@ -212,7 +225,7 @@ class TransferFunctionEditorTest {
         assertFalse(on(() -> window.state.dataset().hasUnsavedEdits()));
         TransferFunctionView v = window.tfPanel.view;
         int n = tf().size();
-        robot.click(v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
+        GuiTestSupport.clickAt(robot, v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
         GuiTestSupport.waitFor("a new point", 10, () -> tf().size() == n + 1);
         assertEquals(TransferFunctionPanel.CUSTOM, on(() -> window.tfPanel.shownName()));
         assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()));
@@ -251,7 +264,7 @@ class TransferFunctionEditorTest {
         List<List<ControlPoint>> states = new ArrayList<>();
         states.add(points());
         // add
-        robot.click(v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
+        GuiTestSupport.clickAt(robot, v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
         GuiTestSupport.waitFor("a new point", 10, () -> points().size() == states.get(0).size() + 1);
         states.add(points());
         // a press on the new point right after the click that made it would be a double click (the colour
@@ -270,7 +283,7 @@ class TransferFunctionEditorTest {
         states.add(points());
         // delete by right click
         Point at = on(() -> new Point(v.xOf(tf().point(i).value()), v.yOf(tf().point(i).color().a())));
-        robot.click(v, at, MouseButton.RIGHT_BUTTON, 1);
+        GuiTestSupport.clickAt(robot, v, at, MouseButton.RIGHT_BUTTON, 1);
         GuiTestSupport.waitFor("the point removed", 10, () -> points().size() == states.get(2).size() - 1);
         states.add(points());
         // a preset
