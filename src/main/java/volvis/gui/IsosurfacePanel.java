@@ -14,7 +14,6 @@ import javax.swing.JColorChooser;
 import javax.swing.JLabel;
 import javax.swing.JList;
 import javax.swing.JPanel;
-import javax.swing.JScrollPane;
 import javax.swing.JSpinner;
 import javax.swing.ListSelectionModel;
 import javax.swing.SpinnerNumberModel;
@@ -68,7 +67,7 @@ final class IsosurfacePanel extends JPanel {
         c.fill = GridBagConstraints.HORIZONTAL;
         c.weightx = 1;
         c.insets = new Insets(2, 0, 2, 0);
-        add(new JScrollPane(list), c);
+        add(new NestedScrollPane(list), c);
         c.gridwidth = 1;
         for (Object[] row : new Object[][] {{"Isovalue", value}, {"Opacity", opacity}}) {
             c.gridy++;

@@ -455,6 +455,63 @@ class MainWindowTest {
         return null;
     }
 
+    /**
+     * The wheel over the isosurface list scrolls the list while it has rows out of sight that way, then the
+     * Raycaster tab around it: the tab's scroll does not stop dead where the list passes under the pointer.
+     */
+    @Test
+    void theWheelOverTheIsosurfaceListScrollsTheListThenTheTab() throws InterruptedException {
+        selectTab("Raycaster");
+        javax.swing.JList<?> list = window.raycasterPanel.isosurfaces.list;
+        for (int n = 1; n < 6; n++) {
+            int want = n + 1;
+            GuiTestSupport.click(fixture.button("iso-add"));
+            GuiTestSupport.waitFor(want + " surfaces", 30, () -> onEdt(() -> list.getModel().getSize() == want));
+        }
+        javax.swing.JScrollPane tab = GuiActionRunner.execute(() ->
+                (javax.swing.JScrollPane) window.tabs.getComponentAt(window.tabs.indexOfTab("Raycaster")));
+        javax.swing.JScrollPane inner = GuiActionRunner.execute(() ->
+                (javax.swing.JScrollPane) SwingUtilities.getAncestorOfClass(javax.swing.JScrollPane.class, list));
+        // the list's top a little below the tab's top edge, with room left to scroll the tab further down
+        int tabValue = GuiActionRunner.execute(() -> {
+            inner.getVerticalScrollBar().setValue(0);
+            list.ensureIndexIsVisible(0);
+            Rectangle r = SwingUtilities.convertRectangle(inner.getParent(), inner.getBounds(), tab.getViewport().getView());
+            tab.getVerticalScrollBar().setValue(Math.max(0, r.y - 20));
+            return tab.getVerticalScrollBar().getValue();
+        });
+        robot.waitForIdle();
+        assertTrue(onEdt(() -> inner.getVerticalScrollBar().isVisible()), "six surfaces in three rows: the list scrolls");
+        assertTrue(onEdt(() -> tabValue + tab.getVerticalScrollBar().getVisibleAmount() < tab.getVerticalScrollBar().getMaximum()),
+                "the tab can scroll further down");
+        Point centre = GuiActionRunner.execute(() -> new Point(list.getVisibleRect().x + list.getVisibleRect().width / 2,
+                list.getVisibleRect().y + list.getVisibleRect().height / 2));
+        robot.moveMouse(list, centre);
+        // a wheel turn can be lost while the pointer's move is still on its way: turned again until the list moves
+        wheelUntil("the list scrolled", () -> inner.getVerticalScrollBar().getValue() > 0,
+                () -> "the tab at " + tab.getVerticalScrollBar().getValue() + " from " + tabValue);
+        assertEquals(tabValue, (int) GuiActionRunner.execute(() -> tab.getVerticalScrollBar().getValue()), "the tab stays while the list scrolls");
+        // on to the list's end, then the tab moves
+        javax.swing.JScrollBar bar = GuiActionRunner.execute(inner::getVerticalScrollBar);
+        wheelUntil("the tab scrolled past the list's end", () -> tab.getVerticalScrollBar().getValue() > tabValue,
+                () -> "the list at " + bar.getValue() + " of " + (bar.getMaximum() - bar.getVisibleAmount()));
+        assertTrue(onEdt(() -> bar.getValue() + bar.getVisibleAmount() == bar.getMaximum()), "the list is at its end");
+    }
+
+    /** Turns the wheel a notch down at a time, at most 20 times, until {@code done} holds on the event thread. */
+    private void wheelUntil(String what, java.util.function.BooleanSupplier done, java.util.function.Supplier<String> state)
+            throws InterruptedException {
+        for (int turn = 0; turn < 20 && !onEdt(done); turn++) {
+            robot.rotateMouseWheel(1);
+            robot.waitForIdle();
+            long end = System.nanoTime() + 500_000_000L;
+            while (System.nanoTime() < end && !onEdt(done)) {
+                Thread.sleep(20);
+            }
+        }
+        assertTrue(onEdt(done), () -> what + ": not after 20 turns of the wheel (" + GuiActionRunner.execute(state::get) + ")");
+    }
+
     @Test
     void theIsosurfaceEditorAddsEditsAndRemovesSurfaces() throws Exception {
         selectTab("Raycaster");
