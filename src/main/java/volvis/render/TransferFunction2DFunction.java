@@ -96,15 +96,16 @@ final class TransferFunction2DFunction implements RayFunction {
                 float v;
                 if (trilinear) {
                     // the cell is found once, for the value and the gradient
-                    if (vol.locate(x, y, z, c)) {
+                    if (vol.contains(x, y, z)) {
                         int ci = Math.min((int) x, ixMax);
                         int cj = Math.min((int) y, iyMax);
                         int ck = Math.min((int) z, izMax);
                         int blk = (ci >> BS) + blocksX * ((cj >> BS) + blocksY * (ck >> BS));
-                        // the cell's bounds rule many samples out before they are interpolated
+                        // the cell's bounds rule many samples out before they are located and interpolated
                         if (shows != null && (shows[blk] & 1L << BlockBounds.cellBit(ci, cj, ck)) == 0) {
                             continue;
                         }
+                        vol.locate(x, y, z, c);
                         v = vol.interpolate(c);
                         // the value alone rules most others out: no widget reaches it at its cell's largest gradient
                         float bound = levels != null ? GradientVolume.cellBound(reach[blk], levels[c.index]) : reach[blk];

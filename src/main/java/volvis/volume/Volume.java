@@ -298,7 +298,7 @@ public final class Volume {
      * unchanged) outside [0, n − 1], where the sample is 0.
      */
     public boolean locate(float x, float y, float z, Cell dest) {
-        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+        if (!contains(x, y, z)) {
             return false;
         }
         int i = Math.min((int) x, ixMax);
@@ -309,6 +309,11 @@ public final class Volume {
         dest.fy = y - j;
         dest.fz = z - k;
         return true;
+    }
+
+    /** True if the voxel-space point lies in [0, n − 1] on every axis: where {@link #locate} finds a cell. */
+    public boolean contains(float x, float y, float z) {
+        return x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax;
     }
 
     /** The trilinear sample in cell {@code c}: the same value {@link #sampleTrilinearVoxel} gives at its point. */
