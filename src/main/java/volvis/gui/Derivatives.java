@@ -123,6 +123,8 @@ final class Derivatives {
         if (task != null) {
             return;
         }
+        // said at once, on the event thread: the worker's first report may come only when it is nearly done
+        report(0);
         task = WORKER.submit(() -> {
             long t0 = System.nanoTime();
             try {

@@ -262,23 +262,31 @@ public final class MainWindow extends JFrame {
     /** The latest gradient progress in thousandths not yet shown, or −1: progress is shown at most once per event-thread turn. */
     private final java.util.concurrent.atomic.AtomicInteger gradientShown = new java.util.concurrent.atomic.AtomicInteger(-1);
 
-    /** Called from the gradient's worker threads: shows its progress on the Load tab's bar, unless a load uses the bar. */
+    /**
+     * Shows the gradient's progress on the Load tab's bar, unless a load uses the bar. Called on the event thread when the
+     * computation is asked for (shown at once, so that the bar names it however soon it ends), then from its worker threads.
+     */
     private void gradientProgress(Pane p, Dataset d, double f) {
         int permille = (int) Math.round(1000 * f);
+        if (SwingUtilities.isEventDispatchThread()) {
+            showGradientProgress(p, d, permille);
+            return;
+        }
         if (gradientShown.getAndSet(permille) >= 0) {
             return;
         }
-        SwingUtilities.invokeLater(() -> {
-            int v = gradientShown.getAndSet(-1);
-            if (loads.isLoading() || p != selected || p.state.dataset() != d) {
-                return;
-            }
-            if (v >= 1000) {
-                loadPanel.showIdle();
-            } else {
-                loadPanel.showBackground("Computing the gradient of " + d.title(), v / 1000.0);
-            }
-        });
+        SwingUtilities.invokeLater(() -> showGradientProgress(p, d, gradientShown.getAndSet(-1)));
+    }
+
+    private void showGradientProgress(Pane p, Dataset d, int permille) {
+        if (permille < 0 || loads.isLoading() || p != selected || p.state.dataset() != d) {
+            return;
+        }
+        if (permille >= 1000) {
+            loadPanel.showIdle();
+        } else {
+            loadPanel.showBackground("Computing the gradient of " + d.title(), permille / 1000.0);
+        }
     }
 
     /**
