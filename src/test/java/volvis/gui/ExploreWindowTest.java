@@ -225,9 +225,9 @@ class ExploreWindowTest {
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
-        robot.pressMouse(p.view, start, MouseButton.LEFT_BUTTON);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, p.view, start, MouseButton.LEFT_BUTTON);
         for (int i = 1; i <= 10; i++) {
-            robot.moveMouse(p.view, new Point(start.x + 8 * i, start.y + 3 * i));
+            pointer.moveTo(new Point(start.x + 8 * i, start.y + 3 * i));
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
     }

@@ -13,6 +13,7 @@ import java.util.regex.Pattern;
 import java.util.stream.Collectors;
 import javax.swing.JButton;
 import javax.swing.JDialog;
+import javax.swing.SwingUtilities;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.fixture.FrameFixture;
@@ -130,33 +131,137 @@ final class GuiTestSupport {
     }
 
     /**
-     * Clicks {@code c} at {@code at} with the robot, as {@link #click} does for buttons: if no press
-     * reaches {@code c} within 5 s (a robot click can be lost while the window is still settling), the
-     * robot clicks once more. A press that arrives and does the wrong thing is left for the test to see;
-     * this only makes sure that the component heard the click. Fails if neither click arrived.
+     * Clicks {@code c} at {@code at} with the robot, as {@link #click} does for buttons: the pointer's aim is checked
+     * first ({@link Pointer}), and if no press reaches {@code c} within 5 s (a robot click can be lost while the window
+     * is still settling) the robot clicks once more. A press that arrives and does the wrong thing is left for the
+     * test to see. Fails if neither click arrived. Returns where the presses landed (for a failure's message).
      */
-    static void clickAt(org.assertj.swing.core.Robot robot, Component c, Point at, MouseButton button, int times) {
-        java.util.List<String> presses = new java.util.concurrent.CopyOnWriteArrayList<>();
-        java.awt.event.MouseListener heard = new java.awt.event.MouseAdapter() {
-            @Override
-            public void mousePressed(java.awt.event.MouseEvent e) {
-                presses.add(e.getX() + "," + e.getY());
-            }
-        };
-        GuiActionRunner.execute(() -> c.addMouseListener(heard));
-        try {
-            for (int attempt = 0; attempt < 2 && presses.isEmpty(); attempt++) {
-                robot.click(c, at, button, times);
-                long end = System.nanoTime() + 5_000_000_000L;
-                while (System.nanoTime() < end && presses.isEmpty()) {
-                    pause();
+    static String clickAt(org.assertj.swing.core.Robot robot, Component c, Point at, MouseButton button, int times) {
+        Pointer p = new Pointer(robot, c, at);
+        return p.untilPressed(at, () -> robot.click(c, p.shifted(at), button, times), () -> { });
+    }
+
+    /**
+     * Presses {@code button} on {@code c} at {@code at} with the robot and leaves it pressed, as {@link #clickAt}
+     * does (a press that did not arrive is released and made again). The drag goes on through the returned pointer.
+     */
+    static Pointer pressAt(org.assertj.swing.core.Robot robot, Component c, Point at, MouseButton button) {
+        Pointer p = new Pointer(robot, c, at);
+        p.pressed = p.untilPressed(at, () -> robot.pressMouse(c, p.shifted(at), button), () -> robot.releaseMouse(button));
+        return p;
+    }
+
+    /** Moves the robot's pointer to {@code at} in {@code c}, its aim checked ({@link Pointer}), and leaves it there. */
+    static Pointer pointAt(org.assertj.swing.core.Robot robot, Component c, Point at) {
+        return new Pointer(robot, c, at);
+    }
+
+    /**
+     * The robot's pointer over one component, its aim checked. Under Xvfb, Java's idea of where a window lies on
+     * screen and the X server's can differ: a test's press once landed 100 px up and left of where the robot aimed,
+     * and the drag's moves with it (the window had been placed at 100, 100 by AssertJ). Made, it moves the pointer to
+     * a point of the component, sees where that motion lands in it, and shifts every later point by the difference.
+     */
+    static final class Pointer {
+        private final org.assertj.swing.core.Robot robot;
+        private final Component c;
+        private int dx;
+        private int dy;
+        /** Where the press of {@link #pressAt} landed ("x,y [screen ...]"), for a failure's message. */
+        String pressed = "";
+
+        Pointer(org.assertj.swing.core.Robot robot, Component c, Point at) {
+            this.robot = robot;
+            this.c = c;
+            aim(at);
+        }
+
+        /** The point to ask the robot for so that the pointer lands at {@code p} in the component. */
+        Point shifted(Point p) {
+            return new Point(p.x + dx, p.y + dy);
+        }
+
+        /** Moves the pointer (a button may be held) to {@code p} in the component. */
+        void moveTo(Point p) {
+            robot.moveMouse(c, shifted(p));
+        }
+
+        /** The correction found, "dx,dy" (0,0 when Java and the X server agree). */
+        String correction() {
+            return dx + "," + dy;
+        }
+
+        private void aim(Point at) {
+            java.util.List<Point> seen = new java.util.concurrent.CopyOnWriteArrayList<>();
+            java.awt.event.AWTEventListener motion = e -> {
+                if (e instanceof java.awt.event.MouseEvent m && m.getID() == java.awt.event.MouseEvent.MOUSE_MOVED
+                        && SwingUtilities.getWindowAncestor(c) == SwingUtilities.getWindowAncestor(m.getComponent())) {
+                    seen.add(SwingUtilities.convertPoint(m.getComponent(), m.getPoint(), c));
                 }
+            };
+            java.awt.Toolkit.getDefaultToolkit().addAWTEventListener(motion, java.awt.AWTEvent.MOUSE_MOTION_EVENT_MASK);
+            try {
+                for (int attempt = 0; attempt < 3; attempt++) {
+                    seen.clear();
+                    // a move to where the pointer already is makes no event: a few pixels aside first
+                    robot.moveMouse(c, shifted(new Point(at.x + 3, at.y + 3)));
+                    robot.moveMouse(c, shifted(at));
+                    long end = System.nanoTime() + 2_000_000_000L;
+                    Point last = null;
+                    while (System.nanoTime() < end) {
+                        Point p = seen.isEmpty() ? null : seen.get(seen.size() - 1);
+                        if (p != null && p.equals(last)) {
+                            break;
+                        }
+                        last = p;
+                        pause();
+                        pause();
+                    }
+                    if (last == null || last.equals(at)) {
+                        // no motion seen (the pointer left the window?): the aim stays; the press's own check follows
+                        if (dx != 0 || dy != 0) {
+                            System.err.println("GuiTestSupport: the robot's aim on " + c.getName() + " corrected by " + correction());
+                        }
+                        return;
+                    }
+                    dx += at.x - last.x;
+                    dy += at.y - last.y;
+                }
+            } finally {
+                java.awt.Toolkit.getDefaultToolkit().removeAWTEventListener(motion);
             }
-            if (presses.isEmpty()) {
-                fail("two robot clicks at " + at.x + "," + at.y + " never reached " + c.getName() + " (" + windows() + ")");
+        }
+
+        /** Runs {@code act} until a press reaches the component, at most twice, with {@code undo} between; fails if none does. */
+        private String untilPressed(Point at, Runnable act, Runnable undo) {
+            java.util.List<String> presses = new java.util.concurrent.CopyOnWriteArrayList<>();
+            java.awt.event.MouseListener heard = new java.awt.event.MouseAdapter() {
+                @Override
+                public void mousePressed(java.awt.event.MouseEvent e) {
+                    Point on = c.getLocationOnScreen();
+                    presses.add(e.getX() + "," + e.getY() + " [screen " + e.getXOnScreen() + "," + e.getYOnScreen() + ", component at "
+                            + on.x + "," + on.y + ", aim corrected by " + correction() + "]");
+                }
+            };
+            GuiActionRunner.execute(() -> c.addMouseListener(heard));
+            try {
+                for (int attempt = 0; attempt < 2 && presses.isEmpty(); attempt++) {
+                    if (attempt > 0) {
+                        undo.run();
+                    }
+                    act.run();
+                    long end = System.nanoTime() + 5_000_000_000L;
+                    while (System.nanoTime() < end && presses.isEmpty()) {
+                        pause();
+                    }
+                }
+                if (presses.isEmpty()) {
+                    fail("two robot presses at " + at.x + "," + at.y + " never reached " + c.getName() + " (" + windows() + ")");
+                }
+                return String.join(" ", presses);
+            } finally {
+                GuiActionRunner.execute(() -> c.removeMouseListener(heard));
             }
-        } finally {
-            GuiActionRunner.execute(() -> c.removeMouseListener(heard));
         }
     }
 

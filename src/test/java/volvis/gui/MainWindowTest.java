@@ -198,9 +198,9 @@ class MainWindowTest {
         // a press where the click just was, within the multi-click interval, would be a double click (the colour dialog)
         Object interval = java.awt.Toolkit.getDefaultToolkit().getDesktopProperty("awt.multiClickInterval");
         Thread.sleep((interval instanceof Integer n ? n : 500) + 100);
-        robot.pressMouse(editor, at, MouseButton.LEFT_BUTTON);
-        robot.moveMouse(editor, new Point((at.x + to.x) / 2, (at.y + to.y) / 2));
-        robot.moveMouse(editor, to);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, editor, at, MouseButton.LEFT_BUTTON);
+        pointer.moveTo(new Point((at.x + to.x) / 2, (at.y + to.y) / 2));
+        pointer.moveTo(to);
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         // the selected point (the one dragged; its index may change as points stay sorted), once the events are handled
         java.util.function.Supplier<ControlPoint> dragged0 = () -> GuiActionRunner.execute(
@@ -224,14 +224,25 @@ class MainWindowTest {
         TriangleWidget w0 = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
         Point base = GuiActionRunner.execute(() -> new Point(editor.xOf(w0.baseIntensity()), editor.bottom() - 2));
         Point to = GuiActionRunner.execute(() -> new Point(editor.xOf(w0.baseIntensity() - 250), editor.bottom() - 2));
-        robot.pressMouse(editor, base, MouseButton.LEFT_BUTTON);
-        robot.moveMouse(editor, new Point((base.x + to.x) / 2, base.y));
-        robot.moveMouse(editor, to);
+        List<String> drags = new java.util.concurrent.CopyOnWriteArrayList<>();
+        java.awt.event.MouseMotionListener heard = new java.awt.event.MouseMotionAdapter() {
+            @Override
+            public void mouseDragged(java.awt.event.MouseEvent e) {
+                drags.add(e.getX() + "," + e.getY());
+            }
+        };
+        GuiActionRunner.execute(() -> editor.addMouseMotionListener(heard));
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, editor, base, MouseButton.LEFT_BUTTON);
+        pointer.moveTo(new Point((base.x + to.x) / 2, base.y));
+        pointer.moveTo(to);
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         // once the events are handled (they may reach the event thread after the release returns, as in the 1D test)
         java.util.function.Supplier<TriangleWidget> w1 = () -> GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
         GuiTestSupport.waitFor("the base to follow the drag", 10, () -> w1.get().baseIntensity() < w0.baseIntensity() - 150,
-                () -> "from " + w0 + " to " + w1.get());
+                () -> "from " + w0 + " to " + w1.get() + "; pressed at " + pointer.pressed + " for the handle at " + base.x + "," + base.y
+                        + " (now " + GuiActionRunner.execute(() -> editor.xOf(w0.baseIntensity()) + "," + (editor.bottom() - 2))
+                        + "), dragged through " + drags + " to " + to.x + "," + to.y);
+        GuiActionRunner.execute(() -> editor.removeMouseMotionListener(heard));
         int[] after = awaitFullFrame().argb();
         assertFalse(Arrays.equals(before, after));
         screenshot("window-tf2d-editor");
@@ -259,9 +270,9 @@ class MainWindowTest {
         boolean[] sawInteractive = {false};
         int uploadsBefore = v.textureUploads();
         int allocationsBefore = v.textureAllocations();
-        robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, start, MouseButton.LEFT_BUTTON);
         for (int i = 1; i <= 20; i++) {
-            robot.moveMouse(v, new Point(start.x + 6 * i, start.y + 2 * i));
+            pointer.moveTo(new Point(start.x + 6 * i, start.y + 2 * i));
             VolumeView.ShownFrame f = v.currentFrame();
             if (f != null && f.result().interactive()) {
                 sawInteractive[0] = true;
@@ -299,12 +310,12 @@ class MainWindowTest {
         }));
         java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
-        robot.pressMouse(v, start, MouseButton.LEFT_BUTTON);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, start, MouseButton.LEFT_BUTTON);
         // drag on until a few interactive frames have been shown (their jump follows the measured cost)
         long until = System.nanoTime() + 60_000_000_000L;
         for (int i = 1; stages.stream().filter(t -> t.startsWith("interactive")).count() < 3; i++) {
             assertTrue(System.nanoTime() < until, "interactive frames while dragging: " + stages);
-            robot.moveMouse(v, new Point(start.x + 4 * (i % 40), start.y + (i % 40)));
+            pointer.moveTo(new Point(start.x + 4 * (i % 40), start.y + (i % 40)));
             Thread.sleep(15);
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
@@ -486,7 +497,7 @@ class MainWindowTest {
                 "the tab can scroll further down");
         Point centre = GuiActionRunner.execute(() -> new Point(list.getVisibleRect().x + list.getVisibleRect().width / 2,
                 list.getVisibleRect().y + list.getVisibleRect().height / 2));
-        robot.moveMouse(list, centre);
+        GuiTestSupport.pointAt(robot, list, centre);
         // a wheel turn can be lost while the pointer's move is still on its way: turned again until the list moves
         wheelUntil("the list scrolled", () -> inner.getVerticalScrollBar().getValue() > 0,
                 () -> "the tab at " + tab.getVerticalScrollBar().getValue() + " from " + tabValue);
@@ -596,8 +607,8 @@ class MainWindowTest {
         }
         double[] reset = GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview());
         java.awt.Dimension d = GuiActionRunner.execute(() -> window.view.getSize());
-        robot.pressMouse(window.view, new Point(d.width / 2, d.height / 2), MouseButton.LEFT_BUTTON);
-        robot.moveMouse(window.view, new Point(d.width / 2 + 80, d.height / 2 + 10));
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, window.view, new Point(d.width / 2, d.height / 2), MouseButton.LEFT_BUTTON);
+        pointer.moveTo(new Point(d.width / 2 + 80, d.height / 2 + 10));
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         double[] turned = GuiActionRunner.execute(() -> window.view.cameraForFrame(100, 100).modelview());
         assertFalse(Arrays.equals(reset, turned), "the drag turned the view");
@@ -686,6 +697,9 @@ class MainWindowTest {
             assertArrayEquals(renderShownView(scene, settings.toBuilder().shading(false).build()).argb(), unshaded.argb(),
                     "the first frame is the unshaded image");
             assertTrue(GuiActionRunner.execute(() -> fixture.label("timing").text()).contains("unshaded until the gradient is ready"));
+            // the bar names the gradient as soon as it is asked for, while its worker has not yet begun
+            assertEquals("Computing the gradient of headsq-ct.fld", GuiActionRunner.execute(() -> window.loadPanel.progress.getString()));
+            assertFalse(GuiActionRunner.execute(() -> window.loadPanel.cancel.isEnabled()), "the gradient has no Cancel");
         } finally {
             hold.countDown();
         }

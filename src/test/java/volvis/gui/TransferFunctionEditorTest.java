@@ -273,9 +273,9 @@ class TransferFunctionEditorTest {
         // one drag of many moves: one step
         int i = on(v::selected);
         Point from = on(() -> new Point(v.xOf(tf().point(i).value()), v.yOf(tf().point(i).color().a())));
-        robot.pressMouse(v, from, MouseButton.LEFT_BUTTON);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, from, MouseButton.LEFT_BUTTON);
         for (int k = 1; k <= 6; k++) {
-            robot.moveMouse(v, new Point(from.x + 5 * k, from.y - 4 * k));
+            pointer.moveTo(new Point(from.x + 5 * k, from.y - 4 * k));
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         robot.waitForIdle();
@@ -319,9 +319,9 @@ class TransferFunctionEditorTest {
         ws.add(widgets());
         TriangleWidget w0 = ws.get(0).get(0);
         Point base = on(() -> new Point(v2.xOf(w0.baseIntensity()), v2.bottom() - 2));
-        robot.pressMouse(v2, base, MouseButton.LEFT_BUTTON);
+        GuiTestSupport.Pointer pointer2 = GuiTestSupport.pressAt(robot, v2, base, MouseButton.LEFT_BUTTON);
         for (int k = 1; k <= 5; k++) {
-            robot.moveMouse(v2, new Point(base.x - 6 * k, base.y));
+            pointer2.moveTo(new Point(base.x - 6 * k, base.y));
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         robot.waitForIdle();
@@ -357,7 +357,7 @@ class TransferFunctionEditorTest {
         selectTab("Transfer function");
         TransferFunctionView v = window.tfPanel.view;
         Point at = on(() -> new Point(v.xOf(600), v.plot().y + v.plot().height / 2));
-        robot.moveMouse(v, at);
+        GuiTestSupport.pointAt(robot, v, at);
         GuiTestSupport.waitFor("the read-out", 10, () -> on(() -> window.tfPanel.readout.getText()).startsWith("value "));
         String text = on(() -> window.tfPanel.readout.getText());
         double shown = Double.parseDouble(text.substring(6, text.indexOf(' ', 6)));
@@ -372,7 +372,7 @@ class TransferFunctionEditorTest {
         fixture.comboBox("tf-opacity-zoom").selectItem("0 to 0.1");
         GuiTestSupport.waitFor("the axis at 0.1", 10, () -> on(v::opacityMax) == 0.1);
         assertEquals(on(() -> v.plot().y), on(() -> v.yOf(0.1)), "0.1 sits at the top");
-        robot.moveMouse(v, on(() -> new Point(v.plot().x - 20, v.plot().y + v.plot().height / 2)));
+        GuiTestSupport.pointAt(robot, v, on(() -> new Point(v.plot().x - 20, v.plot().y + v.plot().height / 2)));
         robot.rotateMouseWheel(-1);
         GuiTestSupport.waitFor("the axis at 0.01", 10, () -> on(v::opacityMax) == 0.01);
         fixture.comboBox("tf-opacity-zoom").requireSelection("0 to 0.01");
@@ -380,7 +380,7 @@ class TransferFunctionEditorTest {
         selectTab("2D transfer function");
         TransferFunction2DView v2 = window.tf2dPanel.view;
         Point at2 = on(() -> new Point(v2.xOf(1000), v2.yOf(0)));
-        robot.moveMouse(v2, at2);
+        GuiTestSupport.pointAt(robot, v2, at2);
         GuiTestSupport.waitFor("the 2D read-out", 10, () -> on(() -> window.tf2dPanel.readout.getText()).startsWith("value "));
         String t2 = on(() -> window.tf2dPanel.readout.getText());
         double v2shown = Double.parseDouble(t2.substring(6, t2.indexOf(' ', 6)));
