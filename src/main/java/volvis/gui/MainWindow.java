@@ -279,7 +279,7 @@ public final class MainWindow extends JFrame {
     }
 
     private void showGradientProgress(Pane p, Dataset d, int permille) {
-        if (permille < 0 || loads.isLoading() || p != selected || p.state.dataset() != d) {
+        if (loads.isLoading() || p != selected || p.state.dataset() != d) {
             return;
         }
         if (permille >= 1000) {

@@ -267,7 +267,7 @@ public final class Volume {
 
     /** Nearest-neighbour sample at voxel coordinates (x, y, z); 0 outside [0, n - 1]. */
     public float sampleNearestVoxel(float x, float y, float z) {
-        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+        if (!contains(x, y, z)) {
             return 0f;
         }
         int i = (int) (x + 0.5f);
@@ -282,7 +282,7 @@ public final class Volume {
      * [0, n - 1]; a point on a far face is interpolated within the last cell.
      */
     public float sampleTrilinearVoxel(float x, float y, float z) {
-        if (!(x >= 0 && y >= 0 && z >= 0 && x <= xMax && y <= yMax && z <= zMax)) {
+        if (!contains(x, y, z)) {
             return 0f;
         }
         // clamped without branches: a far face is rare, and a branch first taken late deoptimises the caller
