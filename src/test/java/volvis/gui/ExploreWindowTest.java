@@ -51,6 +51,7 @@ class ExploreWindowTest {
         fixture.show();
         GuiTestSupport.waitFor("the run", 120, () -> onEdt(() -> window.state.dataset() != null && run.equals(window.state.dataset().file())));
         awaitFull(window.panes.get(0));
+        GuiTestSupport.settle(robot, window);
     }
 
     @AfterEach

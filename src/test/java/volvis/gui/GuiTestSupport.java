@@ -151,6 +151,31 @@ final class GuiTestSupport {
         return p;
     }
 
+    /**
+     * At the end of a window test's set-up: checks that the robot's pointer lands where it aims in {@code w} (see
+     * {@link Pointer}). If it does not, the window is moved a pixel and back, which makes Java ask the X server to
+     * place it again, and the aim is checked once more; a mismatch is said on stderr. Seen under Xvfb: a new window
+     * off by 100,100 (Java's idea of its place stale by AssertJ's placement at 100, 100), and 0,0 after the move.
+     * Without this the robot's own clicks on buttons, lists and fields would aim as Java sees the window.
+     */
+    static void settle(org.assertj.swing.core.Robot robot, Window w) {
+        Component content = GuiActionRunner.execute(() -> ((javax.swing.RootPaneContainer) w).getContentPane());
+        Point centre = GuiActionRunner.execute(() -> new Point(content.getWidth() / 2, content.getHeight() / 2));
+        Pointer first = new Pointer(robot, content, centre);
+        if (first.correction().equals("0,0")) {
+            return;
+        }
+        GuiActionRunner.execute(() -> {
+            Point at = w.getLocation();
+            w.setLocation(at.x + 1, at.y + 1);
+            w.setLocation(at);
+        });
+        robot.waitForIdle();
+        Pointer again = new Pointer(robot, content, centre);
+        System.err.println("GuiTestSupport: the robot's aim in the new window was off by " + first.correction()
+                + "; after moving the window a pixel and back, by " + again.correction());
+    }
+
     /** Moves the robot's pointer to {@code at} in {@code c}, its aim checked ({@link Pointer}), and leaves it there. */
     static Pointer pointAt(org.assertj.swing.core.Robot robot, Component c, Point at) {
         return new Pointer(robot, c, at);
@@ -220,7 +245,8 @@ final class GuiTestSupport {
                     if (last == null || last.equals(at)) {
                         // no motion seen (the pointer left the window?): the aim stays; the press's own check follows
                         if (dx != 0 || dy != 0) {
-                            System.err.println("GuiTestSupport: the robot's aim on " + c.getName() + " corrected by " + correction());
+                            System.err.println("GuiTestSupport: the robot's aim on " + (c.getName() != null ? c.getName()
+                                    : c.getClass().getSimpleName()) + " corrected by " + correction());
                         }
                         return;
                     }

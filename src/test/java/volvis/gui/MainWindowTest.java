@@ -53,6 +53,7 @@ class MainWindowTest {
         fixture = new FrameFixture(robot, window);
         fixture.show();
         awaitFullFrame();
+        GuiTestSupport.settle(robot, window);
     }
 
     @AfterEach

@@ -54,6 +54,7 @@ class TransferFunctionEditorTest {
         fixture = new FrameFixture(robot, window);
         fixture.show();
         GuiTestSupport.waitFor("the head phantom", 120, () -> on(() -> window.state.dataset() != null));
+        GuiTestSupport.settle(robot, window);
     }
 
     @AfterEach

@@ -38,6 +38,7 @@ class WindowLayoutTest {
         fixture.show();
         GuiTestSupport.waitFor("the CT", 120, () -> onEdt(() -> window.state.dataset() != null && ct.equals(window.state.dataset().file())));
         awaitFull();
+        GuiTestSupport.settle(robot, window);
     }
 
     @AfterEach
