@@ -62,11 +62,7 @@ final class GuiTestSupport {
         }
         JButton button = (yes ? pane.yesButton() : pane.noButton()).target();
         (yes ? pane.yesButton() : pane.noButton()).click();
-        long end = System.nanoTime() + 5_000_000_000L;
-        while (System.nanoTime() < end && GuiActionRunner.execute(button::isShowing)) {
-            pause();
-        }
-        if (GuiActionRunner.execute(button::isShowing)) {
+        if (!within(5, () -> !GuiActionRunner.execute(button::isShowing))) {
             GuiActionRunner.execute(() -> button.doClick());
         }
         waitFor("the question to close", 10, () -> !GuiActionRunner.execute(button::isShowing), GuiTestSupport::windows);
@@ -85,11 +81,7 @@ final class GuiTestSupport {
             // the list closed under the robot: chosen below
         }
         javax.swing.JComboBox<?> box = combo.target();
-        long end = System.nanoTime() + 3_000_000_000L;
-        while (System.nanoTime() < end && !item.equals(String.valueOf(GuiActionRunner.execute(box::getSelectedItem)))) {
-            pause();
-        }
-        if (!item.equals(String.valueOf(GuiActionRunner.execute(box::getSelectedItem)))) {
+        if (!within(3, () -> item.equals(String.valueOf(GuiActionRunner.execute(box::getSelectedItem))))) {
             GuiActionRunner.execute(() -> {
                 box.hidePopup();
                 for (int i = 0; i < box.getItemCount(); i++) {
@@ -118,11 +110,7 @@ final class GuiTestSupport {
             } catch (RuntimeException missed) {
                 // the robot could not click it (it reports why): clicked below
             }
-            long end = System.nanoTime() + 5_000_000_000L;
-            while (System.nanoTime() < end && fired.get() == 0) {
-                pause();
-            }
-            if (fired.get() == 0) {
+            if (!within(5, () -> fired.get() > 0)) {
                 GuiActionRunner.execute(() -> target.doClick());
             }
         } finally {
@@ -276,10 +264,7 @@ final class GuiTestSupport {
                         undo.run();
                     }
                     act.run();
-                    long end = System.nanoTime() + 5_000_000_000L;
-                    while (System.nanoTime() < end && presses.isEmpty()) {
-                        pause();
-                    }
+                    within(5, () -> !presses.isEmpty());
                 }
                 if (presses.isEmpty()) {
                     fail("two robot presses at " + at.x + "," + at.y + " never reached " + c.getName() + " (" + windows() + ")");
@@ -301,6 +286,18 @@ final class GuiTestSupport {
         return GuiActionRunner.execute(() -> Arrays.stream(Window.getWindows()).filter(Window::isShowing)
                 .map(w -> w.getClass().getSimpleName() + (w instanceof JDialog d ? " \"" + d.getTitle() + "\"" : ""))
                 .collect(Collectors.joining(", ", "showing: [", "]")));
+    }
+
+    /** Polls {@code done} every 20 ms for up to {@code seconds}: true once it holds, false if the time ran out first. */
+    private static boolean within(double seconds, BooleanSupplier done) {
+        long end = System.nanoTime() + (long) (seconds * 1e9);
+        while (!done.getAsBoolean()) {
+            if (System.nanoTime() >= end) {
+                return false;
+            }
+            pause();
+        }
+        return true;
     }
 
     private static void pause() {
