@@ -193,26 +193,36 @@ public final class BlockBounds {
                     long mask = 0;
                     // the block's widening covers its cells' (the ulp grows with the magnitude), found once a block
                     float blockSlack = slack(lo[b], hi[b]);
+                    int i0 = ib << SHIFT;
+                    int i1 = Math.min(cx, i0 + SIZE - 1);
                     for (int k = kb << SHIFT; k <= Math.min(cz, (kb << SHIFT) + SIZE - 1); k++) {
                         for (int j = jb << SHIFT; j <= Math.min(cy, (jb << SHIFT) + SIZE - 1); j++) {
-                            for (int i = ib << SHIFT; i <= Math.min(cx, (ib << SHIFT) + SIZE - 1); i++) {
-                                int p = i + nx * (j + ny * k);
-                                float a = values[p];
-                                float c = values[p + sx];
-                                float mn = Math.min(a, c);
-                                float mx = Math.max(a, c);
-                                a = values[p + sy];
-                                c = values[p + sy + sx];
-                                mn = Math.min(mn, Math.min(a, c));
-                                mx = Math.max(mx, Math.max(a, c));
-                                a = values[p + sz];
-                                c = values[p + sz + sx];
-                                mn = Math.min(mn, Math.min(a, c));
-                                mx = Math.max(mx, Math.max(a, c));
-                                a = values[p + sz + sy];
-                                c = values[p + sz + sy + sx];
-                                mn = Math.min(mn, Math.min(a, c));
-                                mx = Math.max(mx, Math.max(a, c));
+                            // along a row of cells, each face of four corners (x = i) is shared by the cells on
+                            // either side: its range is found once, and a cell's is its two faces' (min and max
+                            // are exact in any order, NaN included)
+                            int p = i0 + nx * (j + ny * k);
+                            float a = values[p];
+                            float c = values[p + sy];
+                            float faceMn = Math.min(a, c);
+                            float faceMx = Math.max(a, c);
+                            a = values[p + sz];
+                            c = values[p + sz + sy];
+                            faceMn = Math.min(faceMn, Math.min(a, c));
+                            faceMx = Math.max(faceMx, Math.max(a, c));
+                            for (int i = i0; i <= i1; i++, p++) {
+                                int q = p + sx;
+                                a = values[q];
+                                c = values[q + sy];
+                                float nextMn = Math.min(a, c);
+                                float nextMx = Math.max(a, c);
+                                a = values[q + sz];
+                                c = values[q + sz + sy];
+                                nextMn = Math.min(nextMn, Math.min(a, c));
+                                nextMx = Math.max(nextMx, Math.max(a, c));
+                                float mn = Math.min(faceMn, nextMn);
+                                float mx = Math.max(faceMx, nextMx);
+                                faceMn = nextMn;
+                                faceMx = nextMx;
                                 float slack = mn == mx ? 0f : blockSlack;
                                 if (filter.mayShow(lowered(mn, slack), raised(mx, slack), b, p)) {
                                     mask |= 1L << cellBit(i, j, k);

@@ -26,11 +26,12 @@ import volvis.volume.Volume;
  * function, so the renderer classifies the blocks again before it traces. This renders interactive frames
  * (512², k = 4, step 0.5, turning about the volume as {@code bench} does) twice: with the data's default function
  * throughout, and with the function edited a little before each frame (the top control point's opacity, or the
- * widget's intensity); it prints both medians and their difference, the edit's own cost.
+ * widget's intensity); it prints both medians and their difference, the edit's own cost. With {@code full}, the frames
+ * are full-quality ones instead (k = 1, and for the 2D function its cells' masks built too), as when a drag ends.
  *
  * <pre>
  * mvn -q -B -o package -DskipTests &amp;&amp; mvn -q -B -o test-compile
- * java -Xmx6g -cp target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :) volvis.bench.EditBench FILE.fld [composite|tf2d] [FRAMES]
+ * java -Xmx6g -cp target/classes:target/test-classes:$(ls target/lib/*.jar | tr '\n' :) volvis.bench.EditBench FILE.fld [composite|tf2d] [FRAMES] [full]
  * </pre>
  */
 public final class EditBench {
@@ -44,11 +45,13 @@ public final class EditBench {
         Volume v = AvsReader.read(Path.of(args[0]), LoadProgress.NONE);
         boolean twoD = args.length > 1 && args[1].equals("tf2d");
         int frames = args.length > 2 ? Integer.parseInt(args[2]) : 36;
+        // "full": full-quality frames (k = 1), as the one the window renders when a drag ends
+        boolean full = args.length > 3 && args[3].equals("full");
         GradientVolume g = GradientVolume.of(v);
         TransferFunction tf = TransferFunction.defaultFor(v);
         TransferFunction2D tf2d = TransferFunction2D.defaultFor(g);
         RenderSettings s = RenderSettings.builder().mode(twoD ? RenderMode.TF2D : RenderMode.COMPOSITE).shading(true).step(0.5)
-                .interactive(true).jump(JUMP).build();
+                .interactive(!full).jump(JUMP).build();
         try (RaycastRenderer r = new RaycastRenderer()) {
             // rounds of each, alternated, the first one a warm-up for the JIT
             double[] still = null;
@@ -58,7 +61,7 @@ public final class EditBench {
                 edited = run(r, v, g, tf, tf2d, s, frames, true, twoD);
             }
             System.out.printf(Locale.ROOT, "%s %s, %d^2, k = %d: unchanged function %.1f ms, edited each frame %.1f ms, the edit %.1f ms%n",
-                    Path.of(args[0]).getFileName(), twoD ? "tf2d" : "composite", SIZE, JUMP, median(still), median(edited),
+                    Path.of(args[0]).getFileName(), twoD ? "tf2d" : "composite", SIZE, full ? 1 : JUMP, median(still), median(edited),
                     median(edited) - median(still));
         }
     }
