@@ -46,7 +46,10 @@ final class DatasetLoader {
     static Dataset forStep(volvis.io.Dataset source, String field, int step, TransferFunction tf, TransferFunction2D tf2,
                            Histogram allSteps, boolean gradientNow, DoubleConsumer progress) throws IOException {
         Volume v = source.read(field, step, f -> progress.accept((gradientNow ? 0.7 : 0.9) * f));
-        Histogram h = allSteps != null ? allSteps : v.histogram();
+        // the step's own histogram is made here even when the one over all steps is shown: the Explore tab and a
+        // switch back to this step's scope ask for it on the event thread, which must not pass over the voxels
+        Histogram own = v.histogram();
+        Histogram h = allSteps != null ? allSteps : own;
         try {
             checkCancelled();
             TransferFunction t1 = tf != null ? tf : DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));

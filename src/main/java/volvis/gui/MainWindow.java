@@ -186,6 +186,10 @@ public final class MainWindow extends JFrame {
                     forgetDerivatives(p, d.derivatives());
                     if (d.gradient() == null) {
                         d.derivatives().onProgress(f -> gradientProgress(p, d, f));
+                    } else if (p == selected && !loads.isLoading() && p.histogramLoading == null) {
+                        // a step that brought its gradient: the bar of the gradient it replaced (cancelled, so it never
+                        // reports its end) goes
+                        loadPanel.showIdle();
                     }
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
@@ -408,9 +412,7 @@ public final class MainWindow extends JFrame {
             if (gone == selected) {
                 select(panes.get(0));
             }
-            if (gone.stepLoading != null) {
-                gone.stepLoading.cancel(true);
-            }
+            gone.cancelReads();
             paneGrid.remove(gone.component);
         }
         Dataset template = selected.state.dataset();
@@ -543,7 +545,7 @@ public final class MainWindow extends JFrame {
                 try {
                     Dataset d = get();
                     if (overSteps) {
-                        p.setOverSteps(field, d.histogram());
+                        p.setOverSteps(source, field, d.histogram());
                     }
                     p.state.setDataset(d);
                     if (!playing) {
@@ -625,10 +627,16 @@ public final class MainWindow extends JFrame {
             return;
         }
         playing = on;
-        List<Pane> group = linkTime == ExplorePanel.TimeLink.OFF ? List.of(selected) : new ArrayList<>(panes);
-        // interactive frames while the steps go by, the full frame when they stop
-        for (Pane p : group) {
+        // interactive frames while the steps go by, the full frame when they stop: in the panes marked at the start,
+        // whichever is selected or linked by then
+        if (on) {
+            playGroup = linkTime == ExplorePanel.TimeLink.OFF ? List.of(selected) : new ArrayList<>(panes);
+        }
+        for (Pane p : playGroup) {
             p.state.setAdjusting(on);
+        }
+        if (!on) {
+            playGroup = List.of();
         }
         if (on) {
             double perSecond = ((Number) explorePanel.speed.getValue()).doubleValue();
@@ -648,6 +656,9 @@ public final class MainWindow extends JFrame {
     boolean isPlaying() {
         return playing;
     }
+
+    /** The panes that show interactive frames while the steps play. */
+    private List<Pane> playGroup = List.of();
 
     private void stopPlaying() {
         if (playing) {
@@ -703,22 +714,36 @@ public final class MainWindow extends JFrame {
         @Override
         public void setHistogramOverSteps(boolean on) {
             scopeOverSteps = on;
-            Dataset d = selected.state.dataset();
+            Pane p = selected;
+            Dataset d = p.state.dataset();
+            if (!on && p.histogramLoading != null) {
+                // back to this step before every step was read: that read is not wanted any more
+                p.histogramLoading.cancel(true);
+                p.histogramLoading = null;
+                status.setText("Histogram over all steps cancelled");
+                if (!loads.isLoading()) {
+                    loadPanel.showIdle();
+                }
+            }
             if (d == null || d.source() == null) {
                 return;
             }
             if (!on) {
-                selected.state.setDataset(d.withHistogram(d.volume().histogram()));
+                p.state.setDataset(d.withHistogram(d.volume().histogram()));
                 return;
             }
-            volvis.volume.Histogram known = selected.overSteps(d.field());
+            volvis.volume.Histogram known = p.overSteps(d.field());
             if (known != null) {
-                selected.state.setDataset(d.withHistogram(known));
+                p.state.setDataset(d.withHistogram(known));
                 return;
             }
-            Pane p = selected;
+            if (p.histogramLoading != null) {
+                return; // already reading every step
+            }
             status.setText("Reading every step of " + d.field() + " for its histogram...");
-            loadPanel.progress.setString("Histogram over all steps");
+            if (!loads.isLoading()) {
+                loadPanel.showBackground("Histogram over all steps", 0);
+            }
             SwingWorker<volvis.volume.Histogram, Void> w = new SwingWorker<>() {
                 @Override
                 protected volvis.volume.Histogram doInBackground() throws Exception {
@@ -727,28 +752,39 @@ public final class MainWindow extends JFrame {
 
                 @Override
                 protected void done() {
-                    loadPanel.progress.setValue(0);
-                    loadPanel.progress.setString("");
+                    // cancelled (the scope turned back, another file opened in the pane, the window closed): nothing to show
+                    if (p.histogramLoading != this) {
+                        return;
+                    }
+                    p.histogramLoading = null;
+                    if (!loads.isLoading()) {
+                        loadPanel.showIdle();
+                    }
                     try {
                         volvis.volume.Histogram h = get();
-                        p.setOverSteps(d.field(), h);
+                        p.setOverSteps(d.source(), d.field(), h);
                         Dataset now = p.state.dataset();
-                        if (now.field().equals(d.field()) && now.source() == d.source()) {
+                        if (scopeOverSteps && p == selected && now.field().equals(d.field()) && now.source() == d.source()) {
                             p.state.setDataset(now.withHistogram(h));
                         }
                         status.setText("Histogram of " + d.field() + " over " + d.source().steps() + " steps");
                     } catch (CancellationException | InterruptedException e) {
                         status.setText("Histogram over all steps cancelled");
                     } catch (ExecutionException e) {
-                        reportError(MainWindow.this, "Histogram over all steps", e.getCause().getMessage());
+                        Throwable c = e.getCause();
+                        if (c instanceof InterruptedIOException) {
+                            return;
+                        }
+                        reportError(MainWindow.this, "Histogram over all steps", c.getMessage() != null ? c.getMessage() : c.toString());
                     }
                 }
             };
             w.addPropertyChangeListener(e -> {
-                if ("progress".equals(e.getPropertyName())) {
-                    loadPanel.progress.setValue(10 * (Integer) e.getNewValue());
+                if ("progress".equals(e.getPropertyName()) && p.histogramLoading == w && !loads.isLoading()) {
+                    loadPanel.showBackground("Histogram over all steps", (Integer) e.getNewValue() / 100.0);
                 }
             });
+            p.histogramLoading = w;
             w.execute();
         }
 
@@ -924,9 +960,7 @@ public final class MainWindow extends JFrame {
         loads.cancel();
         player.stop();
         for (Pane p : panes) {
-            if (p.stepLoading != null) {
-                p.stepLoading.cancel(true);
-            }
+            p.cancelReads();
             p.controller.close();
         }
         scheduler.close();

@@ -30,6 +30,8 @@ final class Pane {
     private final Map<String, Histogram> overSteps = new HashMap<>();
     private volvis.io.Dataset source;
     SwingWorker<Dataset, Void> stepLoading;
+    /** The read of every step for a field's histogram over all steps, while it runs; else null. */
+    SwingWorker<Histogram, Void> histogramLoading;
     boolean viewDragging;
     /** The last file shown, to tell a new dataset (camera reset) from another field or step of the same one. */
     java.nio.file.Path lastFile;
@@ -83,6 +85,8 @@ final class Pane {
     /** Notes the dataset shown: the transfer functions of its field are the field's from now on. */
     void remember(Dataset d) {
         if (d.source() != source) {
+            // another file: what was still being read of the last one would land over this one
+            cancelReads();
             source = d.source();
             tf1.clear();
             tf2.clear();
@@ -120,7 +124,22 @@ final class Pane {
         return overSteps.get(field);
     }
 
-    void setOverSteps(String field, Histogram h) {
-        overSteps.put(field, h);
+    /** Keeps {@code h} as the histogram over all steps of {@code field} of {@code of}, if the pane still shows {@code of}. */
+    void setOverSteps(volvis.io.Dataset of, String field, Histogram h) {
+        if (of == source) {
+            overSteps.put(field, h);
+        }
+    }
+
+    /** Stops the pane's reads of steps (a step to show, every step for a histogram): what they read is not wanted any more. */
+    void cancelReads() {
+        if (stepLoading != null) {
+            stepLoading.cancel(true);
+            stepLoading = null;
+        }
+        if (histogramLoading != null) {
+            histogramLoading.cancel(true);
+            histogramLoading = null;
+        }
     }
 }

@@ -176,15 +176,11 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         legend.addActionListener(e -> apply());
         sliceAxis.addActionListener(e -> apply());
         slicePosition.addChangeListener(e -> {
-            if (slicePosition.getValueIsAdjusting() != state.isAdjusting()) {
-                state.setAdjusting(slicePosition.getValueIsAdjusting());
-            }
+            followAdjusting(slicePosition, 0);
             apply();
         });
         termination.addChangeListener(e -> {
-            if (termination.getValueIsAdjusting() != state.isAdjusting()) {
-                state.setAdjusting(termination.getValueIsAdjusting());
-            }
+            followAdjusting(termination, 1);
             apply();
         });
         state.addListener(ch -> {
@@ -275,6 +271,22 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             sliceWhere.setText(where(s.slice()));
         } finally {
             updating = false;
+        }
+    }
+
+    /** Whether each slider (the slice's position, the termination threshold) has marked the state adjusting. */
+    private final boolean[] sliderAdjusting = new boolean[2];
+
+    /**
+     * Marks the state adjusting while slider {@code which} is dragged, and unmarks it when the drag ends: only the
+     * slider's own mark, so that a value set while something else adjusts (steps playing, a drag in the view) does
+     * not end that.
+     */
+    private void followAdjusting(JSlider slider, int which) {
+        boolean now = slider.getValueIsAdjusting();
+        if (now != sliderAdjusting[which]) {
+            sliderAdjusting[which] = now;
+            state.setAdjusting(now);
         }
     }
 

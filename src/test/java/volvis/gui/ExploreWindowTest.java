@@ -223,6 +223,152 @@ class ExploreWindowTest {
         assertEquals(3, GuiActionRunner.execute(() -> right.state.dataset().step()), "unlinked: the right pane stays");
     }
 
+    /**
+     * A source that reads as {@code of} does, except that a read of a step after the first waits until {@link #release}
+     * (or its thread's interruption): what a slow disk or a large step does to the window's background reads.
+     */
+    private static final class HeldSource implements volvis.io.Dataset {
+        private final volvis.io.Dataset of;
+        final java.util.concurrent.CountDownLatch entered = new java.util.concurrent.CountDownLatch(1);
+        private final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
+
+        HeldSource(volvis.io.Dataset of) {
+            this.of = of;
+        }
+
+        void release() {
+            release.countDown();
+        }
+
+        @Override
+        public Path file() {
+            return of.file();
+        }
+
+        @Override
+        public String format() {
+            return of.format();
+        }
+
+        @Override
+        public volvis.volume.Grid grid() {
+            return of.grid();
+        }
+
+        @Override
+        public List<volvis.io.FieldInfo> fields() {
+            return of.fields();
+        }
+
+        @Override
+        public double[] times() {
+            return of.times();
+        }
+
+        @Override
+        public volvis.volume.Volume read(String field, int step, volvis.io.LoadProgress progress) throws java.io.IOException {
+            if (step > 0) {
+                entered.countDown();
+                try {
+                    release.await();
+                } catch (InterruptedException e) {
+                    throw new java.io.InterruptedIOException("cancelled");
+                }
+            }
+            return of.read(field, step, progress);
+        }
+    }
+
+    /** Pane {@code p} shows step 0 of {@code held}'s field tev, as the window shows a step it read. */
+    private void show(Pane p, HeldSource held) throws Exception {
+        Dataset d0 = DatasetLoader.forStep(held, "tev", 0, null, null, null, false, f -> { });
+        GuiActionRunner.execute(() -> p.state.setDataset(d0));
+        awaitFull(p);
+    }
+
+    /** Waits until {@code w} is done and the event thread has run what it queued (its done()). */
+    private void awaitDone(javax.swing.SwingWorker<?, ?> w) throws Exception {
+        GuiTestSupport.waitFor("the background read to end", 60, w::isDone);
+        SwingUtilities.invokeAndWait(() -> { });
+        SwingUtilities.invokeAndWait(() -> { });
+        robot.waitForIdle();
+    }
+
+    @Test
+    void aStepStillBeingReadWhenAnotherFileOpensNeverReplacesIt() throws Exception {
+        Pane p = window.panes.get(0);
+        HeldSource held = new HeldSource(GuiActionRunner.execute(() -> p.state.dataset().source()));
+        show(p, held);
+        javax.swing.SwingWorker<?, ?> step = GuiActionRunner.execute(() -> {
+            window.showFieldStep(p, "tev", 2);
+            return p.stepLoading;
+        });
+        assertTrue(held.entered.await(30, java.util.concurrent.TimeUnit.SECONDS), "the step's read started");
+        Path other = TestData.dataset("fld/neghip.fld");
+        GuiActionRunner.execute(() -> window.load(other));
+        GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> other.equals(p.state.dataset().file())));
+        // the step's read ends (as a slow one would, after the new file is shown) or was stopped
+        held.release();
+        awaitDone(step);
+        assertEquals(other, GuiActionRunner.execute(() -> p.state.dataset().file()), "the file opened last stays shown");
+        assertEquals(other.getFileName() + " — VolVis", GuiActionRunner.execute(() -> window.getTitle()));
+    }
+
+    @Test
+    void aHistogramOverAllStepsOfAFileNoLongerShownIsNotKeptForTheNextOne() throws Exception {
+        selectTab("Explore");
+        Pane p = window.panes.get(0);
+        HeldSource held = new HeldSource(GuiActionRunner.execute(() -> p.state.dataset().source()));
+        show(p, held);
+        fixture.comboBox("explore-scope").selectItem("all steps");
+        assertTrue(held.entered.await(30, java.util.concurrent.TimeUnit.SECONDS), "every step's read started");
+        javax.swing.SwingWorker<?, ?> reading = GuiActionRunner.execute(() -> p.histogramLoading);
+        // another run with the same fields opens in the pane before run a's steps are all read
+        Path b = TestData.dataset("series/impact-b.pvd");
+        GuiActionRunner.execute(() -> window.load(b));
+        GuiTestSupport.waitFor("run b", 60, () -> onEdt(() -> b.equals(p.state.dataset().file())));
+        held.release();
+        awaitDone(reading);
+        assertEquals(null, GuiActionRunner.execute(() -> p.overSteps("tev")), "run a's histogram is not kept as run b's");
+        assertEquals(null, GuiActionRunner.execute(() -> p.histogramLoading));
+        Dataset shown = GuiActionRunner.execute(() -> p.state.dataset());
+        assertSame(shown.volume().histogram(), shown.histogram(), "run b shows its own step's histogram");
+    }
+
+    @Test
+    void stoppingPlayAfterSelectingAnotherPaneEndsThePlayedPanesInteractiveFrames() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        GuiActionRunner.execute(() -> {
+            window.select(left);
+            window.setPlaying(true);
+        });
+        assertTrue(GuiActionRunner.execute(() -> left.state.isAdjusting()), "the played pane draws interactive frames");
+        // the time link is off: only the left pane plays; the user clicks the right one, then stops
+        GuiActionRunner.execute(() -> {
+            window.select(right);
+            window.setPlaying(false);
+        });
+        assertFalse(GuiActionRunner.execute(() -> left.state.isAdjusting()), "the played pane is no longer adjusting");
+        assertFalse(GuiActionRunner.execute(() -> right.state.isAdjusting()));
+        assertFalse(awaitFull(left).interactive(), "the played pane ends at full quality");
+    }
+
+    @Test
+    void aSliceSetWhilePlayingDoesNotEndThePlaysInteractiveFrames() throws Exception {
+        Pane p = window.panes.get(0);
+        GuiActionRunner.execute(() -> window.setPlaying(true));
+        assertTrue(GuiActionRunner.execute(() -> p.state.isAdjusting()));
+        // a value set without a drag (a key, a click on the track) while the steps play
+        GuiActionRunner.execute(() -> window.raycasterPanel.slicePosition.setValue(300));
+        assertTrue(GuiActionRunner.execute(() -> p.state.isAdjusting()), "still playing: still interactive");
+        GuiActionRunner.execute(() -> window.setPlaying(false));
+        assertFalse(GuiActionRunner.execute(() -> p.state.isAdjusting()));
+    }
+
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
