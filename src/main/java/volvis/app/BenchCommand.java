@@ -32,6 +32,9 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--jump", defaultValue = "3", description = "The k of interactive mode (default: ${DEFAULT-VALUE}).")
     int jump;
 
+    /** The most frames timed or warmed up: hours of frames, and a times array that is small. */
+    static final int MAX_FRAMES = 1_000_000;
+
     @Spec
     CommandSpec spec;
 
@@ -40,11 +43,11 @@ final class BenchCommand implements Callable<Integer> {
         RenderSettings s;
         try {
             s = options.settings();
-            if (frames < 1) {
-                throw new RenderOptions.UsageException("--frames must be at least 1: " + frames);
+            if (frames < 1 || frames > MAX_FRAMES) {
+                throw new RenderOptions.UsageException("--frames must lie in 1.." + MAX_FRAMES + ": " + frames);
             }
-            if (warmup < 1) {
-                throw new RenderOptions.UsageException("--warmup must be at least 1: " + warmup);
+            if (warmup < 1 || warmup > MAX_FRAMES) {
+                throw new RenderOptions.UsageException("--warmup must lie in 1.." + MAX_FRAMES + ": " + warmup);
             }
             if (jump < 1) {
                 throw new RenderOptions.UsageException("--jump must be at least 1: " + jump);

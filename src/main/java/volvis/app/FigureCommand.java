@@ -162,6 +162,9 @@ final class FigureCommand implements Callable<Integer> {
                 RenderMode mode = RenderMode.fromLabel(t);
                 looks.add(new Look(mode, shaded && mode.shades()));
             }
+            if (!(jitter >= 0 && jitter <= 1)) {
+                throw new IllegalArgumentException("--jitter must lie in [0, 1]: " + jitter);
+            }
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }

@@ -35,15 +35,20 @@ public final class Main implements Runnable {
         cl.setOut(out);
         cl.setErr(err);
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
+            if (ex instanceof RenderOptions.UsageException) {
+                // a bad argument found once the file is open (a field or a step it does not have)
+                commandLine.getErr().println("volvis: " + ex.getMessage());
+                return 2;
+            }
             commandLine.getErr().println("volvis: " + Errors.oneLine(ex));
             return 1;
         });
         cl.setParameterExceptionHandler((ex, args1) -> {
             CommandLine c = ex.getCommandLine();
-            c.getErr().println("volvis: " + ex.getMessage());
-            // the top-level command is "volvis" itself: point to its help, not to "volvis volvis"
+            // one line, as every error: the top-level command is "volvis" itself, so its help, not "volvis volvis"'s
             String name = c.getParent() == null ? "volvis" : "volvis " + c.getCommandName();
-            c.getErr().println("(see '" + name + " --help'" + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
+            c.getErr().println("volvis: " + ex.getMessage() + " (see '" + name + " --help'"
+                    + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
             return 2;
         });
         try {

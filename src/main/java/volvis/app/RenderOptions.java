@@ -85,6 +85,9 @@ final class RenderOptions {
     @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
     int threads;
 
+    /** The most render threads asked for: more than any desktop's cores, fewer than a process may start. */
+    static final int MAX_THREADS = 256;
+
     /** Checks the options that picocli cannot, and turns them into settings. */
     RenderSettings settings() {
         RenderMode m;
@@ -97,14 +100,14 @@ final class RenderOptions {
         if (size < 1 || size > 16384) {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
-        if (!(step >= 0)) {
-            throw new UsageException("--step must be positive: " + step);
+        if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
+            throw new UsageException("--step must be a positive number of voxels: " + step);
         }
         if (!(jitter >= 0 && jitter <= 1)) {
             throw new UsageException("--jitter must lie in [0, 1]: " + jitter);
         }
-        if (threads < 0) {
-            throw new UsageException("--threads must be positive: " + threads);
+        if (threads < 0 || threads > MAX_THREADS) {
+            throw new UsageException("--threads must lie in 0.." + MAX_THREADS + " (0: all cores): " + threads);
         }
         checkAngles(azimuth, elevation);
         ColourMap map = colourMap(colourMap, colour);
@@ -186,6 +189,14 @@ final class RenderOptions {
      */
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Dataset d = VolumeIO.open(file);
+        // a field or a step the file does not have is a bad argument (exit 2), found once the file is open
+        if (field != null && d.field(field) == null) {
+            throw new UsageException(file + ": no field '" + field + "' (fields: "
+                    + String.join(", ", d.fields().stream().map(volvis.io.FieldInfo::name).toList()) + ")");
+        }
+        if (time < 0 || time >= d.steps()) {
+            throw new UsageException(file + ": no time step " + time + " (steps 0 to " + (d.steps() - 1) + ")");
+        }
         Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);
         TransferFunction t = tf != null ? transferFunction(tf, v) : TransferFunction.defaultFor(v);
         GradientVolume g;

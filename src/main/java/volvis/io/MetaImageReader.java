@@ -306,7 +306,9 @@ public final class MetaImageReader {
         int k = nd - 1;
         int last = tok.length - 1;
         if (tok.length > (list ? 1 : 3) && tok[last].toUpperCase(Locale.ROOT).matches("[0-9]+D")) {
-            k = Integer.parseInt(tok[last].substring(0, tok[last].length() - 1));
+            String digits = tok[last].substring(0, tok[last].length() - 1);
+            // more digits than an int holds are no dimension count either
+            k = digits.length() > 9 ? Integer.MAX_VALUE : Integer.parseInt(digits);
             last--;
             if (k < 1 || k > nd) {
                 throw new FileFormatException(file, "ElementDataFile " + tok[last + 1] + ": files of " + k + " dimensions in an image of " + nd);

@@ -143,6 +143,11 @@ public final class NiftiReader {
         if (k == null) {
             throw notNifti(headerFile, h);
         }
+        // a NIfTI-2 magic is recognised from its first 12 bytes; its header is parsed to byte 540
+        int headerBytes = k.version() == 1 ? NIFTI1_HEADER : NIFTI2_HEADER;
+        if (h.length < headerBytes) {
+            throw new FileFormatException(headerFile, "truncated header: sizeof_hdr says " + headerBytes + " bytes, found " + h.length);
+        }
         Header hd = parse(headerFile, ByteBuffer.wrap(h).order(k.order()), k);
         Path dataFile = headerFile;
         if (k.pair()) {

@@ -126,6 +126,32 @@ class CommandLineTest {
         assertEquals(2, r.code());
         assertEquals("volvis: unknown mode 'xray' (" + String.join(", ", volvis.render.RenderMode.labels()) + ")\n", r.err());
         assertTrue(volvis.render.RenderMode.labels().containsAll(java.util.List.of("slicer", "mip", "composite", "tf2d")));
+        // picocli's own errors are one line too, with where to look
+        Run unknown = run("info", "--nope", "x.fld");
+        assertEquals(1, unknown.err().lines().count(), unknown.err());
+        assertTrue(unknown.err().startsWith("volvis: Unknown option: '--nope' (see 'volvis info --help')"), unknown.err());
+    }
+
+    @Test
+    void valuesNoRenderCanUseAndFieldsOrStepsTheFileLacksExitTwoBeforeRendering() {
+        // (a figure's cell whose input lacks its field or step says so in the grid instead: see below)
+        String f = "datasets/shepp-logan-128.fld";
+        String png = tmp.resolve("x.png").toString();
+        String[][] bad = {
+            {"render", "--step", "Infinity", "volvis: --step must be a positive number of voxels: Infinity"},
+            {"render", "--threads", "100000", "volvis: --threads must lie in 0..256 (0: all cores): 100000"},
+            {"bench", "--frames", "2000000000", "volvis: --frames must lie in 1..1000000: 2000000000"},
+            {"bench", "--warmup", "2000000000", "volvis: --warmup must lie in 1..1000000: 2000000000"},
+            {"render", "--time", "5", "volvis: " + f + ": no time step 5 (steps 0 to 0)"},
+            {"render", "--field", "nope", "volvis: " + f + ": no field 'nope' (fields: shepp-logan)"},
+            {"figure", "--jitter", "2", "volvis: --jitter must lie in [0, 1]: 2.0"},
+        };
+        for (String[] b : bad) {
+            Run r = b[0].equals("bench") ? run(b[0], f, b[1], b[2]) : run(b[0], f, "--out", png, "--size", "32", b[1], b[2]);
+            assertEquals(2, r.code(), String.join(" ", b));
+            assertEquals(b[3] + "\n", r.err());
+            assertFalse(Files.exists(tmp.resolve("x.png")), "nothing written for " + String.join(" ", b));
+        }
     }
 
     @Test
@@ -281,7 +307,7 @@ class CommandLineTest {
         assertEquals(2, r.out().lines().filter(l -> l.startsWith("frame ")).count(), r.out());
         Run none = run("bench", "datasets/shepp-logan-128.fld", "--warmup", "0");
         assertEquals(2, none.code());
-        assertEquals("volvis: --warmup must be at least 1: 0", none.err().strip().lines().findFirst().orElse(""));
+        assertEquals("volvis: --warmup must lie in 1..1000000: 0", none.err().strip().lines().findFirst().orElse(""));
     }
 
     @Test

@@ -378,6 +378,9 @@ class MetaImageReaderTest {
                 "files of 4 dimensions in an image of 3");
         assertHas(fault(write("zero.mhd", ascii(DIMS + "ElementType = MET_USHORT\nElementDataFile = LIST 0D\nvol0.raw\n"))),
                 "files of 0 dimensions in an image of 3");
+        // too many digits for an int: named as the others are, not as corrupt compressed data
+        Path huge = write("huge.mhd", ascii(DIMS + "ElementType = MET_USHORT\nElementDataFile = LIST 99999999999D\nvol0.raw\n"));
+        assertHas(fault(huge), "huge.mhd", "ElementDataFile 99999999999D: files of 2147483647 dimensions in an image of 3");
     }
 
     @Test

@@ -811,6 +811,9 @@ class NiftiReaderTest {
         h2[4] = 'x';
         Path cut = write("cut2.hdr", Arrays.copyOf(h2, 300));
         assertEquals(cut + ": truncated header: sizeof_hdr says 540 bytes, found 300", fault(cut));
+        // cut short with its magic intact: recognised as NIfTI-2 from its first bytes, and still too short to parse
+        Path cutWithMagic = write("cut2.nii", Arrays.copyOf(two.header(), 300));
+        assertEquals(cutWithMagic + ": truncated header: sizeof_hdr says 540 bytes, found 300", fault(cutWithMagic));
         Path noMagic = write("exact2.hdr", h2);
         assertEquals(noMagic + ": not a NIfTI file: sizeof_hdr is 540 but the magic is not n+2 or ni2", fault(noMagic));
     }
