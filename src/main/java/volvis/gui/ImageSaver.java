@@ -126,11 +126,14 @@ final class ImageSaver {
                 rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
         var settings = p.state.settings();
         var legend = p.view.legend();
+        // the frame on screen is the image only if nothing newer is on its way: not just after an edit (its frame is
+        // queued), not while the gradient is computed (the frame is unshaded, or the 2D mode's empty placeholder)
+        boolean current = !r.interactive() && p.controller.isIdle() && !p.state.isAdjusting();
         status.accept("Saving " + out.getFileName() + "...");
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
-                RenderResult still = (!r.interactive() && w == r.width() && h == r.height()) ? r
+                RenderResult still = (current && w == r.width() && h == r.height()) ? r
                         : p.controller.renderStill(scene, settings, cam, w, h);
                 Png.write(volvis.io.ColourLegend.image(still, legend), out);
                 return null;

@@ -639,6 +639,22 @@ class MainWindowTest {
     }
 
     @Test
+    void anImageSavedJustAfterAnEditIsTheEditedOneNotTheFrameStillOnScreen() throws Exception {
+        RenderResult shown = awaitFullFrame();
+        int centre = shown.width() * (shown.height() / 2) + shown.width() / 2;
+        assertTrue((shown.argb()[centre] & 0xFFFFFF) != 0, "the phantom shows at the centre");
+        Path out = tmp.resolve("edited.png");
+        // in one event-thread turn: every point made transparent, then Save, before the edit's frame is drawn
+        GuiActionRunner.execute(() -> {
+            var tf = window.state.dataset().transferFunction();
+            tf.setPoints(tf.points().stream().map(q -> new volvis.tf.ControlPoint(q.value(), q.color().withAlpha(0))).toList());
+            return window.saveImage(out, shown.width(), shown.height());
+        }).get();
+        BufferedImage img = ImageIO.read(out.toFile());
+        assertEquals(0, img.getRGB(shown.width() / 2, shown.height() / 2) & 0xFFFFFF, "the saved image has the edit: nothing shows");
+    }
+
+    @Test
     void aCancelledLoadKeepsTheCurrentVolume() throws Exception {
         Path brain = TestData.dataset("fld/mni-t1.fld");
         var before = window.state.dataset();
