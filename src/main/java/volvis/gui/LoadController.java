@@ -26,6 +26,8 @@ final class LoadController {
     private final LoadPanel panel;
     private final Host host;
     private SwingWorker<Dataset, Void> loading;
+    /** The pane the current load opens into. */
+    private Pane target;
 
     LoadController(LoadPanel panel, Host host) {
         this.panel = panel;
@@ -43,9 +45,17 @@ final class LoadController {
         }
     }
 
-    /** Loads {@code file} (the built-in phantom when null) into {@code target}. */
-    void load(Path file, Pane target) {
+    /** The load under way opens into {@code instead} if it was for {@code gone}, a pane that was removed. */
+    void paneRemoved(Pane gone, Pane instead) {
+        if (target == gone) {
+            target = instead;
+        }
+    }
+
+    /** Loads {@code file} (the built-in phantom when null) into {@code into}. */
+    void load(Path file, Pane into) {
         cancel();
+        target = into;
         String what = file != null ? file.getFileName().toString() : "the built-in head phantom";
         host.status("Loading " + what + "...");
         panel.showProgress("Loading " + what, 0);
@@ -70,6 +80,8 @@ final class LoadController {
                     return;
                 }
                 panel.showIdle();
+                // read now: the pane it was for may have been removed meanwhile (paneRemoved)
+                Pane target = LoadController.this.target;
                 String keep = current(target);
                 try {
                     Dataset d = get();

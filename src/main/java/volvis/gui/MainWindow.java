@@ -412,7 +412,12 @@ public final class MainWindow extends JFrame {
             if (gone == selected) {
                 select(panes.get(0));
             }
+            // a pane that is gone reads nothing more, is asked for no frames by shared transfer functions, lets its
+            // gradient stop if no other pane shows it, and hands a file still loading for it to the selected pane
             gone.cancelReads();
+            gone.state.release();
+            forgetDerivatives(gone, null);
+            loads.paneRemoved(gone, selected);
             paneGrid.remove(gone.component);
         }
         Dataset template = selected.state.dataset();

@@ -43,6 +43,17 @@ class ViewerState {
         fire(Change.DATASET);
     }
 
+    /**
+     * Stops listening to the dataset's transfer functions (which a linked pane may share), for a pane that is
+     * gone: their edits no longer ask it for frames nor keep it alive.
+     */
+    void release() {
+        if (dataset != null) {
+            dataset.transferFunction().removeListener(tfListener);
+            dataset.transferFunction2D().removeListener(tf2Listener);
+        }
+    }
+
     /** The dataset's gradient (and joint histogram) arrived, or could not be computed. */
     void gradientChanged() {
         fire(Change.GRADIENT);

@@ -369,6 +369,33 @@ class ExploreWindowTest {
         assertFalse(GuiActionRunner.execute(() -> p.state.isAdjusting()));
     }
 
+    @Test
+    void aPaneTakenAwayIsShutDownAndAFileLoadingForItOpensInTheOneLeft() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        awaitFull(right);
+        GuiActionRunner.execute(() -> window.setLinkTransferFunctions(true));
+        var shared = GuiActionRunner.execute(() -> right.state.dataset().transferFunction());
+        assertSame(shared, GuiActionRunner.execute(() -> left.state.dataset().transferFunction()), "linked: one function");
+        // a file opened into the right pane, which goes before the file is read
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> {
+            window.select(right);
+            window.load(brain);
+            window.setPaneCount(1);
+        });
+        GuiTestSupport.waitFor("the brain in the pane left", 60, () -> onEdt(() -> brain.equals(left.state.dataset().file())));
+        // the function the right pane shared: an edit asks the pane that is gone for no frame
+        GuiActionRunner.execute(() -> {
+            shared.set(0, new ControlPoint(shared.point(0).value(), new TFColor(0.5, 0.5, 0.5, 0)));
+            return null;
+        });
+        assertTrue(GuiActionRunner.execute(() -> right.controller.isIdle()), "the pane that is gone renders nothing");
+    }
+
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
