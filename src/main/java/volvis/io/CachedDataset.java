@@ -2,10 +2,13 @@ package volvis.io;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.HashMap;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
 import volvis.volume.Grid;
 import volvis.volume.Volume;
 
@@ -26,6 +29,8 @@ public final class CachedDataset implements Dataset {
     private final long budgetBytes;
     private final LinkedHashMap<String, Volume> cache = new LinkedHashMap<>(16, 0.75f, true);
     private long heldBytes;
+    /** The reads under way, by key: a second thread asking for the same step waits for the first's. */
+    private final Map<String, CompletableFuture<Volume>> reading = new HashMap<>();
 
     public CachedDataset(Dataset source) {
         this(source, defaultBudget(Runtime.getRuntime().maxMemory()));
@@ -81,16 +86,13 @@ public final class CachedDataset implements Dataset {
         return cache.containsKey(key(field, step));
     }
 
+    /**
+     * Field {@code field} of step {@code step}: from the cache, or from the read of it that another thread has under
+     * way (the window's read-ahead of the next step, when the player asks for that step before it is done), or read
+     * now. A read that another thread waits for and that fails or is cancelled is made again by the waiter.
+     */
     @Override
     public Volume read(String field, int step, LoadProgress progress) throws IOException {
-        String k = key(field, step);
-        synchronized (this) {
-            Volume v = cache.get(k);
-            if (v != null) {
-                progress.update(1);
-                return v;
-            }
-        }
         if (field(field) == null) {
             throw new FileFormatException(file(), "no field '" + field + "' (fields: "
                     + String.join(", ", fields().stream().map(FieldInfo::name).toList()) + ")");
@@ -98,9 +100,48 @@ public final class CachedDataset implements Dataset {
         if (step < 0 || step >= steps()) {
             throw new FileFormatException(file(), "no time step " + step + " (steps 0 to " + (steps() - 1) + ")");
         }
-        Volume v = source.read(field, step, progress);
-        put(k, v);
-        return v;
+        String k = key(field, step);
+        while (true) {
+            CompletableFuture<Volume> theirs;
+            CompletableFuture<Volume> mine = null;
+            synchronized (this) {
+                Volume v = cache.get(k);
+                if (v != null) {
+                    progress.update(1);
+                    return v;
+                }
+                theirs = reading.get(k);
+                if (theirs == null) {
+                    mine = new CompletableFuture<>();
+                    reading.put(k, mine);
+                }
+            }
+            if (mine == null) {
+                try {
+                    Volume v = theirs.get();
+                    progress.update(1);
+                    return v;
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    throw new java.io.InterruptedIOException("load cancelled");
+                } catch (ExecutionException e) {
+                    continue; // their read failed or was cancelled: this thread reads the step itself
+                }
+            }
+            try {
+                Volume v = source.read(field, step, progress);
+                put(k, v);
+                mine.complete(v);
+                return v;
+            } catch (IOException | RuntimeException | Error e) {
+                mine.completeExceptionally(e);
+                throw e;
+            } finally {
+                synchronized (this) {
+                    reading.remove(k, mine);
+                }
+            }
+        }
     }
 
     private synchronized void put(String k, Volume v) {

@@ -100,6 +100,101 @@ class DatasetWrappersTest {
         assertSame(s, Dataset.withAnatomicalFrame(s, null), "no frame: the dataset itself");
     }
 
+    /** A source whose reads wait for {@link #release}, counting them; with {@link #fail} set, the next read fails. */
+    private static final class HeldSource extends java.util.concurrent.atomic.AtomicInteger {
+        final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
+        final java.util.concurrent.CountDownLatch entered = new java.util.concurrent.CountDownLatch(1);
+        volatile boolean fail;
+
+        Dataset dataset() {
+            Source shape = new Source(3, "rho");
+            return new Dataset() {
+                @Override
+                public Path file() {
+                    return shape.file();
+                }
+
+                @Override
+                public String format() {
+                    return shape.format();
+                }
+
+                @Override
+                public Grid grid() {
+                    return shape.grid();
+                }
+
+                @Override
+                public List<FieldInfo> fields() {
+                    return shape.fields();
+                }
+
+                @Override
+                public double[] times() {
+                    return shape.times();
+                }
+
+                @Override
+                public Volume read(String field, int step, LoadProgress progress) throws java.io.IOException {
+                    incrementAndGet();
+                    entered.countDown();
+                    try {
+                        release.await();
+                    } catch (InterruptedException e) {
+                        throw new java.io.InterruptedIOException("cancelled");
+                    }
+                    if (fail) {
+                        fail = false;
+                        throw new FileFormatException(file(), "the first read fails");
+                    }
+                    return shape.read(field, step, progress);
+                }
+            };
+        }
+    }
+
+    @Test
+    void twoThreadsAskingForTheSameStepShareOneRead() throws Exception {
+        HeldSource held = new HeldSource();
+        CachedDataset c = new CachedDataset(held.dataset(), 1000);
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
+        try {
+            var ahead = pool.submit(() -> c.read("rho", 1, LoadProgress.NONE));
+            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            var asked = pool.submit(() -> c.read("rho", 1, LoadProgress.NONE));
+            Thread.sleep(100);
+            assertFalse(asked.isDone(), "the second waits for the first's read");
+            held.release.countDown();
+            assertSame(ahead.get(10, java.util.concurrent.TimeUnit.SECONDS), asked.get(10, java.util.concurrent.TimeUnit.SECONDS));
+            assertEquals(1, held.get(), "one read of the file");
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    @Test
+    void aWaiterWhoseSharedReadFailsOrIsCancelledReadsTheStepItself() throws Exception {
+        HeldSource held = new HeldSource();
+        held.fail = true;
+        CachedDataset c = new CachedDataset(held.dataset(), 1000);
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
+        try {
+            var ahead = pool.submit(() -> c.read("rho", 2, LoadProgress.NONE));
+            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            var asked = pool.submit(() -> c.read("rho", 2, LoadProgress.NONE));
+            Thread.sleep(100);
+            held.release.countDown();
+            // the first read fails, and says so; the waiter then reads the step itself, and that read succeeds
+            var first = assertThrows(java.util.concurrent.ExecutionException.class, () -> ahead.get(10, java.util.concurrent.TimeUnit.SECONDS));
+            assertEquals(Path.of("source.vti") + ": the first read fails", first.getCause().getMessage());
+            assertEquals("rho2", asked.get(10, java.util.concurrent.TimeUnit.SECONDS).name());
+            assertEquals(2, held.get(), "the waiter read again");
+            assertTrue(c.isCached("rho", 2));
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
     @Test
     void theDefaultBudgetIsASixthOfTheHeap() {
         assertEquals(1000, CachedDataset.defaultBudget(6000));
