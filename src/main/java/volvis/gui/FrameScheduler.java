@@ -21,7 +21,7 @@ final class FrameScheduler implements AutoCloseable {
      * after a drag) is interactive in its settings but may be pre-empted as a full-quality frame is.
      */
     record Request(RenderController owner, Scene scene, VolumeView.ShownFrame view, int width, int height, RenderSettings settings,
-                   boolean refinement, boolean awaitingGradient, boolean withoutGradient) {
+                   boolean refinement, boolean awaitingGradient, boolean withoutGradient, int generation) {
         /** True if a newer request may cancel this one while it renders. */
         boolean preemptible() {
             return !settings.interactive() || refinement;
@@ -58,6 +58,13 @@ final class FrameScheduler implements AutoCloseable {
     void setPriority(RenderController c) {
         synchronized (lock) {
             priority = c;
+        }
+    }
+
+    /** Drops the request of {@code c} that waits, if any (one that renders is left to end: its pane ignores it). */
+    void withdraw(RenderController c) {
+        synchronized (lock) {
+            pending.remove(c);
         }
     }
 

@@ -103,6 +103,17 @@ final class RenderController implements AutoCloseable {
         }
     }
 
+    /**
+     * Counts the times the view was emptied to wait for a gradient (the 2D mode's placeholder): a frame asked for
+     * before is not delivered after it. Guarded by this controller's lock, which also orders the two kinds of shown frame.
+     */
+    private int generation;
+
+    /** The generation new requests carry. */
+    synchronized int generation() {
+        return generation;
+    }
+
     /** The jump of the last interactive frame asked for (1 when there was none). */
     private int lastInteractiveJump = 1;
 
@@ -133,14 +144,19 @@ final class RenderController implements AutoCloseable {
                 // the 2D transfer function classifies by gradient magnitude: nothing to show without it
                 String why = dv.failure() != null ? dv.failure() : "computing the gradient for " + state.settings().mode().displayName() + "...";
                 SwingUtilities.invokeLater(() -> waitingListener.accept(why));
-                if (shownVolume != d.volume()) {
-                    // not the last dataset's image under this one's box and label: an empty view until the gradient comes
-                    Dimension size = view.frameSize();
-                    VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
-                    int[] black = new int[size.width * size.height];
-                    java.util.Arrays.fill(black, 0xFF000000);
-                    view.showFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam.modelview(), cam.projection());
-                    shownVolume = d.volume();
+                // frames asked for before (of the last dataset, or of other settings) are not shown over what follows
+                scheduler.withdraw(this);
+                synchronized (this) {
+                    generation++;
+                    if (shownVolume != d.volume()) {
+                        // not the last dataset's image under this one's box and label: an empty view until the gradient comes
+                        Dimension size = view.frameSize();
+                        VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
+                        int[] black = new int[size.width * size.height];
+                        java.util.Arrays.fill(black, 0xFF000000);
+                        view.showFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam.modelview(), cam.projection());
+                        shownVolume = d.volume();
+                    }
                 }
                 return;
             }
@@ -155,8 +171,12 @@ final class RenderController implements AutoCloseable {
         }
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
+        int g;
+        synchronized (this) {
+            g = generation;
+        }
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
-                b.build(), refinement, awaiting, without));
+                b.build(), refinement, awaiting, without, g));
     }
 
     /** Starts the gradient of {@code d} (if it is not done, running or failed). Event thread. */
@@ -197,8 +217,14 @@ final class RenderController implements AutoCloseable {
 
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
-        view.showFrame(result, r.view().modelview(), r.view().projection());
-        shownVolume = r.scene().volume();
+        synchronized (this) {
+            if (r.generation() != generation) {
+                // asked for before the view was emptied to wait for a gradient: not shown over it
+                return;
+            }
+            view.showFrame(result, r.view().modelview(), r.view().projection());
+            shownVolume = r.scene().volume();
+        }
         int k = r.settings().jump();
         if (result.interactive() && !r.refinement()) {
             budget.record(result.width(), result.height(), k, r.settings().interactiveStepFactor(), result.nanos());

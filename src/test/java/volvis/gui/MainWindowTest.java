@@ -655,6 +655,36 @@ class MainWindowTest {
     }
 
     @Test
+    void aFrameAskedForBeforeThe2DModesEmptyViewIsNotShownOverIt() throws Exception {
+        RenderResult shown = awaitFullFrame();
+        int w = shown.width();
+        int h = shown.height();
+        // a frame of the phantom, asked for now and delivered late, as the render thread does once it ends
+        var stale = GuiActionRunner.execute(() -> new FrameScheduler.Request(window.controller, RenderController.snapshot(window.state.dataset()),
+                window.view.cameraForFrame(w, h), w, h, window.state.settings(), false, false, false, window.controller.generation()));
+        RenderResult staleImage = renderShownView(stale.scene(), stale.settings());
+        assertTrue((staleImage.argb()[w * (h / 2) + w / 2] & 0xFFFFFF) != 0, "the phantom shows at the centre");
+        Path file = TestData.dataset("fld/headsq-ct.fld");
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
+        try {
+            GuiActionRunner.execute(() -> {
+                window.setMode(RenderMode.TF2D);
+                window.load(file);
+            });
+            // the 2D mode has nothing to show before the new file's gradient: an empty view
+            GuiTestSupport.waitFor("the empty view of the 2D mode", 120, () -> onEdt(() -> file.equals(window.state.dataset().file()))
+                    && Arrays.stream(window.view.currentFrame().result().argb()).allMatch(p -> (p & 0xFFFFFF) == 0), this::status);
+            window.controller.deliver(stale, staleImage);
+            robot.waitForIdle();
+            assertTrue(Arrays.stream(window.view.currentFrame().result().argb()).allMatch(p -> (p & 0xFFFFFF) == 0),
+                    "the phantom's late frame is not shown under the new file's box");
+        } finally {
+            hold.countDown();
+        }
+        GuiTestSupport.waitFor("the new file in the 2D mode", 120, () -> status().startsWith("headsq-ct.fld loaded"), this::status);
+    }
+
+    @Test
     void aCancelledLoadKeepsTheCurrentVolume() throws Exception {
         Path brain = TestData.dataset("fld/mni-t1.fld");
         var before = window.state.dataset();
