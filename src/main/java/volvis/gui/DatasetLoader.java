@@ -66,6 +66,12 @@ final class DatasetLoader {
                 g = GradientVolume.of(v);
             } catch (java.util.concurrent.CancellationException e) {
                 throw new InterruptedIOException("load cancelled");
+            } catch (volvis.volume.NotEnoughMemoryException e) {
+                // no room for this step's gradient beside what is held: the step is shown as a file is when that
+                // happens, unshaded, its gradient asked for later (when it may fit, or is refused and said so)
+                TransferFunction2D t2 = tf2 != null ? tf2 : new TransferFunction2D(List.of());
+                progress.accept(1.0);
+                return new Dataset(source.file(), source, field, step, v, Derivatives.later(v, h, unset ? t2 : null), h, t1, t2);
             }
             progress.accept(0.9);
             checkCancelled();
