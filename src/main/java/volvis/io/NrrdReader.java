@@ -529,6 +529,10 @@ public final class NrrdReader {
             if (directions != null) {
                 throw new FileFormatException(file, "space directions give four spatial axes: one of a 4D file's axes must be 'none'");
             }
+            if (kinds != null && java.util.Arrays.stream(kinds).allMatch(k -> k.equalsIgnoreCase("domain") || k.equalsIgnoreCase("space"))) {
+                throw new FileFormatException(file, "kinds give four spatial axes (domain or space): one of a 4D file's axes must be "
+                        + "a list, a vector or time");
+            }
             return 0;
         }
         return found.get(0);

@@ -849,6 +849,12 @@ class NrrdReaderTest {
     void spaceDirectionsForEveryAxisOfA4DFileLeaveNoneForTime() throws IOException {
         faultAttached("dimension: 4\ntype: uchar\nsizes: 2 1 1 2\nencoding: raw\nspace dimension: 3\n"
                 + "space directions: (1,0,0) (0,1,0) (0,0,1) (1,1,1)\n", "space directions give four spatial axes");
+        // the kinds may say so too; a 4D file whose kinds leave an axis ('???', none) still takes the first as its fields
+        faultAttached("dimension: 4\ntype: uchar\nsizes: 2 2 2 2\nencoding: raw\nkinds: domain domain space domain\n",
+                "kinds give four spatial axes (domain or space)");
+        Path unsaid = attached("unsaid.nrrd", "dimension: 4\ntype: uchar\nsizes: 2 2 2 2\nencoding: raw\nkinds: ??? domain domain domain\n",
+                new byte[16]);
+        assertEquals(3, NrrdReader.open(unsaid).fields().size(), "two components and their magnitude");
     }
 
     @Test
