@@ -58,10 +58,13 @@ final class TransferFunction2DView extends JComponent {
         setPreferredSize(new Dimension(380, 300));
         MouseAdapter m = new MouseAdapter() {
             private Grab grab = Grab.NONE;
+            /** Where in a grabbed widget the press was, as a value from its base: a drag moves the widget by the pointer's motion. */
+            private double grabOffset;
 
             @Override
             public void mousePressed(MouseEvent e) {
-                if (tf == null) {
+                // no histogram yet (its gradient is computed, or could not be): nothing is drawn, so nothing to grab
+                if (tf == null || histogram == null) {
                     return;
                 }
                 grab = Grab.NONE;
@@ -86,6 +89,7 @@ final class TransferFunction2DView extends JComponent {
                     }
                 }
                 if (grab != Grab.NONE) {
+                    grabOffset = grab == Grab.BASE ? valueAt(e.getX()) - tf.widget(selected).baseIntensity() : 0;
                     // one drag is one step to undo
                     tf.history().beginEdit();
                     state.setAdjusting(true);
@@ -105,12 +109,12 @@ final class TransferFunction2DView extends JComponent {
             @Override
             public void mouseDragged(MouseEvent e) {
                 readoutListener.accept(readoutAt(e.getX(), e.getY()));
-                if (grab == Grab.NONE || selected < 0) {
+                if (grab == Grab.NONE || selected < 0 || histogram == null) {
                     return;
                 }
                 TriangleWidget w = tf.widget(selected);
                 if (grab == Grab.BASE) {
-                    tf.set(selected, w.withBase(valueAt(e.getX())));
+                    tf.set(selected, w.withBase(valueAt(e.getX()) - grabOffset));
                 } else {
                     // a corner dragged onto the base keeps the thinnest band a pixel shows, never radius 0
                     double pixel = Math.abs(valueAt(1) - valueAt(0)) / maxGradient();
@@ -224,7 +228,7 @@ final class TransferFunction2DView extends JComponent {
         return "value " + NumberSpinner.format(v) + "  ·  |∇f| " + NumberSpinner.format(m) + "  ·  " + histogram.count(a, b) + " voxels";
     }
 
-    private double maxGradient() {
+    double maxGradient() {
         return histogram != null && histogram.maxGradient() > 0 ? histogram.maxGradient() : 1;
     }
 

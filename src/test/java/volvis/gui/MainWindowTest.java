@@ -250,6 +250,34 @@ class MainWindowTest {
     }
 
     @Test
+    void aWidgetGrabbedInsideItsTriangleMovesWithThePointerAndDoesNotJumpToIt() throws Exception {
+        selectTab("2D transfer function");
+        awaitFullFrame();
+        TransferFunction2DView editor = window.tf2dPanel.view;
+        // widget 0 made about 160 px wide at the top, so that a press inside it is far from its base
+        TriangleWidget w0 = GuiActionRunner.execute(() -> {
+            var tf = window.state.dataset().transferFunction2D();
+            double r = (editor.valueAt(editor.xOf(tf.widget(0).baseIntensity()) + 80) - tf.widget(0).baseIntensity()) / editor.maxGradient();
+            tf.set(0, tf.widget(0).withRadius(r));
+            return tf.widget(0);
+        });
+        int baseX = GuiActionRunner.execute(() -> editor.xOf(w0.baseIntensity()));
+        int midY = GuiActionRunner.execute(() -> (editor.top() + editor.bottom()) / 2);
+        // at half height the triangle is about 40 px either side of its axis: 20 px right of it is inside
+        Point press = new Point(baseX + 20, midY);
+        Point to = new Point(baseX + 20 - 30, midY);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, editor, press, MouseButton.LEFT_BUTTON);
+        pointer.moveTo(new Point(baseX + 20 - 15, midY));
+        pointer.moveTo(to);
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        double expected = GuiActionRunner.execute(() -> editor.valueAt(baseX - 30));
+        double pixel = GuiActionRunner.execute(() -> editor.valueAt(baseX + 1) - editor.valueAt(baseX));
+        java.util.function.Supplier<TriangleWidget> w1 = () -> GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().widget(0));
+        GuiTestSupport.waitFor("the base 30 px left of where it was", 10, () -> Math.abs(w1.get().baseIntensity() - expected) <= 2 * pixel,
+                () -> "from " + w0 + " to " + w1.get() + ", expected a base near " + expected + "; pressed at " + pointer.pressed);
+    }
+
+    @Test
     void aBadFileShowsTheErrorAndKeepsTheOldVolume() throws IOException {
         Path bad = Files.writeString(tmp.resolve("broken.fld"), "# AVS field file\nndim=3\ndim1=4\ndim2=4\ndim3=4\ndata=byte\n\f\fxx");
         var before = window.state.dataset();
@@ -682,6 +710,31 @@ class MainWindowTest {
             hold.countDown();
         }
         GuiTestSupport.waitFor("the new file in the 2D mode", 120, () -> status().startsWith("headsq-ct.fld loaded"), this::status);
+    }
+
+    @Test
+    void pressingThe2DEditorBeforeItsHistogramDoesNothingAndThrowsNothing() throws Exception {
+        Path file = TestData.dataset("fld/headsq-ct.fld");
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
+        try {
+            GuiActionRunner.execute(() -> window.load(file));
+            GuiTestSupport.waitFor("the file, before its gradient", 120, () -> onEdt(() -> file.equals(window.state.dataset().file())));
+            TransferFunction2DView view = window.tf2dPanel.view;
+            // a widget there already (Add, or a loaded preset), and a press where the editor would draw it
+            GuiActionRunner.execute(() -> {
+                window.state.dataset().transferFunction2D().add(new volvis.tf.TriangleWidget(1000, 10, 0.5, 1, 1, 1));
+                java.awt.event.MouseEvent press = new java.awt.event.MouseEvent(view, java.awt.event.MouseEvent.MOUSE_PRESSED,
+                        System.currentTimeMillis(), java.awt.event.InputEvent.BUTTON1_DOWN_MASK, 40, 40, 1, false, java.awt.event.MouseEvent.BUTTON1);
+                for (java.awt.event.MouseListener l : view.getMouseListeners()) {
+                    l.mousePressed(press);
+                }
+                return null;
+            });
+            assertFalse(GuiActionRunner.execute(() -> window.state.isAdjusting()), "nothing grabbed");
+        } finally {
+            hold.countDown();
+        }
+        GuiTestSupport.waitFor("the file loaded", 120, () -> status().startsWith("headsq-ct.fld loaded"), this::status);
     }
 
     @Test
