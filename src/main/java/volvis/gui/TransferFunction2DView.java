@@ -148,14 +148,25 @@ final class TransferFunction2DView extends JComponent {
 
     /** Shows {@code f} over {@code h}; the axis titles name the field. */
     void bind(TransferFunction2D f, JointHistogram h, String field) {
+        if (h != histogram) {
+            backdrop = h != null ? image(h) : null;
+        }
+        histogram = h;
+        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
+        yTitle = "|∇f| (value per world unit)";
+        if (f == tf) {
+            // another step of the same field, or its gradient's arrival: the selected widget and a drag go on (the
+            // first widget is selected once there is one, as for a new function)
+            if (selected < 0 || selected >= f.size()) {
+                select(f.size() > 0 ? 0 : -1);
+            }
+            repaint();
+            return;
+        }
         if (tf != null) {
             tf.removeListener(follower);
         }
         tf = f;
-        histogram = h;
-        backdrop = h != null ? image(h) : null;
-        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
-        yTitle = "|∇f| (value per world unit)";
         tf.addListener(follower);
         select(f.size() > 0 ? 0 : -1);
         repaint();

@@ -185,13 +185,18 @@ final class TransferFunctionView extends JComponent {
      * opacities; the opacity axis zooms to hold the function's largest opacity.
      */
     void bind(TransferFunction f, Histogram h, String field, String unit) {
+        histogram = h;
+        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
+        yTitle = "opacity per " + unit;
+        if (f == tf) {
+            // another step of the same field (steps playing): the user's selection, drag and zoom go on
+            repaint();
+            return;
+        }
         if (tf != null) {
             tf.removeListener(follower);
         }
         tf = f;
-        histogram = h;
-        xTitle = field != null && !field.isBlank() ? "value of " + field : "value";
-        yTitle = "opacity per " + unit;
         tf.addListener(follower);
         double top = 0;
         for (ControlPoint p : f.points()) {

@@ -396,6 +396,29 @@ class ExploreWindowTest {
         assertTrue(GuiActionRunner.execute(() -> right.controller.isIdle()), "the pane that is gone renders nothing");
     }
 
+    @Test
+    void theEditorsKeepTheirSelectionAndZoomWhenTheStepChanges() throws Exception {
+        Pane p = window.panes.get(0);
+        TransferFunctionView one = window.tfPanel.view;
+        TransferFunction2DView two = window.tf2dPanel.view;
+        GuiActionRunner.execute(() -> {
+            var tf2 = p.state.dataset().transferFunction2D();
+            tf2.add(new volvis.tf.TriangleWidget(1, 0.5, 0.5, 1, 0, 0));
+            tf2.add(new volvis.tf.TriangleWidget(2, 0.5, 0.5, 0, 1, 0));
+            one.select(1);
+            two.select(1);
+            one.setOpacityMax(TransferFunctionView.OPACITY_ZOOMS[TransferFunctionView.OPACITY_ZOOMS.length - 1]);
+            return null;
+        });
+        double zoom = GuiActionRunner.execute(() -> one.opacityMax());
+        GuiActionRunner.execute(() -> window.showFieldStep(p, p.state.dataset().field(), 3));
+        GuiTestSupport.waitFor("step 3", 60, () -> onEdt(() -> p.state.dataset().step() == 3));
+        awaitFull(p);
+        assertEquals(1, GuiActionRunner.execute(() -> one.selected()), "the 1D editor's point stays selected");
+        assertEquals(1, GuiActionRunner.execute(() -> two.selected()), "the 2D editor's widget stays selected");
+        assertEquals(zoom, GuiActionRunner.execute(() -> one.opacityMax()), "the opacity axis keeps its zoom");
+    }
+
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
