@@ -105,13 +105,14 @@ public enum ColourMap {
 
     /**
      * The value range the colour-mapped modes map onto [0, 1]: the volume's [min, max], or [min − 1, max]
-     * for a constant volume, so that its value shows as the top of the map (every voxel is the maximum)
+     * (or an ulp below min, where 1 is less than its ulp) for a constant volume, so that its value shows as the top of the map (every voxel is the maximum)
      * rather than as the bottom of an empty range.
      */
     public static float[] window(Volume v) {
         float lo = v.min();
         float hi = v.max();
-        return new float[] {hi > lo ? lo : lo - 1, hi};
+        // at least one ulp below: from 2^24 on, lo − 1 rounds back to lo, and an empty window maps to NaN
+        return new float[] {hi > lo ? lo : Math.min(lo - 1, Math.nextDown(lo)), hi};
     }
 
     /**

@@ -72,7 +72,18 @@ final class EmptyBlocks {
                 empty[b] = opaque[table.index(hi[b]) + 1] == opaque[table.index(lo[b])];
             }
         });
-        return new EmptyBlocks(bounds, null, alpha.clone(), clearances(bounds, empty), null);
+        return new EmptyBlocks(bounds, null, key1D(table, alpha), clearances(bounds, empty), null);
+    }
+
+    /**
+     * What makes a 1D function's blocks empty: its step-corrected opacities and where the table puts values among them
+     * (its start and scale). Two functions of the same shape over other value ranges have the same opacities.
+     */
+    private static float[] key1D(TransferFunction.Table table, float[] alpha) {
+        float[] key = Arrays.copyOf(alpha, alpha.length + 2);
+        key[alpha.length] = table.lo;
+        key[alpha.length + 1] = table.scale;
+        return key;
     }
 
     /**
@@ -214,9 +225,9 @@ final class EmptyBlocks {
         return bounds == b && gradientBounds == ISOVALUES && Arrays.equals(key, iso);
     }
 
-    /** True if these clearances were derived from the same bounds and opacities. */
-    boolean isFor(BlockBounds b, float[] alpha) {
-        return bounds == b && gradientBounds == null && Arrays.equals(key, alpha);
+    /** True if these clearances were derived from the same bounds, opacities and table range. */
+    boolean isFor(BlockBounds b, TransferFunction.Table table, float[] alpha) {
+        return bounds == b && gradientBounds == null && Arrays.equals(key, key1D(table, alpha));
     }
 
     /** True if these clearances were derived from the same bounds, gradient bounds and widgets. */

@@ -180,7 +180,7 @@ public final class Frame {
         boolean transparentBlocks = skipping && mode.skipping() == ModeDefinition.Skipping.TRANSPARENT_BLOCKS;
         if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_1D) {
             var bounds = sampleBounds();
-            this.emptyBlocks = previous != null && previous.isFor(bounds, lutAlpha)
+            this.emptyBlocks = previous != null && previous.isFor(bounds, t, lutAlpha)
                     ? previous : EmptyBlocks.of(bounds, t, lutAlpha);
         } else if (transparentBlocks && mode.colouring() == ModeDefinition.Colouring.TRANSFER_FUNCTION_2D && gradient != null) {
             var bounds = sampleBounds();

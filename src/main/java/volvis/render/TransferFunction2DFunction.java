@@ -66,6 +66,29 @@ final class TransferFunction2DFunction implements RayFunction {
         this.izMax = Math.max(0, f.volume.nz() - 2);
     }
 
+    /**
+     * |g|, as a float: the sum of the float squares, unless it nears a float's limits (a gradient below about 1e-15
+     * or above 1e15 per unit, whatever the data's units: densities of 1e-24, 1e20), where the squares would underflow
+     * or overflow; those are summed with the components scaled by a power of two near their largest, which rounds as
+     * the plain sum does at ordinary magnitudes, and the root scaled back.
+     */
+    static float magnitude(float[] g) {
+        float s = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if (s >= 0x1p-100f && s <= 0x1p100f) {
+            return (float) Math.sqrt(s);
+        }
+        float m = Math.max(Math.abs(g[0]), Math.max(Math.abs(g[1]), Math.abs(g[2])));
+        if (!(m > 0) || m == Float.POSITIVE_INFINITY) {
+            // zero, NaN or infinite: as the plain sum gives it
+            return (float) Math.sqrt(s);
+        }
+        int e = Math.getExponent(m);
+        float x = Math.scalb(g[0], -e);
+        float y = Math.scalb(g[1], -e);
+        float z = Math.scalb(g[2], -e);
+        return Math.scalb((float) Math.sqrt(x * x + y * y + z * z), e);
+    }
+
     @Override
     public int trace(Ray ray) {
         final Frame fr = f;
@@ -125,7 +148,7 @@ final class TransferFunction2DFunction implements RayFunction {
                     v = vol.sampleNearestVoxel(x, y, z);
                     gradient.sampleNearestVoxel(x, y, z, grad);
                 }
-                float gm = (float) Math.sqrt(grad[0] * grad[0] + grad[1] * grad[1] + grad[2] * grad[2]);
+                float gm = magnitude(grad);
                 float alpha = widgets.classify(v, gm, rgba);
                 if (alpha <= 0f) {
                     continue;

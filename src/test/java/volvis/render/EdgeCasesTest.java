@@ -92,6 +92,54 @@ class EdgeCasesTest {
         }
     }
 
+    /** A ball of radius 9 in a 24³ grid whose values fall off as 300 − 20 d, times {@code scale}. */
+    private static Volume ball(float scale) {
+        int n = 24;
+        float[] v = new float[n * n * n];
+        for (int z = 0, i = 0; z < n; z++) {
+            for (int y = 0; y < n; y++) {
+                for (int x = 0; x < n; x++, i++) {
+                    double d = Math.sqrt((x - 11.5) * (x - 11.5) + (y - 11.5) * (y - 11.5) + (z - 11.5) * (z - 11.5));
+                    v[i] = (float) Math.max(0, 300 - 20 * d) * scale;
+                }
+            }
+        }
+        return new Volume("ball", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    @Test
+    void theTwoDTransferFunctionGivesTheSameImageInAnyUnits() {
+        // Levoy's classification is the same for values times k with the widget's base times k (the radius is in
+        // value per gradient): powers of two scale every step exactly, so the images must be the same to the bit,
+        // also where the squares of the gradient would overflow or underflow a float (found by review)
+        RenderSettings s = RenderSettings.builder().mode(RenderMode.TF2D).shading(true).build();
+        int[] reference = null;
+        for (float k : new float[] {1, 0x1p-80f, 0x1p66f}) {
+            Volume v = ball(k);
+            volvis.volume.GradientVolume g = volvis.volume.GradientVolume.of(v);
+            volvis.tf.TransferFunction2D w = new volvis.tf.TransferFunction2D(java.util.List.of(new volvis.tf.TriangleWidget(150 * k, 0.5, 0.8, 1, 0.9, 0.7)));
+            Scene scene = new Scene(v, g, TransferFunction.greyRamp(0, 300 * k), w);
+            try (RaycastRenderer r = new RaycastRenderer(2)) {
+                int[] img = r.render(scene, Camera.resetFor(v, 30, 20, 1), 48, 48, s).argb();
+                if (reference == null) {
+                    reference = img;
+                    assertTrue(java.util.Arrays.stream(img).filter(p -> (p & 0xFFFFFF) != 0).count() > 100, "the ball's shell shows");
+                } else {
+                    assertArrayEquals(reference, img, "values times " + k);
+                }
+            }
+        }
+    }
+
+    @Test
+    void aConstantVolumeOfAnyMagnitudeShowsTheTopOfTheColourMap() {
+        for (float c : new float[] {7, 1e8f, -3e9f, 0x1p24f}) {
+            float[] w = ColourMap.window(RenderTestSupport.constant(4, c));
+            assertTrue(w[0] < w[1], c + ": a window of some width " + java.util.Arrays.toString(w));
+            assertEquals(1f, (c - w[0]) * (1f / (w[1] - w[0])), c + ": at the top of the map");
+        }
+    }
+
     @Test
     void theSmallestImageIsOnePixelAndNoneIsRefused() {
         Volume v = RenderTestSupport.constant(4, 100);

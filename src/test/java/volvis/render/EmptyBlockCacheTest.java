@@ -22,9 +22,14 @@ import volvis.volume.Volume;
  */
 class EmptyBlockCacheTest {
     private static TransferFunction band(double lo, double hi) {
-        return new TransferFunction(List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)), new ControlPoint(lo, new TFColor(1, 0.5, 0.2, 0)),
-                new ControlPoint(0.5 * (lo + hi), new TFColor(1, 0.8, 0.6, 0.4)), new ControlPoint(hi, new TFColor(1, 1, 1, 0)),
-                new ControlPoint(2000, new TFColor(0, 0, 0, 0))));
+        return band(lo, hi, 1);
+    }
+
+    /** {@link #band(double, double)} with every point's value times {@code k}: the same opacity table over another range. */
+    private static TransferFunction band(double lo, double hi, double k) {
+        return new TransferFunction(List.of(new ControlPoint(0, new TFColor(0, 0, 0, 0)), new ControlPoint(k * lo, new TFColor(1, 0.5, 0.2, 0)),
+                new ControlPoint(k * 0.5 * (lo + hi), new TFColor(1, 0.8, 0.6, 0.4)), new ControlPoint(k * hi, new TFColor(1, 1, 1, 0)),
+                new ControlPoint(k * 2000, new TFColor(0, 0, 0, 0))));
     }
 
     private static int[] fresh(Scene scene, Camera cam, RenderSettings s) {
@@ -49,6 +54,9 @@ class EmptyBlockCacheTest {
         TransferFunction2D w2 = new TransferFunction2D(List.of(new TriangleWidget(200, 2, 0.8, 1, 0.9, 0.7)));
         Scene[] scenes = {
             new Scene(a, ga, band(900, 1100), w1),
+            // the same opacities over a fifth of the range, the phantom's 200s instead of its 1000s (found by review:
+            // the cache once took them for the same function)
+            new Scene(a, ga, band(900, 1100, 0.2), w1),
             new Scene(a, ga, band(100, 300), w1),
             new Scene(a, ga, band(100, 300), w2),
             new Scene(b, gb, band(100, 300), w2),
@@ -88,9 +96,12 @@ class EmptyBlockCacheTest {
         float[] alpha = table.opacityForStep(1);
         float[] otherAlpha = band(900, 1100).table().opacityForStep(1);
         EmptyBlocks oneD = EmptyBlocks.of(ba, table, alpha);
-        assertTrue(oneD.isFor(ba, alpha.clone()));
-        assertFalse(oneD.isFor(bb, alpha), "another volume's bounds");
-        assertFalse(oneD.isFor(ba, otherAlpha), "other opacities");
+        assertTrue(oneD.isFor(ba, table, alpha.clone()));
+        assertFalse(oneD.isFor(bb, table, alpha), "another volume's bounds");
+        assertFalse(oneD.isFor(ba, table, otherAlpha), "other opacities");
+        TransferFunction.Table wider = band(100, 300, 0.2).table();
+        assertArrayEquals(alpha, wider.opacityForStep(1), "the same opacities");
+        assertFalse(oneD.isFor(ba, wider, alpha), "the same opacities over another range");
 
         float[] iso = {200, 1000};
         EmptyBlocks isoBlocks = EmptyBlocks.ofIsovalues(ba, iso);
@@ -99,7 +110,7 @@ class EmptyBlockCacheTest {
         assertFalse(isoBlocks.isForIsovalues(ba, new float[] {200, 1001}), "other isovalues");
         // the same numbers as a key of another kind: the opacity table read as isovalues, and back
         assertFalse(oneD.isForIsovalues(ba, alpha), "opacities taken for isovalues");
-        assertFalse(EmptyBlocks.ofIsovalues(ba, alpha).isFor(ba, alpha), "isovalues taken for opacities");
+        assertFalse(EmptyBlocks.ofIsovalues(ba, alpha).isFor(ba, table, alpha), "isovalues taken for opacities");
 
         float[] g = GradientVolume.of(a).blockMaxMagnitude();
         TransferFunction2D.Packed w = new TransferFunction2D(List.of(new TriangleWidget(1000, 2, 0.8, 1, 0.9, 0.7))).pack();
@@ -111,7 +122,7 @@ class EmptyBlockCacheTest {
         assertFalse(twoD.isFor2D(ba, g, otherW), "other widgets");
         // a key of 2D widgets is three numbers a widget: as opacities it holds for nothing
         float[] asNumbers = {1000, 2, 0.8f};
-        assertFalse(twoD.isFor(ba, asNumbers));
+        assertFalse(twoD.isFor(ba, table, asNumbers));
         assertFalse(twoD.isForIsovalues(ba, asNumbers));
         assertFalse(oneD.isFor2D(ba, g, w));
         assertFalse(isoBlocks.isFor2D(ba, g, w));
