@@ -36,6 +36,8 @@ import volvis.volume.Histogram;
 final class TransferFunctionView extends JComponent {
     static final int POINT_RADIUS = 5;
     static final double[] OPACITY_ZOOMS = {1, 0.1, 0.01, 0.001};
+    /** How far (pixels) the pointer may wander up or down in a drag before the point's opacity follows it. */
+    static final int DRAG_SLOP = 3;
     private static final int BAR_HEIGHT = 14;
     private static final int LEFT = 54;
     private static final int RIGHT = 14;
@@ -79,6 +81,10 @@ final class TransferFunctionView extends JComponent {
         setFocusable(true);
         MouseAdapter m = new MouseAdapter() {
             private boolean dragging;
+            /** Where the press was, and the grabbed point's opacity then: kept until the pointer moves up or down. */
+            private int pressY;
+            private double pressOpacity;
+            private boolean movedVertically;
 
             @Override
             public void mousePressed(MouseEvent e) {
@@ -114,6 +120,9 @@ final class TransferFunctionView extends JComponent {
                     hit = tf.add(new ControlPoint(v, c));
                 }
                 select(hit);
+                pressY = e.getY();
+                pressOpacity = tf.point(hit).color().a();
+                movedVertically = false;
                 state.setAdjusting(true);
             }
 
@@ -123,7 +132,11 @@ final class TransferFunctionView extends JComponent {
                     ControlPoint p = tf.point(selected);
                     boolean end = selected == 0 || selected == tf.size() - 1;
                     double v = end ? p.value() : valueAt(e.getX());
-                    tf.set(selected, new ControlPoint(v, p.color().withAlpha(opacityAt(e.getY()))));
+                    // a sideways drag (and a press's wobble) keeps the opacity: a point above a zoomed axis, drawn on its
+                    // top, would otherwise drop to the axis's top
+                    movedVertically |= Math.abs(e.getY() - pressY) > DRAG_SLOP;
+                    double a = movedVertically ? opacityAt(e.getY()) : pressOpacity;
+                    tf.set(selected, new ControlPoint(v, p.color().withAlpha(a)));
                 }
                 readout(e.getX(), e.getY());
             }

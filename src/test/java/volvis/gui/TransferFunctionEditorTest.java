@@ -187,6 +187,31 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void aPointAboveAZoomedAxisDraggedSidewaysKeepsItsOpacity() {
+        selectTab("Transfer function");
+        TransferFunctionView v = window.tfPanel.view;
+        // an interior point well above the most zoomed axis
+        GuiActionRunner.execute(() -> {
+            TransferFunction f = tf();
+            ControlPoint p = f.point(1);
+            f.set(1, new ControlPoint(p.value(), p.color().withAlpha(0.8)));
+            v.setOpacityMax(TransferFunctionView.OPACITY_ZOOMS[TransferFunctionView.OPACITY_ZOOMS.length - 1]);
+            return null;
+        });
+        ControlPoint before = on(() -> tf().point(1));
+        Point at = on(() -> new Point(v.xOf(before.value()), v.yOf(before.color().a())));
+        assertEquals(on(() -> v.yOf(1)), at.y, "drawn on the axis's top");
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, at, MouseButton.LEFT_BUTTON);
+        // sideways, with a pixel's wobble down, as a hand drags
+        pointer.moveTo(new Point(at.x + 6, at.y + 1));
+        pointer.moveTo(new Point(at.x + 12, at.y + 1));
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        GuiTestSupport.waitFor("the point to move sideways", 10, () -> on(() -> tf().point(1).value()) > before.value(),
+                () -> "now " + on(() -> tf().point(1)) + ", pressed at " + pointer.pressed);
+        assertEquals(0.8, on(() -> tf().point(1).color().a()), 1e-12, "the opacity stays");
+    }
+
+    @Test
     void anOutOfRangeValueIsRefusedVisiblyAndThePointStays() {
         selectTab("Transfer function");
         clickPoint(5);
