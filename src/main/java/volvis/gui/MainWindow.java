@@ -130,6 +130,8 @@ public final class MainWindow extends JFrame {
         tfPanel = new TransferFunctionPanel(state);
         tf2dPanel = new TransferFunction2DPanel(state);
         explorePanel = new ExplorePanel(state, new Explorer());
+        // a new speed takes effect while the steps play, not only at the next Play
+        explorePanel.speed.addChangeListener(e -> player.setDelay(playDelay()));
         // every tab title whole, on two rows if need be, rather than some scrolled out of sight
         tabs.setTabLayoutPolicy(JTabbedPane.WRAP_TAB_LAYOUT);
         tabs.addTab("Load", loadPanel);
@@ -644,8 +646,7 @@ public final class MainWindow extends JFrame {
             playGroup = List.of();
         }
         if (on) {
-            double perSecond = ((Number) explorePanel.speed.getValue()).doubleValue();
-            player.setDelay((int) Math.max(15, 1000 / perSecond));
+            player.setDelay(playDelay());
             player.setInitialDelay(0);
             player.start();
         } else {
@@ -660,6 +661,17 @@ public final class MainWindow extends JFrame {
 
     boolean isPlaying() {
         return playing;
+    }
+
+    /** The time between steps at the speed the Explore tab says, in milliseconds. */
+    int playDelay() {
+        double perSecond = ((Number) explorePanel.speed.getValue()).doubleValue();
+        return (int) Math.max(15, 1000 / perSecond);
+    }
+
+    /** The time between steps being played, in milliseconds. */
+    int playerDelay() {
+        return player.getDelay();
     }
 
     /** The panes that show interactive frames while the steps play. */

@@ -419,6 +419,33 @@ class ExploreWindowTest {
         assertEquals(zoom, GuiActionRunner.execute(() -> one.opacityMax()), "the opacity axis keeps its zoom");
     }
 
+    @Test
+    void aNewSpeedTakesEffectWhileTheStepsPlay() {
+        GuiActionRunner.execute(() -> window.setPlaying(true));
+        assertEquals(250, GuiActionRunner.execute(() -> window.playerDelay()), "4 steps a second");
+        GuiActionRunner.execute(() -> window.explorePanel.speed.setValue(20.0));
+        assertEquals(50, GuiActionRunner.execute(() -> window.playerDelay()), "20 steps a second, without a new Play");
+        GuiActionRunner.execute(() -> window.setPlaying(false));
+    }
+
+    @Test
+    void savingAPresetOverAFileAsksFirstAndNoChoosesAgain() throws Exception {
+        Path existing = Files.writeString(tmp.resolve("mine.json"), "[]");
+        java.util.concurrent.atomic.AtomicReference<Path> chosen = new java.util.concurrent.atomic.AtomicReference<>(Path.of("unset"));
+        SwingUtilities.invokeLater(() -> chosen.set(JsonFileDialog.save(window, "Transfer-function presets")));
+        // the name without .json: the dialog adds it, and asks about the file it would write
+        org.assertj.swing.fixture.JFileChooserFixture chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000));
+        chooser.setCurrentDirectory(tmp.toFile());
+        chooser.fileNameTextBox().setText("mine");
+        chooser.approve();
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile("mine\\.json exists\\. Replace it\\?"), false);
+        // No: the dialog comes back; cancelling it saves nothing
+        fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).cancel();
+        GuiTestSupport.waitFor("the dialog to return", 20, () -> !Path.of("unset").equals(chosen.get()));
+        assertEquals(null, chosen.get());
+        assertEquals("[]", Files.readString(existing), "the file is untouched");
+    }
+
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
