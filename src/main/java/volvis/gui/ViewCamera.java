@@ -100,9 +100,13 @@ final class ViewCamera {
         distance = Math.max(fitDistance * 0.05, Math.min(fitDistance * 20, distance * factor));
     }
 
-    /** Shifts the view by (dx, dy) pixels of a viewport {@code height} pixels high. */
-    void pan(double dx, double dy, int height) {
-        double worldPerPixel = 2 * distance * Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.max(1, height);
+    /**
+     * Shifts the view by (dx, dy) pixels of a viewport {@code width} x {@code height} pixels, so that what lies at
+     * the centre's depth moves with the pointer: at the eye's distance for that viewport (see {@link #modelview(double)}).
+     */
+    void pan(double dx, double dy, int width, int height) {
+        double d = viewDistance(width / (double) Math.max(1, height));
+        double worldPerPixel = 2 * d * Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.max(1, height);
         panX -= dx * worldPerPixel;
         panY += dy * worldPerPixel;
     }
@@ -118,16 +122,22 @@ final class ViewCamera {
      */
     double[] modelview(double aspect) {
         double saved = distance;
-        if (aspect < 1 && aspect > 0) {
-            double t = Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
-            double across = Math.atan(t * aspect);
-            distance = distance * Math.sin(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.sin(across);
-        }
+        distance = viewDistance(aspect);
         try {
             return modelviewAtDistance();
         } finally {
             distance = saved;
         }
+    }
+
+    /** The eye's distance from the centre in a viewport of this aspect ratio: farther in one narrower than it is tall. */
+    private double viewDistance(double aspect) {
+        if (aspect < 1 && aspect > 0) {
+            double t = Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
+            double across = Math.atan(t * aspect);
+            return distance * Math.sin(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.sin(across);
+        }
+        return distance;
     }
 
     private double[] modelviewAtDistance() {

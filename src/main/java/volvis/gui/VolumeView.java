@@ -83,7 +83,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
                 if (javax.swing.SwingUtilities.isLeftMouseButton(e)) {
                     trackball(lastX, lastY, x, y);
                 } else {
-                    camera.pan(x - lastX, y - lastY, getHeight());
+                    camera.pan(x - lastX, y - lastY, getWidth(), getHeight());
                 }
                 lastX = x;
                 lastY = y;

@@ -47,12 +47,30 @@ class ViewCameraTest {
         double d0 = c.camera(1).eye()[2] - V.centre()[2];
         c.zoom(0.5);
         assertEquals(d0 / 2, c.camera(1).eye()[2] - V.centre()[2], 1e-9);
-        c.pan(100, 0, 200);
+        c.pan(100, 0, 200, 200);
         Camera moved = c.camera(1);
         // dragging right by half the view height moves the volume right: the eye goes left
         double halfHeight = (d0 / 2) * Math.tan(Math.toRadians(15));
         assertEquals(V.centre()[0] - halfHeight, moved.eye()[0], 1e-9);
         assertArrayEquals(new double[] {0, 0, -1}, moved.forward(), 1e-12);
+    }
+
+    @Test
+    void whatLiesAtTheCentresDepthFollowsThePointerInViewsOfAnyShape() {
+        for (int[] size : new int[][] {{400, 400}, {300, 600}, {800, 400}}) {
+            ViewCamera c = new ViewCamera();
+            c.reset(V);
+            c.rotate(new double[] {0.6, 0.8, 0}, 0.4);
+            int w = size[0];
+            int h = size[1];
+            double aspect = w / (double) h;
+            double[] before = Camera.fromGl(c.modelview(aspect), c.projection(aspect)).project(V.centre(), w, h);
+            c.pan(40, -25, w, h);
+            double[] after = Camera.fromGl(c.modelview(aspect), c.projection(aspect)).project(V.centre(), w, h);
+            // a drag of (40, −25) pixels (y down, as the mouse reports it) moves the centre as far on screen
+            assertEquals(40, after[0] - before[0], 1e-6, w + " x " + h + ": across");
+            assertEquals(25, Math.abs(after[1] - before[1]), 1e-6, w + " x " + h + ": up");
+        }
     }
 
     @Test
