@@ -235,6 +235,36 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         c.weightx = 0;
     }
 
+    /**
+     * The step control in the shown volume's units: from a twentieth of its smallest spacing to ten spacings, in
+     * twentieths, holding {@code chosen} (or, with the automatic step, half the smallest spacing, where unticking the
+     * box starts). A fixed range in world units fits millimetre data and no other: kilometre cells asked for
+     * thousands of samples a voxel, micrometre ones could not be sampled finer than fifty voxels.
+     */
+    private void fitStep(double chosen) {
+        Dataset d = state.dataset();
+        if (d == null) {
+            return;
+        }
+        double[] sp = d.volume().spacing();
+        double voxel = Math.min(Math.abs(sp[0]), Math.min(Math.abs(sp[1]), Math.abs(sp[2])));
+        if (!(voxel > 0) || Double.isInfinite(voxel)) {
+            voxel = 1;
+        }
+        double lo = voxel / 20;
+        double hi = voxel * 10;
+        double value = chosen > 0 ? Math.max(lo, Math.min(hi, chosen)) : voxel / 2;
+        SpinnerNumberModel m = (SpinnerNumberModel) step.getModel();
+        if (((Number) m.getMinimum()).doubleValue() != lo || ((Number) m.getMaximum()).doubleValue() != hi) {
+            step.setModel(new SpinnerNumberModel(value, lo, hi, lo));
+            // decimals down to the smallest step, and no more
+            int decimals = Math.max(0, 1 - (int) Math.floor(Math.log10(lo)));
+            step.setEditor(new JSpinner.NumberEditor(step, decimals == 0 ? "0" : "0." + "#".repeat(decimals)));
+        } else {
+            step.setValue(value);
+        }
+    }
+
     private static JSpinner spinner(double value, double min, double max, double stepSize) {
         return new JSpinner(new SpinnerNumberModel(value, min, max, stepSize));
     }
@@ -256,9 +286,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             interactiveStep.setValue(s.interactiveStepFactor());
             autoStep.setSelected(s.step() == 0);
             step.setEnabled(s.step() != 0);
-            if (s.step() != 0) {
-                step.setValue(s.step());
-            }
+            fitStep(s.step());
             interpolation.setSelectedIndex(java.util.Arrays.asList(FILTERS).indexOf(s.interpolation()));
             jitter.setSelected(s.jitter() > 0);
             termination.setValue((int) Math.round(100 * s.earlyTermination()));

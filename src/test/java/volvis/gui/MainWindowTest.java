@@ -738,6 +738,30 @@ class MainWindowTest {
     }
 
     @Test
+    void theStepControlIsInTheVolumesUnitsAndStartsFromTheAutomaticStep() throws Exception {
+        // a volume of kilometre cells
+        byte[] header = ("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nspacings: 1000 1000 2000\nencoding: raw\n\n")
+                .getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        byte[] data = new byte[512];
+        java.util.Arrays.fill(data, (byte) 100);
+        Path km = tmp.resolve("km.nrrd");
+        Files.write(km, java.nio.ByteBuffer.allocate(header.length + data.length).put(header).put(data).array());
+        GuiActionRunner.execute(() -> window.load(km));
+        GuiTestSupport.waitFor("the kilometre volume", 60, () -> onEdt(() -> km.equals(window.state.dataset().file())));
+        selectTab("Raycaster");
+        javax.swing.JCheckBox auto = fixture.checkBox(new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JCheckBox>(javax.swing.JCheckBox.class) {
+            @Override
+            protected boolean isMatching(javax.swing.JCheckBox b) {
+                return "half the smallest spacing".equals(b.getText());
+            }
+        }).target();
+        assertEquals(0.0, GuiActionRunner.execute(() -> window.state.settings().step()), "the automatic step");
+        GuiActionRunner.execute(() -> auto.doClick());
+        assertEquals(500.0, GuiActionRunner.execute(() -> window.state.settings().step()), 1e-9,
+                "unticked: the step the automatic one was, half of 1000");
+    }
+
+    @Test
     void aCancelledLoadKeepsTheCurrentVolume() throws Exception {
         Path brain = TestData.dataset("fld/mni-t1.fld");
         var before = window.state.dataset();
