@@ -3,10 +3,12 @@ package volvis.gui;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import javax.swing.BorderFactory;
 import javax.swing.JPanel;
 import javax.swing.SwingWorker;
+import volvis.render.Isosurface;
 import volvis.tf.TransferFunction;
 import volvis.tf.TransferFunction2D;
 import volvis.volume.Histogram;
@@ -84,18 +86,38 @@ final class Pane {
 
     /** Notes the dataset shown: the transfer functions of its field are the field's from now on. */
     void remember(Dataset d) {
-        if (d.source() != source) {
+        boolean newSource = d.source() != source;
+        boolean first = !remembered;
+        remembered = true;
+        if (newSource) {
             // another file: what was still being read of the last one would land over this one
             cancelReads();
             source = d.source();
             tf1.clear();
             tf2.clear();
             overSteps.clear();
+            surfaces.clear();
+        } else if (lastField != null && !lastField.equals(d.field())) {
+            surfaces.put(lastField, state.settings().isosurfaces());
         }
+        // isovalues are the field's, as its transfer functions are: another file or field starts from its own (the
+        // data's default, or what the user set for that field before); a new pane keeps the surfaces it was given
+        if (!first && (newSource || !d.field().equals(lastField))) {
+            List<Isosurface> own = surfaces.getOrDefault(d.field(), List.of());
+            if (!own.equals(state.settings().isosurfaces())) {
+                state.setSettings(state.settings().toBuilder().isosurfaces(own).build());
+            }
+        }
+        lastField = d.field();
         tf1.put(d.field(), d.transferFunction());
         tf2.put(d.field(), d.transferFunction2D());
         view.setLabel(d.label());
     }
+
+    /** Per field of the source shown, the isosurfaces set for it when another field was chosen. */
+    private final Map<String, List<Isosurface>> surfaces = new HashMap<>();
+    private String lastField;
+    private boolean remembered;
 
     /** True if a transfer function of any field this pane has shown was edited since it was made, loaded or saved. */
     boolean hasUnsavedEdits() {

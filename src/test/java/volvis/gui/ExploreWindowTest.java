@@ -434,16 +434,41 @@ class ExploreWindowTest {
         java.util.concurrent.atomic.AtomicReference<Path> chosen = new java.util.concurrent.atomic.AtomicReference<>(Path.of("unset"));
         SwingUtilities.invokeLater(() -> chosen.set(JsonFileDialog.save(window, "Transfer-function presets")));
         // the name without .json: the dialog adds it, and asks about the file it would write
-        org.assertj.swing.fixture.JFileChooserFixture chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000));
-        chooser.setCurrentDirectory(tmp.toFile());
-        chooser.fileNameTextBox().setText("mine");
-        chooser.approve();
+        javax.swing.JFileChooser chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).target();
+        GuiActionRunner.execute(() -> {
+            chooser.setSelectedFile(tmp.resolve("mine").toFile());
+            chooser.approveSelection();
+        });
         GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile("mine\\.json exists\\. Replace it\\?"), false);
         // No: the dialog comes back; cancelling it saves nothing
-        fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).cancel();
+        GuiTestSupport.waitFor("the dialog again", 20, () -> GuiActionRunner.execute(chooser::isShowing));
+        GuiActionRunner.execute(chooser::cancelSelection);
         GuiTestSupport.waitFor("the dialog to return", 20, () -> !Path.of("unset").equals(chosen.get()));
         assertEquals(null, chosen.get());
         assertEquals("[]", Files.readString(existing), "the file is untouched");
+    }
+
+    @Test
+    void isosurfacesBelongToTheirFieldAndAnotherFileStartsFromItsOwn() {
+        Pane p = window.panes.get(0);
+        List<volvis.render.Isosurface> mine = List.of(volvis.render.Isosurface.at(0.123));
+        String first = GuiActionRunner.execute(() -> p.state.dataset().field());
+        GuiActionRunner.execute(() -> p.state.setSettings(p.state.settings().toBuilder().isosurfaces(mine).build()));
+        GuiActionRunner.execute(() -> window.showFieldStep(p, "tev", p.state.dataset().step()));
+        GuiTestSupport.waitFor("tev", 60, () -> onEdt(() -> p.state.dataset().field().equals("tev")));
+        assertNotEquals("tev", first);
+        assertEquals(List.of(), GuiActionRunner.execute(() -> p.state.settings().isosurfaces()), "tev starts from the data's default");
+        GuiActionRunner.execute(() -> window.showFieldStep(p, first, p.state.dataset().step()));
+        GuiTestSupport.waitFor(first, 60, () -> onEdt(() -> p.state.dataset().field().equals(first)));
+        assertEquals(mine, GuiActionRunner.execute(() -> p.state.settings().isosurfaces()), first + " gets its surfaces back");
+        // the same field's next step keeps them
+        GuiActionRunner.execute(() -> window.showFieldStep(p, first, 2));
+        GuiTestSupport.waitFor("step 2", 60, () -> onEdt(() -> p.state.dataset().step() == 2));
+        assertEquals(mine, GuiActionRunner.execute(() -> p.state.settings().isosurfaces()), "another step, the same surfaces");
+        Path other = TestData.dataset("fld/neghip.fld");
+        GuiActionRunner.execute(() -> window.load(other));
+        GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> other.equals(p.state.dataset().file())));
+        assertEquals(List.of(), GuiActionRunner.execute(() -> p.state.settings().isosurfaces()), "another file starts from its own");
     }
 
     private void drag(Pane p) {
