@@ -481,8 +481,23 @@ public final class MainWindow extends JFrame {
     }
 
     void setLinkTransferFunctions(boolean on) {
-        linkTransferFunctions = on;
         Dataset d = selected.state.dataset();
+        if (on && d != null && isShowing()) {
+            // linking gives the other panes of the field the selected pane's functions: theirs, if edited, would be lost
+            boolean unsaved = false;
+            for (Pane p : panes) {
+                Dataset q = p.state.dataset();
+                unsaved |= p != selected && q != null && q.field().equals(d.field()) && q.transferFunction() != d.transferFunction()
+                        && (q.transferFunction().hasUnsavedEdits() || q.transferFunction2D().hasUnsavedEdits());
+            }
+            if (unsaved && JOptionPane.showConfirmDialog(this, "Another pane's transfer functions of " + d.field()
+                    + " have unsaved edits, which linking replaces with this pane's. Link anyway?", "Unsaved edits",
+                    JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+                explorePanel.linkTransferFunctions.setSelected(false);
+                return;
+            }
+        }
+        linkTransferFunctions = on;
         if (d == null) {
             return;
         }
@@ -807,6 +822,17 @@ public final class MainWindow extends JFrame {
 
         @Override
         public void setLayout(int n) {
+            // the panes that would go: their own edited transfer functions go with them, so ask first, as Open does
+            boolean unsaved = false;
+            for (int i = n; i < panes.size(); i++) {
+                unsaved |= panes.get(i) != selected && panes.get(i).hasUnsavedEdits();
+            }
+            if (unsaved && isShowing() && JOptionPane.showConfirmDialog(MainWindow.this,
+                    "A pane that would close has unsaved transfer-function edits. Close it anyway?", "Unsaved edits",
+                    JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+                explorePanel.showLayout(panes.size());
+                return;
+            }
             setPaneCount(n);
         }
 

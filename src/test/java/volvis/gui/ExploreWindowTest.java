@@ -471,6 +471,35 @@ class ExploreWindowTest {
         assertEquals(List.of(), GuiActionRunner.execute(() -> p.state.settings().isosurfaces()), "another file starts from its own");
     }
 
+    @Test
+    void closingOrLinkingAPaneWithUnsavedEditsAsksFirst() {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane right = window.panes.get(1);
+        GuiActionRunner.execute(() -> {
+            window.select(window.panes.get(0));
+            var tf = right.state.dataset().transferFunction();
+            tf.set(1, new ControlPoint(tf.point(1).value(), tf.point(1).color().withAlpha(0.42)));
+            return null;
+        });
+        assertTrue(GuiActionRunner.execute(() -> right.hasUnsavedEdits()));
+        // single view would close the right pane: No keeps both, and the layout box says so
+        fixture.comboBox("compare-layout").selectItem("single view");
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved transfer-function edits.*"), false);
+        assertEquals(2, GuiActionRunner.execute(() -> window.panes.size()));
+        assertEquals("1 x 2", GuiActionRunner.execute(() -> window.explorePanel.layout.getSelectedItem()));
+        // linking would give the right pane the left one's function: No keeps it, unlinked
+        fixture.checkBox("compare-link-tf").click();
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved edits, which linking replaces.*"), false);
+        assertFalse(GuiActionRunner.execute(() -> window.explorePanel.linkTransferFunctions.isSelected()));
+        assertEquals(0.42, GuiActionRunner.execute(() -> right.state.dataset().transferFunction().point(1).color().a()), 1e-12);
+        // Yes closes it
+        fixture.comboBox("compare-layout").selectItem("single view");
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved transfer-function edits.*"), true);
+        GuiTestSupport.waitFor("one pane", 30, () -> onEdt(() -> window.panes.size() == 1));
+    }
+
     private void drag(Pane p) {
         java.awt.Dimension d = GuiActionRunner.execute(() -> p.view.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
