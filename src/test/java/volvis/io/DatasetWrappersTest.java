@@ -161,12 +161,14 @@ class DatasetWrappersTest {
         try {
             var ahead = pool.submit(() -> c.read("rho", 1, LoadProgress.NONE));
             assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
-            var asked = pool.submit(() -> c.read("rho", 1, LoadProgress.NONE));
+            java.util.List<Double> progress = new java.util.concurrent.CopyOnWriteArrayList<>();
+            var asked = pool.submit(() -> c.read("rho", 1, progress::add));
             Thread.sleep(100);
             assertFalse(asked.isDone(), "the second waits for the first's read");
             held.release.countDown();
             assertSame(ahead.get(10, java.util.concurrent.TimeUnit.SECONDS), asked.get(10, java.util.concurrent.TimeUnit.SECONDS));
             assertEquals(1, held.get(), "one read of the file");
+            assertEquals(java.util.List.of(1.0), progress, "the waiter's progress ends at 1");
         } finally {
             pool.shutdownNow();
         }
@@ -190,6 +192,37 @@ class DatasetWrappersTest {
             assertEquals("rho2", asked.get(10, java.util.concurrent.TimeUnit.SECONDS).name());
             assertEquals(2, held.get(), "the waiter read again");
             assertTrue(c.isCached("rho", 2));
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    @Test
+    void aWaiterInterruptedWhileItWaitsIsCancelledAndKeepsItsInterrupt() throws Exception {
+        HeldSource held = new HeldSource();
+        CachedDataset c = new CachedDataset(held.dataset(), 1000);
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(1);
+        try {
+            var ahead = pool.submit(() -> c.read("rho", 0, LoadProgress.NONE));
+            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            java.util.concurrent.atomic.AtomicReference<Throwable> thrown = new java.util.concurrent.atomic.AtomicReference<>();
+            java.util.concurrent.atomic.AtomicBoolean flag = new java.util.concurrent.atomic.AtomicBoolean();
+            Thread waiter = new Thread(() -> {
+                try {
+                    c.read("rho", 0, LoadProgress.NONE);
+                } catch (java.io.IOException e) {
+                    thrown.set(e);
+                    flag.set(Thread.currentThread().isInterrupted());
+                }
+            });
+            waiter.start();
+            Thread.sleep(100);
+            waiter.interrupt();
+            waiter.join(10_000);
+            assertTrue(thrown.get() instanceof java.io.InterruptedIOException, String.valueOf(thrown.get()));
+            assertTrue(flag.get(), "the interrupt is kept");
+            held.release.countDown();
+            assertEquals("rho0", ahead.get(10, java.util.concurrent.TimeUnit.SECONDS).name(), "the read it waited for goes on");
         } finally {
             pool.shutdownNow();
         }
