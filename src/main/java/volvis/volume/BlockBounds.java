@@ -197,36 +197,33 @@ public final class BlockBounds {
                     int i1 = Math.min(cx, i0 + SIZE - 1);
                     for (int k = kb << SHIFT; k <= Math.min(cz, (kb << SHIFT) + SIZE - 1); k++) {
                         for (int j = jb << SHIFT; j <= Math.min(cy, (jb << SHIFT) + SIZE - 1); j++) {
-                            // along a row of cells, each face of four corners (x = i) is shared by the cells on
+                            // along a row of cells, each face of four corners (x = f) is shared by the cells on
                             // either side: its range is found once, and a cell's is its two faces' (min and max
-                            // are exact in any order, NaN included)
+                            // are exact in any order, NaN included); on a flat x axis (sx = 0) both faces are one
                             int p = i0 + nx * (j + ny * k);
-                            float a = values[p];
-                            float c = values[p + sy];
-                            float faceMn = Math.min(a, c);
-                            float faceMx = Math.max(a, c);
-                            a = values[p + sz];
-                            c = values[p + sz + sy];
-                            faceMn = Math.min(faceMn, Math.min(a, c));
-                            faceMx = Math.max(faceMx, Math.max(a, c));
-                            for (int i = i0; i <= i1; i++, p++) {
-                                int q = p + sx;
-                                a = values[q];
-                                c = values[q + sy];
-                                float nextMn = Math.min(a, c);
-                                float nextMx = Math.max(a, c);
+                            float lastMn = 0f;
+                            float lastMx = 0f;
+                            for (int f = 0; f <= i1 - i0 + 1; f++) {
+                                int q = p + f * sx;
+                                float a = values[q];
+                                float c = values[q + sy];
+                                float faceMn = Math.min(a, c);
+                                float faceMx = Math.max(a, c);
                                 a = values[q + sz];
                                 c = values[q + sz + sy];
-                                nextMn = Math.min(nextMn, Math.min(a, c));
-                                nextMx = Math.max(nextMx, Math.max(a, c));
-                                float mn = Math.min(faceMn, nextMn);
-                                float mx = Math.max(faceMx, nextMx);
-                                faceMn = nextMn;
-                                faceMx = nextMx;
-                                float slack = mn == mx ? 0f : blockSlack;
-                                if (filter.mayShow(lowered(mn, slack), raised(mx, slack), b, p)) {
-                                    mask |= 1L << cellBit(i, j, k);
+                                faceMn = Math.min(faceMn, Math.min(a, c));
+                                faceMx = Math.max(faceMx, Math.max(a, c));
+                                if (f > 0) {
+                                    // cell i0 + f − 1, between the last face and this one
+                                    float mn = Math.min(lastMn, faceMn);
+                                    float mx = Math.max(lastMx, faceMx);
+                                    float slack = mn == mx ? 0f : blockSlack;
+                                    if (filter.mayShow(lowered(mn, slack), raised(mx, slack), b, p + f - 1)) {
+                                        mask |= 1L << cellBit(i0 + f - 1, j, k);
+                                    }
                                 }
+                                lastMn = faceMn;
+                                lastMx = faceMx;
                             }
                         }
                     }

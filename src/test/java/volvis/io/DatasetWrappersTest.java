@@ -153,14 +153,21 @@ class DatasetWrappersTest {
         }
     }
 
+    /** Starts a read of step {@code step} of {@code c} on {@code pool}, and returns once it is held in {@code held}'s source. */
+    private static java.util.concurrent.Future<Volume> firstRead(java.util.concurrent.ExecutorService pool, HeldSource held, CachedDataset c,
+            int step) throws InterruptedException {
+        var read = pool.submit(() -> c.read("rho", step, LoadProgress.NONE));
+        assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS), "the first read reached the source");
+        return read;
+    }
+
     @Test
     void twoThreadsAskingForTheSameStepShareOneRead() throws Exception {
         HeldSource held = new HeldSource();
         CachedDataset c = new CachedDataset(held.dataset(), 1000);
         java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
         try {
-            var ahead = pool.submit(() -> c.read("rho", 1, LoadProgress.NONE));
-            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            var ahead = firstRead(pool, held, c, 1);
             java.util.List<Double> progress = new java.util.concurrent.CopyOnWriteArrayList<>();
             var asked = pool.submit(() -> c.read("rho", 1, progress::add));
             Thread.sleep(100);
@@ -181,8 +188,7 @@ class DatasetWrappersTest {
         CachedDataset c = new CachedDataset(held.dataset(), 1000);
         java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
         try {
-            var ahead = pool.submit(() -> c.read("rho", 2, LoadProgress.NONE));
-            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            var ahead = firstRead(pool, held, c, 2);
             var asked = pool.submit(() -> c.read("rho", 2, LoadProgress.NONE));
             Thread.sleep(100);
             held.release.countDown();
@@ -203,8 +209,7 @@ class DatasetWrappersTest {
         CachedDataset c = new CachedDataset(held.dataset(), 1000);
         java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(1);
         try {
-            var ahead = pool.submit(() -> c.read("rho", 0, LoadProgress.NONE));
-            assertTrue(held.entered.await(10, java.util.concurrent.TimeUnit.SECONDS));
+            var ahead = firstRead(pool, held, c, 0);
             java.util.concurrent.atomic.AtomicReference<Throwable> thrown = new java.util.concurrent.atomic.AtomicReference<>();
             java.util.concurrent.atomic.AtomicBoolean flag = new java.util.concurrent.atomic.AtomicBoolean();
             Thread waiter = new Thread(() -> {
