@@ -418,6 +418,7 @@ public final class MainWindow extends JFrame {
             // gradient stop if no other pane shows it, and hands a file still loading for it to the selected pane
             gone.cancelReads();
             gone.state.release();
+            gone.controller.withdraw();
             forgetDerivatives(gone, null);
             loads.paneRemoved(gone, selected);
             paneGrid.remove(gone.component);

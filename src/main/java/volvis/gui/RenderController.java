@@ -285,6 +285,16 @@ final class RenderController implements AutoCloseable {
                 withoutGradient);
     }
 
+    /** Drops this pane's frame that waits to be rendered (a pane taken away); one that renders ends unseen. */
+    void withdraw() {
+        scheduler.withdraw(this);
+    }
+
+    /** True when no frame of this pane waits or renders (whatever its gradient does). */
+    boolean framesIdle() {
+        return scheduler.isIdle(this);
+    }
+
     /**
      * True when no frame of this pane is waiting or being rendered, and none will follow by itself: the
      * gradient its settings need is neither being computed nor about to be. Event thread.

@@ -362,6 +362,61 @@ class CommandLineTest {
         return false;
     }
 
+    /**
+     * What {@code render FILE args --out} writes must be the product renderer's image of {@code scene} from {@code cam}
+     * with {@code s}, as the window's Save writes it (the legend drawn by the same class): each option read into the
+     * settings, camera or transfer function it names.
+     */
+    private void assertRenders(String file, String[] args, volvis.render.Scene scene, volvis.render.Camera cam,
+            volvis.render.RenderSettings s) throws Exception {
+        Path png = tmp.resolve("opt.png");
+        String[] all = Stream.concat(Stream.of("render", file, "--out", png.toString(), "--size", "40"), Stream.of(args)).toArray(String[]::new);
+        Run r = run(all);
+        assertEquals(0, r.code(), r.err());
+        BufferedImage got = ImageIO.read(png.toFile());
+        BufferedImage want;
+        try (volvis.render.RaycastRenderer renderer = new volvis.render.RaycastRenderer()) {
+            volvis.render.RenderResult img = renderer.render(scene, cam, 40, 40, s);
+            want = volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s));
+        }
+        int differ = 0;
+        for (int y = 0; y < 40; y++) {
+            for (int x = 0; x < 40; x++) {
+                differ += (got.getRGB(x, y) | 0xFF000000) != (want.getRGB(x, y) | 0xFF000000) ? 1 : 0;
+            }
+        }
+        assertEquals(0, differ, String.join(" ", args) + ": pixels that differ from the renderer's image");
+    }
+
+    @Test
+    void theViewSamplingAndPresetOptionsGiveTheRenderersImageForWhatTheyName() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        volvis.volume.Volume v = volvis.io.AvsReader.read(Path.of(head), volvis.io.LoadProgress.NONE);
+        volvis.tf.TransferFunction dflt = volvis.tf.TransferFunction.defaultFor(v);
+        var none2d = new volvis.tf.TransferFunction2D(java.util.List.of());
+        var plain = new volvis.render.Scene(v, null, dflt, none2d);
+        var front = volvis.render.Camera.resetFor(v, 0, 0, 1);
+        var b = volvis.render.RenderSettings.builder();
+        // the slice: its axis and its position
+        assertRenders(head, new String[] {"--mode", "slicer", "--slice", "x:0.25", "--no-legend"}, plain, front,
+                b.mode(volvis.render.RenderMode.SLICER).slice(new volvis.render.Slice(volvis.render.Slice.Axis.X, 0.25)).build());
+        assertRenders(head, new String[] {"--mode", "slicer", "--slice", "z:0.7", "--no-legend"}, plain, front,
+                b.mode(volvis.render.RenderMode.SLICER).slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.7)).build());
+        // the camera's azimuth and elevation
+        assertRenders(head, new String[] {"--azimuth", "30", "--elevation", "20"}, plain, volvis.render.Camera.resetFor(v, 30, 20, 1),
+                volvis.render.RenderSettings.builder().build());
+        // shading (with the gradient the command computes) and a step of its own
+        var shaded = new volvis.render.Scene(v, volvis.volume.GradientVolume.of(v), dflt, none2d);
+        assertRenders(head, new String[] {"--shading", "--step", "0.25"}, shaded, front,
+                volvis.render.RenderSettings.builder().shading(true).step(0.25).build());
+        // a CT preset by name, placed from the data
+        String ct = TestData.dataset("fld/stent-ct.fld").toString();
+        volvis.volume.Volume stent = volvis.io.AvsReader.read(Path.of(ct), volvis.io.LoadProgress.NONE);
+        var bone = new volvis.render.Scene(stent, null, volvis.tf.CtPresets.create("ct-bone", stent, volvis.tf.CtPresets.TOP_OPACITY), none2d);
+        assertRenders(ct, new String[] {"--tf", "ct-bone"}, bone, volvis.render.Camera.resetFor(stent, 0, 0, 1),
+                volvis.render.RenderSettings.builder().build());
+    }
+
     @Test
     void theReportsThreeTablesAreOneCommandEach() throws Exception {
         String a = TestData.dataset("series/impact-a.pvd").toString();
@@ -369,9 +424,30 @@ class CommandLineTest {
         int size = 48;
         Path t1 = tmp.resolve("table1.png");
         Run r = run("figure", a, "--rows", "fields", "--fields", "tev,v02,v03,prs", "--cols", "modes",
-                "--modes", "slicer,mip,composite,tf2d,tf2d+shading", "--time", "4", "--size", "" + size, "--out", t1.toString());
+                "--modes", "slicer,mip,composite,tf2d,tf2d+shading", "--time", "4", "--size", "" + size, "--jitter", "0", "--out", t1.toString());
         assertEquals(0, r.code(), r.err());
         BufferedImage img1 = ImageIO.read(t1.toFile());
+        // each cell is what render draws for its field and mode (a cell that failed would hold its error instead)
+        String[] fields = {"tev", "v02", "v03", "prs"};
+        String[][] modes = {{"--mode", "slicer"}, {"--mode", "mip"}, {"--mode", "composite"}, {"--mode", "tf2d"}, {"--mode", "tf2d", "--shading"}};
+        int left = img1.getWidth() - 5 * size;
+        int top = Math.max(18, size / 12);
+        for (int f = 0; f < fields.length; f++) {
+            for (int m = 0; m < modes.length; m++) {
+                Path cell = tmp.resolve("cell.png");
+                String[] args = Stream.concat(Stream.of("render", a, "--field", fields[f], "--time", "4", "--size", "" + size, "--out",
+                        cell.toString()), Stream.of(modes[m])).toArray(String[]::new);
+                assertEquals(0, run(args).code());
+                BufferedImage one = ImageIO.read(cell.toFile());
+                int differ = 0;
+                for (int y = 0; y < size; y++) {
+                    for (int x = 0; x < size; x++) {
+                        differ += (one.getRGB(x, y) | 0xFF000000) != (img1.getRGB(left + m * size + x, top + f * size + y) | 0xFF000000) ? 1 : 0;
+                    }
+                }
+                assertEquals(0, differ, fields[f] + " " + String.join(" ", modes[m]) + ": the cell is render's image");
+            }
+        }
         int[][] m1 = cellMeans(img1, 4, 5, size);
         // every field shows something in compositing, and the fields differ from one another
         java.util.Set<Integer> distinct = new java.util.HashSet<>();

@@ -388,12 +388,13 @@ class ExploreWindowTest {
             window.setPaneCount(1);
         });
         GuiTestSupport.waitFor("the brain in the pane left", 60, () -> onEdt(() -> brain.equals(left.state.dataset().file())));
-        // the function the right pane shared: an edit asks the pane that is gone for no frame
-        GuiActionRunner.execute(() -> {
+        // a frame it was rendering when it went may still end; then nothing more: an edit of the function it shared asks
+        // the pane that is gone for no frame (checked in the same event-thread turn as the edit, before any could end)
+        GuiTestSupport.waitFor("the pane that is gone to render nothing", 60, () -> onEdt(() -> right.controller.framesIdle()));
+        assertTrue(GuiActionRunner.execute(() -> {
             shared.set(0, new ControlPoint(shared.point(0).value(), new TFColor(0.5, 0.5, 0.5, 0)));
-            return null;
-        });
-        assertTrue(GuiActionRunner.execute(() -> right.controller.isIdle()), "the pane that is gone renders nothing");
+            return right.controller.framesIdle();
+        }), "an edit asks the pane that is gone for no frame");
     }
 
     @Test
