@@ -40,6 +40,21 @@ public final class TestData {
         return datasets().resolve(relative);
     }
 
+    /**
+     * A file of the shared bench folder beside the datasets (its VTK anchor's presets), or null when it is not there:
+     * skipped by the caller on a user's machine, a failure under CI, where ../shared is whole.
+     */
+    public static Path bench(String name) {
+        Path f = Paths.get(System.getProperty("volvis.datasets", "../shared/datasets")).resolveSibling("bench").resolve(name);
+        if (!Files.isRegularFile(f)) {
+            if (underCi()) {
+                fail("shared bench file missing at " + f.toAbsolutePath() + " (required under CI=true)");
+            }
+            return null;
+        }
+        return f;
+    }
+
     public static JsonObject expected() {
         try {
             return JsonParser.parseString(Files.readString(datasets().resolve("expected.json"))).getAsJsonObject();

@@ -41,6 +41,12 @@ final class GuiTestSupport {
     }
 
     static void requireDisplay() {
+        // the window writes its recent files: a run that does not point the preferences under target/ (an IDE's own
+        // runner without the pom's argLine) would write the user's own
+        String root = System.getProperty("java.util.prefs.userRoot");
+        if (root == null || !root.contains("test-preferences")) {
+            fail("java.util.prefs.userRoot is " + root + ": run the window's tests through Maven, which sets it under target/");
+        }
         if (GraphicsEnvironment.isHeadless()) {
             if (TestData.underCi()) {
                 fail("no display under CI=true: run the tests under xvfb-run");

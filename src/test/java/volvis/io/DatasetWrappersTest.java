@@ -169,11 +169,26 @@ class DatasetWrappersTest {
         try {
             var ahead = firstRead(pool, held, c, 1);
             java.util.List<Double> progress = new java.util.concurrent.CopyOnWriteArrayList<>();
-            var asked = pool.submit(() -> c.read("rho", 1, progress::add));
-            Thread.sleep(100);
-            assertFalse(asked.isDone(), "the second waits for the first's read");
+            java.util.concurrent.atomic.AtomicReference<Volume> got = new java.util.concurrent.atomic.AtomicReference<>();
+            Thread asker = new Thread(() -> {
+                try {
+                    got.set(c.read("rho", 1, progress::add));
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+            asker.start();
+            // the second thread waits (for the first's read, or, were the read not shared, in the source's own), and
+            // only then is the first read let go: a late second thread would find the cache and prove nothing
+            long end = System.nanoTime() + 10_000_000_000L;
+            while (asker.getState() != Thread.State.WAITING && System.nanoTime() < end) {
+                Thread.sleep(5);
+            }
+            assertEquals(Thread.State.WAITING, asker.getState(), "the second thread waits");
+            assertEquals(1, held.get(), "it waits without a read of its own");
             held.release.countDown();
-            assertSame(ahead.get(10, java.util.concurrent.TimeUnit.SECONDS), asked.get(10, java.util.concurrent.TimeUnit.SECONDS));
+            asker.join(10_000);
+            assertSame(ahead.get(10, java.util.concurrent.TimeUnit.SECONDS), got.get());
             assertEquals(1, held.get(), "one read of the file");
             assertEquals(java.util.List.of(1.0), progress, "the waiter's progress ends at 1");
         } finally {

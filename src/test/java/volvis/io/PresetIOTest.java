@@ -20,7 +20,8 @@ class PresetIOTest {
 
     @Test
     void readsTheSharedParaViewPreset() throws IOException {
-        Path p = TestData.datasets().resolve("../bench/tf-mni-brain.json").normalize();
+        Path p = TestData.bench("tf-mni-brain.json");
+        org.junit.jupiter.api.Assumptions.assumeTrue(p != null, "the shared bench folder is not here");
         TransferFunction tf = PresetIO.read1D(p);
         // RGBPoints at 0, 40, 90, 255 and Points at 0, 35, 60, 120, 255: the union has seven values
         assertEquals(7, tf.size());

@@ -403,10 +403,11 @@ class VtiReaderTest {
                 + "<!ENTITY c \"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\"><!ENTITY d \"&c;&c;&c;&c;&c;&c;&c;&c;&c;&c;\">]>\n"
                 + "<VTKFile type=\"ImageData\" version=\"0.1\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><Piece Extent=\"0 0 0 0 0 0\">"
                 + "<PointData><DataArray type=\"UInt8\" Name=\"&d;\" format=\"ascii\">1</DataArray></PointData></Piece></ImageData></VTKFile>";
-        long t0 = System.nanoTime();
+        // refused for its DOCTYPE before any entity is expanded (no timing: the message says which); the expanded name
+        // would be 10,000 a's, which a message quoting it would hold
         String m = fails(write("bomb.vti", bomb.getBytes(StandardCharsets.US_ASCII))).getMessage();
         assertTrue(m.contains("DOCTYPE") || m.contains("entity"), m);
-        assertTrue(System.nanoTime() - t0 < 5_000_000_000L, "refused at once, not expanded");
+        assertFalse(m.contains("aaaaaaaaaaa"), "nothing expanded: " + m);
     }
 
     @Test

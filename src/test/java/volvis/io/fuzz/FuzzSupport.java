@@ -63,19 +63,33 @@ final class FuzzSupport {
         try {
             if (scratch == null) {
                 scratch = Files.createTempDirectory("volvis-fuzz");
-                scratch.toFile().deleteOnExit();
-            } else {
-                try (Stream<Path> s = Files.walk(scratch)) {
-                    for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
-                        if (!p.equals(scratch)) {
-                            Files.delete(p);
-                        }
+                // deleteOnExit cannot remove a folder that still holds the last input: the whole folder goes at the end
+                Path made = scratch;
+                Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+                    try {
+                        empty(made);
+                        Files.deleteIfExists(made);
+                    } catch (IOException | UncheckedIOException e) {
+                        // a scratch folder left in the temporary directory is all that is lost
                     }
-                }
+                }, "volvis-fuzz-scratch"));
+            } else {
+                empty(scratch);
             }
             return scratch;
         } catch (IOException e) {
             throw new UncheckedIOException(e);
+        }
+    }
+
+    /** Deletes everything inside {@code dir}, leaving it empty. */
+    private static void empty(Path dir) throws IOException {
+        try (Stream<Path> s = Files.walk(dir)) {
+            for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
+                if (!p.equals(dir)) {
+                    Files.delete(p);
+                }
+            }
         }
     }
 
@@ -224,10 +238,11 @@ final class FuzzSupport {
     }
 
     /** A file of the shared benchmark folder (beside the datasets), or null when it is absent. */
+    /** A shared bench file's bytes, or null where it is absent off CI ({@link volvis.TestData#bench}: a failure under CI). */
     static byte[] sharedBench(String name) {
-        Path f = Paths.get(System.getProperty("volvis.datasets", "../shared/datasets")).resolveSibling("bench").resolve(name);
+        Path f = volvis.TestData.bench(name);
         try {
-            return Files.isRegularFile(f) ? Files.readAllBytes(f) : null;
+            return f != null ? Files.readAllBytes(f) : null;
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
