@@ -12,7 +12,7 @@ import volvis.volume.Phantoms;
 
 @Command(name = "generate", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Write the project's generated volumes (head phantom, Marschner-Lobb) into DIR.")
 final class GenerateCommand implements Callable<Integer> {
-    @Parameters(index = "0", paramLabel = "DIR", defaultValue = "datasets")
+    @Parameters(index = "0", arity = "0..1", paramLabel = "DIR", defaultValue = "datasets")
     Path dir;
 
     @Spec

@@ -30,7 +30,9 @@ final class RenderOptions {
             description = "One of ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}).")
     String mode;
 
-    @Option(names = "--tf", paramLabel = "PRESET.json", description = "1D transfer function, ParaView preset layout.")
+    @Option(names = "--tf", paramLabel = "PRESET", description = "1D transfer function: a ParaView preset file (.json), a bundled "
+            + "preset (ct-stent, asteroid-prs, asteroid-tev, asteroid-v02, asteroid-v03) or a CT preset placed from the data "
+            + "(ct-soft-tissue, ct-bone, ct-vessels).")
     Path tf;
 
     @Option(names = "--tf2d", paramLabel = "WIDGETS.json", description = "2D transfer function (volvis-tf2d layout).")
@@ -101,7 +103,7 @@ final class RenderOptions {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
         if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
-            throw new UsageException("--step must be a positive number of voxels: " + step);
+            throw new UsageException("--step must be a finite number of world units, 0 for half the smallest spacing: " + step);
         }
         if (!(jitter >= 0 && jitter <= 1)) {
             throw new UsageException("--jitter must lie in [0, 1]: " + jitter);

@@ -138,7 +138,7 @@ class CommandLineTest {
         String f = "datasets/shepp-logan-128.fld";
         String png = tmp.resolve("x.png").toString();
         String[][] bad = {
-            {"render", "--step", "Infinity", "volvis: --step must be a positive number of voxels: Infinity"},
+            {"render", "--step", "Infinity", "volvis: --step must be a finite number of world units, 0 for half the smallest spacing: Infinity"},
             {"render", "--threads", "100000", "volvis: --threads must lie in 0..256 (0: all cores): 100000"},
             {"bench", "--frames", "2000000000", "volvis: --frames must lie in 1..1000000: 2000000000"},
             {"bench", "--warmup", "2000000000", "volvis: --warmup must lie in 1..1000000: 2000000000"},
