@@ -185,6 +185,7 @@ public final class MainWindow extends JFrame {
                 case DATASET -> {
                     Dataset d = p.state.dataset();
                     p.remember(d);
+                    updateShownSources();
                     forgetDerivatives(p, d.derivatives());
                     if (d.gradient() == null) {
                         d.derivatives().onProgress(f -> gradientProgress(p, d, f));
@@ -419,6 +420,7 @@ public final class MainWindow extends JFrame {
             gone.cancelReads();
             gone.state.release();
             gone.controller.withdraw();
+            updateShownSources();
             forgetDerivatives(gone, null);
             loads.paneRemoved(gone, selected);
             paneGrid.remove(gone.component);
@@ -602,12 +604,35 @@ public final class MainWindow extends JFrame {
         int next = (d.step() + 1) % source.steps();
         String field = d.field();
         readAhead.execute(() -> {
+            // queued behind others: not worth reading once no pane shows that file any more
+            if (!shownSources.contains(source)) {
+                return;
+            }
             try {
                 source.read(field, next, volvis.io.LoadProgress.NONE);
             } catch (IOException | RuntimeException ignored) {
                 // read ahead is a guess; the step's own read reports any fault
             }
         });
+    }
+
+    /** A task behind every read-ahead queued so far: done once they have all had their turn (for tests). */
+    java.util.concurrent.Future<?> readAheadsDone() {
+        return readAhead.submit(() -> { });
+    }
+
+    /** The sources the panes show, for the read-ahead thread (replaced, never changed, on the event thread). */
+    private volatile java.util.Set<volvis.io.Dataset> shownSources = java.util.Set.of();
+
+    private void updateShownSources() {
+        java.util.Set<volvis.io.Dataset> s = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+        for (Pane p : panes) {
+            Dataset d = p.state.dataset();
+            if (d != null && d.source() != null) {
+                s.add(d.source());
+            }
+        }
+        shownSources = java.util.Collections.unmodifiableSet(s);
     }
 
     private boolean scopeOverSteps;

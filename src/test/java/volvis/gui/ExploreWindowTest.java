@@ -279,6 +279,87 @@ class ExploreWindowTest {
         }
     }
 
+    /** A source that reads as {@code of} does, counting the reads of each step, and holding those of step {@code held} until released. */
+    private static final class CountingSource implements volvis.io.Dataset {
+        private final volvis.io.Dataset of;
+        private final int held;
+        final java.util.concurrent.ConcurrentHashMap<Integer, java.util.concurrent.atomic.AtomicInteger> reads = new java.util.concurrent.ConcurrentHashMap<>();
+        final java.util.concurrent.CountDownLatch entered = new java.util.concurrent.CountDownLatch(1);
+        final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
+
+        CountingSource(volvis.io.Dataset of, int held) {
+            this.of = of;
+            this.held = held;
+        }
+
+        int reads(int step) {
+            var n = reads.get(step);
+            return n == null ? 0 : n.get();
+        }
+
+        @Override
+        public Path file() {
+            return of.file();
+        }
+
+        @Override
+        public String format() {
+            return of.format();
+        }
+
+        @Override
+        public volvis.volume.Grid grid() {
+            return of.grid();
+        }
+
+        @Override
+        public List<volvis.io.FieldInfo> fields() {
+            return of.fields();
+        }
+
+        @Override
+        public double[] times() {
+            return of.times();
+        }
+
+        @Override
+        public volvis.volume.Volume read(String field, int step, volvis.io.LoadProgress progress) throws java.io.IOException {
+            reads.computeIfAbsent(step, k -> new java.util.concurrent.atomic.AtomicInteger()).incrementAndGet();
+            if (step == held) {
+                entered.countDown();
+                try {
+                    release.await();
+                } catch (InterruptedException e) {
+                    throw new java.io.InterruptedIOException("cancelled");
+                }
+            }
+            return of.read(field, step, progress);
+        }
+    }
+
+    @Test
+    void aReadAheadQueuedForAFileNoLongerShownIsNotRead() throws Exception {
+        Pane p = window.panes.get(0);
+        CountingSource counting = new CountingSource(GuiActionRunner.execute(() -> p.state.dataset().source()), 2);
+        Dataset d0 = DatasetLoader.forStep(counting, "tev", 0, null, null, null, false, f -> { });
+        GuiActionRunner.execute(() -> p.state.setDataset(d0));
+        // step 1 shown: its read-ahead of step 2 is held, which keeps the read-ahead thread busy
+        GuiActionRunner.execute(() -> window.showFieldStep(p, "tev", 1));
+        assertTrue(counting.entered.await(30, java.util.concurrent.TimeUnit.SECONDS), "step 2 read ahead");
+        // step 3 shown: its read-ahead of step 4 waits behind
+        GuiActionRunner.execute(() -> window.showFieldStep(p, "tev", 3));
+        GuiTestSupport.waitFor("step 3", 60, () -> onEdt(() -> p.state.dataset().step() == 3));
+        Path other = TestData.dataset("fld/neghip.fld");
+        GuiActionRunner.execute(() -> window.load(other));
+        GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> other.equals(p.state.dataset().file())));
+        counting.release.countDown();
+        // the queued read-ahead runs next on its thread and must find the run no longer shown; a task queued behind it
+        // tells when it has had its turn
+        GuiActionRunner.execute(() -> window.readAheadsDone()).get(30, java.util.concurrent.TimeUnit.SECONDS);
+        assertEquals(1, counting.reads(2), "step 2 was read ahead");
+        assertEquals(0, counting.reads(4), "the run's step 4 is not read once no pane shows the run");
+    }
+
     /** Pane {@code p} shows step 0 of {@code held}'s field tev, as the window shows a step it read. */
     private void show(Pane p, HeldSource held) throws Exception {
         Dataset d0 = DatasetLoader.forStep(held, "tev", 0, null, null, null, false, f -> { });
