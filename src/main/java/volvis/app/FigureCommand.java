@@ -110,6 +110,16 @@ final class FigureCommand implements Callable<Integer> {
             description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
     Boolean legend;
 
+    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
+    double step;
+
+    @Option(names = "--slice", defaultValue = "view:0.5", paramLabel = "AXIS[:POS]",
+            description = "The slicer's plane, as in render: view, x, y or z, and where along it from 0 to 1 (default: ${DEFAULT-VALUE}).")
+    String slice;
+
+    @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
+    int threads;
+
     @Option(names = "--interpolation", defaultValue = "trilinear",
             description = "Reconstruction filter of every cell: nearest, trilinear, cubic-bspline or catmull-rom (default: ${DEFAULT-VALUE}).")
     String interpolation;
@@ -165,6 +175,12 @@ final class FigureCommand implements Callable<Integer> {
             if (!(jitter >= 0 && jitter <= 1)) {
                 throw new IllegalArgumentException("--jitter must lie in [0, 1]: " + jitter);
             }
+            if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
+                throw new IllegalArgumentException("--step must be a finite number of world units, 0 for half the smallest spacing: " + step);
+            }
+            if (threads < 0 || threads > RenderOptions.MAX_THREADS) {
+                throw new IllegalArgumentException("--threads must lie in 0.." + RenderOptions.MAX_THREADS + " (0: all cores): " + threads);
+            }
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
@@ -179,7 +195,8 @@ final class FigureCommand implements Callable<Integer> {
         boolean legends = legend != null ? legend : map.legendByDefault();
         RenderSettings shape;
         try {
-            shape = surfaces.apply(RenderSettings.builder()).interpolation(RenderOptions.interpolation(interpolation)).build();
+            shape = surfaces.apply(RenderSettings.builder()).interpolation(RenderOptions.interpolation(interpolation)).step(step)
+                    .slice(RenderOptions.parseSlice(slice)).build();
         } catch (RenderOptions.UsageException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
@@ -235,7 +252,7 @@ final class FigureCommand implements Callable<Integer> {
             g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
         }
         Map<Integer, Volume> cameraVolume = new HashMap<>();
-        try (RaycastRenderer renderer = new RaycastRenderer()) {
+        try (RaycastRenderer renderer = new RaycastRenderer(threads > 0 ? threads : Runtime.getRuntime().availableProcessors())) {
             for (int r = 0; r < nRows; r++) {
                 for (int c = 0; c < nCols; c++) {
                     Cell cell = cells[r][c];

@@ -418,6 +418,34 @@ class CommandLineTest {
     }
 
     @Test
+    void figureTakesTheSliceStepAndThreadsThatRenderTakes() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        Path fig = tmp.resolve("fig.png");
+        Run r = run("figure", head, "--modes", "slicer,composite", "--slice", "x:0.3", "--step", "0.75", "--threads", "1", "--jitter", "0",
+                "--size", "40", "--out", fig.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage img = ImageIO.read(fig.toFile());
+        int left = img.getWidth() - 2 * 40;
+        int top = Math.max(18, 40 / 12);
+        String[][] cells = {{"--mode", "slicer", "--slice", "x:0.3"}, {"--mode", "composite", "--step", "0.75"}};
+        for (int c = 0; c < cells.length; c++) {
+            Path one = tmp.resolve("one.png");
+            String[] args = Stream.concat(Stream.of("render", head, "--size", "40", "--out", one.toString()), Stream.of(cells[c])).toArray(String[]::new);
+            assertEquals(0, run(args).code());
+            BufferedImage want = ImageIO.read(one.toFile());
+            int differ = 0;
+            for (int y = 0; y < 40; y++) {
+                for (int x = 0; x < 40; x++) {
+                    differ += (want.getRGB(x, y) | 0xFF000000) != (img.getRGB(left + c * 40 + x, top + y) | 0xFF000000) ? 1 : 0;
+                }
+            }
+            assertEquals(0, differ, String.join(" ", cells[c]) + ": the cell is render's image");
+        }
+        assertEquals(2, run("figure", head, "--step", "-1", "--out", fig.toString()).code());
+        assertEquals(2, run("figure", head, "--slice", "w:2", "--out", fig.toString()).code());
+    }
+
+    @Test
     void theReportsThreeTablesAreOneCommandEach() throws Exception {
         String a = TestData.dataset("series/impact-a.pvd").toString();
         String b = TestData.dataset("series/impact-b.pvd").toString();
