@@ -15,7 +15,6 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.TreeSet;
 import volvis.tf.ControlPoint;
 import volvis.tf.TFColor;
 import volvis.tf.TransferFunction;
@@ -88,22 +87,29 @@ public final class PresetIO {
             throw new FileFormatException(file, "not a transfer-function preset (expected a list of objects with RGBPoints and Points)");
         }
         double[] rgb = numbers(file, preset, "RGBPoints", 4);
-        double[] pts = preset.has("Points") ? numbers(file, preset, "Points", 4) : new double[] {rgb[0], 1, 0.5, 0, rgb[rgb.length - 4], 1, 0.5, 0};
-        TreeSet<Double> values = new TreeSet<>();
-        for (int i = 0; i < rgb.length; i += 4) {
-            values.add(rgb[i]);
-        }
-        for (int i = 0; i < pts.length; i += 4) {
-            values.add(pts[i]);
+        // without opacities, ParaView keeps the opacity function it has, by default a ramp from 0 to 1 over the range
+        double[] pts = preset.has("Points") ? numbers(file, preset, "Points", 4) : new double[] {rgb[0], 0, 0.5, 0, rgb[rgb.length - 4], 1, 0.5, 0};
+        // every value of either list, as often as the list that repeats it most: two points at one value are a step
+        // (the editor makes them when it clamps a point onto its neighbour), which one point would lose
+        java.util.TreeMap<Double, Integer> values = new java.util.TreeMap<>();
+        for (double[] list : new double[][] {rgb, pts}) {
+            java.util.Map<Double, Integer> here = new java.util.HashMap<>();
+            for (int i = 0; i < list.length; i += 4) {
+                here.merge(list[i], 1, Integer::sum);
+            }
+            here.forEach((v, k) -> values.merge(v, k, Math::max));
         }
         List<ControlPoint> points = new ArrayList<>();
         try {
-            for (double v : values) {
-                double r = piecewise(rgb, v, 1);
-                double g = piecewise(rgb, v, 2);
-                double b = piecewise(rgb, v, 3);
-                double a = piecewise(pts, v, 1);
-                points.add(new ControlPoint(v, new TFColor(r, g, b, a)));
+            for (var e : values.entrySet()) {
+                double v = e.getKey();
+                for (int j = 0; j < e.getValue(); j++) {
+                    double r = at(rgb, v, 1, j);
+                    double g = at(rgb, v, 2, j);
+                    double b = at(rgb, v, 3, j);
+                    double a = at(pts, v, 1, j);
+                    points.add(new ControlPoint(v, new TFColor(r, g, b, a)));
+                }
             }
         } catch (IllegalArgumentException e) {
             throw new FileFormatException(file, e.getMessage());
@@ -113,6 +119,25 @@ public final class PresetIO {
             name = String.valueOf(file.getFileName()).replaceFirst("(?i)\\.json$", "");
         }
         return new TransferFunction(points, name);
+    }
+
+    /**
+     * Component {@code c} of the {@code j}-th point at value {@code v} of a flat quadruple list: that point's own where
+     * the list has one (its last, if it has fewer than j + 1 there), else the list's piecewise-linear interpolation.
+     */
+    private static double at(double[] quads, double v, int c, int j) {
+        int seen = 0;
+        int last = -1;
+        for (int i = 0; i < quads.length; i += 4) {
+            if (quads[i] == v) {
+                if (seen == j) {
+                    return quads[i + c];
+                }
+                seen++;
+                last = i;
+            }
+        }
+        return last >= 0 ? quads[last + c] : piecewise(quads, v, c);
     }
 
     /** Piecewise-linear interpolation of component {@code c} of a flat quadruple list at {@code v}. */

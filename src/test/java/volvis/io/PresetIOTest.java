@@ -46,6 +46,39 @@ class PresetIOTest {
     }
 
     @Test
+    void twoPointsAtOneValueAreAStepThatASaveKeeps() throws IOException {
+        // ParaView's layout with a step at 100: black and transparent below, white and 0.8 opaque above (found by review)
+        Path f = Files.writeString(tmp.resolve("step.json"), "[{\"RGBPoints\": [0,0,0,0, 100,0,0,0, 100,1,1,1, 200,1,1,1],"
+                + " \"Points\": [0,0,0.5,0, 100,0,0.5,0, 100,0.8,0.5,0, 200,0.8,0.5,0]}]");
+        TransferFunction tf = PresetIO.read1D(f);
+        assertEquals(4, tf.size(), "both points at 100");
+        assertEquals(0.8, tf.evaluate(150).a(), 1e-12, "above the step");
+        assertEquals(0.0, tf.evaluate(50).a(), 1e-12, "below it");
+        assertEquals(1.0, tf.evaluate(150).r(), 1e-12);
+        // and what the editor makes (a point clamped onto its neighbour) loads back the same
+        Path g = tmp.resolve("again.json");
+        PresetIO.write1D(tf, "step", g);
+        assertEquals(tf.points(), PresetIO.read1D(g).points());
+        // a colour step with one opacity point there: both colours, the one opacity
+        Path h = Files.writeString(tmp.resolve("colours.json"), "[{\"RGBPoints\": [0,1,0,0, 10,1,0,0, 10,0,0,1, 20,0,0,1],"
+                + " \"Points\": [0,0.5,0.5,0, 20,0.5,0.5,0]}]");
+        TransferFunction c = PresetIO.read1D(h);
+        assertEquals(1.0, c.evaluate(5).r(), 1e-12);
+        assertEquals(1.0, c.evaluate(15).b(), 1e-12);
+        assertEquals(0.5, c.evaluate(10).a(), 1e-12);
+    }
+
+    @Test
+    void aPresetWithoutOpacitiesRampsFromTransparentToOpaqueAsParaViewsDefault() throws IOException {
+        Path f = Files.writeString(tmp.resolve("colours-only.json"), "[{\"RGBPoints\": [0,0,0,1, 50,0,1,0, 200,1,0,0]}]");
+        TransferFunction tf = PresetIO.read1D(f);
+        assertEquals(0.0, tf.evaluate(0).a(), 1e-12);
+        assertEquals(0.25, tf.evaluate(50).a(), 1e-12);
+        assertEquals(1.0, tf.evaluate(200).a(), 1e-12);
+        assertEquals(1.0, tf.evaluate(50).g(), 1e-12, "the colours as given");
+    }
+
+    @Test
     void badPresetsGiveOneLineNamingTheFile() throws IOException {
         Path notJson = Files.writeString(tmp.resolve("a.json"), "[{ RGBPoints: [0, 1, ");
         assertEquals(notJson + ": not valid JSON", assertThrows(FileFormatException.class, () -> PresetIO.read1D(notJson))
