@@ -740,7 +740,7 @@ class MainWindowTest {
     @Test
     void theStepControlIsInTheVolumesUnitsAndStartsFromTheAutomaticStep() throws Exception {
         // a volume of kilometre cells
-        byte[] header = ("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nspacings: 1000 1000 2000\nencoding: raw\n\n")
+        byte[] header = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nspacings: 1000 1000 2000\nencoding: raw\n\n"
                 .getBytes(java.nio.charset.StandardCharsets.US_ASCII);
         byte[] data = new byte[512];
         java.util.Arrays.fill(data, (byte) 100);
