@@ -61,12 +61,21 @@ final class FrameScheduler implements AutoCloseable {
         }
     }
 
-    /** Drops the request of {@code c} that waits, if any (one that renders is left to end: its pane ignores it). */
+    /**
+     * Drops the request of {@code c} that waits, if any; one that renders is left to end (its pane ignores it), and is
+     * not put back if a newer frame pre-empts it.
+     */
     void withdraw(RenderController c) {
         synchronized (lock) {
             pending.remove(c);
+            if (running != null && running.owner() == c) {
+                runningWithdrawn = true;
+            }
         }
     }
+
+    /** True once the request rendering has been withdrawn (guarded by the lock; reset when the next starts). */
+    private boolean runningWithdrawn;
 
     boolean isIdle(RenderController c) {
         synchronized (lock) {
@@ -113,6 +122,7 @@ final class FrameScheduler implements AutoCloseable {
                 }
                 r = take();
                 running = r;
+                runningWithdrawn = false;
             }
             try {
                 // interactive frames (a drag, a run playing) leave one core to the event thread, so that
@@ -122,8 +132,8 @@ final class FrameScheduler implements AutoCloseable {
                 r.owner().deliver(r, result);
             } catch (CancellationException preempted) {
                 synchronized (lock) {
-                    // put back unless its pane has asked for a newer frame meanwhile
-                    if (!pending.containsKey(r.owner()) && !closed) {
+                    // put back unless its pane has asked for a newer frame meanwhile, or no longer wants it
+                    if (!pending.containsKey(r.owner()) && !closed && !runningWithdrawn) {
                         pending.put(r.owner(), r);
                     }
                 }

@@ -148,9 +148,15 @@ final class ImageSaver {
         return worker;
     }
 
+    /** What one pane of a comparison holds when it is saved: its frame, and what renders it again if that is not current. */
+    private record PaneShot(VolumeView.ShownFrame frame, boolean current, Pane pane, volvis.render.Scene scene,
+                            volvis.render.RenderSettings settings, volvis.io.ColourLegend legend, String label) {
+    }
+
     /**
-     * Writes every pane's current frame into one PNG, laid out as on screen, each with its label in
-     * its corner; returns the worker.
+     * Writes every pane's image into one PNG, laid out as on screen, each with its label in its corner; returns the
+     * worker. A pane whose frame on screen is not its current picture (an edit's frame still on its way, the unshaded
+     * frame before the gradient, the 2D mode's empty view) is rendered again from its settings, as Save image does.
      */
     SwingWorker<Void, Void> saveComparison(Path out) {
         List<Pane> all = panes.get();
@@ -158,10 +164,13 @@ final class ImageSaver {
         int rows = (all.size() + cols - 1) / cols;
         int cw = 0;
         int ch = 0;
-        List<VolumeView.ShownFrame> frames = new ArrayList<>();
+        List<PaneShot> shots = new ArrayList<>();
         for (Pane p : all) {
             VolumeView.ShownFrame f = p.view.currentFrame();
-            frames.add(f);
+            boolean current = f != null && !f.result().interactive() && p.controller.isIdle() && !p.state.isAdjusting();
+            // the transfer functions are copied here, on the event thread, not read by the worker
+            var scene = p.state.dataset() != null ? RenderController.snapshot(p.state.dataset()) : null;
+            shots.add(new PaneShot(f, current, p, scene, p.state.settings(), p.view.legend(), p.view.label()));
             if (f != null) {
                 cw = Math.max(cw, f.result().width());
                 ch = Math.max(ch, f.result().height());
@@ -170,31 +179,34 @@ final class ImageSaver {
         if (cw == 0) {
             return null;
         }
-        BufferedImage img = new BufferedImage(cols * cw, rows * ch, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = img.createGraphics();
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
-        for (int i = 0; i < all.size(); i++) {
-            int x = (i % cols) * cw;
-            int y = (i / cols) * ch;
-            VolumeView.ShownFrame f = frames.get(i);
-            if (f != null) {
-                g.drawImage(Png.image(f.result()), x, y, null);
-            }
-            volvis.io.ColourLegend legend = all.get(i).view.legend();
-            if (f != null && legend != null) {
-                legend.draw(g, x, y, f.result().width(), f.result().height());
-            }
-            String label = all.get(i).view.label();
-            if (label != null) {
-                VolumeView.drawLabel(g, label, x, y);
-            }
-        }
-        g.dispose();
+        int width = cw;
+        int height = ch;
         status.accept("Saving " + out.getFileName() + "...");
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
+                BufferedImage img = new BufferedImage(cols * width, rows * height, BufferedImage.TYPE_INT_RGB);
+                Graphics2D g = img.createGraphics();
+                g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+                g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
+                for (int i = 0; i < shots.size(); i++) {
+                    int x = (i % cols) * width;
+                    int y = (i / cols) * height;
+                    PaneShot shot = shots.get(i);
+                    VolumeView.ShownFrame f = shot.frame();
+                    if (f != null) {
+                        RenderResult r = shot.current() || shot.scene() == null ? f.result()
+                                : shot.pane().controller.renderStill(shot.scene(), shot.settings(), f, f.result().width(), f.result().height());
+                        g.drawImage(Png.image(r), x, y, null);
+                        if (shot.legend() != null) {
+                            shot.legend().draw(g, x, y, r.width(), r.height());
+                        }
+                    }
+                    if (shot.label() != null) {
+                        VolumeView.drawLabel(g, shot.label(), x, y);
+                    }
+                }
+                g.dispose();
                 Png.write(img, out);
                 return null;
             }

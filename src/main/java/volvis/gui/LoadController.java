@@ -45,9 +45,20 @@ final class LoadController {
         }
     }
 
-    /** The load under way opens into {@code instead} if it was for {@code gone}, a pane that was removed. */
+    /**
+     * The load under way opens into {@code instead} if it was for {@code gone}, a pane that was removed; unless that
+     * pane has unsaved transfer-function edits, which the file would replace without the question Open asks: then the
+     * load is cancelled, and the status says why.
+     */
     void paneRemoved(Pane gone, Pane instead) {
-        if (target == gone) {
+        if (target != gone || !isLoading()) {
+            return;
+        }
+        if (instead.hasUnsavedEdits()) {
+            target = null;
+            cancel();
+            host.status("Loading cancelled: its pane was closed, and the pane left has unsaved edits");
+        } else {
             target = instead;
         }
     }
@@ -82,6 +93,10 @@ final class LoadController {
                 panel.showIdle();
                 // read now: the pane it was for may have been removed meanwhile (paneRemoved)
                 Pane target = LoadController.this.target;
+                if (target == null) {
+                    // cancelled when its pane was closed (paneRemoved said so)
+                    return;
+                }
                 String keep = current(target);
                 try {
                     Dataset d = get();

@@ -181,6 +181,10 @@ public final class MainWindow extends JFrame {
     /** Listens to a pane: its state, its camera, its frames' timing, clicks that select it, its keys. */
     private void wire(Pane p) {
         p.state.addListener(change -> {
+            if (!panes.contains(p)) {
+                // a pane taken away: its gradient may still arrive (a shared computation), and nothing is to be drawn
+                return;
+            }
             switch (change) {
                 case DATASET -> {
                     Dataset d = p.state.dataset();
@@ -405,6 +409,26 @@ public final class MainWindow extends JFrame {
         setTitle(d == null || d.file() == null ? "VolVis" : d.title() + " — VolVis");
     }
 
+    /**
+     * {@link #setPaneCount} as the user asks for it (the Explore tab's layout, View > Compare): the panes that would
+     * close (the last ones, whichever is selected) take their own edited transfer functions with them, so the window
+     * asks first, as Open does; No keeps them, and the layout box says so.
+     */
+    void choosePaneCount(int n) {
+        List<Pane> staying = panes.subList(0, Math.min(n, panes.size()));
+        boolean unsaved = false;
+        for (int i = n; i < panes.size(); i++) {
+            unsaved |= panes.get(i).losesUnsavedEdits(staying);
+        }
+        if (unsaved && isShowing() && JOptionPane.showConfirmDialog(this,
+                "A pane that would close has unsaved transfer-function edits. Close it anyway?", "Unsaved edits",
+                JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
+            explorePanel.showLayout(panes.size());
+            return;
+        }
+        setPaneCount(n);
+    }
+
     /** Shows one, two (side by side) or four (2 x 2) panes; new panes start with the selected pane's dataset. */
     void setPaneCount(int n) {
         if (n != 1 && n != 2 && n != 4) {
@@ -421,6 +445,11 @@ public final class MainWindow extends JFrame {
             gone.state.release();
             gone.controller.withdraw();
             updateShownSources();
+            if (playGroup.contains(gone)) {
+                List<Pane> rest = new ArrayList<>(playGroup);
+                rest.remove(gone);
+                playGroup = rest;
+            }
             forgetDerivatives(gone, null);
             loads.paneRemoved(gone, selected);
             paneGrid.remove(gone.component);
@@ -848,18 +877,7 @@ public final class MainWindow extends JFrame {
 
         @Override
         public void setLayout(int n) {
-            // the panes that would go: their own edited transfer functions go with them, so ask first, as Open does
-            boolean unsaved = false;
-            for (int i = n; i < panes.size(); i++) {
-                unsaved |= panes.get(i) != selected && panes.get(i).hasUnsavedEdits();
-            }
-            if (unsaved && isShowing() && JOptionPane.showConfirmDialog(MainWindow.this,
-                    "A pane that would close has unsaved transfer-function edits. Close it anyway?", "Unsaved edits",
-                    JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
-                explorePanel.showLayout(panes.size());
-                return;
-            }
-            setPaneCount(n);
+            choosePaneCount(n);
         }
 
         @Override

@@ -134,6 +134,24 @@ final class Pane {
         return false;
     }
 
+    /**
+     * True if a transfer function this pane has shown was edited and is not also held by one of {@code staying} (a
+     * linked function lives on there): what closing this pane would lose.
+     */
+    boolean losesUnsavedEdits(java.util.Collection<Pane> staying) {
+        for (TransferFunction t : tf1.values()) {
+            if (t.hasUnsavedEdits() && staying.stream().noneMatch(q -> q.tf1.containsValue(t))) {
+                return true;
+            }
+        }
+        for (TransferFunction2D t : tf2.values()) {
+            if (t.hasUnsavedEdits() && staying.stream().noneMatch(q -> q.tf2.containsValue(t))) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     TransferFunction transferFunction(String field) {
         return tf1.get(field);
     }

@@ -241,10 +241,10 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
      * box starts). A fixed range in world units fits millimetre data and no other: kilometre cells asked for
      * thousands of samples a voxel, micrometre ones could not be sampled finer than fifty voxels.
      */
-    private void fitStep(double chosen) {
+    private double fitStep(double chosen) {
         Dataset d = state.dataset();
         if (d == null) {
-            return;
+            return chosen;
         }
         double[] sp = d.volume().spacing();
         double voxel = Math.min(Math.abs(sp[0]), Math.min(Math.abs(sp[1]), Math.abs(sp[2])));
@@ -263,7 +263,11 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         } else {
             step.setValue(value);
         }
+        return chosen > 0 ? value : chosen;
     }
+
+    /** The step {@link #show} fitted into the shown volume's range (the settings' own, or 0 for the automatic step). */
+    private double refit;
 
     private static JSpinner spinner(double value, double min, double max, double stepSize) {
         return new JSpinner(new SpinnerNumberModel(value, min, max, stepSize));
@@ -286,7 +290,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             interactiveStep.setValue(s.interactiveStepFactor());
             autoStep.setSelected(s.step() == 0);
             step.setEnabled(s.step() != 0);
-            fitStep(s.step());
+            refit = fitStep(s.step());
             interpolation.setSelectedIndex(java.util.Arrays.asList(FILTERS).indexOf(s.interpolation()));
             jitter.setSelected(s.jitter() > 0);
             termination.setValue((int) Math.round(100 * s.earlyTermination()));
@@ -299,6 +303,10 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             sliceWhere.setText(where(s.slice()));
         } finally {
             updating = false;
+        }
+        if (refit != s.step()) {
+            // a step of the user's own outside this volume's range (set on another file's grid): the one shown is the one used
+            state.setSettings(s.toBuilder().step(refit).build());
         }
     }
 

@@ -201,11 +201,20 @@ final class RenderController implements AutoCloseable {
         // the frames go on first: the dialog is modal
         state.gradientChanged();
         if (dv.failure() != null) {
+            // once per file: the steps of a run played with shading would each fail alike, a modal dialog apiece
+            Object file = d.source() != null ? d.source() : d.volume();
+            if (file == failureSaidFor) {
+                return;
+            }
+            failureSaidFor = file;
             String why = dv.failure();
             SwingUtilities.invokeLater(() -> MainWindow.reportError(view, "Shown without the gradient", why
                     + ". Shading and the 2D transfer function need it; MIP, the slicer and unshaded compositing do not."));
         }
     }
+
+    /** The file (its source, or the volume of one without) whose gradient's failure was last said, on the event thread. */
+    private Object failureSaidFor;
 
     /** Marks this pane as the one being dragged (its frames go first), or not. */
     void setPriority(boolean on) {

@@ -42,9 +42,9 @@ final class WindowActions {
         }
         viewMenu.addSeparator();
         JMenu compare = new JMenu("Compare");
-        compare.add(item("Single view", null, () -> w.setPaneCount(1)));
-        compare.add(item("Side by side (1 x 2)", null, () -> w.setPaneCount(2)));
-        compare.add(item("Four panes (2 x 2)", null, () -> w.setPaneCount(4)));
+        compare.add(item("Single view", null, () -> w.choosePaneCount(1)));
+        compare.add(item("Side by side (1 x 2)", null, () -> w.choosePaneCount(2)));
+        compare.add(item("Four panes (2 x 2)", null, () -> w.choosePaneCount(4)));
         compare.addSeparator();
         javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
         link.addActionListener(e -> {

@@ -198,13 +198,25 @@ class ExploreWindowTest {
         assertArrayEquals(before, GuiActionRunner.execute(() -> right.view.camera().modelview()), "the other pane stayed");
 
         Path png = tmp.resolve("comparison.png");
-        GuiActionRunner.execute(() -> window.saveComparison(png));
-        GuiTestSupport.waitFor("the comparison PNG", 30, () -> Files.exists(png) && png.toFile().length() > 1000);
-        Thread.sleep(200);
+        GuiActionRunner.execute(() -> window.saveComparison(png)).get(60, java.util.concurrent.TimeUnit.SECONDS);
         BufferedImage img = ImageIO.read(png.toFile());
         RenderResult l = left.view.currentFrame().result();
         assertEquals(2 * l.width(), img.getWidth(), "two panes side by side");
         assertEquals(l.height(), img.getHeight());
+        int centre = l.width() * (l.height() / 2) + l.width() / 2;
+        assertEquals(l.argb()[centre] | 0xFF000000, img.getRGB(l.width() / 2, l.height() / 2) | 0xFF000000, "the left pane's frame");
+
+        // saved in the same event-thread turn as an edit that makes the left pane empty: the file has the edit, not the
+        // frame still on screen (found by review)
+        assertTrue((l.argb()[centre] & 0xFFFFFF) != 0, "something shows at the left pane's centre");
+        Path edited = tmp.resolve("edited.png");
+        GuiActionRunner.execute(() -> {
+            var tf = left.state.dataset().transferFunction();
+            tf.setPoints(tf.points().stream().map(q -> new ControlPoint(q.value(), q.color().withAlpha(0))).toList());
+            return window.saveComparison(edited);
+        }).get(60, java.util.concurrent.TimeUnit.SECONDS);
+        BufferedImage e = ImageIO.read(edited.toFile());
+        assertEquals(0, e.getRGB(l.width() / 2, l.height() / 2) & 0xFFFFFF, "the left pane as edited: nothing shows");
     }
 
     @Test
@@ -580,6 +592,61 @@ class ExploreWindowTest {
         fixture.comboBox("compare-layout").selectItem("single view");
         GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved transfer-function edits.*"), true);
         GuiTestSupport.waitFor("one pane", 30, () -> onEdt(() -> window.panes.size() == 1));
+    }
+
+    @Test
+    void closingTheSelectedPaneWithEditsAsksFromTheMenuTooAndALinkedEditIsNotAskedAbout() {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane right = window.panes.get(1);
+        GuiActionRunner.execute(() -> {
+            window.select(right);
+            var tf = right.state.dataset().transferFunction();
+            tf.set(1, new ControlPoint(tf.point(1).value(), tf.point(1).color().withAlpha(0.42)));
+            return null;
+        });
+        // View > Compare > Single view, with the selected (right) pane's edits: asked, and No keeps both
+        SwingUtilities.invokeLater(() -> window.choosePaneCount(1));
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved transfer-function edits.*"), false);
+        assertEquals(2, GuiActionRunner.execute(() -> window.panes.size()));
+        // linked (Yes to linking over the right pane's edits): its functions are the left one's, so closing it loses
+        // nothing and asks nothing
+        GuiActionRunner.execute(() -> window.select(window.panes.get(0)));
+        SwingUtilities.invokeLater(() -> window.setLinkTransferFunctions(true));
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved edits, which linking replaces.*"), true);
+        GuiTestSupport.waitFor("linked", 10, () -> onEdt(() -> right.state.dataset().transferFunction()
+                == window.panes.get(0).state.dataset().transferFunction()));
+        GuiActionRunner.execute(() -> {
+            var shared = window.panes.get(0).state.dataset().transferFunction();
+            shared.set(1, new ControlPoint(shared.point(1).value(), shared.point(1).color().withAlpha(0.3)));
+            window.choosePaneCount(1);
+            return null;
+        });
+        assertEquals(1, GuiActionRunner.execute(() -> window.panes.size()), "closed without a question");
+    }
+
+    @Test
+    void aFileLoadingForAPaneThatClosesIsNotOpenedOverAnotherPanesUnsavedEdits() {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        var before = GuiActionRunner.execute(() -> left.state.dataset());
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> {
+            var tf = left.state.dataset().transferFunction();
+            tf.set(1, new ControlPoint(tf.point(1).value(), tf.point(1).color().withAlpha(0.42)));
+            window.select(right);
+            window.load(brain);
+            window.setPaneCount(1);
+            return null;
+        });
+        GuiTestSupport.waitFor("the load to end", 60, () -> onEdt(() -> !window.loadPanel.cancel.isEnabled()));
+        assertSame(before, GuiActionRunner.execute(() -> left.state.dataset()), "the left pane's dataset and edits stay");
+        assertTrue(GuiActionRunner.execute(() -> window.statusText()).startsWith("Loading cancelled: its pane was closed"),
+                GuiActionRunner.execute(() -> window.statusText()));
     }
 
     private void drag(Pane p) {

@@ -759,6 +759,11 @@ class MainWindowTest {
         GuiActionRunner.execute(() -> auto.doClick());
         assertEquals(500.0, GuiActionRunner.execute(() -> window.state.settings().step()), 1e-9,
                 "unticked: the step the automatic one was, half of 1000");
+        // a step of the user's own, on another file's grid, comes into that grid's range: the one shown is the one used
+        Path mm = TestData.dataset("fld/neghip.fld");
+        GuiActionRunner.execute(() -> window.load(mm));
+        GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> mm.equals(window.state.dataset().file())));
+        assertEquals(10.0, GuiActionRunner.execute(() -> window.state.settings().step()), 1e-9, "500 became ten of neghip's unit spacings");
     }
 
     @Test

@@ -161,6 +161,15 @@ class DatasetWrappersTest {
         return read;
     }
 
+    /** Waits until {@code t} waits (parked in a read, or for one). */
+    private static void awaitWaiting(Thread t) throws InterruptedException {
+        long end = System.nanoTime() + 10_000_000_000L;
+        while (t.getState() != Thread.State.WAITING && System.nanoTime() < end) {
+            Thread.sleep(5);
+        }
+        assertEquals(Thread.State.WAITING, t.getState(), "the second thread waits");
+    }
+
     @Test
     void twoThreadsAskingForTheSameStepShareOneRead() throws Exception {
         HeldSource held = new HeldSource();
@@ -180,11 +189,7 @@ class DatasetWrappersTest {
             asker.start();
             // the second thread waits (for the first's read, or, were the read not shared, in the source's own), and
             // only then is the first read let go: a late second thread would find the cache and prove nothing
-            long end = System.nanoTime() + 10_000_000_000L;
-            while (asker.getState() != Thread.State.WAITING && System.nanoTime() < end) {
-                Thread.sleep(5);
-            }
-            assertEquals(Thread.State.WAITING, asker.getState(), "the second thread waits");
+            awaitWaiting(asker);
             assertEquals(1, held.get(), "it waits without a read of its own");
             held.release.countDown();
             asker.join(10_000);
@@ -197,20 +202,31 @@ class DatasetWrappersTest {
     }
 
     @Test
-    void aWaiterWhoseSharedReadFailsOrIsCancelledReadsTheStepItself() throws Exception {
+    void aWaiterWhoseSharedReadFailsReadsTheStepItself() throws Exception {
         HeldSource held = new HeldSource();
         held.fail = true;
         CachedDataset c = new CachedDataset(held.dataset(), 1000);
         java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
         try {
             var ahead = firstRead(pool, held, c, 2);
-            var asked = pool.submit(() -> c.read("rho", 2, LoadProgress.NONE));
-            Thread.sleep(100);
+            java.util.concurrent.atomic.AtomicReference<Volume> got = new java.util.concurrent.atomic.AtomicReference<>();
+            Thread asker = new Thread(() -> {
+                try {
+                    got.set(c.read("rho", 2, LoadProgress.NONE));
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                }
+            });
+            asker.start();
+            // the first read is let go only once the second waits for it: a second that came late would read alone
+            awaitWaiting(asker);
+            assertEquals(1, held.get(), "the second waits for the first's read");
             held.release.countDown();
             // the first read fails, and says so; the waiter then reads the step itself, and that read succeeds
             var first = assertThrows(java.util.concurrent.ExecutionException.class, () -> ahead.get(10, java.util.concurrent.TimeUnit.SECONDS));
             assertEquals(Path.of("source.vti") + ": the first read fails", first.getCause().getMessage());
-            assertEquals("rho2", asked.get(10, java.util.concurrent.TimeUnit.SECONDS).name());
+            asker.join(10_000);
+            assertEquals("rho2", got.get().name());
             assertEquals(2, held.get(), "the waiter read again");
             assertTrue(c.isCached("rho", 2));
         } finally {

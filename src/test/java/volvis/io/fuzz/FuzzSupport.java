@@ -237,7 +237,6 @@ final class FuzzSupport {
         }
     }
 
-    /** A file of the shared benchmark folder (beside the datasets), or null when it is absent. */
     /** A shared bench file's bytes, or null where it is absent off CI ({@link volvis.TestData#bench}: a failure under CI). */
     static byte[] sharedBench(String name) {
         Path f = volvis.TestData.bench(name);
