@@ -236,72 +236,30 @@ class ExploreWindowTest {
     }
 
     /**
-     * A source that reads as {@code of} does, except that a read of a step after the first waits until {@link #release}
-     * (or its thread's interruption): what a slow disk or a large step does to the window's background reads.
+     * A source that reads as {@code of} does, counting the reads of each step, except that a read of a step {@code holds}
+     * takes waits until {@link #release} (or its thread's interruption): what a slow disk or a large step does to the
+     * window's background reads.
      */
     private static final class HeldSource implements volvis.io.Dataset {
         private final volvis.io.Dataset of;
+        private final java.util.function.IntPredicate holds;
+        private final java.util.concurrent.ConcurrentHashMap<Integer, java.util.concurrent.atomic.AtomicInteger> reads =
+                new java.util.concurrent.ConcurrentHashMap<>();
         final java.util.concurrent.CountDownLatch entered = new java.util.concurrent.CountDownLatch(1);
         private final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
 
+        /** Holding every step after the first. */
         HeldSource(volvis.io.Dataset of) {
+            this(of, step -> step > 0);
+        }
+
+        HeldSource(volvis.io.Dataset of, java.util.function.IntPredicate holds) {
             this.of = of;
+            this.holds = holds;
         }
 
         void release() {
             release.countDown();
-        }
-
-        @Override
-        public Path file() {
-            return of.file();
-        }
-
-        @Override
-        public String format() {
-            return of.format();
-        }
-
-        @Override
-        public volvis.volume.Grid grid() {
-            return of.grid();
-        }
-
-        @Override
-        public List<volvis.io.FieldInfo> fields() {
-            return of.fields();
-        }
-
-        @Override
-        public double[] times() {
-            return of.times();
-        }
-
-        @Override
-        public volvis.volume.Volume read(String field, int step, volvis.io.LoadProgress progress) throws java.io.IOException {
-            if (step > 0) {
-                entered.countDown();
-                try {
-                    release.await();
-                } catch (InterruptedException e) {
-                    throw new java.io.InterruptedIOException("cancelled");
-                }
-            }
-            return of.read(field, step, progress);
-        }
-    }
-
-    /** A source that reads as {@code of} does, counting the reads of each step, and holding those of step {@code held} until released. */
-    private static final class CountingSource implements volvis.io.Dataset {
-        private final volvis.io.Dataset of;
-        private final int held;
-        final java.util.concurrent.ConcurrentHashMap<Integer, java.util.concurrent.atomic.AtomicInteger> reads = new java.util.concurrent.ConcurrentHashMap<>();
-        final java.util.concurrent.CountDownLatch entered = new java.util.concurrent.CountDownLatch(1);
-        final java.util.concurrent.CountDownLatch release = new java.util.concurrent.CountDownLatch(1);
-
-        CountingSource(volvis.io.Dataset of, int held) {
-            this.of = of;
-            this.held = held;
         }
 
         int reads(int step) {
@@ -337,7 +295,7 @@ class ExploreWindowTest {
         @Override
         public volvis.volume.Volume read(String field, int step, volvis.io.LoadProgress progress) throws java.io.IOException {
             reads.computeIfAbsent(step, k -> new java.util.concurrent.atomic.AtomicInteger()).incrementAndGet();
-            if (step == held) {
+            if (holds.test(step)) {
                 entered.countDown();
                 try {
                     release.await();
@@ -352,7 +310,7 @@ class ExploreWindowTest {
     @Test
     void aReadAheadQueuedForAFileNoLongerShownIsNotRead() throws Exception {
         Pane p = window.panes.get(0);
-        CountingSource counting = new CountingSource(GuiActionRunner.execute(() -> p.state.dataset().source()), 2);
+        HeldSource counting = new HeldSource(GuiActionRunner.execute(() -> p.state.dataset().source()), step -> step == 2);
         Dataset d0 = DatasetLoader.forStep(counting, "tev", 0, null, null, null, false, f -> { });
         GuiActionRunner.execute(() -> p.state.setDataset(d0));
         // step 1 shown: its read-ahead of step 2 is held, which keeps the read-ahead thread busy
@@ -364,7 +322,7 @@ class ExploreWindowTest {
         Path other = TestData.dataset("fld/neghip.fld");
         GuiActionRunner.execute(() -> window.load(other));
         GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> other.equals(p.state.dataset().file())));
-        counting.release.countDown();
+        counting.release();
         // the queued read-ahead runs next on its thread and must find the run no longer shown; a task queued behind it
         // tells when it has had its turn
         GuiActionRunner.execute(() -> window.readAheadsDone()).get(30, java.util.concurrent.TimeUnit.SECONDS);

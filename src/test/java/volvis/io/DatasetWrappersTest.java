@@ -161,6 +161,19 @@ class DatasetWrappersTest {
         return read;
     }
 
+    /** A started thread that reads step {@code step} of {@code c} into {@code got}. */
+    private static Thread asker(CachedDataset c, int step, LoadProgress progress, java.util.concurrent.atomic.AtomicReference<Volume> got) {
+        Thread t = new Thread(() -> {
+            try {
+                got.set(c.read("rho", step, progress));
+            } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        });
+        t.start();
+        return t;
+    }
+
     /** Waits until {@code t} waits (parked in a read, or for one). */
     private static void awaitWaiting(Thread t) throws InterruptedException {
         long end = System.nanoTime() + 10_000_000_000L;
@@ -179,14 +192,7 @@ class DatasetWrappersTest {
             var ahead = firstRead(pool, held, c, 1);
             java.util.List<Double> progress = new java.util.concurrent.CopyOnWriteArrayList<>();
             java.util.concurrent.atomic.AtomicReference<Volume> got = new java.util.concurrent.atomic.AtomicReference<>();
-            Thread asker = new Thread(() -> {
-                try {
-                    got.set(c.read("rho", 1, progress::add));
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            });
-            asker.start();
+            Thread asker = asker(c, 1, progress::add, got);
             // the second thread waits (for the first's read, or, were the read not shared, in the source's own), and
             // only then is the first read let go: a late second thread would find the cache and prove nothing
             awaitWaiting(asker);
@@ -210,14 +216,7 @@ class DatasetWrappersTest {
         try {
             var ahead = firstRead(pool, held, c, 2);
             java.util.concurrent.atomic.AtomicReference<Volume> got = new java.util.concurrent.atomic.AtomicReference<>();
-            Thread asker = new Thread(() -> {
-                try {
-                    got.set(c.read("rho", 2, LoadProgress.NONE));
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                }
-            });
-            asker.start();
+            Thread asker = asker(c, 2, LoadProgress.NONE, got);
             // the first read is let go only once the second waits for it: a second that came late would read alone
             awaitWaiting(asker);
             assertEquals(1, held.get(), "the second waits for the first's read");
