@@ -172,15 +172,7 @@ final class FigureCommand implements Callable<Integer> {
                 RenderMode mode = RenderMode.fromLabel(t);
                 looks.add(new Look(mode, shaded && mode.shades()));
             }
-            if (!(jitter >= 0 && jitter <= 1)) {
-                throw new IllegalArgumentException("--jitter must lie in [0, 1]: " + jitter);
-            }
-            if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
-                throw new IllegalArgumentException("--step must be a finite number of world units, 0 for half the smallest spacing: " + step);
-            }
-            if (threads < 0 || threads > RenderOptions.MAX_THREADS) {
-                throw new IllegalArgumentException("--threads must lie in 0.." + RenderOptions.MAX_THREADS + " (0: all cores): " + threads);
-            }
+            RenderOptions.checkSampling(step, jitter, threads);
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
@@ -252,7 +244,7 @@ final class FigureCommand implements Callable<Integer> {
             g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
         }
         Map<Integer, Volume> cameraVolume = new HashMap<>();
-        try (RaycastRenderer renderer = new RaycastRenderer(threads > 0 ? threads : Runtime.getRuntime().availableProcessors())) {
+        try (RaycastRenderer renderer = new RaycastRenderer(RenderOptions.threadCount(threads))) {
             for (int r = 0; r < nRows; r++) {
                 for (int c = 0; c < nCols; c++) {
                     Cell cell = cells[r][c];

@@ -102,15 +102,7 @@ final class RenderOptions {
         if (size < 1 || size > 16384) {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
-        if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
-            throw new UsageException("--step must be a finite number of world units, 0 for half the smallest spacing: " + step);
-        }
-        if (!(jitter >= 0 && jitter <= 1)) {
-            throw new UsageException("--jitter must lie in [0, 1]: " + jitter);
-        }
-        if (threads < 0 || threads > MAX_THREADS) {
-            throw new UsageException("--threads must lie in 0.." + MAX_THREADS + " (0: all cores): " + threads);
-        }
+        checkSampling(step, jitter, threads);
         checkAngles(azimuth, elevation);
         ColourMap map = colourMap(colourMap, colour);
         return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
@@ -158,7 +150,25 @@ final class RenderOptions {
     }
 
     int threadCount() {
+        return threadCount(threads);
+    }
+
+    /** The render threads {@code --threads N} asks for: N, or all cores for 0. */
+    static int threadCount(int threads) {
         return threads > 0 ? threads : Runtime.getRuntime().availableProcessors();
+    }
+
+    /** A usage error unless --step, --jitter and --threads hold values a render can use (render and figure alike). */
+    static void checkSampling(double step, double jitter, int threads) {
+        if (!(step >= 0 && step < Double.POSITIVE_INFINITY)) {
+            throw new UsageException("--step must be a finite number of world units, 0 for half the smallest spacing: " + step);
+        }
+        if (!(jitter >= 0 && jitter <= 1)) {
+            throw new UsageException("--jitter must lie in [0, 1]: " + jitter);
+        }
+        if (threads < 0 || threads > MAX_THREADS) {
+            throw new UsageException("--threads must lie in 0.." + MAX_THREADS + " (0: all cores): " + threads);
+        }
     }
 
     /** Loads the volume and the transfer functions, and the gradient if {@code settings} need it. */
@@ -192,12 +202,9 @@ final class RenderOptions {
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
         Dataset d = VolumeIO.open(file);
         // a field or a step the file does not have is a bad argument (exit 2), found once the file is open
-        if (field != null && d.field(field) == null) {
-            throw new UsageException(file + ": no field '" + field + "' (fields: "
-                    + String.join(", ", d.fields().stream().map(volvis.io.FieldInfo::name).toList()) + ")");
-        }
-        if (time < 0 || time >= d.steps()) {
-            throw new UsageException(file + ": no time step " + time + " (steps 0 to " + (d.steps() - 1) + ")");
+        String lacking = d.lacks(field, time);
+        if (lacking != null) {
+            throw new UsageException(file + ": " + lacking);
         }
         Volume v = d.read(field != null ? field : d.defaultField(), time, LoadProgress.NONE);
         TransferFunction t = tf != null ? transferFunction(tf, v) : TransferFunction.defaultFor(v);

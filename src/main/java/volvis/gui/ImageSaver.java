@@ -126,9 +126,8 @@ final class ImageSaver {
                 rescaleProjection(shown.projection(), r.width() / (double) r.height(), w / (double) h));
         var settings = p.state.settings();
         var legend = p.view.legend();
-        // the frame on screen is the image only if nothing newer is on its way: not just after an edit (its frame is
-        // queued), not while the gradient is computed (the frame is unshaded, or the 2D mode's empty placeholder)
-        boolean current = !r.interactive() && p.controller.isIdle() && !p.state.isAdjusting();
+        // the frame on screen is the image only if it is current (showsCurrent); else the still is rendered
+        boolean current = showsCurrent(p, shown);
         status.accept("Saving " + out.getFileName() + "...");
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
@@ -146,6 +145,15 @@ final class ImageSaver {
         };
         worker.execute();
         return worker;
+    }
+
+    /**
+     * True if {@code f}, the frame pane {@code p} shows, is its picture as the settings say: a full-quality frame with
+     * nothing newer on its way (not just after an edit, whose frame is queued; not while the gradient is computed, when
+     * the frame is unshaded or the 2D mode's empty view). Event thread.
+     */
+    private static boolean showsCurrent(Pane p, VolumeView.ShownFrame f) {
+        return f != null && !f.result().interactive() && p.controller.isIdle() && !p.state.isAdjusting();
     }
 
     /** What one pane of a comparison holds when it is saved: its frame, and what renders it again if that is not current. */
@@ -167,7 +175,7 @@ final class ImageSaver {
         List<PaneShot> shots = new ArrayList<>();
         for (Pane p : all) {
             VolumeView.ShownFrame f = p.view.currentFrame();
-            boolean current = f != null && !f.result().interactive() && p.controller.isIdle() && !p.state.isAdjusting();
+            boolean current = showsCurrent(p, f);
             // the transfer functions are copied here, on the event thread, not read by the worker
             var scene = p.state.dataset() != null ? RenderController.snapshot(p.state.dataset()) : null;
             shots.add(new PaneShot(f, current, p, scene, p.state.settings(), p.view.legend(), p.view.label()));

@@ -803,10 +803,8 @@ public final class MainWindow extends JFrame {
             scopeOverSteps = on;
             Pane p = selected;
             Dataset d = p.state.dataset();
-            if (!on && p.histogramLoading != null) {
-                // back to this step before every step was read: that read is not wanted any more
-                p.histogramLoading.cancel(true);
-                p.histogramLoading = null;
+            // back to this step before every step was read: that read is not wanted any more
+            if (!on && p.cancelHistogramRead()) {
                 status.setText("Histogram over all steps cancelled");
                 if (!loads.isLoading()) {
                     loadPanel.showIdle();

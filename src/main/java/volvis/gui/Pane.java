@@ -121,17 +121,7 @@ final class Pane {
 
     /** True if a transfer function of any field this pane has shown was edited since it was made, loaded or saved. */
     boolean hasUnsavedEdits() {
-        for (TransferFunction t : tf1.values()) {
-            if (t.hasUnsavedEdits()) {
-                return true;
-            }
-        }
-        for (TransferFunction2D t : tf2.values()) {
-            if (t.hasUnsavedEdits()) {
-                return true;
-            }
-        }
-        return false;
+        return losesUnsavedEdits(List.of());
     }
 
     /**
@@ -177,9 +167,16 @@ final class Pane {
             stepLoading.cancel(true);
             stepLoading = null;
         }
-        if (histogramLoading != null) {
-            histogramLoading.cancel(true);
-            histogramLoading = null;
+        cancelHistogramRead();
+    }
+
+    /** Stops the read of every step for a histogram, if one runs; true if one did. */
+    boolean cancelHistogramRead() {
+        if (histogramLoading == null) {
+            return false;
         }
+        histogramLoading.cancel(true);
+        histogramLoading = null;
+        return true;
     }
 }

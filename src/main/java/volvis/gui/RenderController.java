@@ -145,7 +145,7 @@ final class RenderController implements AutoCloseable {
                 String why = dv.failure() != null ? dv.failure() : "computing the gradient for " + state.settings().mode().displayName() + "...";
                 SwingUtilities.invokeLater(() -> waitingListener.accept(why));
                 // frames asked for before (of the last dataset, or of other settings) are not shown over what follows
-                scheduler.withdraw(this);
+                withdraw();
                 synchronized (this) {
                     generation++;
                     if (shownVolume != d.volume()) {
@@ -171,12 +171,8 @@ final class RenderController implements AutoCloseable {
         }
         Dimension size = view.frameSize();
         Scene scene = snapshot(d);
-        int g;
-        synchronized (this) {
-            g = generation;
-        }
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
-                b.build(), refinement, awaiting, without, g));
+                b.build(), refinement, awaiting, without, generation()));
     }
 
     /** Starts the gradient of {@code d} (if it is not done, running or failed). Event thread. */

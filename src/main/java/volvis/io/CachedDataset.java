@@ -93,12 +93,10 @@ public final class CachedDataset implements Dataset {
      */
     @Override
     public Volume read(String field, int step, LoadProgress progress) throws IOException {
-        if (field(field) == null) {
-            throw new FileFormatException(file(), "no field '" + field + "' (fields: "
-                    + String.join(", ", fields().stream().map(FieldInfo::name).toList()) + ")");
-        }
-        if (step < 0 || step >= steps()) {
-            throw new FileFormatException(file(), "no time step " + step + " (steps 0 to " + (steps() - 1) + ")");
+        // a null field is no field here ("no field 'null'"), as before; lacks would take it for the default
+        String lacking = lacks(String.valueOf(field), step);
+        if (lacking != null) {
+            throw new FileFormatException(file(), lacking);
         }
         String k = key(field, step);
         while (true) {

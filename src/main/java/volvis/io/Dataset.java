@@ -58,6 +58,20 @@ public interface Dataset {
     }
 
     /**
+     * Why field {@code field} (null: the default, always there) of step {@code step} cannot be read, "no field 'x'
+     * (fields: ...)" or "no time step n (steps 0 to m)", or null when it can: the one wording for a caller's check.
+     */
+    default String lacks(String field, int step) {
+        if (field != null && field(field) == null) {
+            return "no field '" + field + "' (fields: " + String.join(", ", fields().stream().map(FieldInfo::name).toList()) + ")";
+        }
+        if (step < 0 || step >= steps()) {
+            return "no time step " + step + " (steps 0 to " + (steps() - 1) + ")";
+        }
+        return null;
+    }
+
+    /**
      * The anatomical frame the world coordinates are in, when the file says so: "RAS" (NIfTI with a
      * qform or sform, NRRD's right-anterior-superior), "LPS" (NRRD's left-posterior-superior, ITK's
      * MetaImage with an AnatomicalOrientation), "LAS"; null when the file does not say (VTK image
