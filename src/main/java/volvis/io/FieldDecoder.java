@@ -24,6 +24,21 @@ public final class FieldDecoder {
     }
 
     /**
+     * A floating-point number written as text, also in the spellings C's printf and numpy give the special values
+     * ({@code nan}, {@code -nan}, {@code inf}, {@code -inf}, {@code infinity}, in any case) beside Java's own.
+     *
+     * @throws NumberFormatException when {@code t} is none of these
+     */
+    static double parseFloating(String t) {
+        return switch (t.toLowerCase(Locale.ROOT)) {
+            case "nan", "-nan", "+nan" -> Double.NaN;
+            case "inf", "+inf", "infinity", "+infinity" -> Double.POSITIVE_INFINITY;
+            case "-inf", "-infinity" -> Double.NEGATIVE_INFINITY;
+            default -> Double.parseDouble(t);
+        };
+    }
+
+    /**
      * n = nx ny nz voxels, checked: a product that overflows or passes the largest array is a
      * {@link FileFormatException} naming the file.
      */

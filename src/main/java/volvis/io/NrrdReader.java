@@ -1147,7 +1147,7 @@ public final class NrrdReader {
                         default -> sample.putLong(v);
                     }
                 } else {
-                    double v = parseFloating(t);
+                    double v = FieldDecoder.parseFloating(t);
                     if (type == DataType.FLOAT) {
                         sample.putFloat((float) v);
                     } else {
@@ -1159,16 +1159,6 @@ public final class NrrdReader {
             }
             sample.flip();
             return true;
-        }
-
-        private static double parseFloating(String t) {
-            String l = t.toLowerCase(Locale.ROOT);
-            return switch (l) {
-                case "nan", "-nan", "+nan" -> Double.NaN;
-                case "inf", "+inf", "infinity", "+infinity" -> Double.POSITIVE_INFINITY;
-                case "-inf", "-infinity" -> Double.NEGATIVE_INFINITY;
-                default -> Double.parseDouble(t);
-            };
         }
 
         @Override

@@ -611,7 +611,7 @@ public final class VtiReader {
 
     private static float number(Path file, ArrayInfo a, CharSequence s) throws FileFormatException {
         try {
-            return (float) Double.parseDouble(s.toString());
+            return (float) FieldDecoder.parseFloating(s.toString());
         } catch (NumberFormatException e) {
             throw new FileFormatException(file, "array '" + a.name + "' has a non-numeric value '" + s + "'");
         }

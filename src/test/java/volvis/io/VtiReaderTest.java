@@ -261,6 +261,20 @@ class VtiReaderTest {
     }
 
     @Test
+    void asciiSpecialValuesInTheSpellingsOfCAndNumpy() throws IOException {
+        // glibc's printf and numpy write nan, -nan, inf and -inf; Java's own NaN and Infinity are read too. A volume
+        // holds its smallest finite value where the data is not finite, and counts them.
+        Volume c = VolumeIO.open(asciiVti("special.vti", "", ascii("a", "", "nan -inf 5 INF"))).readDefault(LoadProgress.NONE);
+        assertEquals(3, c.nonFiniteCount(), "nan, -inf and INF read as not finite");
+        assertArrayEquals(new float[] {5, 5, 5, 5}, c.values());
+        Volume j = VolumeIO.open(asciiVti("java.vti", "", ascii("a", "", "-nan Infinity 2 1e3"))).readDefault(LoadProgress.NONE);
+        assertEquals(2, j.nonFiniteCount());
+        assertArrayEquals(new float[] {2, 2, 2, 1000}, j.values());
+        // anything else is still refused, by name
+        assertTrue(fails(asciiVti("word.vti", "", ascii("a", "", "1 2 infinite 4"))).getMessage().contains("'infinite'"));
+    }
+
+    @Test
     void anExtentEmptyAlongAnAxisIsNamed() throws IOException {
         String x = text(small()).replace("WholeExtent=\"0 3 0 3 0 3\"", "WholeExtent=\"0 3 2 1 0 3\"");
         assertTrue(x.contains("0 3 2 1 0 3"), "the test replaced the extent");
