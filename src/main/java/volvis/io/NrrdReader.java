@@ -44,8 +44,10 @@ import volvis.volume.Volume;
  * decompression and the byte skip after.
  *
  * <p>Geometry: {@code space directions} (column a of the world-from-index matrix is axis a's vector)
- * and {@code space origin} when given, else {@code spacings} (1 where absent or nan) and {@code axis
- * mins} as the origin. The world frame is the file's own space as written: there is no conversion
+ * and {@code space origin} when given, else {@code spacings} and {@code axis mins} as the origin. An axis
+ * without a spacing but with {@code axis mins} and {@code axis maxs} takes them as teem does: the span
+ * holds n cells, each sample at its cell's centre, or n nodes where {@code centers} says {@code node}.
+ * Any other axis has spacing 1. The world frame is the file's own space as written: there is no conversion
  * between LPS and RAS, so two files in different spaces do not line up. Sheared directions are made
  * orthogonal as {@link Grid#fromAffine} describes. Only {@code space dimension} 3 is read.
  *
@@ -576,13 +578,26 @@ public final class NrrdReader {
             }
             double[] spacing = {1, 1, 1};
             String[] sp = perAxis(file, f, "spacings", dim);
+            String[] mins = f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
+            String[] maxs = perAxis(file, f, "axismaxs", dim);
+            String[] centers = perAxis(file, f, f.containsKey("centers") ? "centers" : "centerings", dim);
             boolean flipped = false;
-            if (sp != null) {
-                for (int a = 0; a < 3; a++) {
-                    double v = parseDouble(file, "spacings", sp[spatial[a]]);
-                    spacing[a] = Double.isNaN(v) ? 1 : v;
-                    flipped |= spacing[a] < 0;
+            for (int a = 0; a < 3; a++) {
+                double v = sp == null ? Double.NaN : parseDouble(file, "spacings", sp[spatial[a]]);
+                double min = mins == null ? Double.NaN : parseDouble(file, "axis mins", mins[spatial[a]]);
+                double max = maxs == null ? Double.NaN : parseDouble(file, "axis maxs", maxs[spatial[a]]);
+                if (Double.isNaN(v) && Double.isFinite(min) && Double.isFinite(max) && max != min) {
+                    // teem's rule: the span holds n cells (the default centring) or n - 1 gaps between nodes; a
+                    // cell's sample lies at its centre, half a spacing in from the axis's min
+                    boolean node = centers != null && centers[spatial[a]].equalsIgnoreCase("node");
+                    int n = dims[a];
+                    v = node ? (n > 1 ? (max - min) / (n - 1) : Double.NaN) : (max - min) / n;
+                    if (!node) {
+                        origin[a] = min + v / 2;
+                    }
                 }
+                spacing[a] = Double.isNaN(v) ? 1 : v;
+                flipped |= spacing[a] < 0;
             }
             if (flipped) {
                 return Grid.fromAffine(dims, new double[] {spacing[0], 0, 0, 0, spacing[1], 0, 0, 0, spacing[2]}, origin);
