@@ -14,6 +14,7 @@ import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import javax.swing.SwingWorker;
 import volvis.io.PresetIO;
 import volvis.tf.ControlPoint;
 import volvis.tf.DefaultTransferFunctions;
@@ -41,6 +42,8 @@ final class TransferFunctionPanel extends JPanel {
     final JComboBox<String> preset = new JComboBox<>(presetModel);
     private final JComboBox<String> zoom = new JComboBox<>();
     private boolean updating;
+    /** The data's default or a CT preset being placed in the background; null when none is. */
+    private SwingWorker<TransferFunction, Void> placing;
 
     TransferFunctionPanel(ViewerState state) {
         super(new BorderLayout(4, 4));
@@ -132,6 +135,7 @@ final class TransferFunctionPanel extends JPanel {
         UndoKeys.install(this, this::undo, this::redo);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.DATASET) {
+                cancelPlacing();
                 Dataset d = state.dataset();
                 view.bind(d.transferFunction(), d.histogram(), d.field(),
                         TransferFunction.unitDistance(d.volume()) == 1 ? "world unit" : "voxel");
@@ -270,14 +274,14 @@ final class TransferFunctionPanel extends JPanel {
         if (d == null || name == null || !presetNames.contains(name)) {
             return;
         }
+        cancelPlacing();
+        if (name.equals(DefaultTransferFunctions.NAME) || volvis.tf.CtPresets.NAMES.contains(name)) {
+            place(name, d);
+            return;
+        }
         try {
             TransferFunction p;
-            if (name.equals(DefaultTransferFunctions.NAME)) {
-                p = DefaultTransferFunctions.forVolume(d.volume(), d.histogram(), TransferFunction.unitDistance(d.volume()));
-            } else if (volvis.tf.CtPresets.NAMES.contains(name)) {
-                // placed from the data: the soft-tissue and dense levels of this volume's histogram
-                p = volvis.tf.CtPresets.create(name, d.volume(), volvis.tf.CtPresets.TOP_OPACITY);
-            } else if (Presets.names().contains(name)) {
+            if (Presets.names().contains(name)) {
                 // the stretchable presets span the histogram's range; the bundled ones hold absolute values
                 p = Presets.create(name, d.histogram().min(), d.histogram().max());
             } else {
@@ -288,6 +292,59 @@ final class TransferFunctionPanel extends JPanel {
             MainWindow.reportError(this, "Preset", ex.getMessage());
             showName();
         }
+    }
+
+    /**
+     * The data's default and the CT presets are placed from the volume's histogram, which (for float data, or integers
+     * over more than 4096 values) is a pass over every voxel: done in the background, and applied only if the same
+     * volume and transfer function are still shown and no other preset was chosen meanwhile.
+     */
+    private void place(String name, Dataset d) {
+        TransferFunction target = d.transferFunction();
+        placing = new SwingWorker<>() {
+            @Override
+            protected TransferFunction doInBackground() {
+                if (name.equals(DefaultTransferFunctions.NAME)) {
+                    return DefaultTransferFunctions.forVolume(d.volume(), d.histogram(), TransferFunction.unitDistance(d.volume()));
+                }
+                // the soft-tissue and dense levels of this volume's histogram
+                return volvis.tf.CtPresets.create(name, d.volume(), volvis.tf.CtPresets.TOP_OPACITY);
+            }
+
+            @Override
+            protected void done() {
+                if (placing != this) {
+                    return;
+                }
+                placing = null;
+                Dataset now = state.dataset();
+                if (isCancelled() || now == null || now.volume() != d.volume() || tf() != target) {
+                    showName();
+                    return;
+                }
+                try {
+                    replace(get().points(), name);
+                } catch (InterruptedException | java.util.concurrent.ExecutionException e) {
+                    MainWindow.reportError(TransferFunctionPanel.this, "Preset", name + ": " + e.getCause());
+                    showName();
+                }
+            }
+        };
+        placing.execute();
+    }
+
+    /** Drops a preset still being placed: another was chosen, or the data changed. */
+    private void cancelPlacing() {
+        SwingWorker<TransferFunction, Void> w = placing;
+        placing = null;
+        if (w != null) {
+            w.cancel(true);
+        }
+    }
+
+    /** The placing of a preset from the data under way, or null (for tests). */
+    SwingWorker<TransferFunction, Void> placing() {
+        return placing;
     }
 
     /** A preset replaces the points as one step to undo; it counts as loaded, not as an unsaved edit. */
@@ -310,6 +367,7 @@ final class TransferFunctionPanel extends JPanel {
         if (tf() == null) {
             return;
         }
+        cancelPlacing();
         try {
             TransferFunction p = PresetIO.read1D(f);
             replace(p.points(), p.name());

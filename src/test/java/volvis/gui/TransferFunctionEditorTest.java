@@ -144,6 +144,40 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void theDataPlacedPresetsAreComputedOffTheEventThreadAndALaterChoiceWins() throws Exception {
+        selectTab("Transfer function");
+        volvis.volume.Volume v = on(() -> window.state.dataset().volume());
+        List<ControlPoint> bone = volvis.tf.CtPresets.create("ct-bone", v, volvis.tf.CtPresets.TOP_OPACITY).points();
+        String before = tf().name();
+        // the call returns before the preset is shown: its histogram pass runs in the background
+        String during = on(() -> {
+            window.tfPanel.applyPreset("ct-bone");
+            return tf().name() + ", placing " + (window.tfPanel.placing() != null);
+        });
+        assertEquals(before + ", placing true", during);
+        GuiTestSupport.waitFor("ct-bone placed", 30, () -> "ct-bone".equals(tf().name()));
+        assertEquals(bone, points());
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "a preset counts as loaded");
+
+        // a preset chosen while another is still being placed wins: the first is dropped, not applied over it
+        javax.swing.SwingWorker<?, ?> first = on(() -> {
+            window.tfPanel.applyPreset("ct-vessels");
+            javax.swing.SwingWorker<?, ?> w = window.tfPanel.placing();
+            window.tfPanel.applyPreset("Bone");
+            return w;
+        });
+        assertNotNull(first);
+        try {
+            first.get(30, java.util.concurrent.TimeUnit.SECONDS);
+        } catch (java.util.concurrent.CancellationException dropped) {
+            // as it should be
+        }
+        robot.waitForIdle();
+        assertEquals("Bone", tf().name());
+        assertEquals("Bone", on(() -> window.tfPanel.shownName()));
+    }
+
+    @Test
     void theFieldsFollowTheSelectionAfterAPresetAndAreDisabledWithNone() {
         selectTab("Transfer function");
         fixture.spinner("tf-value").requireDisabled();
