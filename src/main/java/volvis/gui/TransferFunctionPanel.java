@@ -211,12 +211,12 @@ final class TransferFunctionPanel extends JPanel {
         try {
             TransferFunction tf = tf();
             boolean has = tf != null && i >= 0 && i < tf.size();
-            boolean inner = has && i > 0 && i < tf.size() - 1;
-            value.setEnabled(inner);
-            value.setToolTipText(has && !inner ? "The end points keep their values" : null);
+            boolean moves = has && !view.pinned(i);
+            value.setEnabled(moves);
+            value.setToolTipText(has && !moves ? "The end points that span the data keep their values" : null);
             opacity.setEnabled(has);
             colour.setEnabled(has);
-            delete.setEnabled(inner);
+            delete.setEnabled(view.deletable(i));
             if (has) {
                 ControlPoint p = tf.point(i);
                 value.show(p.value());
@@ -236,14 +236,16 @@ final class TransferFunctionPanel extends JPanel {
     private void applyValue() {
         int i = view.selected();
         TransferFunction tf = tf();
-        if (updating || tf == null || i <= 0 || i >= tf.size() - 1) {
+        if (updating || tf == null || i < 0 || i >= tf.size() || view.pinned(i)) {
             return;
         }
         double v = value.number();
-        double lo = tf.point(i - 1).value();
-        double hi = tf.point(i + 1).value();
-        if (!(v > lo && v < hi)) {
-            value.showError("Refused: the value must lie between the neighbouring points' " + NumberSpinner.format(lo)
+        double lo = i > 0 ? tf.point(i - 1).value() : Double.NEGATIVE_INFINITY;
+        double hi = i < tf.size() - 1 ? tf.point(i + 1).value() : Double.POSITIVE_INFINITY;
+        if (!(v > lo && v < hi) || !Double.isFinite(v)) {
+            value.showError(i == 0 ? "Refused: the value must lie below the next point's " + NumberSpinner.format(hi)
+                    : i == tf.size() - 1 ? "Refused: the value must lie above the previous point's " + NumberSpinner.format(lo)
+                    : "Refused: the value must lie between the neighbouring points' " + NumberSpinner.format(lo)
                     + " and " + NumberSpinner.format(hi));
             return;
         }

@@ -29,9 +29,9 @@ import volvis.volume.Histogram;
  * The 1D transfer-function editor: the histogram (log or linear), the control points joined by the
  * opacity curve, a colour bar, and axes: value along x, opacity per unit length along y, the latter
  * zoomable to 0..0.1, 0..0.01 or 0..0.001 (the wheel over the axis) since useful opacities are often
- * small. Click adds a point, drag moves it (kept between its neighbours; the end points move
- * vertically only), right click or Delete removes it, double click picks its colour. A press, drag
- * and release is one step of the function's undo history.
+ * small. Click adds a point, drag moves it (kept between its neighbours; an end point that spans the
+ * data moves vertically only, {@link #pinned}), right click or Delete removes it, double click picks its
+ * colour. A press, drag and release is one step of the function's undo history.
  */
 final class TransferFunctionView extends JComponent {
     static final int POINT_RADIUS = 5;
@@ -94,7 +94,7 @@ final class TransferFunctionView extends JComponent {
                 }
                 int hit = pointAt(e.getX(), e.getY());
                 if (SwingUtilities.isRightMouseButton(e)) {
-                    if (hit > 0 && hit < tf.size() - 1) {
+                    if (hit >= 0 && deletable(hit)) {
                         select(-1);
                         tf.remove(hit);
                     }
@@ -130,8 +130,7 @@ final class TransferFunctionView extends JComponent {
             public void mouseDragged(MouseEvent e) {
                 if (dragging && selected >= 0) {
                     ControlPoint p = tf.point(selected);
-                    boolean end = selected == 0 || selected == tf.size() - 1;
-                    double v = end ? p.value() : valueAt(e.getX());
+                    double v = pinned(selected) ? p.value() : valueAt(e.getX());
                     // a sideways drag (and a press's wobble) keeps the opacity: a point above a zoomed axis, drawn on its
                     // top, would otherwise drop to the axis's top
                     movedVertically |= Math.abs(e.getY() - pressY) > DRAG_SLOP;
@@ -272,8 +271,28 @@ final class TransferFunctionView extends JComponent {
         repaint();
     }
 
+    /**
+     * Whether point {@code i} is an end that spans the data: the first at or below the histogram's minimum, the last
+     * at or above its maximum (either, without a histogram). It keeps its value and is not deleted, so that the
+     * function covers the data. An end inside the data's range (a preset of absolute values, or a point added
+     * beyond an end) moves and is deleted as any other point.
+     */
+    boolean pinned(int i) {
+        if (tf == null || i < 0 || i >= tf.size()) {
+            return false;
+        }
+        int last = tf.size() - 1;
+        double v = tf.point(i).value();
+        return (i == 0 && (histogram == null || v <= histogram.min())) || (i == last && (histogram == null || v >= histogram.max()));
+    }
+
+    /** Whether point {@code i} may be deleted: it is not {@link #pinned} and two points stay. */
+    boolean deletable(int i) {
+        return tf != null && i >= 0 && i < tf.size() && tf.size() > 2 && !pinned(i);
+    }
+
     void deleteSelected() {
-        if (tf != null && selected > 0 && selected < tf.size() - 1) {
+        if (deletable(selected)) {
             int i = selected;
             select(-1);
             tf.remove(i);

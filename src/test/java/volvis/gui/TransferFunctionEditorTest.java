@@ -279,6 +279,47 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void theEndsThatSpanTheDataStayAndAnEndInsideTheDataMovesAndIsDeleted() throws Exception {
+        selectTab("Transfer function");
+        // the default spans the data: its ends keep their values and are not deleted, by the button or a right click
+        int n = tf().size();
+        clickPoint(0);
+        fixture.spinner("tf-value").requireDisabled();
+        fixture.button("tf-delete").requireDisabled();
+        TransferFunctionView v = window.tfPanel.view;
+        Point end = on(() -> new Point(v.xOf(tf().point(n - 1).value()), v.yOf(tf().point(n - 1).color().a())));
+        GuiTestSupport.clickAt(robot, v, end, org.assertj.swing.core.MouseButton.RIGHT_BUTTON, 1);
+        robot.waitForIdle();
+        assertEquals(n, tf().size(), "a right click on the last end removes nothing");
+
+        // a preset of absolute values inside the data's range: a point added beyond its last end is the new end, which
+        // moves and is deleted as any other point
+        double lo = on(() -> window.state.dataset().histogram().min());
+        double hi = on(() -> window.state.dataset().histogram().max());
+        double a = lo + 0.2 * (hi - lo);
+        double b = lo + 0.4 * (hi - lo);
+        Path file = Files.writeString(tmp.resolve("inside.json"), String.format(java.util.Locale.ROOT,
+                "[{\"Name\": \"Inside\", \"RGBPoints\": [%s, 1, 0, 0, %s, 1, 1, 1], \"Points\": [%s, 0, 0.5, 0, %s, 0.2, 0.5, 0]}]",
+                a, b, a, b));
+        GuiActionRunner.execute(() -> window.tfPanel.loadPreset(file));
+        assertEquals(2, tf().size());
+        clickPoint(1);
+        fixture.spinner("tf-value").requireEnabled();
+        fixture.button("tf-delete").requireDisabled(); // two points stay
+        Point beyond = on(() -> new Point(v.xOf(lo + 0.7 * (hi - lo)), v.yOf(0.1)));
+        GuiTestSupport.clickAt(robot, v, beyond);
+        GuiTestSupport.waitFor("a point beyond the last end", 10, () -> tf().size() == 3);
+        assertEquals(2, on(v::selected), "the new point is the new end, and selected");
+        fixture.spinner("tf-value").requireEnabled();
+        double moved = lo + 0.6 * (hi - lo);
+        fixture.spinner("tf-value").enterTextAndCommit(String.format(java.util.Locale.ROOT, "%s", moved));
+        GuiTestSupport.waitFor("the new end moved", 10, () -> Math.abs(tf().point(2).value() - moved) < 1e-6 * (hi - lo));
+        GuiTestSupport.click(fixture.button("tf-delete").requireEnabled());
+        GuiTestSupport.waitFor("the new end deleted", 10, () -> tf().size() == 2);
+        assertEquals(b, tf().point(1).value(), 1e-9, "the old end is the end again");
+    }
+
+    @Test
     void thePresetListNamesWhatIsShownAndUnsavedEditsAreKnown() throws Exception {
         selectTab("Transfer function");
         assertEquals("Head phantom", on(() -> window.tfPanel.shownName()));
