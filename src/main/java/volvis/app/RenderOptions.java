@@ -30,7 +30,7 @@ final class RenderOptions {
             description = "One of ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE}).")
     String mode;
 
-    @Option(names = "--tf", paramLabel = "PRESET", description = "1D transfer function: a ParaView preset file (.json), a bundled "
+    @Option(names = "--tf", paramLabel = "PRESET", description = "1D transfer function: a ParaView preset file (.json; FILE.json#NAME for one of several), a bundled "
             + "preset (ct-stent, asteroid-prs, asteroid-tev, asteroid-v02, asteroid-v03) or a CT preset placed from the data "
             + "(ct-soft-tissue, ct-bone, ct-vessels).")
     Path tf;

@@ -364,14 +364,30 @@ final class TransferFunctionPanel extends JPanel {
         }
     }
 
-    /** Loads the ParaView JSON preset {@code f}, named by its Name; reports a failure in a dialog. */
+    /**
+     * Loads the ParaView JSON preset {@code f}, named by its Name (asking which, when the file holds several); reports a
+     * failure in a dialog.
+     */
     void loadPreset(Path f) {
         if (tf() == null) {
             return;
         }
         cancelPlacing();
         try {
-            TransferFunction p = PresetIO.read1D(f);
+            List<String> names = PresetIO.names(f);
+            TransferFunction p;
+            if (names.size() > 1) {
+                // as ParaView exports them, a file can hold many presets: the user picks one
+                Object chosen = javax.swing.JOptionPane.showInputDialog(this,
+                        f.getFileName() + " holds " + names.size() + " presets. Load which one?", "Load preset",
+                        javax.swing.JOptionPane.QUESTION_MESSAGE, null, names.toArray(), names.get(0));
+                if (chosen == null) {
+                    return;
+                }
+                p = PresetIO.read1D(f, (String) chosen);
+            } else {
+                p = PresetIO.read1D(f);
+            }
             replace(p.points(), p.name());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load preset", ex.getMessage());

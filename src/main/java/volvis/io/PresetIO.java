@@ -25,7 +25,8 @@ import volvis.tf.TriangleWidget;
  *
  * <p>1D: ParaView's JSON preset layout, a list of objects with {@code Name}, {@code RGBPoints} (flat
  * value, r, g, b quadruples) and {@code Points} (flat value, opacity, midpoint, sharpness quadruples).
- * The first preset of the list is read; its {@code Name} (else the file's name) names the function.
+ * The first preset of the list is read, or the one named ({@link #read1D(Path, String)}, {@code FILE.json#NAME});
+ * its {@code Name} (else the file's name) names the function.
  * Our model keeps colour and opacity on the same points, so the points are the union of both lists'
  * values, each list evaluated piecewise linearly there (exact for linear segments). Midpoint and sharpness other than 0.5 and 0 are read as linear.
  *
@@ -70,22 +71,87 @@ public final class PresetIO {
         }
     }
 
+    /**
+     * The first preset of {@code file}, or, for {@code FILE.json#NAME} where no file has the whole name, the preset
+     * called NAME in FILE.json; a bundled preset's name also reads that preset.
+     */
     public static TransferFunction read1D(Path file) throws IOException {
-        if (!Files.exists(file) && bundledNames().contains(file.toString())) {
-            return read1D(file.toString());
+        if (!Files.exists(file)) {
+            String s = file.toString();
+            if (bundledNames().contains(s)) {
+                return read1D(s);
+            }
+            for (int hash = s.indexOf('#'); hash > 0; hash = s.indexOf('#', hash + 1)) {
+                Path named = Path.of(s.substring(0, hash));
+                if (Files.isRegularFile(named)) {
+                    return read1D(named, s.substring(hash + 1));
+                }
+            }
         }
         return read1D(file, parse(file));
     }
 
-    private static TransferFunction read1D(Path file, JsonElement root) throws IOException {
-        JsonObject preset;
-        if (root.isJsonArray() && root.getAsJsonArray().size() > 0 && root.getAsJsonArray().get(0).isJsonObject()) {
-            preset = root.getAsJsonArray().get(0).getAsJsonObject();
+    /** The preset called {@code name} (one of {@link #names}) in {@code file}. */
+    public static TransferFunction read1D(Path file, String name) throws IOException {
+        List<JsonObject> all = presets(file, parse(file));
+        List<String> names = names(file, all);
+        int i = names.indexOf(name);
+        if (i < 0) {
+            throw new FileFormatException(file, "no preset named '" + name + "' (it holds " + listing(names) + ")");
+        }
+        return read1D(file, all.get(i), names.get(i));
+    }
+
+    /**
+     * The names of the presets in {@code file}, in its order: each one's {@code Name}; one without a name is called
+     * by the file's name when it is the only one, else "preset N" (N from 1).
+     */
+    public static List<String> names(Path file) throws IOException {
+        return names(file, presets(file, parse(file)));
+    }
+
+    private static List<String> names(Path file, List<JsonObject> all) {
+        List<String> names = new ArrayList<>();
+        for (int i = 0; i < all.size(); i++) {
+            String n = string(all.get(i), "Name");
+            if (n == null || n.isBlank()) {
+                n = all.size() == 1 ? String.valueOf(file.getFileName()).replaceFirst("(?i)\\.json$", "") : "preset " + (i + 1);
+            }
+            names.add(n);
+        }
+        return names;
+    }
+
+    private static String listing(List<String> names) {
+        int shown = Math.min(names.size(), 8);
+        String s = String.join(", ", names.subList(0, shown));
+        return names.size() > shown ? s + " and " + (names.size() - shown) + " more" : s;
+    }
+
+    /** The objects of a preset file: the list's objects, or the one object it is. */
+    private static List<JsonObject> presets(Path file, JsonElement root) throws FileFormatException {
+        List<JsonObject> all = new ArrayList<>();
+        if (root.isJsonArray()) {
+            for (JsonElement e : root.getAsJsonArray()) {
+                if (e.isJsonObject()) {
+                    all.add(e.getAsJsonObject());
+                }
+            }
         } else if (root.isJsonObject()) {
-            preset = root.getAsJsonObject();
-        } else {
+            all.add(root.getAsJsonObject());
+        }
+        if (all.isEmpty()) {
             throw new FileFormatException(file, "not a transfer-function preset (expected a list of objects with RGBPoints and Points)");
         }
+        return all;
+    }
+
+    private static TransferFunction read1D(Path file, JsonElement root) throws IOException {
+        List<JsonObject> all = presets(file, root);
+        return read1D(file, all.get(0), names(file, all).get(0));
+    }
+
+    private static TransferFunction read1D(Path file, JsonObject preset, String name) throws IOException {
         double[] rgb = numbers(file, preset, "RGBPoints", 4);
         // without opacities, ParaView keeps the opacity function it has, by default a ramp from 0 to 1 over the range
         double[] pts = preset.has("Points") ? numbers(file, preset, "Points", 4) : new double[] {rgb[0], 0, 0.5, 0, rgb[rgb.length - 4], 1, 0.5, 0};
@@ -113,10 +179,6 @@ public final class PresetIO {
             }
         } catch (IllegalArgumentException e) {
             throw new FileFormatException(file, e.getMessage());
-        }
-        String name = string(preset, "Name");
-        if (name == null || name.isBlank()) {
-            name = String.valueOf(file.getFileName()).replaceFirst("(?i)\\.json$", "");
         }
         return new TransferFunction(points, name);
     }

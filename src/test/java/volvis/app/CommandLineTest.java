@@ -415,6 +415,14 @@ class CommandLineTest {
         var bone = new volvis.render.Scene(stent, null, volvis.tf.CtPresets.create("ct-bone", stent, volvis.tf.CtPresets.TOP_OPACITY), none2d);
         assertRenders(ct, new String[] {"--tf", "ct-bone"}, bone, volvis.render.Camera.resetFor(stent, 0, 0, 1),
                 volvis.render.RenderSettings.builder().build());
+        // one preset of a file that holds several, by name
+        Path many = java.nio.file.Files.writeString(tmp.resolve("many.json"), "[{\"Name\": \"Grey\", \"RGBPoints\": [0,1,1,1, 1,1,1,1]},"
+                + " {\"Name\": \"Hot\", \"RGBPoints\": [0,1,0,0, 0.5,1,1,0, 1,1,1,1], \"Points\": [0,0,0.5,0, 0.3,0,0.5,0, 1,0.4,0.5,0]}]");
+        var hot = new volvis.render.Scene(v, null, volvis.io.PresetIO.read1D(many, "Hot"), none2d);
+        assertRenders(head, new String[] {"--tf", many + "#Hot"}, hot, front, volvis.render.RenderSettings.builder().build());
+        Run wrong = run("render", head, "--tf", many + "#Cold", "--size", "8", "--out", tmp.resolve("x.png").toString());
+        assertEquals("volvis: " + many + ": no preset named 'Cold' (it holds Grey, Hot)", wrong.err().strip());
+        assertTrue(wrong.code() != 0);
     }
 
     @Test

@@ -320,6 +320,35 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void aFileOfSeveralPresetsAsksWhichToLoadAndCancelKeepsWhatIsShown() throws Exception {
+        selectTab("Transfer function");
+        Path file = Files.writeString(tmp.resolve("two.json"), "[{\"Name\": \"First\", \"RGBPoints\": [0,1,0,0, 1000,1,0,0]},"
+                + " {\"Name\": \"Second\", \"RGBPoints\": [0,0,0,1, 500,0,1,0, 1000,0,0,1]}]");
+        javax.swing.SwingUtilities.invokeLater(() -> window.tfPanel.loadPreset(file));
+        org.assertj.swing.fixture.JOptionPaneFixture pane = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20_000));
+        pane.requireMessage(java.util.regex.Pattern.compile("two.json holds 2 presets.*"));
+        javax.swing.JComboBox<?> box = pane.comboBox().target();
+        assertEquals(List.of("First", "Second"), on(() -> List.of(box.getItemAt(0), box.getItemAt(1))));
+        GuiActionRunner.execute(() -> box.setSelectedItem("Second"));
+        javax.swing.JButton ok = pane.okButton().target();
+        GuiTestSupport.click(pane.okButton());
+        GuiTestSupport.waitFor("the question closed", 10, () -> !on(ok::isShowing));
+        GuiTestSupport.waitFor("Second loaded", 10, () -> "Second".equals(tf().name()), () -> tf().name() + "; " + GuiTestSupport.windows());
+        assertEquals(3, tf().size());
+        assertEquals(1.0, tf().evaluate(500).g(), 1e-12);
+
+        List<ControlPoint> shown = points();
+        javax.swing.SwingUtilities.invokeLater(() -> window.tfPanel.loadPreset(file));
+        pane = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20_000));
+        javax.swing.JButton cancel = pane.cancelButton().target();
+        GuiTestSupport.click(pane.cancelButton());
+        GuiTestSupport.waitFor("the question closed", 10, () -> !on(cancel::isShowing));
+        robot.waitForIdle();
+        assertEquals("Second", tf().name());
+        assertEquals(shown, points());
+    }
+
+    @Test
     void thePresetListNamesWhatIsShownAndUnsavedEditsAreKnown() throws Exception {
         selectTab("Transfer function");
         assertEquals("Head phantom", on(() -> window.tfPanel.shownName()));

@@ -79,6 +79,29 @@ class PresetIOTest {
     }
 
     @Test
+    void aFileOfSeveralPresetsListsThemAndReadsTheOneNamed() throws IOException {
+        // as ParaView exports several presets: a list of objects; the second has no name
+        Path f = Files.writeString(tmp.resolve("many.json"), "[{\"Name\": \"Red\", \"RGBPoints\": [0,1,0,0, 10,1,0,0]},"
+                + " {\"RGBPoints\": [0,0,1,0, 10,0,1,0]}, {\"Name\": \"Blue # dark\", \"RGBPoints\": [0,0,0,1, 10,0,0,0.5],"
+                + " \"Points\": [0,0.25,0.5,0, 10,0.5,0.5,0]}]");
+        assertEquals(List.of("Red", "preset 2", "Blue # dark"), PresetIO.names(f));
+        assertEquals("Red", PresetIO.read1D(f).name(), "without a name, the first");
+        TransferFunction blue = PresetIO.read1D(f, "Blue # dark");
+        assertEquals("Blue # dark", blue.name());
+        assertEquals(0.75, blue.evaluate(5).b(), 1e-12);
+        assertEquals(0.375, blue.evaluate(5).a(), 1e-12);
+        assertEquals(1.0, PresetIO.read1D(f, "preset 2").evaluate(5).g(), 1e-12);
+        // FILE#NAME picks one where no file has the whole name, as --tf takes it
+        assertEquals(blue.points(), PresetIO.read1D(Path.of(f + "#Blue # dark")).points());
+        assertEquals(blue.points(), PresetIO.read1D(f + "#Blue # dark").points());
+        FileFormatException none = assertThrows(FileFormatException.class, () -> PresetIO.read1D(f, "Green"));
+        assertEquals(f + ": no preset named 'Green' (it holds Red, preset 2, Blue # dark)", none.getMessage());
+        // one preset without a name is still called by the file
+        Path one = Files.writeString(tmp.resolve("lonely.json"), "[{\"RGBPoints\": [0,1,0,0, 10,1,0,0]}]");
+        assertEquals(List.of("lonely"), PresetIO.names(one));
+    }
+
+    @Test
     void badPresetsGiveOneLineNamingTheFile() throws IOException {
         Path notJson = Files.writeString(tmp.resolve("a.json"), "[{ RGBPoints: [0, 1, ");
         assertEquals(notJson + ": not valid JSON", assertThrows(FileFormatException.class, () -> PresetIO.read1D(notJson))
