@@ -13,7 +13,8 @@ import volvis.volume.Volume;
  * (more than a tenth of the voxels in the lowest hundredth of the range). Two levels are read from
  * the histogram: {@code soft}, the most populous value above that spike (soft tissue, or the
  * scanner's background inside the body's outline), and {@code dense}, the 99.5th percentile of the
- * voxels above the spike (bone, contrast, metal). The presets lie between them; each is transparent
+ * voxels above the spike (bone, contrast, metal); a scanner's padding far below air is left out first
+ * ({@link #paddingTop}). The presets lie between them; each is transparent
  * black at the volume's minimum, has its knots at the fractions below of the way from {@code soft}
  * to {@code dense} (opacity as a share of the top opacity), reaches the top opacity at {@code dense}
  * and keeps it to the maximum:
@@ -31,6 +32,8 @@ public final class CtPresets {
     /** Bone's opacity per unit distance: a surface, so that four units of it let a tenth of the light through. */
     public static final double TOP_OPACITY = DefaultTransferFunctions.topOpacity(4);
     private static final int BINS = 512;
+    /** A minimum below this is a scanner's padding when a gap follows it ({@link #paddingTop}). */
+    private static final double PADDING_BELOW = -1500;
 
     private CtPresets() {
     }
@@ -47,7 +50,14 @@ public final class CtPresets {
     /** {soft, dense}: the soft-tissue level and the dense level (see the class comment). */
     public static double[] levels(Volume v) {
         Histogram h = Histogram.of(v, BINS);
-        double width = (v.max() - v.min()) / BINS;
+        double lo = v.min();
+        double above = paddingTop(v, h);
+        if (!Double.isNaN(above)) {
+            // the levels are read above the padding, which falls into the bottom bin with the air
+            lo = above;
+            h = Histogram.of(v.values(), lo, v.max(), BINS);
+        }
+        double width = (v.max() - lo) / BINS;
         // the air spike: the bottom bins while they hold more than their share
         int first = 0;
         while (first < BINS / 10 && h.count(first) > 2.0 * h.total() / BINS) {
@@ -71,12 +81,32 @@ public final class CtPresets {
                 break;
             }
         }
-        double soft = v.min() + (mode + 0.5) * width;
-        double d = v.min() + (dense + 0.5) * width;
+        double soft = lo + (mode + 0.5) * width;
+        double d = lo + (dense + 0.5) * width;
         if (!(d > soft)) {
             d = v.max();
         }
         return new double[] {soft, d};
+    }
+
+    /**
+     * Where the data above a scanner's padding begins, or NaN without padding. Scanners mark the voxels outside their
+     * field of view with one value far below air (-2000, -2048, -3024 or -32768 in Hounsfield units), which would
+     * otherwise be taken for the air spike and put air in soft tissue's place. Padding is a minimum below -1500
+     * followed by an empty twentieth of the 512 bins; the data begins at the next bin that holds voxels (its lower edge).
+     */
+    static double paddingTop(Volume v, Histogram h) {
+        if (!(v.min() < PADDING_BELOW)) {
+            return Double.NaN;
+        }
+        int k = 1;
+        while (k < BINS && h.count(k) == 0) {
+            k++;
+        }
+        if (k <= BINS / 20 || k >= BINS) {
+            return Double.NaN;
+        }
+        return v.min() + k * (v.max() - v.min()) / BINS;
     }
 
     /** The preset {@code name} (one of {@link #NAMES}) for {@code v}, top opacity {@code top} per unit distance. */

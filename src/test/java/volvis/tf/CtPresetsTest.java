@@ -68,6 +68,42 @@ class CtPresetsTest {
     }
 
     @Test
+    void aScannersPaddingFarBelowAirIsLeftOutOfTheLevels() throws java.io.IOException {
+        // the shared stent CT moved to signed values (its 0 to 2000 less 1024), and the same with the air outside a
+        // circular field of view set to -3024, as many scanners write it: the padding is not taken for the air
+        java.nio.file.Path file = volvis.TestData.dataset("fld/stent-ct.fld");
+        Volume stent = volvis.io.AvsReader.read(file, volvis.io.LoadProgress.NONE);
+        int[] d = stent.dims();
+        float[] hu = stent.values().clone();
+        float[] padded = new float[hu.length];
+        int outside = 0;
+        for (int k = 0; k < d[2]; k++) {
+            for (int j = 0; j < d[1]; j++) {
+                for (int i = 0; i < d[0]; i++) {
+                    int at = stent.index(i, j, k);
+                    hu[at] -= 1024;
+                    double x = i - (d[0] - 1) / 2.0;
+                    double y = j - (d[1] - 1) / 2.0;
+                    boolean out = x * x + y * y > 0.45 * 0.45 * d[0] * d[0] && hu[at] < stent.min() - 1024 + 20;
+                    padded[at] = out ? -3024 : hu[at];
+                    outside += out ? 1 : 0;
+                }
+            }
+        }
+        assertTrue(outside > 0.1 * hu.length, "the padding is more than a tenth of the voxels: " + outside);
+        Volume plain = new Volume("hu", DataType.SHORT, d, stent.spacing(), stent.origin(), hu);
+        Volume withPadding = new Volume("padded", DataType.SHORT, d, stent.spacing(), stent.origin(), padded);
+        assertTrue(CtPresets.looksLikeCt(withPadding));
+        double[] want = CtPresets.levels(plain);
+        double[] got = CtPresets.levels(withPadding);
+        double bin = (plain.max() - plain.min()) / 512;
+        assertEquals(want[0], got[0], 2 * bin, "soft tissue");
+        assertEquals(want[1], got[1], 2 * bin, "dense");
+        // padding at 0 below HU + 1024 data is not padding (a minimum above -1500): the levels are read as before
+        assertTrue(Double.isNaN(CtPresets.paddingTop(stent, volvis.volume.Histogram.of(stent, 512))));
+    }
+
+    @Test
     void thePercentileIsTheFirstBinReachingIt() {
         // 2000 voxels above the air: 0.995 of them is 1990, reached exactly at 1402 (1200 + 790)
         Volume v = of(DataType.SHORT, new double[] {0, 1002, 1402, 1802, 2048}, new int[] {1500, 1200, 790, 9, 1});
