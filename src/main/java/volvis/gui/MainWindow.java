@@ -472,7 +472,7 @@ public final class MainWindow extends JFrame {
                 }
                 p.view.showBox(template.volume());
                 p.state.setDataset(linkTransferFunctions ? template
-                        : template.withTransferFunctions(new volvis.tf.TransferFunction(template.transferFunction().points()),
+                        : template.withTransferFunctions(template.transferFunction().unnamedCopy(),
                                 new volvis.tf.TransferFunction2D(template.transferFunction2D().widgets())));
             }
             paneGrid.add(p.component);
@@ -541,7 +541,7 @@ public final class MainWindow extends JFrame {
             if (on) {
                 p.state.setDataset(q.withTransferFunctions(d.transferFunction(), d.transferFunction2D()));
             } else if (q.transferFunction() == d.transferFunction()) {
-                p.state.setDataset(q.withTransferFunctions(new volvis.tf.TransferFunction(d.transferFunction().points()),
+                p.state.setDataset(q.withTransferFunctions(d.transferFunction().unnamedCopy(),
                         new volvis.tf.TransferFunction2D(d.transferFunction2D().widgets())));
             }
         }

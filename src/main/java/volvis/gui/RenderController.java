@@ -316,7 +316,7 @@ final class RenderController implements AutoCloseable {
      * editing while a render thread reads the copies. Event thread only.
      */
     static Scene snapshot(Dataset d) {
-        return new Scene(d.volume(), d.gradient(), new TransferFunction(d.transferFunction().points()),
+        return new Scene(d.volume(), d.gradient(), d.transferFunction().unnamedCopy(),
                 new TransferFunction2D(d.transferFunction2D().widgets()));
     }
 

@@ -41,6 +41,8 @@ final class TransferFunctionPanel extends JPanel {
     private final DefaultComboBoxModel<String> presetModel = new DefaultComboBoxModel<>();
     final JComboBox<String> preset = new JComboBox<>(presetModel);
     private final JComboBox<String> zoom = new JComboBox<>();
+    /** How the colours blend between the points (ParaView's Color Space). */
+    final JComboBox<volvis.tf.ColourSpace> blend = new JComboBox<>(volvis.tf.ColourSpace.values());
     private boolean updating;
     /** The data's default or a CT preset being placed in the background; null when none is. */
     private SwingWorker<TransferFunction, Void> placing;
@@ -68,6 +70,22 @@ final class TransferFunctionPanel extends JPanel {
         }
         zoom.setToolTipText("The opacity axis (also the mouse wheel over the axis)");
         south.add(row(colour, delete, pair("Opacity axis", zoom)));
+        blend.setName("tf-colour-space");
+        blend.setToolTipText("How the colours blend between the points, as ParaView's Color Space (Diverging: Moreland's)");
+        blend.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            @Override
+            public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
+                                                                   boolean isSelected, boolean cellHasFocus) {
+                Object shown = value instanceof volvis.tf.ColourSpace c ? c.paraViewName() : value;
+                return super.getListCellRendererComponent(list, shown, index, isSelected, cellHasFocus);
+            }
+        });
+        blend.addActionListener(e -> {
+            TransferFunction tf = tf();
+            if (!updating && tf != null && blend.getSelectedItem() instanceof volvis.tf.ColourSpace c) {
+                tf.setColourSpace(c);
+            }
+        });
 
         presetNames.add(DefaultTransferFunctions.NAME);
         presetNames.addAll(Presets.names());
@@ -84,7 +102,7 @@ final class TransferFunctionPanel extends JPanel {
         });
         log.setName("tf-log");
         log.addActionListener(e -> view.setLogScale(log.isSelected()));
-        south.add(row(pair("Preset", preset), log));
+        south.add(row(pair("Preset", preset), pair("Blend", blend), log));
 
         JButton load = new JButton("Load...");
         load.setName("tf-load");
@@ -196,6 +214,9 @@ final class TransferFunctionPanel extends JPanel {
                 presetModel.insertElementAt(name, 0);
             }
             presetModel.setSelectedItem(name);
+            if (tf != null) {
+                blend.setSelectedItem(tf.colourSpace());
+            }
         } finally {
             updating = false;
         }
@@ -289,7 +310,7 @@ final class TransferFunctionPanel extends JPanel {
             } else {
                 p = PresetIO.read1D(name);
             }
-            replace(p.points(), name);
+            replace(p, name);
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Preset", ex.getMessage());
             showName();
@@ -325,7 +346,7 @@ final class TransferFunctionPanel extends JPanel {
                     return;
                 }
                 try {
-                    replace(get().points(), name);
+                    replace(get(), name);
                 } catch (InterruptedException | java.util.concurrent.ExecutionException e) {
                     MainWindow.reportError(TransferFunctionPanel.this, "Preset", name + ": " + e.getCause());
                     showName();
@@ -350,10 +371,10 @@ final class TransferFunctionPanel extends JPanel {
     }
 
     /** A preset replaces the points as one step to undo; it counts as loaded, not as an unsaved edit. */
-    private void replace(List<ControlPoint> points, String name) {
+    private void replace(TransferFunction preset, String name) {
         TransferFunction tf = tf();
         view.select(-1);
-        tf.setPoints(points, name);
+        tf.setPoints(preset.points(), name, preset.colourSpace());
         tf.history().markSaved();
     }
 
@@ -388,7 +409,7 @@ final class TransferFunctionPanel extends JPanel {
             } else {
                 p = PresetIO.read1D(f);
             }
-            replace(p.points(), p.name());
+            replace(p, p.name());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load preset", ex.getMessage());
         }

@@ -15,6 +15,7 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import volvis.tf.ColourSpace;
 import volvis.tf.ControlPoint;
 import volvis.tf.TFColor;
 import volvis.tf.TransferFunction;
@@ -28,7 +29,8 @@ import volvis.tf.TriangleWidget;
  * The first preset of the list is read, or the one named ({@link #read1D(Path, String)}, {@code FILE.json#NAME});
  * its {@code Name} (else the file's name) names the function.
  * Our model keeps colour and opacity on the same points, so the points are the union of both lists'
- * values, each list evaluated piecewise linearly there (exact for linear segments). Midpoint and sharpness other than 0.5 and 0 are read as linear.
+ * values, the opacities evaluated piecewise linearly there and the colours blended in the preset's {@code ColorSpace}
+ * ({@link ColourSpace}; RGB when it names none), which the function keeps and blends in. Midpoint and sharpness other than 0.5 and 0 are read as linear.
  *
  * <p>2D: our own layout, {@code {"format": "volvis-tf2d", "version": 1, "widgets": [{"baseIntensity": f,
  * "radius": r, "opacity": a, "color": [r, g, b]}, ...]}}.
@@ -165,22 +167,72 @@ public final class PresetIO {
             }
             here.forEach((v, k) -> values.merge(v, k, Math::max));
         }
+        String spaceName = string(preset, "ColorSpace");
+        ColourSpace space = spaceName == null ? null : ColourSpace.ofParaViewName(spaceName);
+        if (space == null) {
+            // none given, or a name ParaView does not write: blended in RGB, as before colour spaces were read
+            space = ColourSpace.RGB;
+        }
         List<ControlPoint> points = new ArrayList<>();
         try {
+            if (space == ColourSpace.DIVERGING) {
+                whiteMiddles(rgb, pts, values);
+            }
             for (var e : values.entrySet()) {
                 double v = e.getKey();
                 for (int j = 0; j < e.getValue(); j++) {
-                    double r = at(rgb, v, 1, j);
-                    double g = at(rgb, v, 2, j);
-                    double b = at(rgb, v, 3, j);
-                    double a = at(pts, v, 1, j);
-                    points.add(new ControlPoint(v, new TFColor(r, g, b, a)));
+                    points.add(new ControlPoint(v, colourAt(rgb, v, j, space, at(pts, v, 1, j))));
                 }
             }
         } catch (IllegalArgumentException e) {
             throw new FileFormatException(file, e.getMessage());
         }
-        return new TransferFunction(points, name);
+        return new TransferFunction(points, name, space);
+    }
+
+    /**
+     * Adds to {@code values} the middle of each Diverging colour segment that passes through white and that an opacity
+     * point splits. The function blends between its own points, which are both lists' values, and a Diverging blend is
+     * not the same curve once split; with white kept as a point, each half is again what the preset blends, but for the
+     * half that an opacity point splits (README, "Transfer functions", says by how much).
+     */
+    private static void whiteMiddles(double[] rgb, double[] pts, java.util.TreeMap<Double, Integer> values) {
+        for (int i = 4; i < rgb.length; i += 4) {
+            double x0 = rgb[i - 4];
+            double x1 = rgb[i];
+            boolean split = false;
+            for (int k = 0; k < pts.length; k += 4) {
+                split |= pts[k] > x0 && pts[k] < x1;
+            }
+            TFColor a = new TFColor(rgb[i - 3], rgb[i - 2], rgb[i - 1], 0);
+            TFColor b = new TFColor(rgb[i + 1], rgb[i + 2], rgb[i + 3], 0);
+            if (split && ColourSpace.divergesThroughWhite(a, b)) {
+                values.merge((x0 + x1) / 2, 1, Math::max);
+            }
+        }
+    }
+
+    /**
+     * The colour of the {@code j}-th point at {@code v}, with opacity {@code alpha}: the colour list's own where it has a
+     * point there ({@link #at}), else its neighbours' blended in {@code space}, as the function blends them between its
+     * points.
+     */
+    private static TFColor colourAt(double[] rgb, double v, int j, ColourSpace space, double alpha) {
+        int n = rgb.length / 4;
+        boolean own = v <= rgb[0] || v >= rgb[4 * (n - 1)];
+        for (int i = 0; i < n && !own; i++) {
+            own = rgb[4 * i] == v;
+        }
+        if (own) {
+            return new TFColor(at(rgb, v, 1, j), at(rgb, v, 2, j), at(rgb, v, 3, j), alpha);
+        }
+        int i = 1;
+        while (rgb[4 * i] < v) {
+            i++;
+        }
+        TFColor a = new TFColor(rgb[4 * i - 3], rgb[4 * i - 2], rgb[4 * i - 1], 0);
+        TFColor b = new TFColor(rgb[4 * i + 1], rgb[4 * i + 2], rgb[4 * i + 3], 0);
+        return space.blend(a, b, (v - rgb[4 * i - 4]) / (rgb[4 * i] - rgb[4 * i - 4])).withAlpha(alpha);
     }
 
     /**
@@ -263,7 +315,7 @@ public final class PresetIO {
         }
         JsonObject preset = new JsonObject();
         preset.addProperty("Name", name);
-        preset.addProperty("ColorSpace", "RGB");
+        preset.addProperty("ColorSpace", tf.colourSpace().paraViewName());
         preset.add("RGBPoints", rgb);
         preset.add("Points", pts);
         JsonArray root = new JsonArray();

@@ -64,14 +64,15 @@ public final class TransferFunction {
         }
     }
 
-    /** A snapshot for the history: the points and the name. */
-    private record State(List<ControlPoint> points, String name) {
+    /** A snapshot for the history: the points, the name and the colour space. */
+    private record State(List<ControlPoint> points, String name, ColourSpace space) {
     }
 
     private final List<ControlPoint> points = new ArrayList<>();
     private final List<Listener> listeners = new CopyOnWriteArrayList<>();
     private volatile Table table;
     private String name;
+    private ColourSpace space = ColourSpace.RGB;
     private final EditHistory<State> history;
 
     /** A function through {@code points} (at least one), sorted by value, with no name (edited by hand). */
@@ -81,17 +82,42 @@ public final class TransferFunction {
 
     /** A function through {@code points} named for the preset it comes from ({@code null}: none). */
     public TransferFunction(List<ControlPoint> points, String name) {
-        setPoints(points, name);
+        this(points, name, ColourSpace.RGB);
+    }
+
+    /** A function through {@code points}, named {@code name}, whose colours blend in {@code space}. */
+    public TransferFunction(List<ControlPoint> points, String name, ColourSpace space) {
+        setPoints(points, name, space);
         history = new EditHistory<>(state(), s -> {
             this.points.clear();
             this.points.addAll(s.points());
             this.name = s.name();
+            this.space = s.space();
             changed();
         });
     }
 
     private State state() {
-        return new State(List.copyOf(points), name);
+        return new State(List.copyOf(points), name, space);
+    }
+
+    /** How the colours blend between the points (RGB unless a preset said otherwise). */
+    public ColourSpace colourSpace() {
+        return space;
+    }
+
+    /** Blends the colours in {@code s} from now on: an edit by hand, so the function loses its name. */
+    public void setColourSpace(ColourSpace s) {
+        if (s != space) {
+            space = java.util.Objects.requireNonNull(s);
+            name = null;
+            changed();
+        }
+    }
+
+    /** A function of the same points and colour space, without a name or history, for another pane or a render. */
+    public TransferFunction unnamedCopy() {
+        return new TransferFunction(points, null, space);
     }
 
     /**
@@ -161,8 +187,13 @@ public final class TransferFunction {
         setPoints(newPoints, null);
     }
 
-    /** Replaces all points with those of the preset called {@code presetName}. */
+    /** Replaces all points with those of the preset called {@code presetName}; the colour space stays. */
     public void setPoints(List<ControlPoint> newPoints, String presetName) {
+        setPoints(newPoints, presetName, space);
+    }
+
+    /** Replaces all points and the colour space with those of the preset called {@code presetName}. */
+    public void setPoints(List<ControlPoint> newPoints, String presetName, ColourSpace colourSpace) {
         if (newPoints.isEmpty()) {
             throw new IllegalArgumentException("a transfer function needs at least one control point");
         }
@@ -172,6 +203,7 @@ public final class TransferFunction {
         points.addAll(copy);
         points.sort(Comparator.comparingDouble(ControlPoint::value));
         name = presetName;
+        space = java.util.Objects.requireNonNull(colourSpace);
         changed();
     }
 
@@ -228,7 +260,10 @@ public final class TransferFunction {
         }
     }
 
-    /** The colour and opacity at {@code value}, by linear interpolation between the points. */
+    /**
+     * The colour and opacity at {@code value}: between two points, the colour blended in the {@link #colourSpace} and the
+     * opacity linearly.
+     */
     public TFColor evaluate(double value) {
         ControlPoint first = points.get(0);
         if (value <= first.value()) {
@@ -239,7 +274,7 @@ public final class TransferFunction {
             if (value <= b.value()) {
                 ControlPoint a = points.get(i - 1);
                 double span = b.value() - a.value();
-                return span > 0 ? a.color().lerp(b.color(), (value - a.value()) / span) : b.color();
+                return span > 0 ? space.blend(a.color(), b.color(), (value - a.value()) / span) : b.color();
             }
         }
         return points.get(points.size() - 1).color();

@@ -349,6 +349,30 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void theBlendShowsThePresetsColourSpaceAndChoosingAnotherIsAnEditToUndo() throws Exception {
+        selectTab("Transfer function");
+        assertEquals(volvis.tf.ColourSpace.RGB, on(() -> window.tfPanel.blend.getSelectedItem()));
+        Path file = Files.writeString(tmp.resolve("cw.json"), "[{\"Name\": \"Cool to Warm\", \"ColorSpace\": \"Diverging\","
+                + " \"RGBPoints\": [0, 0.231373, 0.298039, 0.752941, 1000, 0.705882, 0.0156863, 0.14902]}]");
+        GuiActionRunner.execute(() -> window.tfPanel.loadPreset(file));
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> window.tfPanel.blend.getSelectedItem()), "the preset's space is shown");
+        assertEquals(0.865003, tf().evaluate(500).g(), 2e-3, "ParaView's middle grey");
+
+        javax.swing.JComboBox<volvis.tf.ColourSpace> box = window.tfPanel.blend;
+        GuiActionRunner.execute(() -> box.setSelectedItem(volvis.tf.ColourSpace.RGB));
+        GuiTestSupport.waitFor("blended in RGB", 10, () -> tf().colourSpace() == volvis.tf.ColourSpace.RGB);
+        assertEquals((0.298039 + 0.0156863) / 2, tf().evaluate(500).g(), 1e-9);
+        assertEquals(TransferFunctionPanel.CUSTOM, on(() -> window.tfPanel.shownName()), "an edit by hand");
+        GuiTestSupport.click(fixture.button("tf-undo"));
+        GuiTestSupport.waitFor("Diverging again", 10, () -> tf().colourSpace() == volvis.tf.ColourSpace.DIVERGING);
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> box.getSelectedItem()));
+        assertEquals("Cool to Warm", on(() -> window.tfPanel.shownName()));
+        // the renderer's copy of the function blends as the editor's does
+        volvis.tf.TransferFunction copy = on(() -> window.state.dataset().transferFunction().unnamedCopy());
+        assertEquals(tf().evaluate(500), copy.evaluate(500));
+    }
+
+    @Test
     void thePresetListNamesWhatIsShownAndUnsavedEditsAreKnown() throws Exception {
         selectTab("Transfer function");
         assertEquals("Head phantom", on(() -> window.tfPanel.shownName()));

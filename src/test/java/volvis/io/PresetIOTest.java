@@ -102,6 +102,52 @@ class PresetIOTest {
     }
 
     @Test
+    void theColourSpaceIsReadBlendedInAndWritten() throws IOException {
+        // ParaView's Cool to Warm ends with an opacity point between them: the colour there is the Diverging blend
+        Path f = Files.writeString(tmp.resolve("cw.json"), "[{\"Name\": \"Cool to Warm\", \"ColorSpace\": \"Diverging\","
+                + " \"RGBPoints\": [0, 0.231373, 0.298039, 0.752941, 1, 0.705882, 0.0156863, 0.14902],"
+                + " \"Points\": [0, 0, 0.5, 0, 0.25, 0.1, 0.5, 0, 1, 1, 0.5, 0]}]");
+        TransferFunction tf = PresetIO.read1D(f);
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, tf.colourSpace());
+        assertEquals(List.of(0.0, 0.25, 0.5, 1.0), tf.points().stream().map(volvis.tf.ControlPoint::value).toList(),
+                "the ends, the opacity point, and the white middle its segment passes through");
+        volvis.tf.TFColor cool = tf.point(0).color();
+        volvis.tf.TFColor warm = tf.point(3).color();
+        volvis.tf.TFColor quarter = volvis.tf.ColourSpace.DIVERGING.blend(cool, warm, 0.25);
+        assertEquals(quarter.withAlpha(0.1), tf.point(1).color(), "the inserted point's colour is the Diverging blend");
+        // the middle is ParaView's 0.865 grey, at its opacity
+        assertEquals(0.865003, tf.point(2).color().g(), 2e-3);
+        assertEquals(0.1 + 0.25 / 0.75 * 0.9, tf.point(2).color().a(), 1e-12);
+        // the function against the preset's own blend: the same but where the opacity point splits a half
+        double worst = 0;
+        double worstOutside = 0;
+        for (int i = 0; i <= 100; i++) {
+            double x = i / 100.0;
+            volvis.tf.TFColor want = volvis.tf.ColourSpace.DIVERGING.blend(cool, warm, x);
+            volvis.tf.TFColor got = tf.evaluate(x);
+            double d = Math.max(Math.abs(want.r() - got.r()), Math.max(Math.abs(want.g() - got.g()), Math.abs(want.b() - got.b())));
+            if (x > 0.25 && x < 0.5) {
+                worst = Math.max(worst, d);
+            } else {
+                worstOutside = Math.max(worstOutside, d);
+            }
+        }
+        assertEquals(0, worstOutside, 1e-9, "exact outside the split half");
+        assertTrue(worst < 0.01, "within 0.01 (0.0051 when written) in the split half: " + worst);
+        // written with its space, read back the same
+        Path g = tmp.resolve("again.json");
+        PresetIO.write1D(tf, "Cool to Warm", g);
+        assertTrue(Files.readString(g).contains("\"ColorSpace\": \"Diverging\""));
+        TransferFunction back = PresetIO.read1D(g);
+        assertEquals(tf.points(), back.points());
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, back.colourSpace());
+        // a name ParaView does not write, or none, blends in RGB
+        Path odd = Files.writeString(tmp.resolve("odd.json"), "[{\"ColorSpace\": \"CMYK\", \"RGBPoints\": [0,1,0,0, 1,0,0,1]}]");
+        assertEquals(volvis.tf.ColourSpace.RGB, PresetIO.read1D(odd).colourSpace());
+        assertEquals(0.5, PresetIO.read1D(odd).evaluate(0.5).r(), 1e-12);
+    }
+
+    @Test
     void badPresetsGiveOneLineNamingTheFile() throws IOException {
         Path notJson = Files.writeString(tmp.resolve("a.json"), "[{ RGBPoints: [0, 1, ");
         assertEquals(notJson + ": not valid JSON", assertThrows(FileFormatException.class, () -> PresetIO.read1D(notJson))

@@ -1,0 +1,126 @@
+package volvis.tf;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+
+/** The colour spaces of ParaView's presets, against values that follow from their definitions or that ParaView ships. */
+class ColourSpaceTest {
+    private static final TFColor BLACK = new TFColor(0, 0, 0, 0);
+    private static final TFColor WHITE = new TFColor(1, 1, 1, 1);
+    private static final TFColor RED = new TFColor(1, 0, 0, 0.2);
+    private static final TFColor GREEN = new TFColor(0, 1, 0, 0.4);
+    private static final TFColor BLUE = new TFColor(0, 0, 1, 0.6);
+
+    private static void assertRgb(double r, double g, double b, TFColor c, double tol, String what) {
+        assertArrayEquals(new double[] {r, g, b}, new double[] {c.r(), c.g(), c.b()}, tol, what + ": " + c);
+    }
+
+    @Test
+    void rgbIsComponentWiseAndTheOpacityIsLinearInEverySpace() {
+        for (double t : new double[] {0, 0.3, 0.5, 1}) {
+            assertEquals(RED.lerp(BLUE, t), ColourSpace.RGB.blend(RED, BLUE, t));
+            for (ColourSpace s : ColourSpace.values()) {
+                assertEquals(0.2 + t * 0.4, s.blend(RED, BLUE, t).a(), 1e-12, s + " at " + t);
+            }
+        }
+    }
+
+    @Test
+    void labBlendsBlackAndWhiteThroughTheGreyOfHalfTheLightness() {
+        // L* = 50: Y = (66 / 116)^3 = 0.18419, which sRGB encodes as 1.055 Y^(1 / 2.4) - 0.055 = 0.46633
+        double y = Math.pow(66 / 116.0, 3);
+        double grey = 1.055 * Math.pow(y, 1 / 2.4) - 0.055;
+        assertEquals(0.46633, grey, 1e-5);
+        assertRgb(grey, grey, grey, ColourSpace.LAB.blend(BLACK, WHITE, 0.5), 1e-4, "Lab midpoint");
+        // RGB's midpoint is 0.5, lighter than half the lightness looks
+        assertRgb(0.5, 0.5, 0.5, ColourSpace.RGB.blend(BLACK, WHITE, 0.5), 0, "RGB midpoint");
+        // the ends are the ends, and any colour survives the trip to Lab and back
+        assertRgb(1, 0, 0, ColourSpace.LAB.blend(RED, BLUE, 0), 1e-9, "t = 0");
+        assertRgb(0, 0, 1, ColourSpace.LAB.blend(RED, BLUE, 1), 1e-9, "t = 1");
+        Random rnd = new Random(7);
+        for (int i = 0; i < 200; i++) {
+            TFColor c = new TFColor(rnd.nextDouble(), rnd.nextDouble(), rnd.nextDouble(), 1);
+            double[] back = ColourSpace.fromLab(ColourSpace.toLab(c));
+            assertArrayEquals(new double[] {c.r(), c.g(), c.b()}, back, 1e-12, c.toString());
+        }
+        // white is L* 100, a* = b* = 0 (D65)
+        assertArrayEquals(new double[] {100, 0, 0}, ColourSpace.toLab(WHITE), 1e-3);
+    }
+
+    @Test
+    void divergingGivesParaViewsCoolToWarmMiddle() {
+        // ParaView's "Cool to Warm" preset (Diverging) ships its ends and its middle: the ends blended by Moreland's
+        // rule pass through white of magnitude 88 at the middle, the 0.865003 grey the preset writes there
+        TFColor cool = new TFColor(0.231373, 0.298039, 0.752941, 1);
+        TFColor warm = new TFColor(0.705882, 0.0156863, 0.14902, 1);
+        TFColor middle = ColourSpace.DIVERGING.blend(cool, warm, 0.5);
+        assertRgb(0.865003, 0.865003, 0.865003, middle, 2e-3, "the middle");
+        // either side of it, the colour leans to its end's hue and is lighter than the end
+        TFColor quarter = ColourSpace.DIVERGING.blend(cool, warm, 0.25);
+        assertTrue(quarter.b() > quarter.r() && quarter.r() > cool.r(), "a light blue: " + quarter);
+        TFColor three = ColourSpace.DIVERGING.blend(cool, warm, 0.75);
+        assertTrue(three.r() > three.b() && three.g() > warm.g(), "a light red: " + three);
+        // two colours of near hues do not pass through white: the Lab-like blend of two blues stays blue
+        TFColor dark = new TFColor(0.1, 0.1, 0.5, 1);
+        TFColor light = new TFColor(0.4, 0.5, 0.9, 1);
+        TFColor mid = ColourSpace.DIVERGING.blend(dark, light, 0.5);
+        assertTrue(mid.b() > mid.r() + 0.2, "still blue: " + mid);
+    }
+
+    @Test
+    void hsvTakesTheShorterWayRoundTheHues() {
+        // red (0 degrees) to blue (240): the shorter way is through magenta (300), not green (120)
+        assertRgb(1, 0, 1, ColourSpace.HSV.blend(RED, BLUE, 0.5), 1e-12, "red to blue");
+        assertRgb(1, 1, 0, ColourSpace.HSV.blend(RED, GREEN, 0.5), 1e-12, "red to green: yellow");
+        assertRgb(0, 1, 1, ColourSpace.HSV.blend(GREEN, BLUE, 0.5), 1e-12, "green to blue: cyan");
+        // a grey keeps its value: white to black through 0.5
+        assertRgb(0.5, 0.5, 0.5, ColourSpace.HSV.blend(WHITE, BLACK, 0.5), 1e-12, "white to black");
+    }
+
+    @Test
+    void stepHoldsEachColourUpToTheNextPoint() {
+        assertRgb(1, 0, 0, ColourSpace.STEP.blend(RED, BLUE, 0.999), 0, "before the next point");
+        assertRgb(0, 0, 1, ColourSpace.STEP.blend(RED, BLUE, 1), 0, "at it");
+    }
+
+    @Test
+    void paraViewsNamesAreRead() {
+        assertEquals(ColourSpace.DIVERGING, ColourSpace.ofParaViewName("Diverging"));
+        assertEquals(ColourSpace.LAB, ColourSpace.ofParaViewName("lab"));
+        assertEquals(ColourSpace.LAB, ColourSpace.ofParaViewName("Lab/CIEDE2000"));
+        assertEquals(ColourSpace.HSV, ColourSpace.ofParaViewName(" HSV "));
+        assertEquals(ColourSpace.STEP, ColourSpace.ofParaViewName("Step"));
+        assertEquals(ColourSpace.RGB, ColourSpace.ofParaViewName("RGB"));
+        assertNull(ColourSpace.ofParaViewName("CMYK"));
+    }
+
+    @Test
+    void theFunctionItsTableAndItsHistoryFollowTheColourSpace() {
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(0, BLACK), new ControlPoint(100, WHITE)), "grey",
+                ColourSpace.LAB);
+        TFColor half = ColourSpace.LAB.blend(BLACK, WHITE, 0.5);
+        assertEquals(half, tf.evaluate(50));
+        TransferFunction.Table t = tf.table();
+        int at = t.index(50f);
+        double v = t.lo + at / t.scale;
+        TFColor there = ColourSpace.LAB.blend(BLACK, WHITE, v / 100);
+        assertEquals(there.r(), t.r[at], 1e-6, "the renderer's table blends in Lab");
+        assertEquals(ColourSpace.LAB, tf.unnamedCopy().colourSpace());
+        assertEquals(tf.points(), tf.unnamedCopy().points());
+        // a preset in another space is one step to undo, the space with the points
+        tf.setPoints(List.of(new ControlPoint(0, RED), new ControlPoint(100, BLUE)), "hsv", ColourSpace.HSV);
+        assertRgb(1, 0, 1, tf.evaluate(50), 1e-12, "HSV now");
+        tf.history().undo();
+        assertEquals(ColourSpace.LAB, tf.colourSpace());
+        assertEquals(half, tf.evaluate(50));
+        // an edit of the points keeps the space
+        tf.setPoints(List.of(new ControlPoint(0, BLACK), new ControlPoint(50, WHITE)));
+        assertEquals(ColourSpace.LAB, tf.colourSpace());
+    }
+}
