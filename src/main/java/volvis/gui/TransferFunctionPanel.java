@@ -153,7 +153,6 @@ final class TransferFunctionPanel extends JPanel {
         UndoKeys.install(this, this::undo, this::redo);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.DATASET) {
-                cancelPlacing();
                 Dataset d = state.dataset();
                 view.bind(d.transferFunction(), d.histogram(), d.field(),
                         TransferFunction.unitDistance(d.volume()) == 1 ? "world unit" : "voxel");
@@ -318,12 +317,15 @@ final class TransferFunctionPanel extends JPanel {
     }
 
     /**
-     * The data's default and the CT presets are placed from the volume's histogram, which (for float data, or integers
-     * over more than 4096 values) is a pass over every voxel: done in the background, and applied only if the same
-     * volume and transfer function are still shown and no other preset was chosen meanwhile.
+     * The data's default and the CT presets are placed from the volume's values: a CT preset bins them afresh (a pass
+     * over every voxel unless the volume's histogram holds one bin per integer, so for float data and integers over more
+     * than 4096 values), and the default does so for such integers to ask whether they look like CT. Done in the
+     * background; applied if the same function is still shown, unedited, and no other preset was chosen meanwhile.
      */
     private void place(String name, Dataset d) {
         TransferFunction target = d.transferFunction();
+        List<ControlPoint> before = List.copyOf(target.points());
+        volvis.tf.ColourSpace space = target.colourSpace();
         placing = new SwingWorker<>() {
             @Override
             protected TransferFunction doInBackground() {
@@ -340,8 +342,9 @@ final class TransferFunctionPanel extends JPanel {
                     return;
                 }
                 placing = null;
-                Dataset now = state.dataset();
-                if (isCancelled() || now == null || now.volume() != d.volume() || tf() != target) {
+                // dropped if another function is shown now (another field or file), or this one was edited meanwhile; a
+                // new step of the same field (a play) keeps the function, which takes the preset as chosen
+                if (isCancelled() || tf() != target || !before.equals(target.points()) || target.colourSpace() != space) {
                     showName();
                     return;
                 }
@@ -356,12 +359,13 @@ final class TransferFunctionPanel extends JPanel {
         placing.execute();
     }
 
-    /** Drops a preset still being placed: another was chosen, or the data changed. */
+    /** Drops a preset still being placed (another is chosen or loaded); the list names what is shown again. */
     private void cancelPlacing() {
         SwingWorker<TransferFunction, Void> w = placing;
         placing = null;
         if (w != null) {
             w.cancel(true);
+            showName();
         }
     }
 

@@ -10,11 +10,14 @@ import java.util.Locale;
  *   <li>HSV: hue, saturation and value linearly, the hue the shorter way round its circle.
  *   <li>Lab: linearly in CIELAB (sRGB, D65 white), so that equal steps look about equally different.
  *   <li>Diverging: Moreland's diverging blend ("Diverging Color Maps for Scientific Visualization", 2009): linearly in
- *       his Msh coordinates of CIELAB, through an unsaturated white between two saturated colours of hues more than
- *       60 degrees apart, and with the hue of an unsaturated end turned towards the saturated one.
- *   <li>Step: no blend; each point's colour holds up to the next point.
+ *       his Msh coordinates of CIELAB, through an unsaturated white between two saturated colours of hues far apart,
+ *       and with the hue of an unsaturated end turned towards the saturated one. The thresholds are VTK's, which
+ *       ParaView's presets are drawn with: hues more than 0.33 pi apart (the paper's pi / 3), and the turn's
+ *       direction changing at a hue of -0.3 pi (the paper's -pi / 3).
+ *   <li>Step: no blend; as VTK's Step, an interval between two points takes the colour of its second point.
  * </ul>
- * ParaView's "Lab/CIEDE2000" (a path of equal perceived steps) is read as Lab, which it approaches.
+ * ParaView's "Lab/CIEDE2000" (a path of equal perceived steps) and "Prolab" (a perceptual space of its own) are read
+ * as Lab, which both approach; they are written back as Lab.
  */
 public enum ColourSpace {
     RGB("RGB"), HSV("HSV"), LAB("Lab"), DIVERGING("Diverging"), STEP("Step");
@@ -30,10 +33,10 @@ public enum ColourSpace {
         return paraViewName;
     }
 
-    /** The space ParaView's {@code ColorSpace} name stands for (any case; "Lab/CIEDE2000" is Lab), or null if none. */
+    /** The space ParaView's {@code ColorSpace} name stands for (any case; "Lab/CIEDE2000" and "Prolab" are Lab), or null if none. */
     public static ColourSpace ofParaViewName(String name) {
         String n = name.trim().toLowerCase(Locale.ROOT);
-        if (n.equals("lab/ciede2000")) {
+        if (n.equals("lab/ciede2000") || n.equals("prolab")) {
             return LAB;
         }
         for (ColourSpace c : values()) {
@@ -58,7 +61,7 @@ public enum ColourSpace {
             case HSV -> hsv(a, b, t);
             case LAB -> fromLab(lerp(toLab(a), toLab(b), t));
             case DIVERGING -> diverging(a, b, t);
-            case STEP -> new double[] {a.r(), a.g(), a.b()};
+            case STEP -> new double[] {b.r(), b.g(), b.b()};
         };
         return new TFColor(unit(c[0]), unit(c[1]), unit(c[2]), unit(alpha));
     }
@@ -211,14 +214,14 @@ public enum ColourSpace {
             return saturated[2];
         }
         double spin = saturated[1] * Math.sqrt(m * m - saturated[0] * saturated[0]) / (saturated[0] * Math.sin(saturated[1]));
-        return saturated[2] > -Math.PI / 3 ? saturated[2] + spin : saturated[2] - spin;
+        return saturated[2] > -0.3 * Math.PI ? saturated[2] + spin : saturated[2] - spin;
     }
 
     private static final double SATURATED = 0.05;
 
     /**
      * Whether the Diverging blend from {@code a} to {@code b} passes through white half way (both saturated, their hues
-     * more than 60 degrees apart).
+     * more than 0.33 pi apart).
      */
     public static boolean divergesThroughWhite(TFColor a, TFColor b) {
         return throughWhite(toMsh(a), toMsh(b));
@@ -229,7 +232,7 @@ public enum ColourSpace {
         if (turn > Math.PI) {
             turn = 2 * Math.PI - turn;
         }
-        return p[1] > SATURATED && q[1] > SATURATED && turn > Math.PI / 3;
+        return p[1] > SATURATED && q[1] > SATURATED && turn > 0.33 * Math.PI;
     }
 
     private static double[] diverging(TFColor a, TFColor b, double t) {

@@ -9,8 +9,8 @@ import volvis.volume.Histogram;
 import volvis.volume.Volume;
 
 /**
- * A 1D transfer function: control points value → colour and opacity, joined piecewise linearly,
- * constant beyond the first and last point. A lookup table of {@link #TABLE_SIZE} entries over the
+ * A 1D transfer function: control points value → colour and opacity, the opacity joined piecewise linearly and the
+ * colours blended in the function's {@link ColourSpace} (RGB: linearly), constant beyond the first and last point. A lookup table of {@link #TABLE_SIZE} entries over the
  * points' range is derived from the points and rebuilt on the first lookup after a change; listeners
  * hear of every change. Not thread-safe for writers: change it on one thread (the GUI's), and hand
  * renderers the immutable {@link #table()}.
@@ -128,7 +128,7 @@ public final class TransferFunction {
         return name;
     }
 
-    /** This function's undo history; its states hold the points and the name. */
+    /** This function's undo history; its states hold the points, the name and the colour space. */
     public EditHistory<?> history() {
         return history;
     }
@@ -207,8 +207,15 @@ public final class TransferFunction {
         changed();
     }
 
-    /** Adds a point and returns its index. */
+    /**
+     * Adds a point and returns its index. In a Diverging function, a point inside a segment that passes through white
+     * brings the segment's white middle with it (as {@code PresetIO} keeps it on reading): the blend between the points
+     * is not the same curve once split, and with white kept the other half stays as it was and the centre stays put.
+     */
     public int add(ControlPoint p) {
+        if (space == ColourSpace.DIVERGING) {
+            keepWhiteMiddle(p.value());
+        }
         int i = 0;
         while (i < points.size() && points.get(i).value() <= p.value()) {
             i++;
@@ -217,6 +224,20 @@ public final class TransferFunction {
         name = null;
         changed();
         return i;
+    }
+
+    private void keepWhiteMiddle(double v) {
+        for (int i = 1; i < points.size(); i++) {
+            ControlPoint a = points.get(i - 1);
+            ControlPoint b = points.get(i);
+            if (v > a.value() && v < b.value()) {
+                double mid = (a.value() + b.value()) / 2;
+                if (v != mid && ColourSpace.divergesThroughWhite(a.color(), b.color())) {
+                    points.add(i, new ControlPoint(mid, evaluate(mid)));
+                }
+                return;
+            }
+        }
     }
 
     /** Replaces point {@code i}; its value is clamped between its neighbours so the order holds. */

@@ -175,6 +175,45 @@ class TransferFunctionEditorTest {
         robot.waitForIdle();
         assertEquals("Bone", tf().name());
         assertEquals("Bone", on(() -> window.tfPanel.shownName()));
+
+        // the same function shown with another histogram (the all-steps scope, or a step of a play) keeps the preset
+        javax.swing.SwingWorker<?, ?> kept = on(() -> {
+            window.tfPanel.applyPreset("ct-vessels");
+            Dataset d = window.state.dataset();
+            window.state.setDataset(d.withHistogram(d.histogram()));
+            return window.tfPanel.placing();
+        });
+        assertNotNull(kept, "not dropped by the new dataset");
+        GuiTestSupport.waitFor("ct-vessels placed", 30, () -> "ct-vessels".equals(tf().name()));
+
+        // an edit made while a preset is placed wins over it, and the list names the edit
+        javax.swing.SwingWorker<?, ?> overtaken = on(() -> {
+            window.tfPanel.applyPreset("ct-bone");
+            ControlPoint p = tf().point(1);
+            tf().set(1, new ControlPoint(p.value(), p.color().withAlpha(0.5)));
+            return window.tfPanel.placing();
+        });
+        List<ControlPoint> edited = points();
+        overtaken.get(30, java.util.concurrent.TimeUnit.SECONDS);
+        robot.waitForIdle();
+        assertEquals(edited, points(), "the edit stays");
+        assertEquals(TransferFunctionPanel.CUSTOM, on(() -> window.tfPanel.shownName()));
+
+        // a preset chosen in the list and overtaken by Load..., which is then cancelled: the list names what is shown
+        Path two = Files.writeString(tmp.resolve("pair.json"), "[{\"Name\": \"A\", \"RGBPoints\": [0,1,0,0, 1,1,0,0]},"
+                + " {\"Name\": \"B\", \"RGBPoints\": [0,0,1,0, 1,0,1,0]}]");
+        List<ControlPoint> shown = points();
+        javax.swing.SwingUtilities.invokeLater(() -> {
+            window.tfPanel.preset.setSelectedItem("ct-soft-tissue");
+            window.tfPanel.loadPreset(two);
+        });
+        org.assertj.swing.fixture.JOptionPaneFixture pane = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20_000));
+        javax.swing.JButton cancel = pane.cancelButton().target();
+        GuiTestSupport.click(pane.cancelButton());
+        GuiTestSupport.waitFor("the question closed", 10, () -> !on(cancel::isShowing));
+        robot.waitForIdle();
+        assertEquals(shown, points());
+        assertEquals(TransferFunctionPanel.CUSTOM, on(() -> window.tfPanel.shownName()), "not ct-soft-tissue");
     }
 
     @Test

@@ -61,8 +61,16 @@ class ColourSpaceTest {
         TFColor warm = new TFColor(0.705882, 0.0156863, 0.14902, 1);
         TFColor middle = ColourSpace.DIVERGING.blend(cool, warm, 0.5);
         assertRgb(0.865003, 0.865003, 0.865003, middle, 2e-3, "the middle");
-        // either side of it, the colour leans to its end's hue and is lighter than the end
+        // a quarter of the way is half way from cool to that white in Msh (M, s and h linear), with white's hue turned by
+        // Moreland's rule: spin = s sqrt(M_white^2 - M^2) / (M sin s), added for hues above -0.3 pi (VTK's threshold)
         TFColor quarter = ColourSpace.DIVERGING.blend(cool, warm, 0.25);
+        double[] c = msh(ColourSpace.toLab(cool));
+        double[] w = msh(ColourSpace.toLab(warm));
+        double white = Math.max(88, Math.max(c[0], w[0]));
+        double spin = c[1] * Math.sqrt(white * white - c[0] * c[0]) / (c[0] * Math.sin(c[1]));
+        double turned = c[2] > -0.3 * Math.PI ? c[2] + spin : c[2] - spin;
+        double[] q = msh(ColourSpace.toLab(quarter));
+        assertArrayEquals(new double[] {(c[0] + white) / 2, c[1] / 2, (c[2] + turned) / 2}, q, 1e-6, "Msh a quarter of the way");
         assertTrue(quarter.b() > quarter.r() && quarter.r() > cool.r(), "a light blue: " + quarter);
         TFColor three = ColourSpace.DIVERGING.blend(cool, warm, 0.75);
         assertTrue(three.r() > three.b() && three.g() > warm.g(), "a light red: " + three);
@@ -71,6 +79,12 @@ class ColourSpaceTest {
         TFColor light = new TFColor(0.4, 0.5, 0.9, 1);
         TFColor mid = ColourSpace.DIVERGING.blend(dark, light, 0.5);
         assertTrue(mid.b() > mid.r() + 0.2, "still blue: " + mid);
+    }
+
+    /** Moreland's Msh of a CIELAB colour: its magnitude, its angle from the L axis, its hue. */
+    private static double[] msh(double[] lab) {
+        double m = Math.sqrt(lab[0] * lab[0] + lab[1] * lab[1] + lab[2] * lab[2]);
+        return new double[] {m, Math.acos(lab[0] / m), Math.atan2(lab[2], lab[1])};
     }
 
     @Test
@@ -84,9 +98,11 @@ class ColourSpaceTest {
     }
 
     @Test
-    void stepHoldsEachColourUpToTheNextPoint() {
-        assertRgb(1, 0, 0, ColourSpace.STEP.blend(RED, BLUE, 0.999), 0, "before the next point");
-        assertRgb(0, 0, 1, ColourSpace.STEP.blend(RED, BLUE, 1), 0, "at it");
+    void stepGivesAnIntervalTheColourOfItsSecondPointAsVtkDoes() {
+        assertRgb(1, 0, 0, ColourSpace.STEP.blend(RED, BLUE, 0), 0, "at the first point, its own");
+        assertRgb(0, 0, 1, ColourSpace.STEP.blend(RED, BLUE, 0.001), 0, "just after it, the second's");
+        assertRgb(0, 0, 1, ColourSpace.STEP.blend(RED, BLUE, 0.999), 0, "up to the second point");
+        assertEquals(0.2 + 0.5 * 0.4, ColourSpace.STEP.blend(RED, BLUE, 0.5).a(), 1e-12, "the opacity still linear");
     }
 
     @Test
@@ -94,10 +110,40 @@ class ColourSpaceTest {
         assertEquals(ColourSpace.DIVERGING, ColourSpace.ofParaViewName("Diverging"));
         assertEquals(ColourSpace.LAB, ColourSpace.ofParaViewName("lab"));
         assertEquals(ColourSpace.LAB, ColourSpace.ofParaViewName("Lab/CIEDE2000"));
+        assertEquals(ColourSpace.LAB, ColourSpace.ofParaViewName("Prolab"));
         assertEquals(ColourSpace.HSV, ColourSpace.ofParaViewName(" HSV "));
         assertEquals(ColourSpace.STEP, ColourSpace.ofParaViewName("Step"));
         assertEquals(ColourSpace.RGB, ColourSpace.ofParaViewName("RGB"));
         assertNull(ColourSpace.ofParaViewName("CMYK"));
+    }
+
+    @Test
+    void aPointAddedInsideADivergingSegmentKeepsItsWhiteCentre() {
+        TFColor cool = new TFColor(0.231373, 0.298039, 0.752941, 0);
+        TFColor warm = new TFColor(0.705882, 0.0156863, 0.14902, 1);
+        TransferFunction tf = new TransferFunction(List.of(new ControlPoint(0, cool), new ControlPoint(1000, warm)), "cw",
+                ColourSpace.DIVERGING);
+        TFColor at250 = tf.evaluate(250);
+        int i = tf.add(new ControlPoint(250, at250.withAlpha(0.5)));
+        assertEquals(1, i, "the index of the point added");
+        assertEquals(List.of(0.0, 250.0, 500.0, 1000.0), tf.points().stream().map(ControlPoint::value).toList());
+        assertEquals(ColourSpace.DIVERGING.blend(cool, warm, 0.5), tf.point(2).color(), "white, at the opacity half way");
+        for (int v = 500; v <= 1000; v += 50) {
+            TFColor want = ColourSpace.DIVERGING.blend(cool, warm, v / 1000.0);
+            TFColor got = tf.evaluate(v);
+            assertArrayEquals(new double[] {want.r(), want.g(), want.b(), want.a()}, new double[] {got.r(), got.g(), got.b(), got.a()},
+                    1e-12, "the other half as it was, at " + v);
+        }
+        // one added at the middle, or in a segment that does not pass through white, brings nothing
+        TransferFunction again = new TransferFunction(List.of(new ControlPoint(0, cool), new ControlPoint(1000, warm)), "cw",
+                ColourSpace.DIVERGING);
+        again.add(new ControlPoint(500, again.evaluate(500)));
+        assertEquals(3, again.size());
+        again.add(new ControlPoint(750, again.evaluate(750)));
+        assertEquals(4, again.size(), "white to warm does not pass through white");
+        TransferFunction lab = new TransferFunction(List.of(new ControlPoint(0, cool), new ControlPoint(1000, warm)), "cw", ColourSpace.LAB);
+        lab.add(new ControlPoint(250, lab.evaluate(250)));
+        assertEquals(3, lab.size(), "only Diverging keeps a middle");
     }
 
     @Test
