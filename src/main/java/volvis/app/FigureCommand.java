@@ -84,7 +84,7 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--size", defaultValue = "256", description = "Size of each image (default: ${DEFAULT-VALUE}).")
     int size;
 
-    @Option(names = "--tf", paramLabel = "PRESET.json", split = ",", description = "1D transfer functions, one per row (or one for all); - for the default.")
+    @Option(names = "--tf", paramLabel = "PRESET.json[#NAME]", split = ",", description = "1D transfer functions, one per row (or one for all); - for the default.")
     List<Path> tfs;
 
     @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per row (or one for all); - for the default.")

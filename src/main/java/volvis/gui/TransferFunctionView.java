@@ -84,6 +84,8 @@ final class TransferFunctionView extends JComponent {
             /** Where the press was, and the grabbed point's opacity then: kept until the pointer moves up or down. */
             private int pressY;
             private double pressOpacity;
+            /** Whether the point dragged was {@link #pinned} at the press: an end reaching the data's edge mid-drag still moves. */
+            private boolean pressPinned;
             private boolean movedVertically;
 
             @Override
@@ -122,6 +124,7 @@ final class TransferFunctionView extends JComponent {
                 select(hit);
                 pressY = e.getY();
                 pressOpacity = tf.point(hit).color().a();
+                pressPinned = pinned(hit);
                 movedVertically = false;
                 state.setAdjusting(true);
             }
@@ -130,7 +133,7 @@ final class TransferFunctionView extends JComponent {
             public void mouseDragged(MouseEvent e) {
                 if (dragging && selected >= 0) {
                     ControlPoint p = tf.point(selected);
-                    double v = pinned(selected) ? p.value() : valueAt(e.getX());
+                    double v = pressPinned ? p.value() : valueAt(e.getX());
                     // a sideways drag (and a press's wobble) keeps the opacity: a point above a zoomed axis, drawn on its
                     // top, would otherwise drop to the axis's top
                     movedVertically |= Math.abs(e.getY() - pressY) > DRAG_SLOP;

@@ -578,15 +578,17 @@ public final class NrrdReader {
             }
             double[] spacing = {1, 1, 1};
             String[] sp = perAxis(file, f, "spacings", dim);
-            String[] mins = f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
-            String[] maxs = perAxis(file, f, "axismaxs", dim);
-            String[] centers = perAxis(file, f, f.containsKey("centers") ? "centers" : "centerings", dim);
             boolean flipped = false;
             for (int a = 0; a < 3; a++) {
                 double v = sp == null ? Double.NaN : parseDouble(file, "spacings", sp[spatial[a]]);
+                // the span is read only for an axis without a spacing, so that a file whose spacings say it all opens
+                // whatever its other fields hold, as it did before spans were read
+                String[] mins = !Double.isNaN(v) || f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
+                String[] maxs = mins == null ? null : perAxis(file, f, "axismaxs", dim);
                 double min = mins == null ? Double.NaN : parseDouble(file, "axis mins", mins[spatial[a]]);
                 double max = maxs == null ? Double.NaN : parseDouble(file, "axis maxs", maxs[spatial[a]]);
-                if (Double.isNaN(v) && Double.isFinite(min) && Double.isFinite(max) && max != min) {
+                if (Double.isFinite(min) && Double.isFinite(max) && max != min) {
+                    String[] centers = perAxis(file, f, f.containsKey("centers") ? "centers" : "centerings", dim);
                     // teem's rule: the span holds n cells (the default centring) or n - 1 gaps between nodes; a
                     // cell's sample lies at its centre, half a spacing in from the axis's min
                     boolean node = centers != null && centers[spatial[a]].equalsIgnoreCase("node");

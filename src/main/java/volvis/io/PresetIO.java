@@ -119,7 +119,12 @@ public final class PresetIO {
             if (n == null || n.isBlank()) {
                 n = all.size() == 1 ? String.valueOf(file.getFileName()).replaceFirst("(?i)\\.json$", "") : "preset " + (i + 1);
             }
-            names.add(n);
+            // a name the file gives twice is told apart by its count, so that each preset can be chosen
+            String unique = n;
+            for (int k = 2; names.contains(unique); k++) {
+                unique = n + " (" + k + ")";
+            }
+            names.add(unique);
         }
         return names;
     }
@@ -130,7 +135,11 @@ public final class PresetIO {
         return names.size() > shown ? s + " and " + (names.size() - shown) + " more" : s;
     }
 
-    /** The objects of a preset file: the list's objects, or the one object it is. */
+    /**
+     * The presets of a file: the list's objects, or the one object it is. Of several, those without {@code RGBPoints}
+     * (ParaView's categorical presets, which hold {@code IndexedColors}) are left out; one alone is kept, so that
+     * reading it says what it lacks.
+     */
     private static List<JsonObject> presets(Path file, JsonElement root) throws FileFormatException {
         List<JsonObject> all = new ArrayList<>();
         if (root.isJsonArray()) {
@@ -144,6 +153,13 @@ public final class PresetIO {
         }
         if (all.isEmpty()) {
             throw new FileFormatException(file, "not a transfer-function preset (expected a list of objects with RGBPoints and Points)");
+        }
+        if (all.size() > 1) {
+            List<JsonObject> continuous = all.stream().filter(o -> o.has("RGBPoints")).toList();
+            if (continuous.isEmpty()) {
+                throw new FileFormatException(file, "none of its " + all.size() + " presets has RGBPoints (categorical presets are not read)");
+            }
+            return continuous;
         }
         return all;
     }

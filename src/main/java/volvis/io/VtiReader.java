@@ -610,11 +610,17 @@ public final class VtiReader {
     }
 
     private static float number(Path file, ArrayInfo a, CharSequence s) throws FileFormatException {
+        double v;
         try {
-            return (float) FieldDecoder.parseFloating(s.toString());
+            v = FieldDecoder.parseFloating(s.toString());
         } catch (NumberFormatException e) {
             throw new FileFormatException(file, "array '" + a.name + "' has a non-numeric value '" + s + "'");
         }
+        if (a.type.isIntegral() && !Double.isFinite(v)) {
+            // nan and inf are floating-point values; an integer array cannot hold them
+            throw new FileFormatException(file, "array '" + a.name + "' of integers has the value '" + s + "'");
+        }
+        return (float) v;
     }
 
     // ---- bytes

@@ -353,6 +353,18 @@ class TransferFunctionEditorTest {
         double moved = lo + 0.6 * (hi - lo);
         fixture.spinner("tf-value").enterTextAndCommit(String.format(java.util.Locale.ROOT, "%s", moved));
         GuiTestSupport.waitFor("the new end moved", 10, () -> Math.abs(tf().point(2).value() - moved) < 1e-6 * (hi - lo));
+        // dragged to the data's edge and back in one drag, it comes back: it is pinned only once it is left there
+        Point from = on(() -> new Point(v.xOf(tf().point(2).value()), v.yOf(tf().point(2).color().a())));
+        Point back = on(() -> new Point(v.xOf(lo + 0.65 * (hi - lo)), from.y));
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, from, MouseButton.LEFT_BUTTON);
+        pointer.moveTo(new Point(on(() -> v.plot().x + v.plot().width) + 20, from.y));
+        GuiTestSupport.waitFor("the end at the edge", 10, () -> Math.abs(tf().point(2).value() - hi) < 1e-9);
+        pointer.moveTo(back);
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        double wanted = on(() -> v.valueAt(back.x));
+        GuiTestSupport.waitFor("the end back inside", 10, () -> Math.abs(tf().point(2).value() - wanted) < 1e-9,
+                () -> "at " + on(() -> tf().point(2).value()) + ", wanted " + wanted);
+        clickPoint(2);
         GuiTestSupport.click(fixture.button("tf-delete").requireEnabled());
         GuiTestSupport.waitFor("the new end deleted", 10, () -> tf().size() == 2);
         assertEquals(b, tf().point(1).value(), 1e-9, "the old end is the end again");
@@ -406,9 +418,19 @@ class TransferFunctionEditorTest {
         GuiTestSupport.waitFor("Diverging again", 10, () -> tf().colourSpace() == volvis.tf.ColourSpace.DIVERGING);
         assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> box.getSelectedItem()));
         assertEquals("Cool to Warm", on(() -> window.tfPanel.shownName()));
-        // the renderer's copy of the function blends as the editor's does
-        volvis.tf.TransferFunction copy = on(() -> window.state.dataset().transferFunction().unnamedCopy());
-        assertEquals(tf().evaluate(500), copy.evaluate(500));
+        // the renderer's copy of the function blends as the editor's does, and so do a new pane's and an unlinked one's
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> RenderController.snapshot(window.state.dataset()).transferFunction().colourSpace()));
+        GuiActionRunner.execute(() -> window.setPaneCount(2));
+        robot.waitForIdle();
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> window.panes.get(1).state.dataset().transferFunction().colourSpace()),
+                "a new pane's own copy");
+        assertTrue(on(() -> window.panes.get(1).state.dataset().transferFunction() != window.panes.get(0).state.dataset().transferFunction()));
+        GuiActionRunner.execute(() -> window.setLinkTransferFunctions(true));
+        GuiActionRunner.execute(() -> window.setLinkTransferFunctions(false));
+        robot.waitForIdle();
+        assertEquals(volvis.tf.ColourSpace.DIVERGING, on(() -> window.panes.get(1).state.dataset().transferFunction().colourSpace()),
+                "unlinked, a copy again");
+        GuiActionRunner.execute(() -> window.setPaneCount(1));
     }
 
     @Test

@@ -415,6 +415,10 @@ class NrrdReaderTest {
         Grid c = NrrdReader.open(cell).grid();
         assertArrayEquals(new double[] {-1, 0.25, 7}, c.worldFromVoxel(0, 0, 0), 1e-12);
         assertArrayEquals(new double[] {-3, 0.75, 10}, c.worldFromVoxel(1, 1, 3), 1e-12);
+        // spacings that say it all: the spans are not read, so a file with odd ones opens as it did before they were
+        Path odd = attached("odd.nrrd", header("uchar", "raw", null, "2 2 2") + "spacings: 2 2 2\naxis maxs: 0 0\ncenters: cell\n",
+                new byte[8]);
+        assertArrayEquals(new double[] {2, 2, 2}, NrrdReader.open(odd).grid().spacing(), 0);
     }
 
     // ---------------------------------------------------------------------------------------------

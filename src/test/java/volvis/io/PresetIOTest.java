@@ -96,6 +96,16 @@ class PresetIOTest {
         assertEquals(blue.points(), PresetIO.read1D(f + "#Blue # dark").points());
         FileFormatException none = assertThrows(FileFormatException.class, () -> PresetIO.read1D(f, "Green"));
         assertEquals(f + ": no preset named 'Green' (it holds Red, preset 2, Blue # dark)", none.getMessage());
+        // a name given twice is told apart; categorical presets (IndexedColors, no RGBPoints) are not listed
+        Path twins = Files.writeString(tmp.resolve("twins.json"), "[{\"Name\": \"Mine\", \"RGBPoints\": [0,1,0,0, 1,1,0,0]},"
+                + " {\"Name\": \"Cats\", \"IndexedColors\": [1,0,0, 0,1,0]}, {\"Name\": \"Mine\", \"RGBPoints\": [0,0,0,1, 1,0,0,1]}]");
+        assertEquals(List.of("Mine", "Mine (2)"), PresetIO.names(twins));
+        assertEquals(1.0, PresetIO.read1D(twins, "Mine (2)").evaluate(0.5).b(), 1e-12, "the second Mine");
+        assertEquals(1.0, PresetIO.read1D(Path.of(twins + "#Mine (2)")).evaluate(0.5).b(), 1e-12);
+        Path cats = Files.writeString(tmp.resolve("cats.json"), "[{\"Name\": \"A\", \"IndexedColors\": [1,0,0]},"
+                + " {\"Name\": \"B\", \"IndexedColors\": [0,1,0]}]");
+        assertEquals(cats + ": none of its 2 presets has RGBPoints (categorical presets are not read)",
+                assertThrows(FileFormatException.class, () -> PresetIO.names(cats)).getMessage());
         // one preset without a name is still called by the file
         Path one = Files.writeString(tmp.resolve("lonely.json"), "[{\"RGBPoints\": [0,1,0,0, 10,1,0,0]}]");
         assertEquals(List.of("lonely"), PresetIO.names(one));
@@ -133,7 +143,7 @@ class PresetIOTest {
             }
         }
         assertEquals(0, worstOutside, 1e-9, "exact outside the split half");
-        assertTrue(worst < 0.01, "within 0.01 (0.0051 when written) in the split half: " + worst);
+        assertTrue(worst < 0.0055, "within 0.0055 (0.0051 when written; the README says so) in the split half: " + worst);
         // written with its space, read back the same
         Path g = tmp.resolve("again.json");
         PresetIO.write1D(tf, "Cool to Warm", g);

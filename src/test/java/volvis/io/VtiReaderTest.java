@@ -270,8 +270,11 @@ class VtiReaderTest {
         Volume j = VolumeIO.open(asciiVti("java.vti", "", ascii("a", "", "-nan Infinity 2 1e3"))).readDefault(LoadProgress.NONE);
         assertEquals(2, j.nonFiniteCount());
         assertArrayEquals(new float[] {2, 2, 2, 1000}, j.values());
-        // anything else is still refused, by name
+        // anything else is still refused, by name, and so is nan in an array of integers
         assertTrue(fails(asciiVti("word.vti", "", ascii("a", "", "1 2 infinite 4"))).getMessage().contains("'infinite'"));
+        Path ints = asciiVti("ints.vti", "", ascii("a", "", "1 2 nan 4").replace("type=\"Float32\"", "type=\"Int16\""));
+        assertTrue(Files.readString(ints).contains("Int16"), "the test made an Int16 array");
+        assertTrue(fails(ints).getMessage().endsWith("array 'a' of integers has the value 'nan'"), fails(ints).getMessage());
     }
 
     @Test
