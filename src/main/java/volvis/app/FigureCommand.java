@@ -52,7 +52,7 @@ final class FigureCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "INPUT", description = "Datasets (files, .pvd collections, folders of numbered files).")
     List<Path> files;
 
-    @Option(names = "--out", required = true, paramLabel = "PNG")
+    @Option(names = "--out", required = true, paramLabel = "PNG", description = "The figure's image (PNG).")
     Path out;
 
     @Option(names = "--rows", defaultValue = "inputs", description = "Axis down the grid: fields, modes, times or inputs (default: ${DEFAULT-VALUE}).")
@@ -93,11 +93,11 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--shading", description = "Phong shading in every cell whose mode can be lit.")
     boolean shading;
 
-    @Option(names = "--azimuth", defaultValue = "0")
-    double azimuth;
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees, every cell (default: 0, or facing the slicer's x or y plane in its cells).")
+    Double azimuth;
 
-    @Option(names = "--elevation", defaultValue = "0")
-    double elevation;
+    @Option(names = "--elevation", description = "Camera elevation in degrees, every cell (default: 0, or facing the slicer's x or y plane in its cells).")
+    Double elevation;
 
     @Option(names = "--jitter", defaultValue = "1", description = "Jitter fraction (default: ${DEFAULT-VALUE}).")
     double jitter;
@@ -176,7 +176,7 @@ final class FigureCommand implements Callable<Integer> {
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
-            RenderOptions.checkAngles(azimuth, elevation);
+            RenderOptions.checkAngles(azimuth != null ? azimuth : 0, elevation != null ? elevation : 0);
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }
@@ -244,6 +244,8 @@ final class FigureCommand implements Callable<Integer> {
             g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
         }
         Map<Integer, Volume> cameraVolume = new HashMap<>();
+        int failed = 0;
+        String firstFailure = null;
         try (RaycastRenderer renderer = new RaycastRenderer(RenderOptions.threadCount(threads))) {
             for (int r = 0; r < nRows; r++) {
                 for (int c = 0; c < nCols; c++) {
@@ -256,11 +258,18 @@ final class FigureCommand implements Callable<Integer> {
                                 .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
-                        RenderResult img = renderer.render(scene, Camera.resetFor(framed, azimuth, elevation, 1), size, size, s);
+                        // as render's: a slicer cell of an x or y plane faces it unless an angle is given
+                        double[] facing = azimuth == null && elevation == null && cell.look.mode == volvis.render.RenderMode.SLICER
+                                ? RenderOptions.facing(s.slice(), framed) : null;
+                        double az = facing != null ? facing[0] : azimuth != null ? azimuth : 0;
+                        double el = facing != null ? facing[1] : elevation != null ? elevation : 0;
+                        RenderResult img = renderer.render(scene, Camera.resetFor(framed, az, el, 1), size, size, s);
                         g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
                                 x, y, null);
                     } catch (IOException | RuntimeException e) {
                         // a cell that cannot be rendered says why, and the grid goes on
+                        failed++;
+                        firstFailure = firstFailure != null ? firstFailure : Errors.oneLine(e);
                         g.setColor(new Color(0xE0, 0x70, 0x60));
                         drawWrapped(g, Errors.oneLine(e), x + 6, y + fm.getHeight(), size - 12);
                         g.setColor(Color.WHITE);
@@ -269,6 +278,10 @@ final class FigureCommand implements Callable<Integer> {
             }
         }
         g.dispose();
+        if (failed == nRows * nCols) {
+            // nothing to show: an error, as render gives it
+            throw new IOException("no cell could be drawn: " + firstFailure);
+        }
         Png.write(grid, out);
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d: %d rows of %s x %d columns of %s)%n", out, grid.getWidth(),
                 grid.getHeight(), nRows, rowAxis.name().toLowerCase(Locale.ROOT), nCols, colAxis.name().toLowerCase(Locale.ROOT));

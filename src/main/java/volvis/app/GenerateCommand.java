@@ -10,7 +10,7 @@ import picocli.CommandLine.Spec;
 import volvis.io.AvsWriter;
 import volvis.volume.Phantoms;
 
-@Command(name = "generate", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Write the project's generated volumes (head phantom, Marschner-Lobb) into DIR.")
+@Command(name = "generate", mixinStandardHelpOptions = true, version = "VolVis 0.1", description = "Write the project's generated volumes (head phantom, Marschner-Lobb) into DIR (default: datasets, in the current folder).")
 final class GenerateCommand implements Callable<Integer> {
     @Parameters(index = "0", arity = "0..1", paramLabel = "DIR", defaultValue = "datasets")
     Path dir;

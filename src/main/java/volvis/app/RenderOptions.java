@@ -2,6 +2,7 @@ package volvis.app;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -47,11 +48,11 @@ final class RenderOptions {
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
     double step;
 
-    @Option(names = "--azimuth", defaultValue = "0", description = "Camera azimuth in degrees.")
-    double azimuth;
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x or y plane).")
+    Double azimuth;
 
-    @Option(names = "--elevation", defaultValue = "0", description = "Camera elevation in degrees.")
-    double elevation;
+    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x or y plane).")
+    Double elevation;
 
     @Option(names = "--field", description = "Field to render (default: the first; info lists them).")
     String field;
@@ -103,7 +104,7 @@ final class RenderOptions {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
         checkSampling(step, jitter, threads);
-        checkAngles(azimuth, elevation);
+        checkAngles(azimuth != null ? azimuth : 0, elevation != null ? elevation : 0);
         ColourMap map = colourMap(colourMap, colour);
         return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
                 .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
@@ -234,11 +235,51 @@ final class RenderOptions {
         if (!java.nio.file.Files.exists(tf) && volvis.tf.CtPresets.NAMES.contains(name)) {
             return volvis.tf.CtPresets.create(name, v, volvis.tf.CtPresets.TOP_OPACITY);
         }
+        if (!java.nio.file.Files.exists(tf) && !name.contains("/") && !name.contains(java.io.File.separator) && !name.contains(".")
+                && !name.contains("#") && !PresetIO.bundledNames().contains(name)) {
+            // a bare word is a preset's name: say which there are, as for any bad argument
+            List<String> all = new java.util.ArrayList<>(PresetIO.bundledNames());
+            all.addAll(volvis.tf.CtPresets.NAMES);
+            throw new UsageException("--tf: no preset or file '" + name + "' (presets: " + String.join(", ", all) + ")");
+        }
         return PresetIO.read1D(tf);
     }
 
     Camera camera(Volume v, double extraAzimuth) {
-        return Camera.resetFor(v, azimuth + extraAzimuth, elevation, 1.0);
+        double[] a = angles(v);
+        return Camera.resetFor(v, a[0] + extraAzimuth, a[1], 1.0);
+    }
+
+    /**
+     * {azimuth, elevation}: as given, each 0 by default; but with neither given, the slicer's x or y plane is faced from
+     * the +x or +y side of the volume's grid (its direction's column, in world), as z and the view's plane are by the
+     * default camera, so that the slice is seen rather than edge on.
+     */
+    double[] angles(Volume v) {
+        double[] facing = azimuth == null && elevation == null && isSlicer(mode) ? facing(parseSlice(slice), v) : null;
+        return facing != null ? facing : new double[] {azimuth != null ? azimuth : 0, elevation != null ? elevation : 0};
+    }
+
+    private static boolean isSlicer(String mode) {
+        try {
+            return RenderMode.fromLabel(mode) == RenderMode.SLICER;
+        } catch (IllegalArgumentException e) {
+            return false;
+        }
+    }
+
+    /**
+     * {azimuth, elevation} that face the slice plane of {@code s} from the + side of its axis of {@code v}'s grid, for an
+     * x or y plane; null for z and the view's plane, which the default camera faces.
+     */
+    static double[] facing(volvis.render.Slice s, Volume v) {
+        if (s.axis() != volvis.render.Slice.Axis.X && s.axis() != volvis.render.Slice.Axis.Y) {
+            return null;
+        }
+        int c = s.axis() == volvis.render.Slice.Axis.X ? 0 : 1;
+        double[] d = v.direction();
+        double y = Math.max(-1, Math.min(1, d[3 + c]));
+        return new double[] {Math.toDegrees(Math.atan2(d[c], d[6 + c])), Math.toDegrees(Math.asin(y))};
     }
 
     /** A bad argument found after parsing: exit status 2. */

@@ -26,10 +26,16 @@ public final class Png {
         if (parent != null && !java.nio.file.Files.isDirectory(parent)) {
             throw new IOException(file + ": folder " + parent + " does not exist");
         }
-        try {
-            if (!ImageIO.write(img, "png", file.toFile())) {
+        if (java.nio.file.Files.isDirectory(file)) {
+            throw new IOException(file + ": is a folder; give a file name for the image");
+        }
+        // the stream is opened here, not by ImageIO, which prints a stack trace of its own when it cannot open a file
+        try (java.io.OutputStream out = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file))) {
+            if (!ImageIO.write(img, "png", out)) {
                 throw new IOException(file + ": no PNG writer available");
             }
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new IOException(file + ": cannot write: permission denied", e);
         } catch (IOException e) {
             throw new IOException(file + ": cannot write: " + e.getMessage(), e);
         }

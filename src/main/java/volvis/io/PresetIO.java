@@ -212,7 +212,7 @@ public final class PresetIO {
      * not the same curve once split; with white kept as a point, each half is again what the preset blends, but for the
      * half that an opacity point splits (README, "Transfer functions", says by how much).
      */
-    private static void whiteMiddles(double[] rgb, double[] pts, java.util.TreeMap<Double, Integer> values) {
+    private static void whiteMiddles(double[] rgb, double[] pts, java.util.Map<Double, Integer> values) {
         for (int i = 4; i < rgb.length; i += 4) {
             double x0 = rgb[i - 4];
             double x1 = rgb[i];

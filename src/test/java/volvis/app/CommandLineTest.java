@@ -300,6 +300,76 @@ class CommandLineTest {
     }
 
     @Test
+    void outputsThatCannotBeWrittenAndUnknownPresetsSayWhyInOneLine() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        // --out naming a folder: one line, and nothing on the process's own stderr (ImageIO printed a stack trace there)
+        java.io.ByteArrayOutputStream processErr = new java.io.ByteArrayOutputStream();
+        java.io.PrintStream saved = System.err;
+        Run folder;
+        System.setErr(new java.io.PrintStream(processErr, true, java.nio.charset.StandardCharsets.UTF_8));
+        try {
+            folder = run("render", head, "--size", "8", "--out", tmp.toString());
+        } finally {
+            System.setErr(saved);
+        }
+        assertEquals(1, folder.code());
+        assertEquals("volvis: " + tmp + ": is a folder; give a file name for the image", folder.err().strip());
+        assertEquals("", processErr.toString(java.nio.charset.StandardCharsets.UTF_8), "no stack trace");
+        // generate into a file: the problem, not just the path
+        Path file = Files.writeString(tmp.resolve("afile"), "x");
+        Run gen = run("generate", file.toString());
+        assertEquals(1, gen.code());
+        assertEquals("volvis: " + file + ": already exists, and is not a folder", gen.err().strip());
+        // a bare word that is no preset: a bad argument, with the names there are
+        Run word = run("render", head, "--tf", "bogusname", "--size", "8", "--out", tmp.resolve("w.png").toString());
+        assertEquals(2, word.code());
+        assertTrue(word.err().strip().startsWith("volvis: --tf: no preset or file 'bogusname' (presets: ct-stent, "), word.err());
+        assertTrue(word.err().contains("ct-bone"), word.err());
+        assertEquals(1, word.err().strip().lines().count());
+        // a figure none of whose cells can be drawn fails as render would, and writes nothing
+        Path fig = tmp.resolve("none.png");
+        Run none = run("figure", head, "--field", "nosuch", "--size", "32", "--out", fig.toString());
+        assertEquals(1, none.code());
+        assertEquals("volvis: no cell could be drawn: " + head + ": no field 'nosuch' (fields: shepp-logan)", none.err().strip());
+        assertFalse(Files.exists(fig));
+    }
+
+    @Test
+    void theSlicersXAndYPlanesAreFacedUnlessAnAngleIsGiven() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        String[][] cases = {{"x:0.4", "--azimuth", "90"}, {"y:0.6", "--elevation", "90"}};
+        for (String[] c : cases) {
+            Path faced = tmp.resolve("faced.png");
+            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend", "--out", faced.toString()).code());
+            Path given = tmp.resolve("given.png");
+            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], c[1], c[2], "--size", "48", "--no-legend", "--out",
+                    given.toString()).code());
+            BufferedImage a = ImageIO.read(faced.toFile());
+            BufferedImage b = ImageIO.read(given.toFile());
+            int lit = 0;
+            for (int y = 0; y < 48; y++) {
+                for (int x = 0; x < 48; x++) {
+                    assertEquals(b.getRGB(x, y), a.getRGB(x, y), c[0] + ": as with " + c[1] + " " + c[2] + " at " + x + "," + y);
+                    lit += (a.getRGB(x, y) & 0xFFFFFF) != 0 ? 1 : 0;
+                }
+            }
+            assertTrue(lit > 48 * 48 / 10, c[0] + ": the plane is seen, not edge on: " + lit + " pixels lit");
+            // an angle of one's own is kept: edge on, almost nothing
+            Path edge = tmp.resolve("edge.png");
+            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], "--azimuth", "0", "--size", "48", "--no-legend", "--out",
+                    edge.toString()).code());
+            BufferedImage e = ImageIO.read(edge.toFile());
+            int edgeLit = 0;
+            for (int y = 0; y < 48; y++) {
+                for (int x = 0; x < 48; x++) {
+                    edgeLit += (e.getRGB(x, y) & 0xFFFFFF) != 0 ? 1 : 0;
+                }
+            }
+            assertTrue(edgeLit < lit / 4, c[0] + " with --azimuth 0: " + edgeLit + " pixels lit");
+        }
+    }
+
+    @Test
     void benchWarmsUpAsToldAndRefusesNoWarmUp() {
         Run r = run("bench", "datasets/shepp-logan-128.fld", "--frames", "2", "--warmup", "4", "--size", "16", "--threads", "1");
         assertEquals(0, r.code(), r.err());
@@ -398,7 +468,8 @@ class CommandLineTest {
         var front = volvis.render.Camera.resetFor(v, 0, 0, 1);
         var b = volvis.render.RenderSettings.builder();
         // the slice: its axis and its position
-        assertRenders(head, new String[] {"--mode", "slicer", "--slice", "x:0.25", "--no-legend"}, plain, front,
+        // (an x plane is faced from +x unless an angle is given)
+        assertRenders(head, new String[] {"--mode", "slicer", "--slice", "x:0.25", "--no-legend"}, plain, volvis.render.Camera.resetFor(v, 90, 0, 1),
                 b.mode(volvis.render.RenderMode.SLICER).slice(new volvis.render.Slice(volvis.render.Slice.Axis.X, 0.25)).build());
         assertRenders(head, new String[] {"--mode", "slicer", "--slice", "z:0.7", "--no-legend"}, plain, front,
                 b.mode(volvis.render.RenderMode.SLICER).slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.7)).build());
