@@ -127,6 +127,7 @@ public final class MainWindow extends JFrame {
         });
         saver = new ImageSaver(this, () -> selected, () -> panes, recent, status::setText);
         raycasterPanel = new RaycasterPanel(state);
+        raycasterPanel.setPlaneListener(this::facePlane);
         tfPanel = new TransferFunctionPanel(state);
         tf2dPanel = new TransferFunction2DPanel(state);
         explorePanel = new ExplorePanel(state, new Explorer());
@@ -934,6 +935,18 @@ public final class MainWindow extends JFrame {
     /** The folder the file dialogs start in. */
     static File lastFolder() {
         return RecentFiles.forUser().lastFolder();
+    }
+
+    /** Turns the selected pane (every pane, when their cameras are linked) to face the slicer's plane {@code axis}. */
+    void facePlane(volvis.render.Slice.Axis axis) {
+        Dataset d = selected.state.dataset();
+        if (d == null) {
+            return;
+        }
+        selected.view.facePlane(axis, d.volume());
+        if (linkCameras) {
+            panes.forEach(p -> p.controller.requestFrame(false));
+        }
     }
 
     /** Back to the default view (of every pane, when their cameras are linked). */

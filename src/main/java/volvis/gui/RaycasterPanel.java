@@ -56,6 +56,13 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
     final CropPanel cropping;
     private boolean updating;
 
+    /** Hears the slicer's plane chosen by the user (x, y or z), so that the view can face it. */
+    private java.util.function.Consumer<volvis.render.Slice.Axis> planeListener = a -> { };
+
+    void setPlaneListener(java.util.function.Consumer<volvis.render.Slice.Axis> l) {
+        planeListener = l;
+    }
+
     RaycasterPanel(ViewerState state) {
         super(new GridBagLayout());
         this.state = state;
@@ -174,7 +181,13 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             apply();
         });
         legend.addActionListener(e -> apply());
-        sliceAxis.addActionListener(e -> apply());
+        sliceAxis.addActionListener(e -> {
+            apply();
+            // a plane chosen is turned to face the viewer (an x or y plane is edge on from the default view)
+            if (!updating && sliceAxis.getSelectedItem() instanceof volvis.render.Slice.Axis a && a != volvis.render.Slice.Axis.VIEW) {
+                planeListener.accept(a);
+            }
+        });
         slicePosition.addChangeListener(e -> {
             followAdjusting(slicePosition, 0);
             apply();

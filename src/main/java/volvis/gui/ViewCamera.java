@@ -61,6 +61,36 @@ final class ViewCamera {
         reset(v);
     }
 
+    /**
+     * Turns to look along {@code -back} (a world direction: the eye on its + side), at the fitted distance, unpanned: a
+     * plane of normal {@code back} is then seen face on. Up is the reset view's up where it is not along {@code back}
+     * (superior for a body in RAS or LPS, +y otherwise), else the reset view's back (anterior, or +z).
+     */
+    void face(double[] back) {
+        double[] b = unit(back);
+        double[] hint = {home[3], home[4], home[5]};
+        if (Math.abs(hint[0] * b[0] + hint[1] * b[1] + hint[2] * b[2]) > 0.9) {
+            hint = new double[] {home[6], home[7], home[8]};
+        }
+        double[] right = unit(cross(hint, b));
+        double[] up = cross(b, right);
+        System.arraycopy(right, 0, rotation, 0, 3);
+        System.arraycopy(up, 0, rotation, 3, 3);
+        System.arraycopy(b, 0, rotation, 6, 3);
+        distance = fitDistance;
+        panX = 0;
+        panY = 0;
+    }
+
+    private static double[] cross(double[] a, double[] b) {
+        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    }
+
+    private static double[] unit(double[] a) {
+        double n = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        return new double[] {a[0] / n, a[1] / n, a[2] / n};
+    }
+
     void reset() {
         System.arraycopy(home, 0, rotation, 0, 9);
         distance = fitDistance;

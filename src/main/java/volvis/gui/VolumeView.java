@@ -251,6 +251,22 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         listener.cameraChanged(false);
     }
 
+    /** Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis. */
+    void facePlane(volvis.render.Slice.Axis axis, Volume v) {
+        int c = switch (axis) {
+            case X -> 0;
+            case Y -> 1;
+            case Z -> 2;
+            default -> -1;
+        };
+        if (c < 0) {
+            return;
+        }
+        double[] d = v.direction();
+        camera.face(new double[] {d[c], d[3 + c], d[6 + c]});
+        listener.cameraChanged(false);
+    }
+
     /** The camera for a frame of the current size, with its matrices. */
     ShownFrame cameraForFrame(int width, int height) {
         double aspect = width / (double) height;

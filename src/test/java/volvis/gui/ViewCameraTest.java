@@ -25,6 +25,34 @@ class ViewCameraTest {
         }
     }
 
+    /** That the camera's rotation rows (right, up, back; from its column-major modelview) are {@code want}. */
+    private static void assertAxes(double[][] want, ViewCamera c) {
+        double[] m = c.modelview();
+        double[][] got = {{m[0], m[4], m[8]}, {m[1], m[5], m[9]}, {m[2], m[6], m[10]}};
+        for (int r = 0; r < 3; r++) {
+            assertArrayEquals(want[r], got[r], 1e-12, new String[] {"right", "up", "back"}[r]);
+        }
+    }
+
+    @Test
+    void facingAPlaneLooksAlongItsAxisWithTheResetViewsUp() {
+        ViewCamera c = new ViewCamera();
+        c.reset(V);
+        c.zoom(0.5);
+        // the x plane from +x, up +y as the reset view's; the same view as VTK's azimuth 90, and unzoomed
+        c.face(new double[] {2, 0, 0});
+        assertSameRays(Camera.resetFor(V, 90, 0, 1), c.camera(1), 64, 64);
+        // the y plane from +y: up cannot be +y, so it is the reset view's back, +z
+        c.face(new double[] {0, 1, 0});
+        assertAxes(new double[][] {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, c);
+        // a body in RAS: superior up for the sagittal and coronal planes, anterior up for the axial one
+        c.resetFacing(V, "RAS");
+        c.face(new double[] {1, 0, 0});
+        assertAxes(new double[][] {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, c);
+        c.face(new double[] {0, 0, 1});
+        assertAxes(new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, c);
+    }
+
     @Test
     void theResetViewIsDesignsCamera() {
         ViewCamera c = new ViewCamera();

@@ -1,5 +1,6 @@
 package volvis.gui;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -138,6 +139,19 @@ class WindowLayoutTest {
         int[] threeQuarters = awaitFull().argb();
         assertFalse(java.util.Arrays.equals(quarter, threeQuarters), "another slice, another image");
         screenshot("slicer-axial");
+        // a sagittal or coronal plane chosen turns the view to face it (from the default view it is edge on)
+        double[][] backs = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (int item = 1; item <= 3; item++) {
+            fixture.comboBox("slice-axis").selectItem(item);
+            Slice.Axis axis = Slice.Axis.values()[item];
+            GuiTestSupport.waitFor("the plane " + axis, 30, () -> onEdt(() -> window.state.settings().slice().axis() == axis));
+            double[] m = GuiActionRunner.execute(() -> window.view.camera().modelview());
+            assertArrayEquals(backs[item - 1], new double[] {m[2], m[6], m[10]}, 1e-9, axis + ": the eye on the + side of its axis");
+            int[] argb = awaitFull().argb();
+            long lit = java.util.Arrays.stream(argb).filter(c -> (c & 0xFFFFFF) != 0).count();
+            assertTrue(lit > argb.length / 20, axis + ": the plane is seen face on, " + lit + " of " + argb.length + " pixels lit");
+        }
+        screenshot("slicer-sagittal-coronal-axial");
         // in another mode the slice is outlined in the view
         GuiActionRunner.execute(() -> window.setMode(RenderMode.COMPOSITE));
         awaitFull();
