@@ -202,6 +202,10 @@ final class FigureCommand implements Callable<Integer> {
         int nRows = count(rowAxis, fieldList, looks, stepList);
         int nCols = count(colAxis, fieldList, looks, stepList);
         checkCount("--tf", tfs, nRows);
+        if (tfs != null) {
+            // a word that names no preset is a bad argument here as in render, not a cell's error
+            tfs.stream().filter(p -> !p.toString().equals("-")).forEach(RenderOptions::checkPresetWord);
+        }
         checkCount("--tf2d", tf2ds, nRows);
 
         Cell[][] cells = new Cell[nRows][nCols];
@@ -278,7 +282,7 @@ final class FigureCommand implements Callable<Integer> {
             }
         }
         g.dispose();
-        if (failed == nRows * nCols) {
+        if (failed > 0 && failed == nRows * nCols) {
             // nothing to show: an error, as render gives it
             throw new IOException("no cell could be drawn: " + firstFailure);
         }

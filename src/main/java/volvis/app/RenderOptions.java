@@ -235,14 +235,22 @@ final class RenderOptions {
         if (!java.nio.file.Files.exists(tf) && volvis.tf.CtPresets.NAMES.contains(name)) {
             return volvis.tf.CtPresets.create(name, v, volvis.tf.CtPresets.TOP_OPACITY);
         }
+        checkPresetWord(tf);
+        return PresetIO.read1D(tf);
+    }
+
+    /**
+     * Refuses, as a bad argument, a bare {@code --tf} word (no folder, extension or {@code #}) that is neither a file nor a
+     * preset's name, saying which presets there are.
+     */
+    static void checkPresetWord(Path tf) {
+        String name = tf.toString();
         if (!java.nio.file.Files.exists(tf) && !name.contains("/") && !name.contains(java.io.File.separator) && !name.contains(".")
-                && !name.contains("#") && !PresetIO.bundledNames().contains(name)) {
-            // a bare word is a preset's name: say which there are, as for any bad argument
+                && !name.contains("#") && !PresetIO.bundledNames().contains(name) && !volvis.tf.CtPresets.NAMES.contains(name)) {
             List<String> all = new java.util.ArrayList<>(PresetIO.bundledNames());
             all.addAll(volvis.tf.CtPresets.NAMES);
             throw new UsageException("--tf: no preset or file '" + name + "' (presets: " + String.join(", ", all) + ")");
         }
-        return PresetIO.read1D(tf);
     }
 
     Camera camera(Volume v, double extraAzimuth) {
@@ -251,9 +259,8 @@ final class RenderOptions {
     }
 
     /**
-     * {azimuth, elevation}: as given, each 0 by default; but with neither given, the slicer's x or y plane is faced from
-     * the +x or +y side of the volume's grid (its direction's column, in world), as z and the view's plane are by the
-     * default camera, so that the slice is seen rather than edge on.
+     * {azimuth, elevation}: as given, each 0 by default; but with neither given, the slicer's x, y or z plane is faced
+     * ({@link #facing}), so that the slice is seen rather than edge on.
      */
     double[] angles(Volume v) {
         double[] facing = azimuth == null && elevation == null && isSlicer(mode) ? facing(parseSlice(slice), v) : null;
@@ -269,17 +276,25 @@ final class RenderOptions {
     }
 
     /**
-     * {azimuth, elevation} that face the slice plane of {@code s} from the + side of its axis of {@code v}'s grid, for an
-     * x or y plane; null for z and the view's plane, which the default camera faces.
+     * {azimuth, elevation} that face the slice plane of {@code s} from the + side of its axis of {@code v}'s grid (its
+     * direction's column, in world), for an x, y or z plane; null for the view's plane. Looking straight down world y,
+     * where the azimuth says nothing, it is 180 degrees, which puts +z up as the window's facing does
+     * ({@code ViewCamera.face}).
      */
     static double[] facing(volvis.render.Slice s, Volume v) {
-        if (s.axis() != volvis.render.Slice.Axis.X && s.axis() != volvis.render.Slice.Axis.Y) {
+        int c = switch (s.axis()) {
+            case X -> 0;
+            case Y -> 1;
+            case Z -> 2;
+            default -> -1;
+        };
+        if (c < 0) {
             return null;
         }
-        int c = s.axis() == volvis.render.Slice.Axis.X ? 0 : 1;
         double[] d = v.direction();
         double y = Math.max(-1, Math.min(1, d[3 + c]));
-        return new double[] {Math.toDegrees(Math.atan2(d[c], d[6 + c])), Math.toDegrees(Math.asin(y))};
+        boolean alongY = Math.abs(d[c]) < 1e-9 && Math.abs(d[6 + c]) < 1e-9;
+        return new double[] {alongY ? 180 : Math.toDegrees(Math.atan2(d[c], d[6 + c])), Math.toDegrees(Math.asin(y))};
     }
 
     /** A bad argument found after parsing: exit status 2. */

@@ -202,6 +202,7 @@ public final class MainWindow extends JFrame {
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
+                        faceShownPlane(p);
                         p.everShown = true;
                         p.lastFile = d.file();
                         if (linkCameras) {
@@ -937,6 +938,15 @@ public final class MainWindow extends JFrame {
         return RecentFiles.forUser().lastFolder();
     }
 
+    /** Faces the grid plane {@code p}'s slicer shows, if it shows one (x, y or z). */
+    private static void faceShownPlane(Pane p) {
+        RenderSettings s = p.state.settings();
+        Dataset d = p.state.dataset();
+        if (d != null && s.mode() == RenderMode.SLICER && s.slice().axis() != volvis.render.Slice.Axis.VIEW) {
+            p.view.facePlane(s.slice().axis(), d.volume());
+        }
+    }
+
     /** Turns the selected pane (every pane, when their cameras are linked) to face the slicer's plane {@code axis}. */
     void facePlane(volvis.render.Slice.Axis axis) {
         Dataset d = selected.state.dataset();
@@ -949,16 +959,25 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    /** Back to the default view (of every pane, when their cameras are linked). */
+    /**
+     * Back to the default view (of every pane, when their cameras are linked): in the slicer showing a plane of the grid,
+     * the view facing that plane.
+     */
     void resetView() {
         selected.view.resetView();
+        faceShownPlane(selected);
         if (linkCameras) {
             panes.forEach(p -> p.controller.requestFrame(false));
         }
     }
 
     void setMode(RenderMode m) {
-        state.setSettings(state.settings().toBuilder().mode(m).build());
+        RenderSettings before = state.settings();
+        RenderSettings after = before.toBuilder().mode(m).build();
+        state.setSettings(after);
+        if (RaycasterPanel.turnsToPlane(before, after)) {
+            facePlane(after.slice().axis());
+        }
     }
 
     private void loadDefault() {

@@ -181,13 +181,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             apply();
         });
         legend.addActionListener(e -> apply());
-        sliceAxis.addActionListener(e -> {
-            apply();
-            // a plane chosen is turned to face the viewer (an x or y plane is edge on from the default view)
-            if (!updating && sliceAxis.getSelectedItem() instanceof volvis.render.Slice.Axis a && a != volvis.render.Slice.Axis.VIEW) {
-                planeListener.accept(a);
-            }
-        });
+        sliceAxis.addActionListener(e -> apply());
         slicePosition.addChangeListener(e -> {
             followAdjusting(slicePosition, 0);
             apply();
@@ -362,7 +356,23 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
                 .slice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0)).build();
         sliceWhere.setText(where(s.slice()));
         state.setFrameBudgetMillis(value(budget));
+        RenderSettings before = state.settings();
         state.setSettings(s);
+        if (turnsToPlane(before, s)) {
+            // a grid plane the slicer now shows is turned to face the viewer (an x or y plane is edge on from the default view)
+            planeListener.accept(s.slice().axis());
+        }
+    }
+
+    /**
+     * Whether going from {@code before} to {@code after} is the slicer coming to show a plane of the grid (x, y or z): the
+     * slicer chosen with one, or another one chosen in the slicer. The same plane chosen again, or a plane in another
+     * mode (there it is only outlined), is not.
+     */
+    static boolean turnsToPlane(RenderSettings before, RenderSettings after) {
+        volvis.render.Slice.Axis a = after.slice().axis();
+        return after.mode() == RenderMode.SLICER && a != volvis.render.Slice.Axis.VIEW
+                && (before.mode() != RenderMode.SLICER || before.slice().axis() != a);
     }
 
     /** "z = 41.5 (voxel 28 of 93)": where the slice lies, in the grid's units and in voxels. */

@@ -296,7 +296,7 @@ final class TransferFunctionPanel extends JPanel {
         if (d == null || name == null || !presetNames.contains(name)) {
             return;
         }
-        cancelPlacing();
+        cancelPlacing(true);
         if (name.equals(DefaultTransferFunctions.NAME) || volvis.tf.CtPresets.NAMES.contains(name)) {
             place(name, d);
             return;
@@ -359,13 +359,18 @@ final class TransferFunctionPanel extends JPanel {
         placing.execute();
     }
 
-    /** Drops a preset still being placed (another is chosen or loaded); the list names what is shown again. */
-    private void cancelPlacing() {
+    /**
+     * Drops a preset still being placed: another is chosen ({@code renamed}: the list already names it, and keeps that
+     * while it is placed) or loaded (the list names what is shown again, in case the load is cancelled).
+     */
+    private void cancelPlacing(boolean renamed) {
         SwingWorker<TransferFunction, Void> w = placing;
         placing = null;
         if (w != null) {
             w.cancel(true);
-            showName();
+            if (!renamed) {
+                showName();
+            }
         }
     }
 
@@ -397,7 +402,7 @@ final class TransferFunctionPanel extends JPanel {
         if (tf() == null) {
             return;
         }
-        cancelPlacing();
+        cancelPlacing(false);
         try {
             List<String> names = PresetIO.names(f);
             TransferFunction p;

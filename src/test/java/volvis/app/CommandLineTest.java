@@ -1,5 +1,6 @@
 package volvis.app;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -326,7 +327,7 @@ class CommandLineTest {
         assertTrue(word.err().strip().startsWith("volvis: --tf: no preset or file 'bogusname' (presets: ct-stent, "), word.err());
         assertTrue(word.err().contains("ct-bone"), word.err());
         assertEquals(1, word.err().strip().lines().count());
-        // a figure none of whose cells can be drawn fails as render would, and writes nothing
+        // a figure none of whose cells can be drawn fails (exit 1, where render would say 2 of a field it lacks), and writes nothing
         Path fig = tmp.resolve("none.png");
         Run none = run("figure", head, "--field", "nosuch", "--size", "32", "--out", fig.toString());
         assertEquals(1, none.code());
@@ -337,13 +338,15 @@ class CommandLineTest {
     @Test
     void theSlicersXAndYPlanesAreFacedUnlessAnAngleIsGiven() throws Exception {
         String head = "datasets/shepp-logan-128.fld";
-        String[][] cases = {{"x:0.4", "--azimuth", "90"}, {"y:0.6", "--elevation", "90"}};
+        // y from above with +z up, as the window faces it: azimuth 180 at elevation 90
+        String[][] cases = {{"x:0.4", "--azimuth", "90"}, {"y:0.6", "--elevation", "90", "--azimuth", "180"}};
         for (String[] c : cases) {
             Path faced = tmp.resolve("faced.png");
             assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend", "--out", faced.toString()).code());
             Path given = tmp.resolve("given.png");
-            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], c[1], c[2], "--size", "48", "--no-legend", "--out",
-                    given.toString()).code());
+            String[] angles = java.util.Arrays.copyOfRange(c, 1, c.length);
+            assertEquals(0, run(Stream.concat(Stream.of("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend",
+                    "--out", given.toString()), Stream.of(angles)).toArray(String[]::new)).code());
             BufferedImage a = ImageIO.read(faced.toFile());
             BufferedImage b = ImageIO.read(given.toFile());
             int lit = 0;
@@ -367,6 +370,20 @@ class CommandLineTest {
             }
             assertTrue(edgeLit < lit / 4, c[0] + " with --azimuth 0: " + edgeLit + " pixels lit");
         }
+        // a grid turned in world (its z along world y, as a coronal acquisition's): its z plane is faced too
+        volvis.volume.Grid turned = volvis.volume.Grid.fromAffine(new int[] {4, 4, 4}, new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0},
+                new double[] {0, 0, 0});
+        volvis.volume.Volume v = new volvis.volume.Volume("t", volvis.volume.DataType.FLOAT, turned, new float[64]);
+        assertArrayEquals(new double[] {180, 0}, RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.Y, 0.5), v), 1e-9,
+                "the grid's y is world -z: the eye on that side");
+        double[] z = RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.5), v);
+        assertArrayEquals(new double[] {180, 90}, z, 1e-9, "the grid's z is world +y: from above");
+        assertEquals(null, RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.VIEW, 0.5), v));
+        // figure: a bare word that names no preset is a bad argument there too
+        Run word = run("figure", head, head, "--tf", "ct-bone,bogus", "--modes", "composite", "--rows", "inputs", "--size", "32", "--out",
+                tmp.resolve("f.png").toString());
+        assertEquals(2, word.code(), word.err());
+        assertTrue(word.err().startsWith("volvis: --tf: no preset or file 'bogus'"), word.err());
     }
 
     @Test

@@ -176,6 +176,15 @@ class TransferFunctionEditorTest {
         assertEquals("Bone", tf().name());
         assertEquals("Bone", on(() -> window.tfPanel.shownName()));
 
+        // a preset chosen in the list while another is placed: the list names the new one while it is placed
+        String listed = on(() -> {
+            window.tfPanel.preset.setSelectedItem("ct-soft-tissue");
+            window.tfPanel.preset.setSelectedItem("ct-bone");
+            return window.tfPanel.shownName() + ", placing " + (window.tfPanel.placing() != null);
+        });
+        assertEquals("ct-bone, placing true", listed);
+        GuiTestSupport.waitFor("ct-bone placed again", 30, () -> "ct-bone".equals(tf().name()));
+
         // the same function shown with another histogram (the all-steps scope, or a step of a play) keeps the preset
         javax.swing.SwingWorker<?, ?> kept = on(() -> {
             window.tfPanel.applyPreset("ct-vessels");

@@ -42,9 +42,10 @@ class ViewCameraTest {
         // the x plane from +x, up +y as the reset view's; the same view as VTK's azimuth 90, and unzoomed
         c.face(new double[] {2, 0, 0});
         assertSameRays(Camera.resetFor(V, 90, 0, 1), c.camera(1), 64, 64);
-        // the y plane from +y: up cannot be +y, so it is the reset view's back, +z
+        // the y plane from +y: up cannot be +y, so it is the reset view's back, +z; the command line's view of it
         c.face(new double[] {0, 1, 0});
         assertAxes(new double[][] {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}, c);
+        assertSameRays(Camera.resetFor(V, 180, 90, 1), c.camera(1), 64, 64);
         // a body in RAS: superior up for the sagittal and coronal planes, anterior up for the axial one
         c.resetFacing(V, "RAS");
         c.face(new double[] {1, 0, 0});

@@ -152,6 +152,23 @@ class WindowLayoutTest {
             assertTrue(lit > argb.length / 20, axis + ": the plane is seen face on, " + lit + " of " + argb.length + " pixels lit");
         }
         screenshot("slicer-sagittal-coronal-axial");
+        // the plane already shown, chosen again, keeps the user's turn; Reset view faces it
+        GuiActionRunner.execute(() -> window.view.camera().rotate(new double[] {0, 1, 0}, 0.5));
+        double[] turned = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(Slice.Axis.Z));
+        assertArrayEquals(turned, GuiActionRunner.execute(() -> window.view.camera().modelview()), 0, "the same plane again: no turn");
+        GuiActionRunner.execute(() -> window.resetView());
+        double[] reset = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        assertArrayEquals(new double[] {0, 0, 1}, new double[] {reset[2], reset[6], reset[10]}, 1e-9, "reset: facing z");
+        // in another mode a plane is only outlined: choosing one does not turn the view, and the slicer then faces it
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.COMPOSITE));
+        GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(Slice.Axis.X));
+        double[] outlined = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        assertArrayEquals(new double[] {0, 0, 1}, new double[] {outlined[2], outlined[6], outlined[10]}, 1e-9, "composite: no turn");
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.SLICER));
+        double[] slicer = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        assertArrayEquals(new double[] {1, 0, 0}, new double[] {slicer[2], slicer[6], slicer[10]}, 1e-9, "the slicer with x: facing x");
+        GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(Slice.Axis.Z));
         // in another mode the slice is outlined in the view
         GuiActionRunner.execute(() -> window.setMode(RenderMode.COMPOSITE));
         awaitFull();

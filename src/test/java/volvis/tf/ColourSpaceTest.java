@@ -81,6 +81,36 @@ class ColourSpaceTest {
         assertTrue(mid.b() > mid.r() + 0.2, "still blue: " + mid);
     }
 
+    /** The sRGB colour of Moreland's Msh (m, s, h). */
+    private static TFColor ofMsh(double m, double s, double h) {
+        double[] c = ColourSpace.fromLab(new double[] {m * Math.cos(s), m * Math.sin(s) * Math.cos(h), m * Math.sin(s) * Math.sin(h)});
+        return new TFColor(c[0], c[1], c[2], 1);
+    }
+
+    @Test
+    void divergingUsesVtksThresholdsNotThePapers() {
+        // two saturated colours 59.7 degrees apart: over VTK's 0.33 pi (59.4), under the paper's pi / 3 (60): through white
+        TFColor a = ofMsh(50, 0.6, 0.3);
+        TFColor b = ofMsh(50, 0.6, 0.3 + Math.toRadians(59.7));
+        double[] pa = msh(ColourSpace.toLab(a));
+        double[] pb = msh(ColourSpace.toLab(b));
+        double apart = Math.toDegrees(pb[2] - pa[2]);
+        assertTrue(apart > 59.4 && apart < 60 && pa[1] > 0.05 && pb[1] > 0.05, "in sRGB's gamut as made: " + apart);
+        double[] middle = msh(ColourSpace.toLab(ColourSpace.DIVERGING.blend(a, b, 0.5)));
+        assertEquals(88, middle[0], 1e-6, "white of magnitude 88");
+        assertEquals(0, middle[1], 1e-6, "unsaturated");
+        // a saturated hue of -1.0 rad, between the paper's -pi / 3 (-1.047) and VTK's -0.3 pi (-0.942), with a brighter grey:
+        // VTK turns the grey's hue the other way from the saturated one's, h - spin
+        TFColor sat = ofMsh(50, 0.6, -1.0);
+        TFColor grey = ofMsh(70, 0, 0);
+        double[] p = msh(ColourSpace.toLab(sat));
+        double[] g = msh(ColourSpace.toLab(grey));
+        assertTrue(p[2] > -Math.PI / 3 && p[2] <= -0.3 * Math.PI && g[1] < 0.05, "between the thresholds as made: " + p[2]);
+        double spin = p[1] * Math.sqrt(g[0] * g[0] - p[0] * p[0]) / (p[0] * Math.sin(p[1]));
+        double[] q = msh(ColourSpace.toLab(ColourSpace.DIVERGING.blend(sat, grey, 0.5)));
+        assertArrayEquals(new double[] {(p[0] + g[0]) / 2, p[1] / 2, p[2] - spin / 2}, q, 1e-6, "half way, the hue turned by -spin / 2");
+    }
+
     /** Moreland's Msh of a CIELAB colour: its magnitude, its angle from the L axis, its hue. */
     private static double[] msh(double[] lab) {
         double m = Math.sqrt(lab[0] * lab[0] + lab[1] * lab[1] + lab[2] * lab[2]);
