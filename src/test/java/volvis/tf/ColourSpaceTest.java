@@ -118,6 +118,48 @@ class ColourSpaceTest {
     }
 
     @Test
+    void divergingTurnsAnUnsaturatedEndsHueEitherWayAndNotForADarkerOne() {
+        // a saturated hue of 1.0 rad (above -0.3 pi) first, a brighter grey second: the grey's hue is 1.0 + spin
+        TFColor sat = ofMsh(50, 0.6, 1.0);
+        TFColor grey = ofMsh(70, 0, 0);
+        double[] p = msh(ColourSpace.toLab(sat));
+        double[] g = msh(ColourSpace.toLab(grey));
+        double spin = p[1] * Math.sqrt(g[0] * g[0] - p[0] * p[0]) / (p[0] * Math.sin(p[1]));
+        double[] q = msh(ColourSpace.toLab(ColourSpace.DIVERGING.blend(grey, sat, 0.5)));
+        assertArrayEquals(new double[] {(p[0] + g[0]) / 2, p[1] / 2, p[2] + spin / 2}, q, 1e-6, "the grey first: its hue turned by +spin");
+        // a grey darker than the saturated colour takes its hue unturned
+        TFColor dark = ofMsh(30, 0, 0);
+        double[] d = msh(ColourSpace.toLab(dark));
+        double[] r = msh(ColourSpace.toLab(ColourSpace.DIVERGING.blend(sat, dark, 0.5)));
+        assertArrayEquals(new double[] {(p[0] + d[0]) / 2, p[1] / 2, p[2]}, r, 1e-6, "darker: the saturated hue");
+        // black (M = 0) blends without NaN
+        TFColor black = new TFColor(0, 0, 0, 1);
+        TFColor toRed = ColourSpace.DIVERGING.blend(black, RED.withAlpha(1), 0.5);
+        assertTrue(toRed.r() > toRed.g() && toRed.r() > 0.1, "black to red: a dark red, " + toRed);
+    }
+
+    @Test
+    void hsvOfOtherColoursThanThePrimaries() {
+        // orange: hue 30 degrees; a steel blue (0.2, 0.4, 0.6): hue 210, saturation 2/3, value 0.6; magenta-ish (0.6, 0.2, 0.4): 330
+        assertArrayEquals(new double[] {30 / 360.0, 1, 1}, ColourSpace.toHsv(1, 0.5, 0), 1e-12);
+        assertArrayEquals(new double[] {210 / 360.0, 2 / 3.0, 0.6}, ColourSpace.toHsv(0.2, 0.4, 0.6), 1e-12);
+        assertArrayEquals(new double[] {330 / 360.0, 2 / 3.0, 0.6}, ColourSpace.toHsv(0.6, 0.2, 0.4), 1e-12);
+        assertArrayEquals(new double[] {90 / 360.0, 2 / 3.0, 0.6}, ColourSpace.toHsv(0.4, 0.6, 0.2), 1e-12);
+        Random rnd = new Random(11);
+        for (int i = 0; i < 200; i++) {
+            double[] c = {rnd.nextDouble(), rnd.nextDouble(), rnd.nextDouble()};
+            double[] h = ColourSpace.toHsv(c[0], c[1], c[2]);
+            assertArrayEquals(c, ColourSpace.fromHsv(h[0], h[1], h[2]), 1e-12, java.util.Arrays.toString(c));
+        }
+        // across red the other way: 350 degrees to 10 degrees passes through 0, not through cyan
+        TFColor rose = new TFColor(1, 0, 1 / 6.0, 0);
+        TFColor flame = new TFColor(1, 1 / 6.0, 0, 0);
+        assertRgb(1, 0, 0, ColourSpace.HSV.blend(rose, flame, 0.5), 1e-12, "350 to 10");
+        assertRgb(1, 0, 0, ColourSpace.HSV.blend(flame, rose, 0.5), 1e-12, "10 to 350");
+        assertRgb(1, 0, 1, ColourSpace.HSV.blend(BLUE, RED, 0.5), 1e-12, "blue to red: magenta");
+    }
+
+    @Test
     void hsvTakesTheShorterWayRoundTheHues() {
         // red (0 degrees) to blue (240): the shorter way is through magenta (300), not green (120)
         assertRgb(1, 0, 1, ColourSpace.HSV.blend(RED, BLUE, 0.5), 1e-12, "red to blue");
@@ -169,7 +211,7 @@ class ColourSpaceTest {
                 ColourSpace.DIVERGING);
         again.add(new ControlPoint(500, again.evaluate(500)));
         assertEquals(3, again.size());
-        again.add(new ControlPoint(750, again.evaluate(750)));
+        again.add(new ControlPoint(800, again.evaluate(800)));
         assertEquals(4, again.size(), "white to warm does not pass through white");
         TransferFunction lab = new TransferFunction(List.of(new ControlPoint(0, cool), new ControlPoint(1000, warm)), "cw", ColourSpace.LAB);
         lab.add(new ControlPoint(250, lab.evaluate(250)));

@@ -104,6 +104,23 @@ class CtPresetsTest {
     }
 
     @Test
+    void paddingIsAMinimumBelowMinus1500FollowedByAnEmptyTwentiethOfTheBins() {
+        // 512 bins over [min, 2048]: a minimum of -3072 gives bins of 10 units; data from -1000 begins at bin 207
+        Volume padded = of(DataType.SHORT, new double[] {-3072, -1000, 40, 1000, 2048}, new int[] {500, 300, 1000, 300, 1});
+        assertEquals(-3072 + 207 * 10.0, CtPresets.paddingTop(padded, volvis.volume.Histogram.of(padded, 512)), 1e-9);
+        // a minimum of -1500 is not padding; -1501 is
+        Volume at = of(DataType.SHORT, new double[] {-1500, -1000, 40, 2048}, new int[] {500, 300, 1000, 1});
+        assertTrue(Double.isNaN(CtPresets.paddingTop(at, volvis.volume.Histogram.of(at, 512))));
+        Volume below = of(DataType.SHORT, new double[] {-1501, -1000, 40, 2048}, new int[] {500, 300, 1000, 1});
+        assertEquals(-1000, CtPresets.paddingTop(below, volvis.volume.Histogram.of(below, 512)), 7.0, "within a bin of -1000");
+        // without a gap of more than a twentieth (25 of 512 bins) it is data: bins of 8 units from -2048, data in bin 25
+        Volume close = of(DataType.SHORT, new double[] {-2048, -2048 + 25 * 8 + 1, 40, 2048}, new int[] {500, 300, 1000, 1});
+        assertTrue(Double.isNaN(CtPresets.paddingTop(close, volvis.volume.Histogram.of(close, 512))), "a gap of 24 bins");
+        Volume far = of(DataType.SHORT, new double[] {-2048, -2048 + 26 * 8 + 1, 40, 2048}, new int[] {500, 300, 1000, 1});
+        assertEquals(-2048 + 26 * 8, CtPresets.paddingTop(far, volvis.volume.Histogram.of(far, 512)), 1e-9, "a gap of 25 bins");
+    }
+
+    @Test
     void thePercentileIsTheFirstBinReachingIt() {
         // 2000 voxels above the air: 0.995 of them is 1990, reached exactly at 1402 (1200 + 790)
         Volume v = of(DataType.SHORT, new double[] {0, 1002, 1402, 1802, 2048}, new int[] {1500, 1200, 790, 9, 1});
