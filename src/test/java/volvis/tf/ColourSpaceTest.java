@@ -157,6 +157,9 @@ class ColourSpaceTest {
         assertRgb(1, 0, 0, ColourSpace.HSV.blend(rose, flame, 0.5), 1e-12, "350 to 10");
         assertRgb(1, 0, 0, ColourSpace.HSV.blend(flame, rose, 0.5), 1e-12, "10 to 350");
         assertRgb(1, 0, 1, ColourSpace.HSV.blend(BLUE, RED, 0.5), 1e-12, "blue to red: magenta");
+        // a quarter of the way, which tells the wrap's direction: red to blue at 330 degrees, blue to red at 270
+        assertRgb(1, 0, 0.5, ColourSpace.HSV.blend(RED, BLUE, 0.25), 1e-12, "red to blue, a quarter");
+        assertRgb(0.5, 0, 1, ColourSpace.HSV.blend(BLUE, RED, 0.25), 1e-12, "blue to red, a quarter");
     }
 
     @Test
