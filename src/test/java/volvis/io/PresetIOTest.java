@@ -96,16 +96,31 @@ class PresetIOTest {
         assertEquals(blue.points(), PresetIO.read1D(f + "#Blue # dark").points());
         FileFormatException none = assertThrows(FileFormatException.class, () -> PresetIO.read1D(f, "Green"));
         assertEquals(f + ": no preset named 'Green' (it holds Red, preset 2, Blue # dark)", none.getMessage());
-        // a name given twice is told apart; categorical presets (IndexedColors, no RGBPoints) are not listed
+        // a name given twice or more is told apart; categorical presets (IndexedColors, no RGBPoints) are not listed
         Path twins = Files.writeString(tmp.resolve("twins.json"), "[{\"Name\": \"Mine\", \"RGBPoints\": [0,1,0,0, 1,1,0,0]},"
-                + " {\"Name\": \"Cats\", \"IndexedColors\": [1,0,0, 0,1,0]}, {\"Name\": \"Mine\", \"RGBPoints\": [0,0,0,1, 1,0,0,1]}]");
-        assertEquals(List.of("Mine", "Mine (2)"), PresetIO.names(twins));
+                + " {\"Name\": \"Cats\", \"IndexedColors\": [1,0,0, 0,1,0]}, {\"Name\": \"Mine\", \"RGBPoints\": [0,0,0,1, 1,0,0,1]},"
+                + " {\"Name\": \"Mine\", \"RGBPoints\": [0,0,1,0, 1,0,1,0]}]");
+        assertEquals(List.of("Mine", "Mine (2)", "Mine (3)"), PresetIO.names(twins));
         assertEquals(1.0, PresetIO.read1D(twins, "Mine (2)").evaluate(0.5).b(), 1e-12, "the second Mine");
         assertEquals(1.0, PresetIO.read1D(Path.of(twins + "#Mine (2)")).evaluate(0.5).b(), 1e-12);
         Path cats = Files.writeString(tmp.resolve("cats.json"), "[{\"Name\": \"A\", \"IndexedColors\": [1,0,0]},"
                 + " {\"Name\": \"B\", \"IndexedColors\": [0,1,0]}]");
         assertEquals(cats + ": none of its 2 presets has RGBPoints (categorical presets are not read)",
                 assertThrows(FileFormatException.class, () -> PresetIO.names(cats)).getMessage());
+        // a path with a # of its own: the first split that names a file is taken
+        Path hashed = Files.copy(f, tmp.resolve("my#presets.json"));
+        assertEquals(blue.points(), PresetIO.read1D(Path.of(hashed + "#Blue # dark")).points());
+        // a long list is cut short in the message
+        StringBuilder ten = new StringBuilder("[");
+        for (int i = 0; i < 10; i++) {
+            ten.append(i > 0 ? ", " : "").append("{\"Name\": \"P").append(i).append("\", \"RGBPoints\": [0,1,0,0, 1,1,0,0]}");
+        }
+        Path many = Files.writeString(tmp.resolve("ten.json"), ten.append("]").toString());
+        assertEquals(many + ": no preset named 'X' (it holds P0, P1, P2, P3, P4, P5, P6, P7 and 2 more)",
+                assertThrows(FileFormatException.class, () -> PresetIO.read1D(many, "X")).getMessage());
+        // one categorical preset alone says what it lacks
+        Path cat = Files.writeString(tmp.resolve("cat.json"), "[{\"Name\": \"A\", \"IndexedColors\": [1,0,0]}]");
+        assertEquals(cat + ": preset has no RGBPoints list", assertThrows(FileFormatException.class, () -> PresetIO.read1D(cat)).getMessage());
         // one preset without a name is still called by the file
         Path one = Files.writeString(tmp.resolve("lonely.json"), "[{\"RGBPoints\": [0,1,0,0, 10,1,0,0]}]");
         assertEquals(List.of("lonely"), PresetIO.names(one));
@@ -151,6 +166,24 @@ class PresetIOTest {
         TransferFunction back = PresetIO.read1D(g);
         assertEquals(tf.points(), back.points());
         assertEquals(volvis.tf.ColourSpace.DIVERGING, back.colourSpace());
+        // three colours, the middle one grey (unsaturated): no segment passes through white, so no middle is kept for an
+        // opacity point in either; one beyond the last colour takes the last colour
+        Path three = Files.writeString(tmp.resolve("three.json"), "[{\"ColorSpace\": \"Diverging\","
+                + " \"RGBPoints\": [0, 0.231373, 0.298039, 0.752941, 1, 0.865, 0.865, 0.865, 2, 0.705882, 0.0156863, 0.14902],"
+                + " \"Points\": [0, 0, 0.5, 0, 0.4, 0.1, 0.5, 0, 1.6, 0.2, 0.5, 0, 3, 1, 0.5, 0]}]");
+        TransferFunction t3 = PresetIO.read1D(three);
+        assertEquals(List.of(0.0, 0.4, 1.0, 1.6, 2.0, 3.0), t3.points().stream().map(volvis.tf.ControlPoint::value).toList());
+        volvis.tf.TFColor grey = t3.point(2).color();
+        volvis.tf.TFColor w = t3.point(4).color();
+        volvis.tf.TFColor want = volvis.tf.ColourSpace.DIVERGING.blend(grey, w, 0.6);
+        volvis.tf.TFColor got = t3.point(3).color();
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new double[] {want.r(), want.g(), want.b(), 0.2},
+                new double[] {got.r(), got.g(), got.b(), got.a()}, 1e-12, "blended in its own segment");
+        assertEquals(w.withAlpha(1.0), t3.point(5).color(), "beyond the last colour, the last colour");
+        // the same preset without opacity points inside a segment keeps no middle either
+        Path plain = Files.writeString(tmp.resolve("plain.json"), "[{\"ColorSpace\": \"Diverging\","
+                + " \"RGBPoints\": [0, 0.231373, 0.298039, 0.752941, 1, 0.705882, 0.0156863, 0.14902], \"Points\": [0, 0, 0.5, 0, 1, 1, 0.5, 0]}]");
+        assertEquals(2, PresetIO.read1D(plain).size(), "no opacity point splits it: no middle");
         // a name ParaView does not write, or none, blends in RGB
         Path odd = Files.writeString(tmp.resolve("odd.json"), "[{\"ColorSpace\": \"CMYK\", \"RGBPoints\": [0,1,0,0, 1,0,0,1]}]");
         assertEquals(volvis.tf.ColourSpace.RGB, PresetIO.read1D(odd).colourSpace());

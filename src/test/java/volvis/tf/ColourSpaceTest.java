@@ -240,6 +240,19 @@ class ColourSpaceTest {
         tf.history().undo();
         assertEquals(ColourSpace.LAB, tf.colourSpace());
         assertEquals(half, tf.evaluate(50));
+        // choosing another space is an edit: the name goes, listeners hear it; choosing the same one changes nothing
+        java.util.concurrent.atomic.AtomicInteger heard = new java.util.concurrent.atomic.AtomicInteger();
+        tf.addListener(f -> heard.incrementAndGet());
+        tf.setPoints(tf.points(), "named", ColourSpace.LAB);
+        heard.set(0);
+        tf.setColourSpace(ColourSpace.LAB);
+        assertEquals("named", tf.name());
+        assertEquals(0, heard.get());
+        tf.setColourSpace(ColourSpace.RGB);
+        assertNull(tf.name());
+        assertEquals(1, heard.get());
+        assertEquals(BLACK.lerp(WHITE, 0.5), tf.evaluate(50));
+        tf.setColourSpace(ColourSpace.LAB);
         // an edit of the points keeps the space
         tf.setPoints(List.of(new ControlPoint(0, BLACK), new ControlPoint(50, WHITE)));
         assertEquals(ColourSpace.LAB, tf.colourSpace());
