@@ -141,9 +141,10 @@ class WindowLayoutTest {
         screenshot("slicer-axial");
         // a sagittal or coronal plane chosen turns the view to face it (from the default view it is edge on)
         double[][] backs = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        Slice.Axis[] listed = {Slice.Axis.X, Slice.Axis.Y, Slice.Axis.Z}; // the list's items 1 to 3
         for (int item = 1; item <= 3; item++) {
             fixture.comboBox("slice-axis").selectItem(item);
-            Slice.Axis axis = Slice.Axis.values()[item];
+            Slice.Axis axis = listed[item - 1];
             GuiTestSupport.waitFor("the plane " + axis, 30, () -> onEdt(() -> window.state.settings().slice().axis() == axis));
             double[] m = GuiActionRunner.execute(() -> window.view.camera().modelview());
             assertArrayEquals(backs[item - 1], new double[] {m[2], m[6], m[10]}, 1e-9, axis + ": the eye on the + side of its axis");
