@@ -71,7 +71,7 @@ final class BenchCommand implements Callable<Integer> {
             for (int k = 0; k < frames; k++) {
                 RenderResult r = renderer.render(scene, options.camera(scene.volume(), (k + 1) * 360.0 / frames), n, n, s);
                 ms[k] = r.millis();
-                out.printf(Locale.ROOT, "frame %d azimuth %.1f: %.1f ms%n", k + 1, options.angles(scene.volume())[0] + (k + 1) * 360.0 / frames, ms[k]);
+                out.printf(Locale.ROOT, "frame %d azimuth %.1f: %.1f ms%n", k + 1, (options.azimuth != null ? options.azimuth : 0) + (k + 1) * 360.0 / frames, ms[k]);
             }
             long cpu1 = os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : -1;
             double[] sorted = ms.clone();

@@ -93,10 +93,10 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--shading", description = "Phong shading in every cell whose mode can be lit.")
     boolean shading;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees, every cell (default: 0, or facing the slicer's x or y plane in its cells).")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees, every cell (default: 0, or facing the slicer's x, y or z plane in its cells).")
     Double azimuth;
 
-    @Option(names = "--elevation", description = "Camera elevation in degrees, every cell (default: 0, or facing the slicer's x or y plane in its cells).")
+    @Option(names = "--elevation", description = "Camera elevation in degrees, every cell (default: 0, or facing the slicer's x, y or z plane in its cells).")
     Double elevation;
 
     @Option(names = "--jitter", defaultValue = "1", description = "Jitter fraction (default: ${DEFAULT-VALUE}).")
@@ -151,6 +151,10 @@ final class FigureCommand implements Callable<Integer> {
     }
 
     private int draw() throws Exception {
+        if (tfs != null) {
+            // a word that names no preset is a bad argument here as in render, found before any input is opened
+            tfs.stream().filter(p -> !p.toString().equals("-")).forEach(RenderOptions::checkPresetWord);
+        }
         Axis rowAxis;
         Axis colAxis;
         List<Look> looks = new ArrayList<>();
@@ -202,9 +206,9 @@ final class FigureCommand implements Callable<Integer> {
         int nRows = count(rowAxis, fieldList, looks, stepList);
         int nCols = count(colAxis, fieldList, looks, stepList);
         checkCount("--tf", tfs, nRows);
-        if (tfs != null) {
-            // a word that names no preset is a bad argument here as in render, not a cell's error
-            tfs.stream().filter(p -> !p.toString().equals("-")).forEach(RenderOptions::checkPresetWord);
+        if (nRows == 0 || nCols == 0) {
+            throw new RenderOptions.UsageException("nothing to draw: no " + (nRows == 0 ? rowAxis : colAxis).name().toLowerCase(Locale.ROOT)
+                    + " to lay out (the fields a file holds besides VTK's masks, or those --fields names)");
         }
         checkCount("--tf2d", tf2ds, nRows);
 
@@ -262,12 +266,12 @@ final class FigureCommand implements Callable<Integer> {
                                 .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
-                        // as render's: a slicer cell of an x or y plane faces it unless an angle is given
-                        double[] facing = azimuth == null && elevation == null && cell.look.mode == volvis.render.RenderMode.SLICER
-                                ? RenderOptions.facing(s.slice(), framed) : null;
-                        double az = facing != null ? facing[0] : azimuth != null ? azimuth : 0;
-                        double el = facing != null ? facing[1] : elevation != null ? elevation : 0;
-                        RenderResult img = renderer.render(scene, Camera.resetFor(framed, az, el, 1), size, size, s);
+                        // as render's: a slicer cell of an x, y or z plane faces it unless an angle is given
+                        double[] back = azimuth == null && elevation == null && cell.look.mode == volvis.render.RenderMode.SLICER
+                                ? RenderOptions.facingBack(s.slice(), framed) : null;
+                        Camera camera = back != null ? Camera.facing(framed, back, 1)
+                                : Camera.resetFor(framed, azimuth != null ? azimuth : 0, elevation != null ? elevation : 0, 1);
+                        RenderResult img = renderer.render(scene, camera, size, size, s);
                         g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
                                 x, y, null);
                     } catch (IOException | RuntimeException e) {
@@ -282,7 +286,7 @@ final class FigureCommand implements Callable<Integer> {
             }
         }
         g.dispose();
-        if (failed > 0 && failed == nRows * nCols) {
+        if (failed == nRows * nCols) {
             // nothing to show: an error, as render gives it
             throw new IOException("no cell could be drawn: " + firstFailure);
         }

@@ -48,10 +48,10 @@ final class RenderOptions {
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
     double step;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x or y plane).")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x, y or z plane).")
     Double azimuth;
 
-    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x or y plane).")
+    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x, y or z plane).")
     Double elevation;
 
     @Option(names = "--field", description = "Field to render (default: the first; info lists them).")
@@ -253,18 +253,23 @@ final class RenderOptions {
         }
     }
 
+    /**
+     * The camera: as {@code --azimuth} and {@code --elevation} give it (each 0 by default), turned by {@code extraAzimuth}
+     * degrees about +y; but with neither given, the slicer's x, y or z plane is faced ({@link #facingBack}, with the
+     * window's up: {@link Camera#facing}), so that the slice is seen rather than edge on.
+     */
     Camera camera(Volume v, double extraAzimuth) {
-        double[] a = angles(v);
-        return Camera.resetFor(v, a[0] + extraAzimuth, a[1], 1.0);
+        double[] back = azimuth == null && elevation == null && isSlicer(mode) ? facingBack(parseSlice(slice), v) : null;
+        if (back != null) {
+            return Camera.facing(v, turned(back, extraAzimuth), 1.0);
+        }
+        return Camera.resetFor(v, (azimuth != null ? azimuth : 0) + extraAzimuth, elevation != null ? elevation : 0, 1.0);
     }
 
-    /**
-     * {azimuth, elevation}: as given, each 0 by default; but with neither given, the slicer's x, y or z plane is faced
-     * ({@link #facing}), so that the slice is seen rather than edge on.
-     */
-    double[] angles(Volume v) {
-        double[] facing = azimuth == null && elevation == null && isSlicer(mode) ? facing(parseSlice(slice), v) : null;
-        return facing != null ? facing : new double[] {azimuth != null ? azimuth : 0, elevation != null ? elevation : 0};
+    /** {@code d} turned by {@code degrees} about +y, as an azimuth turns the eye (+z towards +x). */
+    static double[] turned(double[] d, double degrees) {
+        double t = Math.toRadians(degrees);
+        return new double[] {d[0] * Math.cos(t) + d[2] * Math.sin(t), d[1], -d[0] * Math.sin(t) + d[2] * Math.cos(t)};
     }
 
     private static boolean isSlicer(String mode) {
@@ -276,12 +281,10 @@ final class RenderOptions {
     }
 
     /**
-     * {azimuth, elevation} that face the slice plane of {@code s} from the + side of its axis of {@code v}'s grid (its
-     * direction's column, in world), for an x, y or z plane; null for the view's plane. Looking straight down world y,
-     * where the azimuth says nothing, it is 180 degrees, which puts +z up as the window's facing does
-     * ({@code ViewCamera.face}).
+     * The world direction from which the slice plane of {@code s} is faced: the + side of its axis of {@code v}'s grid
+     * (its direction's column), for an x, y or z plane; null for the view's plane.
      */
-    static double[] facing(volvis.render.Slice s, Volume v) {
+    static double[] facingBack(volvis.render.Slice s, Volume v) {
         int c = switch (s.axis()) {
             case X -> 0;
             case Y -> 1;
@@ -292,9 +295,7 @@ final class RenderOptions {
             return null;
         }
         double[] d = v.direction();
-        double y = Math.max(-1, Math.min(1, d[3 + c]));
-        boolean alongY = Math.abs(d[c]) < 1e-9 && Math.abs(d[6 + c]) < 1e-9;
-        return new double[] {alongY ? 180 : Math.toDegrees(Math.atan2(d[c], d[6 + c])), Math.toDegrees(Math.asin(y))};
+        return new double[] {d[c], d[3 + c], d[6 + c]};
     }
 
     /** A bad argument found after parsing: exit status 2. */

@@ -202,7 +202,11 @@ public final class MainWindow extends JFrame {
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
-                        faceShownPlane(p);
+                        volvis.render.Slice.Axis plane = gridPlaneShown(p);
+                        if (plane != null) {
+                            // the slicer on a grid plane: the new file's view faces it (the frame is asked for below)
+                            p.view.turnToPlane(plane, d.volume());
+                        }
                         p.everShown = true;
                         p.lastFile = d.file();
                         if (linkCameras) {
@@ -938,13 +942,11 @@ public final class MainWindow extends JFrame {
         return RecentFiles.forUser().lastFolder();
     }
 
-    /** Faces the grid plane {@code p}'s slicer shows, if it shows one (x, y or z). */
-    private static void faceShownPlane(Pane p) {
+    /** The grid plane (x, y or z) {@code p}'s slicer shows, or null: another mode, the view's plane, or no dataset. */
+    private static volvis.render.Slice.Axis gridPlaneShown(Pane p) {
         RenderSettings s = p.state.settings();
-        Dataset d = p.state.dataset();
-        if (d != null && s.mode() == RenderMode.SLICER && s.slice().axis() != volvis.render.Slice.Axis.VIEW) {
-            p.view.facePlane(s.slice().axis(), d.volume());
-        }
+        boolean shown = p.state.dataset() != null && s.mode() == RenderMode.SLICER && s.slice().axis() != volvis.render.Slice.Axis.VIEW;
+        return shown ? s.slice().axis() : null;
     }
 
     /** Turns the selected pane (every pane, when their cameras are linked) to face the slicer's plane {@code axis}. */
@@ -964,8 +966,12 @@ public final class MainWindow extends JFrame {
      * the view facing that plane.
      */
     void resetView() {
-        selected.view.resetView();
-        faceShownPlane(selected);
+        volvis.render.Slice.Axis plane = gridPlaneShown(selected);
+        if (plane != null) {
+            selected.view.facePlane(plane, selected.state.dataset().volume());
+        } else {
+            selected.view.resetView();
+        }
         if (linkCameras) {
             panes.forEach(p -> p.controller.requestFrame(false));
         }

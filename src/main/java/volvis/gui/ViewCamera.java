@@ -68,12 +68,8 @@ final class ViewCamera {
      */
     void face(double[] back) {
         double[] b = unit(back);
-        double[] hint = {home[3], home[4], home[5]};
-        if (Math.abs(hint[0] * b[0] + hint[1] * b[1] + hint[2] * b[2]) > 0.9) {
-            hint = new double[] {home[6], home[7], home[8]};
-        }
-        double[] right = unit(cross(hint, b));
-        double[] up = cross(b, right);
+        double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
+        double[] right = cross(up, b);
         System.arraycopy(right, 0, rotation, 0, 3);
         System.arraycopy(up, 0, rotation, 3, 3);
         System.arraycopy(b, 0, rotation, 6, 3);

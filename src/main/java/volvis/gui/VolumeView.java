@@ -251,8 +251,15 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         listener.cameraChanged(false);
     }
 
-    /** Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis. */
+    /** Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis, and asks for a frame. */
     void facePlane(volvis.render.Slice.Axis axis, Volume v) {
+        if (turnToPlane(axis, v)) {
+            listener.cameraChanged(false);
+        }
+    }
+
+    /** As {@link #facePlane}, without asking for a frame (a new dataset asks for its own); whether it turned. */
+    boolean turnToPlane(volvis.render.Slice.Axis axis, Volume v) {
         int c = switch (axis) {
             case X -> 0;
             case Y -> 1;
@@ -260,11 +267,11 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             default -> -1;
         };
         if (c < 0) {
-            return;
+            return false;
         }
         double[] d = v.direction();
         camera.face(new double[] {d[c], d[3 + c], d[6 + c]});
-        listener.cameraChanged(false);
+        return true;
     }
 
     /** The camera for a frame of the current size, with its matrices. */

@@ -92,6 +92,33 @@ public final class Camera {
     }
 
     /**
+     * The up vector for a view along {@code -back} (the eye on the + side of {@code back}, a unit vector): {@code homeUp}
+     * made orthogonal to it, unless it lies near {@code back} (|cos| above 0.9), then {@code homeBack} so. The rule the
+     * window and the command line share for facing a slice plane: for DESIGN.md's camera (home up +y, home back +z) a
+     * plane of the grid's y axis is seen from above with +z up.
+     */
+    public static double[] upFor(double[] back, double[] homeUp, double[] homeBack) {
+        double[] hint = Math.abs(homeUp[0] * back[0] + homeUp[1] * back[1] + homeUp[2] * back[2]) > 0.9 ? homeBack : homeUp;
+        double[] right = cross(hint, back);
+        double n = Math.sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+        right = new double[] {right[0] / n, right[1] / n, right[2] / n};
+        return cross(back, right);
+    }
+
+    /**
+     * The reset view's distance and field of view, looking along {@code -back} at {@code v}'s centre with the up of
+     * {@link #upFor} for DESIGN.md's camera (home up +y, home back +z): the command line's view of a slice plane.
+     */
+    public static Camera facing(Volume v, double[] back, double aspect) {
+        double n = Math.sqrt(back[0] * back[0] + back[1] * back[1] + back[2] * back[2]);
+        double[] b = {back[0] / n, back[1] / n, back[2] / n};
+        double[] c = v.centre();
+        double d = fitDistance(boundingRadius(v), DEFAULT_FOV_Y);
+        double[] eye = {c[0] + d * b[0], c[1] + d * b[1], c[2] + d * b[2]};
+        return lookAt(eye, c, upFor(b, new double[] {0, 1, 0}, new double[] {0, 0, 1}), DEFAULT_FOV_Y, aspect);
+    }
+
+    /**
      * The camera that sees what OpenGL shows with these column-major matrices: {@code modelview}
      * (camera from world, a rigid transform) and a perspective {@code projection} (as gluPerspective
      * or glFrustum with a centred frustum make).

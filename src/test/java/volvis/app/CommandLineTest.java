@@ -374,16 +374,21 @@ class CommandLineTest {
         volvis.volume.Grid turned = volvis.volume.Grid.fromAffine(new int[] {4, 4, 4}, new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0},
                 new double[] {0, 0, 0});
         volvis.volume.Volume v = new volvis.volume.Volume("t", volvis.volume.DataType.FLOAT, turned, new float[64]);
-        assertArrayEquals(new double[] {180, 0}, RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.Y, 0.5), v), 1e-9,
+        assertArrayEquals(new double[] {0, 0, -1}, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.Y, 0.5), v), 1e-12,
                 "the grid's y is world -z: the eye on that side");
-        double[] z = RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.5), v);
-        assertArrayEquals(new double[] {180, 90}, z, 1e-9, "the grid's z is world +y: from above");
-        assertEquals(null, RenderOptions.facing(new volvis.render.Slice(volvis.render.Slice.Axis.VIEW, 0.5), v));
+        assertArrayEquals(new double[] {0, 1, 0}, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.5), v), 1e-12,
+                "the grid's z is world +y: from above");
+        assertEquals(null, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.VIEW, 0.5), v));
+        // bench turns a faced view about +y as it turns any other
+        assertArrayEquals(new double[] {1, 0, 0}, RenderOptions.turned(new double[] {0, 0, 1}, 90), 1e-12);
         // figure: a bare word that names no preset is a bad argument there too
         Run word = run("figure", head, head, "--tf", "ct-bone,bogus", "--modes", "composite", "--rows", "inputs", "--size", "32", "--out",
                 tmp.resolve("f.png").toString());
         assertEquals(2, word.code(), word.err());
         assertTrue(word.err().startsWith("volvis: --tf: no preset or file 'bogus'"), word.err());
+        // before any input is opened: a missing input is not what it says
+        Run first = run("figure", "no/such.fld", "--tf", "bogus", "--out", tmp.resolve("g.png").toString());
+        assertEquals(2, first.code(), first.err());
     }
 
     @Test

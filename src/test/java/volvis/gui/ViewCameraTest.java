@@ -55,6 +55,20 @@ class ViewCameraTest {
     }
 
     @Test
+    void theWindowFacesAPlaneAsTheCommandLineDoes() {
+        // every side, and columns a hair off the poles (a header's float noise): the same rays from both
+        double e = 1e-6;
+        double[][] backs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {e, 1, 0}, {0, 1, e}, {0, -1, e},
+            {e, -1, e}, {0.3, 0.9, 0.3}, {0.5, -0.5, 0.7}};
+        for (double[] b : backs) {
+            ViewCamera c = new ViewCamera();
+            c.reset(V);
+            c.face(b);
+            assertSameRays(Camera.facing(V, b, 1.3), c.camera(1.3), 64, 48);
+        }
+    }
+
+    @Test
     void theResetViewIsDesignsCamera() {
         ViewCamera c = new ViewCamera();
         c.reset(V);

@@ -169,6 +169,18 @@ class WindowLayoutTest {
         GuiActionRunner.execute(() -> window.setMode(RenderMode.SLICER));
         double[] slicer = GuiActionRunner.execute(() -> window.view.camera().modelview());
         assertArrayEquals(new double[] {1, 0, 0}, new double[] {slicer[2], slicer[6], slicer[10]}, 1e-9, "the slicer with x: facing x");
+        // Reset view in the slicer on x faces x, not the default view's z
+        GuiActionRunner.execute(() -> window.view.camera().rotate(new double[] {0, 1, 0}, 0.7));
+        GuiActionRunner.execute(() -> window.resetView());
+        double[] again = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        assertArrayEquals(new double[] {1, 0, 0}, new double[] {again[2], again[6], again[10]}, 1e-9, "reset in the slicer on x: facing x");
+        // and a new file opened in the slicer on x is seen facing x
+        Path other = TestData.dataset("fld/stent-ct.fld");
+        javax.swing.SwingUtilities.invokeLater(() -> window.load(other));
+        GuiTestSupport.waitFor("the stent", 120, () -> onEdt(() -> other.equals(window.state.dataset().file())));
+        robot.waitForIdle();
+        double[] opened = GuiActionRunner.execute(() -> window.view.camera().modelview());
+        assertArrayEquals(new double[] {1, 0, 0}, new double[] {opened[2], opened[6], opened[10]}, 1e-9, "a new file: facing x");
         GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(Slice.Axis.Z));
         // in another mode the slice is outlined in the view
         GuiActionRunner.execute(() -> window.setMode(RenderMode.COMPOSITE));
