@@ -285,17 +285,7 @@ final class RenderOptions {
      * (its direction's column), for an x, y or z plane; null for the view's plane.
      */
     static double[] facingBack(volvis.render.Slice s, Volume v) {
-        int c = switch (s.axis()) {
-            case X -> 0;
-            case Y -> 1;
-            case Z -> 2;
-            default -> -1;
-        };
-        if (c < 0) {
-            return null;
-        }
-        double[] d = v.direction();
-        return new double[] {d[c], d[3 + c], d[6 + c]};
+        return s.axis().worldDirection(v);
     }
 
     /** A bad argument found after parsing: exit status 2. */

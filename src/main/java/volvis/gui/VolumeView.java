@@ -260,17 +260,11 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     /** As {@link #facePlane}, without asking for a frame (a new dataset asks for its own); whether it turned. */
     boolean turnToPlane(volvis.render.Slice.Axis axis, Volume v) {
-        int c = switch (axis) {
-            case X -> 0;
-            case Y -> 1;
-            case Z -> 2;
-            default -> -1;
-        };
-        if (c < 0) {
+        double[] normal = axis.worldDirection(v);
+        if (normal == null) {
             return false;
         }
-        double[] d = v.direction();
-        camera.face(new double[] {d[c], d[3 + c], d[6 + c]});
+        camera.face(normal);
         return true;
     }
 

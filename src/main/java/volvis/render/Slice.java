@@ -24,6 +24,19 @@ public record Slice(Axis axis, double position) {
         public int index() {
             return ordinal() - 1;
         }
+
+        /**
+         * The world direction of this grid axis of {@code v} (its direction's column): the normal the plane is faced
+         * from, on its + side; null for the view-aligned plane.
+         */
+        public double[] worldDirection(volvis.volume.Volume v) {
+            int c = index();
+            if (c < 0) {
+                return null;
+            }
+            double[] d = v.direction();
+            return new double[] {d[c], d[3 + c], d[6 + c]};
+        }
     }
 
     public static final Slice CENTRE = new Slice(Axis.VIEW, 0.5);
