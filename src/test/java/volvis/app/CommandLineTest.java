@@ -386,6 +386,15 @@ class CommandLineTest {
                 tmp.resolve("f.png").toString());
         assertEquals(2, word.code(), word.err());
         assertTrue(word.err().startsWith("volvis: --tf: no preset or file 'bogus'"), word.err());
+        // a figure of no rows (an input whose only field is VTK's mask, which figures leave out) is a bad argument
+        Path masks = Files.writeString(tmp.resolve("masks.vti"), "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\""
+                + " byte_order=\"LittleEndian\">\n<ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+                + "<Piece Extent=\"0 1 0 1 0 1\">\n<PointData>\n<DataArray type=\"UInt8\" Name=\"vtkValidPointMask\" format=\"ascii\">"
+                + "1 1 1 1 1 1 1 1</DataArray>\n</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
+        Run empty = run("figure", masks.toString(), "--rows", "fields", "--size", "32", "--out", tmp.resolve("e.png").toString());
+        assertEquals(2, empty.code(), empty.err());
+        assertTrue(empty.err().startsWith("volvis: nothing to draw: no fields to lay out"), empty.err());
+        assertFalse(Files.exists(tmp.resolve("e.png")));
         // before any input is opened: a missing input is not what it says
         Run first = run("figure", "no/such.fld", "--tf", "bogus", "--out", tmp.resolve("g.png").toString());
         assertEquals(2, first.code(), first.err());
