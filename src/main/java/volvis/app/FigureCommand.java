@@ -180,7 +180,7 @@ final class FigureCommand implements Callable<Integer> {
             if (size < 16 || size > 4096) {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
-            RenderOptions.checkAngles(azimuth != null ? azimuth : 0, elevation != null ? elevation : 0);
+            RenderOptions.checkAngles(azimuth, elevation);
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }
@@ -266,11 +266,9 @@ final class FigureCommand implements Callable<Integer> {
                                 .colourMap(map).legend(legends).build();
                         // the cells of an input share one camera (its grid's); inputs on another grid get their own
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
-                        // as render's: a slicer cell of an x, y or z plane faces it unless an angle is given
-                        double[] back = azimuth == null && elevation == null && cell.look.mode == volvis.render.RenderMode.SLICER
-                                ? RenderOptions.facingBack(s.slice(), framed) : null;
-                        Camera camera = back != null ? Camera.facing(framed, back, 1)
-                                : Camera.resetFor(framed, azimuth != null ? azimuth : 0, elevation != null ? elevation : 0, 1);
+                        // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
+                        Camera camera = RenderOptions.camera(framed, cell.look.mode == volvis.render.RenderMode.SLICER, s.slice(), azimuth,
+                                elevation, 0);
                         RenderResult img = renderer.render(scene, camera, size, size, s);
                         g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
                                 x, y, null);

@@ -104,7 +104,7 @@ final class RenderOptions {
             throw new UsageException("--size must lie in 1..16384: " + size);
         }
         checkSampling(step, jitter, threads);
-        checkAngles(azimuth != null ? azimuth : 0, elevation != null ? elevation : 0);
+        checkAngles(azimuth, elevation);
         ColourMap map = colourMap(colourMap, colour);
         return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
                 .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
@@ -178,11 +178,12 @@ final class RenderOptions {
     }
 
     /** A usage error unless the camera's angles are finite: picocli takes NaN and Infinity for a double. */
-    static void checkAngles(double azimuth, double elevation) {
-        if (!Double.isFinite(azimuth)) {
+    /** A usage error unless {@code --azimuth} and {@code --elevation}, where given (not null), are finite. */
+    static void checkAngles(Double azimuth, Double elevation) {
+        if (azimuth != null && !Double.isFinite(azimuth)) {
             throw new UsageException("--azimuth must be a finite number of degrees: " + azimuth);
         }
-        if (!Double.isFinite(elevation)) {
+        if (elevation != null && !Double.isFinite(elevation)) {
             throw new UsageException("--elevation must be a finite number of degrees: " + elevation);
         }
     }
@@ -253,13 +254,19 @@ final class RenderOptions {
         }
     }
 
-    /**
-     * The camera: as {@code --azimuth} and {@code --elevation} give it (each 0 by default), turned by {@code extraAzimuth}
-     * degrees about +y; but with neither given, the slicer's x, y or z plane is faced ({@link #facingBack}, with the
-     * window's up: {@link Camera#facing}), so that the slice is seen rather than edge on.
-     */
+    /** {@link #camera(Volume, boolean, volvis.render.Slice, Double, Double, double)} with this command's options. */
     Camera camera(Volume v, double extraAzimuth) {
-        double[] back = azimuth == null && elevation == null && isSlicer(mode) ? facingBack(parseSlice(slice), v) : null;
+        return camera(v, isSlicer(mode), parseSlice(slice), azimuth, elevation, extraAzimuth);
+    }
+
+    /**
+     * The camera of render, bench and figure: as {@code azimuth} and {@code elevation} give it (each 0 where null), turned
+     * by {@code extraAzimuth} degrees about +y; but in the slicer with neither given, its x, y or z plane is faced (from
+     * the + side of that grid axis, with the window's up: {@link Camera#facing}), so that the slice is seen rather than
+     * edge on.
+     */
+    static Camera camera(Volume v, boolean slicer, volvis.render.Slice slice, Double azimuth, Double elevation, double extraAzimuth) {
+        double[] back = azimuth == null && elevation == null && slicer ? slice.axis().worldDirection(v) : null;
         if (back != null) {
             return Camera.facing(v, turned(back, extraAzimuth), 1.0);
         }
@@ -278,14 +285,6 @@ final class RenderOptions {
         } catch (IllegalArgumentException e) {
             return false;
         }
-    }
-
-    /**
-     * The world direction from which the slice plane of {@code s} is faced: the + side of its axis of {@code v}'s grid
-     * (its direction's column), for an x, y or z plane; null for the view's plane.
-     */
-    static double[] facingBack(volvis.render.Slice s, Volume v) {
-        return s.axis().worldDirection(v);
     }
 
     /** A bad argument found after parsing: exit status 2. */

@@ -202,7 +202,7 @@ public final class MainWindow extends JFrame {
                     if (!p.everShown || !java.util.Objects.equals(d.file(), p.lastFile)) {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
-                        volvis.render.Slice.Axis plane = gridPlaneShown(p);
+                        volvis.render.Slice.Axis plane = p.state.settings().slicerGridPlane();
                         if (plane != null) {
                             // the slicer on a grid plane: the new file's view faces it (the frame is asked for below)
                             p.view.turnToPlane(plane, d.volume());
@@ -942,13 +942,6 @@ public final class MainWindow extends JFrame {
         return RecentFiles.forUser().lastFolder();
     }
 
-    /** The grid plane (x, y or z) {@code p}'s slicer shows, or null: another mode, the view's plane, or no dataset. */
-    private static volvis.render.Slice.Axis gridPlaneShown(Pane p) {
-        RenderSettings s = p.state.settings();
-        boolean shown = p.state.dataset() != null && s.mode() == RenderMode.SLICER && s.slice().axis() != volvis.render.Slice.Axis.VIEW;
-        return shown ? s.slice().axis() : null;
-    }
-
     /** Turns the selected pane (every pane, when their cameras are linked) to face the slicer's plane {@code axis}. */
     void facePlane(volvis.render.Slice.Axis axis) {
         Dataset d = selected.state.dataset();
@@ -966,12 +959,12 @@ public final class MainWindow extends JFrame {
      * the view facing that plane.
      */
     void resetView() {
-        volvis.render.Slice.Axis plane = gridPlaneShown(selected);
-        if (plane != null) {
-            selected.view.facePlane(plane, selected.state.dataset().volume());
-        } else {
-            selected.view.resetView();
+        volvis.render.Slice.Axis plane = selected.state.settings().slicerGridPlane();
+        if (plane != null && selected.state.dataset() != null) {
+            facePlane(plane);
+            return;
         }
+        selected.view.resetView();
         if (linkCameras) {
             panes.forEach(p -> p.controller.requestFrame(false));
         }

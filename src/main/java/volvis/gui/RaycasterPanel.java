@@ -370,9 +370,8 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
      * mode (there it is only outlined), is not.
      */
     static boolean turnsToPlane(RenderSettings before, RenderSettings after) {
-        volvis.render.Slice.Axis a = after.slice().axis();
-        return after.mode() == RenderMode.SLICER && a != volvis.render.Slice.Axis.VIEW
-                && (before.mode() != RenderMode.SLICER || before.slice().axis() != a);
+        volvis.render.Slice.Axis a = after.slicerGridPlane();
+        return a != null && a != before.slicerGridPlane();
     }
 
     /** "z = 41.5 (voxel 28 of 93)": where the slice lies, in the grid's units and in voxels. */

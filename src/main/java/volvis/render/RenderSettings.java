@@ -205,4 +205,9 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
     public boolean needsGradient() {
         return mode.definition().needsGradient(shading);
     }
+
+    /** The grid plane (x, y or z) the slicer shows, or null: another mode, or the view-aligned plane. */
+    public Slice.Axis slicerGridPlane() {
+        return mode == RenderMode.SLICER && slice.axis() != Slice.Axis.VIEW ? slice.axis() : null;
+    }
 }

@@ -374,11 +374,11 @@ class CommandLineTest {
         volvis.volume.Grid turned = volvis.volume.Grid.fromAffine(new int[] {4, 4, 4}, new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0},
                 new double[] {0, 0, 0});
         volvis.volume.Volume v = new volvis.volume.Volume("t", volvis.volume.DataType.FLOAT, turned, new float[64]);
-        assertArrayEquals(new double[] {0, 0, -1}, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.Y, 0.5), v), 1e-12,
+        assertArrayEquals(new double[] {0, 0, -1}, volvis.render.Slice.Axis.Y.worldDirection(v), 1e-12,
                 "the grid's y is world -z: the eye on that side");
-        assertArrayEquals(new double[] {0, 1, 0}, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.5), v), 1e-12,
+        assertArrayEquals(new double[] {0, 1, 0}, volvis.render.Slice.Axis.Z.worldDirection(v), 1e-12,
                 "the grid's z is world +y: from above");
-        assertEquals(null, RenderOptions.facingBack(new volvis.render.Slice(volvis.render.Slice.Axis.VIEW, 0.5), v));
+        assertEquals(null, volvis.render.Slice.Axis.VIEW.worldDirection(v));
         // bench turns a faced view about +y as it turns any other
         assertArrayEquals(new double[] {1, 0, 0}, RenderOptions.turned(new double[] {0, 0, 1}, 90), 1e-12);
         // figure: a bare word that names no preset is a bad argument there too
