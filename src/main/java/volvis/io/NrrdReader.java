@@ -44,9 +44,10 @@ import volvis.volume.Volume;
  * decompression and the byte skip after.
  *
  * <p>Geometry: {@code space directions} (column a of the world-from-index matrix is axis a's vector)
- * and {@code space origin} when given, else {@code spacings} and {@code axis mins} as the origin. An axis
- * without a spacing but with {@code axis mins} and {@code axis maxs} takes them as teem does: the span
- * holds n cells, each sample at its cell's centre, or n nodes where {@code centers} says {@code node}.
+ * and {@code space origin} when given, else {@code spacings} and {@code axis mins}, placed as teem places
+ * them: an axis holds n cells, each sample at its cell's centre (half a spacing in from the axis's min),
+ * or n nodes, the first at the min, where {@code centers} says {@code node}. An axis without a spacing
+ * but with {@code axis mins} and {@code axis maxs} has its spacing from that span.
  * Any other axis has spacing 1. The world frame is the file's own space as written: there is no conversion
  * between LPS and RAS, so two files in different spaces do not line up. Sheared directions are made
  * orthogonal as {@link Grid#fromAffine} describes. Only {@code space dimension} 3 is read.
@@ -581,20 +582,24 @@ public final class NrrdReader {
             boolean flipped = false;
             for (int a = 0; a < 3; a++) {
                 double v = sp == null ? Double.NaN : parseDouble(file, "spacings", sp[spatial[a]]);
-                // the span is read only for an axis without a spacing, so that a file whose spacings say it all opens
-                // whatever its other fields hold, as it did before spans were read
-                String[] mins = !Double.isNaN(v) || f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
-                String[] maxs = mins == null ? null : perAxis(file, f, "axismaxs", dim);
+                String[] mins = f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
                 double min = mins == null ? Double.NaN : parseDouble(file, "axis mins", mins[spatial[a]]);
+                // the span is read only for an axis without a spacing, so that a file whose spacings say it all opens
+                // whatever its axis maxs hold, as it did before spans were read
+                String[] maxs = !Double.isNaN(v) || mins == null ? null : perAxis(file, f, "axismaxs", dim);
                 double max = maxs == null ? Double.NaN : parseDouble(file, "axis maxs", maxs[spatial[a]]);
-                if (Double.isFinite(min) && Double.isFinite(max) && max != min) {
+                boolean span = Double.isNaN(v) && Double.isFinite(min) && Double.isFinite(max) && max != min;
+                if (span || Double.isFinite(min) && Double.isFinite(v)) {
+                    // teem's rule (nrrdOriginCalculate): the axis holds n cells (the default centring) or n nodes; a
+                    // cell's sample lies at its centre, half a spacing in from the axis's min; without a spacing, the
+                    // span from min to max holds the n cells, or n - 1 gaps between the nodes
                     String[] centers = perAxis(file, f, f.containsKey("centers") ? "centers" : "centerings", dim);
-                    // teem's rule: the span holds n cells (the default centring) or n - 1 gaps between nodes; a
-                    // cell's sample lies at its centre, half a spacing in from the axis's min
                     boolean node = centers != null && centers[spatial[a]].equalsIgnoreCase("node");
                     int n = dims[a];
-                    v = node ? (n > 1 ? (max - min) / (n - 1) : Double.NaN) : (max - min) / n;
-                    if (!node) {
+                    if (span) {
+                        v = node ? (n > 1 ? (max - min) / (n - 1) : Double.NaN) : (max - min) / n;
+                    }
+                    if (!node && Double.isFinite(v)) {
                         origin[a] = min + v / 2;
                     }
                 }

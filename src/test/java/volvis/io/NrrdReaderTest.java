@@ -395,20 +395,26 @@ class NrrdReaderTest {
         Path f = attached("sp.nrrd", header("uchar", "raw", null, "2 3 4") + "spacings: 0.5 NaN -2\naxis mins: 1 2 3\n", new byte[24]);
         Grid g = NrrdReader.open(f).grid();
         assertArrayEquals(new double[] {0.5, 1, 2}, g.spacing(), 0);
-        assertArrayEquals(new double[] {1, 2, 3}, g.origin(), 0);
-        assertArrayEquals(new double[] {1, 2 + 1, 3 - 2 * 2}, g.worldFromVoxel(0, 1, 2), 1e-12);
+        // teem's default centring is cell: the first sample half a spacing in from the min (-1 for the turned axis);
+        // the axis without a spacing has no cell to centre in, and starts at its min
+        assertArrayEquals(new double[] {1.25, 2, 3 - 1}, g.origin(), 0);
+        assertArrayEquals(new double[] {1.25, 2 + 1, 2 - 2 * 2}, g.worldFromVoxel(0, 1, 2), 1e-12);
+        // node-centred axes start at their mins
+        Path n = attached("nodes.nrrd", header("uchar", "raw", null, "2 3 4") + "spacings: 0.5 NaN -2\naxis mins: 1 2 3\n"
+                + "centers: node cell node\n", new byte[24]);
+        assertArrayEquals(new double[] {1, 2, 3}, NrrdReader.open(n).grid().origin(), 0);
     }
 
     @Test
     void axisMinsAndMaxsWithoutSpacingsGiveTheSpacingAsTeemDoes() throws IOException {
         // axis 1 cell-centred by default: 2 cells over [0, 4], samples at 1 and 3; axis 2 node-centred: 3 nodes over
-        // [10, 16]; axis 3 has its own spacing, which the span does not override
+        // [10, 16]; axis 3 has its own spacing, which the span does not override, and its cell's centre half of it in
         Path f = attached("span.nrrd", header("uchar", "raw", null, "2 3 4") + "axis mins: 0 10 5\naxis maxs: 4 16 100\n"
                 + "centers: ??? node cell\nspacings: nan nan 0.5\n", new byte[24]);
         Grid g = NrrdReader.open(f).grid();
         assertArrayEquals(new double[] {2, 3, 0.5}, g.spacing(), 1e-12);
-        assertArrayEquals(new double[] {1, 10, 5}, g.origin(), 1e-12);
-        assertArrayEquals(new double[] {3, 16, 6.5}, g.worldFromVoxel(1, 2, 3), 1e-12);
+        assertArrayEquals(new double[] {1, 10, 5.25}, g.origin(), 1e-12);
+        assertArrayEquals(new double[] {3, 16, 6.75}, g.worldFromVoxel(1, 2, 3), 1e-12);
         // a span from high to low turns the axis; a min equal to the max says nothing (spacing 1 from the min)
         Path cell = attached("cells.nrrd", header("uchar", "raw", null, "2 2 4") + "axis mins: 0 0 7\naxis maxs: -4 1 7\n"
                 + "centerings: cell cell cell\n", new byte[16]);
