@@ -9,7 +9,7 @@ import volvis.volume.Volume;
 /**
  * Transfer functions for CT, placed from the data rather than from Hounsfield units, since CT files
  * come in HU, HU + 1024 and rescaled ranges alike. A volume looks like CT when its samples are
- * integers spanning at least 1000 units with a spike of air or of outside-the-scanner at the bottom
+ * integers (of an integer type, or whole numbers in floats: {@link #wholeNumbers}) spanning at least 1000 units with a spike of air or of outside-the-scanner at the bottom
  * (more than a tenth of the voxels in the lowest hundredth of the range). Two levels are read from
  * the histogram: {@code soft}, the most populous value above that spike (soft tissue, or the
  * scanner's background inside the body's outline), and {@code dense}, the 99.5th percentile of the
@@ -39,12 +39,46 @@ public final class CtPresets {
     }
 
     public static boolean looksLikeCt(Volume v) {
-        DataType t = v.type();
-        if (!(t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.UINT) || v.max() - v.min() < 1000) {
+        if (!(v.max() - v.min() >= 1000) || !wholeNumbers(v)) {
             return false;
         }
         Histogram h = Histogram.of(v, 100);
         return h.count(0) > 0.1 * h.total();
+    }
+
+    /** Voxels tested by {@link #wholeNumbers} in a float volume: evenly spread, at most this many. */
+    static final int WHOLE_NUMBER_PROBES = 1 << 20;
+    /** The largest magnitude a float CT's voxels take: 16 bits, as the scanners' integers hold (HU, HU + 1024 and padding). */
+    private static final float FLOAT_CT_LIMIT = 65536;
+
+    /**
+     * Whether {@code v} holds integers: a 16- or 32-bit integer type, or floats whose finite values are whole numbers
+     * within 16 bits' range (a CT that a NIfTI's {@code scl_slope} 1 and an integer {@code scl_inter} made float, or one
+     * converted to float), judged on at most {@link #WHOLE_NUMBER_PROBES} voxels spread evenly over the volume.
+     */
+    static boolean wholeNumbers(Volume v) {
+        DataType t = v.type();
+        if (t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.UINT) {
+            return true;
+        }
+        if (t != DataType.FLOAT && t != DataType.DOUBLE) {
+            return false;
+        }
+        float[] values = v.values();
+        int stride = Math.max(1, values.length / WHOLE_NUMBER_PROBES);
+        boolean any = false;
+        for (int i = 0; i < values.length; i += stride) {
+            float x = values[i];
+            if (Float.isFinite(x)) {
+                // beyond 16 bits a float is whole whatever it measures (every float from 2^24 up is): a simulation's
+                // pressures, not a CT's units
+                if (x != (float) Math.rint(x) || Math.abs(x) > FLOAT_CT_LIMIT) {
+                    return false;
+                }
+                any = true;
+            }
+        }
+        return any;
     }
 
     /** {soft, dense}: the soft-tissue level and the dense level (see the class comment). */

@@ -45,9 +45,21 @@ class CtPresetsTest {
         for (DataType t : new DataType[] {DataType.SHORT, DataType.USHORT, DataType.INT, DataType.UINT}) {
             assertTrue(CtPresets.looksLikeCt(of(t, new double[] {0, 500, 1000}, new int[] {3, 10, 7})), t.toString());
         }
-        for (DataType t : new DataType[] {DataType.BYTE, DataType.LONG, DataType.FLOAT, DataType.DOUBLE}) {
+        for (DataType t : new DataType[] {DataType.BYTE, DataType.LONG}) {
             assertFalse(CtPresets.looksLikeCt(of(t, new double[] {0, 500, 1000}, new int[] {3, 10, 7})), t.toString());
         }
+        // floats holding whole numbers (a NIfTI's scl_slope 1 and scl_inter -1024 make its int16 CT float), NaN and
+        // infinite voxels aside; one voxel that is not whole in floats is a measurement, not CT
+        for (DataType t : new DataType[] {DataType.FLOAT, DataType.DOUBLE}) {
+            assertTrue(CtPresets.looksLikeCt(of(t, new double[] {-1024, 40, 1000}, new int[] {3, 10, 7})), t.toString());
+            assertTrue(CtPresets.looksLikeCt(of(t, new double[] {-1024, Double.NaN, 40, 1000}, new int[] {3, 2, 10, 7})), t.toString());
+            assertFalse(CtPresets.looksLikeCt(of(t, new double[] {-1024, 40, 40.5, 1000}, new int[] {3, 9, 1, 7})), t.toString());
+        }
+        assertFalse(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {Double.NaN}, new int[] {4})), "nothing finite");
+        // every float from 2^24 up is whole: a simulation's pressures in pascals are not CT, nor is one value past 16 bits
+        assertFalse(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {1e6, 2e8, 4e8}, new int[] {3, 10, 7})));
+        assertFalse(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {-1024, 40, 65537}, new int[] {3, 10, 7})));
+        assertTrue(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {-1024, 40, 65536}, new int[] {3, 10, 7})));
         // in Hounsfield units: air at -1024
         assertTrue(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {-1024, 40, 1000}, new int[] {3, 10, 7})));
         // a range of exactly 1000 units is enough, 999 is not
@@ -94,6 +106,10 @@ class CtPresetsTest {
         Volume plain = new Volume("hu", DataType.SHORT, d, stent.spacing(), stent.origin(), hu);
         Volume withPadding = new Volume("padded", DataType.SHORT, d, stent.spacing(), stent.origin(), padded);
         assertTrue(CtPresets.looksLikeCt(withPadding));
+        // the same Hounsfield units as floats, as a scaled NIfTI gives them: CT, with the same levels
+        Volume floats = new Volume("floats", DataType.FLOAT, d, stent.spacing(), stent.origin(), hu.clone());
+        assertTrue(CtPresets.looksLikeCt(floats));
+        assertArrayEquals(CtPresets.levels(plain), CtPresets.levels(floats), 0);
         double[] want = CtPresets.levels(plain);
         double[] got = CtPresets.levels(withPadding);
         double bin = (plain.max() - plain.min()) / 512;
