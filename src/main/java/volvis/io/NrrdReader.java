@@ -589,7 +589,7 @@ public final class NrrdReader {
                 String[] maxs = !Double.isNaN(v) || mins == null ? null : perAxis(file, f, "axismaxs", dim);
                 double max = maxs == null ? Double.NaN : parseDouble(file, "axis maxs", maxs[spatial[a]]);
                 boolean span = Double.isNaN(v) && Double.isFinite(min) && Double.isFinite(max) && max != min;
-                if (span || Double.isFinite(min) && Double.isFinite(v)) {
+                if (span || (Double.isFinite(min) && Double.isFinite(v))) {
                     // teem's rule (nrrdOriginCalculate): the axis holds n cells (the default centring) or n nodes; a
                     // cell's sample lies at its centre, half a spacing in from the axis's min; without a spacing, the
                     // span from min to max holds the n cells, or n - 1 gaps between the nodes
