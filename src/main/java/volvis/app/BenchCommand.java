@@ -58,6 +58,7 @@ final class BenchCommand implements Callable<Integer> {
         }
         s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
+        options.checkStep(scene, s);
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {

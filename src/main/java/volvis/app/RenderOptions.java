@@ -287,6 +287,15 @@ final class RenderOptions {
         }
     }
 
+    /** Refuses a {@code --step} too small for the file's volume, naming the file: a bad argument (exit 2). */
+    void checkStep(Scene scene, RenderSettings s) {
+        try {
+            volvis.render.RaycastRenderer.checkStep(scene.volume(), s);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(file + ": " + e.getMessage());
+        }
+    }
+
     /** A bad argument found after parsing: exit status 2. */
     static final class UsageException extends RuntimeException {
         UsageException(String message) {

@@ -120,9 +120,7 @@ public final class Frame {
         this.settings = settings;
         this.width = width;
         this.height = height;
-        double[] s = volume.spacing();
-        double base = settings.step() > 0 ? settings.step() : 0.5 * Math.min(s[0], Math.min(s[1], s[2]));
-        this.step = settings.interactive() ? base * settings.interactiveStepFactor() : base;
+        this.step = step(volume, settings);
         checkStep(volume, step);
         this.trilinear = settings.interpolation() == Interpolation.TRILINEAR;
         var kernel = settings.interpolation().kernel();
@@ -242,15 +240,38 @@ public final class Frame {
      * more than {@link #MAX_SAMPLES_PER_RAY} samples.
      */
     static void checkStep(Volume v, double step) {
-        double[] e = v.extent();
-        double diagonal = Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        double diagonal = diagonal(v);
         double samples = diagonal / step + 1;
         if (!(samples <= MAX_SAMPLES_PER_RAY)) {
-            double least = diagonal / (MAX_SAMPLES_PER_RAY - 1);
             throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
-                    "step %.3g is too small for %s: a ray across it (%.4g world units) would take %.3g samples, more than %d;"
-                            + " use a step of at least %.3g", step, v.name(), diagonal, samples, MAX_SAMPLES_PER_RAY, least));
+                    "step %.3g is too small for the volume: a ray across it (%.4g world units) would take %.3g samples, more than %d;"
+                            + " use a step of at least %.3g", step, diagonal, samples, MAX_SAMPLES_PER_RAY, leastStep(v)));
         }
+    }
+
+    /**
+     * The step of a frame of {@code v} with {@code settings}: the settings' own, or by default half the smallest
+     * spacing, but no less than {@link #leastStep} (a volume whose spacings differ by thousands of times, where
+     * half the smallest would take too many samples along the longest axis); times the interactive factor.
+     */
+    static double step(Volume v, RenderSettings settings) {
+        double[] s = v.spacing();
+        double base = settings.step() > 0 ? settings.step() : Math.max(0.5 * Math.min(s[0], Math.min(s[1], s[2])), leastStep(v));
+        return settings.interactive() ? base * settings.interactiveStepFactor() : base;
+    }
+
+    /**
+     * A step {@link #checkStep} allows for {@code v}, within a thousandth of the least: its diagonal in
+     * {@link #MAX_SAMPLES_PER_RAY} − 1 steps, that thousandth up, so that neither rounding nor the message's three
+     * digits take it below.
+     */
+    static double leastStep(Volume v) {
+        return 1.001 * diagonal(v) / (MAX_SAMPLES_PER_RAY - 1);
+    }
+
+    private static double diagonal(Volume v) {
+        double[] e = v.extent();
+        return Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     }
 
     /** The step-corrected opacity for a 2D-classified opacity {@code a} in [0, 1], interpolated in {@link #opacityTable}. */

@@ -83,6 +83,14 @@ public final class RaycastRenderer implements AutoCloseable {
      *
      * @throws CancellationException if the render was cancelled or superseded
      */
+    /**
+     * Refuses, in one line, settings whose step is too small for {@code volume} (a ray across it would take more than
+     * {@link Frame#MAX_SAMPLES_PER_RAY} samples), as {@link #render} would: for a caller that names the file first.
+     */
+    public static void checkStep(volvis.volume.Volume volume, RenderSettings settings) {
+        Frame.checkStep(volume, Frame.step(volume, settings));
+    }
+
     public RenderResult render(Scene scene, Camera camera, int width, int height, RenderSettings settings) {
         return render(scene, camera, width, height, settings, threads);
     }

@@ -48,18 +48,19 @@ public final class CtPresets {
 
     /** Voxels tested by {@link #wholeNumbers} in a float volume: evenly spread, at most this many. */
     static final int WHOLE_NUMBER_PROBES = 1 << 20;
-    /** The largest magnitude a float CT's voxels take: 16 bits, as the scanners' integers hold (HU, HU + 1024 and padding). */
+    /** The largest magnitude a CT's voxels take: 16 bits, as the scanners' integers hold (HU, HU + 1024 and padding). */
     private static final float FLOAT_CT_LIMIT = 65536;
 
     /**
-     * Whether {@code v} holds integers: a 16- or 32-bit integer type, or floats whose finite values are whole numbers
-     * within 16 bits' range (a CT that a NIfTI's {@code scl_slope} 1 and an integer {@code scl_inter} made float, or one
+     * Whether {@code v} holds integers within 16 bits' range: a 16- or 32-bit integer type, or floats whose finite
+     * values are whole numbers (a CT that a NIfTI's {@code scl_slope} 1 and an integer {@code scl_inter} made float, or one
      * converted to float), judged on at most {@link #WHOLE_NUMBER_PROBES} voxels spread evenly over the volume.
      */
     static boolean wholeNumbers(Volume v) {
         DataType t = v.type();
         if (t == DataType.SHORT || t == DataType.USHORT || t == DataType.INT || t == DataType.UINT) {
-            return true;
+            // 32-bit integers past 16 bits are counts or labels, not a scanner's units: as for floats below
+            return v.min() >= -FLOAT_CT_LIMIT && v.max() <= FLOAT_CT_LIMIT;
         }
         if (t != DataType.FLOAT && t != DataType.DOUBLE) {
             return false;

@@ -153,6 +153,15 @@ class CommandLineTest {
             assertEquals(b[3] + "\n", r.err());
             assertFalse(Files.exists(tmp.resolve("x.png")), "nothing written for " + String.join(" ", b));
         }
+        // a step too small for the file's volume is a bad argument too, and names the file
+        for (String command : new String[] {"render", "bench"}) {
+            Run r = command.equals("bench") ? run(command, f, "--step", "0.0001", "--frames", "1")
+                    : run(command, f, "--out", png, "--size", "32", "--step", "0.0001");
+            assertEquals(2, r.code(), command);
+            assertTrue(r.err().startsWith("volvis: " + f + ": step 0.000100 is too small for the volume"), r.err());
+            assertEquals(1, r.err().lines().count(), r.err());
+            assertFalse(Files.exists(tmp.resolve("x.png")));
+        }
     }
 
     @Test

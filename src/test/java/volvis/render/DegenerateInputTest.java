@@ -155,7 +155,7 @@ class DegenerateInputTest {
                 IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                         () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.builder().step(step).build()));
                 assertEquals(-1, e.getMessage().indexOf('\n'));
-                assertTrue(e.getMessage().startsWith("step ") && e.getMessage().contains("too small for c")
+                assertTrue(e.getMessage().startsWith("step ") && e.getMessage().contains("too small for the volume")
                         && e.getMessage().contains("use a step of at least 0.000173"), e.getMessage());
             }
             // interactive mode multiplies the step: the product is what counts
@@ -167,5 +167,34 @@ class DegenerateInputTest {
         }
         // a volume of one voxel has no extent: any step gives one sample per ray
         Frame.checkStep(RenderTestSupport.constant(1, 1), 1e-300);
+    }
+
+    @Test
+    void theDefaultStepOfAVolumeWhoseSpacingsDifferByThousandsIsTheLeastThatRenders() {
+        // spacings 0.001, 1 and 10 over 16 voxels: half the smallest (0.0005) would take 300 000 samples along z alone
+        float[] ones = new float[16 * 16 * 16];
+        java.util.Arrays.fill(ones, 1);
+        Volume v = new Volume("slab", volvis.volume.DataType.FLOAT, new int[] {16, 16, 16}, new double[] {0.001, 1, 10},
+                new double[] {0, 0, 0}, ones);
+        RenderSettings defaults = RenderSettings.builder().build();
+        assertThrows(IllegalArgumentException.class, () -> Frame.checkStep(v, 0.0005));
+        double step = Frame.step(v, defaults);
+        assertEquals(Frame.leastStep(v), step, 0);
+        RaycastRenderer.checkStep(v, defaults);
+        assertThrows(IllegalArgumentException.class, () -> Frame.checkStep(v, step / 1.002));
+        // an ordinary volume keeps half its smallest spacing
+        assertEquals(0.5, Frame.step(RenderTestSupport.constant(11, 1), defaults), 0);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 1), false);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            // seen from +x, the 15 x 150 face is a tenth of the frame wide, opaque white
+            RenderResult img = r.render(scene, Camera.resetFor(v, 90, 0, 1), 64, 64, defaults);
+            int lit = 0;
+            for (int y = 0; y < 64; y++) {
+                for (int x = 0; x < 64; x++) {
+                    lit += Pixels.green(img.pixel(x, y)) > 250 ? 1 : 0;
+                }
+            }
+            assertTrue(lit > 64, "the slab renders: " + lit);
+        }
     }
 }

@@ -60,6 +60,12 @@ class CtPresetsTest {
         assertFalse(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {1e6, 2e8, 4e8}, new int[] {3, 10, 7})));
         assertFalse(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {-1024, 40, 65537}, new int[] {3, 10, 7})));
         assertTrue(CtPresets.looksLikeCt(of(DataType.FLOAT, new double[] {-1024, 40, 65536}, new int[] {3, 10, 7})));
+        // and so for 32-bit integers: the same data as uint32 and as float look alike
+        for (DataType t : new DataType[] {DataType.INT, DataType.UINT, DataType.FLOAT}) {
+            assertFalse(CtPresets.looksLikeCt(of(t, new double[] {0, 2e6, 4e9}, new int[] {3, 10, 7})), t.toString());
+            assertTrue(CtPresets.looksLikeCt(of(t, new double[] {0, 40, 65536}, new int[] {3, 10, 7})), t.toString());
+        }
+        assertFalse(CtPresets.looksLikeCt(of(DataType.INT, new double[] {-65537, 40, 1000}, new int[] {3, 10, 7})));
         // in Hounsfield units: air at -1024
         assertTrue(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {-1024, 40, 1000}, new int[] {3, 10, 7})));
         // a range of exactly 1000 units is enough, 999 is not
