@@ -28,6 +28,8 @@ public final class DefaultTransferFunctions {
     public static final String NAME = "Default (from the data)";
     static final double LOW_PERCENTILE = 0.02;
     static final double HIGH_PERCENTILE = 0.995;
+    /** The ramp below a constant volume's one value, as a share of its magnitude when that is more than a unit: 128 float ulps. */
+    static final double CONSTANT_RAMP = 0x1p-16;
 
     private DefaultTransferFunctions() {
     }
@@ -44,7 +46,8 @@ public final class DefaultTransferFunctions {
         double lo = h.min();
         double hi = h.max();
         if (!(hi > lo)) {
-            return new double[] {lo - 1, hi};
+            // one value: a ramp a unit wide below it, wider where a float cannot tell a unit apart (from 2^24 up)
+            return new double[] {lo - Math.max(1, Math.abs(lo) * CONSTANT_RAMP), hi};
         }
         if (rest < 0.001 * total || rest == 0) {
             return new double[] {lo, hi};

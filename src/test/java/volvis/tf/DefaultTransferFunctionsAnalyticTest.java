@@ -288,6 +288,21 @@ class DefaultTransferFunctionsAnalyticTest {
     }
 
     @Test
+    void aConstantVolumeOfAnyMagnitudeShowsItsOneValue() {
+        // a ramp a unit wide below the value, or 2^-16 of it from 2^16 up, so that in floats (the renderer's table) the
+        // ramp keeps a width past 2^24, where value - 1 rounds back to the value
+        for (double c : new double[] {0, 1, -5, 65536, 2e7, -3e9, 1e30, -1e30}) {
+            Histogram one = Histogram.of(new float[] {(float) c, (float) c}, (float) c, (float) c, 16);
+            double[] r = DefaultTransferFunctions.interestingRange(one);
+            assertEquals((float) c, r[1], 0, "the value is the top");
+            assertEquals(Math.max(1, Math.abs(c) * 0x1p-16), r[1] - r[0], 1e-9 * Math.max(1, Math.abs(c)), "the ramp " + c);
+            assertTrue((float) r[0] < (float) r[1], "a ramp in floats: " + Arrays.toString(r));
+            TransferFunction.Table t = DefaultTransferFunctions.oneD(one, 10).table();
+            assertTrue(t.a[t.index((float) c)] > 0, "the value shows: " + c);
+        }
+    }
+
+    @Test
     void withNoBinInTheRangeTheWidgetSitsInTheRangesMiddle() {
         // the range [4, 5] holds no bin centre of the step's joint histogram (1.95, 5.86, ...)
         Volume vol = stepVolume(step(24, 4, 6), 24, 4);
