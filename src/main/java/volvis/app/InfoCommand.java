@@ -42,13 +42,20 @@ final class InfoCommand implements Callable<Integer> {
         int n = d.fields().size();
         double[] min = new double[n];
         double[] max = new double[n];
+        // per field, the values that are NaN or infinite (a double past a float's range among them), and all values
+        long[] nonFinite = new long[n];
+        long[] values = new long[n];
         for (int i = 0; i < n; i++) {
             min[i] = Double.POSITIVE_INFINITY;
             max[i] = Double.NEGATIVE_INFINITY;
             for (int s = 0; s < d.steps(); s++) {
                 Volume v = d.read(d.fields().get(i).name(), s, LoadProgress.NONE);
-                min[i] = Math.min(min[i], v.min());
-                max[i] = Math.max(max[i], v.max());
+                nonFinite[i] += v.nonFiniteCount();
+                values[i] += v.voxelCount();
+                if (v.nonFiniteCount() < v.voxelCount()) {
+                    min[i] = Math.min(min[i], v.min());
+                    max[i] = Math.max(max[i], v.max());
+                }
             }
         }
         PrintWriter out = spec.commandLine().getOut();
@@ -65,8 +72,11 @@ final class InfoCommand implements Callable<Integer> {
                 JsonObject f = new JsonObject();
                 f.addProperty("name", fi.name());
                 f.addProperty("type", fi.type().label());
-                f.addProperty("min", min[i]);
-                f.addProperty("max", max[i]);
+                if (nonFinite[i] < values[i]) {
+                    f.addProperty("min", min[i]);
+                    f.addProperty("max", max[i]);
+                }
+                f.addProperty("nonFinite", nonFinite[i]);
                 fields.add(f);
             }
             o.add("fields", fields);
@@ -90,7 +100,12 @@ final class InfoCommand implements Callable<Integer> {
             out.printf(Locale.ROOT, "fields%s:%n", d.steps() > 1 ? " (min and max over all steps)" : "");
             for (int i = 0; i < n; i++) {
                 FieldInfo fi = d.fields().get(i);
-                out.printf(Locale.ROOT, "  %s: %s, min %s, max %s%n", fi.name(), fi.type().label(), num(min[i]), num(max[i]));
+                if (nonFinite[i] == values[i]) {
+                    out.printf(Locale.ROOT, "  %s: %s, no finite values (all %d NaN or infinite)%n", fi.name(), fi.type().label(), values[i]);
+                } else {
+                    out.printf(Locale.ROOT, "  %s: %s, min %s, max %s%s%n", fi.name(), fi.type().label(), num(min[i]), num(max[i]),
+                            nonFinite[i] > 0 ? String.format(Locale.ROOT, " (%d of %d values NaN or infinite)", nonFinite[i], values[i]) : "");
+                }
             }
         }
         out.flush();

@@ -106,6 +106,13 @@ public final class RaycastRenderer implements AutoCloseable {
         }
         long start = System.nanoTime();
         final long myGeneration = generation.incrementAndGet();
+        volvis.volume.Volume volume = scene.volume();
+        if (volume.nonFiniteCount() == volume.voxelCount()) {
+            // nothing but NaN and infinities: every voxel is background, which draws as a ray that meets nothing
+            int[] blank = new int[width * height];
+            java.util.Arrays.fill(blank, Pixels.argb(0, 0, 0));
+            return new RenderResult(blank, width, height, settings.interactive(), System.nanoTime() - start, 1);
+        }
         Frame frame = new Frame(scene, camera, settings, width, height, skipping, lastEmptyBlocks,
                 () -> generation.get() != myGeneration);
         if (frame.emptyBlocks != null) {

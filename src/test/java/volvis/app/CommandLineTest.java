@@ -120,6 +120,31 @@ class CommandLineTest {
     }
 
     @Test
+    void infoCountsNaNAndInfinitiesAndAFieldOfNoneButThemDrawsAsBackground() throws Exception {
+        String header = "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nencoding: ascii\n\n";
+        Path mixed = Files.writeString(tmp.resolve("mixed.nrrd"), header + "1 nan 3 4 inf 6 7 8\n");
+        Path none = Files.writeString(tmp.resolve("none.nrrd"), header + "nan nan inf -inf nan nan nan nan\n");
+        assertTrue(run("info", mixed.toString()).out().contains("ImageScalars: float, min 1, max 8 (2 of 8 values NaN or infinite)\n"));
+        assertTrue(run("info", none.toString()).out().contains("ImageScalars: float, no finite values (all 8 NaN or infinite)\n"));
+        JsonObject field = JsonParser.parseString(run("info", none.toString(), "--json").out()).getAsJsonObject()
+                .getAsJsonArray("fields").get(0).getAsJsonObject();
+        assertEquals(8, field.get("nonFinite").getAsLong());
+        assertFalse(field.has("min") || field.has("max"), "no min or max: " + field);
+        // every mode draws background, not the constant the NaNs were replaced by (a white box before)
+        for (String mode : new String[] {"mip", "minip", "average", "composite", "slicer", "tf2d"}) {
+            Path png = tmp.resolve("none-" + mode + ".png");
+            Run r = run("render", none.toString(), "--out", png.toString(), "--size", "32", "--mode", mode);
+            assertEquals(0, r.code(), mode + ": " + r.err());
+            BufferedImage img = ImageIO.read(png.toFile());
+            for (int y = 0; y < 32; y++) {
+                for (int x = 0; x < 32; x++) {
+                    assertEquals(0, img.getRGB(x, y) & 0xFFFFFF, mode + " at " + x + ", " + y);
+                }
+            }
+        }
+    }
+
+    @Test
     void badArgumentsExitTwo() {
         assertEquals(2, run("render").code());
         assertEquals(2, run("info", "--nope", "x.fld").code());
