@@ -27,6 +27,36 @@ final class AverageFunction implements RayFunction {
         this.walker = BlockWalker.overBounds(volume, f.skipping ? f.sampleBounds().magnitudePyramid() : null);
     }
 
+    /**
+     * The mean over the ray's path from its entry to its exit, by the trapezoid rule on its samples and those two
+     * points, from {@code sum}, the sum of its samples: the samples' mean within the path, less half the first and
+     * last, plus the pieces before the first sample (the jitter's) and after the last (up to a step), each as the
+     * mean of its ends. Exact for a field linear along the ray; without it the last piece was left out, and a
+     * volume two voxels thick averaged to three quarters of its far face. A path of no length is its samples' mean.
+     */
+    private double mean(Ray ray, double sum) {
+        float enter = sample(ray, ray.entry);
+        float exit = sample(ray, ray.exit);
+        int n = ray.samples;
+        double length = ray.exit - ray.entry;
+        if (n == 0) {
+            return 0.5 * ((double) enter + exit);
+        }
+        if (!(length > 0)) {
+            return sum / n;
+        }
+        float first = sample(ray, 0);
+        float last = sample(ray, n - 1);
+        double inside = sum - 0.5 * ((double) first + last);
+        double before = -ray.entry * 0.5 * ((double) enter + first);
+        double after = (ray.exit - (n - 1)) * 0.5 * ((double) last + exit);
+        return (inside + before + after) / length;
+    }
+
+    private float sample(Ray ray, float s) {
+        return f.sample(ray.x0 + s * ray.dx, ray.y0 + s * ray.dy, ray.z0 + s * ray.dz);
+    }
+
     @Override
     public int trace(Ray ray) {
         final BlockWalker w = walker;
@@ -42,6 +72,6 @@ final class AverageFunction implements RayFunction {
                 sum += f.sample(x, y, z);
             }
         }
-        return ray.samples == 0 ? Pixels.argb(0, 0, 0) : f.mapColour((float) (sum / ray.samples));
+        return f.mapColour((float) mean(ray, sum));
     }
 }

@@ -8,7 +8,8 @@ import volvis.volume.Volume;
  * ({@link Frame#mapColour}); it shows what is darkest along the ray, such as air in airways. With
  * skipping on, a run of samples in a box of blocks whose lower bound is at or above the minimum so far
  * is passed over, since none of its samples could lower it: the walker keeps the running maximum of
- * −v against the negated lower bounds ({@link BlockBounds#negatedLowerPyramid}), negation being exact.
+ * −v against the negated lower bounds ({@link BlockBounds#negatedLowerPyramid}), negation being exact. The ray's
+ * entry and exit points count as samples too ({@link Ray#entry}).
  */
 final class MinipFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("minip", "MinIP", ModeDefinition.Colouring.COLOUR_MAP,
@@ -46,6 +47,11 @@ final class MinipFunction implements RayFunction {
                     }
                 }
             }
+        }
+        if (min > floor) {
+            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step
+            min = Math.min(min, Math.min(f.sample(ray.x0 + ray.entry * ray.dx, ray.y0 + ray.entry * ray.dy, ray.z0 + ray.entry * ray.dz),
+                    f.sample(ray.x0 + ray.exit * ray.dx, ray.y0 + ray.exit * ray.dy, ray.z0 + ray.exit * ray.dz)));
         }
         return min == Float.POSITIVE_INFINITY ? Pixels.argb(0, 0, 0) : f.mapColour(min);
     }

@@ -10,7 +10,7 @@ import volvis.volume.Volume;
  * far is passed over, none of its samples could raise the maximum; the coarsest such box of the pyramid
  * is taken, so that a ray crosses a large region below its maximum in one run. The ray first takes its
  * sample where the last ray had its maximum ({@link DepthHint}), so that the running maximum starts near
- * its end and more boxes are passed over.
+ * its end and more boxes are passed over. The ray's entry and exit points count as samples too ({@link Ray#entry}).
  */
 final class MipFunction implements RayFunction {
     static final ModeDefinition DEFINITION = new ModeDefinition("mip", "MIP", ModeDefinition.Colouring.COLOUR_MAP,
@@ -69,6 +69,11 @@ final class MipFunction implements RayFunction {
                     }
                 }
             }
+        }
+        if (max < ceiling) {
+            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step
+            max = Math.max(max, Math.max(f.sample(ray.x0 + ray.entry * ray.dx, ray.y0 + ray.entry * ray.dy, ray.z0 + ray.entry * ray.dz),
+                    f.sample(ray.x0 + ray.exit * ray.dx, ray.y0 + ray.exit * ray.dy, ray.z0 + ray.exit * ray.dz)));
         }
         if (hint != null) {
             hint.record(ray, at);

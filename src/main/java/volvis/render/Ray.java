@@ -31,6 +31,14 @@ public final class Ray {
     public double tEnter;
     public double tExit;
     /**
+     * The entry and exit points as fractional sample numbers (the point x0 + entry dx, and so on): entry in [−1, 0]
+     * (before the first sample by the jitter), exit at or past the last sample, less than a step past it. Modes that
+     * take every point into account (MIP, MinIP, the average) sample them too, so that a face of the volume counts
+     * wherever the samples fall.
+     */
+    public float entry;
+    public float exit;
+    /**
      * True if the ray enters where a crop face or the clipping plane cuts the volume (not at the volume's
      * own face), of unit normal (cutNx, cutNy, cutNz) in world units along the grid's axes: a mode may
      * light a solid that the cut opens with that normal, the gradient there saying nothing of the cut.

@@ -438,6 +438,8 @@ public final class RaycastRenderer implements AutoCloseable {
                 r.cutNz = (float) (nearAxis == 3 ? clipNz : nearAxis == 2 ? 1 : 0);
             }
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
+            r.entry = (float) ((tNear - tStart) / step);
+            r.exit = (float) ((tFar - tStart) / step);
             if (hits != null) {
                 int all = r.samples;
                 r.samples = hits.sampleCount(cell, tStart, step, all);

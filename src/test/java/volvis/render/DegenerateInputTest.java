@@ -197,4 +197,48 @@ class DegenerateInputTest {
             assertTrue(lit > 64, "the slab renders: " + lit);
         }
     }
+
+    /** A volume of 0 but for one face of its z axis, {@code value}, or (ramp) the values k on slice k. */
+    private static Volume zVolume(int n, int nz, boolean ramp, int faceSlice) {
+        float[] v = new float[n * n * nz];
+        for (int k = 0; k < nz; k++) {
+            for (int i = 0; i < n * n; i++) {
+                v[i + n * n * k] = ramp ? k : k == faceSlice ? 100 : 0;
+            }
+        }
+        return new Volume("z", DataType.FLOAT, new int[] {n, n, nz}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+    }
+
+    @Test
+    void theFacesOfTheVolumeCountInMipMinipAndTheAverageWhereverTheSamplesFall() {
+        // seen from +z, the rays' samples at half a voxel from the near face end up to half a voxel before the far
+        // one; its slice showed at half its value in MIP before the exit point counted (the grey 128 of 254)
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (int face : new int[] {0, 31}) {
+                Volume v = zVolume(32, 32, false, face);
+                Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.5), false);
+                RenderResult img = r.render(scene, Camera.resetFor(v, 0, 0, 1), 32, 32, RenderSettings.builder().mode(RenderMode.MIP).build());
+                for (int y = 12; y < 20; y++) {
+                    for (int x = 12; x < 20; x++) {
+                        assertTrue(Pixels.green(img.pixel(x, y)) >= 253, "face " + face + " at " + x + ", " + y + ": " + Pixels.green(img.pixel(x, y)));
+                    }
+                }
+            }
+            // two slices, 0 and 1: the smallest value along every ray is the far face's 0, and the average the ramp's mean
+            Volume thin = zVolume(16, 2, true, -1);
+            Scene scene = RenderTestSupport.scene(thin, RenderTestSupport.flat(1, 1, 1, 0.5), false);
+            Camera cam = Camera.resetFor(thin, 0, 0, 1);
+            RenderResult minip = r.render(scene, cam, 32, 32, RenderSettings.builder().mode(RenderMode.MINIP).jitter(0).build());
+            RenderResult mean = r.render(scene, cam, 32, 32, RenderSettings.builder().mode(RenderMode.AVERAGE).jitter(0).build());
+            RenderResult jittered = r.render(scene, cam, 32, 32, RenderSettings.builder().mode(RenderMode.AVERAGE).jitter(1).build());
+            for (int y = 14; y < 18; y++) {
+                for (int x = 14; x < 18; x++) {
+                    assertEquals(0, Pixels.green(minip.pixel(x, y)), "MinIP at " + x + ", " + y);
+                    // the colour map's grey of 0.5 over [0, 1], within a level (the inset of the faces)
+                    assertEquals(127.5, Pixels.green(mean.pixel(x, y)), 1.5, "average at " + x + ", " + y);
+                    assertEquals(127.5, Pixels.green(jittered.pixel(x, y)), 1.5, "jittered average at " + x + ", " + y);
+                }
+            }
+        }
+    }
 }

@@ -34,8 +34,9 @@ import volvis.volume.Volume;
  *       Σ α_n c_n / Σ α_n.</li>
  *   <li>Shading: light at the eye, two-sided, c (k_a + k_d (w |N·L| + 1 − w)) + w k_s |N·V|^n with
  *       w = min(1, |∇f| / (fade · max |∇f|)), fade = {@link Frame#SHADING_FADE}.</li>
- *   <li>Slicer: the plane through the box centre facing the camera; MIP: the largest sample; MinIP: the
- *       smallest; average: the samples' sum over their count. Each as grey over [min, max] (over
+ *   <li>Slicer: the plane through the box centre facing the camera; MIP: the largest sample, the ray's entry
+ *       and exit points among them; MinIP: the smallest; average: the trapezoid rule over those points, over
+ *       the path's length. Each as grey over [min, max] (over
  *       [min − 1, max] for a constant volume), or through the 1D transfer function (the slicer weighting
  *       the colour by the opacity).</li>
  * </ul>
@@ -146,7 +147,7 @@ final class ReferenceRenderer {
                     double tStart = span[0] + jitter * step * jitterHash(px, py, s.seed());
                     switch (s.mode()) {
                         case SLICER -> rgb = slicer(tf, s, eye, dir, span, centre, back);
-                        case MIP, MINIP, AVERAGE -> rgb = oneValue(tf, s, eye, dir, span[1], tStart, step);
+                        case MIP, MINIP, AVERAGE -> rgb = oneValue(tf, s, eye, dir, span[0], span[1], tStart, step);
                         case COMPOSITE, TF2D -> rgb = composite(tf, widgets, s, eye, dir, span[1], tStart, step);
                         default -> throw new IllegalArgumentException(s.mode().toString());
                     }
@@ -479,27 +480,38 @@ final class ReferenceRenderer {
         return new double[] {g, g, g};
     }
 
-    /** MIP, MinIP or the average: one value from all samples of the ray, as grey or in the transfer function's colour. */
-    private double[] oneValue(TransferFunction tf, RenderSettings s, double[] eye, double[] dir, double tFar, double tStart,
-                              double step) {
-        double max = Double.NEGATIVE_INFINITY;
-        double min = Double.POSITIVE_INFINITY;
-        double sum = 0;
+    /**
+     * MIP, MinIP or the average: one value from all samples of the ray and its entry and exit points, as grey or in
+     * the transfer function's colour; the average by the trapezoid rule over those points, divided by the path's length.
+     */
+    private double[] oneValue(TransferFunction tf, RenderSettings s, double[] eye, double[] dir, double tNear, double tFar,
+                              double tStart, double step) {
+        java.util.List<double[]> points = new java.util.ArrayList<>();
+        points.add(new double[] {tNear, sample(voxelAt(eye, dir, tNear), s.interpolation(), null)});
         int count = 0;
+        double sum = 0;
         for (double t = tStart, i = 0; t <= tFar; i++, t = tStart + i * step) {
             double v = sample(voxelAt(eye, dir, t), s.interpolation(), null);
-            max = Math.max(max, v);
-            min = Math.min(min, v);
+            points.add(new double[] {t, v});
             sum += v;
             count++;
         }
-        if (count == 0) {
-            return new double[] {0, 0, 0};
+        points.add(new double[] {tFar, sample(voxelAt(eye, dir, tFar), s.interpolation(), null)});
+        double max = Double.NEGATIVE_INFINITY;
+        double min = Double.POSITIVE_INFINITY;
+        double integral = 0;
+        for (int k = 0; k < points.size(); k++) {
+            max = Math.max(max, points.get(k)[1]);
+            min = Math.min(min, points.get(k)[1]);
+            if (k > 0) {
+                integral += (points.get(k)[0] - points.get(k - 1)[0]) * 0.5 * (points.get(k)[1] + points.get(k - 1)[1]);
+            }
         }
+        double average = tFar > tNear ? integral / (tFar - tNear) : count > 0 ? sum / count : max;
         double value = switch (s.mode()) {
             case MIP -> max;
             case MINIP -> min;
-            case AVERAGE -> sum / count;
+            case AVERAGE -> average;
             default -> throw new IllegalArgumentException(s.mode().toString());
         };
         if (s.colourMap() == ColourMap.TRANSFER_FUNCTION) {
