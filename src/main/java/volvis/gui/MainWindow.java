@@ -404,6 +404,10 @@ public final class MainWindow extends JFrame {
         p.setSelected(panes.size() > 1);
         state.select(p.state);
         updateTitle();
+        Dataset d = p.state.dataset();
+        if (d != null) {
+            status.setText(d.label());
+        }
     }
 
     Pane selectedPane() {
@@ -583,7 +587,7 @@ public final class MainWindow extends JFrame {
         boolean fromCache = source instanceof volvis.io.CachedDataset c && c.isCached(field, step);
         // stepping with shading computes each step's gradient with it; without, no step needs one
         boolean gradientNow = p.state.settings().needsGradient() && cur.derivatives().failure() == null;
-        if (!fromCache && !playing) {
+        if (!fromCache && !playing && p == selected) {
             status.setText("Reading " + field + ", step " + step + "...");
         }
         SwingWorker<Dataset, Void> w = new SwingWorker<>() {
@@ -608,7 +612,8 @@ public final class MainWindow extends JFrame {
                         p.setOverSteps(source, field, d.histogram());
                     }
                     p.state.setDataset(d);
-                    if (!playing) {
+                    // the status names what the selected pane shows: each step as it plays, not a pane that followed
+                    if (p == selected) {
                         status.setText(d.label());
                     }
                     readAhead(d);

@@ -144,6 +144,11 @@ class ExploreWindowTest {
             Thread.sleep(10);
         }
         assertTrue(seen.size() >= 3, "played through several steps: " + seen);
+        // the status bar names the step being shown as it plays (it kept the step play started from)
+        GuiTestSupport.waitFor("the status naming the step shown", 10, () -> onEdt(() -> {
+            Dataset d = p.state.dataset();
+            return d.step() != 0 && window.statusText().equals(d.label());
+        }));
         assertTrue(aheadCached[0], "the next step was read ahead");
         assertTrue(interactive[0], "interactive frames while playing");
         java.util.List<Long> sorted = new java.util.ArrayList<>(latencies);
@@ -228,11 +233,42 @@ class ExploreWindowTest {
         fixture.comboBox("compare-link-time").selectItem("by step");
         fixture.slider("explore-time").slideTo(3);
         GuiTestSupport.waitFor("the right pane at step 3", 60, () -> onEdt(() -> right.state.dataset().step() == 3));
+
         fixture.comboBox("compare-link-time").selectItem("independent");
         fixture.slider("explore-time").slideTo(1);
         GuiTestSupport.waitFor("the left pane at step 1", 60, () -> onEdt(() -> window.panes.get(0).state.dataset().step() == 1));
         Thread.sleep(300);
         assertEquals(3, GuiActionRunner.execute(() -> right.state.dataset().step()), "unlinked: the right pane stays");
+    }
+
+    @Test
+    void theStatusBarNamesTheSelectedPaneNotOneThatFollowedIt() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("1 x 2");
+        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        // the right pane shows tev, the left prs; the right follows the left's steps
+        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
+        fixture.comboBox("explore-field").selectItem("tev");
+        GuiTestSupport.waitFor("tev on the right", 60, () -> onEdt(() -> right.state.dataset().field().equals("tev")));
+        awaitFull(right);
+        GuiTestSupport.clickAt(robot, left.view, new Point(20, 20));
+        assertEquals(GuiActionRunner.execute(() -> left.state.dataset().label()), GuiActionRunner.execute(() -> window.statusText()),
+                "selecting a pane names it");
+        fixture.comboBox("compare-link-time").selectItem("by step");
+        for (int step : new int[] {3, 1, 4}) {
+            fixture.slider("explore-time").slideTo(step);
+            GuiTestSupport.waitFor("both panes at step " + step, 60,
+                    () -> onEdt(() -> left.state.dataset().step() == step && right.state.dataset().step() == step));
+            awaitFull(left);
+            awaitFull(right);
+            String shown = GuiActionRunner.execute(() -> window.statusText());
+            assertEquals(GuiActionRunner.execute(() -> left.state.dataset().label()), shown, "the selected pane at step " + step);
+            assertTrue(shown.contains("prs"), shown);
+        }
+        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
+        assertEquals(GuiActionRunner.execute(() -> right.state.dataset().label()), GuiActionRunner.execute(() -> window.statusText()));
     }
 
     /**
