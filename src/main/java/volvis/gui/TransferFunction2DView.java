@@ -73,8 +73,7 @@ final class TransferFunction2DView extends JComponent {
                     if (near(e.getX(), e.getY(), xOf(w.baseIntensity()), bottom())) {
                         select(i);
                         grab = Grab.BASE;
-                    } else if (near(e.getX(), e.getY(), xOf(w.baseIntensity() + w.radius() * maxGradient()), top())
-                            || near(e.getX(), e.getY(), xOf(w.baseIntensity() - w.radius() * maxGradient()), top())) {
+                    } else if (near(e.getX(), e.getY(), cornerHandle(w, 1), top()) || near(e.getX(), e.getY(), cornerHandle(w, -1), top())) {
                         select(i);
                         grab = Grab.RADIUS;
                     }
@@ -270,6 +269,16 @@ final class TransferFunction2DView extends JComponent {
         return Math.abs(x - hx) <= HANDLE + 2 && Math.abs(y - hy) <= HANDLE + 2;
     }
 
+    /**
+     * Where the handle of widget {@code w}'s top corner on {@code side} (+1 right, −1 left) is drawn and grabbed: at
+     * the corner, or where the top edge leaves the plot when the corner lies beyond it (a wide radius puts both
+     * there; the data's default has its corners far out), so that a radius can always be dragged.
+     */
+    int cornerHandle(TriangleWidget w, int side) {
+        Rectangle p = plot();
+        return Math.max(p.x, Math.min(p.x + p.width, xOf(w.baseIntensity() + side * w.radius() * maxGradient())));
+    }
+
     private Polygon triangle(TriangleWidget w) {
         int base = xOf(w.baseIntensity());
         int left = xOf(w.baseIntensity() - w.radius() * maxGradient());
@@ -306,8 +315,10 @@ final class TransferFunction2DView extends JComponent {
             g.setColor(i == selected ? Color.YELLOW : Color.WHITE);
             g.drawPolygon(t);
             g.fillOval(t.xpoints[0] - HANDLE, t.ypoints[0] - HANDLE, 2 * HANDLE, 2 * HANDLE);
-            g.fillRect(t.xpoints[1] - HANDLE / 2 - 1, t.ypoints[1] - 1, HANDLE + 2, HANDLE + 2);
-            g.fillRect(t.xpoints[2] - HANDLE / 2 - 1, t.ypoints[2] - 1, HANDLE + 2, HANDLE + 2);
+            int right = cornerHandle(w, 1);
+            int left = cornerHandle(w, -1);
+            g.fillRect(right - HANDLE / 2 - 1, t.ypoints[1] - 1, HANDLE + 2, HANDLE + 2);
+            g.fillRect(left - HANDLE / 2 - 1, t.ypoints[2] - 1, HANDLE + 2, HANDLE + 2);
         }
         g.setClip(clip);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);

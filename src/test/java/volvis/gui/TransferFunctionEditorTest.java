@@ -577,6 +577,37 @@ class TransferFunctionEditorTest {
     }
 
     @Test
+    void aWidgetWhoseCornersLieBeyondThePlotIsResizedByItsHandleAtThePlotsEdge() throws Exception {
+        selectTab("2D transfer function");
+        TransferFunction2DView v2 = window.tf2dPanel.view;
+        GuiTestSupport.waitFor("the 2D histogram", 120, () -> on(() -> v2.histogram() != null));
+        // the top widget (the last, which a press finds first) given a radius whose corners lie far past both sides of
+        // the plot, as the data's default has on some volumes
+        int top = on(() -> v2.transferFunction().size()) - 1;
+        TriangleWidget w = on(() -> v2.transferFunction().widget(top));
+        double wide = 3 * on(() -> (v2.histogram().maxValue() - v2.histogram().minValue()) / v2.maxGradient());
+        GuiActionRunner.execute(() -> v2.transferFunction().set(top, w.withRadius(wide)));
+        Rectangle plot = on(v2::plot);
+        assertEquals(plot.x + plot.width, (int) on(() -> v2.cornerHandle(v2.transferFunction().widget(top), 1)), "the handle at the right edge");
+        // the handle at the plot's right edge, dragged half way to the base: the corner follows the pointer
+        int baseX = on(() -> v2.xOf(w.baseIntensity()));
+        Point handle = new Point(plot.x + plot.width, plot.y);
+        GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v2, handle, MouseButton.LEFT_BUTTON);
+        int to = (handle.x + baseX) / 2;
+        for (int k = 1; k <= 5; k++) {
+            pointer.moveTo(new Point(handle.x + (to - handle.x) * k / 5, handle.y));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        TriangleWidget after = on(() -> v2.transferFunction().widget(top));
+        assertEquals(w.baseIntensity(), after.baseIntensity(), 0, "the base stays: the handle is the radius's, not the body's");
+        double want = on(() -> Math.abs(v2.valueAt(to) - w.baseIntensity()) / v2.maxGradient());
+        double pixel = on(() -> (v2.valueAt(1) - v2.valueAt(0)) / v2.maxGradient());
+        assertEquals(want, after.radius(), 2 * pixel, "the corner at the pointer");
+        assertEquals(to, (int) on(() -> v2.xOf(after.baseIntensity() + after.radius() * v2.maxGradient())), 2);
+    }
+
+    @Test
     void theReadOutShowsTheValueAndCountUnderTheCursor() throws Exception {
         selectTab("Transfer function");
         TransferFunctionView v = window.tfPanel.view;
