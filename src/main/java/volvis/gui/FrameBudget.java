@@ -43,6 +43,8 @@ final class FrameBudget {
     private final double[] rays = new double[HISTORY];
     private final double[] nanos = new double[HISTORY];
     private int count;
+    /** What the recorded frames were of ({@link #record(Object, int, int, int, double, long)}); null before any. */
+    private Object kind;
 
     static long rays(int width, int height, int k) {
         return (long) ((width + k - 1) / k) * ((height + k - 1) / k);
@@ -51,6 +53,22 @@ final class FrameBudget {
     /** Takes the time of an interactive frame of {@code width} x {@code height} at jump {@code k}, at the full step. */
     void record(int width, int height, int k, long frameNanos) {
         record(width, height, k, 1, frameNanos);
+    }
+
+    /**
+     * Takes the time of an interactive frame of {@code kind} (what sets a ray's cost: the volume, the mode, the
+     * filter, the step), as {@link #record(int, int, int, double, long)}; a frame of another kind than the last
+     * starts the model afresh, and is itself left out: the earlier frames say nothing of its cost (a cubic filter's
+     * rays cost several times a trilinear one's), and the first frame of a kind pays for what it sets up once (the
+     * filter's coefficients, the gradient's bounds).
+     */
+    synchronized void record(Object kind, int width, int height, int k, double stepFactor, long frameNanos) {
+        if (!java.util.Objects.equals(kind, this.kind)) {
+            this.kind = kind;
+            count = 0;
+            return;
+        }
+        record(width, height, k, stepFactor, frameNanos);
     }
 
     /** Takes the time of an interactive frame at jump {@code k} and {@code stepFactor} times the full step. */

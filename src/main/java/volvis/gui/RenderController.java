@@ -232,7 +232,11 @@ final class RenderController implements AutoCloseable {
         }
         int k = r.settings().jump();
         if (result.interactive() && !r.refinement()) {
-            budget.record(result.width(), result.height(), k, r.settings().interactiveStepFactor(), result.nanos());
+            volvis.render.RenderSettings s = r.settings();
+            volvis.volume.Volume v = r.scene().volume();
+            // the grid's size, not the volume: a run's steps, played, cost alike
+            budget.record(java.util.List.of(v.nx(), v.ny(), v.nz(), s.mode(), s.shading(), s.interpolation(), s.step()),
+                    result.width(), result.height(), k, s.interactiveStepFactor(), result.nanos());
         }
         Stats stats = stats(result, r.scene().volume(), k, result.interactive() ? r.settings().interactiveStepFactor() : 1, r.refinement(),
                 r.awaitingGradient(), r.withoutGradient());

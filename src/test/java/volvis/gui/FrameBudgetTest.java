@@ -1,6 +1,7 @@
 package volvis.gui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -106,5 +107,26 @@ class FrameBudgetTest {
         assertEquals(List.of(2), FrameBudget.refinement(3));
         assertEquals(List.of(), FrameBudget.refinement(2));
         assertEquals(List.of(), FrameBudget.refinement(1));
+    }
+
+    @Test
+    void framesOfAnotherKindStartTheModelAfreshWithoutTheirFirst() {
+        FrameBudget b = new FrameBudget();
+        // trilinear frames at 1 us a ray
+        b.record("trilinear", 600, 600, 3, 1, 40_000L * 1000);
+        assertNull(b.model(), "the first frame of a kind sets it up: left out");
+        b.record("trilinear", 600, 600, 3, 1, 40_000L * 1000);
+        b.record("trilinear", 600, 600, 6, 1, 10_000L * 1000);
+        assertEquals(1000, b.model()[1], 1e-6);
+        // a cubic filter: its first frame (with the prefilter) is left out and the trilinear ones are forgotten
+        b.record("cubic", 600, 600, 3, 1, 2_000_000_000L);
+        assertNull(b.model());
+        assertEquals(new FrameBudget.Choice(FrameBudget.FIRST_JUMP, 1), b.choose(600, 600, 33, 1));
+        b.record("cubic", 600, 600, 3, 1, 40_000L * 5000);
+        assertEquals(5000, b.model()[1], 1e-6, "only the cubic frame");
+        // the same kind again: the history goes on
+        b.record("cubic", 600, 600, 6, 1, 10_000L * 5000);
+        assertEquals(5000, b.model()[1], 1e-6);
+        assertEquals(0, b.model()[0], 1e-3);
     }
 }
