@@ -71,6 +71,12 @@ public final class MainWindow extends JFrame {
     private final JPanel paneGrid = new JPanel(new java.awt.GridLayout(1, 1, 2, 2));
     private final JLabel status = new JLabel("Starting...");
     private final JLabel timing = new JLabel(" ");
+    /**
+     * Fires when the selected pane has asked for a full-quality frame and shown none for {@link #SLOW_FRAME_MILLIS}:
+     * the timings then say one is on its way, so that a slow setting (a cubic filter, a fine step) does not look idle.
+     */
+    private final javax.swing.Timer slowFrame = new javax.swing.Timer(SLOW_FRAME_MILLIS, e -> showRendering());
+    static final int SLOW_FRAME_MILLIS = 500;
     final JMenu recentMenu = new JMenu("Open recent");
     private final Timer settle = new Timer(250, e -> forLinked(selectedOrFirst(), p -> p.controller.refine()));
     private final Timer player = new Timer(250, e -> playTick());
@@ -97,6 +103,7 @@ public final class MainWindow extends JFrame {
                 closeWindow();
             }
         });
+        slowFrame.setRepeats(false);
         Pane first = new Pane(scheduler, 0);
         panes.add(first);
         selected = first;
@@ -259,6 +266,11 @@ public final class MainWindow extends JFrame {
                 status.setText(why);
             }
         });
+        p.controller.setFullFrameListener(() -> {
+            if (p == selected) {
+                slowFrame.restart();
+            }
+        });
         p.controller.setStatsListener(s -> {
             if (s != null) {
                 p.frameShown(s);
@@ -266,6 +278,7 @@ public final class MainWindow extends JFrame {
             if (p != selected) {
                 return;
             }
+            slowFrame.stop();
             if (s == null) {
                 timing.setText("render failed");
                 return;
@@ -400,6 +413,7 @@ public final class MainWindow extends JFrame {
             return;
         }
         selected.setSelected(false);
+        slowFrame.stop();
         selected = p;
         p.setSelected(panes.size() > 1);
         state.select(p.state);
@@ -1023,6 +1037,20 @@ public final class MainWindow extends JFrame {
         return status.getText();
     }
 
+    /** The frame timings' text (the status bar's right-hand part). */
+    String timingText() {
+        return timing.getText();
+    }
+
+    private void showRendering() {
+        String last = timing.getText();
+        int at = last.indexOf(RENDERING);
+        timing.setText((at >= 0 ? last.substring(0, at) : last.isBlank() ? "" : last + "  ·  ") + RENDERING);
+    }
+
+    /** What the timings add while a slow full-quality frame renders. */
+    static final String RENDERING = "rendering full quality...";
+
     private String current() {
         Dataset d = selected.state.dataset();
         return d != null ? d.title() : "nothing";
@@ -1080,6 +1108,7 @@ public final class MainWindow extends JFrame {
     public void dispose() {
         loads.cancel();
         player.stop();
+        slowFrame.stop();
         for (Pane p : panes) {
             p.cancelReads();
             p.controller.close();

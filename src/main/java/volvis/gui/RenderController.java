@@ -173,6 +173,16 @@ final class RenderController implements AutoCloseable {
         Scene scene = snapshot(d);
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
                 b.build(), refinement, awaiting, without, generation()));
+        if (!interactive) {
+            fullFrameListener.run();
+        }
+    }
+
+    private Runnable fullFrameListener = () -> { };
+
+    /** Told (on the event thread) when a full-quality frame is asked for: a slow one can then be said to be on its way. */
+    void setFullFrameListener(Runnable l) {
+        fullFrameListener = l;
     }
 
     /** Starts the gradient of {@code d} (if it is not done, running or failed). Event thread. */

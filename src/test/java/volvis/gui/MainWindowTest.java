@@ -71,6 +71,24 @@ class MainWindowTest {
         return window.view.currentFrame().result();
     }
 
+    @Test
+    void aSlowFullQualityFrameIsSaidToBeOnItsWay() throws Exception {
+        // a cubic filter at a fine step: a full frame of the phantom takes seconds on this machine's two cores
+        String before = GuiActionRunner.execute(() -> window.timingText());
+        assertFalse(before.contains(MainWindow.RENDERING), before);
+        long asked = System.nanoTime();
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder()
+                .interpolation(volvis.render.Interpolation.CUBIC_BSPLINE).step(0.05).build()));
+        GuiTestSupport.waitFor("the timings saying a frame renders", 30,
+                () -> GuiActionRunner.execute(() -> window.timingText()).endsWith(MainWindow.RENDERING));
+        boolean pending = GuiActionRunner.execute(() -> !window.controller.isIdle());
+        assertTrue(pending || System.nanoTime() - asked >= MainWindow.SLOW_FRAME_MILLIS * 1_000_000L, "said only of a frame still on its way");
+        // once the frame is shown, its own figures replace the note
+        GuiTestSupport.waitFor("the cubic frame", 300, () -> !GuiActionRunner.execute(() -> window.timingText()).contains(MainWindow.RENDERING)
+                && onEdt(() -> window.controller.isIdle()));
+        assertTrue(GuiActionRunner.execute(() -> window.timingText()).contains("full quality"), GuiActionRunner.execute(() -> window.timingText()));
+    }
+
     private void selectTab(String title) {
         GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab(title)));
         robot.waitForIdle();
