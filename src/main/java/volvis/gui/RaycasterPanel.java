@@ -391,7 +391,11 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
                 LoadPanel.num(Math.round(voxel * 10) / 10.0), n);
     }
 
-    /** Moves the slice by {@code voxels} along its axis (a hundredth of the way for the view-aligned one). */
+    /**
+     * Moves the slice by {@code voxels} along its axis, onto whole voxels: from a slice between two (a plane chosen
+     * after another axis's, which keeps its share of the way), the first step goes to the next voxel that way. The
+     * view-aligned slice moves a hundredth of the way a step.
+     */
     void nudgeSlice(int voxels) {
         Dataset d = state.dataset();
         volvis.render.Slice s = state.settings().slice();
@@ -399,7 +403,16 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             return;
         }
         int a = s.axis().index();
-        double by = a < 0 ? 0.01 * voxels : voxels / (double) Math.max(1, d.volume().dims()[a] - 1);
-        state.setSettings(state.settings().toBuilder().slice(new volvis.render.Slice(s.axis(), Math.max(0, Math.min(1, s.position() + by)))).build());
+        double position;
+        if (a < 0) {
+            position = s.position() + 0.01 * voxels;
+        } else {
+            int n = d.volume().dims()[a];
+            double voxel = s.voxel(n);
+            // a voxel within a millionth counts as whole: positions are shares of the way, not exact in binary
+            double from = voxels > 0 ? Math.floor(voxel + 1e-6) : Math.ceil(voxel - 1e-6);
+            position = n > 1 ? (from + voxels) / (n - 1) : 0;
+        }
+        state.setSettings(state.settings().toBuilder().slice(new volvis.render.Slice(s.axis(), Math.max(0, Math.min(1, position)))).build());
     }
 }

@@ -72,6 +72,34 @@ class MainWindowTest {
     }
 
     @Test
+    void theSliceKeysStepOntoWholeVoxels() throws Exception {
+        int n = GuiActionRunner.execute(() -> window.state.dataset().volume().nz());
+        // a z slice between voxels 10 and 11, as a plane chosen after another axis's keeps its share of the way
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder().mode(volvis.render.RenderMode.SLICER)
+                .slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 10.4 / (n - 1))).build()));
+        java.util.function.DoubleSupplier voxel = () -> GuiActionRunner.execute(() -> window.state.settings().slice().voxel(n));
+        robot.focusAndWaitForFocusGain(window.view);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_CLOSE_BRACKET);
+        GuiTestSupport.waitFor("voxel 11", 10, () -> Math.abs(voxel.getAsDouble() - 11) < 1e-9);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_CLOSE_BRACKET);
+        GuiTestSupport.waitFor("voxel 12", 10, () -> Math.abs(voxel.getAsDouble() - 12) < 1e-9);
+        for (int k = 0; k < 3; k++) {
+            robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_OPEN_BRACKET);
+        }
+        GuiTestSupport.waitFor("voxel 9", 10, () -> Math.abs(voxel.getAsDouble() - 9) < 1e-9);
+        // from between voxels, back goes to the one below
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder()
+                .slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 10.4 / (n - 1))).build()));
+        GuiActionRunner.execute(() -> window.raycasterPanel.nudgeSlice(-1));
+        assertEquals(10, voxel.getAsDouble(), 1e-9);
+        // and the ends hold
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder()
+                .slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 1)).build()));
+        GuiActionRunner.execute(() -> window.raycasterPanel.nudgeSlice(1));
+        assertEquals(n - 1, voxel.getAsDouble(), 1e-9);
+    }
+
+    @Test
     void aSlowFullQualityFrameIsSaidToBeOnItsWay() throws Exception {
         // a cubic filter at a fine step: a full frame of the phantom takes seconds on this machine's two cores
         String before = GuiActionRunner.execute(() -> window.timingText());
