@@ -169,11 +169,16 @@ class ExploreWindowTest {
         return window.explorePanel;
     }
 
-    @Test
-    void twoRunsSideBySideShareTheCameraWhenLinkedAndNotWhenUnlinked() throws Exception {
+    /** The Explore tab's 1 x 2 layout, chosen as the user chooses it, once both panes are there. */
+    private void sideBySide() {
         selectTab("Explore");
         fixture.comboBox("compare-layout").selectItem("1 x 2");
         GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+    }
+
+    @Test
+    void twoRunsSideBySideShareTheCameraWhenLinkedAndNotWhenUnlinked() throws Exception {
+        sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         // open the other run into the right pane
@@ -226,9 +231,7 @@ class ExploreWindowTest {
 
     @Test
     void linkedTimeStepsFollowTheSelectedPane() throws Exception {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane right = window.panes.get(1);
         fixture.comboBox("compare-link-time").selectItem("by step");
         fixture.slider("explore-time").slideTo(3);
@@ -243,9 +246,7 @@ class ExploreWindowTest {
 
     @Test
     void theStatusBarNamesTheSelectedPaneNotOneThatFollowedIt() throws Exception {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         // the right pane shows tev, the left prs; the right follows the left's steps
@@ -424,9 +425,7 @@ class ExploreWindowTest {
 
     @Test
     void stoppingPlayAfterSelectingAnotherPaneEndsThePlayedPanesInteractiveFrames() throws Exception {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         GuiActionRunner.execute(() -> {
@@ -458,9 +457,7 @@ class ExploreWindowTest {
 
     @Test
     void aPaneTakenAwayIsShutDownAndAFileLoadingForItOpensInTheOneLeft() throws Exception {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         awaitFull(right);
@@ -561,9 +558,7 @@ class ExploreWindowTest {
 
     @Test
     void closingOrLinkingAPaneWithUnsavedEditsAsksFirst() {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane right = window.panes.get(1);
         GuiActionRunner.execute(() -> {
             window.select(window.panes.get(0));
@@ -590,9 +585,7 @@ class ExploreWindowTest {
 
     @Test
     void closingTheSelectedPaneWithEditsAsksFromTheMenuTooAndALinkedEditIsNotAskedAbout() {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane right = window.panes.get(1);
         GuiActionRunner.execute(() -> {
             window.select(right);
@@ -622,9 +615,7 @@ class ExploreWindowTest {
 
     @Test
     void aFileLoadingForAPaneThatClosesIsNotOpenedOverAnotherPanesUnsavedEdits() {
-        selectTab("Explore");
-        fixture.comboBox("compare-layout").selectItem("1 x 2");
-        GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
+        sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         var before = GuiActionRunner.execute(() -> left.state.dataset());
