@@ -65,21 +65,18 @@ public final class CtPresets {
         if (t != DataType.FLOAT && t != DataType.DOUBLE) {
             return false;
         }
+        // every value is finite: a volume holds its NaN and infinities as its minimum
         float[] values = v.values();
         int stride = Math.max(1, values.length / WHOLE_NUMBER_PROBES);
-        boolean any = false;
         for (int i = 0; i < values.length; i += stride) {
             float x = values[i];
-            if (Float.isFinite(x)) {
-                // beyond 16 bits a float is whole whatever it measures (every float from 2^24 up is): a simulation's
-                // pressures, not a CT's units
-                if (x != (float) Math.rint(x) || Math.abs(x) > FLOAT_CT_LIMIT) {
-                    return false;
-                }
-                any = true;
+            // beyond 16 bits a float is whole whatever it measures (every float from 2^24 up is): a simulation's
+            // pressures, not a CT's units
+            if (x != (float) Math.rint(x) || Math.abs(x) > FLOAT_CT_LIMIT) {
+                return false;
             }
         }
-        return any;
+        return true;
     }
 
     /** {soft, dense}: the soft-tissue level and the dense level (see the class comment). */

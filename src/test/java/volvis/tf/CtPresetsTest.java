@@ -66,6 +66,7 @@ class CtPresetsTest {
             assertTrue(CtPresets.looksLikeCt(of(t, new double[] {0, 40, 65536}, new int[] {3, 10, 7})), t.toString());
         }
         assertFalse(CtPresets.looksLikeCt(of(DataType.INT, new double[] {-65537, 40, 1000}, new int[] {3, 10, 7})));
+        assertTrue(CtPresets.looksLikeCt(of(DataType.INT, new double[] {-65536, 40, 1000}, new int[] {3, 10, 7})));
         // in Hounsfield units: air at -1024
         assertTrue(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {-1024, 40, 1000}, new int[] {3, 10, 7})));
         // a range of exactly 1000 units is enough, 999 is not
@@ -75,6 +76,21 @@ class CtPresetsTest {
         // the lowest hundredth of [0, 1000]: 9 is in it, 10 is not
         assertTrue(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {0, 9, 500, 1000}, new int[] {2, 1, 10, 7})));
         assertFalse(CtPresets.looksLikeCt(of(DataType.SHORT, new double[] {0, 10, 500, 1000}, new int[] {2, 1, 10, 7})));
+    }
+
+    @Test
+    void paddingIsAMinimumBelowMinus1500FollowedByMoreThanATwentiethOfTheBinsEmpty() {
+        // 512 bins 10 units wide over [-3000, 2120]: the data after the padding start in bin 26 (above a twentieth,
+        // 25.6 bins) or in bin 25 (not)
+        Volume gap26 = of(DataType.SHORT, new double[] {-3000, -2735, 2120}, new int[] {50, 40, 10});
+        assertEquals(-2740, CtPresets.paddingTop(gap26, volvis.volume.Histogram.of(gap26, 512)), 1e-9);
+        Volume gap25 = of(DataType.SHORT, new double[] {-3000, -2745, 2120}, new int[] {50, 40, 10});
+        assertTrue(Double.isNaN(CtPresets.paddingTop(gap25, volvis.volume.Histogram.of(gap25, 512))));
+        // a minimum of -1500 is air, not padding; -1501 is padding
+        Volume at1500 = of(DataType.SHORT, new double[] {-1500, -500, 3620}, new int[] {50, 40, 10});
+        assertTrue(Double.isNaN(CtPresets.paddingTop(at1500, volvis.volume.Histogram.of(at1500, 512))));
+        Volume below = of(DataType.SHORT, new double[] {-1501, -500, 3619}, new int[] {50, 40, 10});
+        assertTrue(!Double.isNaN(CtPresets.paddingTop(below, volvis.volume.Histogram.of(below, 512))));
     }
 
     @Test
