@@ -4,9 +4,9 @@ import volvis.volume.BlockBounds;
 import volvis.volume.Volume;
 
 /**
- * Average intensity, a radiograph-like view without opacity: the mean of the samples along the ray
- * through the volume, (1/n) Σ f(x_i), the discrete form of (1/L) ∫ f dt over the ray's path of length
- * L in the volume: a radiograph's line integral over the path length, so that the mean lies within the
+ * Average intensity, a radiograph-like view without opacity: the mean along the ray through the volume,
+ * (1/L) ∫ f dt over the ray's path of length L in the volume, by the trapezoid rule over the samples and the
+ * path's two ends ({@link #mean}): a radiograph's line integral over the path length, so that the mean lies within the
  * volume's range whatever the ray's length, and goes through the colour map ({@link Frame#mapColour}).
  * With skipping on, a run of samples in a box of blocks that holds only exact zeros (its
  * {@link BlockBounds#magnitudePyramid} bound is 0) is counted but not sampled: adding 0 leaves a sum as
@@ -35,8 +35,8 @@ final class AverageFunction implements RayFunction {
      * volume two voxels thick averaged to three quarters of its far face. A path of no length is its samples' mean.
      */
     private double mean(Ray ray, double sum) {
-        float enter = sample(ray, ray.entry);
-        float exit = sample(ray, ray.exit);
+        float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
+        float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
         int n = ray.samples;
         double length = ray.exit - ray.entry;
         if (n == 0) {

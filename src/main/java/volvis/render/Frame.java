@@ -245,7 +245,7 @@ public final class Frame {
         if (!(samples <= MAX_SAMPLES_PER_RAY)) {
             throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
                     "step %.3g is too small for the volume: a ray across it (%.4g world units) would take %.3g samples, more than %d;"
-                            + " use a step of at least %.3g", step, diagonal, samples, MAX_SAMPLES_PER_RAY, leastStep(v)));
+                            + " use a step of at least %s", step, diagonal, samples, MAX_SAMPLES_PER_RAY, upTo3Digits(leastStep(v))));
         }
     }
 
@@ -260,10 +260,15 @@ public final class Frame {
         return settings.interactive() ? base * settings.interactiveStepFactor() : base;
     }
 
+    /** {@code x} > 0 to three significant digits, rounded up: a step the message names renders. */
+    static String upTo3Digits(double x) {
+        return java.math.BigDecimal.valueOf(x).round(new java.math.MathContext(3, java.math.RoundingMode.UP)).stripTrailingZeros().toPlainString();
+    }
+
     /**
      * A step {@link #checkStep} allows for {@code v}, within a thousandth of the least: its diagonal in
-     * {@link #MAX_SAMPLES_PER_RAY} − 1 steps, that thousandth up, so that neither rounding nor the message's three
-     * digits take it below.
+     * {@link #MAX_SAMPLES_PER_RAY} − 1 steps, that thousandth up, so that rounding does not take it below (the
+     * message names it rounded up, {@link #upTo3Digits}).
      */
     static double leastStep(Volume v) {
         return 1.001 * diagonal(v) / (MAX_SAMPLES_PER_RAY - 1);

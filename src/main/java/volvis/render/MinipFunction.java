@@ -49,9 +49,12 @@ final class MinipFunction implements RayFunction {
             }
         }
         if (min > floor) {
-            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step
-            min = Math.min(min, Math.min(f.sample(ray.x0 + ray.entry * ray.dx, ray.y0 + ray.entry * ray.dy, ray.z0 + ray.entry * ray.dz),
-                    f.sample(ray.x0 + ray.exit * ray.dx, ray.y0 + ray.exit * ray.dy, ray.z0 + ray.exit * ray.dz)));
+            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step;
+            // compared as the march compares, so that a NaN (infinities of opposite signs blended) is passed over
+            float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
+            float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
+            min = enter < min ? enter : min;
+            min = exit < min ? exit : min;
         }
         return min == Float.POSITIVE_INFINITY ? Pixels.argb(0, 0, 0) : f.mapColour(min);
     }

@@ -71,9 +71,12 @@ final class MipFunction implements RayFunction {
             }
         }
         if (max < ceiling) {
-            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step
-            max = Math.max(max, Math.max(f.sample(ray.x0 + ray.entry * ray.dx, ray.y0 + ray.entry * ray.dy, ray.z0 + ray.entry * ray.dz),
-                    f.sample(ray.x0 + ray.exit * ray.dx, ray.y0 + ray.exit * ray.dy, ray.z0 + ray.exit * ray.dz)));
+            // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step;
+            // compared as the march compares, so that a NaN (infinities of opposite signs blended) is passed over
+            float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
+            float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
+            max = enter > max ? enter : max;
+            max = exit > max ? exit : max;
         }
         if (hint != null) {
             hint.record(ray, at);

@@ -31,13 +31,23 @@ public final class Ray {
     public double tEnter;
     public double tExit;
     /**
-     * The entry and exit points as fractional sample numbers (the point x0 + entry dx, and so on): entry in [−1, 0]
-     * (before the first sample by the jitter), exit at or past the last sample, less than a step past it. Modes that
-     * take every point into account (MIP, MinIP, the average) sample them too, so that a face of the volume counts
-     * wherever the samples fall.
+     * The entry and exit points as fractional sample numbers along the ray from the first sample: entry in [−1, 0]
+     * (before the first sample by the jitter), exit at or past the last of the ray's samples before {@link FirstHits}
+     * cut any. Modes that take every point into account (MIP, MinIP, the average) sample them too
+     * ({@link #entryX} and the rest), so that a face of the volume counts wherever the samples fall.
      */
     public float entry;
     public float exit;
+    /**
+     * The entry and exit points in voxel coordinates, found in double and held inside the ray's box (the volume shrunk by
+     * {@link RaycastRenderer#INSET}, cut to the crop box): never outside the volume by rounding, on axes of any length.
+     */
+    public float entryX;
+    public float entryY;
+    public float entryZ;
+    public float exitX;
+    public float exitY;
+    public float exitZ;
     /**
      * True if the ray enters where a crop face or the clipping plane cuts the volume (not at the volume's
      * own face), of unit normal (cutNx, cutNy, cutNz) in world units along the grid's axes: a mode may

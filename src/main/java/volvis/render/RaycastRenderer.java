@@ -79,18 +79,32 @@ public final class RaycastRenderer implements AutoCloseable {
     }
 
     /**
-     * Renders a {@code width} x {@code height} frame, blocking until it is done.
-     *
-     * @throws CancellationException if the render was cancelled or superseded
-     */
-    /**
      * Refuses, in one line, settings whose step is too small for {@code volume} (a ray across it would take more than
-     * {@link Frame#MAX_SAMPLES_PER_RAY} samples), as {@link #render} would: for a caller that names the file first.
+     * {@link Frame#MAX_SAMPLES_PER_RAY} samples), as {@link #render} does for any volume with a finite value: for a
+     * caller that names the file first.
      */
     public static void checkStep(volvis.volume.Volume volume, RenderSettings settings) {
         Frame.checkStep(volume, Frame.step(volume, settings));
     }
 
+    /**
+     * The step a frame of {@code volume} with {@code settings} takes (not counting an interactive frame's factor):
+     * the settings' own, or by default half the smallest spacing but no less than the least that renders.
+     */
+    public static double step(volvis.volume.Volume volume, RenderSettings settings) {
+        return Frame.step(volume, settings.interactive() ? settings.toBuilder().interactive(false).build() : settings);
+    }
+
+    /** The smallest step that renders {@code volume}, a thousandth above the least (see {@link #checkStep}). */
+    public static double leastStep(volvis.volume.Volume volume) {
+        return Frame.leastStep(volume);
+    }
+
+    /**
+     * Renders a {@code width} x {@code height} frame, blocking until it is done.
+     *
+     * @throws CancellationException if the render was cancelled or superseded
+     */
     public RenderResult render(Scene scene, Camera camera, int width, int height, RenderSettings settings) {
         return render(scene, camera, width, height, settings, threads);
     }
@@ -440,6 +454,12 @@ public final class RaycastRenderer implements AutoCloseable {
             r.samples = tFar >= tStart ? (int) Math.floor((tFar - tStart) / step) + 1 : 0;
             r.entry = (float) ((tNear - tStart) / step);
             r.exit = (float) ((tFar - tStart) / step);
+            r.entryX = (float) Math.max(loX, Math.min(hiX, ex + tNear * vx));
+            r.entryY = (float) Math.max(loY, Math.min(hiY, ey + tNear * vy));
+            r.entryZ = (float) Math.max(loZ, Math.min(hiZ, ez + tNear * vz));
+            r.exitX = (float) Math.max(loX, Math.min(hiX, ex + tFar * vx));
+            r.exitY = (float) Math.max(loY, Math.min(hiY, ey + tFar * vy));
+            r.exitZ = (float) Math.max(loZ, Math.min(hiZ, ez + tFar * vz));
             if (hits != null) {
                 int all = r.samples;
                 r.samples = hits.sampleCount(cell, tStart, step, all);

@@ -156,8 +156,14 @@ class DegenerateInputTest {
                         () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8, RenderSettings.builder().step(step).build()));
                 assertEquals(-1, e.getMessage().indexOf('\n'));
                 assertTrue(e.getMessage().startsWith("step ") && e.getMessage().contains("too small for the volume")
-                        && e.getMessage().contains("use a step of at least 0.000173"), e.getMessage());
+                        && e.getMessage().contains("use a step of at least 0.000174"), e.getMessage());
             }
+            // the step the message names renders: rounded up, not to the nearest (0.00100 for a least of 0.001004 would not)
+            String said = assertThrows(IllegalArgumentException.class, () -> Frame.checkStep(v, 1e-9)).getMessage();
+            Frame.checkStep(v, Double.parseDouble(said.substring(said.lastIndexOf(' ') + 1)));
+            assertEquals("0.00101", Frame.upTo3Digits(1.004003e-3));
+            assertEquals("0.001", Frame.upTo3Digits(1e-3));
+            assertEquals("123000", Frame.upTo3Digits(122001));
             // interactive mode multiplies the step: the product is what counts
             assertThrows(IllegalArgumentException.class, () -> r.render(scene, Camera.resetFor(v, 0, 0, 1), 8, 8,
                     RenderSettings.builder().step(1e-7).interactive(true).interactiveStepFactor(2).build()));
