@@ -110,7 +110,7 @@ final class FigureCommand implements Callable<Integer> {
             description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
     Boolean legend;
 
-    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
+    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
     @Option(names = "--slice", defaultValue = "view:0.5", paramLabel = "AXIS[:POS]",

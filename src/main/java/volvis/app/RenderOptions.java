@@ -45,7 +45,7 @@ final class RenderOptions {
     @Option(names = "--size", defaultValue = "512", description = "Image width and height in pixels (default: ${DEFAULT-VALUE}).")
     int size;
 
-    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing).")
+    @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
     @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x, y or z plane).")

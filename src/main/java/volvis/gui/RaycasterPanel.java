@@ -36,7 +36,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
     private final JSpinner budget = new JSpinner(new SpinnerNumberModel(FrameBudget.DEFAULT_MILLIS, 5, 1000, 1));
     private final JSpinner step = spinner(0.5, 0.05, 10, 0.05);
     private final JSpinner interactiveStep = spinner(1, 1, 8, 0.5);
-    private final JCheckBox autoStep = new JCheckBox("half the smallest spacing", true);
+    private final JCheckBox autoStep = new JCheckBox("automatic", true);
     /** The filters in the order the combo lists them: trilinear (the default) first. */
     private static final Interpolation[] FILTERS = {Interpolation.TRILINEAR, Interpolation.NEAREST,
             Interpolation.CUBIC_BSPLINE, Interpolation.CATMULL_ROM};
@@ -152,6 +152,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         row(c, "Step (world units)", step);
         c.gridy++;
         c.gridx = 1;
+        autoStep.setToolTipText("Half the smallest spacing, or the least step that renders where the spacings differ by thousands of times");
         add(autoStep, c);
         c.gridx = 0;
         interpolation.setName("interpolation");
@@ -244,8 +245,9 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
 
     /**
      * The step control in the shown volume's units: from a twentieth of its smallest spacing to ten spacings, in
-     * twentieths, holding {@code chosen} (or, with the automatic step, half the smallest spacing, where unticking the
-     * box starts). A fixed range in world units fits millimetre data and no other: kilometre cells asked for
+     * twentieths, but no finer than the least step that renders the volume ({@link volvis.render.RaycastRenderer#leastStep}),
+     * holding {@code chosen} (or, with the automatic step, the step the renderer takes, half the smallest spacing or
+     * that least, where unticking the box starts). A fixed range in world units fits millimetre data and no other: kilometre cells asked for
      * thousands of samples a voxel, micrometre ones could not be sampled finer than fifty voxels.
      */
     private double fitStep(double chosen) {
@@ -258,9 +260,12 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         if (!(voxel > 0) || Double.isInfinite(voxel)) {
             voxel = 1;
         }
-        double lo = voxel / 20;
-        double hi = voxel * 10;
-        double value = chosen > 0 ? Math.max(lo, Math.min(hi, chosen)) : voxel / 2;
+        // no finer than renders: spacings that differ by thousands of times would take too many samples along the longest
+        double least = volvis.render.RaycastRenderer.leastStep(d.volume());
+        double lo = Math.max(voxel / 20, least);
+        double hi = Math.max(voxel * 10, 20 * lo);
+        double auto = volvis.render.RaycastRenderer.step(d.volume(), state.settings().toBuilder().step(0).build());
+        double value = chosen > 0 ? Math.max(lo, Math.min(hi, chosen)) : Math.max(lo, Math.min(hi, auto));
         SpinnerNumberModel m = (SpinnerNumberModel) step.getModel();
         if (((Number) m.getMinimum()).doubleValue() != lo || ((Number) m.getMaximum()).doubleValue() != hi) {
             step.setModel(new SpinnerNumberModel(value, lo, hi, lo));

@@ -4,7 +4,7 @@ package volvis.render;
  * Everything about how a frame is traced, apart from the scene and the camera. Immutable; made with
  * {@link #builder()} and changed copies with {@link #toBuilder()}.
  *
- * @param step             sample distance in world units along each ray; 0 means half the smallest voxel spacing
+ * @param step             sample distance in world units along each ray; 0 means half the smallest voxel spacing, or the least step that renders the volume where that is more (Frame#step)
  * @param jitter           fraction of a step by which each ray's start is shifted, from a fixed hash of the
  *                         pixel and {@code seed}; 0 turns it off
  * @param earlyTermination accumulated opacity at which compositing stops

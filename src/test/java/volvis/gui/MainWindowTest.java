@@ -3,6 +3,7 @@ package volvis.gui;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertSame;
@@ -798,7 +799,7 @@ class MainWindowTest {
         javax.swing.JCheckBox auto = fixture.checkBox(new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JCheckBox>(javax.swing.JCheckBox.class) {
             @Override
             protected boolean isMatching(javax.swing.JCheckBox b) {
-                return "half the smallest spacing".equals(b.getText());
+                return "automatic".equals(b.getText());
             }
         }).target();
         assertEquals(0.0, GuiActionRunner.execute(() -> window.state.settings().step()), "the automatic step");
@@ -810,6 +811,27 @@ class MainWindowTest {
         GuiActionRunner.execute(() -> window.load(mm));
         GuiTestSupport.waitFor("neghip", 60, () -> onEdt(() -> mm.equals(window.state.dataset().file())));
         assertEquals(10.0, GuiActionRunner.execute(() -> window.state.settings().step()), 1e-9, "500 became ten of neghip's unit spacings");
+
+        // spacings 0.001, 1 and 10: half the smallest (0.0005) would not render, and the control offers no less than the least
+        byte[] slabHeader = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 16 16 16\nspacings: 0.001 1 10\nencoding: raw\n\n"
+                .getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        byte[] slabData = new byte[16 * 16 * 16];
+        java.util.Arrays.fill(slabData, (byte) 100);
+        Path slab = tmp.resolve("slab.nrrd");
+        Files.write(slab, java.nio.ByteBuffer.allocate(slabHeader.length + slabData.length).put(slabHeader).put(slabData).array());
+        GuiActionRunner.execute(() -> auto.doClick());
+        assertEquals(0.0, GuiActionRunner.execute(() -> window.state.settings().step()), "automatic again");
+        GuiActionRunner.execute(() -> window.load(slab));
+        GuiTestSupport.waitFor("the slab", 60, () -> onEdt(() -> slab.equals(window.state.dataset().file())));
+        awaitFullFrame();
+        double least = GuiActionRunner.execute(() -> volvis.render.RaycastRenderer.leastStep(window.state.dataset().volume()));
+        assertTrue(least > 0.0005, "the least step " + least);
+        GuiActionRunner.execute(() -> auto.doClick());
+        assertEquals(least, GuiActionRunner.execute(() -> window.state.settings().step()), 1e-12, "unticked: the step the renderer took");
+        awaitFullFrame();
+        // rendered, not refused (half the smallest spacing failed the frame: "render failed" and a dialog)
+        assertNotEquals("render failed", GuiActionRunner.execute(() -> window.timingText()));
+        assertTrue(GuiActionRunner.execute(() -> window.timingText()).contains("full quality"), GuiActionRunner.execute(() -> window.timingText()));
     }
 
     @Test
