@@ -72,17 +72,16 @@ final class InfoCommand implements Callable<Integer> {
                 JsonObject f = new JsonObject();
                 f.addProperty("name", fi.name());
                 f.addProperty("type", fi.type().label());
-                if (nonFinite[i] < values[i]) {
-                    f.addProperty("min", min[i]);
-                    f.addProperty("max", max[i]);
-                }
+                // null where no value is finite: the keys stay, as scripts read them
+                f.addProperty("min", nonFinite[i] < values[i] ? min[i] : null);
+                f.addProperty("max", nonFinite[i] < values[i] ? max[i] : null);
                 f.addProperty("nonFinite", nonFinite[i]);
                 fields.add(f);
             }
             o.add("fields", fields);
             o.addProperty("timeSteps", d.steps());
             o.add("times", array(d.times()));
-            out.println(new GsonBuilder().setPrettyPrinting().create().toJson(o));
+            out.println(new GsonBuilder().setPrettyPrinting().serializeNulls().create().toJson(o));
         } else {
             out.printf(Locale.ROOT, "file:       %s%n", file);
             out.printf(Locale.ROOT, "format:     %s%n", d.format());

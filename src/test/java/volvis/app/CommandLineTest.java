@@ -129,7 +129,12 @@ class CommandLineTest {
         JsonObject field = JsonParser.parseString(run("info", none.toString(), "--json").out()).getAsJsonObject()
                 .getAsJsonArray("fields").get(0).getAsJsonObject();
         assertEquals(8, field.get("nonFinite").getAsLong());
-        assertFalse(field.has("min") || field.has("max"), "no min or max: " + field);
+        assertTrue(field.get("min").isJsonNull() && field.get("max").isJsonNull(), "no min or max, the keys kept: " + field);
+        JsonObject some = JsonParser.parseString(run("info", mixed.toString(), "--json").out()).getAsJsonObject()
+                .getAsJsonArray("fields").get(0).getAsJsonObject();
+        assertEquals(1, some.get("min").getAsDouble());
+        assertEquals(8, some.get("max").getAsDouble());
+        assertEquals(2, some.get("nonFinite").getAsLong());
         // every mode draws background, not the constant the NaNs were replaced by (a white box before)
         for (String mode : new String[] {"mip", "minip", "average", "composite", "slicer", "tf2d"}) {
             Path png = tmp.resolve("none-" + mode + ".png");
@@ -179,8 +184,10 @@ class CommandLineTest {
             assertFalse(Files.exists(tmp.resolve("x.png")), "nothing written for " + String.join(" ", b));
         }
         // a step too small for the file's volume is a bad argument too, and names the file
-        for (String command : new String[] {"render", "bench"}) {
+        for (String command : new String[] {"render", "bench", "figure"}) {
             Run r = command.equals("bench") ? run(command, f, "--step", "0.0001", "--frames", "1")
+                    : command.equals("figure") ? run(command, f, "--out", png, "--size", "32", "--step", "0.0001", "--rows", "modes",
+                            "--cols", "inputs", "--modes", "mip,composite")
                     : run(command, f, "--out", png, "--size", "32", "--step", "0.0001");
             assertEquals(2, r.code(), command);
             assertTrue(r.err().startsWith("volvis: " + f + ": step 0.000100 is too small for the volume"), r.err());
