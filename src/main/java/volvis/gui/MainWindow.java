@@ -266,9 +266,15 @@ public final class MainWindow extends JFrame {
                 status.setText(why);
             }
         });
-        p.controller.setFullFrameListener(() -> {
-            if (p == selected) {
+        p.controller.setRequestListener(full -> {
+            if (p != selected) {
+                return;
+            }
+            if (full) {
                 slowFrame.restart();
+            } else {
+                // an interaction (or the wait for the gradient) supersedes the full frame
+                slowFrame.stop();
             }
         });
         p.controller.setStatsListener(s -> {
@@ -278,7 +284,10 @@ public final class MainWindow extends JFrame {
             if (p != selected) {
                 return;
             }
-            slowFrame.stop();
+            if (s == null || !s.interactive()) {
+                // the full frame has come (or failed); an interactive one still in flight says nothing of it
+                slowFrame.stop();
+            }
             if (s == null) {
                 timing.setText("render failed");
                 return;

@@ -158,6 +158,7 @@ final class RenderController implements AutoCloseable {
                         shownVolume = d.volume();
                     }
                 }
+                requestListener.accept(false);
                 return;
             }
             // shown unshaded meanwhile (or for good, if the gradient does not fit in memory)
@@ -173,16 +174,18 @@ final class RenderController implements AutoCloseable {
         Scene scene = snapshot(d);
         scheduler.submit(new FrameScheduler.Request(this, scene, view.cameraForFrame(size.width, size.height), size.width, size.height,
                 b.build(), refinement, awaiting, without, generation()));
-        if (!interactive) {
-            fullFrameListener.run();
-        }
+        requestListener.accept(!interactive);
     }
 
-    private Runnable fullFrameListener = () -> { };
+    private Consumer<Boolean> requestListener = full -> { };
 
-    /** Told (on the event thread) when a full-quality frame is asked for: a slow one can then be said to be on its way. */
-    void setFullFrameListener(Runnable l) {
-        fullFrameListener = l;
+    /**
+     * Told (on the event thread) of each frame asked for, true for a full-quality one, false for an interactive one or
+     * none (the view waits for the gradient): a slow full frame can then be said to be on its way, until another
+     * request supersedes it.
+     */
+    void setRequestListener(Consumer<Boolean> l) {
+        requestListener = l;
     }
 
     /** Starts the gradient of {@code d} (if it is not done, running or failed). Event thread. */
