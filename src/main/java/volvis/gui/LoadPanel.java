@@ -176,7 +176,7 @@ final class LoadPanel extends JPanel {
         spacing.setText(num(s[0]) + "  " + num(s[1]) + "  " + num(s[2]));
         origin.setText(num(o[0]) + "  " + num(o[1]) + "  " + num(o[2]));
         type.setText(v.type().label());
-        range.setText(num(v.min()) + " .. " + num(v.max()));
+        range.setText(rangeText(v));
         long values = v.voxelCount() * 4;
         long gradient = v.voxelCount() * (d.gradient() != null ? d.gradient().bytesPerVoxel()
                 : volvis.volume.GradientVolume.bytesPerVoxel(v.voxelCount()));
@@ -187,5 +187,14 @@ final class LoadPanel extends JPanel {
             memory.setText(volvis.volume.MemoryBudget.formatBytes(values) + " (volume; the gradient would add "
                     + volvis.volume.MemoryBudget.formatBytes(gradient) + ")");
         }
+    }
+
+    /** "0 .. 255", with "(12 NaN or infinite)" when some values were, or "no finite values" when all were. */
+    static String rangeText(volvis.volume.Volume v) {
+        long bad = v.nonFiniteCount();
+        if (bad == v.voxelCount()) {
+            return "no finite values";
+        }
+        return num(v.min()) + " .. " + num(v.max()) + (bad > 0 ? "  (" + bad + " NaN or infinite)" : "");
     }
 }
