@@ -131,7 +131,9 @@ final class ReferenceRenderer {
         double[] up = {back[1] * right[2] - back[2] * right[1], back[2] * right[0] - back[0] * right[2],
             back[0] * right[1] - back[1] * right[0]};
         double tan = Math.tan(Math.toRadians(15));
-        double step = s.step() > 0 ? s.step() : 0.5 * Math.min(sp[0], Math.min(sp[1], sp[2]));
+        // the default: half the smallest spacing, but no less than the diagonal in 10^5 − 1 steps and a thousandth
+        double least = 1.001 * Math.sqrt(ext[0] * ext[0] + ext[1] * ext[1] + ext[2] * ext[2]) / (Frame.MAX_SAMPLES_PER_RAY - 1);
+        double step = s.step() > 0 ? s.step() : Math.max(0.5 * Math.min(sp[0], Math.min(sp[1], sp[2])), least);
         boolean flat = nx == 1 || ny == 1 || nz == 1;
         double jitter = flat ? 0 : s.jitter();
         double[][] out = new double[size * size][];
