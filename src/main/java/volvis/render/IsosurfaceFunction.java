@@ -80,6 +80,14 @@ final class IsosurfaceFunction implements RayFunction {
             float nz = rr.cut ? rr.cutNz : flatAxis == 2 ? 1f : 0f;
             face(sample(0), nx, ny, nz);
         }
+        if (rr.samples > 0 && rr.entry < 0) {
+            // the jitter's gap between the entry and the first sample: a surface there would be missed
+            float v0 = f.sample(rr.entryX, rr.entryY, rr.entryZ);
+            float v1 = sample(0);
+            if (!Float.isNaN(v0) && !Float.isNaN(v1)) {
+                crossings(v0, v1, rr.entry, -rr.entry);
+            }
+        }
         float prev = Float.NaN;
         int end;
         while ((end = w.nextRun()) >= 0) {
@@ -88,7 +96,7 @@ final class IsosurfaceFunction implements RayFunction {
                 int s = w.first;
                 float v = sample(s);
                 if (!Float.isNaN(prev)) {
-                    crossings(prev, v, s);
+                    crossings(prev, v, s - 1, 1f);
                 }
                 // its last sample (the first again for a run of one)
                 prev = sample(end);
@@ -96,7 +104,7 @@ final class IsosurfaceFunction implements RayFunction {
                 for (int s = w.first; s <= end; s++) {
                     float v = sample(s);
                     if (!Float.isNaN(prev) && !Float.isNaN(v)) {
-                        crossings(prev, v, s);
+                        crossings(prev, v, s - 1, 1f);
                         if (a >= stop) {
                             break;
                         }
@@ -106,6 +114,15 @@ final class IsosurfaceFunction implements RayFunction {
             }
             if (a >= stop) {
                 break;
+            }
+        }
+        int last = rr.samples - 1;
+        if (last >= 0 && a < stop && rr.exit > last) {
+            // the piece after the last sample, up to a step before the exit: a surface against the far face is there
+            float v0 = sample(last);
+            float v1 = f.sample(rr.exitX, rr.exitY, rr.exitZ);
+            if (!Float.isNaN(v0) && !Float.isNaN(v1)) {
+                crossings(v0, v1, last, rr.exit - last);
             }
         }
         ray = null;
@@ -123,14 +140,17 @@ final class IsosurfaceFunction implements RayFunction {
         return f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
     }
 
-    /** Composites the crossings between samples s − 1 (value v0) and s (value v1), nearest first. */
-    private void crossings(float v0, float v1, int s) {
+    /**
+     * Composites the crossings between the points s0 (value v0) and s0 + span (value v1) of the ray, in sample
+     * numbers (span 1 between two samples, less for the pieces at the entry and the exit), nearest first.
+     */
+    private void crossings(float v0, float v1, float s0, float span) {
         final float[] iso = f.isoValues;
         int n = 0;
         for (int j = 0; j < iso.length; j++) {
             float c = iso[j];
             if ((v0 < c) != (v1 < c)) {
-                float t = refine(c, v0 < c, s - 1);
+                float t = refine(c, v0 < c, s0, span);
                 // insertion by position, for front-to-back order
                 int k = n++;
                 while (k > 0 && hitT[k - 1] > t) {
@@ -143,17 +163,17 @@ final class IsosurfaceFunction implements RayFunction {
             }
         }
         for (int k = 0; k < n && a < f.earlyTermination; k++) {
-            shade(s - 1 + hitT[k], hitJ[k]);
+            shade(s0 + hitT[k] * span, hitJ[k]);
         }
     }
 
     /**
-     * Where in [0, 1) steps past sample s0 the field crosses c, given that it lies on the side {@code below0}
-     * says at 0 and on the other at 1. The bracket is kept as 1 + t, in [1, 2), where floats lie evenly 2^-23
+     * Where in [0, 1) of the span past point s0 (in sample numbers) the field crosses c, given that it lies on the
+     * side {@code below0} says at 0 and on the other at 1. The bracket is kept as 1 + t, in [1, 2), where floats lie evenly 2^-23
      * apart, and halved until no float lies strictly inside it (23 halvings): its near end is the crossing, to
      * that precision, whatever the field does between.
      */
-    private float refine(float c, boolean below0, int s0) {
+    private float refine(float c, boolean below0, float s0, float span) {
         float lo = 1f;
         float hi = 2f;
         while (true) {
@@ -161,7 +181,7 @@ final class IsosurfaceFunction implements RayFunction {
             if (!(mid > lo && mid < hi)) {
                 return lo - 1f;
             }
-            if ((sample(s0 + (mid - 1f)) < c) == below0) {
+            if ((sample(s0 + (mid - 1f) * span) < c) == below0) {
                 lo = mid;
             } else {
                 hi = mid;

@@ -247,4 +247,27 @@ class DegenerateInputTest {
             }
         }
     }
+
+    @Test
+    void anIsosurfaceAgainstTheFarFaceOrInTheJittersGapIsDrawn() {
+        // 100 on the far slice (z = 0), 0 elsewhere: from +z the field crosses 60 at z = 0.4, after the last sample
+        // (z = 0.499, 50.1) and before the exit; it was missed, and so drew nothing
+        Volume v = zVolume(32, 32, false, 0);
+        Scene scene = RenderTestSupport.scene(v, RenderTestSupport.flat(1, 1, 1, 0.5), true);
+        RenderSettings iso = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(volvis.render.Isosurface.at(60)))
+                .jitter(0).build();
+        // the same slab on the near slice, seen with jitter: the crossing at z = 30.6 may lie before the first sample
+        Volume near = zVolume(32, 32, false, 31);
+        Scene nearScene = RenderTestSupport.scene(near, RenderTestSupport.flat(1, 1, 1, 0.5), true);
+        try (RaycastRenderer r = new RaycastRenderer(1)) {
+            for (RenderResult img : new RenderResult[] {r.render(scene, Camera.resetFor(v, 0, 0, 1), 32, 32, iso),
+                    r.render(nearScene, Camera.resetFor(near, 0, 0, 1), 32, 32, iso.toBuilder().jitter(1).build())}) {
+                for (int y = 12; y < 20; y++) {
+                    for (int x = 12; x < 20; x++) {
+                        assertTrue(Pixels.green(img.pixel(x, y)) > 100, "the surface at " + x + ", " + y + ": " + Pixels.green(img.pixel(x, y)));
+                    }
+                }
+            }
+        }
+    }
 }
