@@ -428,7 +428,8 @@ public final class MainWindow extends JFrame {
         state.select(p.state);
         updateTitle();
         Dataset d = p.state.dataset();
-        if (d != null) {
+        // a load's progress stays until it ends (it names its own outcome)
+        if (d != null && !loads.isLoading()) {
             status.setText(d.label());
         }
     }
