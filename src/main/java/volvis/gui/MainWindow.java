@@ -494,7 +494,8 @@ public final class MainWindow extends JFrame {
             panes.add(p);
             wire(p);
             if (linkCameras) {
-                p.view.useCamera(selected.view.camera());
+                // turning with the selected pane, framed (until it shows a file of its own) on the selected pane's volume
+                p.view.useCamera(selected.view.camera().linkedTo(selected.view.camera()));
             }
             p.state.setSettings(selected.state.settings());
             if (template != null) {
@@ -528,7 +529,8 @@ public final class MainWindow extends JFrame {
         ViewCamera shared = selected.view.camera();
         for (Pane p : panes) {
             if (p != selected) {
-                p.view.useCamera(on ? shared : shared.copy());
+                // each pane keeps framing its own volume: linked, it turns, zooms and pans with the selected one
+                p.view.useCamera(on ? p.view.camera().linkedTo(shared) : p.view.camera().copy());
                 p.controller.requestFrame(false);
             }
         }

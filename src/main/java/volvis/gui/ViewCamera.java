@@ -12,38 +12,82 @@ import volvis.volume.Volume;
 final class ViewCamera {
     static final double NEAR_FRACTION = 0.01;
 
-    /** Camera from world rotation, row-major: row r is camera axis r in world coordinates. */
-    private final double[] rotation = new double[9];
+    /**
+     * What linked views share: the turn, the reset view's rotation, and the zoom and pan as shares of each view's own
+     * fit, so that views of volumes of any sizes turn, zoom and pan together, each framing its own volume.
+     */
+    private static final class Pose {
+        /** Camera from world rotation, row-major: row r is camera axis r in world coordinates. */
+        final double[] rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        /**
+         * The rotation the reset view starts from, rows right, up, back in world coordinates: the identity (DESIGN.md's
+         * camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
+         */
+        double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        /** The eye's distance over the fitted distance. */
+        double zoom = 1;
+        /** The pan, in fitted distances. */
+        double panX;
+        double panY;
+
+        Pose copy() {
+            Pose p = new Pose();
+            System.arraycopy(rotation, 0, p.rotation, 0, 9);
+            p.home = home.clone();
+            p.zoom = zoom;
+            p.panX = panX;
+            p.panY = panY;
+            return p;
+        }
+    }
+
+    private final Pose pose;
+    /** This view's own frame: the centre it turns about and the distance at which its volume fits. */
     private double[] centre = {0, 0, 0};
-    private double distance = 1;
-    private double panX;
-    private double panY;
     private double fitDistance = 1;
+
+    ViewCamera() {
+        this(new Pose());
+    }
+
+    private ViewCamera(Pose pose) {
+        this.pose = pose;
+    }
 
     /** A camera in the same place, turned and moved on its own from now on. */
     ViewCamera copy() {
-        ViewCamera c = new ViewCamera();
-        System.arraycopy(rotation, 0, c.rotation, 0, 9);
+        ViewCamera c = new ViewCamera(pose.copy());
         c.centre = centre.clone();
-        c.distance = distance;
-        c.panX = panX;
-        c.panY = panY;
         c.fitDistance = fitDistance;
-        c.home = home.clone();
         return c;
     }
 
+    /**
+     * A camera that turns, zooms and pans with {@code other} (the same pose, not a copy) about this one's own volume:
+     * what a linked view of another file uses.
+     */
+    ViewCamera linkedTo(ViewCamera other) {
+        ViewCamera c = new ViewCamera(other.pose);
+        c.centre = centre.clone();
+        c.fitDistance = fitDistance;
+        return c;
+    }
+
+    /** True if this camera and {@code other} turn together. */
+    boolean linkedWith(ViewCamera other) {
+        return pose == other.pose;
+    }
+
     void reset(Volume v) {
-        centre = v.centre();
-        fitDistance = Camera.fitDistance(Camera.boundingRadius(v), Camera.DEFAULT_FOV_Y);
+        frame(v);
         reset();
     }
 
-    /**
-     * The rotation the reset view starts from, rows right, up, back in world coordinates: the
-     * identity (DESIGN.md's camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
-     */
-    private double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    /** Frames {@code v}: its centre to turn about and its fitted distance, the pose kept. */
+    void frame(Volume v) {
+        centre = v.centre();
+        fitDistance = Camera.fitDistance(Camera.boundingRadius(v), Camera.DEFAULT_FOV_Y);
+    }
 
     /**
      * Makes the reset view look at the front of a body whose world frame is {@code frame}: from
@@ -52,11 +96,11 @@ final class ViewCamera {
      */
     void resetFacing(Volume v, String frame) {
         if ("RAS".equals(frame)) {
-            home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
+            pose.home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
         } else if ("LPS".equals(frame)) {
-            home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
+            pose.home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
         } else {
-            home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            pose.home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
         }
         reset(v);
     }
@@ -68,14 +112,15 @@ final class ViewCamera {
      */
     void face(double[] back) {
         double[] b = unit(back);
+        double[] home = pose.home;
         double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
         double[] right = cross(up, b);
-        System.arraycopy(right, 0, rotation, 0, 3);
-        System.arraycopy(up, 0, rotation, 3, 3);
-        System.arraycopy(b, 0, rotation, 6, 3);
-        distance = fitDistance;
-        panX = 0;
-        panY = 0;
+        System.arraycopy(right, 0, pose.rotation, 0, 3);
+        System.arraycopy(up, 0, pose.rotation, 3, 3);
+        System.arraycopy(b, 0, pose.rotation, 6, 3);
+        pose.zoom = 1;
+        pose.panX = 0;
+        pose.panY = 0;
     }
 
     private static double[] cross(double[] a, double[] b) {
@@ -88,10 +133,10 @@ final class ViewCamera {
     }
 
     void reset() {
-        System.arraycopy(home, 0, rotation, 0, 9);
-        distance = fitDistance;
-        panX = 0;
-        panY = 0;
+        System.arraycopy(pose.home, 0, pose.rotation, 0, 9);
+        pose.zoom = 1;
+        pose.panX = 0;
+        pose.panY = 0;
     }
 
     /** Turns the volume by {@code angle} radians about {@code axis}, given in camera coordinates. */
@@ -111,6 +156,7 @@ final class ViewCamera {
             t * x * y + s * z, t * y * y + c, t * y * z - s * x,
             t * x * z - s * y, t * y * z + s * x, t * z * z + c,
         };
+        double[] rotation = pose.rotation;
         double[] out = new double[9];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -121,9 +167,9 @@ final class ViewCamera {
         System.arraycopy(out, 0, rotation, 0, 9);
     }
 
-    /** Moves the eye closer (factor below 1) or farther. */
+    /** Moves the eye closer (factor below 1) or farther, between a twentieth of the fitted distance and twenty times it. */
     void zoom(double factor) {
-        distance = Math.max(fitDistance * 0.05, Math.min(fitDistance * 20, distance * factor));
+        pose.zoom = Math.max(0.05, Math.min(20, pose.zoom * factor));
     }
 
     /**
@@ -133,8 +179,8 @@ final class ViewCamera {
     void pan(double dx, double dy, int width, int height) {
         double d = viewDistance(width / (double) Math.max(1, height));
         double worldPerPixel = 2 * d * Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2)) / Math.max(1, height);
-        panX -= dx * worldPerPixel;
-        panY += dy * worldPerPixel;
+        pose.panX -= dx * worldPerPixel / fitDistance;
+        pose.panY += dy * worldPerPixel / fitDistance;
     }
 
     /** Column-major modelview: translate(−pan, −distance) · rotation · translate(−centre). */
@@ -147,17 +193,12 @@ final class ViewCamera {
      * comparison) the eye moves back so that the volume fits across as well as up and down.
      */
     double[] modelview(double aspect) {
-        double saved = distance;
-        distance = viewDistance(aspect);
-        try {
-            return modelviewAtDistance();
-        } finally {
-            distance = saved;
-        }
+        return modelviewAtDistance(viewDistance(aspect));
     }
 
     /** The eye's distance from the centre in a viewport of this aspect ratio: farther in one narrower than it is tall. */
     private double viewDistance(double aspect) {
+        double distance = pose.zoom * fitDistance;
         if (aspect < 1 && aspect > 0) {
             double t = Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
             double across = Math.atan(t * aspect);
@@ -166,7 +207,8 @@ final class ViewCamera {
         return distance;
     }
 
-    private double[] modelviewAtDistance() {
+    private double[] modelviewAtDistance(double distance) {
+        double[] rotation = pose.rotation;
         double[] m = new double[16];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -177,8 +219,8 @@ final class ViewCamera {
         for (int i = 0; i < 3; i++) {
             rc[i] = rotation[3 * i] * centre[0] + rotation[3 * i + 1] * centre[1] + rotation[3 * i + 2] * centre[2];
         }
-        m[12] = -rc[0] - panX;
-        m[13] = -rc[1] - panY;
+        m[12] = -rc[0] - pose.panX * fitDistance;
+        m[13] = -rc[1] - pose.panY * fitDistance;
         m[14] = -rc[2] - distance;
         m[15] = 1;
         return m;
@@ -187,6 +229,7 @@ final class ViewCamera {
     /** Column-major perspective projection for a viewport of this aspect ratio (width / height). */
     double[] projection(double aspect) {
         double f = 1 / Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
+        double distance = pose.zoom * fitDistance;
         double near = Math.max(1e-3, distance * NEAR_FRACTION);
         double far = distance + 4 * fitDistance;
         double[] p = new double[16];

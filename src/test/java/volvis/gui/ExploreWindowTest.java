@@ -245,6 +245,51 @@ class ExploreWindowTest {
     }
 
     @Test
+    void linkedPanesOfFilesOfDifferentSizesEachFrameTheirOwnVolume() throws Exception {
+        sideBySide();
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        // the brain (about 200 units) beside the asteroid run (millions): the shared camera was fitted to the last file
+        // opened, so the other pane saw its volume from inside or as a dot, and Reset view could not mend it
+        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> window.load(brain));
+        GuiTestSupport.waitFor("the brain on the right", 60, () -> onEdt(() -> brain.equals(right.state.dataset().file())));
+        awaitFull(left);
+        awaitFull(right);
+        assertTrue(GuiActionRunner.execute(() -> left.view.camera().linkedWith(right.view.camera())), "linked");
+        for (Pane p : List.of(left, right)) {
+            double[] own = GuiActionRunner.execute(() -> {
+                ViewCamera c = new ViewCamera();
+                c.reset(p.state.dataset().volume());
+                return c.modelview();
+            });
+            assertArrayEquals(own, GuiActionRunner.execute(() -> p.view.camera().modelview()), 1e-9 * Math.abs(own[14]),
+                    p.state.dataset().file() + " framed on its own volume");
+        }
+        // a turn of one turns both (the same rotation), each about its own centre
+        drag(left);
+        awaitFull(left);
+        awaitFull(right);
+        double[] l = GuiActionRunner.execute(() -> left.view.camera().modelview());
+        double[] r = GuiActionRunner.execute(() -> right.view.camera().modelview());
+        for (int k : new int[] {0, 1, 2, 4, 5, 6, 8, 9, 10}) {
+            assertEquals(l[k], r[k], 1e-12, "the rotation's entry " + k);
+        }
+        assertFalse(java.util.Arrays.equals(l, r), "each about its own centre");
+        // unlinked and reset, the left pane frames its own volume again
+        fixture.checkBox("compare-link-cameras").uncheck();
+        GuiTestSupport.clickAt(robot, left.view, new Point(20, 20));
+        GuiActionRunner.execute(() -> window.resetView());
+        double[] own = GuiActionRunner.execute(() -> {
+            ViewCamera c = new ViewCamera();
+            c.reset(left.state.dataset().volume());
+            return c.modelview();
+        });
+        assertArrayEquals(own, GuiActionRunner.execute(() -> left.view.camera().modelview()), 1e-9 * Math.abs(own[14]));
+    }
+
+    @Test
     void theStatusBarNamesTheSelectedPaneNotOneThatFollowedIt() throws Exception {
         sideBySide();
         Pane left = window.panes.get(0);

@@ -130,4 +130,46 @@ class ViewCameraTest {
         }
         assertEquals(0, m[0] * m[1] + m[4] * m[5] + m[8] * m[9], 1e-12);
     }
+
+    @Test
+    void linkedCamerasTurnZoomAndPanTogetherEachFramingItsOwnVolume() {
+        // a volume a hundred thousand times larger, as the asteroid run beside a brain
+        Volume big = new Volume("big", DataType.BYTE, new int[] {10, 10, 10}, new double[] {5e4, 5e4, 5e4},
+                new double[] {1e6, 0, 0}, new float[1000]);
+        ViewCamera a = new ViewCamera();
+        a.reset(V);
+        ViewCamera b = new ViewCamera().linkedTo(a);
+        b.reset(big);
+        // each at its own fitted distance, about its own centre: both reset views are DESIGN.md's camera of their volume
+        a.reset(V);
+        assertSameRays(Camera.resetFor(V, 0, 0, 1), a.camera(1), 64, 64);
+        assertSameRays(Camera.resetFor(big, 0, 0, 1), b.camera(1), 64, 64);
+        // a turn and a zoom of one are the other's, in its own frame
+        a.rotate(new double[] {0, 1, 0}, Math.toRadians(40));
+        a.zoom(0.5);
+        ViewCamera expectA = new ViewCamera();
+        expectA.reset(V);
+        expectA.rotate(new double[] {0, 1, 0}, Math.toRadians(40));
+        expectA.zoom(0.5);
+        ViewCamera expectB = new ViewCamera();
+        expectB.reset(big);
+        expectB.rotate(new double[] {0, 1, 0}, Math.toRadians(40));
+        expectB.zoom(0.5);
+        assertSameRays(expectA.camera(1), a.camera(1), 64, 64);
+        assertSameRays(expectB.camera(1), b.camera(1), 64, 64);
+        // a pan is a share of each one's fit: the same pixels move
+        b.pan(10, 0, 100, 100);
+        expectA.pan(10, 0, 100, 100);
+        assertArrayEquals(expectA.modelview(), a.modelview(), 1e-9);
+        // unlinked, each goes its own way
+        ViewCamera alone = b.copy();
+        alone.reset();
+        assertArrayEquals(expectA.modelview(), a.modelview(), 1e-9, "a copy's reset leaves the pose it was copied from");
+        assertEquals(true, b.linkedWith(a));
+        assertEquals(false, alone.linkedWith(a));
+        // a reset of one resets both, each to its own volume's view
+        b.reset();
+        assertSameRays(Camera.resetFor(V, 0, 0, 1), a.camera(1), 64, 64);
+        assertSameRays(Camera.resetFor(big, 0, 0, 1), b.camera(1), 64, 64);
+    }
 }
