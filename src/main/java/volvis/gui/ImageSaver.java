@@ -65,16 +65,13 @@ final class ImageSaver {
         if (answer == null) {
             return;
         }
-        String[] parts = answer.toLowerCase(Locale.ROOT).split("[x*, ]+");
-        int w;
-        int h;
-        try {
-            w = Integer.parseInt(parts[0].trim());
-            h = parts.length > 1 ? Integer.parseInt(parts[1].trim()) : w;
-        } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
+        int[] size = parseSize(answer);
+        if (size == null) {
             MainWindow.reportError(parent, "Save image", "'" + answer + "' is not a size such as 1024 x 768");
             return;
         }
+        int w = size[0];
+        int h = size[1];
         if (w < 1 || h < 1 || w > 16384 || h > 16384) {
             MainWindow.reportError(parent, "Save image", "the size must lie between 1 and 16384 pixels a side");
             return;
@@ -244,5 +241,20 @@ final class ImageSaver {
         double[] q = p.clone();
         q[0] = p[0] * oldAspect / newAspect;
         return q;
+    }
+
+    /**
+     * {width, height} from an answer such as "1024 x 768", "1024x768", "1024*768", "1024, 768" or "1024" (square),
+     * spaces around it allowed; null if it is none of these.
+     */
+    static int[] parseSize(String answer) {
+        String[] parts = answer.trim().toLowerCase(Locale.ROOT).split("[x*, ]+");
+        try {
+            int w = Integer.parseInt(parts[0]);
+            int h = parts.length > 1 ? Integer.parseInt(parts[1]) : w;
+            return parts.length <= 2 ? new int[] {w, h} : null;
+        } catch (NumberFormatException e) {
+            return null;
+        }
     }
 }

@@ -21,6 +21,10 @@ final class LoadController {
         void loaded(Path file);
 
         void error(String title, String message);
+
+        /** {@code file} could not be opened, and is not there (deleted or moved since it was listed). */
+        default void missing(Path file) {
+        }
     }
 
     private final LoadPanel panel;
@@ -129,6 +133,9 @@ final class LoadController {
                     String msg = c instanceof OutOfMemoryError ? what + ": not enough memory (" + c.getMessage() + ")"
                             : (c.getMessage() != null ? c.getMessage() : c.toString());
                     host.status("Could not open " + what + "; " + keep + " stays");
+                    if (file != null && !java.nio.file.Files.exists(file)) {
+                        host.missing(file);
+                    }
                     host.error("Cannot open file", msg);
                 }
             }

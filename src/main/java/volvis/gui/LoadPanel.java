@@ -83,7 +83,20 @@ final class LoadPanel extends JPanel {
         recent.addMouseListener(new java.awt.event.MouseAdapter() {
             @Override
             public void mouseClicked(java.awt.event.MouseEvent e) {
-                if (e.getClickCount() == 2 && recent.getSelectedValue() != null) {
+                // on an entry: JList selects the nearest row for a click below the last one
+                int i = recent.locationToIndex(e.getPoint());
+                java.awt.Rectangle cell = i >= 0 ? recent.getCellBounds(i, i) : null;
+                if (e.getClickCount() == 2 && cell != null && cell.contains(e.getPoint())) {
+                    open.accept(recent.getModel().getElementAt(i));
+                }
+            }
+        });
+        // Enter opens the selected entry, as a double click does
+        recent.getInputMap(javax.swing.JComponent.WHEN_FOCUSED).put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_ENTER, 0), "open-recent");
+        recent.getActionMap().put("open-recent", new javax.swing.AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                if (recent.getSelectedValue() != null) {
                     open.accept(recent.getSelectedValue());
                 }
             }
@@ -196,5 +209,10 @@ final class LoadPanel extends JPanel {
             return "no finite values";
         }
         return num(v.min()) + " .. " + num(v.max()) + (bad > 0 ? "  (" + bad + " NaN or infinite)" : "");
+    }
+
+    /** The recent files' list (for tests). */
+    JList<Path> recentList() {
+        return recent;
     }
 }

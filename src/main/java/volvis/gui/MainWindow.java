@@ -85,7 +85,7 @@ public final class MainWindow extends JFrame {
         t.setDaemon(true);
         return t;
     });
-    private final RecentFiles recent = RecentFiles.forUser();
+    final RecentFiles recent = RecentFiles.forUser();
     private final LoadController loads;
     private final ImageSaver saver;
     private boolean linkCameras = true;
@@ -125,6 +125,13 @@ public final class MainWindow extends JFrame {
                 if (problem != null) {
                     status.setText(status.getText() + "; " + problem);
                 }
+            }
+
+            @Override
+            public void missing(Path file) {
+                // a listed file deleted or moved since: off the list
+                recent.remove(file);
+                updateRecentMenu();
             }
 
             @Override
@@ -1091,11 +1098,17 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    private void updateRecentMenu() {
+    void updateRecentMenu() {
         recentMenu.removeAll();
         List<Path> files = recent.list();
         for (Path p : files) {
-            recentMenu.add(WindowActions.item(p.getFileName().toString(), null, () -> load(p)));
+            // the name, and its folder's where two entries share a name; the whole path as the tip
+            String name = String.valueOf(p.getFileName());
+            boolean twin = files.stream().filter(q -> name.equals(String.valueOf(q.getFileName()))).count() > 1;
+            javax.swing.JMenuItem item = WindowActions.item(twin && p.getParent() != null ? name + "  (" + p.getParent() + ")" : name,
+                    null, () -> load(p));
+            item.setToolTipText(p.toString());
+            recentMenu.add(item);
         }
         recentMenu.setEnabled(!files.isEmpty());
         loadPanel.setRecent(files);

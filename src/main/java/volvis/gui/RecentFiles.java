@@ -58,11 +58,33 @@ final class RecentFiles {
                     node.put("recent." + i, value);
                 }
             }
-            setLastFolder(java.nio.file.Files.isDirectory(abs) ? abs : abs.getParent());
+            // the folder holding what was opened, a series folder's too: the dialogs then show it among its neighbours,
+            // and an image saved next is not put inside the run
+            setLastFolder(abs.getParent() != null ? abs.getParent() : abs);
             node.flush();
             return null;
         } catch (BackingStoreException | RuntimeException e) {
             return "the recent files could not be saved (" + (e.getMessage() != null ? e.getMessage() : e.toString()) + ")";
+        }
+    }
+
+    /** Takes {@code file} off the list (it is not there any more); the rest keep their order. */
+    void remove(Path file) {
+        Path abs = file.toAbsolutePath().normalize();
+        List<Path> l = new ArrayList<>(list());
+        if (l.remove(abs)) {
+            try {
+                for (int i = 0; i < MAX; i++) {
+                    if (i < l.size()) {
+                        node.put("recent." + i, l.get(i).toString());
+                    } else {
+                        node.remove("recent." + i);
+                    }
+                }
+                node.flush();
+            } catch (BackingStoreException | RuntimeException e) {
+                // the list stays as it was stored: the next open of the file says again that it is gone
+            }
         }
     }
 

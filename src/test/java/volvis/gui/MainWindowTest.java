@@ -325,6 +325,54 @@ class MainWindowTest {
     }
 
     @Test
+    void theRecentFilesOpenFromAnEntryNotFromBelowThemTellTwinsApartAndForgetAFileThatIsGone() throws Exception {
+        // an empty list to start from (other tests' files are in it: the preferences root is the build's own)
+        GuiActionRunner.execute(() -> {
+            window.recent.list().forEach(window.recent::remove);
+            window.updateRecentMenu();
+        });
+        Path a = TestData.dataset("fld/neghip.fld");
+        Path twin = Files.createDirectories(tmp.resolve("copy")).resolve("neghip.fld");
+        Files.copy(a, twin);
+        for (Path f : List.of(a, twin)) {
+            GuiActionRunner.execute(() -> window.load(f));
+            GuiTestSupport.waitFor(f + " loaded", 60, () -> onEdt(() -> window.state.dataset() != null && f.equals(window.state.dataset().file())));
+        }
+        awaitFullFrame();
+        // the menu names twins with their folders, and every entry has its whole path as the tip
+        java.util.List<String> labels = GuiActionRunner.execute(() -> java.util.stream.IntStream.range(0, 2)
+                .mapToObj(i -> window.recentMenu.getItem(i).getText() + " | " + window.recentMenu.getItem(i).getToolTipText()).toList());
+        assertEquals("neghip.fld  (" + twin.toAbsolutePath().normalize().getParent() + ") | " + twin.toAbsolutePath().normalize(), labels.get(0));
+        assertEquals("neghip.fld  (" + a.toAbsolutePath().normalize().getParent() + ") | " + a.toAbsolutePath().normalize(), labels.get(1));
+        // a double click below the last entry opens nothing (JList selects the nearest row there)
+        selectTab("Load");
+        javax.swing.JList<Path> list = window.loadPanel.recentList();
+        java.awt.Rectangle last = GuiActionRunner.execute(() -> list.getCellBounds(list.getModel().getSize() - 1, list.getModel().getSize() - 1));
+        assertTrue(GuiActionRunner.execute(() -> list.getHeight()) > last.y + last.height + 10, "room below the entries");
+        var shown = GuiActionRunner.execute(() -> window.state.dataset());
+        robot.click(list, new Point(last.x + 10, last.y + last.height + 8), MouseButton.LEFT_BUTTON, 2);
+        robot.waitForIdle();
+        Thread.sleep(500);
+        assertSame(shown, GuiActionRunner.execute(() -> window.state.dataset()), "nothing opened");
+        // Enter on an entry opens it: the first (the copy) is shown; the second, the shared one
+        GuiActionRunner.execute(() -> list.setSelectedIndex(1));
+        robot.focusAndWaitForFocusGain(list);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_ENTER);
+        GuiTestSupport.waitFor("the entry opened", 60, () -> onEdt(() -> a.toAbsolutePath().normalize()
+                .equals(window.state.dataset().file().toAbsolutePath().normalize())));
+        // the copy deleted, then opened from the list: the error, and the list forgets it
+        Files.delete(twin);
+        GuiActionRunner.execute(() -> window.load(twin));
+        JOptionPaneFixture dialog = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        dialog.requireErrorMessage();
+        dialog.okButton().click();
+        GuiTestSupport.waitFor("the gone file off the list", 10, () -> onEdt(() -> !window.recentMenu.getItem(0).getToolTipText()
+                .equals(twin.toAbsolutePath().normalize().toString()) && list.getModel().getSize() >= 1
+                && !list.getModel().getElementAt(0).equals(twin.toAbsolutePath().normalize())));
+        assertEquals("neghip.fld", GuiActionRunner.execute(() -> window.recentMenu.getItem(0).getText()), "no twin left to tell apart");
+    }
+
+    @Test
     void aBadFileShowsTheErrorAndKeepsTheOldVolume() throws IOException {
         Path bad = Files.writeString(tmp.resolve("broken.fld"), "# AVS field file\nndim=3\ndim1=4\ndim2=4\ndim3=4\ndata=byte\n\f\fxx");
         var before = window.state.dataset();

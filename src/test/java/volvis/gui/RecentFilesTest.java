@@ -62,9 +62,29 @@ class RecentFilesTest {
         assertEquals(sub.toAbsolutePath().normalize().toFile(), r.lastFolder(), "a file: its folder");
         Path series = Files.createDirectories(tmp.resolve("series"));
         r.add(series);
-        assertEquals(series.toAbsolutePath().normalize().toFile(), r.lastFolder(), "a folder opened as a series: the folder itself");
+        assertEquals(tmp.toAbsolutePath().normalize().toFile(), r.lastFolder(), "a folder opened as a series: the folder holding it");
         // a folder that has gone since: the working one
-        Files.delete(series);
+        Path gone = Files.createDirectories(tmp.resolve("gone"));
+        r.add(Files.writeString(gone.resolve("b.vti"), ""));
+        Files.delete(gone.resolve("b.vti"));
+        Files.delete(gone);
         assertEquals(new java.io.File(System.getProperty("user.dir")), r.lastFolder());
+    }
+
+    @Test
+    void aFileRemovedFromTheListLeavesTheOthersInTheirOrder() throws Exception {
+        RecentFiles r = new RecentFiles(node);
+        Path a = Files.writeString(tmp.resolve("a.vti"), "");
+        Path b = Files.writeString(tmp.resolve("b.vti"), "");
+        Path c = Files.writeString(tmp.resolve("c.vti"), "");
+        r.add(a);
+        r.add(b);
+        r.add(c);
+        r.remove(b);
+        assertEquals(java.util.List.of(c.toAbsolutePath().normalize(), a.toAbsolutePath().normalize()), r.list());
+        // stored: a new reader of the node sees the same
+        assertEquals(r.list(), new RecentFiles(node).list());
+        r.remove(tmp.resolve("never.vti"));
+        assertEquals(2, r.list().size());
     }
 }
