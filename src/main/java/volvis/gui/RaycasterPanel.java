@@ -114,7 +114,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         });
         slicePosition.setName("slice-position");
         sliceWhere.setName("slice-where");
-        slicePosition.setToolTipText("The slice's position through the volume ([ and ] in the view move it a voxel)");
+        slicePosition.setToolTipText("The slice's position through the volume ([ and ] in the view move it a voxel, the view-aligned plane a hundredth of the way)");
         row(c, "Plane", sliceAxis);
         row(c, "Position", slicePosition);
         row(c, "", sliceWhere);
