@@ -28,8 +28,8 @@ final class TransferFunction2DPanel extends JPanel {
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
     final NumberSpinner base = new NumberSpinner("tf2d-intensity", 5, 1);
-    final NumberSpinner radius = new NumberSpinner("tf2d-radius", 4, 0.1);
-    final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 4, 0.01);
+    final NumberSpinner radius = new NumberSpinner("tf2d-radius", 6, 0.1);
+    final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 6, 0.01);
     private final JSlider opacitySlider = new JSlider(0, SLIDER_STEPS, SLIDER_STEPS / 2);
     private final JButton colour = new JButton("Colour...");
     private final JButton remove = new JButton("Remove");

@@ -32,7 +32,7 @@ final class TransferFunctionPanel extends JPanel {
     private final ViewerState state;
     final TransferFunctionView view;
     final NumberSpinner value = new NumberSpinner("tf-value", 6, 1);
-    final NumberSpinner opacity = new NumberSpinner("tf-opacity", 4, 0.01);
+    final NumberSpinner opacity = new NumberSpinner("tf-opacity", 6, 0.01);
     private final JButton colour = new JButton("Colour...");
     private final JButton delete = new JButton("Delete");
     final JLabel readout = new JLabel(" ");
