@@ -457,6 +457,9 @@ class TransferFunctionEditorTest {
         Path saved = tmp.resolve("mine.json");
         GuiActionRunner.execute(() -> window.tfPanel.savePreset(saved));
         assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "saved: nothing to lose");
+        // named as the file's preset, as Load names it (it said Custom)
+        GuiTestSupport.waitFor("the saved name", 10, () -> "mine".equals(on(() -> window.tfPanel.shownName())));
+        assertEquals("mine", on(() -> tf().name()));
 
         fixture.comboBox("tf-preset").selectItem("Hot");
         GuiTestSupport.waitFor("Hot shown", 10, () -> "Hot".equals(on(() -> window.tfPanel.shownName())));
