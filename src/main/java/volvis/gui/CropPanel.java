@@ -57,7 +57,10 @@ final class CropPanel extends JPanel {
         c.gridx = 0;
         c.gridwidth = 4;
         reset.setName("crop-reset");
-        reset.addActionListener(e -> state.setSettings(state.settings().toBuilder().crop(CropBox.FULL).build()));
+        reset.addActionListener(e -> {
+            problem.setText(" ");
+            state.setSettings(state.settings().toBuilder().crop(CropBox.FULL).build());
+        });
         add(reset, c);
         c.gridy++;
         clip.setName("clip");
@@ -84,12 +87,25 @@ final class CropPanel extends JPanel {
         ((JSpinner.DefaultEditor) offset.getEditor()).getTextField().setColumns(8);
         offset.addChangeListener(ev -> apply());
         add(offset, c);
+        c.gridy++;
+        c.gridx = 0;
+        c.gridwidth = 4;
+        problem.setName("crop-problem");
+        problem.setForeground(new java.awt.Color(0xE0, 0x70, 0x60));
+        add(problem, c);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.SETTINGS || ch == ViewerState.Change.DATASET) {
                 show(state.settings());
             }
         });
         show(state.settings());
+    }
+
+    /** Why the last entry was not taken (an empty box, a zero normal), or blank. */
+    final JLabel problem = new JLabel(" ");
+
+    private static String escape(String t) {
+        return t == null ? "" : t.replace("&", "&amp;").replace("<", "&lt;");
     }
 
     private static double value(JSpinner s) {
@@ -141,10 +157,12 @@ final class CropPanel extends JPanel {
                     .crop(new CropBox(value(crop[0]), value(crop[1]), value(crop[2]), value(crop[3]), value(crop[4]), value(crop[5])))
                     .clip(new ClipPlane(clip.isSelected(), value(normal[0]), value(normal[1]), value(normal[2]), value(offset))).build();
         } catch (IllegalArgumentException e) {
-            // an empty box or a zero normal: keep the settings, and show them
+            // an empty box or a zero normal: keep the settings, show them, and say why the entry was not taken
             show(state.settings());
+            problem.setText("<html>Not taken: " + escape(e.getMessage()) + "</html>");
             return;
         }
+        problem.setText(" ");
         state.setSettings(s);
     }
 }

@@ -711,7 +711,11 @@ class MainWindowTest {
         fixture.spinner("crop-x0").enterTextAndCommit("0.9");
         GuiTestSupport.waitFor("an empty box is refused", 30, () -> onEdt(() -> window.state.settings().crop().x0() == 0
                 && ((Number) window.raycasterPanel.cropping.crop[0].getValue()).doubleValue() == 0));
+        // and the panel says why (the entry went back without a word)
+        String why = GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.getText());
+        assertTrue(why.contains("Not taken") && why.contains("crop box"), why);
         GuiTestSupport.click(fixture.button("crop-reset"));
+        assertEquals(" ", GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.getText()), "cleared by a good entry");
         GuiTestSupport.waitFor("the whole volume", 30, () -> onEdt(() -> window.state.settings().crop().isFull()));
         GuiTestSupport.click(fixture.checkBox("clip"));
         GuiTestSupport.waitFor("the clipping plane", 30, () -> onEdt(() -> window.state.settings().clip().enabled()));
