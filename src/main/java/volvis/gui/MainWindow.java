@@ -457,17 +457,31 @@ public final class MainWindow extends JFrame {
      */
     void choosePaneCount(int n) {
         List<Pane> staying = panes.subList(0, Math.min(n, panes.size()));
-        boolean unsaved = false;
+        List<String> losing = new ArrayList<>();
         for (int i = n; i < panes.size(); i++) {
-            unsaved |= panes.get(i).losesUnsavedEdits(staying);
+            if (panes.get(i).losesUnsavedEdits(staying)) {
+                Dataset d = panes.get(i).state.dataset();
+                losing.add(paneName(i) + " pane" + (d != null ? " (" + d.title() + ")" : ""));
+            }
         }
-        if (unsaved && isShowing() && JOptionPane.showConfirmDialog(this,
-                "A pane that would close has unsaved transfer-function edits. Close it anyway?", "Unsaved edits",
+        if (!losing.isEmpty() && isShowing() && JOptionPane.showConfirmDialog(this, unsavedPanesMessage(losing), "Unsaved edits",
                 JOptionPane.YES_NO_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.YES_OPTION) {
             explorePanel.showLayout(panes.size());
             return;
         }
         setPaneCount(n);
+    }
+
+    /** Where pane {@code i} sits in the layout of {@link #panes}: "right" of two, "bottom left" of four. */
+    String paneName(int i) {
+        return panes.size() == 2 ? (i == 0 ? "left" : "right")
+                : panes.size() == 4 ? new String[] {"top left", "top right", "bottom left", "bottom right"}[i] : "pane " + (i + 1);
+    }
+
+    /** "The right pane (impact-b.pvd) would close with unsaved transfer-function edits. Close it anyway?" */
+    static String unsavedPanesMessage(List<String> panes) {
+        return panes.size() == 1 ? "The " + panes.get(0) + " would close with unsaved transfer-function edits. Close it anyway?"
+                : "The " + String.join(", the ", panes) + " would close with unsaved transfer-function edits. Close them anyway?";
     }
 
     /** Shows one, two (side by side) or four (2 x 2) panes; new panes start with the selected pane's dataset. */

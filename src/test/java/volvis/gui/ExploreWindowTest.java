@@ -638,9 +638,11 @@ class ExploreWindowTest {
             tf.set(1, new ControlPoint(tf.point(1).value(), tf.point(1).color().withAlpha(0.42)));
             return null;
         });
-        // View > Compare > Single view, with the selected (right) pane's edits: asked, and No keeps both
+        // View > Compare > Single view, with the selected (right) pane's edits: asked, naming the pane and its file, and
+        // No keeps both
         SwingUtilities.invokeLater(() -> window.choosePaneCount(1));
-        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(".*unsaved transfer-function edits.*"), false);
+        GuiTestSupport.answer(fixture, java.util.regex.Pattern.compile(
+                "The right pane \\(impact-a\\.pvd\\) would close with unsaved transfer-function edits\\. Close it anyway\\?"), false);
         assertEquals(2, GuiActionRunner.execute(() -> window.panes.size()));
         // linked (Yes to linking over the right pane's edits): its functions are the left one's, so closing it loses
         // nothing and asks nothing
