@@ -42,9 +42,34 @@ final class WindowActions {
         }
         viewMenu.addSeparator();
         JMenu compare = new JMenu("Compare");
-        compare.add(item("Single view", null, () -> w.choosePaneCount(1)));
-        compare.add(item("Side by side (1 x 2)", null, () -> w.choosePaneCount(2)));
-        compare.add(item("Four panes (2 x 2)", null, () -> w.choosePaneCount(4)));
+        // one mark, on the layout shown: set as the menu opens, so that the Explore tab's choice shows here too
+        javax.swing.ButtonGroup layouts = new javax.swing.ButtonGroup();
+        java.util.Map<Integer, javax.swing.JRadioButtonMenuItem> byCount = new java.util.LinkedHashMap<>();
+        for (Object[] l : new Object[][] {{1, "Single view"}, {2, "Side by side (1 x 2)"}, {4, "Four panes (2 x 2)"}}) {
+            int n = (Integer) l[0];
+            javax.swing.JRadioButtonMenuItem it = new javax.swing.JRadioButtonMenuItem((String) l[1]);
+            it.addActionListener(e -> w.choosePaneCount(n));
+            layouts.add(it);
+            byCount.put(n, it);
+            compare.add(it);
+        }
+        compare.addMenuListener(new javax.swing.event.MenuListener() {
+            @Override
+            public void menuSelected(javax.swing.event.MenuEvent e) {
+                javax.swing.JRadioButtonMenuItem shown = byCount.get(w.panes.size());
+                if (shown != null) {
+                    shown.setSelected(true);
+                }
+            }
+
+            @Override
+            public void menuDeselected(javax.swing.event.MenuEvent e) {
+            }
+
+            @Override
+            public void menuCanceled(javax.swing.event.MenuEvent e) {
+            }
+        });
         compare.addSeparator();
         javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
         link.addActionListener(e -> {

@@ -232,6 +232,11 @@ class ExploreWindowTest {
     @Test
     void linkedTimeStepsFollowTheSelectedPane() throws Exception {
         sideBySide();
+        // View > Compare marks the layout shown, whichever control chose it
+        fixture.menuItemWithPath("View", "Compare").click();
+        assertTrue(GuiActionRunner.execute(() -> fixture.menuItemWithPath("View", "Compare", "Side by side (1 x 2)").target().isSelected()));
+        assertFalse(GuiActionRunner.execute(() -> fixture.menuItemWithPath("View", "Compare", "Single view").target().isSelected()));
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_ESCAPE, java.awt.event.KeyEvent.VK_ESCAPE);
         Pane right = window.panes.get(1);
         fixture.comboBox("compare-link-time").selectItem("by step");
         fixture.slider("explore-time").slideTo(3);
