@@ -276,6 +276,7 @@ class ExploreWindowTest {
         drag(left);
         awaitFull(left);
         awaitFull(right);
+        screenshot("compare-different-sizes");
         double[] l = GuiActionRunner.execute(() -> left.view.camera().modelview());
         double[] r = GuiActionRunner.execute(() -> right.view.camera().modelview());
         for (int k : new int[] {0, 1, 2, 4, 5, 6, 8, 9, 10}) {
