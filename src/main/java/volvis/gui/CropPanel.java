@@ -95,6 +95,8 @@ final class CropPanel extends JPanel {
         add(problem, c);
         state.addListener(ch -> {
             if (ch == ViewerState.Change.SETTINGS || ch == ViewerState.Change.DATASET) {
+                // another pane's settings, a new file, or the entry taken: the last refusal no longer applies
+                problem.setText(" ");
                 show(state.settings());
             }
         });
@@ -103,6 +105,8 @@ final class CropPanel extends JPanel {
 
     /** Why the last entry was not taken (an empty box, a zero normal), or blank. */
     final JLabel problem = new JLabel(" ");
+    /** The width the message wraps at, inside the side panel's width. */
+    private static final int PROBLEM_WIDTH = 300;
 
     private static String escape(String t) {
         return t == null ? "" : t.replace("&", "&amp;").replace("<", "&lt;");
@@ -159,7 +163,8 @@ final class CropPanel extends JPanel {
         } catch (IllegalArgumentException e) {
             // an empty box or a zero normal: keep the settings, show them, and say why the entry was not taken
             show(state.settings());
-            problem.setText("<html>Not taken: " + escape(e.getMessage()) + "</html>");
+            // wrapped at a set width, so that the label asks for the height of every line
+            problem.setText("<html><body style='width: " + PROBLEM_WIDTH + "px'>Not taken: " + escape(e.getMessage()) + "</body></html>");
             return;
         }
         problem.setText(" ");

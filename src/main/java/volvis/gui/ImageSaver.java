@@ -248,13 +248,19 @@ final class ImageSaver {
      * spaces around it allowed; null if it is none of these.
      */
     static int[] parseSize(String answer) {
-        String[] parts = answer.trim().toLowerCase(Locale.ROOT).split("[x*, ]+");
+        java.util.regex.Matcher m = SIZE.matcher(answer);
+        if (!m.matches()) {
+            return null;
+        }
         try {
-            int w = Integer.parseInt(parts[0]);
-            int h = parts.length > 1 ? Integer.parseInt(parts[1]) : w;
-            return parts.length <= 2 ? new int[] {w, h} : null;
+            int w = Integer.parseInt(m.group(1));
+            return new int[] {w, m.group(2) != null ? Integer.parseInt(m.group(2)) : w};
         } catch (NumberFormatException e) {
+            // more digits than an int holds
             return null;
         }
     }
+
+    /** A width, and a height after x, *, a comma or spaces; spaces around allowed. */
+    private static final java.util.regex.Pattern SIZE = java.util.regex.Pattern.compile("\\s*(\\d+)(?:(?:\\s*[xX*,]\\s*|\\s+)(\\d+))?\\s*");
 }

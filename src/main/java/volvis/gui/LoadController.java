@@ -133,7 +133,8 @@ final class LoadController {
                     String msg = c instanceof OutOfMemoryError ? what + ": not enough memory (" + c.getMessage() + ")"
                             : (c.getMessage() != null ? c.getMessage() : c.toString());
                     host.status("Could not open " + what + "; " + keep + " stays");
-                    if (file != null && !java.nio.file.Files.exists(file)) {
+                    // known not to be there (not merely unreadable, or on a drive not mounted just now)
+                    if (file != null && java.nio.file.Files.notExists(file)) {
                         host.missing(file);
                     }
                     host.error("Cannot open file", msg);

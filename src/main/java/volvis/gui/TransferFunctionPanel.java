@@ -440,11 +440,9 @@ final class TransferFunctionPanel extends JPanel {
         try {
             String name = f.getFileName().toString().replaceFirst("(?i)\\.json$", "");
             PresetIO.write1D(tf, name, f);
-            // named as the preset it now is, as a load of the file would name it
-            if (!name.equals(tf.name())) {
-                tf.setPoints(tf.points(), name, tf.colourSpace());
-            }
-            tf.history().markSaved();
+            // named as the preset it now is, as a load of the file would name it (not an edit to undo)
+            tf.savedAs(name);
+            showName();
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot save preset", f + ": " + ex.getMessage());
         }

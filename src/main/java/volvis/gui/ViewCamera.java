@@ -17,13 +17,11 @@ final class ViewCamera {
      * fit, so that views of volumes of any sizes turn, zoom and pan together, each framing its own volume.
      */
     private static final class Pose {
-        /** Camera from world rotation, row-major: row r is camera axis r in world coordinates. */
-        final double[] rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         /**
-         * The rotation the reset view starts from, rows right, up, back in world coordinates: the identity (DESIGN.md's
-         * camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
+         * The turn from each view's reset view, row-major: a view's rotation is this times its own {@link #home}, so
+         * that linked views turn alike from their own reset views (a body in RAS from the front, a simulation from +z).
          */
-        double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        final double[] turn = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         /** The eye's distance over the fitted distance. */
         double zoom = 1;
         /** The pan, in fitted distances. */
@@ -32,8 +30,7 @@ final class ViewCamera {
 
         Pose copy() {
             Pose p = new Pose();
-            System.arraycopy(rotation, 0, p.rotation, 0, 9);
-            p.home = home.clone();
+            System.arraycopy(turn, 0, p.turn, 0, 9);
             p.zoom = zoom;
             p.panX = panX;
             p.panY = panY;
@@ -45,6 +42,30 @@ final class ViewCamera {
     /** This view's own frame: the centre it turns about and the distance at which its volume fits. */
     private double[] centre = {0, 0, 0};
     private double fitDistance = 1;
+    /**
+     * The rotation this view's reset view starts from, rows right, up, back in world coordinates: the identity
+     * (DESIGN.md's camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
+     */
+    private double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+    /** Camera from world rotation, row-major (row r is camera axis r in world coordinates): the turn times the home. */
+    private double[] rotation() {
+        return multiply(pose.turn, home);
+    }
+
+    private static double[] multiply(double[] a, double[] b) {
+        double[] out = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+            }
+        }
+        return out;
+    }
+
+    private static double[] transpose(double[] a) {
+        return new double[] {a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]};
+    }
 
     ViewCamera() {
         this(new Pose());
@@ -59,6 +80,7 @@ final class ViewCamera {
         ViewCamera c = new ViewCamera(pose.copy());
         c.centre = centre.clone();
         c.fitDistance = fitDistance;
+        c.home = home.clone();
         return c;
     }
 
@@ -70,6 +92,7 @@ final class ViewCamera {
         ViewCamera c = new ViewCamera(other.pose);
         c.centre = centre.clone();
         c.fitDistance = fitDistance;
+        c.home = home.clone();
         return c;
     }
 
@@ -96,11 +119,11 @@ final class ViewCamera {
      */
     void resetFacing(Volume v, String frame) {
         if ("RAS".equals(frame)) {
-            pose.home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
+            home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
         } else if ("LPS".equals(frame)) {
-            pose.home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
+            home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
         } else {
-            pose.home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
         }
         reset(v);
     }
@@ -112,12 +135,11 @@ final class ViewCamera {
      */
     void face(double[] back) {
         double[] b = unit(back);
-        double[] home = pose.home;
         double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
         double[] right = cross(up, b);
-        System.arraycopy(right, 0, pose.rotation, 0, 3);
-        System.arraycopy(up, 0, pose.rotation, 3, 3);
-        System.arraycopy(b, 0, pose.rotation, 6, 3);
+        double[] facing = {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
+        // the turn that takes this view's home there (a rotation's inverse is its transpose); linked views turn alike
+        System.arraycopy(multiply(facing, transpose(home)), 0, pose.turn, 0, 9);
         pose.zoom = 1;
         pose.panX = 0;
         pose.panY = 0;
@@ -133,7 +155,7 @@ final class ViewCamera {
     }
 
     void reset() {
-        System.arraycopy(pose.home, 0, pose.rotation, 0, 9);
+        System.arraycopy(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0, pose.turn, 0, 9);
         pose.zoom = 1;
         pose.panX = 0;
         pose.panY = 0;
@@ -156,15 +178,10 @@ final class ViewCamera {
             t * x * y + s * z, t * y * y + c, t * y * z - s * x,
             t * x * z - s * y, t * y * z + s * x, t * z * z + c,
         };
-        double[] rotation = pose.rotation;
-        double[] out = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                out[3 * i + j] = r[3 * i] * rotation[j] + r[3 * i + 1] * rotation[3 + j] + r[3 * i + 2] * rotation[6 + j];
-            }
-        }
+        // about a camera axis: the turn is taken first, then this (the view's rotation R·turn·home)
+        double[] out = multiply(r, pose.turn);
         orthonormalize(out);
-        System.arraycopy(out, 0, rotation, 0, 9);
+        System.arraycopy(out, 0, pose.turn, 0, 9);
     }
 
     /** Moves the eye closer (factor below 1) or farther, between a twentieth of the fitted distance and twenty times it. */
@@ -208,7 +225,7 @@ final class ViewCamera {
     }
 
     private double[] modelviewAtDistance(double distance) {
-        double[] rotation = pose.rotation;
+        double[] rotation = rotation();
         double[] m = new double[16];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -226,10 +243,13 @@ final class ViewCamera {
         return m;
     }
 
-    /** Column-major perspective projection for a viewport of this aspect ratio (width / height). */
+    /**
+     * Column-major perspective projection for a viewport of this aspect ratio (width / height), its near and far
+     * planes about the eye's distance in that viewport (farther back in a narrow pane: {@link #viewDistance}).
+     */
     double[] projection(double aspect) {
         double f = 1 / Math.tan(Math.toRadians(Camera.DEFAULT_FOV_Y / 2));
-        double distance = pose.zoom * fitDistance;
+        double distance = viewDistance(aspect);
         double near = Math.max(1e-3, distance * NEAR_FRACTION);
         double far = distance + 4 * fitDistance;
         double[] p = new double[16];

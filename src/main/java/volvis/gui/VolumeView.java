@@ -216,12 +216,15 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         g.drawString(text, x + 9, y + 6 + fm.getAscent());
     }
 
-    /** The camera this view turns; several linked views may share one. */
+    /** The camera this view turns; linked views' cameras share a pose ({@link ViewCamera#linkedTo}), each its own frame. */
     ViewCamera camera() {
         return camera;
     }
 
-    /** Makes this view turn {@code c}: the same object as another view's to link them, a copy to unlink. */
+    /**
+     * Makes this view turn {@code c}: to link it to another view, this view's camera {@link ViewCamera#linkedTo} the
+     * other's (not the other's camera itself, whose frame is its own volume's); a {@link ViewCamera#copy} to unlink.
+     */
     void useCamera(ViewCamera c) {
         camera = c;
     }

@@ -118,6 +118,14 @@ public final class EditHistory<S> {
         saved = state;
     }
 
+    /**
+     * Puts {@code now} in place of the state now, without a step to undo and with the redo kept: a change that is not
+     * an edit (a function saved under a name takes that name).
+     */
+    void amend(S now) {
+        current = now;
+    }
+
     /** The state now is the one loaded or saved: no unsaved edits. */
     public void markSaved() {
         saved = current;

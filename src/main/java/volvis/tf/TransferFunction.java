@@ -128,6 +128,17 @@ public final class TransferFunction {
         return name;
     }
 
+    /**
+     * This function was saved as the preset {@code presetName}: it takes that name, as a load of the file would give it,
+     * and has no unsaved edits. Not an edit: no step to undo, the redo kept, and no listener told (the points and
+     * colours are the same; a view that shows the name asks for it).
+     */
+    public void savedAs(String presetName) {
+        name = presetName;
+        history.amend(state());
+        history.markSaved();
+    }
+
     /** This function's undo history; its states hold the points, the name and the colour space. */
     public EditHistory<?> history() {
         return history;

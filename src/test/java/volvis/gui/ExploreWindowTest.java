@@ -283,16 +283,33 @@ class ExploreWindowTest {
             assertEquals(l[k], r[k], 1e-12, "the rotation's entry " + k);
         }
         assertFalse(java.util.Arrays.equals(l, r), "each about its own centre");
-        // unlinked and reset, the left pane frames its own volume again
+        // unlinked: the other pane stays where it was; reset, the left pane frames its own volume again
+        double[] rightBefore = GuiActionRunner.execute(() -> right.view.camera().modelview());
         fixture.checkBox("compare-link-cameras").uncheck();
+        assertArrayEquals(rightBefore, GuiActionRunner.execute(() -> right.view.camera().modelview()), 1e-9 * Math.abs(rightBefore[14]));
         GuiTestSupport.clickAt(robot, left.view, new Point(20, 20));
         GuiActionRunner.execute(() -> window.resetView());
-        double[] own = GuiActionRunner.execute(() -> {
+        for (Pane p : List.of(left)) {
+            double[] own = ownReset(p);
+            assertArrayEquals(own, GuiActionRunner.execute(() -> p.view.camera().modelview()), 1e-9 * Math.abs(own[14]));
+        }
+        // linked again, and reset: each pane at its own volume's reset view (relinking handed out the selected one's frame)
+        fixture.checkBox("compare-link-cameras").check();
+        GuiActionRunner.execute(() -> window.resetView());
+        for (Pane p : List.of(left, right)) {
+            double[] own = ownReset(p);
+            assertArrayEquals(own, GuiActionRunner.execute(() -> p.view.camera().modelview()), 1e-9 * Math.abs(own[14]),
+                    p.state.dataset().file() + " relinked");
+        }
+    }
+
+    /** The modelview of the reset view of what pane {@code p} shows. */
+    private static double[] ownReset(Pane p) {
+        return GuiActionRunner.execute(() -> {
             ViewCamera c = new ViewCamera();
-            c.reset(left.state.dataset().volume());
+            c.reset(p.state.dataset().volume());
             return c.modelview();
         });
-        assertArrayEquals(own, GuiActionRunner.execute(() -> left.view.camera().modelview()), 1e-9 * Math.abs(own[14]));
     }
 
     @Test

@@ -19,5 +19,11 @@ class ImageSaverSizeTest {
         assertNull(ImageSaver.parseSize("wide"));
         assertNull(ImageSaver.parseSize("640 x 480 x 3"));
         assertNull(ImageSaver.parseSize(""));
+        // no digits at all (split gave no parts, and the prompt threw), a separator with no height, too many digits
+        assertNull(ImageSaver.parseSize("x"));
+        assertNull(ImageSaver.parseSize(" , "));
+        assertNull(ImageSaver.parseSize("1024 x"));
+        assertNull(ImageSaver.parseSize("99999999999 x 10"));
+        assertArrayEquals(new int[] {640, 480}, ImageSaver.parseSize("640 480"));
     }
 }

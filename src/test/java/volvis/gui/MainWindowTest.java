@@ -352,7 +352,8 @@ class MainWindowTest {
         var shown = GuiActionRunner.execute(() -> window.state.dataset());
         robot.click(list, new Point(last.x + 10, last.y + last.height + 8), MouseButton.LEFT_BUTTON, 2);
         robot.waitForIdle();
-        Thread.sleep(500);
+        // no load started (on two busy cores one begun would not have finished by any fixed wait)
+        assertFalse(GuiActionRunner.execute(() -> window.statusText()).startsWith("Loading"), GuiActionRunner.execute(() -> window.statusText()));
         assertSame(shown, GuiActionRunner.execute(() -> window.state.dataset()), "nothing opened");
         // Enter on an entry opens it: the first (the copy) is shown; the second, the shared one
         GuiActionRunner.execute(() -> list.setSelectedIndex(1));

@@ -457,9 +457,16 @@ class TransferFunctionEditorTest {
         Path saved = tmp.resolve("mine.json");
         GuiActionRunner.execute(() -> window.tfPanel.savePreset(saved));
         assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "saved: nothing to lose");
-        // named as the file's preset, as Load names it (it said Custom)
+        // named as the file's preset, as Load names it (it said Custom), and not as an edit: one undo takes back the
+        // point added, and nothing is unsaved until then
         GuiTestSupport.waitFor("the saved name", 10, () -> "mine".equals(on(() -> window.tfPanel.shownName())));
         assertEquals("mine", on(() -> tf().name()));
+        GuiActionRunner.execute(() -> window.tfPanel.undo());
+        assertEquals(n, tf().size(), "one undo: the added point gone");
+        assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()), "back before the save: unsaved");
+        GuiActionRunner.execute(() -> window.tfPanel.redo());
+        assertEquals(n + 1, tf().size());
+        assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "redone: the saved state, its redo kept");
 
         fixture.comboBox("tf-preset").selectItem("Hot");
         GuiTestSupport.waitFor("Hot shown", 10, () -> "Hot".equals(on(() -> window.tfPanel.shownName())));

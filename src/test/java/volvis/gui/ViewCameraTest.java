@@ -172,4 +172,41 @@ class ViewCameraTest {
         assertSameRays(Camera.resetFor(V, 0, 0, 1), a.camera(1), 64, 64);
         assertSameRays(Camera.resetFor(big, 0, 0, 1), b.camera(1), 64, 64);
     }
+
+    @Test
+    void linkedViewsOfBodiesInOtherFramesTurnFromTheirOwnResetViews() {
+        // a brain in RAS (seen from the front) beside a simulation (DESIGN.md's camera): each resets to its own view,
+        // and a turn of one turns the other alike from its own; the last file's frame once set the other's reset view
+        ViewCamera brain = new ViewCamera();
+        brain.resetFacing(V, "RAS");
+        ViewCamera sim = new ViewCamera().linkedTo(brain);
+        sim.resetFacing(V, null);
+        ViewCamera wantBrain = new ViewCamera();
+        wantBrain.resetFacing(V, "RAS");
+        ViewCamera wantSim = new ViewCamera();
+        wantSim.resetFacing(V, null);
+        assertArrayEquals(wantBrain.modelview(), brain.modelview(), 1e-12, "the brain from the front still");
+        assertArrayEquals(wantSim.modelview(), sim.modelview(), 1e-12);
+        brain.rotate(new double[] {0, 1, 0}, 0.7);
+        wantBrain.rotate(new double[] {0, 1, 0}, 0.7);
+        wantSim.rotate(new double[] {0, 1, 0}, 0.7);
+        assertArrayEquals(wantBrain.modelview(), brain.modelview(), 1e-12);
+        assertArrayEquals(wantSim.modelview(), sim.modelview(), 1e-12, "turned alike from its own reset view");
+        // facing a plane of one: that one faces it with its own up; Reset view brings each back to its own
+        brain.face(new double[] {1, 0, 0});
+        assertAxes(new double[][] {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, brain);
+        sim.reset();
+        ViewCamera front = new ViewCamera();
+        front.resetFacing(V, "RAS");
+        assertArrayEquals(front.modelview(), brain.modelview(), 1e-12);
+        // a camera linked to another keeps its own frame and reset view: linkedTo copies this one's, not the other's
+        Volume big = new Volume("big", DataType.BYTE, new int[] {4, 4, 4}, new double[] {1e3, 1e3, 1e3}, new double[] {0, 0, 0},
+                new float[64]);
+        ViewCamera own = new ViewCamera();
+        own.reset(big);
+        ViewCamera relinked = own.linkedTo(brain);
+        ViewCamera ownReset = new ViewCamera();
+        ownReset.reset(big);
+        assertArrayEquals(ownReset.modelview(), relinked.modelview(), 1e-9, "the brain's pose is at its reset; the frame is big's own");
+    }
 }
