@@ -715,6 +715,12 @@ class MainWindowTest {
         // and the panel says why (the entry went back without a word)
         String why = GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.getText());
         assertTrue(why.contains("Not taken") && why.contains("crop box"), why);
+        // every line of it shown: the label asks for the wrapped height
+        GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.scrollRectToVisible(
+                new java.awt.Rectangle(0, 0, 1, window.raycasterPanel.cropping.problem.getHeight())));
+        robot.waitForIdle();
+        assertTrue(GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.getHeight()) > 20, "more than one line high");
+        screenshot("crop-refused");
         GuiTestSupport.click(fixture.button("crop-reset"));
         assertEquals(" ", GuiActionRunner.execute(() -> window.raycasterPanel.cropping.problem.getText()), "cleared by a good entry");
         GuiTestSupport.waitFor("the whole volume", 30, () -> onEdt(() -> window.state.settings().crop().isFull()));
