@@ -88,7 +88,15 @@ final class TransferFunction2DView extends JComponent {
                     }
                 }
                 if (grab != Grab.NONE) {
-                    grabOffset = grab == Grab.BASE ? valueAt(e.getX()) - tf.widget(selected).baseIntensity() : 0;
+                    TriangleWidget g = tf.widget(selected);
+                    Rectangle p = plot();
+                    int baseX = xOf(g.baseIntensity());
+                    // a corner follows the pointer (the handle clamped at the edge too: the corner comes to it), unless
+                    // the base is off the plot: then the pointer's distance from the base says nothing of the corner
+                    // under it, and the radius follows the pointer's motion from the press instead
+                    boolean baseOff = baseX < p.x || baseX > p.x + p.width;
+                    grabOffset = grab == Grab.BASE ? valueAt(e.getX()) - g.baseIntensity()
+                            : baseOff ? Math.abs(valueAt(e.getX()) - g.baseIntensity()) - g.radius() * maxGradient() : 0;
                     // one drag is one step to undo
                     tf.history().beginEdit();
                     state.setAdjusting(true);
@@ -117,7 +125,7 @@ final class TransferFunction2DView extends JComponent {
                 } else {
                     // a corner dragged onto the base keeps the thinnest band a pixel shows, never radius 0
                     double pixel = Math.abs(valueAt(1) - valueAt(0)) / maxGradient();
-                    double r = Math.max(pixel, Math.abs(valueAt(e.getX()) - w.baseIntensity()) / maxGradient());
+                    double r = Math.max(pixel, (Math.abs(valueAt(e.getX()) - w.baseIntensity()) - grabOffset) / maxGradient());
                     if (r > 0 && Double.isFinite(r)) {
                         tf.set(selected, w.withRadius(r));
                     }

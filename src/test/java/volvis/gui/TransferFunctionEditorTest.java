@@ -615,6 +615,21 @@ class TransferFunctionEditorTest {
         double pixel = on(() -> (v2.valueAt(1) - v2.valueAt(0)) / v2.maxGradient());
         assertEquals(want, after.radius(), 2 * pixel, "the corner at the pointer");
         assertEquals(to, (int) on(() -> v2.xOf(after.baseIntensity() + after.radius() * v2.maxGradient())), 2);
+
+        // the base beyond the plot's right edge, the right corner clamped there and the left one inside: a press on the
+        // clamped handle and a small move change the radius a little (the left corner jumped to the edge before)
+        double beyond = on(() -> v2.histogram().maxValue() + 0.2 * (v2.histogram().maxValue() - v2.histogram().minValue()));
+        double r0 = on(() -> 0.5 * (v2.histogram().maxValue() - v2.histogram().minValue()) / v2.maxGradient());
+        GuiActionRunner.execute(() -> v2.transferFunction().set(top, after.withBase(beyond).withRadius(r0)));
+        Point edge = new Point(plot.x + plot.width, plot.y);
+        GuiTestSupport.Pointer p2 = GuiTestSupport.pressAt(robot, v2, edge, MouseButton.LEFT_BUTTON);
+        p2.moveTo(new Point(edge.x - 3, edge.y));
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        TriangleWidget moved = on(() -> v2.transferFunction().widget(top));
+        assertEquals(beyond, moved.baseIntensity(), 0, "the base stays");
+        double threePixels = on(() -> 3.5 * (v2.valueAt(1) - v2.valueAt(0)) / v2.maxGradient());
+        assertEquals(r0, moved.radius(), threePixels, "the radius follows the pointer's motion, no jump");
     }
 
     @Test
