@@ -548,6 +548,9 @@ public final class NrrdReader {
             throw new FileFormatException(file, "space dimension " + spaceDim + " is not supported (only 3)");
         }
         double[] origin = {0, 0, 0};
+        // the spatial axes' mins, read once: the origin without space directions, and teem's placing of it below
+        double[] axisMin = {Double.NaN, Double.NaN, Double.NaN};
+        boolean minsGiven = false;
         if (f.containsKey("spaceorigin")) {
             String s = f.get("spaceorigin").trim();
             if (!s.equalsIgnoreCase("none")) {
@@ -556,9 +559,10 @@ public final class NrrdReader {
         } else {
             String[] mins = perAxis(file, f, "axismins", dim);
             if (mins != null && directions == null) {
+                minsGiven = true;
                 for (int a = 0; a < 3; a++) {
-                    double v = parseDouble(file, "axis mins", mins[spatial[a]]);
-                    origin[a] = Double.isFinite(v) ? v : 0;
+                    axisMin[a] = parseDouble(file, "axis mins", mins[spatial[a]]);
+                    origin[a] = Double.isFinite(axisMin[a]) ? axisMin[a] : 0;
                 }
             }
         }
@@ -582,11 +586,10 @@ public final class NrrdReader {
             boolean flipped = false;
             for (int a = 0; a < 3; a++) {
                 double v = sp == null ? Double.NaN : parseDouble(file, "spacings", sp[spatial[a]]);
-                String[] mins = f.containsKey("spaceorigin") ? null : perAxis(file, f, "axismins", dim);
-                double min = mins == null ? Double.NaN : parseDouble(file, "axis mins", mins[spatial[a]]);
+                double min = axisMin[a];
                 // the span is read only for an axis without a spacing, so that a file whose spacings say it all opens
                 // whatever its axis maxs hold, as it did before spans were read
-                String[] maxs = !Double.isNaN(v) || mins == null ? null : perAxis(file, f, "axismaxs", dim);
+                String[] maxs = !Double.isNaN(v) || !minsGiven ? null : perAxis(file, f, "axismaxs", dim);
                 double max = maxs == null ? Double.NaN : parseDouble(file, "axis maxs", maxs[spatial[a]]);
                 boolean span = Double.isNaN(v) && Double.isFinite(min) && Double.isFinite(max) && max != min;
                 if (span || (Double.isFinite(min) && Double.isFinite(v))) {
