@@ -35,8 +35,8 @@ final class AverageFunction implements RayFunction {
      * volume two voxels thick averaged to three quarters of its far face. A path of no length is its samples' mean.
      */
     private double mean(Ray ray, double sum) {
-        float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
-        float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
+        float enter = f.sampleEntry(ray);
+        float exit = f.sampleExit(ray);
         int n = ray.samples;
         double length = ray.exit - ray.entry;
         if (n == 0) {
@@ -45,16 +45,12 @@ final class AverageFunction implements RayFunction {
         if (!(length > 0)) {
             return sum / n;
         }
-        float first = sample(ray, 0);
-        float last = sample(ray, n - 1);
+        float first = f.sampleAt(ray, 0);
+        float last = f.sampleAt(ray, n - 1);
         double inside = sum - 0.5 * ((double) first + last);
         double before = -ray.entry * 0.5 * ((double) enter + first);
         double after = (ray.exit - (n - 1)) * 0.5 * ((double) last + exit);
         return (inside + before + after) / length;
-    }
-
-    private float sample(Ray ray, float s) {
-        return f.sample(ray.x0 + s * ray.dx, ray.y0 + s * ray.dy, ray.z0 + s * ray.dz);
     }
 
     @Override

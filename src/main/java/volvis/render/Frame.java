@@ -235,6 +235,21 @@ public final class Frame {
         return cubic != null ? cubic.sample(x, y, z) : volume.sampleNearestVoxel(x, y, z);
     }
 
+    /** The sample at point {@code s} of ray {@code r}, in sample numbers (fractional between samples), with this frame's filter. */
+    float sampleAt(Ray r, float s) {
+        return sample(r.x0 + s * r.dx, r.y0 + s * r.dy, r.z0 + s * r.dz);
+    }
+
+    /** The sample at the ray's entry point ({@link Ray#entryX}: held inside its box), with this frame's filter. */
+    float sampleEntry(Ray r) {
+        return sample(r.entryX, r.entryY, r.entryZ);
+    }
+
+    /** The sample at the ray's exit point ({@link Ray#exitX}: held inside its box), with this frame's filter. */
+    float sampleExit(Ray r) {
+        return sample(r.exitX, r.exitY, r.exitZ);
+    }
+
     /**
      * Refuses a step with which a ray across the volume's box (its diagonal, the longest ray) would take
      * more than {@link #MAX_SAMPLES_PER_RAY} samples.

@@ -82,7 +82,7 @@ final class IsosurfaceFunction implements RayFunction {
         }
         if (rr.samples > 0 && rr.entry < 0) {
             // the jitter's gap between the entry and the first sample: a surface there would be missed
-            float v0 = f.sample(rr.entryX, rr.entryY, rr.entryZ);
+            float v0 = f.sampleEntry(rr);
             float v1 = sample(0);
             if (!Float.isNaN(v0) && !Float.isNaN(v1)) {
                 crossings(v0, v1, rr.entry, -rr.entry);
@@ -120,7 +120,7 @@ final class IsosurfaceFunction implements RayFunction {
         if (last >= 0 && a < stop && rr.exit > last) {
             // the piece after the last sample, up to a step before the exit: a surface against the far face is there
             float v0 = sample(last);
-            float v1 = f.sample(rr.exitX, rr.exitY, rr.exitZ);
+            float v1 = f.sampleExit(rr);
             if (!Float.isNaN(v0) && !Float.isNaN(v1)) {
                 crossings(v0, v1, last, rr.exit - last);
             }
@@ -130,14 +130,7 @@ final class IsosurfaceFunction implements RayFunction {
     }
 
     private float sample(float s) {
-        Ray q = ray;
-        float x = q.x0 + s * q.dx;
-        float y = q.y0 + s * q.dy;
-        float z = q.z0 + s * q.dz;
-        if (f.cubic != null) {
-            return f.cubic.sample(x, y, z);
-        }
-        return f.trilinear ? volume.sampleTrilinearVoxel(x, y, z) : volume.sampleNearestVoxel(x, y, z);
+        return f.sampleAt(ray, s);
     }
 
     /**

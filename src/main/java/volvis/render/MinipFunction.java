@@ -51,8 +51,8 @@ final class MinipFunction implements RayFunction {
         if (min > floor) {
             // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step;
             // compared as the march compares, so that a NaN (infinities of opposite signs blended) is passed over
-            float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
-            float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
+            float enter = f.sampleEntry(ray);
+            float exit = f.sampleExit(ray);
             min = enter < min ? enter : min;
             min = exit < min ? exit : min;
         }

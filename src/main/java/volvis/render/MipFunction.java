@@ -45,7 +45,7 @@ final class MipFunction implements RayFunction {
         // still stop at its own first such sample, as without the hint; and a NaN is passed over, as the march does
         int at = hint != null ? hint.sampleOf(ray) : -1;
         if (at >= 0) {
-            float v = f.sample(ray.x0 + at * ray.dx, ray.y0 + at * ray.dy, ray.z0 + at * ray.dz);
+            float v = f.sampleAt(ray, at);
             if (v < ceiling && v > max) {
                 max = v;
             } else {
@@ -73,8 +73,8 @@ final class MipFunction implements RayFunction {
         if (max < ceiling) {
             // the entry and exit points, where the samples may have stepped over a face of the volume by up to a step;
             // compared as the march compares, so that a NaN (infinities of opposite signs blended) is passed over
-            float enter = f.sample(ray.entryX, ray.entryY, ray.entryZ);
-            float exit = f.sample(ray.exitX, ray.exitY, ray.exitZ);
+            float enter = f.sampleEntry(ray);
+            float exit = f.sampleExit(ray);
             max = enter > max ? enter : max;
             max = exit > max ? exit : max;
         }
