@@ -270,9 +270,14 @@ public final class Frame {
      * half the smallest would take too many samples along the longest axis); times the interactive factor.
      */
     static double step(Volume v, RenderSettings settings) {
-        double[] s = v.spacing();
-        double base = settings.step() > 0 ? settings.step() : Math.max(0.5 * Math.min(s[0], Math.min(s[1], s[2])), leastStep(v));
+        double base = baseStep(v, settings);
         return settings.interactive() ? base * settings.interactiveStepFactor() : base;
+    }
+
+    /** {@link #step} before an interactive frame's factor. */
+    static double baseStep(Volume v, RenderSettings settings) {
+        double[] s = v.spacing();
+        return settings.step() > 0 ? settings.step() : Math.max(0.5 * Math.min(s[0], Math.min(s[1], s[2])), leastStep(v));
     }
 
     /** {@code x} > 0 to three significant digits, rounded up: a step the message names renders. */

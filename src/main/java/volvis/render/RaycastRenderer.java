@@ -92,7 +92,7 @@ public final class RaycastRenderer implements AutoCloseable {
      * the settings' own, or by default half the smallest spacing but no less than the least that renders.
      */
     public static double step(volvis.volume.Volume volume, RenderSettings settings) {
-        return Frame.step(volume, settings.interactive() ? settings.toBuilder().interactive(false).build() : settings);
+        return Frame.baseStep(volume, settings);
     }
 
     /** The smallest step that renders {@code volume}, a thousandth above the least (see {@link #checkStep}). */
