@@ -264,7 +264,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         double least = volvis.render.RaycastRenderer.leastStep(d.volume());
         double lo = Math.max(voxel / 20, least);
         double hi = Math.max(voxel * 10, 20 * lo);
-        double auto = volvis.render.RaycastRenderer.step(d.volume(), state.settings().toBuilder().step(0).build());
+        double auto = volvis.render.RaycastRenderer.defaultStep(d.volume());
         double value = chosen > 0 ? Math.max(lo, Math.min(hi, chosen)) : Math.max(lo, Math.min(hi, auto));
         SpinnerNumberModel m = (SpinnerNumberModel) step.getModel();
         if (((Number) m.getMinimum()).doubleValue() != lo || ((Number) m.getMaximum()).doubleValue() != hi) {

@@ -275,9 +275,14 @@ public final class Frame {
     }
 
     /** {@link #step} before an interactive frame's factor. */
-    static double baseStep(Volume v, RenderSettings settings) {
+    private static double baseStep(Volume v, RenderSettings settings) {
+        return settings.step() > 0 ? settings.step() : defaultStep(v);
+    }
+
+    /** The step when the settings give none: half the smallest spacing, but no less than {@link #leastStep}. */
+    static double defaultStep(Volume v) {
         double[] s = v.spacing();
-        return settings.step() > 0 ? settings.step() : Math.max(0.5 * Math.min(s[0], Math.min(s[1], s[2])), leastStep(v));
+        return Math.max(0.5 * Math.min(s[0], Math.min(s[1], s[2])), leastStep(v));
     }
 
     /** {@code x} > 0 to three significant digits, rounded up: a step the message names renders. */

@@ -88,11 +88,11 @@ public final class RaycastRenderer implements AutoCloseable {
     }
 
     /**
-     * The step a frame of {@code volume} with {@code settings} takes (not counting an interactive frame's factor):
-     * the settings' own, or by default half the smallest spacing but no less than the least that renders.
+     * The step a frame of {@code volume} takes when its settings give none: half the smallest spacing, but no less
+     * than the least that renders.
      */
-    public static double step(volvis.volume.Volume volume, RenderSettings settings) {
-        return Frame.baseStep(volume, settings);
+    public static double defaultStep(volvis.volume.Volume volume) {
+        return Frame.defaultStep(volume);
     }
 
     /** The smallest step that renders {@code volume}, a thousandth above the least (see {@link #checkStep}). */
