@@ -50,14 +50,7 @@ final class RecentFiles {
         l.remove(abs);
         l.add(0, abs);
         try {
-            for (int i = 0; i < MAX; i++) {
-                String value = i < l.size() ? l.get(i).toString() : null;
-                if (value == null || value.length() > Preferences.MAX_VALUE_LENGTH) {
-                    node.remove("recent." + i);
-                } else {
-                    node.put("recent." + i, value);
-                }
-            }
+            store(l);
             // the folder holding what was opened, a series folder's too: the dialogs then show it among its neighbours,
             // and an image saved next is not put inside the run
             setLastFolder(abs.getParent() != null ? abs.getParent() : abs);
@@ -68,19 +61,25 @@ final class RecentFiles {
         }
     }
 
+    /** Writes {@code l} as the list, its first {@link #MAX} entries (one too long for a preference is left out); not flushed. */
+    private void store(List<Path> l) {
+        for (int i = 0; i < MAX; i++) {
+            String value = i < l.size() ? l.get(i).toString() : null;
+            if (value == null || value.length() > Preferences.MAX_VALUE_LENGTH) {
+                node.remove("recent." + i);
+            } else {
+                node.put("recent." + i, value);
+            }
+        }
+    }
+
     /** Takes {@code file} off the list (it is not there any more); the rest keep their order. */
     void remove(Path file) {
         Path abs = file.toAbsolutePath().normalize();
         List<Path> l = new ArrayList<>(list());
         if (l.remove(abs)) {
             try {
-                for (int i = 0; i < MAX; i++) {
-                    if (i < l.size()) {
-                        node.put("recent." + i, l.get(i).toString());
-                    } else {
-                        node.remove("recent." + i);
-                    }
-                }
+                store(l);
                 node.flush();
             } catch (BackingStoreException | RuntimeException e) {
                 // the list stays as it was stored: the next open of the file says again that it is gone

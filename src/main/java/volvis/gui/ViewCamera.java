@@ -13,8 +13,8 @@ final class ViewCamera {
     static final double NEAR_FRACTION = 0.01;
 
     /**
-     * What linked views share: the turn, the reset view's rotation, and the zoom and pan as shares of each view's own
-     * fit, so that views of volumes of any sizes turn, zoom and pan together, each framing its own volume.
+     * What linked views share: the turn from each view's own reset view, and the zoom and pan as shares of each view's
+     * own fit, so that views of volumes of any sizes and frames turn, zoom and pan together, each framing its own volume.
      */
     private static final class Pose {
         /**
