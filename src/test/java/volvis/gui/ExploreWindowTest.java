@@ -169,6 +169,14 @@ class ExploreWindowTest {
         return window.explorePanel;
     }
 
+    /** Opens {@code file} into pane {@code p} as a user does: a click selects the pane, and the load opens into it. */
+    private void openInto(Pane p, Path file) {
+        GuiTestSupport.clickAt(robot, p.view, new Point(20, 20));
+        assertSame(p, GuiActionRunner.execute(() -> window.selectedPane()));
+        GuiActionRunner.execute(() -> window.load(file));
+        GuiTestSupport.waitFor(file.getFileName() + " in its pane", 60, () -> onEdt(() -> file.equals(p.state.dataset().file())));
+    }
+
     /** The Explore tab's 1 x 2 layout, chosen as the user chooses it, once both panes are there. */
     private void sideBySide() {
         selectTab("Explore");
@@ -182,11 +190,7 @@ class ExploreWindowTest {
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
         // open the other run into the right pane
-        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
-        assertSame(right, GuiActionRunner.execute(() -> window.selectedPane()));
-        Path b = TestData.dataset("series/impact-b.pvd");
-        GuiActionRunner.execute(() -> window.load(b));
-        GuiTestSupport.waitFor("run b on the right", 60, () -> onEdt(() -> b.equals(right.state.dataset().file())));
+        openInto(right, TestData.dataset("series/impact-b.pvd"));
         assertEquals(TestData.dataset("series/impact-a.pvd"), GuiActionRunner.execute(() -> left.state.dataset().file()));
         awaitFull(left);
         awaitFull(right);
@@ -256,10 +260,7 @@ class ExploreWindowTest {
         Pane right = window.panes.get(1);
         // the brain (about 200 units) beside the asteroid run (millions): the shared camera was fitted to the last file
         // opened, so the other pane saw its volume from inside or as a dot, and Reset view could not mend it
-        GuiTestSupport.clickAt(robot, right.view, new Point(20, 20));
-        Path brain = TestData.dataset("fld/mni-t1.fld");
-        GuiActionRunner.execute(() -> window.load(brain));
-        GuiTestSupport.waitFor("the brain on the right", 60, () -> onEdt(() -> brain.equals(right.state.dataset().file())));
+        openInto(right, TestData.dataset("fld/mni-t1.fld"));
         awaitFull(left);
         awaitFull(right);
         assertTrue(GuiActionRunner.execute(() -> left.view.camera().linkedWith(right.view.camera())), "linked");
