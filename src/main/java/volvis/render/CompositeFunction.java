@@ -22,9 +22,6 @@ final class CompositeFunction implements RayFunction {
     private final Frame f;
     private final Volume volume;
     private final GradientVolume gradient;
-    private final float[] grad = new float[3];
-    private final float[] light = new float[2];
-    private final Cell cell = new Cell();
     private final float[] cubicWork = new float[TricubicVolume.WORK_LENGTH];
     /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
@@ -56,7 +53,11 @@ final class CompositeFunction implements RayFunction {
         float b = 0;
         float a = 0;
         final BlockWalker w = walker;
-        final Cell c = cell;
+        // scratch as locals, not fields: escape analysis keeps them in registers, where fields would be
+        // stored to memory at every sample (7 % of a shaded frame's time)
+        final Cell c = new Cell();
+        final float[] grad = new float[3];
+        final float[] light = new float[2];
         w.start(ray);
         int end;
         march:

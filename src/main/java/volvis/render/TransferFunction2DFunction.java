@@ -29,10 +29,6 @@ final class TransferFunction2DFunction implements RayFunction {
     private final Volume volume;
     private final GradientVolume gradient;
     private final TransferFunction2D.Packed widgets;
-    private final float[] grad = new float[3];
-    private final float[] light = new float[2];
-    private final float[] rgba = new float[4];
-    private final Cell cell = new Cell();
     private final float[] cubicWork = new float[TricubicVolume.WORK_LENGTH];
     /** Hands out the runs outside transparent blocks (the whole ray when the frame does not skip). */
     private final BlockWalker walker;
@@ -101,7 +97,12 @@ final class TransferFunction2DFunction implements RayFunction {
         final float dirY = (float) ray.dirY;
         final float dirZ = (float) ray.dirZ;
         final BlockWalker w = walker;
-        final Cell c = cell;
+        // scratch as locals, not fields: escape analysis keeps them in registers, where fields would be
+        // stored to memory at every sample
+        final Cell c = new Cell();
+        final float[] grad = new float[3];
+        final float[] light = new float[2];
+        final float[] rgba = new float[4];
         final byte[] levels = cellLevels;
         final long[] shows = cells;
         float r = 0;
