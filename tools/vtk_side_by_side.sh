@@ -11,9 +11,13 @@
 # are written as presets for both renderers at each run, into target/.
 # Run:
 #   tools/vtk_side_by_side.sh [ROUNDS]
+# WARMUP=N gives VolVis N untimed frames before its 12 (default 1, the anchor's own protocol: VTK renders one
+# untimed frame). More let the JIT finish compiling the ray loops first, as the window's start-up warm-up does,
+# so the median is the steady state a user sees while turning the view.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-1}
+warmup=${WARMUP:-1}
 py=../vtkvenv/bin/python
 vtk=../shared/bench/vtk_fixedpoint.py
 d=../shared/datasets/fld
@@ -46,16 +50,17 @@ for r in $(seq 1 "$rounds"); do
     [ -f "$file" ] || { echo "  $name: $file missing, skipped"; continue; }
     if [ "$mode" = mip ]; then
       v=$($py $vtk "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 --mode mip | median)
-      o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 --mode mip | median)
+      o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --warmup "$warmup" --step 0.5 --mode mip | median)
     else
       v=$($py $vtk "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 | median)
-      o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 --shading | median)
+      o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
     fi
     awk -v n="$name" -v o="$o" -v v="$v" 'BEGIN { printf "  %-24s ours %7.1f ms  VTK %7.1f ms  ratio %.2f\n", n, o, v, o / v }'
   done
-  i=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --step 0.5 --shading --interactive | median)
-  t=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --step 0.5 --shading | median)
-  ti=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --step 0.5 --shading --interactive | median)
-  m=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --step 0.5 --shading | median)
-  echo "  mni-t1 interactive (k = 3, shaded): $i ms, tf2d $ti ms; full: composite+shading $m ms, tf2d+shading $t ms"
+  i=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading --interactive | median)
+  t=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
+  ti=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading --interactive | median)
+  m=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
+  md=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf target/default-mni-t1.json --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
+  echo "  mni-t1 interactive (k = 3, shaded): $i ms, tf2d $ti ms; full: composite+shading $m ms (the window's 1D default $md ms), tf2d+shading $t ms"
 done
