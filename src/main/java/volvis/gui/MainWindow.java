@@ -981,6 +981,9 @@ public final class MainWindow extends JFrame {
         if (!lafInstalled) {
             lafInstalled = true;
             FlatDarkLaf.setup();
+            // wrapped tab rows stay where they are when a tab on another row is chosen (Swing moves that row next to
+            // the page, so the tabs jump under the pointer)
+            javax.swing.UIManager.put("TabbedPane.rotateTabRuns", false);
         }
     }
 

@@ -98,6 +98,36 @@ class WindowLayoutTest {
     }
 
     @Test
+    void theTabsStayWhereTheyAreWhenOneOnAnotherRowIsChosen() {
+        // the panel's five titles take two rows; Swing's default moves the chosen tab's row next to the page,
+        // so that the tab a user reaches for next has moved
+        int n = GuiActionRunner.execute(() -> window.tabs.getTabCount());
+        Rectangle[] before = GuiActionRunner.execute(() -> {
+            Rectangle[] r = new Rectangle[n];
+            for (int i = 0; i < n; i++) {
+                r[i] = window.tabs.getBoundsAt(i);
+            }
+            return r;
+        });
+        java.util.Set<Integer> rows = new java.util.HashSet<>();
+        for (Rectangle r : before) {
+            rows.add(r.y);
+        }
+        assertTrue(rows.size() > 1, "at the panel's width the tabs take more than one row: " + java.util.Arrays.toString(before));
+        for (int pick = n - 1; pick >= 0; pick--) {
+            int chosen = pick;
+            fixture.tabbedPane().selectTab(chosen);
+            robot.waitForIdle();
+            for (int i = 0; i < n; i++) {
+                int tab = i;
+                Rectangle now = GuiActionRunner.execute(() -> window.tabs.getBoundsAt(tab));
+                assertEquals(before[i], now, "tab " + i + " after choosing tab " + chosen);
+            }
+            assertEquals(chosen, GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()));
+        }
+    }
+
+    @Test
     void theStatusSaysLoadedOnceTheImageIsOnScreen() {
         Path brain = TestData.dataset("fld/mni-t1.fld");
         GuiActionRunner.execute(() -> window.load(brain));
