@@ -59,6 +59,7 @@ final class BenchCommand implements Callable<Integer> {
         s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
         options.checkStep(scene, s);
+        RenderOptions.warnIfNothingToDraw(options.file, scene.volume(), spec.commandLine().getErr());
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {

@@ -359,6 +359,8 @@ final class FigureCommand implements Callable<Integer> {
     }
 
     private final Map<String, Scene> scenes = new HashMap<>();
+    /** The inputs whose empty image ({@link Volume#nothingToDraw}) was already said. */
+    private final java.util.Set<Integer> warnedEmpty = new java.util.HashSet<>();
 
     /** The scene of a cell: its volume, the row's transfer functions or the field's defaults, and the gradient. */
     private Scene scene(Cell cell, int row, List<Integer> stepList, boolean timesOnAxis) throws IOException {
@@ -369,6 +371,9 @@ final class FigureCommand implements Callable<Integer> {
             return s;
         }
         Volume v = d.read(cell.field, cell.step, LoadProgress.NONE);
+        if (warnedEmpty.add(cell.input)) {
+            RenderOptions.warnIfNothingToDraw(files.get(cell.input), v, spec.commandLine().getErr());
+        }
         GradientVolume gr = GradientVolume.of(v);
         Path tfPath = pick(tfs, row);
         Path tf2Path = pick(tf2ds, row);

@@ -36,6 +36,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         Scene scene = options.scene(s);
         options.checkStep(scene, s);
+        RenderOptions.warnIfNothingToDraw(options.file, scene.volume(), spec.commandLine().getErr());
         RenderResult r;
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             r = renderer.render(scene, options.camera(scene.volume(), 0), options.size, options.size, s);

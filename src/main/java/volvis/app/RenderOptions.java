@@ -296,6 +296,14 @@ final class RenderOptions {
         }
     }
 
+    /** Says on {@code err}, naming {@code file}, that {@code v}'s image will be empty, if it will ({@link Volume#nothingToDraw}). */
+    static void warnIfNothingToDraw(Object file, Volume v, java.io.PrintWriter err) {
+        String why = v.nothingToDraw();
+        if (why != null) {
+            err.println("volvis: " + file + ": " + why);
+        }
+    }
+
     /** A bad argument found after parsing: exit status 2. */
     static final class UsageException extends RuntimeException {
         UsageException(String message) {

@@ -113,9 +113,9 @@ final class LoadController {
                     target.onFullFrame(d.volume(),
                             ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded (%s, first frame %.0f ms); computing the gradient...",
                                     d.title(), times, ms)),
-                            ms -> host.status(String.format(Locale.ROOT, "%s loaded (%s%s, first frame %.0f ms)", d.title(), times,
+                            ms -> host.status(String.format(Locale.ROOT, "%s loaded (%s%s, first frame %.0f ms)%s", d.title(), times,
                                     d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
-                                    ms)));
+                                    ms, d.volume().nothingToDraw() != null ? "; " + d.volume().nothingToDraw() : "")));
                     target.state.setDataset(d);
                     if (file != null) {
                         host.loaded(file);

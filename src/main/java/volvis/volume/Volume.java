@@ -185,6 +185,19 @@ public final class Volume {
         return (long) nx * ny * nz;
     }
 
+    /**
+     * Why no view of this volume shows anything, or null: with two or three of its axes one voxel long it is a line
+     * or a point, which has no area for a ray to meet (a sheet, one such axis, is drawn).
+     */
+    public String nothingToDraw() {
+        int flat = (nx == 1 ? 1 : 0) + (ny == 1 ? 1 : 0) + (nz == 1 ? 1 : 0);
+        if (flat < 2) {
+            return null;
+        }
+        return String.format(java.util.Locale.ROOT, "%d x %d x %d voxels is %s, which no ray meets: the image is empty"
+                + " (a volume needs two or more voxels along at least two axes)", nx, ny, nz, flat == 3 ? "a single point" : "a line");
+    }
+
     /** The samples, x fastest. Shared, not copied: callers must not write to it. */
     public float[] values() {
         return values;

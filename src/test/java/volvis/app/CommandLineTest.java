@@ -111,6 +111,40 @@ class CommandLineTest {
         assertEquals(31, checked, "every file of expected.json");
     }
 
+    /** A line or a point of voxels renders empty in every mode; render and bench say so in a line, and a sheet draws without it. */
+    @Test
+    void aLineOfVoxelsRendersEmptyAndSaysSoWhereASheetDraws() throws Exception {
+        String header = "NRRD0004\ntype: float\ndimension: 3\nencoding: ascii\n";
+        Path line = Files.writeString(tmp.resolve("line.nrrd"), header + "sizes: 1 1 6\n\n1 2 3 4 5 6\n");
+        Path point = Files.writeString(tmp.resolve("point.nrrd"), header + "sizes: 1 1 1\n\n5\n");
+        Path sheet = Files.writeString(tmp.resolve("sheet.nrrd"), header + "sizes: 3 2 1\n\n1 2 3 4 5 6\n");
+        for (String mode : new String[] {"composite", "mip", "slicer"}) {
+            for (Path p : new Path[] {line, point, sheet}) {
+                Path png = tmp.resolve(p.getFileName() + "-" + mode + ".png");
+                Run r = run("render", p.toString(), "--mode", mode, "--size", "48", "--out", png.toString());
+                assertEquals(0, r.code(), r.err());
+                java.awt.image.BufferedImage img = javax.imageio.ImageIO.read(png.toFile());
+                int lit = 0;
+                for (int y = 0; y < img.getHeight(); y++) {
+                    for (int x = 0; x < img.getWidth(); x++) {
+                        lit += (img.getRGB(x, y) & 0xFFFFFF) != 0 ? 1 : 0;
+                    }
+                }
+                String why = volvis.io.VolumeIO.open(p).readDefault(volvis.io.LoadProgress.NONE).nothingToDraw();
+                if (p == sheet) {
+                    assertEquals("", r.err(), mode);
+                    assertTrue(lit > 0, "the sheet draws in " + mode);
+                } else {
+                    assertEquals("volvis: " + p + ": " + why + "\n", r.err(), mode);
+                    assertEquals(0, lit, p.getFileName() + " in " + mode + " is empty, as the warning says");
+                }
+            }
+        }
+        Run b = run("bench", line.toString(), "--size", "16", "--frames", "1");
+        assertEquals(0, b.code(), b.err());
+        assertTrue(b.err().startsWith("volvis: " + line + ": 1 x 1 x 6 voxels is a line"), b.err());
+    }
+
     @Test
     void infoOfABadFileIsOneLineAndExitOne() throws Exception {
         Path bad = Files.writeString(tmp.resolve("bad.fld"), "# AVS field file\nndim=3\ndim1=x\n\f\f");

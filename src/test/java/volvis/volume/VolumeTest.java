@@ -45,6 +45,21 @@ class VolumeTest {
     }
 
     @Test
+    void aLineOrAPointOfVoxelsSaysItHasNothingToDrawAndASheetDoesNot() {
+        assertEquals(null, sampled(2, 2, 2, new double[8]).nothingToDraw());
+        for (int[] sheet : new int[][] {{1, 3, 4}, {3, 1, 4}, {3, 4, 1}}) {
+            assertEquals(null, sampled(sheet[0], sheet[1], sheet[2], new double[8]).nothingToDraw(), java.util.Arrays.toString(sheet));
+        }
+        for (int[] line : new int[][] {{5, 1, 1}, {1, 5, 1}, {1, 1, 5}}) {
+            String why = sampled(line[0], line[1], line[2], new double[8]).nothingToDraw();
+            assertEquals(line[0] + " x " + line[1] + " x " + line[2] + " voxels is a line, which no ray meets: the image is empty"
+                    + " (a volume needs two or more voxels along at least two axes)", why);
+        }
+        assertEquals("1 x 1 x 1 voxels is a single point, which no ray meets: the image is empty"
+                + " (a volume needs two or more voxels along at least two axes)", sampled(1, 1, 1, new double[8]).nothingToDraw());
+    }
+
+    @Test
     void samplesAtVoxelPositionsAreTheVoxelValues() {
         Volume vol = sampled(4, 3, 5, new double[] {1, 2, -3, 0.5, 1, -1, 0.25, 0.1});
         for (int k = 0; k < 5; k++) {
