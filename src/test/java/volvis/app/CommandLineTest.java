@@ -143,6 +143,10 @@ class CommandLineTest {
         Run b = run("bench", line.toString(), "--size", "16", "--frames", "1");
         assertEquals(0, b.code(), b.err());
         assertTrue(b.err().startsWith("volvis: " + line + ": 1 x 1 x 6 voxels is a line"), b.err());
+        // figure: once per input, however many of its cells are drawn
+        Run f = run("figure", line.toString(), sheet.toString(), "--modes", "mip,slicer", "--size", "32", "--out", tmp.resolve("fig.png").toString());
+        assertEquals(0, f.code(), f.err());
+        assertEquals("volvis: " + line + ": " + volvis.io.VolumeIO.open(line).readDefault(volvis.io.LoadProgress.NONE).nothingToDraw() + "\n", f.err());
     }
 
     @Test
