@@ -153,13 +153,18 @@ final class ImageSaver {
         return f != null && !f.result().interactive() && p.controller.isIdle() && !p.state.isAdjusting();
     }
 
+    /** Pixels between the panes of a saved comparison, and their colour. */
+    static final int PANE_GAP = 4;
+    static final int PANE_GAP_RGB = 0x505050;
+
     /** What one pane of a comparison holds when it is saved: its frame, and what renders it again if that is not current. */
     private record PaneShot(VolumeView.ShownFrame frame, boolean current, Pane pane, volvis.render.Scene scene,
                             volvis.render.RenderSettings settings, volvis.io.ColourLegend legend, String label) {
     }
 
     /**
-     * Writes every pane's image into one PNG, laid out as on screen, each with its label in its corner; returns the
+     * Writes every pane's image into one PNG, laid out as on screen with {@link #PANE_GAP} pixels between them, each with
+     * its label in its corner; returns the
      * worker. A pane whose frame on screen is not its current picture (an edit's frame still on its way, the unshaded
      * frame before the gradient, the 2D mode's empty view) is rendered again from its settings, as Save image does.
      */
@@ -190,13 +195,17 @@ final class ImageSaver {
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
-                BufferedImage img = new BufferedImage(cols * width, rows * height, BufferedImage.TYPE_INT_RGB);
+                BufferedImage img = new BufferedImage(cols * width + (cols - 1) * PANE_GAP, rows * height + (rows - 1) * PANE_GAP,
+                        BufferedImage.TYPE_INT_RGB);
                 Graphics2D g = img.createGraphics();
+                // the panes apart, as on screen: black backgrounds side by side would read as one image
+                g.setColor(new java.awt.Color(PANE_GAP_RGB));
+                g.fillRect(0, 0, img.getWidth(), img.getHeight());
                 g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
                 g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
                 for (int i = 0; i < shots.size(); i++) {
-                    int x = (i % cols) * width;
-                    int y = (i / cols) * height;
+                    int x = (i % cols) * (width + PANE_GAP);
+                    int y = (i / cols) * (height + PANE_GAP);
                     PaneShot shot = shots.get(i);
                     VolumeView.ShownFrame f = shot.frame();
                     if (f != null) {

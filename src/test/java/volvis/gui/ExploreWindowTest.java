@@ -214,11 +214,19 @@ class ExploreWindowTest {
         Path png = tmp.resolve("comparison.png");
         GuiActionRunner.execute(() -> window.saveComparison(png)).get(60, java.util.concurrent.TimeUnit.SECONDS);
         BufferedImage img = ImageIO.read(png.toFile());
+        java.nio.file.Files.copy(png, TestData.output("screenshots").resolve("saved-comparison.png"), java.nio.file.StandardCopyOption.REPLACE_EXISTING);
         RenderResult l = left.view.currentFrame().result();
-        assertEquals(2 * l.width(), img.getWidth(), "two panes side by side");
+        RenderResult rr = right.view.currentFrame().result();
+        assertEquals(l.width() + ImageSaver.PANE_GAP + rr.width(), img.getWidth(), "two panes side by side, a gap between");
         assertEquals(l.height(), img.getHeight());
         int centre = l.width() * (l.height() / 2) + l.width() / 2;
         assertEquals(l.argb()[centre] | 0xFF000000, img.getRGB(l.width() / 2, l.height() / 2) | 0xFF000000, "the left pane's frame");
+        for (int gx = l.width(); gx < l.width() + ImageSaver.PANE_GAP; gx++) {
+            assertEquals(ImageSaver.PANE_GAP_RGB, img.getRGB(gx, l.height() / 2) & 0xFFFFFF, "the gap at x = " + gx);
+        }
+        int rightCentre = rr.width() * (rr.height() / 2) + rr.width() / 2;
+        assertEquals(rr.argb()[rightCentre] | 0xFF000000,
+                img.getRGB(l.width() + ImageSaver.PANE_GAP + rr.width() / 2, rr.height() / 2) | 0xFF000000, "the right pane's frame, past the gap");
 
         // saved in the same event-thread turn as an edit that makes the left pane empty: the file has the edit, not the
         // frame still on screen (found by review)
