@@ -43,6 +43,7 @@ cases=(
 
 median() { sed -n 's/.*median_ms=\([0-9.]*\).*/\1/p' | tail -1; }
 
+declare -A ours
 for r in $(seq 1 "$rounds"); do
   echo "round $r"
   for c in "${cases[@]}"; do
@@ -55,12 +56,13 @@ for r in $(seq 1 "$rounds"); do
       v=$($py $vtk "$file" --tf "$tf" --size 512 --frames 12 --step 0.5 | median)
       o=$(java -jar target/volvis.jar bench "$file" --tf "$tf" --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
     fi
+    ours[$name]=$o
     awk -v n="$name" -v o="$o" -v v="$v" 'BEGIN { printf "  %-24s ours %7.1f ms  VTK %7.1f ms  ratio %.2f\n", n, o, v, o / v }'
   done
   i=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading --interactive | median)
   t=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
   ti=$(java -jar target/volvis.jar bench $d/mni-t1.fld --mode tf2d --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading --interactive | median)
   m=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf $brain --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
-  md=$(java -jar target/volvis.jar bench $d/mni-t1.fld --tf target/default-mni-t1.json --size 512 --frames 12 --warmup "$warmup" --step 0.5 --shading | median)
+  md=${ours["mni-t1 window default"]:-?}
   echo "  mni-t1 interactive (k = 3, shaded): $i ms, tf2d $ti ms; full: composite+shading $m ms (the window's 1D default $md ms), tf2d+shading $t ms"
 done

@@ -208,6 +208,9 @@ final class ImageSaver {
                     int y = (i / cols) * (height + PANE_GAP);
                     PaneShot shot = shots.get(i);
                     VolumeView.ShownFrame f = shot.frame();
+                    // the pane's own cell black, as its view is, whether its frame fills it or it has none
+                    g.setColor(java.awt.Color.BLACK);
+                    g.fillRect(x, y, width, height);
                     if (f != null) {
                         RenderResult r = shot.current() || shot.scene() == null ? f.result()
                                 : shot.pane().controller.renderStill(shot.scene(), shot.settings(), f, f.result().width(), f.result().height());

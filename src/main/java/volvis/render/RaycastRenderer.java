@@ -121,8 +121,10 @@ public final class RaycastRenderer implements AutoCloseable {
         long start = System.nanoTime();
         final long myGeneration = generation.incrementAndGet();
         volvis.volume.Volume volume = scene.volume();
-        if (volume.nonFiniteCount() == volume.voxelCount()) {
-            // nothing but NaN and infinities: every voxel is background, which draws as a ray that meets nothing
+        if (volume.nonFiniteCount() == volume.voxelCount() || volume.nothingToDraw() != null) {
+            // nothing but NaN and infinities: every voxel is background, which draws as a ray that meets nothing; and a
+            // line or a point of voxels has no area: only a ray exactly in its plane would meet it, which an odd image
+            // size's middle row can be, so that it drew as a stripe at some sizes and not at others
             int[] blank = new int[width * height];
             java.util.Arrays.fill(blank, Pixels.argb(0, 0, 0));
             return new RenderResult(blank, width, height, settings.interactive(), System.nanoTime() - start, 1);

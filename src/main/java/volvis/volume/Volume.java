@@ -187,14 +187,15 @@ public final class Volume {
 
     /**
      * Why no view of this volume shows anything, or null: with two or three of its axes one voxel long it is a line
-     * or a point, which has no area for a ray to meet (a sheet, one such axis, is drawn).
+     * or a point, which has no area to draw, and the renderer draws its frames as background (a sheet, one such axis,
+     * is drawn).
      */
     public String nothingToDraw() {
         int flat = (nx == 1 ? 1 : 0) + (ny == 1 ? 1 : 0) + (nz == 1 ? 1 : 0);
         if (flat < 2) {
             return null;
         }
-        return String.format(java.util.Locale.ROOT, "%d x %d x %d voxels is %s, which no ray meets: the image is empty"
+        return String.format(java.util.Locale.ROOT, "%d x %d x %d voxels is %s, which has no area to draw: the image is empty"
                 + " (a volume needs two or more voxels along at least two axes)", nx, ny, nz, flat == 3 ? "a single point" : "a line");
     }
 

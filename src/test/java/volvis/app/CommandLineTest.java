@@ -111,17 +111,31 @@ class CommandLineTest {
         assertEquals(31, checked, "every file of expected.json");
     }
 
+    private static java.util.List<String[]> modesAtSizes(String[] sizes, String[] modes) {
+        java.util.List<String[]> all = new java.util.ArrayList<>();
+        for (String size : sizes) {
+            for (String mode : modes) {
+                all.add(new String[] {size, mode});
+            }
+        }
+        return all;
+    }
+
     /** A line or a point of voxels renders empty in every mode; render and bench say so in a line, and a sheet draws without it. */
     @Test
     void aLineOfVoxelsRendersEmptyAndSaysSoWhereASheetDraws() throws Exception {
         String header = "NRRD0004\ntype: float\ndimension: 3\nencoding: ascii\n";
         Path line = Files.writeString(tmp.resolve("line.nrrd"), header + "sizes: 1 1 6\n\n1 2 3 4 5 6\n");
+        Path across = Files.writeString(tmp.resolve("across.nrrd"), header + "sizes: 6 1 1\n\n1 2 3 4 5 6\n");
         Path point = Files.writeString(tmp.resolve("point.nrrd"), header + "sizes: 1 1 1\n\n5\n");
         Path sheet = Files.writeString(tmp.resolve("sheet.nrrd"), header + "sizes: 3 2 1\n\n1 2 3 4 5 6\n");
-        for (String mode : new String[] {"composite", "mip", "slicer"}) {
-            for (Path p : new Path[] {line, point, sheet}) {
-                Path png = tmp.resolve(p.getFileName() + "-" + mode + ".png");
-                Run r = run("render", p.toString(), "--mode", mode, "--size", "48", "--out", png.toString());
+        // an odd size too: its middle row of rays lies in a plane through the volume's centre, and so meets a line there
+        for (String[] sizeAndMode : modesAtSizes(new String[] {"48", "49"}, new String[] {"composite", "mip", "slicer", "tf2d", "iso"})) {
+            String size = sizeAndMode[0];
+            String mode = sizeAndMode[1];
+            for (Path p : new Path[] {line, across, point, sheet}) {
+                Path png = tmp.resolve(p.getFileName() + "-" + mode + "-" + size + ".png");
+                Run r = run("render", p.toString(), "--mode", mode, "--size", size, "--out", png.toString());
                 assertEquals(0, r.code(), r.err());
                 java.awt.image.BufferedImage img = javax.imageio.ImageIO.read(png.toFile());
                 int lit = 0;
@@ -133,7 +147,10 @@ class CommandLineTest {
                 String why = volvis.io.VolumeIO.open(p).readDefault(volvis.io.LoadProgress.NONE).nothingToDraw();
                 if (p == sheet) {
                     assertEquals("", r.err(), mode);
-                    assertTrue(lit > 0, "the sheet draws in " + mode);
+                    if (!mode.equals("iso") && !mode.equals("tf2d")) {
+                        // (a sheet's single sample per ray crosses no isosurface, and the 2D default needs a gradient across it)
+                        assertTrue(lit > 0, "the sheet draws in " + mode);
+                    }
                 } else {
                     assertEquals("volvis: " + p + ": " + why + "\n", r.err(), mode);
                     assertEquals(0, lit, p.getFileName() + " in " + mode + " is empty, as the warning says");

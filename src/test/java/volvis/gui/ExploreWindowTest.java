@@ -242,6 +242,40 @@ class ExploreWindowTest {
     }
 
     @Test
+    void aSavedGridOfFourPanesHasGapsAcrossAndDown() throws Exception {
+        selectTab("Explore");
+        fixture.comboBox("compare-layout").selectItem("2 x 2");
+        GuiTestSupport.waitFor("four panes", 30, () -> onEdt(() -> window.panes.size() == 4));
+        RenderResult[] shown = new RenderResult[4];
+        for (int i = 0; i < 4; i++) {
+            shown[i] = awaitFull(window.panes.get(i));
+        }
+        Path png = tmp.resolve("grid.png");
+        GuiActionRunner.execute(() -> window.saveComparison(png)).get(60, java.util.concurrent.TimeUnit.SECONDS);
+        BufferedImage img = ImageIO.read(png.toFile());
+        int w = 0;
+        int h = 0;
+        for (RenderResult r : shown) {
+            w = Math.max(w, r.width());
+            h = Math.max(h, r.height());
+        }
+        int gap = ImageSaver.PANE_GAP;
+        assertEquals(2 * w + gap, img.getWidth());
+        assertEquals(2 * h + gap, img.getHeight());
+        for (int d = 0; d < gap; d++) {
+            assertEquals(ImageSaver.PANE_GAP_RGB, img.getRGB(w + d, h / 2) & 0xFFFFFF, "the gap across, upper row");
+            assertEquals(ImageSaver.PANE_GAP_RGB, img.getRGB(w / 2, h + d) & 0xFFFFFF, "the gap down, left column");
+        }
+        // each pane's centre pixel, past the gaps before it
+        for (int i = 0; i < 4; i++) {
+            RenderResult r = shown[i];
+            int x = (i % 2) * (w + gap) + r.width() / 2;
+            int y = (i / 2) * (h + gap) + r.height() / 2;
+            assertEquals(r.argb()[r.width() * (r.height() / 2) + r.width() / 2] | 0xFF000000, img.getRGB(x, y) | 0xFF000000, "pane " + i);
+        }
+    }
+
+    @Test
     void linkedTimeStepsFollowTheSelectedPane() throws Exception {
         sideBySide();
         // View > Compare marks the layout shown, whichever control chose it

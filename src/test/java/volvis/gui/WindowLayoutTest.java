@@ -143,7 +143,7 @@ class WindowLayoutTest {
                 "NRRD0004\ntype: float\ndimension: 3\nencoding: ascii\nsizes: 1 1 6\n\n1 2 3 4 5 6\n");
         GuiActionRunner.execute(() -> window.load(line));
         GuiTestSupport.waitFor("the status to say loaded", 120, () -> fixture.label("status").text().startsWith("line.nrrd loaded (read"));
-        assertTrue(fixture.label("status").text().endsWith("; 1 x 1 x 6 voxels is a line, which no ray meets: the image is empty"
+        assertTrue(fixture.label("status").text().endsWith("; 1 x 1 x 6 voxels is a line, which has no area to draw: the image is empty"
                 + " (a volume needs two or more voxels along at least two axes)"), fixture.label("status").text());
         assertEquals(6, (int) GuiActionRunner.execute(() -> window.state.dataset().volume().nz()));
     }

@@ -52,10 +52,10 @@ class VolumeTest {
         }
         for (int[] line : new int[][] {{5, 1, 1}, {1, 5, 1}, {1, 1, 5}}) {
             String why = sampled(line[0], line[1], line[2], new double[8]).nothingToDraw();
-            assertEquals(line[0] + " x " + line[1] + " x " + line[2] + " voxels is a line, which no ray meets: the image is empty"
+            assertEquals(line[0] + " x " + line[1] + " x " + line[2] + " voxels is a line, which has no area to draw: the image is empty"
                     + " (a volume needs two or more voxels along at least two axes)", why);
         }
-        assertEquals("1 x 1 x 1 voxels is a single point, which no ray meets: the image is empty"
+        assertEquals("1 x 1 x 1 voxels is a single point, which has no area to draw: the image is empty"
                 + " (a volume needs two or more voxels along at least two axes)", sampled(1, 1, 1, new double[8]).nothingToDraw());
     }
 
