@@ -240,7 +240,9 @@ final class RenderController implements AutoCloseable {
                 // asked for before the view was emptied to wait for a gradient: not shown over it
                 return;
             }
-            view.showFrame(result, r.view().modelview(), r.view().projection());
+            // drawn once the status bar says what it is (below): a repaint asked for here, before the status, drew each
+            // frame under the last one's stage until the status caught up (100-250 ms under software OpenGL)
+            view.takeFrame(result, r.view().modelview(), r.view().projection());
             shownVolume = r.scene().volume();
         }
         int k = r.settings().jump();
@@ -262,6 +264,7 @@ final class RenderController implements AutoCloseable {
                 requestGradient(shown);
             }
             statsListener.accept(stats);
+            view.repaint();
             if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
                 // the interaction stopped: the next stage of refinement, each shown, always ending at full quality
                 refineFrom(k);

@@ -290,9 +290,14 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     /** Called from any thread with a finished frame. */
     void showFrame(RenderResult r, double[] modelview, double[] projection) {
+        takeFrame(r, modelview, projection);
+        repaint();
+    }
+
+    /** {@link #showFrame} without its repaint, which the caller asks for once the status bar describes the frame. */
+    void takeFrame(RenderResult r, double[] modelview, double[] projection) {
         frame = new ShownFrame(r, modelview, projection);
         framesShown.incrementAndGet();
-        repaint();
     }
 
     ShownFrame currentFrame() {
@@ -338,6 +343,13 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     }
 
     @SuppressWarnings("ReferenceEquality") // the same frame object, not an equal one
+    /** Told of each frame as the view first draws it, on the event thread (tests: what the status bar said then). */
+    private volatile java.util.function.Consumer<ShownFrame> drawnListener = f -> { };
+
+    void setDrawnListener(java.util.function.Consumer<ShownFrame> l) {
+        drawnListener = l;
+    }
+
     private boolean isUploaded(ShownFrame f) {
         return f == uploaded;
     }
@@ -382,6 +394,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glBindTexture(GL.GL_TEXTURE_2D, texture);
         // identity, not equality: each frame shown is a new object, uploaded once
         if (!isUploaded(f)) {
+            drawnListener.accept(f);
             gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
             // ARGB ints are B, G, R, A bytes in little-endian memory: BGRA with 8_8_8_8_REV reads them on any host
             IntBuffer pixels = IntBuffer.wrap(r.argb());

@@ -433,6 +433,9 @@ class MainWindowTest {
             String t = (String) e.getNewValue();
             stages.add(t.substring(t.lastIndexOf("·") + 1).trim());
         }));
+        // what the status bar said as the view first drew each frame: the full frame must not be drawn under a stage before it
+        List<String> saidWhenDrawn = new java.util.concurrent.CopyOnWriteArrayList<>();
+        v.setDrawnListener(f -> saidWhenDrawn.add((f.result().interactive() ? "interactive frame: " : "full frame: ") + timing.getText()));
         java.awt.Dimension d = GuiActionRunner.execute(() -> v.getSize());
         Point start = new Point(d.width / 2, d.height / 2);
         GuiTestSupport.Pointer pointer = GuiTestSupport.pressAt(robot, v, start, MouseButton.LEFT_BUTTON);
@@ -475,6 +478,9 @@ class MainWindowTest {
         expected.add("full quality");
         // after the last drag frame: the stages finer than its k, coarse to fine, then full quality
         assertEquals(expected, after, "stages after the release: " + stages);
+        v.setDrawnListener(f -> { });
+        String fullDrawn = saidWhenDrawn.stream().filter(t -> t.startsWith("full frame: ")).reduce((a, b) -> b).orElseThrow();
+        assertTrue(fullDrawn.contains("full quality"), "the status bar as the full frame was first drawn: " + saidWhenDrawn);
     }
 
     /**
