@@ -37,6 +37,8 @@ final class Warmup {
                 RenderSettings.builder().shading(true).jitter(1).build(),
                 RenderSettings.builder().jitter(1).build(),
                 RenderSettings.builder().mode(RenderMode.MIP).build(),
+                // the 2D function's loop and its cells' masks, which its first full frame of a file would otherwise build cold
+                RenderSettings.builder().mode(RenderMode.TF2D).shading(true).build(),
                 RenderSettings.builder().shading(true).jitter(1).interactive(true).jump(3).build());
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             for (int round = 0; round < 3; round++) {
