@@ -235,16 +235,18 @@ final class RenderController implements AutoCloseable {
 
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
+        VolumeView.ShownFrame taken;
         synchronized (this) {
             if (r.generation() != generation) {
                 // asked for before the view was emptied to wait for a gradient: not shown over it
                 return;
             }
-            // drawn once the status bar says what it is (below): a repaint asked for here, before the status, drew each
-            // frame under the last one's stage until the status caught up (100-250 ms under software OpenGL)
-            view.takeFrame(result, r.view().modelview(), r.view().projection());
+            // drawn once the status bar says what it is (below): drawn from here, before the status, each frame showed
+            // under the last one's stage until the status caught up (100-250 ms under software OpenGL)
+            taken = view.takeFrame(result, r.view().modelview(), r.view().projection());
             shownVolume = r.scene().volume();
         }
+        final VolumeView.ShownFrame frameTaken = taken;
         int k = r.settings().jump();
         if (result.interactive() && !r.refinement()) {
             volvis.render.RenderSettings s = r.settings();
@@ -264,7 +266,12 @@ final class RenderController implements AutoCloseable {
                 requestGradient(shown);
             }
             statsListener.accept(stats);
-            view.repaint();
+            synchronized (RenderController.this) {
+                // not over the empty view a newer dataset's wait for its gradient put up meanwhile (its generation)
+                if (r.generation() == generation) {
+                    view.draw(frameTaken);
+                }
+            }
             if (result.interactive() && !state.isAdjusting() && !scheduler.hasPending(this)) {
                 // the interaction stopped: the next stage of refinement, each shown, always ending at full quality
                 refineFrom(k);

@@ -21,8 +21,9 @@ import volvis.volume.Volume;
  * it with OpenGL, using the matrices the frame was rendered with, so the two always line up. Left drag
  * turns the volume (a virtual trackball), the wheel zooms, right or middle drag pans.
  *
- * <p>Frames arrive from the render thread through {@link #showFrame}; drawing happens on the event
- * thread and does no more than upload a texture.
+ * <p>Frames arrive from the render thread through {@link #takeFrame} and are drawn once {@link #draw} says so (the
+ * status bar then describes them), or through {@link #showFrame} at once; drawing happens on the event thread and
+ * does no more than upload a texture.
  */
 final class VolumeView extends GLJPanel implements GLEventListener {
     /** Hears that the camera moved; {@code interacting} is true while a drag is going on. */
@@ -36,7 +37,10 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     private volatile ViewCamera camera = new ViewCamera();
     private CameraListener listener = interacting -> { };
+    /** The latest frame taken, which {@link #currentFrame} gives. */
     private volatile ShownFrame frame;
+    /** The frame the view draws: the latest one {@link #draw} or {@link #showFrame} was given. */
+    private volatile ShownFrame drawn;
     private ShownFrame uploaded;
     private volatile double[][] box;
     /** Counted by whichever thread shows a frame, so atomically. */
@@ -290,14 +294,24 @@ final class VolumeView extends GLJPanel implements GLEventListener {
 
     /** Called from any thread with a finished frame. */
     void showFrame(RenderResult r, double[] modelview, double[] projection) {
-        takeFrame(r, modelview, projection);
-        repaint();
+        draw(takeFrame(r, modelview, projection));
     }
 
-    /** {@link #showFrame} without its repaint, which the caller asks for once the status bar describes the frame. */
-    void takeFrame(RenderResult r, double[] modelview, double[] projection) {
-        frame = new ShownFrame(r, modelview, projection);
+    /**
+     * Takes a frame as the current one ({@link #currentFrame}) without drawing it: the caller {@link #draw}s it once the
+     * status bar describes it, so that no repaint meanwhile shows it under the last frame's stage. Any thread.
+     */
+    ShownFrame takeFrame(RenderResult r, double[] modelview, double[] projection) {
+        ShownFrame f = new ShownFrame(r, modelview, projection);
+        frame = f;
         framesShown.incrementAndGet();
+        return f;
+    }
+
+    /** Draws {@code f} from now on (a frame {@link #takeFrame} took). */
+    void draw(ShownFrame f) {
+        drawn = f;
+        repaint();
     }
 
     ShownFrame currentFrame() {
@@ -342,7 +356,6 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return textureUploads.get();
     }
 
-    @SuppressWarnings("ReferenceEquality") // the same frame object, not an equal one
     /** Told of each frame as the view first draws it, on the event thread (tests: what the status bar said then). */
     private volatile java.util.function.Consumer<ShownFrame> drawnListener = f -> { };
 
@@ -350,6 +363,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         drawnListener = l;
     }
 
+    @SuppressWarnings("ReferenceEquality") // the same frame object, not an equal one
     private boolean isUploaded(ShownFrame f) {
         return f == uploaded;
     }
@@ -386,7 +400,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         GL2 gl = drawable.getGL().getGL2();
         gl.glViewport(0, 0, drawable.getSurfaceWidth(), drawable.getSurfaceHeight());
         gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
-        ShownFrame f = frame;
+        ShownFrame f = drawn;
         if (f == null) {
             return;
         }

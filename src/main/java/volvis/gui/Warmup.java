@@ -37,17 +37,19 @@ final class Warmup {
                 RenderSettings.builder().shading(true).jitter(1).build(),
                 RenderSettings.builder().jitter(1).build(),
                 RenderSettings.builder().mode(RenderMode.MIP).build(),
+                RenderSettings.builder().shading(true).jitter(1).interactive(true).jump(3).build(),
                 // the 2D function's loop and its cells' masks, which its first full frame of a file would otherwise build cold
-                RenderSettings.builder().mode(RenderMode.TF2D).shading(true).build(),
-                RenderSettings.builder().shading(true).jitter(1).interactive(true).jump(3).build());
+                RenderSettings.builder().mode(RenderMode.TF2D).shading(true).build());
         try (RaycastRenderer r = new RaycastRenderer(1)) {
             for (int round = 0; round < 3; round++) {
                 for (RenderSettings s : settings) {
-                    r.render(scene, Camera.resetFor(v, 30 + 40 * round, 20, 1), 160, 160, s);
+                    try {
+                        r.render(scene, Camera.resetFor(v, 30 + 40 * round, 20, 1), 160, 160, s);
+                    } catch (RuntimeException e) {
+                        // a warm-up is a guess; the real frames report their own faults, and the other frames still run
+                    }
                 }
             }
-        } catch (RuntimeException e) {
-            // a warm-up is a guess; the real frames report their own faults
         }
     }
 }

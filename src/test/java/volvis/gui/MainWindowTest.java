@@ -478,6 +478,8 @@ class MainWindowTest {
         expected.add("full quality");
         // after the last drag frame: the stages finer than its k, coarse to fine, then full quality
         assertEquals(expected, after, "stages after the release: " + stages);
+        GuiTestSupport.waitFor("the full frame drawn", 10, () -> saidWhenDrawn.stream().anyMatch(t -> t.startsWith("full frame: ")),
+                saidWhenDrawn::toString);
         v.setDrawnListener(f -> { });
         String fullDrawn = saidWhenDrawn.stream().filter(t -> t.startsWith("full frame: ")).reduce((a, b) -> b).orElseThrow();
         assertTrue(fullDrawn.contains("full quality"), "the status bar as the full frame was first drawn: " + saidWhenDrawn);
