@@ -58,8 +58,7 @@ final class BenchCommand implements Callable<Integer> {
         }
         s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
-        options.checkStep(scene, s);
-        RenderOptions.warnIfNothingToDraw(options.file, scene.volume(), spec.commandLine().getErr());
+        options.vet(scene, s, spec.commandLine().getErr());
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {

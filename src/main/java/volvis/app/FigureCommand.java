@@ -269,12 +269,8 @@ final class FigureCommand implements Callable<Integer> {
                         // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
                         Camera camera = RenderOptions.camera(framed, cell.look.mode == volvis.render.RenderMode.SLICER, s.slice(), azimuth,
                                 elevation, 0);
-                        try {
-                            RaycastRenderer.checkStep(scene.volume(), s);
-                        } catch (IllegalArgumentException e) {
-                            // a --step too small for an input is a bad argument, as render and bench take it
-                            throw new RenderOptions.UsageException(files.get(cell.input) + ": " + e.getMessage());
-                        }
+                        // a --step too small for an input is a bad argument, as render and bench take it
+                        RenderOptions.checkStep(files.get(cell.input), scene.volume(), s);
                         RenderResult img = renderer.render(scene, camera, size, size, s);
                         g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
                                 x, y, null);

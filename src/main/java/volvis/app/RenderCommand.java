@@ -35,8 +35,7 @@ final class RenderCommand implements Callable<Integer> {
             return 2;
         }
         Scene scene = options.scene(s);
-        options.checkStep(scene, s);
-        RenderOptions.warnIfNothingToDraw(options.file, scene.volume(), spec.commandLine().getErr());
+        options.vet(scene, s, spec.commandLine().getErr());
         RenderResult r;
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             r = renderer.render(scene, options.camera(scene.volume(), 0), options.size, options.size, s);

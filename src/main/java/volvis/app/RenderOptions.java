@@ -287,10 +287,19 @@ final class RenderOptions {
         }
     }
 
-    /** Refuses a {@code --step} too small for the file's volume, naming the file: a bad argument (exit 2). */
-    void checkStep(Scene scene, RenderSettings s) {
+    /**
+     * Before the file's frames: refuses a {@code --step} too small for its volume (a bad argument, exit 2) and says on
+     * {@code err} if its image will be empty, each naming the file.
+     */
+    void vet(Scene scene, RenderSettings s, java.io.PrintWriter err) {
+        checkStep(file, scene.volume(), s);
+        warnIfNothingToDraw(file, scene.volume(), err);
+    }
+
+    /** Refuses a {@code --step} too small for {@code v}, naming {@code file}: a bad argument (exit 2). */
+    static void checkStep(Object file, Volume v, RenderSettings s) {
         try {
-            volvis.render.RaycastRenderer.checkStep(scene.volume(), s);
+            volvis.render.RaycastRenderer.checkStep(v, s);
         } catch (IllegalArgumentException e) {
             throw new UsageException(file + ": " + e.getMessage());
         }

@@ -110,12 +110,13 @@ final class LoadController {
                     host.status("Rendering " + d.title() + "...");
                     // "loaded" once the new image is on screen, not before; "shown unshaded" first if its gradient is computed after
                     String times = String.format(Locale.ROOT, "read %.2f s, histograms %.2f s", read, derive);
+                    String empty = d.volume().nothingToDraw();
                     target.onFullFrame(d.volume(),
                             ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded (%s, first frame %.0f ms); computing the gradient...",
                                     d.title(), times, ms)),
                             ms -> host.status(String.format(Locale.ROOT, "%s loaded (%s%s, first frame %.0f ms)%s", d.title(), times,
                                     d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
-                                    ms, d.volume().nothingToDraw() != null ? "; " + d.volume().nothingToDraw() : "")));
+                                    ms, empty != null ? "; " + empty : "")));
                     target.state.setDataset(d);
                     if (file != null) {
                         host.loaded(file);

@@ -11,6 +11,8 @@ import volvis.volume.Volume;
  */
 final class ViewCamera {
     static final double NEAR_FRACTION = 0.01;
+    /** The identity rotation, row-major: never written, only copied. */
+    private static final double[] IDENTITY = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
     /**
      * What linked views share: the turn from each view's own reset view, and the zoom and pan as shares of each view's
@@ -21,7 +23,7 @@ final class ViewCamera {
          * The turn from each view's reset view, row-major: a view's rotation is this times its own {@link #home}, so
          * that linked views turn alike from their own reset views (a body in RAS from the front, a simulation from +z).
          */
-        final double[] turn = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        final double[] turn = IDENTITY.clone();
         /** The eye's distance over the fitted distance. */
         double zoom = 1;
         /** The pan, in fitted distances. */
@@ -46,7 +48,7 @@ final class ViewCamera {
      * The rotation this view's reset view starts from, rows right, up, back in world coordinates: the identity
      * (DESIGN.md's camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
      */
-    private double[] home = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    private double[] home = IDENTITY.clone();
 
     /** Camera from world rotation, row-major (row r is camera axis r in world coordinates): the turn times the home. */
     private double[] rotation() {
@@ -77,11 +79,7 @@ final class ViewCamera {
 
     /** A camera in the same place, turned and moved on its own from now on. */
     ViewCamera copy() {
-        ViewCamera c = new ViewCamera(pose.copy());
-        c.centre = centre.clone();
-        c.fitDistance = fitDistance;
-        c.home = home.clone();
-        return c;
+        return framedAsThis(pose.copy());
     }
 
     /**
@@ -89,7 +87,12 @@ final class ViewCamera {
      * what a linked view of another file uses.
      */
     ViewCamera linkedTo(ViewCamera other) {
-        ViewCamera c = new ViewCamera(other.pose);
+        return framedAsThis(other.pose);
+    }
+
+    /** A camera of {@code p} with this one's frame: its centre, fitted distance and reset view. */
+    private ViewCamera framedAsThis(Pose p) {
+        ViewCamera c = new ViewCamera(p);
         c.centre = centre.clone();
         c.fitDistance = fitDistance;
         c.home = home.clone();
@@ -123,7 +126,7 @@ final class ViewCamera {
         } else if ("LPS".equals(frame)) {
             home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
         } else {
-            home = new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            home = IDENTITY.clone();
         }
         reset(v);
     }
@@ -155,7 +158,7 @@ final class ViewCamera {
     }
 
     void reset() {
-        System.arraycopy(new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1}, 0, pose.turn, 0, 9);
+        System.arraycopy(IDENTITY, 0, pose.turn, 0, 9);
         pose.zoom = 1;
         pose.panX = 0;
         pose.panY = 0;

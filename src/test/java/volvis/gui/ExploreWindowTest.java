@@ -184,16 +184,24 @@ class ExploreWindowTest {
         GuiTestSupport.waitFor("two panes", 30, () -> onEdt(() -> window.panes.size() == 2));
     }
 
-    @Test
-    void twoRunsSideBySideShareTheCameraWhenLinkedAndNotWhenUnlinked() throws Exception {
+    /** {@link #sideBySide} with {@code file} opened into the right pane, both panes at full quality: {left, right}. */
+    private List<Pane> sideBySideWithOnTheRight(Path file) {
         sideBySide();
         Pane left = window.panes.get(0);
         Pane right = window.panes.get(1);
-        // open the other run into the right pane
-        openInto(right, TestData.dataset("series/impact-b.pvd"));
-        assertEquals(TestData.dataset("series/impact-a.pvd"), GuiActionRunner.execute(() -> left.state.dataset().file()));
+        openInto(right, file);
         awaitFull(left);
         awaitFull(right);
+        return List.of(left, right);
+    }
+
+    @Test
+    void twoRunsSideBySideShareTheCameraWhenLinkedAndNotWhenUnlinked() throws Exception {
+        // the other run in the right pane
+        List<Pane> both = sideBySideWithOnTheRight(TestData.dataset("series/impact-b.pvd"));
+        Pane left = both.get(0);
+        Pane right = both.get(1);
+        assertEquals(TestData.dataset("series/impact-a.pvd"), GuiActionRunner.execute(() -> left.state.dataset().file()));
         assertTrue(right.view.label().startsWith("impact-b.pvd") && left.view.label().startsWith("impact-a.pvd"),
                 left.view.label() + " | " + right.view.label());
 
@@ -297,14 +305,11 @@ class ExploreWindowTest {
 
     @Test
     void linkedPanesOfFilesOfDifferentSizesEachFrameTheirOwnVolume() throws Exception {
-        sideBySide();
-        Pane left = window.panes.get(0);
-        Pane right = window.panes.get(1);
         // the brain (about 200 units) beside the asteroid run (millions): the shared camera was fitted to the last file
         // opened, so the other pane saw its volume from inside or as a dot, and Reset view could not mend it
-        openInto(right, TestData.dataset("fld/mni-t1.fld"));
-        awaitFull(left);
-        awaitFull(right);
+        List<Pane> both = sideBySideWithOnTheRight(TestData.dataset("fld/mni-t1.fld"));
+        Pane left = both.get(0);
+        Pane right = both.get(1);
         assertTrue(GuiActionRunner.execute(() -> left.view.camera().linkedWith(right.view.camera())), "linked");
         for (Pane p : List.of(left, right)) {
             double[] own = GuiActionRunner.execute(() -> {
