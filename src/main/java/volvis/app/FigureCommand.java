@@ -197,12 +197,27 @@ final class FigureCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;
         }
+        // an input that cannot be opened draws its error in its cells, as a cell that cannot be rendered does; the
+        // layout (fields, steps) comes from the first input that opens
+        IOException firstOpenFailure = null;
         for (Path f : files) {
-            datasets.add(VolumeIO.open(f));
+            try {
+                datasets.add(VolumeIO.open(f));
+                openFailures.add(null);
+            } catch (IOException e) {
+                datasets.add(null);
+                openFailures.add(e);
+                firstOpenFailure = firstOpenFailure != null ? firstOpenFailure : e;
+            }
         }
-        List<String> fieldList = fields != null ? fields : datasets.get(0).fields().stream()
+        Dataset layout = datasets.stream().filter(java.util.Objects::nonNull).findFirst().orElse(null);
+        if (layout == null) {
+            throw firstOpenFailure;
+        }
+        layoutInput = datasets.indexOf(layout);
+        List<String> fieldList = fields != null ? fields : layout.fields().stream()
                 .filter(fi -> !fi.bookkeeping()).map(FieldInfo::name).toList();
-        List<Integer> stepList = steps(datasets.get(0));
+        List<Integer> stepList = steps(layout);
         int nRows = count(rowAxis, fieldList, looks, stepList);
         int nCols = count(colAxis, fieldList, looks, stepList);
         checkCount("--tf", tfs, nRows);
@@ -217,7 +232,7 @@ final class FigureCommand implements Callable<Integer> {
             for (int c = 0; c < nCols; c++) {
                 int input = pickIndex(Axis.INPUTS, rowAxis, r, colAxis, c, 0);
                 String f = rowAxis == Axis.FIELDS ? fieldList.get(r) : colAxis == Axis.FIELDS ? fieldList.get(c)
-                        : field != null ? field : datasets.get(input).defaultField();
+                        : field != null ? field : datasets.get(input) != null ? datasets.get(input).defaultField() : null;
                 Look look = looks.get(pickIndex(Axis.MODES, rowAxis, r, colAxis, c, 0));
                 int step = rowAxis == Axis.TIMES ? stepList.get(r) : colAxis == Axis.TIMES ? stepList.get(c) : time;
                 cells[r][c] = new Cell(input, f, look, step);
@@ -280,6 +295,7 @@ final class FigureCommand implements Callable<Integer> {
                         // a cell that cannot be rendered says why, and the grid goes on
                         failed++;
                         firstFailure = firstFailure != null ? firstFailure : Errors.oneLine(e);
+                        faults.add(Errors.oneLine(e));
                         g.setColor(new Color(0xE0, 0x70, 0x60));
                         drawWrapped(g, Errors.oneLine(e), x + 6, y + fm.getHeight(), size - 12);
                         g.setColor(Color.WHITE);
@@ -293,6 +309,10 @@ final class FigureCommand implements Callable<Integer> {
             throw new IOException("no cell could be drawn: " + firstFailure);
         }
         Png.write(grid, out);
+        // a partial figure says on stderr what its red cells say (each fault once), so that a script can tell
+        for (String fault : faults) {
+            spec.commandLine().getErr().println("volvis: " + fault + " (drawn in red in its cells)");
+        }
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d: %d rows of %s x %d columns of %s)%n", out, grid.getWidth(),
                 grid.getHeight(), nRows, rowAxis.name().toLowerCase(Locale.ROOT), nCols, colAxis.name().toLowerCase(Locale.ROOT));
         return 0;
@@ -345,7 +365,7 @@ final class FigureCommand implements Callable<Integer> {
                 case MODES -> looks.get(i).label();
                 case TIMES -> {
                     int s = stepList.get(i);
-                    double[] t = datasets.get(0).times();
+                    double[] t = datasets.get(layoutInput).times();
                     yield "step " + s + (s >= 0 && s < t.length ? " (t = " + InfoCommand.num(t[s]) + ")" : "");
                 }
                 case INPUTS -> files.get(i).getFileName().toString();
@@ -355,12 +375,21 @@ final class FigureCommand implements Callable<Integer> {
     }
 
     private final Map<String, Scene> scenes = new HashMap<>();
+    /** Per input, why it could not be opened, or null where it opened (beside {@link #datasets}, null there). */
+    private final List<IOException> openFailures = new ArrayList<>();
+    /** The input whose fields and steps lay the figure out: the first that opened. */
+    private int layoutInput;
+    /** The faults of the cells that could not be drawn, each once, in the order met. */
+    private final java.util.Set<String> faults = new java.util.LinkedHashSet<>();
     /** The inputs whose empty image ({@link Volume#nothingToDraw}) was already said. */
     private final java.util.Set<Integer> warnedEmpty = new java.util.HashSet<>();
 
     /** The scene of a cell: its volume, the row's transfer functions or the field's defaults, and the gradient. */
     private Scene scene(Cell cell, int row, List<Integer> stepList, boolean timesOnAxis) throws IOException {
         Dataset d = datasets.get(cell.input);
+        if (d == null) {
+            throw openFailures.get(cell.input);
+        }
         String key = cell.input + "\u0000" + cell.field + "\u0000" + cell.step + "\u0000" + row;
         Scene s = scenes.get(key);
         if (s != null) {
@@ -437,10 +466,26 @@ final class FigureCommand implements Callable<Integer> {
         return t + "…";
     }
 
+    /** Draws {@code text} in lines of at most {@code width}, broken at spaces, and a word longer than a line (a path) across lines. */
     private static void drawWrapped(Graphics2D g, String text, int x, int y, int width) {
         FontMetrics fm = g.getFontMetrics();
         StringBuilder line = new StringBuilder();
+        List<String> words = new ArrayList<>();
         for (String word : text.split(" ")) {
+            // a word too long for a line is cut into pieces that fit, after a '/' where one is near
+            while (word.length() > 1 && fm.stringWidth(word) > width) {
+                int cut = 1;
+                while (cut < word.length() && fm.stringWidth(word.substring(0, cut + 1)) <= width) {
+                    cut++;
+                }
+                int slash = word.lastIndexOf('/', cut - 1);
+                cut = slash >= cut / 2 ? slash + 1 : cut;
+                words.add(word.substring(0, cut));
+                word = word.substring(cut);
+            }
+            words.add(word);
+        }
+        for (String word : words) {
             if (line.length() > 0 && fm.stringWidth(line + " " + word) > width) {
                 g.drawString(line.toString(), x, y);
                 y += fm.getHeight();

@@ -13,6 +13,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
@@ -429,6 +430,57 @@ class CommandLineTest {
         assertEquals(1, none.code());
         assertEquals("volvis: no cell could be drawn: " + head + ": no field 'nosuch' (fields: shepp-logan)", none.err().strip());
         assertFalse(Files.exists(fig));
+    }
+
+    /**
+     * An input of a figure that cannot be opened draws its error in red in its own cells, the others' cells are drawn,
+     * the figure is written (exit 0) and stderr says the fault once; the layout comes from the first input that opens.
+     */
+    @Test
+    void aFigureDrawsAnInputThatCannotBeOpenedAsItsErrorAndSaysSo() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        Path missing = tmp.resolve("a very long folder name that cannot fit on one line of a cell/nothere.vti");
+        Path fig = tmp.resolve("part.png");
+        Run part = run("figure", missing.toString(), head, "--modes", "mip,composite", "--size", "64", "--out", fig.toString());
+        assertEquals(0, part.code(), part.err());
+        assertEquals(List.of("volvis: " + missing + ": no such file (drawn in red in its cells)"), part.err().strip().lines().toList());
+        BufferedImage img = ImageIO.read(fig.toFile());
+        // two rows (the inputs) of two columns (the modes), under a label row, right of the row labels
+        int size = 64;
+        int top = img.getHeight() - 2 * size;
+        int left = img.getWidth() - 2 * size;
+        for (int c = 0; c < 2; c++) {
+            int red = 0;
+            int lit = 0;
+            for (int y = 0; y < size; y++) {
+                for (int x = 0; x < size; x++) {
+                    red += isErrorRed(img.getRGB(left + c * size + x, top + y)) ? 1 : 0;
+                    int p = img.getRGB(left + c * size + x, top + size + y);
+                    lit += ((p >> 16 & 0xff) + (p >> 8 & 0xff) + (p & 0xff)) > 90 ? 1 : 0;
+                }
+            }
+            assertTrue(red > 20, "the missing input's cell " + c + " shows its error: " + red);
+            assertTrue(lit > 200, "the phantom's cell " + c + " is drawn: " + lit);
+        }
+        // the long path wraps inside its cell (the text keeps 6 pixels from each side): none across the cells' border
+        for (int y = 0; y < size; y++) {
+            for (int x = size - 4; x < size + 4; x++) {
+                assertFalse(isErrorRed(img.getRGB(left + x, top + y)), "text runs across the border at " + x + ", " + y);
+            }
+        }
+        // no input opens: an error, nothing written
+        Path none = tmp.resolve("none2.png");
+        Run all = run("figure", missing.toString(), "--size", "32", "--out", none.toString());
+        assertEquals(1, all.code());
+        assertEquals("volvis: " + missing + ": no such file", all.err().strip());
+        assertFalse(Files.exists(none));
+    }
+
+    private static boolean isErrorRed(int p) {
+        int r = p >> 16 & 0xff;
+        int g = p >> 8 & 0xff;
+        int b = p & 0xff;
+        return r > 120 && r > g + 40 && r > b + 40;
     }
 
     @Test
