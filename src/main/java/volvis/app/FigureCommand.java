@@ -181,6 +181,7 @@ final class FigureCommand implements Callable<Integer> {
                 throw new IllegalArgumentException("--size must lie in 16..4096: " + size);
             }
             RenderOptions.checkAngles(azimuth, elevation);
+            RenderOptions.checkOutIsNoInput(out, files);
             if (files.size() > 1 && rowAxis != Axis.INPUTS && colAxis != Axis.INPUTS) {
                 throw new IllegalArgumentException(files.size() + " inputs, but neither --rows nor --cols is inputs");
             }

@@ -51,6 +51,12 @@ public final class Main implements Runnable {
                     + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
             return 2;
         });
+        if (args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) && (args[0].contains("/") || args[0].contains("."))
+                && !java.nio.file.Files.exists(java.nio.file.Path.of(args[0]))) {
+            // a file to open that is not there: said as any command says it, not as an unknown command
+            err.println("volvis: " + args[0] + ": no such file");
+            return 1;
+        }
         try {
             return cl.execute(args);
         } catch (OutOfMemoryError e) {

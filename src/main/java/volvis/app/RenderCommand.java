@@ -30,6 +30,7 @@ final class RenderCommand implements Callable<Integer> {
         RenderSettings s;
         try {
             s = options.settings();
+            RenderOptions.checkOutIsNoInput(out, java.util.List.of(options.file));
         } catch (RenderOptions.UsageException e) {
             spec.commandLine().getErr().println("volvis: " + e.getMessage());
             return 2;

@@ -296,6 +296,25 @@ final class RenderOptions {
         warnIfNothingToDraw(file, scene.volume(), err);
     }
 
+    /**
+     * Refuses, as a bad argument, an {@code --out} that is one of the {@code inputs} (the same file by another name too),
+     * which writing the image would destroy.
+     */
+    static void checkOutIsNoInput(Path out, java.util.List<Path> inputs) {
+        if (!java.nio.file.Files.exists(out)) {
+            return;
+        }
+        for (Path in : inputs) {
+            try {
+                if (java.nio.file.Files.exists(in) && java.nio.file.Files.isSameFile(out, in)) {
+                    throw new UsageException("--out " + out + " is the input " + in + ": the image would overwrite it");
+                }
+            } catch (java.io.IOException e) {
+                // unreadable for the comparison: the reader or the writer says what is wrong with it
+            }
+        }
+    }
+
     /** Refuses a {@code --step} too small for {@code v}, naming {@code file}: a bad argument (exit 2). */
     static void checkStep(Object file, Volume v, RenderSettings s) {
         try {

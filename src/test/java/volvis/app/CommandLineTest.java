@@ -476,6 +476,38 @@ class CommandLineTest {
         assertFalse(Files.exists(none));
     }
 
+    /** An --out that names the input (or the same file by another path) is refused before the input is touched. */
+    @Test
+    void theImageNeverOverwritesItsInput() throws Exception {
+        Path in = tmp.resolve("victim.fld");
+        volvis.io.AvsWriter.write(volvis.volume.Phantoms.sheppLoganHead(16), in, "test");
+        byte[] before = Files.readAllBytes(in);
+        Path other = tmp.resolve("sub/../victim.fld");
+        Files.createDirectories(tmp.resolve("sub"));
+        Run r = run("render", in.toString(), "--size", "16", "--out", other.toString());
+        assertEquals(2, r.code());
+        assertEquals("volvis: --out " + other + " is the input " + in + ": the image would overwrite it", r.err().strip());
+        Run f = run("figure", in.toString(), "--modes", "mip", "--size", "16", "--out", in.toString());
+        assertEquals(2, f.code());
+        assertTrue(f.err().startsWith("volvis: --out "), f.err());
+        assertArrayEquals(before, Files.readAllBytes(in));
+        // a new file beside it is written
+        assertEquals(0, run("render", in.toString(), "--size", "16", "--out", tmp.resolve("new.png").toString()).code());
+    }
+
+    /** A lone argument that names a file that is not there says so, as any command would, not as an unknown command. */
+    @Test
+    void aMissingFileGivenAloneIsSaidToBeMissing() {
+        Path missing = tmp.resolve("nothere.vti");
+        Run r = run(missing.toString());
+        assertEquals(1, r.code());
+        assertEquals("volvis: " + missing + ": no such file", r.err().strip());
+        // a word that is neither a command nor a path is still an unknown command
+        Run w = run("rendr");
+        assertEquals(2, w.code());
+        assertTrue(w.err().contains("rendr"), w.err());
+    }
+
     private static boolean isErrorRed(int p) {
         int r = p >> 16 & 0xff;
         int g = p >> 8 & 0xff;
