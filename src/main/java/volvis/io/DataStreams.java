@@ -145,6 +145,6 @@ final class DataStreams {
             return new FileFormatException(file, "corrupt " + (compression == null ? "compressed" : compression)
                     + " data: " + VolumeIO.oneLine(e), e);
         }
-        return new FileFormatException(file, "cannot read: " + VolumeIO.oneLine(e), e);
+        return new FileFormatException(file, VolumeIO.cannotRead(file, e), e);
     }
 }

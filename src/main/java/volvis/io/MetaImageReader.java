@@ -91,8 +91,19 @@ public final class MetaImageReader {
         try {
             return openHeader(file);
         } catch (IOException | RuntimeException e) {
-            throw DataStreams.fault(file, "zlib", e);
+            throw naming(file, DataStreams.fault(file, "zlib", e));
         }
+    }
+
+    /**
+     * {@code e}, or where it names a data file of {@code header} instead (a separate .raw), the same fault under the
+     * header's name, the file the user opened: "head.mhd: data file head.raw: truncated data ...".
+     */
+    private static IOException naming(Path header, IOException e) {
+        if (e instanceof FileFormatException f && f.file() != null && !f.file().equals(header)) {
+            return new FileFormatException(header, "data file " + f.getMessage(), f);
+        }
+        return e;
     }
 
     /** The header's keys (lower case) and the position after the ElementDataFile line. */
@@ -100,8 +111,9 @@ public final class MetaImageReader {
     }
 
     private static Text text(Path file) throws IOException {
-        if (!Files.isRegularFile(file)) {
-            throw new FileFormatException(file, "no such file");
+        String notFile = VolumeIO.notAFile(file);
+        if (notFile != null) {
+            throw new FileFormatException(file, notFile);
         }
         byte[] b;
         try (InputStream in = Files.newInputStream(file)) {
@@ -381,7 +393,8 @@ public final class MetaImageReader {
             throw new FileFormatException(header, "ElementDataFile '" + name + "' is not a file name", e);
         }
         if (!Files.isRegularFile(p)) {
-            throw new FileFormatException(header, "missing data file '" + name + "' (ElementDataFile), looked for " + p);
+            throw new FileFormatException(header, Files.exists(p) ? "data file '" + name + "' (ElementDataFile, " + p + ") " + VolumeIO.notAFile(p)
+                    : "missing data file '" + name + "' (ElementDataFile), looked for " + p);
         }
         return p;
     }
@@ -527,7 +540,7 @@ public final class MetaImageReader {
             try (InputStream in = open(step)) {
                 return FieldDecoder.read(where, h.grid(), f, h.type(), h.order(), in, progress);
             } catch (IOException | RuntimeException e) {
-                throw DataStreams.fault(where, "zlib", e);
+                throw naming(file, DataStreams.fault(where, "zlib", e));
             }
         }
 

@@ -135,8 +135,9 @@ public final class NiftiReader {
                         + " is beside it");
             }
         }
-        if (!Files.isRegularFile(headerFile)) {
-            throw new FileFormatException(file, "no such file");
+        String notFile = VolumeIO.notAFile(headerFile);
+        if (notFile != null) {
+            throw new FileFormatException(file, notFile);
         }
         byte[] h = readHead(headerFile, NIFTI2_HEADER);
         Kind k = kind(h);
@@ -152,9 +153,13 @@ public final class NiftiReader {
         Path dataFile = headerFile;
         if (k.pair()) {
             dataFile = sibling(headerFile, ".img");
+            Path img = swapExtension(headerFile, ".img");
+            if (dataFile == null && Files.exists(img)) {
+                throw new FileFormatException(file, "the data file " + img.getFileName() + " " + VolumeIO.notAFile(img));
+            }
             if (dataFile == null) {
                 throw new FileFormatException(file, "missing data file: the header says the samples are in a separate "
-                        + swapExtension(headerFile, ".img").getFileName() + " (or .img.gz), which is not there");
+                        + img.getFileName() + " (or .img.gz), which is not there");
             }
         } else if (hd.voxOffset < (k.version() == 1 ? 352 : 544)) {
             throw new FileFormatException(file, "vox_offset " + hd.voxOffset + " points into the header (a single-file NIfTI-"

@@ -103,13 +103,12 @@ public final class NrrdReader {
             throw e;
         } catch (IOException | RuntimeException e) {
             // a missing or unreadable header, a data file name that is no path on this system
-            throw new FileFormatException(file, "cannot read: " + oneLine(e), e);
+            throw new FileFormatException(file, VolumeIO.cannotRead(file, e), e);
         }
     }
 
     private static String oneLine(Exception e) {
-        String m = e.getMessage() == null ? e.getClass().getSimpleName() : e.getClass().getSimpleName() + " " + e.getMessage();
-        return m.replace('\n', ' ').replace('\r', ' ');
+        return VolumeIO.oneLine(e);
     }
 
     // ---------------------------------------------------------------------------------------------
@@ -404,7 +403,9 @@ public final class NrrdReader {
                     Path p = Path.of(s);
                     Path resolved = p.isAbsolute() ? p : dir.resolve(p);
                     if (!Files.isRegularFile(resolved)) {
-                        throw new FileFormatException(file, "data file '" + s + "' not found (looked for " + resolved + ")");
+                        throw new FileFormatException(file, Files.exists(resolved)
+                                ? "data file '" + s + "' (" + resolved + ") " + VolumeIO.notAFile(resolved)
+                                : "data file '" + s + "' not found (looked for " + resolved + ")");
                     }
                     pieces.add(new Piece(resolved, 0));
                 }
@@ -938,7 +939,7 @@ public final class NrrdReader {
             try {
                 raw = Files.newInputStream(p.path());
             } catch (IOException e) {
-                throw new FileFormatException(file, "cannot open data file " + p.path() + ": " + e.getMessage(), e);
+                throw new FileFormatException(file, "cannot open data file " + p.path() + ": " + VolumeIO.reason(e), e);
             }
             InputStream in = new BufferedInputStream(raw, 1 << 16);
             try {
@@ -1094,7 +1095,9 @@ public final class NrrdReader {
         }
 
         private FileFormatException corrupt(String what, Path path, Exception e) {
-            return new FileFormatException(file, "corrupt " + what + " data in " + path.getFileName() + ": " + oneLine(e), e);
+            // the data file named only where it is not the header's own file
+            return new FileFormatException(file, "corrupt " + what + " data" + (path.equals(file) ? "" : " in " + path.getFileName())
+                    + ": " + oneLine(e), e);
         }
     }
 

@@ -92,6 +92,11 @@ public final class VolumeIO {
         if (Files.isDirectory(file)) {
             return SeriesReader.openNumbered(file);
         }
+        String notFile = notAFile(file);
+        if (notFile != null) {
+            // a pipe or a device: reading it could wait for ever or never end
+            throw new FileFormatException(file, notFile);
+        }
         String ext = extension(file);
         byte[] head;
         try (InputStream in = Files.newInputStream(file)) {
@@ -115,19 +120,65 @@ public final class VolumeIO {
         } catch (FileFormatException | InterruptedIOException e) {
             throw e;
         } catch (IOException | RuntimeException e) {
-            throw new FileFormatException(file, "cannot read: " + oneLine(e), e);
+            throw new FileFormatException(file, cannotRead(file, e), e);
         }
         throw new FileFormatException(file, "unsupported file type '" + (ext.isEmpty() ? "(none)" : "." + ext)
                 + "' (VolVis reads: " + String.join(", ", EXTENSIONS.stream().map(x -> "." + x).toList()) + ")");
     }
 
-    /** An exception's message on one line, or its class name if it has none. */
+    /**
+     * Why {@code p} cannot be read as a file ("no such file", "is a folder", "not a regular file ..."), or null where it
+     * is a regular file (links followed).
+     */
+    static String notAFile(Path p) {
+        if (Files.isRegularFile(p)) {
+            return null;
+        }
+        if (!Files.exists(p)) {
+            return "no such file";
+        }
+        return Files.isDirectory(p) ? "is a folder, not a file" : "not a regular file (a device or a pipe)";
+    }
+
+    /**
+     * An exception's message on one line, or its class name if it has none. A file system's exception without a reason
+     * says its path and its kind ("permission denied"), not the path alone.
+     */
     static String oneLine(Throwable e) {
+        if (e instanceof java.nio.file.FileSystemException f && f.getReason() == null && f.getFile() != null) {
+            return f.getFile() + ": " + reason(f);
+        }
         String m = e.getMessage();
         if (m == null || m.isBlank()) {
             return e.getClass().getSimpleName();
         }
         return m.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim();
+    }
+
+    /**
+     * What went wrong with a file, without its path: the system's reason, or the kind of a file system's exception
+     * that gave none ("permission denied"), or the message.
+     */
+    static String reason(java.io.IOException e) {
+        if (e instanceof java.nio.file.FileSystemException f) {
+            if (f.getReason() != null) {
+                return f.getReason();
+            }
+            return f instanceof AccessDeniedException ? "permission denied" : f instanceof NoSuchFileException ? "no such file"
+                    : "cannot be used (" + f.getClass().getSimpleName() + ")";
+        }
+        return oneLine(e);
+    }
+
+    /**
+     * "cannot read: " and what went wrong with {@code file}: where the fault is {@code file}'s own file system fault,
+     * its kind alone (the message names the file already), else the fault's message, which names its own file.
+     */
+    static String cannotRead(Path file, Exception e) {
+        if (e instanceof java.nio.file.FileSystemException fs && file.toString().equals(fs.getFile())) {
+            return "cannot read: " + reason(fs);
+        }
+        return "cannot read: " + oneLine(e);
     }
 
     /** The extension, lower case, with ".gz" kept with the one before it ("nii.gz"). */

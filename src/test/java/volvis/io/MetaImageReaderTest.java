@@ -729,6 +729,7 @@ class MetaImageReaderTest {
         write("h1.raw", new byte[10 + 12]);
         write("h2.raw", new byte[10 + 5]);
         Path f = write("hs.mhd", ascii(DIMS + "HeaderSize = 10\nElementType = MET_UCHAR\nElementDataFile = LIST\nh1.raw\nh2.raw\n"));
-        assertEquals(tmp.resolve("h2.raw").toAbsolutePath() + ": truncated data: the header needs 12 bytes from offset 10, found 5", fault(f));
+        assertEquals(f + ": data file " + tmp.resolve("h2.raw").toAbsolutePath() + ": truncated data: the header needs 12 bytes from offset 10, found 5",
+                fault(f));
     }
 }

@@ -748,6 +748,9 @@ class NiftiReaderTest {
         h.magic = "ni1";
         assertHas(fault(write("alone.hdr", h.header())), "missing data file", "alone.img");
         assertHas(fault(write("orphan.img", new byte[96])), "missing header file", "orphan.hdr");
+        // a folder where the data file should be is said to be one, not to be missing
+        Files.createDirectory(tmp.resolve("folder.img"));
+        assertHas(fault(write("folder.hdr", h.header())), "the data file folder.img is a folder");
     }
 
     @Test

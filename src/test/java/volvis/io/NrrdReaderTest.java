@@ -556,8 +556,11 @@ class NrrdReaderTest {
         byte[] gz = gzip(new byte[128]);
         byte[] cut = java.util.Arrays.copyOf(gz, gz.length / 2);
         Path cutGz = attached("cut.nrrd", h.substring(9) + "encoding: gzip\n", cut);
-        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(cutGz).readDefault(LoadProgress.NONE)), cutGz,
-                "corrupt gzip data in cut.nrrd");
+        // the attached data's own file is named once, and no Java class name reaches the user
+        FileFormatException cutFault = assertThrows(FileFormatException.class, () -> NrrdReader.open(cutGz).readDefault(LoadProgress.NONE));
+        assertMessage(cutFault, cutGz, "corrupt gzip data: ");
+        assertEquals(cutFault.getMessage().indexOf("cut.nrrd"), cutFault.getMessage().lastIndexOf("cut.nrrd"), cutFault.getMessage());
+        assertFalse(cutFault.getMessage().contains("Exception"), cutFault.getMessage());
         byte[] flipped = gz.clone();
         for (int i = 10; i < flipped.length - 8; i++) {
             flipped[i] ^= 0x5A;
@@ -575,8 +578,10 @@ class NrrdReaderTest {
             badBz[i] ^= 0x33;
         }
         Path corruptBz = attached("bad-bz.nrrd", h.substring(9) + "encoding: bzip2\n", badBz);
-        assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(corruptBz).readDefault(LoadProgress.NONE)), corruptBz,
-                "corrupt bzip2 data in bad-bz.nrrd");
+        FileFormatException bzFault = assertThrows(FileFormatException.class, () -> NrrdReader.open(corruptBz).readDefault(LoadProgress.NONE));
+        assertMessage(bzFault, corruptBz, "corrupt bzip2 data: ");
+        assertFalse(bzFault.getMessage().contains("Exception"), bzFault.getMessage());
+        assertEquals(bzFault.getMessage().indexOf("bad-bz.nrrd"), bzFault.getMessage().lastIndexOf("bad-bz.nrrd"), bzFault.getMessage());
         Path notBz = attached("not-bz.nrrd", h.substring(9) + "encoding: bzip2\n", "hello there".getBytes(StandardCharsets.ISO_8859_1));
         assertMessage(assertThrows(FileFormatException.class, () -> NrrdReader.open(notBz).readDefault(LoadProgress.NONE)), notBz,
                 "corrupt bzip2 data");
@@ -824,7 +829,8 @@ class NrrdReaderTest {
     void aFileThatCannotBeOpenedSaysWhyWithTheSystemsOwnWords() throws IOException {
         Path missing = tmp.resolve("missing.nhdr");
         Exception e = assertThrows(FileFormatException.class, () -> NrrdReader.open(missing));
-        assertMessage(e, missing, "cannot read: NoSuchFileException " + missing);
+        // the file named once, then the kind of fault (the exception's own message is only the path)
+        assertEquals(missing + ": cannot read: no such file", e.getMessage());
     }
 
     @Test
