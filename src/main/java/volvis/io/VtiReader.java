@@ -187,10 +187,25 @@ public final class VtiReader {
             throw new FileFormatException(file, "the image data has no point-data arrays");
         }
         try {
+            // a Direction whose columns are not orthonormal (scaled, sheared) is taken as VTK takes it, world = origin
+            // + D (i sx, j sy, k sz), and made a grid as the other formats' affines are (Grid.fromAffine)
+            double[] spacing = h.spacing;
+            double[] direction = h.direction;
+            if (!Grid.isOrthonormal(direction) && spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0) {
+                double[] linear = new double[9];
+                for (int r = 0; r < 3; r++) {
+                    for (int a = 0; a < 3; a++) {
+                        linear[3 * r + a] = direction[3 * r + a] * spacing[a];
+                    }
+                }
+                Grid affine = Grid.fromAffine(new int[] {1, 1, 1}, linear, h.origin);
+                spacing = affine.spacing();
+                direction = affine.direction();
+            }
             // VTK's origin is that of index (0, 0, 0); the grid's is that of the extent's first point
-            Grid g0 = new Grid(new int[] {1, 1, 1}, h.spacing, h.origin, h.direction);
+            Grid g0 = new Grid(new int[] {1, 1, 1}, spacing, h.origin, direction);
             double[] first = g0.worldFromVoxel((double) e[0], (double) e[2], (double) e[4]);
-            h.grid = new Grid(new int[] {(int) nx, (int) ny, (int) nz}, h.spacing, first, h.direction);
+            h.grid = new Grid(new int[] {(int) nx, (int) ny, (int) nz}, spacing, first, direction);
         } catch (IllegalArgumentException ex) {
             throw new FileFormatException(file, ex.getMessage(), ex);
         }

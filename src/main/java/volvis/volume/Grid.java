@@ -42,14 +42,22 @@ public record Grid(int[] dims, double[] spacing, double[] origin, double[] direc
                 throw new IllegalArgumentException("origin " + (a + 1) + " must be finite: " + origin[a]);
             }
         }
+        if (!isOrthonormal(direction)) {
+            throw new IllegalArgumentException("direction columns must be orthonormal: " + Arrays.toString(direction));
+        }
+    }
+
+    /** True if the nine numbers (row major) have orthonormal columns, to within 1e-4 in each dot product. */
+    public static boolean isOrthonormal(double[] direction) {
         for (int a = 0; a < 3; a++) {
             for (int b = 0; b < 3; b++) {
                 double d = direction[0 + a] * direction[0 + b] + direction[3 + a] * direction[3 + b] + direction[6 + a] * direction[6 + b];
                 if (!(Math.abs(d - (a == b ? 1 : 0)) < 1e-4)) {
-                    throw new IllegalArgumentException("direction columns must be orthonormal: " + Arrays.toString(direction));
+                    return false;
                 }
             }
         }
+        return true;
     }
 
     /** An axis-aligned grid. */

@@ -200,6 +200,35 @@ class VtiReaderTest {
         assertArrayEquals(new double[] {10 + 2 - 2, 20 + 1 + 0.5 * 2, 45}, g.worldFromVoxel(2, 1, 0), 1e-12);
     }
 
+    /**
+     * A Direction that is scaled or sheared places the grid as VTK does (world = origin + D (i sx, j sy, k sz)), made
+     * orthogonal as the other formats' affines are: a scale becomes spacing, a shear is taken out of the later axes.
+     */
+    @Test
+    void aScaledOrShearedDirectionOpensAsTheOtherFormatsAffines() throws IOException {
+        VtiWriter w = new VtiWriter();
+        w.extent = new long[] {0, 1, 0, 1, 0, 1};
+        w.spacing = new double[] {1, 0.5, 3};
+        w.direction = new double[] {2, 0, 0, 0, 2, 0, 0, 0, 2};
+        w.add("a", DataType.BYTE, 1, ramp(8, 1, 0));
+        Grid scaled = VolumeIO.open(w.write(tmp.resolve("scaled.vti"))).grid();
+        assertArrayEquals(new double[] {2, 1, 6}, scaled.spacing(), 1e-12);
+        assertArrayEquals(Grid.identity(), scaled.direction(), 1e-12);
+        // grid y leans along world x: the first axis is kept, the second made orthogonal to it (its length kept)
+        w.direction = new double[] {1, 1, 0, 0, 1, 0, 0, 0, 1};
+        Grid sheared = VolumeIO.open(w.write(tmp.resolve("sheared.vti"))).grid();
+        assertArrayEquals(new double[] {1, 0.5 * Math.sqrt(2), 3}, sheared.spacing(), 1e-12);
+        assertArrayEquals(Grid.identity(), sheared.direction(), 1e-12);
+        // the same numbers as NRRD's space directions give the same grid
+        assertArrayEquals(Grid.fromAffine(new int[] {2, 2, 2}, new double[] {1, 0.5, 0, 0, 0.5, 0, 0, 0, 3}, new double[3]).spacing(),
+                sheared.spacing(), 1e-12);
+        // a singular one is still refused, naming the file
+        w.direction = new double[] {1, 1, 0, 0, 0, 0, 0, 0, 1};
+        Path singular = w.write(tmp.resolve("singular.vti"));
+        IOException e = org.junit.jupiter.api.Assertions.assertThrows(IOException.class, () -> VolumeIO.open(singular));
+        assertTrue(e.getMessage().startsWith(singular + ": "), e.getMessage());
+    }
+
     private static float[] floats(double[] d) {
         float[] f = new float[d.length];
         for (int i = 0; i < d.length; i++) {
