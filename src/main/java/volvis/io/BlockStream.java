@@ -76,6 +76,11 @@ final class BlockStream {
                 throw new FileFormatException(file, String.format(Locale.ROOT,
                         "truncated data: array '%s' needs %d bytes, the file has %d left", array, needed, Math.max(0, available - wordSize)));
             }
+            if (available >= 0 && n > available - wordSize) {
+                // a count past the file's end: the word is damaged, though the extent's bytes are there
+                throw new FileFormatException(file, String.format(Locale.ROOT,
+                        "array '%s' claims %d bytes, more than the file has left (%d)", array, n, Math.max(0, available - wordSize)));
+            }
             return in;
         }
         long blocks = word(file, array, in, wordSize, order);

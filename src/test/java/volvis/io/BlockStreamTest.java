@@ -64,6 +64,12 @@ class BlockStreamTest {
                     .endsWith("array 'v' holds 8 bytes, shorter than the 9 its extent needs"));
             assertTrue(refusal(BlockStream.Compressor.NONE, word, data, 8, word + 7)
                     .endsWith("truncated data: array 'v' needs 8 bytes, the file has 7 left"));
+            // a count larger than the extent needs is taken while the file holds it, refused past the file's end
+            byte[] longer = bytes(word, ByteOrder.LITTLE_ENDIAN, new long[] {12}, new byte[] {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12});
+            open(BlockStream.Compressor.NONE, word, longer, 8, word + 12).close();
+            byte[] huge = bytes(word, ByteOrder.LITTLE_ENDIAN, new long[] {0xFFFFFFF0L}, payload);
+            assertTrue(refusal(BlockStream.Compressor.NONE, word, huge, 8, word + 8)
+                    .endsWith("array 'v' claims 4294967280 bytes, more than the file has left (8)"));
         }
         // a header cut short
         assertTrue(refusal(BlockStream.Compressor.NONE, 8, new byte[] {1, 2, 3}, 0, -1)
