@@ -85,6 +85,8 @@ final class BenchCommand implements Callable<Integer> {
             }
             out.printf(Locale.ROOT, "median_ms=%.1f min_ms=%.1f frames=%d threads=%d%n", sorted[frames / 2], sorted[0],
                     frames, renderer.threads());
+        } catch (volvis.volume.NotEnoughMemoryException | OutOfMemoryError e) {
+            throw options.memoryFault(e);
         }
         out.flush();
         return 0;

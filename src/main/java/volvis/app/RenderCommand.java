@@ -40,6 +40,8 @@ final class RenderCommand implements Callable<Integer> {
         RenderResult r;
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
             r = renderer.render(scene, options.camera(scene.volume(), 0), options.size, options.size, s);
+        } catch (volvis.volume.NotEnoughMemoryException | OutOfMemoryError e) {
+            throw options.memoryFault(e);
         }
         Png.write(volvis.io.ColourLegend.image(r, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)), out);
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %s, %.0f ms)%n", out, r.width(), r.height(),

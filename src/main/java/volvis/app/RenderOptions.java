@@ -315,6 +315,14 @@ final class RenderOptions {
         }
     }
 
+    /**
+     * A frame of this file refused for memory (the cubic filter's copy, {@link volvis.volume.NotEnoughMemoryException}) or
+     * out of it: one line naming the file, as a load's refusal does.
+     */
+    IOException memoryFault(Throwable e) {
+        return new IOException(file + ": " + (e instanceof OutOfMemoryError ? "out of memory (raise -Xmx): " : "") + e.getMessage(), e);
+    }
+
     /** Refuses a {@code --step} too small for {@code v}, naming {@code file}: a bad argument (exit 2). */
     static void checkStep(Object file, Volume v, RenderSettings s) {
         try {

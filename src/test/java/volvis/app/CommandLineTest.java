@@ -508,6 +508,27 @@ class CommandLineTest {
         assertTrue(w.err().contains("rendr"), w.err());
     }
 
+    /**
+     * A frame refused for memory (the cubic filter's padded copy, in a small heap: a JVM of its own, since this one's heap
+     * is large) names the file, as a load's refusal does. The volume (8 MB of floats) loads in 20 MB; the copy (17 MB) does not fit beside it.
+     */
+    @Test
+    void aFrameRefusedForMemoryNamesTheFile() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        String javaCommand = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        for (String command : new String[] {"render", "bench"}) {
+            java.util.List<String> args = new java.util.ArrayList<>(List.of(javaCommand, "-Xmx20m", "-cp", System.getProperty("java.class.path"),
+                    "volvis.app.Main", command, head, "--interpolation", "cubic-bspline", "--mode", "mip", "--size", "16"));
+            args.addAll(command.equals("render") ? List.of("--out", tmp.resolve("m.png").toString()) : List.of("--frames", "1"));
+            Process p = new ProcessBuilder(args).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+            String err = new String(p.getErrorStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).strip();
+            assertTrue(p.waitFor(120, java.util.concurrent.TimeUnit.SECONDS));
+            assertEquals(1, p.exitValue(), err);
+            assertTrue(err.startsWith("volvis: " + head + ": tricubic filtering needs "), command + ": " + err);
+            assertEquals(1, err.lines().count(), err);
+        }
+    }
+
     private static boolean isErrorRed(int p) {
         int r = p >> 16 & 0xff;
         int g = p >> 8 & 0xff;
