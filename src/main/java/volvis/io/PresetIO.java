@@ -173,6 +173,20 @@ public final class PresetIO {
         double[] rgb = numbers(file, preset, "RGBPoints", 4);
         // without opacities, ParaView keeps the opacity function it has, by default a ramp from 0 to 1 over the range
         double[] pts = preset.has("Points") ? numbers(file, preset, "Points", 4) : new double[] {rgb[0], 0, 0.5, 0, rgb[rgb.length - 4], 1, 0.5, 0};
+        // said in the list's own terms (which list, which value), before the points are built from them
+        for (int i = 0; i < rgb.length; i += 4) {
+            for (int c = 1; c < 4; c++) {
+                if (!(rgb[i + c] >= 0 && rgb[i + c] <= 1)) {
+                    throw new FileFormatException(file, "RGBPoints: the colour at value " + rgb[i] + " has a component " + rgb[i + c]
+                            + " outside [0, 1]");
+                }
+            }
+        }
+        for (int i = 0; i < pts.length; i += 4) {
+            if (!(pts[i + 1] >= 0 && pts[i + 1] <= 1)) {
+                throw new FileFormatException(file, "Points: the opacity at value " + pts[i] + " is " + pts[i + 1] + ", outside [0, 1]");
+            }
+        }
         // every value of either list, as often as the list that repeats it most: two points at one value are a step
         // (the editor makes them when it clamps a point onto its neighbour), which one point would lose
         java.util.TreeMap<Double, Integer> values = new java.util.TreeMap<>();
@@ -345,6 +359,11 @@ public final class PresetIO {
                 || !TF2D_FORMAT.equals(string(root.getAsJsonObject(), "format"))) {
             throw new FileFormatException(file, "not a 2D transfer function (expected {\"format\": \"" + TF2D_FORMAT + "\", \"widgets\": [...]})");
         }
+        JsonElement version = root.getAsJsonObject().get("version");
+        if (version != null && !(version.isJsonPrimitive() && version.getAsJsonPrimitive().isNumber() && version.getAsDouble() == 1)) {
+            // a later layout may mean its fields otherwise: refused rather than half read
+            throw new FileFormatException(file, "version " + version + " of the 2D layout is not supported (this VolVis reads version 1)");
+        }
         JsonElement ws = root.getAsJsonObject().get("widgets");
         if (!ws.isJsonArray()) {
             throw new FileFormatException(file, "widgets must be a list");
@@ -421,10 +440,16 @@ public final class PresetIO {
     }
 
     private static JsonElement parse(Path file) throws IOException {
+        String notFile = VolumeIO.notAFile(file);
+        if (notFile != null && java.nio.file.Files.exists(file)) {
+            throw new FileFormatException(file, notFile);
+        }
         try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             return JsonParser.parseReader(r);
         } catch (NoSuchFileException e) {
             throw new FileFormatException(file, "no such file", e);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new FileFormatException(file, "permission denied", e);
         } catch (JsonParseException e) {
             String msg = String.valueOf(e.getCause() != null ? e.getCause().getMessage() : e.getMessage());
             java.util.regex.Matcher where = java.util.regex.Pattern.compile("line (\\d+) column (\\d+)").matcher(msg);

@@ -199,8 +199,19 @@ class PresetIOTest {
         assertEquals(odd + ": RGBPoints must hold a non-empty multiple of 4 numbers, has 3",
                 assertThrows(FileFormatException.class, () -> PresetIO.read1D(odd)).getMessage());
         Path range = Files.writeString(tmp.resolve("c.json"), "[{\"RGBPoints\": [0, 1, 1, 2], \"Points\": [0, 0.5, 0.5, 0]}]");
-        assertEquals(range + ": colour components must lie in [0, 1]: 1.0, 1.0, 2.0, 0.5",
+        assertEquals(range + ": RGBPoints: the colour at value 0.0 has a component 2.0 outside [0, 1]",
                 assertThrows(FileFormatException.class, () -> PresetIO.read1D(range)).getMessage());
+        // an opacity out of range is said to be an opacity, in the list that holds it
+        Path opacity = Files.writeString(tmp.resolve("c2.json"), "[{\"RGBPoints\": [0, 0, 0, 0, 9, 1, 1, 1], \"Points\": [0, 0, 0.5, 0, 9, 5, 0.5, 0]}]");
+        assertEquals(opacity + ": Points: the opacity at value 9.0 is 5.0, outside [0, 1]",
+                assertThrows(FileFormatException.class, () -> PresetIO.read1D(opacity)).getMessage());
+        // a folder is said to be one, not to be bad JSON
+        Path folder = Files.createDirectory(tmp.resolve("presets.json"));
+        assertEquals(folder + ": is a folder, not a file", assertThrows(FileFormatException.class, () -> PresetIO.read1D(folder)).getMessage());
+        // a later version of the 2D layout is refused, not half read
+        Path v2 = Files.writeString(tmp.resolve("v2.json"), "{\"format\": \"volvis-tf2d\", \"version\": 2, \"widgets\": []}");
+        assertEquals(v2 + ": version 2 of the 2D layout is not supported (this VolVis reads version 1)",
+                assertThrows(FileFormatException.class, () -> PresetIO.read2D(v2)).getMessage());
         Path w = Files.writeString(tmp.resolve("d.json"), "{\"format\": \"volvis-tf2d\", \"widgets\": [{\"baseIntensity\": 1}]}");
         assertEquals(w + ": widget 0: 'radius' must be a number",
                 assertThrows(FileFormatException.class, () -> PresetIO.read2D(w)).getMessage());
