@@ -122,6 +122,9 @@ public final class VolumeIO {
         } catch (IOException | RuntimeException e) {
             throw new FileFormatException(file, cannotRead(file, e), e);
         }
+        if (head.length == 0) {
+            throw new FileFormatException(file, "empty file");
+        }
         throw new FileFormatException(file, "unsupported file type '" + (ext.isEmpty() ? "(none)" : "." + ext)
                 + "' (VolVis reads: " + String.join(", ", EXTENSIONS.stream().map(x -> "." + x).toList()) + ")");
     }

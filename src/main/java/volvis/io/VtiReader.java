@@ -635,7 +635,38 @@ public final class VtiReader {
             // nan and inf are floating-point values; an integer array cannot hold them
             throw new FileFormatException(file, "array '" + a.name + "' of integers has the value '" + s + "'");
         }
+        if (a.type.isIntegral() && (v != Math.rint(v) || v < lowest(a.type) || v > highest(a.type))) {
+            // what the binary encodings cannot hold either: a fraction, or a value beyond the type's range
+            throw new FileFormatException(file, "array '" + a.name + "' of type " + a.type.cName() + " has the value '" + s
+                    + "', which that type cannot hold");
+        }
         return (float) v;
+    }
+
+    /** The least value of an integral {@code t}. */
+    private static double lowest(DataType t) {
+        return switch (t) {
+            case CHAR -> Byte.MIN_VALUE;
+            case SHORT -> Short.MIN_VALUE;
+            case INT -> Integer.MIN_VALUE;
+            case LONG -> Long.MIN_VALUE;
+            default -> 0;
+        };
+    }
+
+    /** The greatest value of an integral {@code t} (for the 64-bit types, as a double rounds it). */
+    private static double highest(DataType t) {
+        return switch (t) {
+            case BYTE -> 255;
+            case CHAR -> Byte.MAX_VALUE;
+            case SHORT -> Short.MAX_VALUE;
+            case USHORT -> 65535;
+            case INT -> Integer.MAX_VALUE;
+            case UINT -> 4294967295.0;
+            case LONG -> 0x1p63;
+            case ULONG -> 0x1p64;
+            default -> Double.POSITIVE_INFINITY;
+        };
     }
 
     // ---- bytes

@@ -270,6 +270,8 @@ class AvsReaderTest {
         Path txt = Files.writeString(tmp.resolve("notes.txt"), "hello");
         assertEquals("unsupported file type '.txt' (VolVis reads: " + String.join(", ", VolumeIO.EXTENSIONS.stream().map(x -> "." + x).toList()) + ")", message(txt));
         assertEquals("no such file", message(tmp.resolve("absent.fld")));
+        // an empty file whose name says nothing is said to be empty, not of an unknown type
+        assertEquals("empty file", message(Files.write(tmp.resolve("blank"), new byte[0])));
     }
 
     @Test

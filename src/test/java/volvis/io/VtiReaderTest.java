@@ -304,6 +304,17 @@ class VtiReaderTest {
         Path ints = asciiVti("ints.vti", "", ascii("a", "", "1 2 nan 4").replace("type=\"Float32\"", "type=\"Int16\""));
         assertTrue(Files.readString(ints).contains("Int16"), "the test made an Int16 array");
         assertTrue(fails(ints).getMessage().endsWith("array 'a' of integers has the value 'nan'"), fails(ints).getMessage());
+        // and a value the declared integer type cannot hold: beyond its range, or a fraction; the ends themselves are read
+        String[][] cases = {{"UInt8", "0 255 300 1", "300"}, {"UInt8", "0 -1 2 3", "-1"}, {"Int16", "1 1.5 2 3", "1.5"},
+            {"Int8", "-128 127 128 0", "128"}, {"UInt16", "0 65535 65536 0", "65536"}};
+        for (String[] k : cases) {
+            Path bad = asciiVti("range-" + k[0] + k[2] + ".vti", "", ascii("a", "", k[1]).replace("type=\"Float32\"", "type=\"" + k[0] + "\""));
+            String m = fails(bad).getMessage();
+            assertTrue(m.startsWith(bad + ": array 'a' of type ") && m.endsWith(" has the value '" + k[2] + "', which that type cannot hold"), m);
+        }
+        Volume ends = VolumeIO.open(asciiVti("ends.vti", "", ascii("a", "", "-128 127 0 5").replace("type=\"Float32\"", "type=\"Int8\"")))
+                .readDefault(LoadProgress.NONE);
+        assertArrayEquals(new float[] {-128, 127, 0, 5}, ends.values());
     }
 
     @Test
