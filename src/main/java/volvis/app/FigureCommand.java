@@ -284,7 +284,7 @@ final class FigureCommand implements Callable<Integer> {
                         Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
                         // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
                         Camera camera = RenderOptions.camera(framed, cell.look.mode == volvis.render.RenderMode.SLICER, s.slice(), azimuth,
-                                elevation, 0);
+                                elevation, 0, datasets.get(cell.input).anatomicalFrame());
                         // a --step too small for an input is a bad argument, as render and bench take it
                         RenderOptions.checkStep(files.get(cell.input), scene.volume(), s);
                         RenderResult img = renderer.render(scene, camera, size, size, s);

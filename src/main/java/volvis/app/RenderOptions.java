@@ -174,8 +174,13 @@ final class RenderOptions {
 
     /** Loads the volume and the transfer functions, and the gradient if {@code settings} need it. */
     Scene scene(RenderSettings settings) throws IOException {
-        return loadScene(file, field, time, tf, tf2d, settings);
+        Dataset d = VolumeIO.open(file);
+        frame = d.anatomicalFrame();
+        return loadScene(d, file, field, time, tf, tf2d, settings);
     }
+
+    /** The anatomical frame of the file {@link #scene} loaded ("RAS", "LPS" or null), which places the reset view. */
+    private String frame;
 
     /** A usage error unless the camera's angles are finite: picocli takes NaN and Infinity for a double. */
     /** A usage error unless {@code --azimuth} and {@code --elevation}, where given (not null), are finite. */
@@ -202,7 +207,12 @@ final class RenderOptions {
      * 2D function's default (a pass over the joint histogram) is made only for a mode that colours by it.
      */
     static Scene loadScene(Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings) throws IOException {
-        Dataset d = VolumeIO.open(file);
+        return loadScene(VolumeIO.open(file), file, field, time, tf, tf2d, settings);
+    }
+
+    /** {@link #loadScene(Path, String, int, Path, Path, RenderSettings)} of {@code d}, opened from {@code file}. */
+    private static Scene loadScene(Dataset d, Path file, String field, int time, Path tf, Path tf2d, RenderSettings settings)
+            throws IOException {
         // a field or a step the file does not have is a bad argument (exit 2), found once the file is open
         String lacking = d.lacks(field, time);
         if (lacking != null) {
@@ -256,7 +266,7 @@ final class RenderOptions {
 
     /** {@link #camera(Volume, boolean, volvis.render.Slice, Double, Double, double)} with this command's options. */
     Camera camera(Volume v, double extraAzimuth) {
-        return camera(v, isSlicer(mode), parseSlice(slice), azimuth, elevation, extraAzimuth);
+        return camera(v, isSlicer(mode), parseSlice(slice), azimuth, elevation, extraAzimuth, frame);
     }
 
     /**
@@ -265,18 +275,33 @@ final class RenderOptions {
      * the + side of that grid axis, with the window's up: {@link Camera#facing}), so that the slice is seen rather than
      * edge on.
      */
-    static Camera camera(Volume v, boolean slicer, volvis.render.Slice slice, Double azimuth, Double elevation, double extraAzimuth) {
+    static Camera camera(Volume v, boolean slicer, volvis.render.Slice slice, Double azimuth, Double elevation, double extraAzimuth,
+            String frame) {
+        // the window's reset view: a body in RAS or LPS from the front, superior up; else DESIGN.md's camera
+        double[] home = Camera.home(frame);
         double[] back = azimuth == null && elevation == null && slicer ? slice.axis().worldDirection(v) : null;
         if (back != null) {
-            return Camera.facing(v, turned(back, extraAzimuth), 1.0);
+            return Camera.facing(v, turned(back, extraAzimuth, home), 1.0, home);
         }
-        return Camera.resetFor(v, (azimuth != null ? azimuth : 0) + extraAzimuth, elevation != null ? elevation : 0, 1.0);
+        return Camera.resetFor(v, (azimuth != null ? azimuth : 0) + extraAzimuth, elevation != null ? elevation : 0, 1.0, home);
     }
 
-    /** {@code d} turned by {@code degrees} about +y, as an azimuth turns the eye (+z towards +x). */
-    static double[] turned(double[] d, double degrees) {
+    /**
+     * {@code d} turned by {@code degrees} about the up of {@code home} (rows right, up, back), as an azimuth turns the eye
+     * (back towards right); about +y for DESIGN.md's camera, to the last bit.
+     */
+    static double[] turned(double[] d, double degrees, double[] home) {
         double t = Math.toRadians(degrees);
-        return new double[] {d[0] * Math.cos(t) + d[2] * Math.sin(t), d[1], -d[0] * Math.sin(t) + d[2] * Math.cos(t)};
+        double r = d[0] * home[0] + d[1] * home[1] + d[2] * home[2];
+        double u = d[0] * home[3] + d[1] * home[4] + d[2] * home[5];
+        double b = d[0] * home[6] + d[1] * home[7] + d[2] * home[8];
+        double r2 = r * Math.cos(t) + b * Math.sin(t);
+        double b2 = -r * Math.sin(t) + b * Math.cos(t);
+        return new double[] {
+            r2 * home[0] + u * home[3] + b2 * home[6],
+            r2 * home[1] + u * home[4] + b2 * home[7],
+            r2 * home[2] + u * home[5] + b2 * home[8],
+        };
     }
 
     private static boolean isSlicer(String mode) {

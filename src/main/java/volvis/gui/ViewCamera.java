@@ -121,13 +121,7 @@ final class ViewCamera {
      * +y, so the eye is on +y; "LPS": anterior is −y. Other frames or null: DESIGN.md's camera.
      */
     void resetFacing(Volume v, String frame) {
-        if ("RAS".equals(frame)) {
-            home = new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
-        } else if ("LPS".equals(frame)) {
-            home = new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
-        } else {
-            home = IDENTITY.clone();
-        }
+        home = Camera.home(frame);
         reset(v);
     }
 

@@ -75,20 +75,54 @@ public final class Camera {
      * centre + d (cos φ sin θ, sin φ, cos φ cos θ), d = radius / sin(15°), looking at the centre with +y up.
      */
     public static Camera resetFor(Volume v, double azimuthDeg, double elevationDeg, double aspect) {
+        return resetFor(v, azimuthDeg, elevationDeg, aspect, HOME);
+    }
+
+    /** DESIGN.md's reset view, rows right, up, back in world coordinates: from +z with +y up. */
+    private static final double[] HOME = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+    /**
+     * The reset view's rotation (rows right, up, back in world coordinates) for a body whose world frame is {@code frame}:
+     * seen from the front, superior up (a face, not a head from below). "RAS": anterior is +y, so the eye is on +y;
+     * "LPS": anterior is −y. Other frames or null: DESIGN.md's camera, from +z with +y up. The window and the command
+     * line start from it alike.
+     */
+    public static double[] home(String frame) {
+        if ("RAS".equals(frame)) {
+            return new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0};
+        }
+        if ("LPS".equals(frame)) {
+            return new double[] {1, 0, 0, 0, 0, 1, 0, -1, 0};
+        }
+        return HOME.clone();
+    }
+
+    /**
+     * {@link #resetFor(Volume, double, double, double)} about the reset view {@code home} (rows right R, up U, back B, as
+     * {@link #home} gives them): the eye at centre + distance (cos φ sin θ R + sin φ U + cos φ cos θ B). With DESIGN.md's
+     * home this is its camera, to the last bit (each product with 0 or 1 is exact).
+     */
+    public static Camera resetFor(Volume v, double azimuthDeg, double elevationDeg, double aspect, double[] home) {
         double[] c = v.centre();
         double d = fitDistance(boundingRadius(v), DEFAULT_FOV_Y);
         double th = Math.toRadians(azimuthDeg);
         double ph = Math.toRadians(elevationDeg);
-        double[] eye = {
-            c[0] + d * Math.cos(ph) * Math.sin(th),
-            c[1] + d * Math.sin(ph),
-            c[2] + d * Math.cos(ph) * Math.cos(th),
-        };
-        // up is the direction the eye moves in as the elevation rises, (−sin φ sin θ, cos φ, −sin φ cos θ): it gives
-        // the right vector +y gives, (cos θ, 0, −sin θ), at every elevation, and at the poles, where +y is the view
-        // direction, the limit of the up vectors just short of them at this azimuth
-        double[] upHint = {-Math.sin(ph) * Math.sin(th), Math.cos(ph), -Math.sin(ph) * Math.cos(th)};
+        double[] off = inHome(home, d * Math.cos(ph) * Math.sin(th), d * Math.sin(ph), d * Math.cos(ph) * Math.cos(th));
+        double[] eye = {c[0] + off[0], c[1] + off[1], c[2] + off[2]};
+        // up is the direction the eye moves in as the elevation rises, (−sin φ sin θ, cos φ, −sin φ cos θ) in the home's
+        // axes: it gives the right vector the home's up gives, at every elevation, and at the poles, where that up is the
+        // view direction, the limit of the up vectors just short of them at this azimuth
+        double[] upHint = inHome(home, -Math.sin(ph) * Math.sin(th), Math.cos(ph), -Math.sin(ph) * Math.cos(th));
         return lookAt(eye, c, upHint, DEFAULT_FOV_Y, aspect);
+    }
+
+    /** The world vector r R + u U + b B, R, U, B the rows of {@code home}. */
+    static double[] inHome(double[] home, double r, double u, double b) {
+        return new double[] {
+            r * home[0] + u * home[3] + b * home[6],
+            r * home[1] + u * home[4] + b * home[7],
+            r * home[2] + u * home[5] + b * home[8],
+        };
     }
 
     /**
@@ -110,12 +144,17 @@ public final class Camera {
      * {@link #upFor} for DESIGN.md's camera (home up +y, home back +z): the command line's view of a slice plane.
      */
     public static Camera facing(Volume v, double[] back, double aspect) {
+        return facing(v, back, aspect, HOME);
+    }
+
+    /** {@link #facing(Volume, double[], double)} with the up of {@link #upFor} for the reset view {@code home} ({@link #home}). */
+    public static Camera facing(Volume v, double[] back, double aspect, double[] home) {
         double n = Math.sqrt(back[0] * back[0] + back[1] * back[1] + back[2] * back[2]);
         double[] b = {back[0] / n, back[1] / n, back[2] / n};
         double[] c = v.centre();
         double d = fitDistance(boundingRadius(v), DEFAULT_FOV_Y);
         double[] eye = {c[0] + d * b[0], c[1] + d * b[1], c[2] + d * b[2]};
-        return lookAt(eye, c, upFor(b, new double[] {0, 1, 0}, new double[] {0, 0, 1}), DEFAULT_FOV_Y, aspect);
+        return lookAt(eye, c, upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]}), DEFAULT_FOV_Y, aspect);
     }
 
     /**

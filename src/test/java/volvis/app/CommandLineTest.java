@@ -529,6 +529,20 @@ class CommandLineTest {
         }
     }
 
+    /** The same eye and the same ray through each pixel of a 16 x 12 image, to 1e-12. */
+    private static void assertSameCamera(volvis.render.Camera want, volvis.render.Camera got) {
+        assertArrayEquals(want.eye(), got.eye(), 1e-12, "eye");
+        double[] a = new double[3];
+        double[] b = new double[3];
+        for (int y = 0; y < 12; y++) {
+            for (int x = 0; x < 16; x++) {
+                want.rayDirection(x, y, 16, 12, a);
+                got.rayDirection(x, y, 16, 12, b);
+                assertArrayEquals(a, b, 1e-12, "ray " + x + ", " + y);
+            }
+        }
+    }
+
     private static boolean isErrorRed(int p) {
         int r = p >> 16 & 0xff;
         int g = p >> 8 & 0xff;
@@ -580,8 +594,22 @@ class CommandLineTest {
         assertArrayEquals(new double[] {0, 1, 0}, volvis.render.Slice.Axis.Z.worldDirection(v), 1e-12,
                 "the grid's z is world +y: from above");
         assertEquals(null, volvis.render.Slice.Axis.VIEW.worldDirection(v));
+        // a body in RAS or LPS is seen from the front as the window sees it (ViewCameraTest checks the window's half), its
+        // planes faced with superior up, and bench turns a faced view about superior
+        for (String frame : new String[] {"RAS", "LPS"}) {
+            double[] home = volvis.render.Camera.home(frame);
+            assertSameCamera(volvis.render.Camera.resetFor(v, 30, 10, 1, home), RenderOptions.camera(v, false, null, 30.0, 10.0, 0, frame));
+            assertSameCamera(volvis.render.Camera.resetFor(v, 45, 0, 1, home), RenderOptions.camera(v, false, null, null, null, 45, frame));
+            volvis.render.Slice x = new volvis.render.Slice(volvis.render.Slice.Axis.X, 0.5);
+            assertSameCamera(volvis.render.Camera.facing(v, volvis.render.Slice.Axis.X.worldDirection(v), 1, home),
+                    RenderOptions.camera(v, true, x, null, null, 0, frame));
+            double[] up = RenderOptions.camera(v, true, x, null, null, 0, frame).up();
+            assertArrayEquals(new double[] {0, 0, 1}, up, 1e-9, frame + ": the sagittal plane with superior up");
+        }
+        // without a frame, DESIGN.md's camera to the last bit
+        assertSameCamera(volvis.render.Camera.resetFor(v, 30, 10, 1), RenderOptions.camera(v, false, null, 30.0, 10.0, 0, null));
         // bench turns a faced view about +y as it turns any other
-        assertArrayEquals(new double[] {1, 0, 0}, RenderOptions.turned(new double[] {0, 0, 1}, 90), 1e-12);
+        assertArrayEquals(new double[] {1, 0, 0}, RenderOptions.turned(new double[] {0, 0, 1}, 90, volvis.render.Camera.home(null)), 1e-12);
         // figure: a bare word that names no preset is a bad argument there too
         Run word = run("figure", head, head, "--tf", "ct-bone,bogus", "--modes", "composite", "--rows", "inputs", "--size", "32", "--out",
                 tmp.resolve("f.png").toString());

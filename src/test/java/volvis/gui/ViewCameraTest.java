@@ -2,6 +2,7 @@ package volvis.gui;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import volvis.render.Camera;
@@ -66,6 +67,33 @@ class ViewCameraTest {
             c.face(b);
             assertSameRays(Camera.facing(V, b, 1.3), c.camera(1.3), 64, 48);
         }
+    }
+
+    /**
+     * A body in RAS or LPS: the window's reset view is the command line's ({@link Camera#resetFor} about {@link Camera#home}),
+     * from the front with superior up, and so are its faced planes; an azimuth turns about superior, as a turn of the
+     * view about its up does.
+     */
+    @Test
+    void theCommandLineSeesABodyAsTheWindowDoes() {
+        for (String frame : new String[] {"RAS", "LPS", null}) {
+            ViewCamera c = new ViewCamera();
+            c.resetFacing(V, frame);
+            double[] home = Camera.home(frame);
+            // the command line's camera is Camera.resetFor about this home (CommandLineTest checks its half)
+            assertSameRays(Camera.resetFor(V, 0, 0, 1, home), c.camera(1), 64, 64);
+            for (double[] b : new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, -1, 0}}) {
+                c.face(b);
+                assertSameRays(Camera.facing(V, b, 1, home), c.camera(1), 64, 48);
+            }
+            // the window turned about its up by 30 degrees (the eye towards its right) is the command line's azimuth 30
+            c.reset();
+            c.rotate(new double[] {0, 1, 0}, Math.toRadians(-30));
+            assertSameRays(Camera.resetFor(V, 30, 0, 1, home), c.camera(1), 64, 64);
+        }
+        // the front of a head in RAS: the eye anterior (+y), superior (+z) up
+        Camera front = Camera.resetFor(V, 0, 0, 1, Camera.home("RAS"));
+        assertTrue(front.eye()[1] > V.centre()[1] + 1, "the eye is anterior");
     }
 
     @Test
