@@ -122,18 +122,18 @@ final class LoadController {
                         host.loaded(file);
                     }
                 } catch (CancellationException e) {
-                    host.status("Loading cancelled; " + keep + " stays");
+                    host.status("Loading cancelled" + kept(keep));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (ExecutionException e) {
                     Throwable c = e.getCause();
                     if (c instanceof InterruptedIOException) {
-                        host.status("Loading cancelled; " + keep + " stays");
+                        host.status("Loading cancelled" + kept(keep));
                         return;
                     }
                     String msg = c instanceof OutOfMemoryError ? what + ": not enough memory (" + c.getMessage() + ")"
                             : (c.getMessage() != null ? c.getMessage() : c.toString());
-                    host.status("Could not open " + what + "; " + keep + " stays");
+                    host.status("Could not open " + what + kept(keep));
                     // known not to be there (not merely unreadable, or on a drive not mounted just now)
                     if (file != null && java.nio.file.Files.notExists(file)) {
                         host.missing(file);
@@ -154,6 +154,11 @@ final class LoadController {
 
     private static String current(Pane p) {
         Dataset d = p.state.dataset();
-        return d != null ? d.title() : "nothing";
+        return d != null ? d.title() : null;
+    }
+
+    /** "; TITLE stays", or nothing where the pane showed nothing before (a bad file given at start-up). */
+    private static String kept(String title) {
+        return title != null ? "; " + title + " stays" : "";
     }
 }

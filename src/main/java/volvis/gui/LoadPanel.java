@@ -195,10 +195,15 @@ final class LoadPanel extends JPanel {
                 : volvis.volume.GradientVolume.bytesPerVoxel(v.voxelCount()));
         if (d.gradient() != null) {
             memory.setText(volvis.volume.MemoryBudget.formatBytes(values + gradient) + " (volume + gradient)");
+            memory.setToolTipText(volvis.volume.MemoryBudget.formatBytes(values) + " for the volume's values and "
+                    + volvis.volume.MemoryBudget.formatBytes(gradient) + " for its gradient");
         } else {
-            // computed when shading or the 2D transfer function first needs it
-            memory.setText(volvis.volume.MemoryBudget.formatBytes(values) + " (volume; the gradient would add "
-                    + volvis.volume.MemoryBudget.formatBytes(gradient) + ")");
+            // computed when shading or the 2D transfer function first needs it; the short form fits the panel's width, the
+            // tooltip says it whole
+            memory.setText(volvis.volume.MemoryBudget.formatBytes(values) + " (+ " + volvis.volume.MemoryBudget.formatBytes(gradient)
+                    + " gradient)");
+            memory.setToolTipText(volvis.volume.MemoryBudget.formatBytes(values) + " for the volume's values; the gradient, computed "
+                    + "when shading or the 2D transfer function first needs it, would add " + volvis.volume.MemoryBudget.formatBytes(gradient));
         }
     }
 

@@ -178,6 +178,8 @@ public final class MainWindow extends JFrame {
         JPanel statusBar = new JPanel(new BorderLayout());
         statusBar.setBorder(BorderFactory.createEmptyBorder(3, 8, 3, 8));
         status.setName("status");
+        // a long message is cut at the bar's end: the pointer on it reads it whole
+        status.addPropertyChangeListener("text", e -> status.setToolTipText(status.getText()));
         timing.setName("timing");
         statusBar.add(status, BorderLayout.CENTER);
         statusBar.add(timing, BorderLayout.EAST);

@@ -27,7 +27,7 @@ final class TransferFunction2DPanel extends JPanel {
     private final ViewerState state;
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
-    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 5, 1);
+    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 8, 1);
     final NumberSpinner radius = new NumberSpinner("tf2d-radius", 6, 0.1);
     final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 6, 0.01);
     private final JSlider opacitySlider = new JSlider(0, SLIDER_STEPS, SLIDER_STEPS / 2);
@@ -73,13 +73,11 @@ final class TransferFunction2DPanel extends JPanel {
         JButton save = new JButton("Save...");
         save.setName("tf2d-save");
         save.addActionListener(e -> chooseSaveFile());
-        JButton undo = new JButton("Undo");
-        undo.setName("tf2d-undo");
-        undo.addActionListener(e -> undo());
-        JButton redo = new JButton("Redo");
-        redo.setName("tf2d-redo");
-        redo.addActionListener(e -> redo());
-        south.add(row(add, remove, load, save, undo, redo));
+        undoButton.setName("tf2d-undo");
+        undoButton.addActionListener(e -> undo());
+        redoButton.setName("tf2d-redo");
+        redoButton.addActionListener(e -> redo());
+        south.add(row(add, remove, load, save, undoButton, redoButton));
         JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner<br>"
                 + "to change its radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
@@ -111,6 +109,7 @@ final class TransferFunction2DPanel extends JPanel {
                 sliding = false;
                 tf().history().endEdit();
                 state.setAdjusting(false);
+                showUndo();
             }
         });
         colour.addActionListener(e -> chooseColour());
@@ -121,6 +120,9 @@ final class TransferFunction2DPanel extends JPanel {
                 view.bind(d.transferFunction2D(), d.jointHistogram(), d.field());
                 askForGradient();
             }
+            if (ch == ViewerState.Change.DATASET || ch == ViewerState.Change.GRADIENT || ch == ViewerState.Change.TRANSFER_FUNCTION_2D) {
+                showUndo();
+            }
         });
         // the editor's histogram needs the gradient: the tab asks for it when it is opened
         addHierarchyListener(e -> {
@@ -129,6 +131,14 @@ final class TransferFunction2DPanel extends JPanel {
             }
         });
         showSelection(-1);
+        showUndo();
+        // a drag becomes a step to undo when it ends (EditHistory.endEdit, on the view's release), without a change of the function
+        view.addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mouseReleased(java.awt.event.MouseEvent e) {
+                javax.swing.SwingUtilities.invokeLater(() -> showUndo());
+            }
+        });
     }
 
     /** Controls side by side, wrapping onto another line when the tab is narrow. */
@@ -365,6 +375,27 @@ final class TransferFunction2DPanel extends JPanel {
 
     boolean redo() {
         return step(false);
+    }
+
+    private final JButton undoButton = new JButton("Undo");
+    private final JButton redoButton = new JButton("Redo");
+
+    /** Undo and Redo can be pressed only when the function shown has an edit to undo or redo. */
+    private void showUndo() {
+        TransferFunction2D tf = tf();
+        undoButton.setEnabled(tf != null && tf.history().canUndo());
+        redoButton.setEnabled(tf != null && tf.history().canRedo());
+    }
+
+    /** Whether the Undo button can be pressed (tests). */
+    boolean undoButtonEnabled() {
+        return undoButton.isEnabled();
+    }
+
+    /** Whether the function shown has an edit to undo (true) or redo (false): the Edit menu's items follow it. */
+    boolean canStep(boolean back) {
+        TransferFunction2D tf = tf();
+        return tf != null && (back ? tf.history().canUndo() : tf.history().canRedo());
     }
 
     private boolean step(boolean back) {

@@ -75,6 +75,27 @@ final class UndoKeys {
         });
         edit.add(undo);
         edit.add(redo);
+        // shown enabled only where there is an edit to undo or redo; closed, both stay enabled, so that their keys reach
+        // the handlers above, which do nothing when there is none
+        edit.addMenuListener(new javax.swing.event.MenuListener() {
+            @Override
+            public void menuSelected(javax.swing.event.MenuEvent e) {
+                boolean one = target(tabs, oneD, twoD) == oneD;
+                undo.setEnabled(one ? oneD.canStep(true) : twoD.canStep(true));
+                redo.setEnabled(one ? oneD.canStep(false) : twoD.canStep(false));
+            }
+
+            @Override
+            public void menuDeselected(javax.swing.event.MenuEvent e) {
+                undo.setEnabled(true);
+                redo.setEnabled(true);
+            }
+
+            @Override
+            public void menuCanceled(javax.swing.event.MenuEvent e) {
+                menuDeselected(e);
+            }
+        });
         return edit;
     }
 

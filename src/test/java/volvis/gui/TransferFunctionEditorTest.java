@@ -491,12 +491,36 @@ class TransferFunctionEditorTest {
         assertFalse(on(() -> window.state.dataset().hasUnsavedEdits()));
     }
 
+    /**
+     * Whether the Edit menu's Undo and Redo are enabled while it is open (it is opened and closed here); closed, both stay
+     * enabled, so that their keys reach the editors.
+     */
+    private List<Boolean> editMenuEnabled() {
+        return GuiActionRunner.execute(() -> {
+            javax.swing.JMenu edit = null;
+            for (int m = 0; m < window.getJMenuBar().getMenuCount(); m++) {
+                if ("Edit".equals(window.getJMenuBar().getMenu(m).getText())) {
+                    edit = window.getJMenuBar().getMenu(m);
+                }
+            }
+            edit.setSelected(true);
+            List<Boolean> open = List.of(edit.getItem(0).isEnabled(), edit.getItem(1).isEnabled());
+            edit.setSelected(false);
+            assertTrue(edit.getItem(0).isEnabled() && edit.getItem(1).isEnabled(), "closed, both keys work");
+            return open;
+        });
+    }
+
     @Test
     void undoAndRedoRestoreTheExactPoints() {
         selectTab("Transfer function");
         TransferFunctionView v = window.tfPanel.view;
         List<List<ControlPoint>> states = new ArrayList<>();
         states.add(points());
+        // nothing to undo or redo yet: the buttons and the Edit menu's items say so
+        fixture.button("tf-undo").requireDisabled();
+        fixture.button("tf-redo").requireDisabled();
+        assertEquals(List.of(false, false), editMenuEnabled());
         // add
         GuiTestSupport.clickAt(robot, v, on(() -> new Point(v.xOf(600), v.yOf(0.5))));
         GuiTestSupport.waitFor("a new point", 10, () -> points().size() == states.get(0).size() + 1);
@@ -536,6 +560,9 @@ class TransferFunctionEditorTest {
             GuiTestSupport.waitFor("undo to state " + k, 10, () -> points().equals(states.get(want)));
         }
         assertEquals("Head phantom", on(() -> window.tfPanel.shownName()), "undo gives back the name too");
+        fixture.button("tf-undo").requireDisabled();
+        fixture.button("tf-redo").requireEnabled();
+        assertEquals(List.of(false, true), editMenuEnabled());
         assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()), "not the preset loaded last");
         robot.focusAndWaitForFocusGain(v);
         for (int k = 1; k < states.size(); k++) {
@@ -545,6 +572,8 @@ class TransferFunctionEditorTest {
         }
         assertEquals("Bone", on(() -> window.tfPanel.shownName()));
         assertFalse(on(() -> window.tfPanel.hasUnsavedEdits()), "back at the preset loaded last");
+        fixture.button("tf-undo").requireEnabled();
+        fixture.button("tf-redo").requireDisabled();
 
         // 2D: drag a base, add, type an opacity, remove; then all the way back and forth
         selectTab("2D transfer function");
@@ -552,12 +581,15 @@ class TransferFunctionEditorTest {
         List<List<TriangleWidget>> ws = new ArrayList<>();
         ws.add(widgets());
         TriangleWidget w0 = ws.get(0).get(0);
+        fixture.button("tf2d-undo").requireDisabled();
         Point base = on(() -> new Point(v2.xOf(w0.baseIntensity()), v2.bottom() - 2));
         GuiTestSupport.Pointer pointer2 = GuiTestSupport.pressAt(robot, v2, base, MouseButton.LEFT_BUTTON);
         for (int k = 1; k <= 5; k++) {
             pointer2.moveTo(new Point(base.x - 6 * k, base.y));
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        // the drag, the first edit, is a step to undo once it ends (with no change of the function at its end)
+        GuiTestSupport.waitFor("Undo enabled after the drag", 10, () -> on(() -> window.tf2dPanel.undoButtonEnabled()));
         robot.waitForIdle();
         assertFalse(widgets().equals(ws.get(0)), "the drag moved the base");
         ws.add(widgets());

@@ -127,6 +127,21 @@ class WindowLayoutTest {
         }
     }
 
+    /** A widget's intensity of ten million and more (a simulation's pressure) is shown whole, its exponent too. */
+    @Test
+    void theIntensityFieldShowsALargeNumberWhole() {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("2D transfer function")));
+        for (double v : new double[] {1.89688e7, -2.41828e8, 123456.5}) {
+            int[] room = GuiActionRunner.execute(() -> {
+                window.tf2dPanel.base.show(v);
+                javax.swing.JFormattedTextField f = ((javax.swing.JSpinner.DefaultEditor) window.tf2dPanel.base.getEditor()).getTextField();
+                java.awt.Insets in = f.getInsets();
+                return new int[] {f.getWidth() - in.left - in.right, f.getFontMetrics(f.getFont()).stringWidth(f.getText())};
+            });
+            assertTrue(room[1] <= room[0], v + ": the text needs " + room[1] + " pixels, the field has " + room[0]);
+        }
+    }
+
     @Test
     void theStatusSaysLoadedOnceTheImageIsOnScreen() {
         Path brain = TestData.dataset("fld/mni-t1.fld");
