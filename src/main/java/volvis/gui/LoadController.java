@@ -20,6 +20,10 @@ final class LoadController {
 
         void loaded(Path file);
 
+        /** A dataset was shown in {@code pane} by a load (a file, or the built-in phantom). */
+        default void shown(Pane pane) {
+        }
+
         void error(String title, String message);
 
         /** {@code file} could not be opened, and is not there (deleted or moved since it was listed). */
@@ -118,6 +122,7 @@ final class LoadController {
                                     d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
                                     ms, empty != null ? "; " + empty : "")));
                     target.state.setDataset(d);
+                    host.shown(target);
                     if (file != null) {
                         host.loaded(file);
                     }

@@ -128,6 +128,15 @@ public final class MainWindow extends JFrame {
             }
 
             @Override
+            public void shown(Pane pane) {
+                // a new file starts with its step's histogram, as the Explore tab's scope box then says
+                if (pane == selected) {
+                    scopeOverSteps = false;
+                }
+                joinLinkedTime(pane);
+            }
+
+            @Override
             public void missing(Path file) {
                 // a listed file deleted or moved since: off the list
                 recent.remove(file);
@@ -732,25 +741,49 @@ public final class MainWindow extends JFrame {
         if (linkTime == ExplorePanel.TimeLink.OFF || d == null || d.source() == null) {
             return;
         }
-        double t = d.source().times()[step];
         for (Pane p : panes) {
             Dataset q = p.state.dataset();
             if (p == selected || q == null || q.source() == null) {
                 continue;
             }
-            int target;
-            if (linkTime == ExplorePanel.TimeLink.INDEX) {
-                target = Math.min(step, q.source().steps() - 1);
-            } else {
-                double[] times = q.source().times();
-                target = 0;
-                for (int s = 0; s < times.length; s++) {
-                    if (Math.abs(times[s] - t) < Math.abs(times[target] - t)) {
-                        target = s;
-                    }
-                }
+            showFieldStep(p, q.field(), linkedStep(d, step, q));
+        }
+    }
+
+    /** The step of {@code q} linked to step {@code step} of {@code d}: the same index (clamped), or the nearest time. */
+    private int linkedStep(Dataset d, int step, Dataset q) {
+        if (linkTime == ExplorePanel.TimeLink.INDEX) {
+            return Math.min(step, q.source().steps() - 1);
+        }
+        double t = d.source().times()[step];
+        double[] times = q.source().times();
+        int target = 0;
+        for (int s = 0; s < times.length; s++) {
+            if (Math.abs(times[s] - t) < Math.abs(times[target] - t)) {
+                target = s;
             }
-            showFieldStep(p, q.field(), target);
+        }
+        return target;
+    }
+
+    /**
+     * A file opened into {@code pane} while time steps are linked joins the others' step (the first other pane's that has
+     * steps), so that linked panes agree from the start, as they do after any step change.
+     */
+    private void joinLinkedTime(Pane pane) {
+        Dataset q = pane.state.dataset();
+        if (linkTime == ExplorePanel.TimeLink.OFF || q == null || q.source() == null) {
+            return;
+        }
+        for (Pane p : panes) {
+            Dataset d = p.state.dataset();
+            if (p != pane && d != null && d.source() != null) {
+                int target = linkedStep(d, d.step(), q);
+                if (target != q.step()) {
+                    showFieldStep(pane, q.field(), target);
+                }
+                return;
+            }
         }
     }
 

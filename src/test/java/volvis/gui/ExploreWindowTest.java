@@ -301,6 +301,15 @@ class ExploreWindowTest {
         GuiTestSupport.waitFor("the left pane at step 1", 60, () -> onEdt(() -> window.panes.get(0).state.dataset().step() == 1));
         Thread.sleep(300);
         assertEquals(3, GuiActionRunner.execute(() -> right.state.dataset().step()), "unlinked: the right pane stays");
+
+        // linked again, and another run opened into the right pane: it opens at the left pane's step, not at its first
+        fixture.comboBox("compare-link-time").selectItem("by step");
+        GuiTestSupport.waitFor("the right pane back at step 1", 60, () -> onEdt(() -> right.state.dataset().step() == 1));
+        Path other = TestData.dataset("series/impact-b.pvd");
+        openInto(right, other);
+        GuiTestSupport.waitFor("the other run at the linked step", 60, () -> onEdt(() -> other.equals(right.state.dataset().file())
+                && right.state.dataset().step() == 1));
+        assertEquals(1, GuiActionRunner.execute(() -> window.panes.get(0).state.dataset().step()), "the left pane stays at its step");
     }
 
     @Test
@@ -537,6 +546,15 @@ class ExploreWindowTest {
         assertEquals(null, GuiActionRunner.execute(() -> p.histogramLoading));
         Dataset shown = GuiActionRunner.execute(() -> p.state.dataset());
         assertSame(shown.volume().histogram(), shown.histogram(), "run b shows its own step's histogram");
+        // and the scope box and the stepping agree on it: "this step" shown, and a step does not read every step again
+        assertEquals("this step", GuiActionRunner.execute(() -> window.explorePanel.scope.getSelectedItem()));
+        fixture.slider("explore-time").slideTo(1);
+        GuiTestSupport.waitFor("run b at step 1", 60, () -> onEdt(() -> p.state.dataset().step() == 1));
+        Thread.sleep(300);
+        assertEquals(null, GuiActionRunner.execute(() -> p.histogramLoading), "no read of every step");
+        assertEquals("this step", GuiActionRunner.execute(() -> window.explorePanel.scope.getSelectedItem()));
+        Dataset stepped = GuiActionRunner.execute(() -> p.state.dataset());
+        assertSame(stepped.volume().histogram(), stepped.histogram(), "the step's own histogram");
     }
 
     @Test
