@@ -154,7 +154,7 @@ final class RenderController implements AutoCloseable {
                         VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
                         int[] black = new int[size.width * size.height];
                         java.util.Arrays.fill(black, 0xFF000000);
-                        view.showFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam.modelview(), cam.projection());
+                        view.draw(view.takeFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam));
                         shownVolume = d.volume();
                     }
                 }
@@ -243,7 +243,7 @@ final class RenderController implements AutoCloseable {
             }
             // drawn once the status bar says what it is (below): drawn from here, before the status, each frame showed
             // under the last one's stage until the status caught up (100-250 ms under software OpenGL)
-            taken = view.takeFrame(result, r.view().modelview(), r.view().projection());
+            taken = view.takeFrame(result, r.view());
             shownVolume = r.scene().volume();
         }
         final VolumeView.ShownFrame frameTaken = taken;

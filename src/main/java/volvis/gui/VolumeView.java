@@ -31,8 +31,14 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         void cameraChanged(boolean interacting);
     }
 
-    /** A frame with the matrices it was rendered with. */
-    record ShownFrame(RenderResult result, double[] modelview, double[] projection) {
+    /**
+     * A frame with the matrices it was rendered with, and the volume's box when it was asked for (null: the box shown
+     * now), so that a new file's box is not drawn over the last file's image before the new one's first frame.
+     */
+    record ShownFrame(RenderResult result, double[] modelview, double[] projection, double[][] box) {
+        ShownFrame(RenderResult result, double[] modelview, double[] projection) {
+            this(result, modelview, projection, null);
+        }
     }
 
     private volatile ViewCamera camera = new ViewCamera();
@@ -278,7 +284,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     /** The camera for a frame of the current size, with its matrices. */
     ShownFrame cameraForFrame(int width, int height) {
         double aspect = width / (double) height;
-        return new ShownFrame(null, camera.modelview(aspect), camera.projection(aspect));
+        return new ShownFrame(null, camera.modelview(aspect), camera.projection(aspect), box);
     }
 
     static Camera cameraOf(ShownFrame f) {
@@ -302,7 +308,12 @@ final class VolumeView extends GLJPanel implements GLEventListener {
      * status bar describes it, so that no repaint meanwhile shows it under the last frame's stage. Any thread.
      */
     ShownFrame takeFrame(RenderResult r, double[] modelview, double[] projection) {
-        ShownFrame f = new ShownFrame(r, modelview, projection);
+        return takeFrame(r, new ShownFrame(null, modelview, projection));
+    }
+
+    /** {@link #takeFrame(RenderResult, double[], double[])} of the frame {@code asked} ({@link #cameraForFrame}) asked for. */
+    ShownFrame takeFrame(RenderResult r, ShownFrame asked) {
+        ShownFrame f = new ShownFrame(r, asked.modelview(), asked.projection(), asked.box());
         frame = f;
         framesShown.incrementAndGet();
         return f;
@@ -312,6 +323,16 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     void draw(ShownFrame f) {
         drawn = f;
         repaint();
+    }
+
+    /** The box drawn over {@code f}: the one of the volume it was asked for, else the one shown now. */
+    double[][] boxOf(ShownFrame f) {
+        return f.box() != null ? f.box() : box;
+    }
+
+    /** The frame drawn now, or null. */
+    ShownFrame drawnFrame() {
+        return drawn;
     }
 
     ShownFrame currentFrame() {
@@ -455,7 +476,10 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         gl.glVertex2f(-1, 1);
         gl.glEnd();
         gl.glDisable(GL.GL_TEXTURE_2D);
-        double[][] b = box;
+        // the box of the volume the frame shows; the slice's outline only over a frame of the grid it lies in
+        double[][] now = box;
+        double[][] b = boxOf(f);
+        boolean sameGrid = java.util.Arrays.deepEquals(b, now);
         if (b != null) {
             gl.glMatrixMode(GL2.GL_PROJECTION);
             gl.glLoadIdentity();
@@ -470,12 +494,12 @@ final class VolumeView extends GLJPanel implements GLEventListener {
             gl.glLineWidth(1.5f);
             gl.glColor4f(0.95f, 0.75f, 0.25f, 0.8f);
             edges(gl, b);
-            double[][] crop = cropOutline;
+            double[][] crop = sameGrid ? cropOutline : null;
             if (crop != null) {
                 gl.glColor4f(0.4f, 1.0f, 0.5f, 0.9f);
                 edges(gl, crop);
             }
-            double[][] sl = sliceOutline;
+            double[][] sl = sameGrid ? sliceOutline : null;
             if (sl != null) {
                 gl.glColor4f(0.35f, 0.8f, 1.0f, 0.9f);
                 gl.glBegin(GL.GL_LINE_LOOP);

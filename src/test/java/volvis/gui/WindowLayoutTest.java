@@ -127,6 +127,26 @@ class WindowLayoutTest {
         }
     }
 
+    /**
+     * Until a new file's first frame is drawn, the last file's image keeps its own box: the new box, in the old frame's
+     * camera, ran off the view over the old image. The next frame asked for has the new box.
+     */
+    @Test
+    void theLastImageKeepsItsOwnBoxUntilTheNewFilesFrameArrives() {
+        GuiTestSupport.waitFor("a frame drawn", 60, () -> GuiActionRunner.execute(() -> window.view.drawnFrame() != null
+                && window.view.drawnFrame().result() != null && !window.view.drawnFrame().result().interactive()));
+        double[][] old = GuiActionRunner.execute(() -> window.view.boxOf(window.view.drawnFrame()));
+        volvis.volume.Volume big = volvis.volume.Phantoms.sheppLoganHead(12);
+        double[][] wanted = big.grid().worldCorners();
+        // as a load does when it shows the new file, before its first frame is rendered; nothing asks for a frame here
+        GuiActionRunner.execute(() -> window.view.resetCamera(big));
+        assertTrue(java.util.Arrays.deepEquals(old, GuiActionRunner.execute(() -> window.view.boxOf(window.view.drawnFrame()))),
+                "the drawn image keeps its box");
+        assertTrue(java.util.Arrays.deepEquals(wanted, GuiActionRunner.execute(() -> window.view.cameraForFrame(64, 64).box())),
+                "a frame asked for now has the new one");
+        assertTrue(!java.util.Arrays.deepEquals(old, wanted), "the test's volumes differ in size");
+    }
+
     /** A widget's intensity of ten million and more (a simulation's pressure) is shown whole, its exponent too. */
     @Test
     void theIntensityFieldShowsALargeNumberWhole() {
