@@ -71,8 +71,12 @@ final class TransferFunctionView extends JComponent {
         }
         // the fields show the selected point as it is now, whoever changed it
         selectionListener.selected(selected);
+        // and the read-out what lies under a resting pointer now (a point removed, an undo)
+        refreshReadout();
         repaint();
     };
+    /** Where the pointer rests over the view, or null when it is outside: the read-out follows changes under it. */
+    private java.awt.Point pointer;
 
     TransferFunctionView(ViewerState state) {
         setName("tf-editor");
@@ -159,6 +163,7 @@ final class TransferFunctionView extends JComponent {
 
             @Override
             public void mouseExited(MouseEvent e) {
+                pointer = null;
                 readoutListener.accept(" ");
             }
 
@@ -205,6 +210,7 @@ final class TransferFunctionView extends JComponent {
         yTitle = "opacity per " + unit;
         if (f == tf) {
             // another step of the same field (steps playing): the user's selection, drag and zoom go on
+            refreshReadout();
             repaint();
             return;
         }
@@ -226,6 +232,7 @@ final class TransferFunctionView extends JComponent {
         opacityMax = zoom;
         zoomListener.run();
         select(-1);
+        refreshReadout();
         repaint();
     }
 
@@ -392,7 +399,16 @@ final class TransferFunctionView extends JComponent {
     }
 
     private void readout(int x, int y) {
+        pointer = new java.awt.Point(x, y);
         readoutListener.accept(readoutAt(x, y));
+    }
+
+    /** The read-out again for the resting pointer, if any: the function or the histogram under it changed. */
+    private void refreshReadout() {
+        java.awt.Point p = pointer;
+        if (p != null) {
+            readout(p.x, p.y);
+        }
     }
 
     private int pointAt(int x, int y) {

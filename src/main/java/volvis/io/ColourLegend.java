@@ -59,8 +59,9 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
             int side = Math.min(w, h);
             g2.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, Math.max(9, Math.min(16, side / 28))));
             FontMetrics fm = g2.getFontMetrics();
-            String top = number(hi);
-            String bottom = number(lo);
+            String[] ends = ends(lo, hi);
+            String bottom = ends[0];
+            String top = ends[1];
             String title = name != null ? name : "";
             int barW = Math.max(6, side / 40);
             int barH = Math.max(24, h / 3);
@@ -89,6 +90,29 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
         } finally {
             g2.dispose();
         }
+    }
+
+    /**
+     * The bar's two ends, {lo, hi}, in one notation: where either needs an exponent, both have one (1e+06 and 4.01e+08, not
+     * 1000000 and 4.010e+08), with four significant digits and no trailing zeros in the mantissa.
+     */
+    static String[] ends(double lo, double hi) {
+        String a = number(lo);
+        String b = number(hi);
+        if (a.contains("e") == b.contains("e") && !a.contains("e")) {
+            return new String[] {a, b};
+        }
+        return new String[] {scientific(lo), scientific(hi)};
+    }
+
+    private static String scientific(double v) {
+        String s = String.format(Locale.ROOT, "%.3e", v);
+        int e = s.indexOf('e');
+        String mantissa = s.substring(0, e);
+        if (mantissa.contains(".")) {
+            mantissa = mantissa.replaceAll("0+$", "").replaceAll("\\.$", "");
+        }
+        return mantissa + s.substring(e);
     }
 
     /** Four significant digits, without trailing zeros: 0, 255, 1.234e+08. */

@@ -679,6 +679,13 @@ class TransferFunctionEditorTest {
         assertTrue(text.contains(count + " voxels"), text + " gives the count " + count);
         fixture.label("tf-readout").requireText(text);
         screenshot("tf-editor-readout");
+        // the pointer resting there while the function changes under it (a point added at its value, by another hand):
+        // the read-out says the opacity now, not the one the last motion read
+        double before = on(() -> v.transferFunction().evaluate(v.valueAt(at.x)).a());
+        GuiActionRunner.execute(() -> v.transferFunction().add(new ControlPoint(v.valueAt(at.x), new volvis.tf.TFColor(1, 1, 1, 0.9))));
+        GuiTestSupport.waitFor("the read-out follows", 10, () -> !on(() -> window.tfPanel.readout.getText()).equals(text));
+        assertTrue(on(() -> window.tfPanel.readout.getText()).contains("opacity 0.9"), on(() -> window.tfPanel.readout.getText())
+                + " (was " + before + ")");
 
         // the opacity axis zooms, by its list and by the wheel over the axis
         fixture.comboBox("tf-opacity-zoom").selectItem("0 to 0.1");
