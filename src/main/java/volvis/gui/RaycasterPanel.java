@@ -166,8 +166,11 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         c.gridy++;
         c.weighty = 1;
         add(new JPanel(), c);
+        step.setName("step");
+        autoStep.setName("step-automatic");
         for (JSpinner s : new JSpinner[] {ambient, diffuse, specular, shininess, budget, step, interactiveStep}) {
             s.addChangeListener(e -> apply());
+            refuseVisibly(s);
         }
         shading.addActionListener(e -> apply());
         autoStep.addActionListener(e -> apply());
@@ -280,6 +283,56 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
 
     /** The step {@link #show} fitted into the shown volume's range (the settings' own, or 0 for the automatic step). */
     private double refit;
+
+    /**
+     * A number typed into {@code s} that it refuses (outside its range, or no number) is said when Enter is pressed: a red
+     * outline and a tooltip naming the range, and the field shows the value in force again, instead of keeping the
+     * refused text until it loses the focus. The next accepted value clears the mark.
+     */
+    private static void refuseVisibly(JSpinner s) {
+        watch(s);
+        // the step's model and editor are replaced when its range is refitted to a volume
+        s.addPropertyChangeListener("editor", e -> watch(s));
+        s.addChangeListener(e -> unmark(s));
+    }
+
+    private static void watch(JSpinner s) {
+        javax.swing.JFormattedTextField f = ((JSpinner.DefaultEditor) s.getEditor()).getTextField();
+        f.addKeyListener(new java.awt.event.KeyAdapter() {
+            @Override
+            public void keyPressed(java.awt.event.KeyEvent e) {
+                if (e.getKeyCode() != java.awt.event.KeyEvent.VK_ENTER || f.isEditValid()) {
+                    return;
+                }
+                String typed = f.getText();
+                SpinnerNumberModel m = (SpinnerNumberModel) s.getModel();
+                if (s.getClientProperty("volvis.help") == null) {
+                    s.putClientProperty("volvis.help", s.getToolTipText() == null ? "" : s.getToolTipText());
+                }
+                s.putClientProperty("JComponent.outline", "error");
+                String why = "Refused: " + typed.trim() + " (it must lie in " + m.getMinimum() + " .. " + m.getMaximum() + ")";
+                s.setToolTipText(why);
+                f.setToolTipText(why);
+                f.setValue(f.getValue());
+            }
+        });
+    }
+
+    private static void unmark(JSpinner s) {
+        Object help = s.getClientProperty("volvis.help");
+        if (help == null) {
+            return;
+        }
+        s.putClientProperty("JComponent.outline", null);
+        s.setToolTipText(help.toString().isEmpty() ? null : help.toString());
+        ((JSpinner.DefaultEditor) s.getEditor()).getTextField().setToolTipText(null);
+        s.putClientProperty("volvis.help", null);
+    }
+
+    /** Why the value last typed into {@code s} was refused, or null (tests). */
+    static String refusal(JSpinner s) {
+        return s.getClientProperty("volvis.help") != null ? s.getToolTipText() : null;
+    }
 
     private static JSpinner spinner(double value, double min, double max, double stepSize) {
         return new JSpinner(new SpinnerNumberModel(value, min, max, stepSize));

@@ -147,6 +147,31 @@ class WindowLayoutTest {
         assertTrue(!java.util.Arrays.deepEquals(old, wanted), "the test's volumes differ in size");
     }
 
+    /**
+     * A step typed below the least the spinner takes is refused at Enter, visibly: a red outline and a tooltip with the
+     * range, the field back at the step in force; the next accepted step clears the mark.
+     */
+    @Test
+    void aRefusedStepIsSaidAtOnce() {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        fixture.checkBox("step-automatic").uncheck();
+        javax.swing.JSpinner step = fixture.spinner("step").target();
+        double before = GuiActionRunner.execute(() -> ((Number) step.getValue()).doubleValue());
+        fixture.spinner("step").enterText("0.00001");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_ENTER);
+        GuiTestSupport.waitFor("the refusal", 10, () -> GuiActionRunner.execute(() -> RaycasterPanel.refusal(step)) != null);
+        String why = GuiActionRunner.execute(() -> RaycasterPanel.refusal(step));
+        assertTrue(why.startsWith("Refused: 0.00001 (it must lie in "), why);
+        assertEquals("error", GuiActionRunner.execute(() -> step.getClientProperty("JComponent.outline")));
+        assertEquals(before, GuiActionRunner.execute(() -> ((Number) step.getValue()).doubleValue()), "the step in force stays");
+        String shown = GuiActionRunner.execute(() -> ((javax.swing.JSpinner.DefaultEditor) step.getEditor()).getTextField().getText());
+        assertEquals(before, Double.parseDouble(shown), 1e-9, "the field shows it again: " + shown);
+        // an accepted step clears the mark
+        fixture.spinner("step").enterTextAndCommit(String.valueOf(before * 2));
+        GuiTestSupport.waitFor("the mark cleared", 10, () -> GuiActionRunner.execute(() -> RaycasterPanel.refusal(step)) == null);
+        assertEquals(null, GuiActionRunner.execute(() -> step.getClientProperty("JComponent.outline")));
+    }
+
     /** A widget's intensity of ten million and more (a simulation's pressure) is shown whole, its exponent too. */
     @Test
     void theIntensityFieldShowsALargeNumberWhole() {
