@@ -27,7 +27,7 @@ final class TransferFunction2DPanel extends JPanel {
     private final ViewerState state;
     final TransferFunction2DView view;
     private final JLabel which = new JLabel("no widget");
-    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 8, 1);
+    final NumberSpinner base = new NumberSpinner("tf2d-intensity", 6, 1);
     final NumberSpinner radius = new NumberSpinner("tf2d-radius", 6, 0.1);
     final NumberSpinner opacity = new NumberSpinner("tf2d-opacity-value", 6, 0.01);
     private final JSlider opacitySlider = new JSlider(0, SLIDER_STEPS, SLIDER_STEPS / 2);

@@ -175,15 +175,19 @@ class WindowLayoutTest {
     /** A widget's intensity of ten million and more (a simulation's pressure) is shown whole, its exponent too. */
     @Test
     void theIntensityFieldShowsALargeNumberWhole() {
-        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("2D transfer function")));
-        for (double v : new double[] {1.89688e7, -2.41828e8, 123456.5}) {
-            int[] room = GuiActionRunner.execute(() -> {
-                window.tf2dPanel.base.show(v);
-                javax.swing.JFormattedTextField f = ((javax.swing.JSpinner.DefaultEditor) window.tf2dPanel.base.getEditor()).getTextField();
-                java.awt.Insets in = f.getInsets();
-                return new int[] {f.getWidth() - in.left - in.right, f.getFontMetrics(f.getFont()).stringWidth(f.getText())};
-            });
-            assertTrue(room[1] <= room[0], v + ": the text needs " + room[1] + " pixels, the field has " + room[0]);
+        // the 2D editor's intensity, and the 1D editor's value beside it
+        for (String tab : new String[] {"2D transfer function", "Transfer function"}) {
+            GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab(tab)));
+            NumberSpinner spinner = tab.startsWith("2D") ? window.tf2dPanel.base : window.tfPanel.value;
+            for (double v : new double[] {1.89688e7, -2.41828e8, 123456.5}) {
+                int[] room = GuiActionRunner.execute(() -> {
+                    spinner.show(v);
+                    javax.swing.JFormattedTextField f = ((javax.swing.JSpinner.DefaultEditor) spinner.getEditor()).getTextField();
+                    java.awt.Insets in = f.getInsets();
+                    return new int[] {f.getWidth() - in.left - in.right, f.getFontMetrics(f.getFont()).stringWidth(f.getText())};
+                });
+                assertTrue(room[1] <= room[0], tab + ", " + v + ": the text needs " + room[1] + " pixels, the field has " + room[0]);
+            }
         }
     }
 
