@@ -298,7 +298,10 @@ final class FigureCommand implements Callable<Integer> {
                         firstFailure = firstFailure != null ? firstFailure : Errors.oneLine(e);
                         faults.add(Errors.oneLine(e));
                         g.setColor(new Color(0xE0, 0x70, 0x60));
+                        // within its own cell, however long the message
+                        g.setClip(x, y, size, size);
                         drawWrapped(g, Errors.oneLine(e), x + 6, y + fm.getHeight(), size - 12);
+                        g.setClip(null);
                         g.setColor(Color.WHITE);
                     }
                 }

@@ -18,8 +18,9 @@ public final class Main implements Runnable {
             return;
         }
         // a file given without a command opens it, as a double click on a file does
-        if (args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) && java.nio.file.Files.exists(java.nio.file.Path.of(args[0]))) {
-            ViewCommand.open(java.nio.file.Path.of(args[0]));
+        java.nio.file.Path lone = args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) ? pathOf(args[0]) : null;
+        if (lone != null && volvis.io.VolumeIO.mayOpen(lone)) {
+            ViewCommand.open(lone);
             return;
         }
         int code = run(args, new PrintWriter(new OutputStreamWriter(System.out, Charset.defaultCharset()), true),
@@ -51,9 +52,11 @@ public final class Main implements Runnable {
                     + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
             return 2;
         });
-        if (args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) && (args[0].contains("/") || args[0].contains("."))
-                && !java.nio.file.Files.exists(java.nio.file.Path.of(args[0]))) {
-            // a file to open that is not there: said as any command says it, not as an unknown command
+        java.nio.file.Path lone = args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0])
+                && (args[0].contains("/") || args[0].contains(".")) ? pathOf(args[0]) : null;
+        if (lone != null && !volvis.io.VolumeIO.mayOpen(lone)) {
+            // a file to open that is not there (nor a glob of numbered files): said as any command says it, not as an
+            // unknown command
             err.println("volvis: " + args[0] + ": no such file");
             return 1;
         }
@@ -62,6 +65,15 @@ public final class Main implements Runnable {
         } catch (OutOfMemoryError e) {
             err.println("volvis: out of memory (raise -Xmx): " + e.getMessage());
             return 1;
+        }
+    }
+
+    /** {@code s} as a path, or null where it cannot be one on this system (a NUL character). */
+    private static java.nio.file.Path pathOf(String s) {
+        try {
+            return java.nio.file.Path.of(s);
+        } catch (java.nio.file.InvalidPathException e) {
+            return null;
         }
     }
 

@@ -48,10 +48,10 @@ final class RenderOptions {
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x, y or z plane).")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x, y or z plane); about +y, or about superior for a body in RAS or LPS, seen first from the front.")
     Double azimuth;
 
-    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x, y or z plane).")
+    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x, y or z plane); towards +y, or towards superior for a body in RAS or LPS.")
     Double elevation;
 
     @Option(names = "--field", description = "Field to render (default: the first; info lists them).")
@@ -337,6 +337,22 @@ final class RenderOptions {
             } catch (java.io.IOException e) {
                 // unreadable for the comparison: the reader or the writer says what is wrong with it
             }
+        }
+        // nor any other file that is not an image already: an input's separate data file (a .raw beside its header, a
+        // series' member), a preset, anything else the user keeps; an older PNG is replaced, as a new image should
+        if (java.nio.file.Files.isRegularFile(out) && !isPng(out)) {
+            throw new UsageException("--out " + out + " exists and is not a PNG image: refusing to overwrite it");
+        }
+    }
+
+    /** True if {@code f} starts with PNG's signature (or cannot be read, which the writer then says). */
+    private static boolean isPng(Path f) {
+        byte[] sig = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+        try (java.io.InputStream in = java.nio.file.Files.newInputStream(f)) {
+            byte[] head = in.readNBytes(sig.length);
+            return java.util.Arrays.equals(head, sig) || head.length == 0;
+        } catch (java.io.IOException e) {
+            return true;
         }
     }
 

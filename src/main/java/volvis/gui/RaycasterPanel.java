@@ -310,7 +310,8 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
                     s.putClientProperty("volvis.help", s.getToolTipText() == null ? "" : s.getToolTipText());
                 }
                 s.putClientProperty("JComponent.outline", "error");
-                String why = "Refused: " + typed.trim() + " (it must lie in " + m.getMinimum() + " .. " + m.getMaximum() + ")";
+                String why = "Refused: " + typed.trim() + " (it must lie in " + NumberSpinner.format(((Number) m.getMinimum()).doubleValue())
+                        + " .. " + NumberSpinner.format(((Number) m.getMaximum()).doubleValue()) + ")";
                 s.setToolTipText(why);
                 f.setToolTipText(why);
                 f.setValue(f.getValue());

@@ -120,9 +120,8 @@ final class TransferFunction2DPanel extends JPanel {
                 view.bind(d.transferFunction2D(), d.jointHistogram(), d.field());
                 askForGradient();
             }
-            if (ch == ViewerState.Change.DATASET || ch == ViewerState.Change.GRADIENT || ch == ViewerState.Change.TRANSFER_FUNCTION_2D) {
-                showUndo();
-            }
+            // on every change: selecting another pane (an empty one says only SETTINGS) shows its own history
+            showUndo();
         });
         // the editor's histogram needs the gradient: the tab asks for it when it is opened
         addHierarchyListener(e -> {

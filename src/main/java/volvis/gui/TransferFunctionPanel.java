@@ -158,9 +158,8 @@ final class TransferFunctionPanel extends JPanel {
             } else if (ch == ViewerState.Change.TRANSFER_FUNCTION) {
                 showName();
             }
-            if (ch == ViewerState.Change.DATASET || ch == ViewerState.Change.TRANSFER_FUNCTION) {
-                showUndo();
-            }
+            // on every change: selecting another pane (an empty one says only SETTINGS) shows its own history
+            showUndo();
         });
         showSelection(-1);
         showUndo();

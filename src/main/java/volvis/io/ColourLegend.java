@@ -106,6 +106,9 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
     }
 
     private static String scientific(double v) {
+        if (v == 0) {
+            return "0";
+        }
         String s = String.format(Locale.ROOT, "%.3e", v);
         int e = s.indexOf('e');
         String mantissa = s.substring(0, e);

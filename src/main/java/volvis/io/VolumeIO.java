@@ -82,6 +82,11 @@ public final class VolumeIO {
         return new CachedDataset(openUncached(file));
     }
 
+    /** True if {@link #open} would try {@code file}: it exists, or its name is a glob of numbered files. */
+    public static boolean mayOpen(Path file) {
+        return Files.exists(file) || SeriesReader.isGlob(file);
+    }
+
     static Dataset openUncached(Path file) throws IOException {
         if (!Files.exists(file)) {
             if (SeriesReader.isGlob(file)) {

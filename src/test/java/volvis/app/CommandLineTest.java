@@ -491,8 +491,18 @@ class CommandLineTest {
         assertEquals(2, f.code());
         assertTrue(f.err().startsWith("volvis: --out "), f.err());
         assertArrayEquals(before, Files.readAllBytes(in));
-        // a new file beside it is written
-        assertEquals(0, run("render", in.toString(), "--size", "16", "--out", tmp.resolve("new.png").toString()).code());
+        // a new file beside it is written, and written again over itself (an older image is replaced)
+        Path png = tmp.resolve("new.png");
+        assertEquals(0, run("render", in.toString(), "--size", "16", "--out", png.toString()).code());
+        assertEquals(0, run("render", in.toString(), "--size", "16", "--out", png.toString()).code());
+        // nor any other file that is not an image: a header's separate data file, a preset
+        Path raw = Files.write(tmp.resolve("head.raw"), new byte[8]);
+        Path nhdr = Files.writeString(tmp.resolve("head.nhdr"),
+                "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: head.raw\n");
+        Run data = run("render", nhdr.toString(), "--size", "16", "--out", raw.toString());
+        assertEquals(2, data.code());
+        assertEquals("volvis: --out " + raw + " exists and is not a PNG image: refusing to overwrite it", data.err().strip());
+        assertArrayEquals(new byte[8], Files.readAllBytes(raw));
     }
 
     /** A lone argument that names a file that is not there says so, as any command would, not as an unknown command. */
@@ -502,6 +512,10 @@ class CommandLineTest {
         Run r = run(missing.toString());
         assertEquals(1, r.code());
         assertEquals("volvis: " + missing + ": no such file", r.err().strip());
+        // a glob is no missing file: main opens the window on it, and run, which opens no window, leaves it to picocli
+        Run glob = run(tmp.resolve("step_*.vti").toString());
+        assertEquals(2, glob.code(), glob.err());
+        assertFalse(glob.err().contains("no such file"), glob.err());
         // a word that is neither a command nor a path is still an unknown command
         Run w = run("rendr");
         assertEquals(2, w.code());
@@ -526,6 +540,51 @@ class CommandLineTest {
             assertEquals(1, p.exitValue(), err);
             assertTrue(err.startsWith("volvis: " + head + ": tricubic filtering needs "), command + ": " + err);
             assertEquals(1, err.lines().count(), err);
+        }
+    }
+
+    /**
+     * A body in RAS, rendered by render and by figure: its sagittal plane (x) is faced with superior up, as the window
+     * shows it, so the superior half of a volume bright above and dark below is the image's upper half; DESIGN.md's
+     * camera would show it from +x with anterior up, the bright half on one side.
+     */
+    @Test
+    void renderAndFigureShowABodyInRasWithSuperiorUp() throws Exception {
+        StringBuilder values = new StringBuilder();
+        for (int k = 0; k < 8; k++) {
+            for (int j = 0; j < 8; j++) {
+                for (int i = 0; i < 8; i++) {
+                    values.append(k >= 4 ? "200 " : "0 ");
+                }
+            }
+        }
+        Path ras = Files.writeString(tmp.resolve("body.nrrd"), "NRRD0004\ntype: uchar\ndimension: 3\nspace: right-anterior-superior\n"
+                + "sizes: 8 8 8\nspace directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\nencoding: ascii\n\n" + values);
+        Path one = tmp.resolve("sag.png");
+        assertEquals(0, run("render", ras.toString(), "--mode", "slicer", "--slice", "x:0.5", "--size", "64", "--out", one.toString()).code());
+        Path grid = tmp.resolve("sag-fig.png");
+        assertEquals(0, run("figure", ras.toString(), "--modes", "slicer", "--slice", "x:0.5", "--size", "64", "--no-legend", "--out",
+                grid.toString()).code());
+        for (Path p : List.of(one, grid)) {
+            BufferedImage img = ImageIO.read(p.toFile());
+            // the last 64 x 64 of the image: the render itself, or the figure's one cell
+            int x0 = img.getWidth() - 64;
+            int y0 = img.getHeight() - 64;
+            long top = 0;
+            long bottom = 0;
+            long left = 0;
+            long right = 0;
+            for (int y = 0; y < 64; y++) {
+                for (int x = 0; x < 64; x++) {
+                    int g = img.getRGB(x0 + x, y0 + y) >> 8 & 0xff;
+                    top += y < 32 ? g : 0;
+                    bottom += y >= 32 ? g : 0;
+                    left += x < 32 ? g : 0;
+                    right += x >= 32 ? g : 0;
+                }
+            }
+            assertTrue(top > 4 * bottom + 1000, p.getFileName() + ": superior up: top " + top + ", bottom " + bottom);
+            assertTrue(Math.abs(left - right) < (left + right) / 4, p.getFileName() + ": the halves left and right alike: " + left + ", " + right);
         }
     }
 

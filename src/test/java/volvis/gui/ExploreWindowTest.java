@@ -283,6 +283,24 @@ class ExploreWindowTest {
         }
     }
 
+    /** Undo and Redo show the selected pane's own history: none for a pane that shows nothing yet. */
+    @Test
+    void undoFollowsTheSelectedPane() {
+        selectTab("Transfer function");
+        Pane left = window.panes.get(0);
+        GuiActionRunner.execute(() -> left.state.dataset().transferFunction().add(
+                new volvis.tf.ControlPoint(left.state.dataset().volume().max() / 2, new volvis.tf.TFColor(1, 1, 1, 0.5))));
+        fixture.button("tf-undo").requireEnabled();
+        // the window's panels follow the selected pane's state; a pane with nothing in it yet says only its settings
+        GuiActionRunner.execute(() -> window.state.select(new ViewerState()));
+        robot.waitForIdle();
+        fixture.button("tf-undo").requireDisabled();
+        fixture.button("tf-redo").requireDisabled();
+        GuiActionRunner.execute(() -> window.state.select(left.state));
+        robot.waitForIdle();
+        fixture.button("tf-undo").requireEnabled();
+    }
+
     @Test
     void linkedTimeStepsFollowTheSelectedPane() throws Exception {
         sideBySide();

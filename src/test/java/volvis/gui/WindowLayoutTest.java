@@ -161,7 +161,7 @@ class WindowLayoutTest {
         robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_ENTER);
         GuiTestSupport.waitFor("the refusal", 10, () -> GuiActionRunner.execute(() -> RaycasterPanel.refusal(step)) != null);
         String why = GuiActionRunner.execute(() -> RaycasterPanel.refusal(step));
-        assertTrue(why.startsWith("Refused: 0.00001 (it must lie in "), why);
+        assertTrue(why.matches("Refused: 0\\.00001 \\(it must lie in [-0-9.e]{1,9} \\.\\. [-0-9.e]{1,9}\\)"), "the range as the fields write numbers: " + why);
         assertEquals("error", GuiActionRunner.execute(() -> step.getClientProperty("JComponent.outline")));
         assertEquals(before, GuiActionRunner.execute(() -> ((Number) step.getValue()).doubleValue()), "the step in force stays");
         String shown = GuiActionRunner.execute(() -> ((javax.swing.JSpinner.DefaultEditor) step.getEditor()).getTextField().getText());

@@ -241,7 +241,7 @@ class ColourLegendTest {
         assertEquals("1.5", ColourLegend.number(1.5));
         // the two ends of a bar in one notation: both with an exponent where either needs one
         org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"1e+06", "4.01e+08"}, ColourLegend.ends(1e6, 4.01e8));
-        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"-2.5e+07", "0e+00"}, ColourLegend.ends(-2.5e7, 0));
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"-2.5e+07", "0"}, ColourLegend.ends(-2.5e7, 0));
         org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"0", "255"}, ColourLegend.ends(0, 255));
         org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"1.234e+08", "1.235e+08"}, ColourLegend.ends(123_400_000.5, 123_500_000));
         assertEquals("100.5", ColourLegend.number(100.5));
