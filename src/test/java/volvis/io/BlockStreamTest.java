@@ -67,6 +67,10 @@ class BlockStreamTest {
             // a count larger than the extent needs is taken while the file holds it, refused past the file's end
             byte[] longer = bytes(word, ByteOrder.LITTLE_ENDIAN, new long[] {12}, new byte[] {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12});
             open(BlockStream.Compressor.NONE, word, longer, 8, word + 12).close();
+            // one byte more than the file has left is past its end
+            byte[] oneMore = bytes(word, ByteOrder.LITTLE_ENDIAN, new long[] {13}, new byte[] {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12});
+            assertTrue(refusal(BlockStream.Compressor.NONE, word, oneMore, 8, word + 12)
+                    .endsWith("array 'v' claims 13 bytes, more than the file has left (12)"));
             byte[] huge = bytes(word, ByteOrder.LITTLE_ENDIAN, new long[] {0xFFFFFFF0L}, payload);
             assertTrue(refusal(BlockStream.Compressor.NONE, word, huge, 8, word + 8)
                     .endsWith("array 'v' claims 4294967280 bytes, more than the file has left (8)"));

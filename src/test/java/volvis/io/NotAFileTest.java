@@ -50,6 +50,22 @@ class NotAFileTest {
         assertEquals(fifo + ": not a regular file (a device or a pipe)", e.getMessage());
     }
 
+    /** What each kind of path is called, and which paths opening would try (a glob of numbered files names no file). */
+    @Test
+    void eachKindOfPathIsNamed() throws IOException {
+        Path file = Files.write(tmp.resolve("a.vti"), new byte[1]);
+        Path folder = Files.createDirectory(tmp.resolve("d"));
+        Path missing = tmp.resolve("missing.vti");
+        assertEquals(null, VolumeIO.notAFile(file));
+        assertEquals("is a folder, not a file", VolumeIO.notAFile(folder));
+        assertEquals("no such file", VolumeIO.notAFile(missing));
+        assertTrue(VolumeIO.mayOpen(file));
+        assertTrue(VolumeIO.mayOpen(folder));
+        assertTrue(VolumeIO.mayOpen(tmp.resolve("step_*.vti")), "a glob");
+        org.junit.jupiter.api.Assertions.assertFalse(VolumeIO.mayOpen(missing));
+        assertEquals("cannot be used (FileSystemException)", VolumeIO.reason(new java.nio.file.FileSystemException("x")));
+    }
+
     /** A header whose separate data file is a folder: said to be a folder, under the header's name. */
     @Test
     void aFolderWhereTheDataFileShouldBeIsSaidToBeOne() throws IOException {
