@@ -111,6 +111,11 @@ public final class NrrdReader {
         return VolumeIO.oneLine(e);
     }
 
+    /** " in DATA" where the samples are in another file than the header {@code file}; nothing where they follow it. */
+    private static String in(Path file, Path data) {
+        return data.equals(file) ? "" : " in " + data.getFileName();
+    }
+
     // ---------------------------------------------------------------------------------------------
     // header text
 
@@ -425,8 +430,8 @@ public final class NrrdReader {
             for (Piece p : pieces) {
                 long available = Files.size(p.path()) - p.start() - Math.max(0, byteSkip);
                 if (available < pieceBytes) {
-                    throw new FileFormatException(file, String.format(Locale.ROOT, "truncated data in %s: expected %d bytes, found %d",
-                            p.path().getFileName(), pieceBytes, Math.max(0, available)));
+                    throw new FileFormatException(file, String.format(Locale.ROOT, "truncated data%s: expected %d bytes, found %d",
+                            in(file, p.path()), pieceBytes, Math.max(0, available)));
                 }
             }
         }
@@ -1008,8 +1013,8 @@ public final class NrrdReader {
             long need = layout.pieceBytes();
             int bps = layout.type().bytesPerSample();
             return new FileFormatException(file, ascii
-                    ? String.format(Locale.ROOT, "truncated data in %s: expected %d values, found %d", path.getFileName(), need / bps, found / bps)
-                    : String.format(Locale.ROOT, "truncated data in %s: expected %d bytes, found %d", path.getFileName(), need, found));
+                    ? String.format(Locale.ROOT, "truncated data%s: expected %d values, found %d", in(file, path), need / bps, found / bps)
+                    : String.format(Locale.ROOT, "truncated data%s: expected %d bytes, found %d", in(file, path), need, found));
         }
 
         @Override

@@ -551,7 +551,7 @@ class NrrdReaderTest {
         Path shortGz = attached("short-gz.nrrd", h.substring(9) + "encoding: gzip\n", gzip(new byte[100]));
         Dataset d = NrrdReader.open(shortGz);
         assertMessage(assertThrows(FileFormatException.class, () -> d.readDefault(LoadProgress.NONE)), shortGz,
-                "truncated data in short-gz.nrrd: expected 128 bytes, found 100");
+                "truncated data: expected 128 bytes, found 100");
 
         byte[] gz = gzip(new byte[128]);
         byte[] cut = java.util.Arrays.copyOf(gz, gz.length / 2);
@@ -720,7 +720,7 @@ class NrrdReaderTest {
         byte[] all = Files.readAllBytes(attachedTail);
         Files.write(attachedTail, java.util.Arrays.copyOf(all, (int) headerBytes + 12));
         assertMessage(assertThrows(FileFormatException.class, () -> da.readDefault(LoadProgress.NONE)), attachedTail,
-                "truncated data in tail.nrrd: expected 32 bytes, found 12");
+                "truncated data: expected 32 bytes, found 12");
     }
 
     @Test
