@@ -165,6 +165,9 @@ final class CropPanel extends JPanel {
             show(state.settings());
             // wrapped at a set width, so that the label asks for the height of every line
             problem.setText("<html><body style='width: " + PROBLEM_WIDTH + "px'>Not taken: " + escape(e.getMessage()) + "</body></html>");
+            // the reason lies below the fields: brought into view once laid out, so that the refusal is seen where it is made
+            javax.swing.SwingUtilities.invokeLater(() -> problem.scrollRectToVisible(new java.awt.Rectangle(0, 0, problem.getWidth(),
+                    problem.getHeight())));
             return;
         }
         problem.setText(" ");

@@ -108,6 +108,16 @@ final class Pane {
                 state.setSettings(state.settings().toBuilder().isosurfaces(own).build());
             }
         }
+        // another file starts uncut: a crop box or a clipping plane (whose offset is in the last file's world units) set
+        // for the last one would hide part of this one with nothing in the view to say why; a new pane keeps its copy's
+        if (!first && newSource) {
+            volvis.render.RenderSettings s = state.settings();
+            volvis.render.ClipPlane c = s.clip();
+            if (c.enabled() || !s.crop().isFull()) {
+                state.setSettings(s.toBuilder().crop(volvis.render.CropBox.FULL)
+                        .clip(new volvis.render.ClipPlane(false, c.nx(), c.ny(), c.nz(), 0)).build());
+            }
+        }
         lastField = d.field();
         tf1.put(d.field(), d.transferFunction());
         tf2.put(d.field(), d.transferFunction2D());

@@ -172,6 +172,37 @@ class WindowLayoutTest {
         assertEquals(null, GuiActionRunner.execute(() -> step.getClientProperty("JComponent.outline")));
     }
 
+    /**
+     * Another file opens uncut: the crop box and the clipping plane set for the last one (its offset in that file's world
+     * units) would hide part of the new one with nothing in the view to say why.
+     */
+    @Test
+    void anotherFileOpensUncut() {
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder()
+                .crop(new volvis.render.CropBox(0, 1, 0, 1, 0, 0.5)).clip(new volvis.render.ClipPlane(true, 0, 1, 0, 10)).build()));
+        Path brain = TestData.dataset("fld/mni-t1.fld");
+        GuiActionRunner.execute(() -> window.load(brain));
+        GuiTestSupport.waitFor("the brain shown", 120, () -> GuiActionRunner.execute(() -> brain.equals(window.state.dataset().file())));
+        volvis.render.RenderSettings s = GuiActionRunner.execute(() -> window.state.settings());
+        assertTrue(s.crop().isFull(), "the whole volume: " + s.crop());
+        assertFalse(s.clip().enabled(), "the plane off");
+        assertEquals(1.0, s.clip().ny(), 0, "its normal kept for when it is turned on again");
+    }
+
+    /** A crop entry that is not taken says why where it is seen: the reason, below the fields, is scrolled into view. */
+    @Test
+    void aRefusedCropSaysWhyInView() {
+        fixture.resizeTo(new java.awt.Dimension(1024, 700));
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        CropPanel crop = GuiActionRunner.execute(() -> window.raycasterPanel.cropping);
+        GuiActionRunner.execute(() -> crop.crop[0].setValue(0.5));
+        GuiActionRunner.execute(() -> crop.crop[1].setValue(0.3));
+        robot.waitForIdle();
+        assertTrue(GuiActionRunner.execute(() -> crop.problem.getText()).contains("Not taken"));
+        GuiTestSupport.waitFor("the reason in view", 10, () -> GuiActionRunner.execute(() -> crop.problem.isShowing()
+                && crop.problem.getVisibleRect().height == crop.problem.getHeight()));
+    }
+
     /** A widget's intensity of ten million and more (a simulation's pressure) is shown whole, its exponent too. */
     @Test
     void theIntensityFieldShowsALargeNumberWhole() {
