@@ -13,12 +13,7 @@ final class Errors {
         }
         if (t instanceof java.nio.file.FileSystemException e && e.getReason() == null && e.getFile() != null) {
             // the file system's exceptions say only the path unless the system gave a reason: their kind is the problem
-            String why = t instanceof java.nio.file.AccessDeniedException ? "permission denied"
-                    : t instanceof java.nio.file.FileAlreadyExistsException ? "already exists, and is not a folder"
-                    : t instanceof java.nio.file.NotDirectoryException ? "not a folder"
-                    : t instanceof java.nio.file.DirectoryNotEmptyException ? "folder not empty"
-                    : "cannot be used (" + t.getClass().getSimpleName() + ")";
-            return e.getFile() + ": " + why;
+            return e.getFile() + ": " + volvis.io.VolumeIO.reason(e);
         }
         if (t instanceof OutOfMemoryError) {
             return "out of memory: " + t.getMessage() + " (raise -Xmx)";

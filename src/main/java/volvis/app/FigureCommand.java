@@ -200,7 +200,6 @@ final class FigureCommand implements Callable<Integer> {
         }
         // an input that cannot be opened draws its error in its cells, as a cell that cannot be rendered does; the
         // layout (fields, steps) comes from the first input that opens
-        IOException firstOpenFailure = null;
         for (Path f : files) {
             try {
                 datasets.add(VolumeIO.open(f));
@@ -208,12 +207,12 @@ final class FigureCommand implements Callable<Integer> {
             } catch (IOException e) {
                 datasets.add(null);
                 openFailures.add(e);
-                firstOpenFailure = firstOpenFailure != null ? firstOpenFailure : e;
             }
         }
         Dataset layout = datasets.stream().filter(java.util.Objects::nonNull).findFirst().orElse(null);
         if (layout == null) {
-            throw firstOpenFailure;
+            // none opened: the first input's fault, as a figure of it alone says it
+            throw openFailures.get(0);
         }
         layoutInput = datasets.indexOf(layout);
         List<String> fieldList = fields != null ? fields : layout.fields().stream()

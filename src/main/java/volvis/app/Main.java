@@ -18,7 +18,7 @@ public final class Main implements Runnable {
             return;
         }
         // a file given without a command opens it, as a double click on a file does
-        java.nio.file.Path lone = args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0]) ? pathOf(args[0]) : null;
+        java.nio.file.Path lone = lonePath(args);
         if (lone != null && volvis.io.VolumeIO.mayOpen(lone)) {
             ViewCommand.open(lone);
             return;
@@ -52,9 +52,9 @@ public final class Main implements Runnable {
                     + (c.getParent() == null ? "; to open a file: volvis view FILE" : "") + ")");
             return 2;
         });
-        java.nio.file.Path lone = args.length == 1 && !args[0].startsWith("-") && !isCommand(args[0])
-                && (args[0].contains("/") || args[0].contains(".")) ? pathOf(args[0]) : null;
-        if (lone != null && !volvis.io.VolumeIO.mayOpen(lone)) {
+        java.nio.file.Path lone = lonePath(args);
+        // only what looks like a file's name: another lone word is an unknown command, which picocli says
+        if (lone != null && (args[0].contains("/") || args[0].contains(".")) && !volvis.io.VolumeIO.mayOpen(lone)) {
             // a file to open that is not there (nor a glob of numbered files): said as any command says it, not as an
             // unknown command
             err.println("volvis: " + args[0] + ": no such file");
@@ -68,10 +68,16 @@ public final class Main implements Runnable {
         }
     }
 
-    /** {@code s} as a path, or null where it cannot be one on this system (a NUL character). */
-    private static java.nio.file.Path pathOf(String s) {
+    /**
+     * The one argument as a file to open, where it is the only one and neither an option nor a command; null otherwise,
+     * or where it cannot be a path on this system (a NUL character).
+     */
+    private static java.nio.file.Path lonePath(String[] args) {
+        if (args.length != 1 || args[0].startsWith("-") || isCommand(args[0])) {
+            return null;
+        }
         try {
-            return java.nio.file.Path.of(s);
+            return java.nio.file.Path.of(args[0]);
         } catch (java.nio.file.InvalidPathException e) {
             return null;
         }

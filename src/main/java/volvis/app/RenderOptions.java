@@ -295,13 +295,7 @@ final class RenderOptions {
         double r = d[0] * home[0] + d[1] * home[1] + d[2] * home[2];
         double u = d[0] * home[3] + d[1] * home[4] + d[2] * home[5];
         double b = d[0] * home[6] + d[1] * home[7] + d[2] * home[8];
-        double r2 = r * Math.cos(t) + b * Math.sin(t);
-        double b2 = -r * Math.sin(t) + b * Math.cos(t);
-        return new double[] {
-            r2 * home[0] + u * home[3] + b2 * home[6],
-            r2 * home[1] + u * home[4] + b2 * home[7],
-            r2 * home[2] + u * home[5] + b2 * home[8],
-        };
+        return Camera.inHome(home, r * Math.cos(t) + b * Math.sin(t), u, -r * Math.sin(t) + b * Math.cos(t));
     }
 
     private static boolean isSlicer(String mode) {

@@ -73,11 +73,8 @@ final class TransferFunction2DPanel extends JPanel {
         JButton save = new JButton("Save...");
         save.setName("tf2d-save");
         save.addActionListener(e -> chooseSaveFile());
-        undoButton.setName("tf2d-undo");
-        undoButton.addActionListener(e -> undo());
-        redoButton.setName("tf2d-redo");
-        redoButton.addActionListener(e -> redo());
-        south.add(row(add, remove, load, save, undoButton, redoButton));
+        undoButtons = new UndoKeys.Buttons("tf2d", () -> tf() != null ? tf().history() : null, () -> undo(), () -> redo(), view);
+        south.add(row(add, remove, load, save, undoButtons.undo, undoButtons.redo));
         JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner<br>"
                 + "to change its radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
@@ -109,7 +106,7 @@ final class TransferFunction2DPanel extends JPanel {
                 sliding = false;
                 tf().history().endEdit();
                 state.setAdjusting(false);
-                showUndo();
+                undoButtons.show();
             }
         });
         colour.addActionListener(e -> chooseColour());
@@ -121,7 +118,7 @@ final class TransferFunction2DPanel extends JPanel {
                 askForGradient();
             }
             // on every change: selecting another pane (an empty one says only SETTINGS) shows its own history
-            showUndo();
+            undoButtons.show();
         });
         // the editor's histogram needs the gradient: the tab asks for it when it is opened
         addHierarchyListener(e -> {
@@ -130,14 +127,6 @@ final class TransferFunction2DPanel extends JPanel {
             }
         });
         showSelection(-1);
-        showUndo();
-        // a drag becomes a step to undo when it ends (EditHistory.endEdit, on the view's release), without a change of the function
-        view.addMouseListener(new java.awt.event.MouseAdapter() {
-            @Override
-            public void mouseReleased(java.awt.event.MouseEvent e) {
-                javax.swing.SwingUtilities.invokeLater(() -> showUndo());
-            }
-        });
     }
 
     /** Controls side by side, wrapping onto another line when the tab is narrow. */
@@ -376,26 +365,8 @@ final class TransferFunction2DPanel extends JPanel {
         return step(false);
     }
 
-    private final JButton undoButton = new JButton("Undo");
-    private final JButton redoButton = new JButton("Redo");
-
-    /** Undo and Redo can be pressed only when the function shown has an edit to undo or redo. */
-    private void showUndo() {
-        TransferFunction2D tf = tf();
-        undoButton.setEnabled(tf != null && tf.history().canUndo());
-        redoButton.setEnabled(tf != null && tf.history().canRedo());
-    }
-
-    /** Whether the Undo button can be pressed (tests). */
-    boolean undoButtonEnabled() {
-        return undoButton.isEnabled();
-    }
-
-    /** Whether the function shown has an edit to undo (true) or redo (false): the Edit menu's items follow it. */
-    boolean canStep(boolean back) {
-        TransferFunction2D tf = tf();
-        return tf != null && (back ? tf.history().canUndo() : tf.history().canRedo());
-    }
+    /** Undo and Redo, enabled only when the function shown has an edit to undo or redo. */
+    final UndoKeys.Buttons undoButtons;
 
     private boolean step(boolean back) {
         TransferFunction2D tf = tf();

@@ -112,11 +112,8 @@ final class TransferFunctionPanel extends JPanel {
         save.setName("tf-save");
         save.setToolTipText("Save as a ParaView JSON preset");
         save.addActionListener(e -> chooseSaveFile());
-        undoButton.setName("tf-undo");
-        undoButton.addActionListener(e -> undo());
-        redoButton.setName("tf-redo");
-        redoButton.addActionListener(e -> redo());
-        south.add(row(load, save, new JLabel("ParaView JSON"), undoButton, redoButton));
+        undoButtons = new UndoKeys.Buttons("tf", () -> tf() != null ? tf().history() : null, () -> undo(), () -> redo(), view);
+        south.add(row(load, save, new JLabel("ParaView JSON"), undoButtons.undo, undoButtons.redo));
         JLabel help = new JLabel("<html>Click: add a point · drag: move · double click: colour<br>"
                 + "Right click or Delete: remove · wheel on the axis: zoom<br>Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
@@ -159,17 +156,9 @@ final class TransferFunctionPanel extends JPanel {
                 showName();
             }
             // on every change: selecting another pane (an empty one says only SETTINGS) shows its own history
-            showUndo();
+            undoButtons.show();
         });
         showSelection(-1);
-        showUndo();
-        // a drag becomes a step to undo when it ends (EditHistory.endEdit, on the view's release), without a change of the function
-        view.addMouseListener(new java.awt.event.MouseAdapter() {
-            @Override
-            public void mouseReleased(java.awt.event.MouseEvent e) {
-                javax.swing.SwingUtilities.invokeLater(() -> showUndo());
-            }
-        });
     }
 
     /** Controls side by side, wrapping onto another line when the tab is narrow. */
@@ -465,21 +454,8 @@ final class TransferFunctionPanel extends JPanel {
         return step(false);
     }
 
-    private final JButton undoButton = new JButton("Undo");
-    private final JButton redoButton = new JButton("Redo");
-
-    /** Undo and Redo can be pressed only when the function shown has an edit to undo or redo. */
-    private void showUndo() {
-        TransferFunction tf = tf();
-        undoButton.setEnabled(tf != null && tf.history().canUndo());
-        redoButton.setEnabled(tf != null && tf.history().canRedo());
-    }
-
-    /** Whether the function shown has an edit to undo (true) or redo (false): the Edit menu's items follow it. */
-    boolean canStep(boolean back) {
-        TransferFunction tf = tf();
-        return tf != null && (back ? tf.history().canUndo() : tf.history().canRedo());
-    }
+    /** Undo and Redo, enabled only when the function shown has an edit to undo or redo. */
+    final UndoKeys.Buttons undoButtons;
 
     private boolean step(boolean back) {
         TransferFunction tf = tf();

@@ -31,6 +31,46 @@ final class UndoKeys {
         }
     }
 
+    /**
+     * An editor's Undo and Redo buttons, each enabled only when the history of the function shown ({@code history}, null
+     * when none is) has an edit to undo or redo. The editor calls {@link #show} on each change of its state; a drag in
+     * {@code view} becomes a step once it ends (EditHistory.endEdit, on the view's release), with no change of the
+     * function, so the release shows them too.
+     */
+    static final class Buttons {
+        final javax.swing.JButton undo = new javax.swing.JButton("Undo");
+        final javax.swing.JButton redo = new javax.swing.JButton("Redo");
+        private final java.util.function.Supplier<volvis.tf.EditHistory<?>> history;
+
+        Buttons(String prefix, java.util.function.Supplier<volvis.tf.EditHistory<?>> history, Runnable onUndo, Runnable onRedo,
+                JComponent view) {
+            this.history = history;
+            undo.setName(prefix + "-undo");
+            undo.addActionListener(e -> onUndo.run());
+            redo.setName(prefix + "-redo");
+            redo.addActionListener(e -> onRedo.run());
+            view.addMouseListener(new java.awt.event.MouseAdapter() {
+                @Override
+                public void mouseReleased(java.awt.event.MouseEvent e) {
+                    javax.swing.SwingUtilities.invokeLater(Buttons.this::show);
+                }
+            });
+            show();
+        }
+
+        /** Enables each button as the history shown now allows. */
+        void show() {
+            undo.setEnabled(can(true));
+            redo.setEnabled(can(false));
+        }
+
+        /** Whether the function shown has an edit to undo (true) or redo (false): the Edit menu's items follow it. */
+        boolean can(boolean back) {
+            volvis.tf.EditHistory<?> h = history.get();
+            return h != null && (back ? h.canUndo() : h.canRedo());
+        }
+    }
+
     /** Binds the keys anywhere inside {@code c} (its fields included). */
     static void install(JComponent c, Runnable undo, Runnable redo) {
         c.getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT).put(UNDO, "tf-undo");
@@ -81,8 +121,9 @@ final class UndoKeys {
             @Override
             public void menuSelected(javax.swing.event.MenuEvent e) {
                 boolean one = target(tabs, oneD, twoD) == oneD;
-                undo.setEnabled(one ? oneD.canStep(true) : twoD.canStep(true));
-                redo.setEnabled(one ? oneD.canStep(false) : twoD.canStep(false));
+                Buttons b = one ? oneD.undoButtons : twoD.undoButtons;
+                undo.setEnabled(b.can(true));
+                redo.setEnabled(b.can(false));
             }
 
             @Override

@@ -22,8 +22,7 @@ import volvis.volume.Volume;
  * turns the volume (a virtual trackball), the wheel zooms, right or middle drag pans.
  *
  * <p>Frames arrive from the render thread through {@link #takeFrame} and are drawn once {@link #draw} says so (the
- * status bar then describes them), or through {@link #showFrame} at once; drawing happens on the event thread and
- * does no more than upload a texture.
+ * status bar then describes them); drawing happens on the event thread and does no more than upload a texture.
  */
 final class VolumeView extends GLJPanel implements GLEventListener {
     /** Hears that the camera moved; {@code interacting} is true while a drag is going on. */
@@ -45,7 +44,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
     private CameraListener listener = interacting -> { };
     /** The latest frame taken, which {@link #currentFrame} gives. */
     private volatile ShownFrame frame;
-    /** The frame the view draws: the latest one {@link #draw} or {@link #showFrame} was given. */
+    /** The frame the view draws: the latest one {@link #draw} was given. */
     private volatile ShownFrame drawn;
     private ShownFrame uploaded;
     private volatile double[][] box;
@@ -298,20 +297,11 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         return new Dimension(w, h);
     }
 
-    /** Called from any thread with a finished frame. */
-    void showFrame(RenderResult r, double[] modelview, double[] projection) {
-        draw(takeFrame(r, modelview, projection));
-    }
-
     /**
-     * Takes a frame as the current one ({@link #currentFrame}) without drawing it: the caller {@link #draw}s it once the
-     * status bar describes it, so that no repaint meanwhile shows it under the last frame's stage. Any thread.
+     * Takes {@code r}, rendered for the frame {@code asked} ({@link #cameraForFrame}: its matrices and box), as the current
+     * one ({@link #currentFrame}) without drawing it: the caller {@link #draw}s it once the status bar describes it, so
+     * that no repaint meanwhile shows it under the last frame's stage. Any thread.
      */
-    ShownFrame takeFrame(RenderResult r, double[] modelview, double[] projection) {
-        return takeFrame(r, new ShownFrame(null, modelview, projection));
-    }
-
-    /** {@link #takeFrame(RenderResult, double[], double[])} of the frame {@code asked} ({@link #cameraForFrame}) asked for. */
     ShownFrame takeFrame(RenderResult r, ShownFrame asked) {
         ShownFrame f = new ShownFrame(r, asked.modelview(), asked.projection(), asked.box());
         frame = f;

@@ -107,10 +107,6 @@ public final class NrrdReader {
         }
     }
 
-    private static String oneLine(Exception e) {
-        return VolumeIO.oneLine(e);
-    }
-
     /** " in DATA" where the samples are in another file than the header {@code file}; nothing where they follow it. */
     private static String in(Path file, Path data) {
         return data.equals(file) ? "" : " in " + data.getFileName();
@@ -832,7 +828,7 @@ public final class NrrdReader {
             } catch (FileFormatException | InterruptedIOException e) {
                 throw e;
             } catch (IOException | RuntimeException e) {
-                throw new FileFormatException(file, "cannot read the data: " + oneLine(e), e);
+                throw new FileFormatException(file, "cannot read the data: " + VolumeIO.oneLine(e), e);
             }
         }
 
@@ -1100,9 +1096,7 @@ public final class NrrdReader {
         }
 
         private FileFormatException corrupt(String what, Path path, Exception e) {
-            // the data file named only where it is not the header's own file
-            return new FileFormatException(file, "corrupt " + what + " data" + (path.equals(file) ? "" : " in " + path.getFileName())
-                    + ": " + oneLine(e), e);
+            return new FileFormatException(file, "corrupt " + what + " data" + in(file, path) + ": " + VolumeIO.oneLine(e), e);
         }
     }
 

@@ -165,14 +165,18 @@ public final class VolumeIO {
 
     /**
      * What went wrong with a file, without its path: the system's reason, or the kind of a file system's exception
-     * that gave none ("permission denied"), or the message.
+     * that gave none ("permission denied"; the last three from making a folder), or the message. The command line's
+     * errors say these kinds in the same words.
      */
-    static String reason(java.io.IOException e) {
+    public static String reason(java.io.IOException e) {
         if (e instanceof java.nio.file.FileSystemException f) {
             if (f.getReason() != null) {
                 return f.getReason();
             }
             return f instanceof AccessDeniedException ? "permission denied" : f instanceof NoSuchFileException ? "no such file"
+                    : f instanceof java.nio.file.FileAlreadyExistsException ? "already exists, and is not a folder"
+                    : f instanceof java.nio.file.NotDirectoryException ? "not a folder"
+                    : f instanceof java.nio.file.DirectoryNotEmptyException ? "folder not empty"
                     : "cannot be used (" + f.getClass().getSimpleName() + ")";
         }
         return oneLine(e);

@@ -117,7 +117,7 @@ public final class Camera {
     }
 
     /** The world vector r R + u U + b B, R, U, B the rows of {@code home}. */
-    static double[] inHome(double[] home, double r, double u, double b) {
+    public static double[] inHome(double[] home, double r, double u, double b) {
         return new double[] {
             r * home[0] + u * home[3] + b * home[6],
             r * home[1] + u * home[4] + b * home[7],

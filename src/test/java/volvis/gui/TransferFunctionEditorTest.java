@@ -582,6 +582,8 @@ class TransferFunctionEditorTest {
         ws.add(widgets());
         TriangleWidget w0 = ws.get(0).get(0);
         fixture.button("tf2d-undo").requireDisabled();
+        // something else keeps the view adjusting meanwhile (a series playing): the drag's end then changes no state
+        GuiActionRunner.execute(() -> window.state.setAdjusting(true));
         Point base = on(() -> new Point(v2.xOf(w0.baseIntensity()), v2.bottom() - 2));
         GuiTestSupport.Pointer pointer2 = GuiTestSupport.pressAt(robot, v2, base, MouseButton.LEFT_BUTTON);
         for (int k = 1; k <= 5; k++) {
@@ -589,7 +591,8 @@ class TransferFunctionEditorTest {
         }
         robot.releaseMouse(MouseButton.LEFT_BUTTON);
         // the drag, the first edit, is a step to undo once it ends (with no change of the function at its end)
-        GuiTestSupport.waitFor("Undo enabled after the drag", 10, () -> on(() -> window.tf2dPanel.undoButtonEnabled()));
+        GuiTestSupport.waitFor("Undo enabled after the drag", 10, () -> on(() -> window.tf2dPanel.undoButtons.undo.isEnabled()));
+        GuiActionRunner.execute(() -> window.state.setAdjusting(false));
         robot.waitForIdle();
         assertFalse(widgets().equals(ws.get(0)), "the drag moved the base");
         ws.add(widgets());
