@@ -25,12 +25,12 @@ final class GuiTestSupport {
     private GuiTestSupport() {
     }
 
-    /** Skips without a display, except under CI, where a missing display is a failure. */
     /**
      * Ends a GUI test: the fixture's clean-up (its window disposed, the robot and the screen lock released), or,
      * when the set-up failed after the robot and before the fixture (a dataset missing under CI, a window that
      * would not open), the robot's own. Without it the screen lock stays held and the next test's robot waits for
-     * it for ever: the run hangs instead of failing.
+     * it for ever: the run hangs instead of failing. Then fails if the test saw a component of the window changed
+     * off the event thread ({@link EventThreadCheck}).
      */
     static void cleanUp(FrameFixture fixture, org.assertj.swing.core.Robot robot) {
         if (fixture != null) {
@@ -38,8 +38,17 @@ final class GuiTestSupport {
         } else if (robot != null) {
             robot.cleanUp();
         }
+        // the event thread alone touches the window's components (EventThreadCheck, watching since requireDisplay)
+        java.util.List<String> offThread = EventThreadCheck.takeFound();
+        if (!offThread.isEmpty()) {
+            fail(offThread.size() + " change(s) of the window off the event thread; the first: " + offThread.get(0));
+        }
     }
 
+    /**
+     * Skips without a display, except under CI, where a missing display is a failure; then watches the window's
+     * components for changes off the event thread, which {@link #cleanUp} reports.
+     */
     static void requireDisplay() {
         // the window writes its recent files: a run that does not point the preferences under target/ (an IDE's own
         // runner without the pom's argLine) would write the user's own
@@ -53,6 +62,7 @@ final class GuiTestSupport {
             }
             assumeTrue(false, "no display");
         }
+        EventThreadCheck.watch();
     }
 
     /**
