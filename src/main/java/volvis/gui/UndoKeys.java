@@ -106,13 +106,18 @@ final class UndoKeys {
         JMenuItem redo = new JMenuItem("Redo transfer-function edit");
         redo.setName("menu-redo");
         redo.setAccelerator(REDO);
-        redo.addActionListener(e -> {
+        Runnable redoShown = () -> {
             if (target(tabs, oneD, twoD) == oneD) {
                 oneD.redo();
             } else {
                 twoD.redo();
             }
-        });
+        };
+        redo.addActionListener(e -> redoShown.run());
+        // an item has one accelerator: Ctrl+Y, the other redo key, reaches the same action from anywhere in the window
+        // (the view, the other tabs), as Ctrl+Shift+Z does; inside an editor its own binding (install) comes first
+        edit.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW).put(REDO_Y, "tf-redo");
+        edit.getActionMap().put("tf-redo", action(redoShown));
         edit.add(undo);
         edit.add(redo);
         // shown enabled only where there is an edit to undo or redo; closed, both stay enabled, so that their keys reach

@@ -566,7 +566,14 @@ class TransferFunctionEditorTest {
         assertTrue(on(() -> window.tfPanel.hasUnsavedEdits()), "not the preset loaded last");
         robot.focusAndWaitForFocusGain(v);
         for (int k = 1; k < states.size(); k++) {
-            ctrl(KeyEvent.VK_Z, true);
+            if (k == 2) {
+                // Ctrl+Y, the other redo key, from the volume's view as well as from inside the editor
+                robot.focusAndWaitForFocusGain(window.view);
+                ctrl(KeyEvent.VK_Y, false);
+                robot.focusAndWaitForFocusGain(v);
+            } else {
+                ctrl(KeyEvent.VK_Z, true);
+            }
             int want = k;
             GuiTestSupport.waitFor("redo to state " + k, 10, () -> points().equals(states.get(want)));
         }
