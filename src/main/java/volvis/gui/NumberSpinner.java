@@ -24,6 +24,8 @@ final class NumberSpinner extends JSpinner {
     private final JFormattedTextField text;
     private final Border normal;
     private String error;
+    /** True while the field shows nothing ({@link #blank}): a change of the model's step must not refill it. */
+    private boolean blank;
 
     NumberSpinner(String name, int columns, double step) {
         super(new SpinnerNumberModel(Double.valueOf(0), null, null, Double.valueOf(step)));
@@ -80,18 +82,24 @@ final class NumberSpinner extends JSpinner {
         setValue(v);
         // set the field too: after blank() the model may already hold v, and then no event refills it
         text.setValue(getValue());
+        blank = false;
         clearError();
     }
 
     /** Shows nothing (no point selected), and no error. */
     void blank() {
         text.setText("");
+        blank = true;
         clearError();
     }
 
+    /** The arrows' step; a blank field stays blank (the model's change event would show its last value again). */
     void setStep(double step) {
         if (step > 0 && Double.isFinite(step)) {
             ((SpinnerNumberModel) getModel()).setStepSize(step);
+            if (blank) {
+                text.setText("");
+            }
         }
     }
 
