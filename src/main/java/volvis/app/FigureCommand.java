@@ -81,10 +81,10 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--time", defaultValue = "0", description = "The step when times are on no axis (default: ${DEFAULT-VALUE}).")
     int time;
 
-    @Option(names = "--size", defaultValue = "256", description = "Size of each image (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--size", defaultValue = "256", description = "Size of each image in pixels, 16 to 4096 (default: ${DEFAULT-VALUE}).")
     int size;
 
-    @Option(names = "--tf", paramLabel = "PRESET.json[#NAME]", split = ",", description = "1D transfer functions, one per row (or one for all); - for the default.")
+    @Option(names = "--tf", paramLabel = "PRESET.json[#NAME]|NAME", split = ",", description = "1D transfer functions, one per row (or one for all): a preset file, or a bundled preset's NAME; - for the default.")
     List<Path> tfs;
 
     @Option(names = "--tf2d", paramLabel = "WIDGETS.json", split = ",", description = "2D transfer functions, one per row (or one for all); - for the default.")
@@ -117,7 +117,7 @@ final class FigureCommand implements Callable<Integer> {
             description = "The slicer's plane, as in render: view, x, y or z, and where along it from 0 to 1 (default: ${DEFAULT-VALUE}).")
     String slice;
 
-    @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
+    @Option(names = "--threads", defaultValue = "0", description = "Render threads, 1 to 256; 0 (the default) uses all cores.")
     int threads;
 
     @Option(names = "--interpolation", defaultValue = "trilinear",
@@ -174,6 +174,10 @@ final class FigureCommand implements Callable<Integer> {
                     t = t.substring(0, t.length() - "+shading".length());
                 }
                 RenderMode mode = RenderMode.fromLabel(t);
+                if (!t.equals(m.trim()) && !mode.shades() && !mode.alwaysLit()) {
+                    throw new IllegalArgumentException("--modes: " + m.trim() + ": " + mode.label() + " is not lit; +shading is for "
+                            + RenderOptions.litModes());
+                }
                 looks.add(new Look(mode, shaded && mode.shades()));
             }
             RenderOptions.checkSampling(step, jitter, threads);

@@ -24,7 +24,7 @@ import volvis.volume.Volume;
  * step once (a long series takes as long as reading it whole, one step in memory at a time).
  */
 @Command(name = "info", mixinStandardHelpOptions = true, version = "VolVis 0.1",
-        description = "Print dims, spacing, origin, direction, fields (type, min, max over all steps) and time steps of a dataset.")
+        description = "Print dims, spacing, origin, direction, fields (type, min, max over all steps, and how many values are NaN or infinite where any are) and time steps of a dataset.")
 final class InfoCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "A volume file, a .pvd collection, or a folder or glob of numbered files.")
     Path file;

@@ -42,16 +42,16 @@ final class RenderOptions {
     @Option(names = "--shading", description = "Phong shading (ambient 0.1, diffuse 0.7, specular 0.2, shininess 10).")
     boolean shading;
 
-    @Option(names = "--size", defaultValue = "512", description = "Image width and height in pixels (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--size", defaultValue = "512", description = "Image width and height in pixels, 1 to 16384 (default: ${DEFAULT-VALUE}).")
     int size;
 
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0, or facing the slicer's x, y or z plane); about +y, or about superior for a body in RAS or LPS, seen first from the front.")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0); about +y, or about superior for a body in RAS or LPS, seen first from the front. In the slicer with neither angle given, its x, y or z plane is faced instead; an angle given, 0 too, turns from the reset view, which may see the plane edge on.")
     Double azimuth;
 
-    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0, or facing the slicer's x, y or z plane); towards +y, or towards superior for a body in RAS or LPS.")
+    @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0); towards +y, or towards superior for a body in RAS or LPS. The slicer's plane is faced only with neither angle given (see --azimuth).")
     Double elevation;
 
     @Option(names = "--field", description = "Field to render (default: the first; info lists them).")
@@ -63,11 +63,11 @@ final class RenderOptions {
     @Option(names = "--interpolation", defaultValue = "trilinear", description = "nearest, trilinear, cubic-bspline (prefiltered, interpolating) or catmull-rom (default: ${DEFAULT-VALUE}).")
     String interpolation;
 
-    @Option(names = "--jitter", defaultValue = "0", description = "Jitter each ray's start by up to this fraction of a step (0 to 1).")
+    @Option(names = "--jitter", defaultValue = "0", description = "Jitter each ray's start by up to this fraction of a step, 0 to 1 (default: ${DEFAULT-VALUE}).")
     double jitter;
 
     @Option(names = "--slice", defaultValue = "view:0.5", paramLabel = "AXIS[:POS]",
-            description = "The slicer's plane: view, x (sagittal), y (coronal) or z (axial), at POS from 0 to 1 through the volume (default: ${DEFAULT-VALUE}).")
+            description = "The slicer's plane: view, or the grid's x, y or z axis (also named sagittal, coronal and axial, which they are in a body stored in that order), at POS from 0 to 1 through the volume (default: ${DEFAULT-VALUE}). A body in RAS or LPS shows its planes as radiologists read them: sagittal from the left, coronal from the front, axial from the feet.")
     String slice;
 
     @Option(names = "--colormap", paramLabel = "MAP", completionCandidates = ColourMap.Labels.class,
@@ -85,7 +85,7 @@ final class RenderOptions {
     @Mixin
     SurfaceOptions surfaces = new SurfaceOptions();
 
-    @Option(names = "--threads", defaultValue = "0", description = "Render threads (default: all cores).")
+    @Option(names = "--threads", defaultValue = "0", description = "Render threads, 1 to 256; 0 (the default) uses all cores.")
     int threads;
 
     /** The most render threads asked for: more than any desktop's cores, fewer than a process may start. */
@@ -272,16 +272,16 @@ final class RenderOptions {
     /**
      * The camera of render, bench and figure: as {@code azimuth} and {@code elevation} give it (each 0 where null), turned
      * by {@code extraAzimuth} degrees about +y; but in the slicer with neither given, its x, y or z plane is faced (from
-     * the + side of that grid axis, with the window's up: {@link Camera#facing}), so that the slice is seen rather than
-     * edge on.
+     * the + side of that grid axis, or for a body in RAS or LPS the side {@link Camera#planeSide} gives, with the window's
+     * up: {@link Camera#facing}), so that the slice is seen rather than edge on.
      */
     static Camera camera(Volume v, boolean slicer, volvis.render.Slice slice, Double azimuth, Double elevation, double extraAzimuth,
             String frame) {
         // the window's reset view: a body in RAS or LPS from the front, superior up; else DESIGN.md's camera
         double[] home = Camera.home(frame);
-        double[] back = azimuth == null && elevation == null && slicer ? slice.axis().worldDirection(v) : null;
-        if (back != null) {
-            return Camera.facing(v, turned(back, extraAzimuth, home), 1.0, home);
+        double[] normal = azimuth == null && elevation == null && slicer ? slice.axis().worldDirection(v) : null;
+        if (normal != null) {
+            return Camera.facing(v, turned(Camera.planeSide(normal, frame), extraAzimuth, home), 1.0, home);
         }
         return Camera.resetFor(v, (azimuth != null ? azimuth : 0) + extraAzimuth, elevation != null ? elevation : 0, 1.0, home);
     }
@@ -313,6 +313,16 @@ final class RenderOptions {
     void vet(Scene scene, RenderSettings s, java.io.PrintWriter err) {
         checkStep(file, scene.volume(), s);
         warnIfNothingToDraw(file, scene.volume(), err);
+        if (shading && !s.mode().shades() && !s.mode().alwaysLit()) {
+            err.println("volvis: --shading does nothing in " + s.mode().label() + ": it lights " + litModes());
+        }
+    }
+
+    /** The modes that --shading lights, for messages: "composite and tf2d". */
+    static String litModes() {
+        List<String> lit = java.util.Arrays.stream(volvis.render.RenderMode.values()).filter(volvis.render.RenderMode::shades)
+                .map(volvis.render.RenderMode::label).toList();
+        return lit.size() == 1 ? lit.get(0) : String.join(", ", lit.subList(0, lit.size() - 1)) + " and " + lit.get(lit.size() - 1);
     }
 
     /**

@@ -49,6 +49,8 @@ final class ViewCamera {
      * (DESIGN.md's camera, from +z with +y up) unless {@link #resetFacing} said otherwise.
      */
     private double[] home = IDENTITY.clone();
+    /** The body's world frame that {@link #resetFacing} was given ("RAS", "LPS", or null): the side planes are faced from. */
+    private String frame;
 
     /** Camera from world rotation, row-major (row r is camera axis r in world coordinates): the turn times the home. */
     private double[] rotation() {
@@ -96,6 +98,7 @@ final class ViewCamera {
         c.centre = centre.clone();
         c.fitDistance = fitDistance;
         c.home = home.clone();
+        c.frame = frame;
         return c;
     }
 
@@ -122,7 +125,16 @@ final class ViewCamera {
      */
     void resetFacing(Volume v, String frame) {
         home = Camera.home(frame);
+        this.frame = frame;
         reset(v);
+    }
+
+    /**
+     * Turns to face a slice plane of world normal {@code normal} ({@link #face}): from the + side of its grid axis, or for
+     * a body in RAS or LPS from the side a radiologist sees it ({@link Camera#planeSide}).
+     */
+    void facePlane(double[] normal) {
+        face(Camera.planeSide(normal, frame));
     }
 
     /**

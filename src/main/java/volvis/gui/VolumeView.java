@@ -263,7 +263,10 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         listener.cameraChanged(false);
     }
 
-    /** Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis, and asks for a frame. */
+    /**
+     * Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis, or for a body in
+     * RAS or LPS from the side a radiologist sees it ({@link Camera#planeSide}), and asks for a frame.
+     */
     void facePlane(volvis.render.Slice.Axis axis, Volume v) {
         if (turnToPlane(axis, v)) {
             listener.cameraChanged(false);
@@ -276,7 +279,7 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         if (normal == null) {
             return false;
         }
-        camera.face(normal);
+        camera.facePlane(normal);
         return true;
     }
 

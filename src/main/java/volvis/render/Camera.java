@@ -98,6 +98,34 @@ public final class Camera {
     }
 
     /**
+     * The side a slice plane of normal {@code normal} (a world direction) is seen from: {@code normal} itself, the + side
+     * of its grid axis, unless the body's world frame is "RAS" or "LPS"; then the side a radiologist sees that plane
+     * from, whichever way the file stores its axes. A plane across left and right (sagittal) from the patient's left,
+     * anterior on the image's left; across front and back (coronal) from the front, the patient's right on the image's
+     * left; across head and feet (axial) from the feet, anterior up and the patient's right on the image's left (with the
+     * up of {@link #upFor} for {@link #home}'s view). The plane's anatomical kind is the axis nearest its normal.
+     */
+    public static double[] planeSide(double[] normal, String frame) {
+        if (!"RAS".equals(frame) && !"LPS".equals(frame)) {
+            return normal.clone();
+        }
+        double[] h = home(frame);
+        // home's rows: right is the patient's left (the front view), up superior, back anterior
+        double left = normal[0] * h[0] + normal[1] * h[1] + normal[2] * h[2];
+        double superior = normal[0] * h[3] + normal[1] * h[4] + normal[2] * h[5];
+        double anterior = normal[0] * h[6] + normal[1] * h[7] + normal[2] * h[8];
+        double towardsEye;
+        if (Math.abs(left) >= Math.abs(superior) && Math.abs(left) >= Math.abs(anterior)) {
+            towardsEye = left;
+        } else if (Math.abs(anterior) >= Math.abs(superior)) {
+            towardsEye = anterior;
+        } else {
+            towardsEye = -superior;
+        }
+        return towardsEye < 0 ? new double[] {-normal[0], -normal[1], -normal[2]} : normal.clone();
+    }
+
+    /**
      * {@link #resetFor(Volume, double, double, double)} about the reset view {@code home} (rows right R, up U, back B, as
      * {@link #home} gives them): the eye at centre + distance (cos φ sin θ R + sin φ U + cos φ cos θ B). With DESIGN.md's
      * home this is its camera, to the last bit (each product with 0 or 1 is exact).

@@ -53,6 +53,11 @@ public enum RenderMode {
         return definition.lighting() == ModeDefinition.Lighting.OPTIONAL;
     }
 
+    /** True if the mode is lit whatever the shading setting (the isosurfaces). */
+    public boolean alwaysLit() {
+        return definition.lighting() == ModeDefinition.Lighting.ALWAYS;
+    }
+
     /** True if the pixel's colour comes from the settings' colour map. */
     public boolean usesColourMap() {
         return definition.colouring() == ModeDefinition.Colouring.COLOUR_MAP;

@@ -167,6 +167,28 @@ class CommandLineTest {
         assertEquals("volvis: " + line + ": " + volvis.io.VolumeIO.open(line).readDefault(volvis.io.LoadProgress.NONE).nothingToDraw() + "\n", f.err());
     }
 
+    /**
+     * --shading in a mode it cannot light says so on stderr and renders the unlit image (exit 0), and says nothing where
+     * it lights or where the mode is lit anyway; figure refuses a mode word that asks for it (exit 2).
+     */
+    @Test
+    void shadingAModeThatIsNotLitIsSaidNotSilentlyDropped() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        Path png = tmp.resolve("s.png");
+        Run mip = run("render", head, "--mode", "mip", "--shading", "--size", "16", "--out", png.toString());
+        assertEquals(0, mip.code(), mip.err());
+        assertEquals("volvis: --shading does nothing in mip: it lights composite and tf2d\n", mip.err());
+        for (String lit : new String[] {"composite", "iso"}) {
+            Run r = run("render", head, "--mode", lit, "--shading", "--size", "16", "--out", png.toString());
+            assertEquals(0, r.code(), r.err());
+            assertEquals("", r.err(), lit);
+        }
+        Run fig = run("figure", head, "--modes", "composite+shading,mip+shading", "--size", "16", "--out", tmp.resolve("f.png").toString());
+        assertEquals(2, fig.code(), fig.err());
+        assertEquals("volvis: --modes: mip+shading: mip is not lit; +shading is for composite and tf2d\n", fig.err());
+        assertFalse(Files.exists(tmp.resolve("f.png")));
+    }
+
     @Test
     void infoOfABadFileIsOneLineAndExitOne() throws Exception {
         Path bad = Files.writeString(tmp.resolve("bad.fld"), "# AVS field file\nndim=3\ndim1=x\n\f\f");
@@ -588,6 +610,105 @@ class CommandLineTest {
         }
     }
 
+    /**
+     * One 12³ body in three storages: RAS with its axes as stored, RAS with i stored from right to left, and LPS (i and j
+     * the other way round), each placed where the first is. Anterior slab 200, the patient's right slab 120, superior
+     * slab 80, the rest 60 (and one 0, so that the grey map's window starts at 0).
+     */
+    private Path[] oneBodyThreeWays() throws Exception {
+        String[][] heads = {
+            {"ras.nrrd", "right-anterior-superior", "(1,0,0) (0,1,0) (0,0,1)", "(0,0,0)"},
+            {"ras-flipped.nrrd", "right-anterior-superior", "(-1,0,0) (0,1,0) (0,0,1)", "(11,0,0)"},
+            {"lps.nrrd", "left-posterior-superior", "(1,0,0) (0,1,0) (0,0,1)", "(-11,-11,0)"},
+        };
+        Path[] files = new Path[3];
+        for (int f = 0; f < 3; f++) {
+            StringBuilder values = new StringBuilder();
+            for (int k = 0; k < 12; k++) {
+                for (int j = 0; j < 12; j++) {
+                    for (int i = 0; i < 12; i++) {
+                        // the voxel's place in RAS indices: a towards the right, b anterior, c superior
+                        int a = f == 0 ? i : 11 - i;
+                        int b = f == 2 ? 11 - j : j;
+                        int c = k;
+                        int v = b >= 9 ? 200 : a >= 9 ? 120 : c >= 9 ? 80 : a == 0 && b == 0 && c == 0 ? 0 : 60;
+                        values.append(v).append(' ');
+                    }
+                }
+            }
+            files[f] = Files.writeString(tmp.resolve(heads[f][0]), "NRRD0004\ntype: uchar\ndimension: 3\nspace: " + heads[f][1]
+                    + "\nsizes: 12 12 12\nspace directions: " + heads[f][2] + "\nspace origin: " + heads[f][3] + "\nencoding: ascii\n\n" + values);
+        }
+        return files;
+    }
+
+    /** The centre of the pixels of grey level {@code level} (within 12) in a 64² image, as fractions of its side: {x, y}. */
+    private static double[] centreOf(BufferedImage img, int level) {
+        double sx = 0;
+        double sy = 0;
+        int n = 0;
+        for (int y = 0; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                if (Math.abs((img.getRGB(x, y) >> 8 & 0xff) - level) <= 12) {
+                    sx += x + 0.5;
+                    sy += y + 0.5;
+                    n++;
+                }
+            }
+        }
+        assertTrue(n > 20, "pixels of level " + level + ": " + n);
+        return new double[] {sx / n / img.getWidth(), sy / n / img.getHeight()};
+    }
+
+    /**
+     * The slicer faces a body's planes as a radiologist reads them, whichever way the file stores its axes: the sagittal
+     * plane with anterior on the left, the coronal with the patient's right on the left, the axial from the feet with
+     * anterior up and the right on the left; superior up in the first two. The three storages of one body give one image.
+     */
+    @Test
+    void theSlicerShowsABodysPlanesAsRadiologistsReadThemHoweverTheFileStoresItsAxes() throws Exception {
+        Path[] files = oneBodyThreeWays();
+        // grey levels of the slabs: 255 v / 200
+        int anterior = 255;
+        int right = 153;
+        int superior = 102;
+        for (String plane : new String[] {"x", "y", "z"}) {
+            BufferedImage first = null;
+            for (Path f : files) {
+                Path out = tmp.resolve(plane + "-" + f.getFileName() + ".png");
+                assertEquals(0, run("render", f.toString(), "--mode", "slicer", "--slice", plane + ":0.5", "--size", "64", "--no-legend",
+                        "--out", out.toString()).code());
+                BufferedImage img = ImageIO.read(out.toFile());
+                String what = plane + " of " + f.getFileName();
+                switch (plane) {
+                    case "x" -> {
+                        assertTrue(centreOf(img, anterior)[0] < 0.4, what + ": anterior on the left");
+                        assertTrue(centreOf(img, superior)[1] < 0.4, what + ": superior up");
+                    }
+                    case "y" -> {
+                        assertTrue(centreOf(img, right)[0] < 0.4, what + ": the patient's right on the left");
+                        assertTrue(centreOf(img, superior)[1] < 0.4, what + ": superior up");
+                    }
+                    default -> {
+                        assertTrue(centreOf(img, right)[0] < 0.4, what + ": the patient's right on the left");
+                        assertTrue(centreOf(img, anterior)[1] < 0.4, what + ": anterior up");
+                    }
+                }
+                if (first == null) {
+                    first = img;
+                } else {
+                    int differ = 0;
+                    for (int y = 0; y < 64; y++) {
+                        for (int x = 0; x < 64; x++) {
+                            differ += Math.abs((img.getRGB(x, y) >> 8 & 0xff) - (first.getRGB(x, y) >> 8 & 0xff)) > 8 ? 1 : 0;
+                        }
+                    }
+                    assertTrue(differ < 40, what + ": " + differ + " pixels differ from " + files[0].getFileName() + "'s");
+                }
+            }
+        }
+    }
+
     /** The same eye and the same ray through each pixel of a 16 x 12 image, to 1e-12. */
     private static void assertSameCamera(volvis.render.Camera want, volvis.render.Camera got) {
         assertArrayEquals(want.eye(), got.eye(), 1e-12, "eye");
@@ -660,8 +781,9 @@ class CommandLineTest {
             assertSameCamera(volvis.render.Camera.resetFor(v, 30, 10, 1, home), RenderOptions.camera(v, false, null, 30.0, 10.0, 0, frame));
             assertSameCamera(volvis.render.Camera.resetFor(v, 45, 0, 1, home), RenderOptions.camera(v, false, null, null, null, 45, frame));
             volvis.render.Slice x = new volvis.render.Slice(volvis.render.Slice.Axis.X, 0.5);
-            assertSameCamera(volvis.render.Camera.facing(v, volvis.render.Slice.Axis.X.worldDirection(v), 1, home),
-                    RenderOptions.camera(v, true, x, null, null, 0, frame));
+            // from the side planeSide gives, the patient's left (theSlicerShowsABodysPlanes... checks the images)
+            assertSameCamera(volvis.render.Camera.facing(v, volvis.render.Camera.planeSide(volvis.render.Slice.Axis.X.worldDirection(v), frame),
+                    1, home), RenderOptions.camera(v, true, x, null, null, 0, frame));
             double[] up = RenderOptions.camera(v, true, x, null, null, 0, frame).up();
             assertArrayEquals(new double[] {0, 0, 1}, up, 1e-9, frame + ": the sagittal plane with superior up");
         }

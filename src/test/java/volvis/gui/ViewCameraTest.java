@@ -96,6 +96,42 @@ class ViewCameraTest {
         assertTrue(front.eye()[1] > V.centre()[1] + 1, "the eye is anterior");
     }
 
+    /**
+     * A body in RAS or LPS: each plane is faced from the side a radiologist sees it, whichever way the grid stores its
+     * axis (the normal given either way round), and as the command line faces it: sagittal with anterior on the left,
+     * coronal and axial with the patient's right on the left, axial with anterior up. Without a frame the + side.
+     */
+    @Test
+    void aBodysPlanesAreFacedFromTheSideARadiologistSeesThem() {
+        for (String frame : new String[] {"RAS", "LPS"}) {
+            // the patient's left, anterior and superior in this world frame
+            double[] left = "RAS".equals(frame) ? new double[] {-1, 0, 0} : new double[] {1, 0, 0};
+            double[] anterior = "RAS".equals(frame) ? new double[] {0, 1, 0} : new double[] {0, -1, 0};
+            double[] superior = {0, 0, 1};
+            double[] posterior = {-anterior[0], -anterior[1], -anterior[2]};
+            // normal, and the view's right and up it must give
+            double[][][] cases = {{left, posterior, superior}, {anterior, left, superior}, {superior, left, anterior}};
+            for (double[][] k : cases) {
+                for (double sign : new double[] {1, -1}) {
+                    double[] n = {sign * k[0][0], sign * k[0][1], sign * k[0][2]};
+                    ViewCamera c = new ViewCamera();
+                    c.resetFacing(V, frame);
+                    c.facePlane(n);
+                    double[] m = c.modelview();
+                    String what = frame + " normal " + java.util.Arrays.toString(n);
+                    assertArrayEquals(k[1], new double[] {m[0], m[4], m[8]}, 1e-12, what + ": right");
+                    assertArrayEquals(k[2], new double[] {m[1], m[5], m[9]}, 1e-12, what + ": up");
+                    assertSameRays(Camera.facing(V, Camera.planeSide(n, frame), 1, Camera.home(frame)), c.camera(1), 64, 48);
+                }
+            }
+        }
+        // no frame: the + side of the grid's axis, as DESIGN.md's camera faces it
+        ViewCamera c = new ViewCamera();
+        c.resetFacing(V, null);
+        c.facePlane(new double[] {-1, 0, 0});
+        assertAxes(new double[][] {{0, 0, 1}, {0, 1, 0}, {-1, 0, 0}}, c);
+    }
+
     @Test
     void theResetViewIsDesignsCamera() {
         ViewCamera c = new ViewCamera();

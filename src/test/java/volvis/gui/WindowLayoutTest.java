@@ -323,5 +323,23 @@ class WindowLayoutTest {
         awaitFull();
         assertNotNull(GuiActionRunner.execute(() -> window.view.sliceOutline()), "the slice's outline");
         screenshot("slice-outline");
+        // a head in RAS (NIfTI's world): its planes as radiologists read them, the sagittal from the patient's left (world
+        // -x), the coronal from the front (+y), the axial from the feet (-z) with anterior up, whichever way it is stored
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.SLICER));
+        GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(Slice.Axis.X));
+        Path head = TestData.dataset("nifti/avg152T1_RL.nii.gz");
+        javax.swing.SwingUtilities.invokeLater(() -> window.load(head));
+        GuiTestSupport.waitFor("the NIfTI head", 120, () -> onEdt(() -> head.equals(window.state.dataset().file())));
+        robot.waitForIdle();
+        double[][][] sides = {{{-1, 0, 0}, {0, 0, 1}}, {{0, 1, 0}, {0, 0, 1}}, {{0, 0, -1}, {0, 1, 0}}};
+        for (int a = 0; a < 3; a++) {
+            if (a > 0) {
+                Slice.Axis axis = listed[a];
+                GuiActionRunner.execute(() -> window.raycasterPanel.sliceAxis.setSelectedItem(axis));
+            }
+            double[] m = GuiActionRunner.execute(() -> window.view.camera().modelview());
+            assertArrayEquals(sides[a][0], new double[] {m[2], m[6], m[10]}, 1e-6, listed[a] + " of a head in RAS: the eye's side");
+            assertArrayEquals(sides[a][1], new double[] {m[1], m[5], m[9]}, 1e-6, listed[a] + " of a head in RAS: up");
+        }
     }
 }
