@@ -37,9 +37,11 @@ final class RenderCommand implements Callable<Integer> {
         }
         Scene scene = options.scene(s);
         options.vet(scene, s, spec.commandLine().getErr());
+        volvis.render.Camera camera = options.camera(scene.volume(), 0);
+        options.warnIfEdgeOn(scene.volume(), s, camera, spec.commandLine().getErr());
         RenderResult r;
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {
-            r = renderer.render(scene, options.camera(scene.volume(), 0), options.size, options.size, s);
+            r = renderer.render(scene, camera, options.size, options.size, s);
         } catch (volvis.volume.NotEnoughMemoryException | OutOfMemoryError e) {
             throw options.memoryFault(e);
         }

@@ -318,6 +318,27 @@ final class RenderOptions {
         }
     }
 
+    /**
+     * Says on {@code err} when the slicer's plane of the grid is seen nearly edge on (within about 6 degrees) from the
+     * angles given: a thin line or nothing, where leaving the angles out faces it.
+     */
+    void warnIfEdgeOn(Volume v, RenderSettings s, Camera c, java.io.PrintWriter err) {
+        double[] n = s.mode() == volvis.render.RenderMode.SLICER && (azimuth != null || elevation != null)
+                ? s.slice().axis().worldDirection(v) : null;
+        if (n == null) {
+            return;
+        }
+        double[] e = c.eye();
+        double[] m = v.centre();
+        double[] d = {m[0] - e[0], m[1] - e[1], m[2] - e[2]};
+        double cos = Math.abs(d[0] * n[0] + d[1] * n[1] + d[2] * n[2])
+                / Math.sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
+        if (cos < 0.1) {
+            err.println("volvis: the slicer's " + s.slice().axis().name().toLowerCase(java.util.Locale.ROOT) + " plane is seen edge on from the angle given;"
+                    + " leave out --azimuth and --elevation to face it");
+        }
+    }
+
     /** The modes that --shading lights, for messages: "composite and tf2d". */
     static String litModes() {
         List<String> lit = java.util.Arrays.stream(volvis.render.RenderMode.values()).filter(volvis.render.RenderMode::shades)

@@ -737,7 +737,9 @@ class CommandLineTest {
         String[][] cases = {{"x:0.4", "--azimuth", "90"}, {"y:0.6", "--elevation", "90", "--azimuth", "180"}};
         for (String[] c : cases) {
             Path faced = tmp.resolve("faced.png");
-            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend", "--out", faced.toString()).code());
+            Run facedRun = run("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend", "--out", faced.toString());
+            assertEquals(0, facedRun.code());
+            assertEquals("", facedRun.err(), "faced: no note");
             Path given = tmp.resolve("given.png");
             String[] angles = java.util.Arrays.copyOfRange(c, 1, c.length);
             assertEquals(0, run(Stream.concat(Stream.of("render", head, "--mode", "slicer", "--slice", c[0], "--size", "48", "--no-legend",
@@ -754,8 +756,12 @@ class CommandLineTest {
             assertTrue(lit > 48 * 48 / 10, c[0] + ": the plane is seen, not edge on: " + lit + " pixels lit");
             // an angle of one's own is kept: edge on, almost nothing
             Path edge = tmp.resolve("edge.png");
-            assertEquals(0, run("render", head, "--mode", "slicer", "--slice", c[0], "--azimuth", "0", "--size", "48", "--no-legend", "--out",
-                    edge.toString()).code());
+            Run edgeRun = run("render", head, "--mode", "slicer", "--slice", c[0], "--azimuth", "0", "--size", "48", "--no-legend", "--out",
+                    edge.toString());
+            assertEquals(0, edgeRun.code());
+            // and said: the user asked for an angle, perhaps not for a line
+            assertEquals("volvis: the slicer's " + c[0].substring(0, 1) + " plane is seen edge on from the angle given; leave out --azimuth"
+                    + " and --elevation to face it\n", edgeRun.err());
             BufferedImage e = ImageIO.read(edge.toFile());
             int edgeLit = 0;
             for (int y = 0; y < 48; y++) {
