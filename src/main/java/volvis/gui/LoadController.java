@@ -112,15 +112,17 @@ final class LoadController {
                     double read = (readDone[0] != 0 ? readDone[0] - start : end - start) / 1e9;
                     double derive = readDone[0] != 0 ? (end - readDone[0]) / 1e9 : 0;
                     host.status("Rendering " + d.title() + "...");
-                    // "loaded" once the new image is on screen, not before; "shown unshaded" first if its gradient is computed after
+                    // "loaded" once the new image is on screen, not before; "shown unshaded" first if its gradient is computed after;
+                    // what the user must know first, the times last, where a narrow window cuts the text (its tooltip has it all)
                     String times = String.format(Locale.ROOT, "read %.2f s, histograms %.2f s", read, derive);
                     String empty = d.volume().nothingToDraw();
                     target.onFullFrame(d.volume(),
-                            ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded (%s, first frame %.0f ms); computing the gradient...",
+                            ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded; computing the gradient... (%s, first frame %.0f ms)",
                                     d.title(), times, ms)),
-                            ms -> host.status(String.format(Locale.ROOT, "%s loaded (%s%s, first frame %.0f ms)%s", d.title(), times,
+                            ms -> host.status(String.format(Locale.ROOT, "%s loaded%s (%s%s, first frame %.0f ms)", d.title(),
+                                    empty != null ? "; " + empty.substring(0, empty.indexOf(':')) : "", times,
                                     d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
-                                    ms, empty != null ? "; " + empty : "")));
+                                    ms)));
                     target.state.setDataset(d);
                     host.shown(target);
                     if (file != null) {

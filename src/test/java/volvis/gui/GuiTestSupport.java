@@ -46,6 +46,23 @@ final class GuiTestSupport {
     }
 
     /**
+     * That {@code label} shows its text up to the first " (" (the message, before the times that follow it) whole: the
+     * pixels that part needs are within the label's width.
+     */
+    static void assertLeadShown(javax.swing.JLabel label) {
+        int[] room = GuiActionRunner.execute(() -> {
+            String text = label.getText();
+            int cut = text.indexOf(" (");
+            String lead = cut >= 0 ? text.substring(0, cut) : text;
+            java.awt.Insets in = label.getInsets();
+            return new int[] {label.getWidth() - in.left - in.right, label.getFontMetrics(label.getFont()).stringWidth(lead)};
+        });
+        if (room[1] > room[0]) {
+            fail("the status's message needs " + room[1] + " pixels, the label has " + room[0] + ": " + GuiActionRunner.execute(label::getText));
+        }
+    }
+
+    /**
      * Skips without a display, except under CI, where a missing display is a failure; then watches the window's
      * components for changes off the event thread, which {@link #cleanUp} reports.
      */

@@ -948,7 +948,7 @@ class MainWindowTest {
         GuiActionRunner.execute(() -> window.loadPanel.progress.addPropertyChangeListener("string", e -> bar.add((String) e.getNewValue())));
         try {
             GuiActionRunner.execute(() -> window.load(file));
-            GuiTestSupport.waitFor("the unshaded first frame", 120, () -> status().startsWith("headsq-ct.fld shown unshaded (read"),
+            GuiTestSupport.waitFor("the unshaded first frame", 120, () -> status().startsWith("headsq-ct.fld shown unshaded; computing the gradient... (read"),
                     this::status);
             Dataset d = GuiActionRunner.execute(() -> window.state.dataset());
             assertNull(d.gradient(), "no gradient yet");
@@ -961,6 +961,10 @@ class MainWindowTest {
             assertArrayEquals(renderShownView(scene, settings.toBuilder().shading(false).build()).argb(), unshaded.argb(),
                     "the first frame is the unshaded image");
             assertTrue(GuiActionRunner.execute(() -> fixture.label("timing").text()).contains("unshaded until the gradient is ready"));
+            // beside that stage, in a window of the least documented size, the message is seen whole
+            fixture.resizeTo(new java.awt.Dimension(1024, 700));
+            robot.waitForIdle();
+            GuiTestSupport.assertLeadShown(fixture.label("status").target());
             // the bar names the gradient as soon as it is asked for, while its worker has not yet begun
             assertEquals("Computing the gradient of headsq-ct.fld", GuiActionRunner.execute(() -> window.loadPanel.progress.getString()));
             assertFalse(GuiActionRunner.execute(() -> window.loadPanel.cancel.isEnabled()), "the gradient has no Cancel");

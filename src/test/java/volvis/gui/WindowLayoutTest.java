@@ -237,9 +237,13 @@ class WindowLayoutTest {
         Path line = java.nio.file.Files.writeString(tmp.resolve("line.nrrd"),
                 "NRRD0004\ntype: float\ndimension: 3\nencoding: ascii\nsizes: 1 1 6\n\n1 2 3 4 5 6\n");
         GuiActionRunner.execute(() -> window.load(line));
-        GuiTestSupport.waitFor("the status to say loaded", 120, () -> fixture.label("status").text().startsWith("line.nrrd loaded (read"));
-        assertTrue(fixture.label("status").text().endsWith("; 1 x 1 x 6 voxels is a line, which has no area to draw: the image is empty"
-                + " (a volume needs two or more voxels along at least two axes)"), fixture.label("status").text());
+        GuiTestSupport.waitFor("the status to say loaded", 120, () -> fixture.label("status").text().startsWith("line.nrrd loaded"));
+        assertTrue(fixture.label("status").text().startsWith("line.nrrd loaded; 1 x 1 x 6 voxels is a line, which has no area to draw (read"),
+                fixture.label("status").text());
+        // in the window of the least documented size, the message is seen whole, the times after it may be cut
+        fixture.resizeTo(new Dimension(1024, 700));
+        robot.waitForIdle();
+        GuiTestSupport.assertLeadShown(fixture.label("status").target());
         assertEquals(6, (int) GuiActionRunner.execute(() -> window.state.dataset().volume().nz()));
     }
 
