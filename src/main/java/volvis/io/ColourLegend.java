@@ -15,7 +15,8 @@ import volvis.volume.Volume;
 
 /**
  * A colour legend: a vertical bar of the colour map over the value window, the window's maximum above
- * it and minimum below, the field's name on top, on a dark box in the image's lower right corner. The
+ * it and minimum below, the field's name on top, on a dark box in the image's lower right corner (in an image
+ * smaller than {@link #COMPACT_BELOW} pixels, the two values beside the bar and no name). The
  * window shows it over the view, and saved images and {@code render} carry it, so that a MIP or a
  * slice can be read quantitatively.
  *
@@ -26,6 +27,8 @@ import volvis.volume.Volume;
  */
 public record ColourLegend(int[] colours, double lo, double hi, String name) {
     private static final int ENTRIES = 256;
+    /** Images whose shorter side is below this many pixels get the compact legend ({@link #drawCompact}). */
+    static final int COMPACT_BELOW = 256;
 
     /**
      * The legend for a frame of {@code v} with {@code s}, or null where none is drawn: the settings ask
@@ -64,8 +67,12 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
             String top = ends[1];
             String title = name != null ? name : "";
             int barW = Math.max(6, side / 40);
-            int barH = Math.max(24, h / 3);
             int pad = Math.max(3, side / 100);
+            if (side < COMPACT_BELOW) {
+                drawCompact(g2, fm, x + w, y + h, h, barW, pad, top, bottom);
+                return;
+            }
+            int barH = Math.max(24, h / 3);
             int text = Math.max(fm.stringWidth(title), Math.max(fm.stringWidth(top), fm.stringWidth(bottom)));
             int boxW = Math.max(barW, text) + 2 * pad;
             int boxH = barH + 3 * fm.getHeight() + 2 * pad;
@@ -79,16 +86,43 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
             g2.drawString(top, bx + pad, ty + fm.getHeight());
             int barX = bx + (boxW - barW) / 2;
             int barY = by + pad + 2 * fm.getHeight();
-            for (int row = 0; row < barH; row++) {
-                // the head of the bar is the top of the map
-                int e = (int) Math.round((barH - 1 - row) / (double) Math.max(1, barH - 1) * (colours.length - 1));
-                g2.setColor(new Color(colours[e], false));
-                g2.fillRect(barX, barY + row, barW, 1);
-            }
+            // the head of the bar is the top of the map
+            paintBar(g2, barX, barY, barW, barH);
             g2.setColor(Color.WHITE);
             g2.drawString(bottom, bx + pad, barY + barH + fm.getAscent());
         } finally {
             g2.dispose();
+        }
+    }
+
+    /**
+     * The legend of a small image, which the full one would cover a third of: no title, and the two values to the left of
+     * a bar a quarter of the image high (or 24 pixels, or the two lines), the maximum at its head, the minimum at its foot,
+     * in a box a pad from the corner ({@code right}, {@code bottom}).
+     */
+    private void drawCompact(Graphics2D g2, FontMetrics fm, int right, int bottom, int h, int barW, int pad, String top, String foot) {
+        int barH = Math.max(Math.max(24, h / 4), 2 * fm.getHeight());
+        int text = Math.max(fm.stringWidth(top), fm.stringWidth(foot));
+        int boxW = text + barW + 3 * pad;
+        int boxH = barH + 2 * pad;
+        int bx = right - boxW - pad;
+        int by = bottom - boxH - pad;
+        g2.setColor(new Color(0, 0, 0, 160));
+        g2.fillRect(bx, by, boxW, boxH);
+        int barX = bx + 2 * pad + text;
+        int barY = by + pad;
+        paintBar(g2, barX, barY, barW, barH);
+        g2.setColor(Color.WHITE);
+        g2.drawString(top, bx + pad, barY + fm.getAscent());
+        g2.drawString(foot, bx + pad, barY + barH - fm.getDescent());
+    }
+
+    /** The map's colours from its top at the bar's head (y) to its foot. */
+    private void paintBar(Graphics2D g2, int barX, int barY, int barW, int barH) {
+        for (int row = 0; row < barH; row++) {
+            int e = (int) Math.round((barH - 1 - row) / (double) Math.max(1, barH - 1) * (colours.length - 1));
+            g2.setColor(new Color(colours[e], false));
+            g2.fillRect(barX, barY + row, barW, 1);
         }
     }
 

@@ -145,8 +145,49 @@ class ColourLegendTest {
         assertLayout(W, H, 3, 10, 7, 100);
         // 1600 x 1200: a pad of a hundredth (12), the font at its largest (16), a bar a 40th wide and a third high
         assertLayout(1600, 1200, 12, 16, 30, 400);
-        // 120 x 70: the least pad (3), font (9), bar width (6) and bar height (24, more than a third of 70)
-        assertLayout(120, 70, 3, 9, 6, 24);
+        // 256 x 256, the least side of the full legend: the least pad and font, a bar 6 x 85
+        assertLayout(256, 256, 3, 9, 6, 85);
+    }
+
+    /**
+     * Below 256 pixels the legend is compact: no title, the two values to the left of a bar a quarter of the image high
+     * (at least 24 pixels and two lines), in a box a pad from the corner; in a 128² figure cell it covers under a tenth.
+     */
+    @Test
+    void aSmallImagesLegendIsCompactTheValuesBesideTheBar() {
+        java.awt.Font font = new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 9);
+        java.awt.FontMetrics fm = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics().getFontMetrics(font);
+        int[][] sizes = {{128, 128, 32}, {200, 180, 45}, {120, 70, 24}, {255, 300, 75}};
+        for (int[] size : sizes) {
+            int w = size[0];
+            int h = size[1];
+            int barH = size[2];
+            String at = w + " x " + h + ": ";
+            BufferedImage img = ColourLegend.image(flat(0xFFFFFFFF, w, h), new ColourLegend(marked(), -1.5, 2000, "density"));
+            int[] box = bounds(img, rgb -> (rgb & 0xFFFFFF) != 0xFFFFFF, 0, 0, w - 1, h - 1);
+            assertEquals(w - 1 - 3, box[2], at + "right edge a pad from the image's");
+            assertEquals(h - 1 - 3, box[3], at + "bottom edge a pad from the image's");
+            int textW = Math.max(fm.stringWidth("2000"), fm.stringWidth("-1.5"));
+            assertEquals(textW + 6 + 3 * 3, box[2] - box[0] + 1, at + "the values, the bar and three pads wide");
+            assertEquals(barH + 2 * 3, box[3] - box[1] + 1, at + "the bar and two pads high");
+            int[] bar = bounds(img, ColourLegendTest::isBar, 0, 0, w - 1, h - 1);
+            assertEquals(6, bar[2] - bar[0] + 1, at + "bar width");
+            assertEquals(barH, bar[3] - bar[1] + 1, at + "bar height");
+            assertEquals(box[2] - 3, bar[2], at + "the bar a pad from the box's right");
+            assertEquals(box[1] + 3, bar[1], at + "and from its top");
+            java.util.function.IntPredicate text = rgb -> !isBar(rgb) && (rgb & 0xFF) > 110;
+            int[] ink = bounds(img, text, box[0], box[1], box[2], box[3]);
+            assertTrue(ink[2] < bar[0], at + "all text left of the bar: no title across the box");
+            int mid = (bar[1] + bar[3]) / 2;
+            int[] top = bounds(img, text, box[0], box[1], bar[0] - 1, mid);
+            int[] foot = bounds(img, text, box[0], mid + 1, bar[0] - 1, box[3]);
+            assertTrue(top != null && foot != null, at + "a value at the bar's head and one at its foot");
+            assertTrue(top[1] <= bar[1] + 2 && foot[3] >= bar[3] - 4, at + "level with the bar's ends");
+            if (w == 128) {
+                int covered = (box[2] - box[0] + 1) * (box[3] - box[1] + 1);
+                assertTrue(covered < w * h / 10, at + "covers " + covered + " of " + w * h + " pixels");
+            }
+        }
     }
 
     /**
