@@ -1146,6 +1146,8 @@ public final class MainWindow extends JFrame {
         // a folder of numbered files opens as a series
         fc.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
         if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            // the folder the user went to is the next dialog's, whether or not the file in it opens
+            recent.setLastFolder(fc.getCurrentDirectory().toPath());
             load(fc.getSelectedFile().toPath());
         }
     }

@@ -386,6 +386,22 @@ class MainWindowTest {
         fixture.label("dataset-name").requireText("built-in head phantom");
     }
 
+    /** The next dialog starts in the folder the user went to in the Open dialog, also when the file there would not open. */
+    @Test
+    void theOpenDialogsFolderIsTheNextDialogsEvenWhenItsFileFails() throws IOException {
+        Path folder = Files.createDirectories(tmp.resolve("elsewhere"));
+        Path bad = Files.writeString(folder.resolve("broken.fld"), "# AVS field file\nndim=3\ndim1=4\ndim2=4\ndim3=4\ndata=byte\n\f\fxx");
+        javax.swing.SwingUtilities.invokeLater(window::showOpenDialog);
+        org.assertj.swing.fixture.JFileChooserFixture chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20000));
+        chooser.setCurrentDirectory(folder.toFile());
+        chooser.selectFile(bad.toFile());
+        chooser.approve();
+        JOptionPaneFixture dialog = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        dialog.requireErrorMessage();
+        dialog.okButton().click();
+        assertEquals(folder.toFile().getCanonicalFile(), GuiActionRunner.execute(() -> window.recent.lastFolder()).getCanonicalFile());
+    }
+
     @Test
     void aDragInTheViewRendersAtLowResolutionAndTheFrameAfterReleaseIsFull() throws Exception {
         int shown = window.view.framesShown();
