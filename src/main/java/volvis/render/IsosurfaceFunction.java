@@ -17,9 +17,9 @@ import volvis.volume.Volume;
  * in the order of their refined positions, surfaces given one value (met at one point) in the order given.
  * NaN samples break the ray: no crossing is sought across one.
  *
- * <p>Where the ray enters through a cut ({@link Ray#cut}: a crop face or the clipping plane) with its
- * first sample already inside a surface, at or above its isovalue (inside is the side of the larger
- * values, the material of a CT or MRI threshold), the cut face is drawn in the colour and opacity of the
+ * <p>Where the ray enters through a cut ({@link Ray#cut}: a crop face or the clipping plane) already
+ * inside a surface, its value at the cut (not at a jittered first sample past it) at or above its isovalue
+ * (inside is the side of the larger values, the material of a CT or MRI threshold), the cut face is drawn in the colour and opacity of the
  * innermost such surface, lit with the cut's normal: the cut opens the solid, and the gradient says
  * nothing of its face. A volume one voxel thick is treated the same way, as a solid cut on both sides
  * along its flat axis: no ray crosses an isovalue between two samples there, and the sheet's part at or
@@ -78,7 +78,9 @@ final class IsosurfaceFunction implements RayFunction {
             float nx = rr.cut ? rr.cutNx : flatAxis == 0 ? 1f : 0f;
             float ny = rr.cut ? rr.cutNy : flatAxis == 1 ? 1f : 0f;
             float nz = rr.cut ? rr.cutNz : flatAxis == 2 ? 1f : 0f;
-            face(sample(0), nx, ny, nz);
+            // inside or not at the cut itself: with jitter the first sample lies up to a step past it, and a surface in
+            // that gap is the gap's crossing below, not a face too (nor is a face lost where the gap leaves the solid)
+            face(rr.entry < 0 ? f.sampleEntry(rr) : sample(0), nx, ny, nz);
         }
         if (rr.samples > 0 && rr.entry < 0) {
             // the jitter's gap between the entry and the first sample: a surface there would be missed

@@ -505,4 +505,44 @@ class IsosurfaceTest {
             assertTrue(throughTop > 250, "rays in through the top face: " + throughTop);
         }
     }
+    /**
+     * A ramp cut by a crop face just before (rising) or just after (falling) where it crosses the isovalue, seen through
+     * the face: with jitter the first sample lies up to a step past the cut, and the surface is still composited once and
+     * the face drawn as the value at the cut says, so every lit pixel has the colour it has without jitter. (The face was
+     * decided from the first sample: a rising ramp drew the surface twice, 0.3 becoming 0.51, in most pixels.)
+     */
+    @Test
+    void aJitteredRayThroughACutDrawsEachSurfaceOnce() {
+        int n = 21;
+        for (boolean rising : new boolean[] {true, false}) {
+            float[] v = new float[n * n * n];
+            for (int k = 0; k < n; k++) {
+                for (int j = 0; j < n; j++) {
+                    for (int i = 0; i < n; i++) {
+                        v[i + n * (j + n * k)] = rising ? i : n - 1 - i;
+                    }
+                }
+            }
+            Volume vol = new Volume("ramp", DataType.FLOAT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, v);
+            Scene scene = RenderTestSupport.scene(vol, RenderTestSupport.flat(1, 1, 1, 0), true);
+            // the cut at x = 5: rising, 5 there and the surface 0.3 further; falling, 15 there (inside) and out 0.2 further
+            Isosurface iso = new Isosurface(rising ? 5.3 : 14.8, 1, 1, 1, 0.3);
+            Camera cam = Camera.resetFor(vol, -90, 0, 1);
+            RenderSettings.Builder b = RenderSettings.builder().mode(RenderMode.ISO).isosurfaces(List.of(iso)).step(1).seed(3)
+                    .crop(new CropBox(0.25, 1, 0, 1, 0, 1));
+            try (RaycastRenderer r = new RaycastRenderer(1)) {
+                int[] plain = r.render(scene, cam, 64, 64, b.jitter(0).build()).argb();
+                int[] jittered = r.render(scene, cam, 64, 64, b.jitter(1).build()).argb();
+                int lit = 0;
+                for (int p = 0; p < plain.length; p++) {
+                    if ((plain[p] & 0xFFFFFF) != 0 && (jittered[p] & 0xFFFFFF) != 0) {
+                        lit++;
+                        assertEquals(Pixels.green(plain[p]), Pixels.green(jittered[p]), 3,
+                                (rising ? "rising" : "falling") + ", pixel " + p % 64 + "," + p / 64);
+                    }
+                }
+                assertTrue(lit > 1000, "pixels seen through the face: " + lit);
+            }
+        }
+    }
 }
