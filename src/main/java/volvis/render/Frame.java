@@ -75,6 +75,10 @@ public final class Frame {
      * correction without a power per sample.
      */
     final float[] opacityTable;
+    /** The intervals at the top of {@link #opacityTable} (opacities from 0.996) where {@link #correctOpacity} computes. */
+    static final int EXACT_TOP = 16;
+    /** step / u, the exponent of the opacity correction ({@link #correctOpacity}). */
+    private final double opacitySteps;
     static final int OPACITY_TABLE_STEPS = 4096;
     /** Whether ray functions may pass over blocks that cannot change the pixel (as their mode's {@link ModeDefinition.Skipping} says). */
     final boolean skipping;
@@ -134,6 +138,7 @@ public final class Frame {
         this.lutAlphaRaw = t.a;
         // opacities are per unit distance (DESIGN.md); the scene says how long a unit is
         double steps = step / scene.opacityUnit();
+        this.opacitySteps = steps;
         this.lutAlpha = t.opacityForStep(steps);
         this.widgets = scene.transferFunction2D().pack();
         Phong p = settings.phong();
@@ -304,10 +309,18 @@ public final class Frame {
         return Math.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     }
 
-    /** The step-corrected opacity for a 2D-classified opacity {@code a} in [0, 1], interpolated in {@link #opacityTable}. */
+    /**
+     * The step-corrected opacity for a 2D-classified opacity {@code a} in [0, 1], 1 − (1 − a)^(step / u): interpolated
+     * in {@link #opacityTable}, except in its last {@link #EXACT_TOP} intervals, where for a step below the unit the
+     * curve rises to 1 with an infinite slope and a chord is off by up to half (0.54 at a = 0.99999, a step of a
+     * twentieth of the unit): there it is computed. Elsewhere within 1e-4 (FrameStepTest).
+     */
     float correctOpacity(float a) {
         float x = a * OPACITY_TABLE_STEPS;
         int i = (int) x;
+        if (i >= OPACITY_TABLE_STEPS - EXACT_TOP) {
+            return (float) (1 - Math.pow(Math.max(0, 1 - (double) a), opacitySteps));
+        }
         float lo = opacityTable[i];
         return lo + (x - i) * (opacityTable[i + 1] - lo);
     }

@@ -1,6 +1,7 @@
 package volvis.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import org.junit.jupiter.api.Test;
@@ -50,6 +51,27 @@ class FrameStepTest {
             assertEquals(1 - Math.pow(1 - a, s), f.correctOpacity(a), 1e-5, "alpha " + a);
         }
         assertEquals(0, f.correctOpacity(0), 0);
+    }
+
+    /**
+     * Up to an opacity of 1, for steps below and above the unit: within 1e-4 of the closed form. (The table's chords
+     * were off by 0.54 in its last interval for a twentieth of a unit, where the curve rises with an infinite slope, and
+     * by 1.9e-3 in the next; the top intervals are computed.)
+     */
+    @Test
+    void theCorrectedOpacityFollowsTheClosedFormUpToOne() {
+        Volume v = box(1, 1, 1);
+        double unit = RenderTestSupport.scene(v, TransferFunction.greyRamp(0, 1), false).opacityUnit();
+        for (double step : new double[] {0.05, 0.25, 0.5, 1, 2}) {
+            Frame f = frame(v, RenderSettings.builder().step(step * unit).build());
+            double worst = 0;
+            for (int k = 0; k <= 100_000; k++) {
+                float a = (float) (0.99 + 0.01 * k / 100_000.0);
+                worst = Math.max(worst, Math.abs(1 - Math.pow(1 - (double) a, step) - f.correctOpacity(a)));
+            }
+            assertTrue(worst < 1e-4, "a step of " + step + " units: off by up to " + worst);
+            assertEquals(1, f.correctOpacity(1), 0, "opaque stays opaque");
+        }
     }
 
     @Test
