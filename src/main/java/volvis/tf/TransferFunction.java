@@ -52,8 +52,10 @@ public final class TransferFunction {
         }
 
         /**
-         * The opacities corrected for a sample step: a' = 1 − (1 − a)^(step / 1), so that opacity
-         * means "per world unit" whatever the step.
+         * The opacities corrected for a sample step of {@code step} opacity units: a' = 1 − (1 − a)^step, so that
+         * opacity means "per unit distance" whatever the step. The caller gives the step in units of
+         * {@link TransferFunction#unitDistance} (one world unit for most scans, a voxel for grids in metres or
+         * kilometres); DESIGN.md's step / 1 is the case of a unit of one world unit.
          */
         public float[] opacityForStep(double step) {
             float[] out = new float[a.length];
