@@ -22,6 +22,26 @@ public final class Png {
     }
 
     public static void write(BufferedImage img, Path file) throws IOException {
+        write(img, file, (image, out) -> {
+            if (!ImageIO.write(image, "png", out)) {
+                throw new IOException("no PNG writer available");
+            }
+        });
+    }
+
+    /** Writes an image to an open stream (ImageIO's PNG writer; tests give one that fails part way, as a full disk does). */
+    interface Encoder {
+        void encode(BufferedImage img, javax.imageio.stream.ImageOutputStream out) throws IOException;
+    }
+
+    /**
+     * {@code img} as {@code file}, whole or not at all: encoded into a new file beside it, which then takes its name, so that
+     * a write that fails part way (a full disk) leaves no broken image and an older image of that name as it was. The
+     * stream is ours, on that file: ImageIO's own stream over an output stream caches in a temporary file of its own,
+     * whose failure on a full disk it reports as a stack trace from a thread of its own. A device or a pipe is written
+     * as it is.
+     */
+    static void write(BufferedImage img, Path file, Encoder encoder) throws IOException {
         Path parent = file.toAbsolutePath().getParent();
         if (parent != null && !java.nio.file.Files.isDirectory(parent)) {
             throw new IOException(file + ": folder " + parent + " does not exist");
@@ -29,15 +49,37 @@ public final class Png {
         if (java.nio.file.Files.isDirectory(file)) {
             throw new IOException(file + ": is a folder; give a file name for the image");
         }
-        // the stream is opened here, not by ImageIO, which prints a stack trace of its own when it cannot open a file
-        try (java.io.OutputStream out = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file))) {
-            if (!ImageIO.write(img, "png", out)) {
-                throw new IOException(file + ": no PNG writer available");
+        if (java.nio.file.Files.exists(file) && !java.nio.file.Files.isRegularFile(file)) {
+            // a device or a pipe (/dev/stdout for a script's pipe): written as it is, never replaced by a file
+            try (javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(
+                    new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file)))) {
+                encoder.encode(img, out);
+            } catch (IOException e) {
+                throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
             }
+            return;
+        }
+        Path part = null;
+        try {
+            part = java.nio.file.Files.createTempFile(parent, "." + file.getFileName(), ".part");
+            try (javax.imageio.stream.FileImageOutputStream out = new javax.imageio.stream.FileImageOutputStream(part.toFile())) {
+                encoder.encode(img, out);
+            }
+            try {
+                java.nio.file.Files.move(part, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+                        java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+            } catch (java.nio.file.AtomicMoveNotSupportedException e) {
+                java.nio.file.Files.move(part, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+            }
+            part = null;
         } catch (java.nio.file.AccessDeniedException e) {
             throw new IOException(file + ": cannot write: permission denied", e);
         } catch (IOException e) {
-            throw new IOException(file + ": cannot write: " + e.getMessage(), e);
+            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+        } finally {
+            if (part != null) {
+                java.nio.file.Files.deleteIfExists(part);
+            }
         }
     }
 }

@@ -2,6 +2,7 @@ package volvis.io;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -328,5 +329,37 @@ class ColourLegendTest {
         java.io.IOException e = assertThrows(java.io.IOException.class, () -> Png.write(r, nowhere));
         assertTrue(e.getMessage().startsWith(nowhere + ": folder "), e.getMessage());
         assertTrue(e.getMessage().endsWith("does not exist"), e.getMessage());
+    }
+    /**
+     * A write that fails part way, as on a full disk: one line naming the file and the system's reason, the image that
+     * had the name before left as it was, and no part of the new one beside it. Then a write that succeeds replaces it.
+     */
+    @Test
+    void aPngWriteThatFailsPartWayLeavesTheOldImageAndNoPart() throws Exception {
+        RenderResult first = new RenderResult(new int[] {0xFFFF0000, 0xFF00FF00, 0xFF0000FF, 0xFFFFFFFF}, 2, 2, false, 0, 1);
+        Path out = tmp.resolve("kept.png");
+        Png.write(first, out);
+        byte[] before = java.nio.file.Files.readAllBytes(out);
+        java.io.IOException e = assertThrows(java.io.IOException.class, () -> Png.write(Png.image(first), out, (img, stream) -> {
+            stream.write(new byte[] {(byte) 0x89, 'P', 'N', 'G'});
+            throw new java.io.IOException("No space left on device");
+        }));
+        assertEquals(out + ": cannot write: No space left on device", e.getMessage());
+        assertArrayEquals(before, java.nio.file.Files.readAllBytes(out), "the old image is whole");
+        try (java.util.stream.Stream<Path> files = java.nio.file.Files.list(tmp)) {
+            assertEquals(java.util.List.of(out), files.toList(), "nothing else left in the folder");
+        }
+        RenderResult second = new RenderResult(new int[] {0xFF000000, 0xFF000000, 0xFF000000, 0xFF123456}, 2, 2, false, 0, 1);
+        Png.write(second, out);
+        assertEquals(0xFF123456, ImageIO.read(out.toFile()).getRGB(1, 1), "a write that succeeds replaces it");
+        try (java.util.stream.Stream<Path> files = java.nio.file.Files.list(tmp)) {
+            assertEquals(1, files.count(), "and leaves no part either");
+        }
+        // a device (a script's /dev/stdout) is written to, not replaced by a file of that name
+        Path device = Path.of("/dev/null");
+        if (java.nio.file.Files.exists(device)) {
+            Png.write(second, device);
+            assertFalse(java.nio.file.Files.isRegularFile(device), "/dev/null is still a device");
+        }
     }
 }
