@@ -270,40 +270,75 @@ final class FigureCommand implements Callable<Integer> {
         for (int r = 0; r < nRows; r++) {
             g.drawString(rowLabels.get(r), 8, label + r * size + size / 2 + fm.getAscent() / 2);
         }
-        Map<Integer, Volume> cameraVolume = new HashMap<>();
+        // the cells that show one scene (an input's field at a step, with a row's transfer functions), in the grid's order:
+        // each scene is made once, its cells drawn, and then let go, so that a figure holds one scene's volume and gradient
+        // at a time however many cells it has
+        Map<String, List<int[]>> groups = new java.util.LinkedHashMap<>();
+        for (int r = 0; r < nRows; r++) {
+            for (int c = 0; c < nCols; c++) {
+                Cell cell = cells[r][c];
+                groups.computeIfAbsent(cell.input + "\u0000" + cell.field + "\u0000" + cell.step + "\u0000" + r, k -> new ArrayList<>())
+                        .add(new int[] {r, c});
+            }
+        }
+        // the cells of an input share one camera (its grid's): the first scene's, kept as the camera, not the volume
+        Map<String, Camera> cameras = new HashMap<>();
         int failed = 0;
         String firstFailure = null;
         try (RaycastRenderer renderer = new RaycastRenderer(RenderOptions.threadCount(threads))) {
-            for (int r = 0; r < nRows; r++) {
-                for (int c = 0; c < nCols; c++) {
-                    Cell cell = cells[r][c];
-                    int x = rowLabel + c * size;
-                    int y = label + r * size;
+            for (List<int[]> group : groups.values()) {
+                int row = group.get(0)[0];
+                Cell head = cells[row][group.get(0)[1]];
+                // the gradient only where a cell is lit or classified by it, the 2D default only where a cell shows it
+                boolean gradient = group.stream().map(rc -> cells[rc[0]][rc[1]].look).anyMatch(l -> l.mode.needsGradient() || l.shading);
+                boolean twoD = group.stream().anyMatch(rc -> cells[rc[0]][rc[1]].look.mode == volvis.render.RenderMode.TF2D);
+                boolean timesOnAxis = rowAxis == Axis.TIMES || colAxis == Axis.TIMES;
+                Scene scene = null;
+                String sceneFault = null;
+                try {
+                    scene = scene(head, row, stepList, timesOnAxis);
+                } catch (IOException | RuntimeException e) {
+                    sceneFault = Errors.oneLine(e);
+                } catch (OutOfMemoryError e) {
+                    sceneFault = files.get(head.input) + ": not enough memory for this cell's volume (raise -Xmx)";
+                }
+                // a gradient that does not fit fails the cells that need it, not the others of the scene
+                String gradientFault = null;
+                if (scene != null && gradient) {
                     try {
-                        Scene scene = scene(cell, r, stepList, rowAxis == Axis.TIMES || colAxis == Axis.TIMES);
-                        RenderSettings s = shape.toBuilder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
-                                .colourMap(map).legend(legends).build();
-                        // the cells of an input share one camera (its grid's); inputs on another grid get their own
-                        Volume framed = cameraVolume.computeIfAbsent(cell.input, k -> scene.volume());
-                        // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
-                        Camera camera = RenderOptions.camera(framed, cell.look.mode == volvis.render.RenderMode.SLICER, s.slice(), azimuth,
-                                elevation, 0, datasets.get(cell.input).anatomicalFrame());
-                        // a --step too small for an input is a bad argument, as render and bench take it
-                        RenderOptions.checkStep(files.get(cell.input), scene.volume(), s);
-                        RenderResult img = renderer.render(scene, camera, size, size, s);
-                        g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)),
-                                x, y, null);
-                    } catch (RenderOptions.UsageException e) {
-                        throw e;
+                        scene = withGradient(scene, head, row, stepList, timesOnAxis, twoD);
                     } catch (IOException | RuntimeException e) {
+                        gradientFault = Errors.oneLine(e);
+                    } catch (OutOfMemoryError e) {
+                        gradientFault = files.get(head.input) + ": not enough memory for the gradient (raise -Xmx)";
+                    }
+                }
+                for (int[] rc : group) {
+                    Cell cell = cells[rc[0]][rc[1]];
+                    int x = rowLabel + rc[1] * size;
+                    int y = label + rc[0] * size;
+                    String fault = sceneFault != null ? sceneFault
+                            : cell.look.mode.needsGradient() || cell.look.shading ? gradientFault : null;
+                    if (fault == null) {
+                        try {
+                            drawCell(g, renderer, scene, cell, shape, map, legends, cameras, x, y);
+                        } catch (RenderOptions.UsageException e) {
+                            throw e;
+                        } catch (IOException | RuntimeException e) {
+                            fault = Errors.oneLine(e);
+                        } catch (OutOfMemoryError e) {
+                            fault = files.get(cell.input) + ": not enough memory for a " + size + " x " + size + " cell (raise -Xmx)";
+                        }
+                    }
+                    if (fault != null) {
                         // a cell that cannot be rendered says why, and the grid goes on
                         failed++;
-                        firstFailure = firstFailure != null ? firstFailure : Errors.oneLine(e);
-                        faults.add(Errors.oneLine(e));
+                        firstFailure = firstFailure != null ? firstFailure : fault;
+                        faults.add(fault);
                         g.setColor(new Color(0xE0, 0x70, 0x60));
                         // within its own cell, however long the message
                         g.setClip(x, y, size, size);
-                        drawWrapped(g, Errors.oneLine(e), x + 6, y + fm.getHeight(), size - 12);
+                        drawWrapped(g, fault, x + 6, y + fm.getHeight(), size - 12);
                         g.setClip(null);
                         g.setColor(Color.WHITE);
                     }
@@ -381,7 +416,8 @@ final class FigureCommand implements Callable<Integer> {
         return out;
     }
 
-    private final Map<String, Scene> scenes = new HashMap<>();
+    /** Per input and field, the histogram over the steps the grid shows (one read of them for all its cells). */
+    private final Map<String, Histogram> overSteps = new HashMap<>();
     /** Per input, why it could not be opened, or null where it opened (beside {@link #datasets}, null there). */
     private final List<IOException> openFailures = new ArrayList<>();
     /** The input whose fields and steps lay the figure out: the first that opened. */
@@ -391,61 +427,95 @@ final class FigureCommand implements Callable<Integer> {
     /** The inputs whose empty image ({@link Volume#nothingToDraw}) was already said. */
     private final java.util.Set<Integer> warnedEmpty = new java.util.HashSet<>();
 
-    /** The scene of a cell: its volume, the row's transfer functions or the field's defaults, and the gradient. */
+    /** Renders {@code cell} of {@code scene} into the grid at (x, y), with its input's camera. */
+    private void drawCell(Graphics2D g, RaycastRenderer renderer, Scene scene, Cell cell, RenderSettings shape, volvis.render.ColourMap map,
+            boolean legends, Map<String, Camera> cameras, int x, int y) throws IOException {
+        RenderSettings s = shape.toBuilder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
+                .colourMap(map).legend(legends).build();
+        // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
+        boolean slicer = cell.look.mode == volvis.render.RenderMode.SLICER;
+        Camera camera = cameras.computeIfAbsent(cell.input + (slicer ? " slicer" : ""), k -> RenderOptions.camera(scene.volume(), slicer,
+                s.slice(), azimuth, elevation, 0, datasets.get(cell.input).anatomicalFrame()));
+        // a --step too small for an input is a bad argument, as render and bench take it
+        RenderOptions.checkStep(files.get(cell.input), scene.volume(), s);
+        RenderResult img = renderer.render(scene, camera, size, size, s);
+        g.drawImage(volvis.io.ColourLegend.image(img, volvis.io.ColourLegend.of(scene.volume(), scene.transferFunction(), s)), x, y, null);
+    }
+
+    /**
+     * The scene of a cell without its gradient: its volume, the row's 1D transfer function or the field's default, and
+     * the row's 2D function or none ({@link #withGradient} adds the gradient and the 2D default).
+     */
     private Scene scene(Cell cell, int row, List<Integer> stepList, boolean timesOnAxis) throws IOException {
         Dataset d = datasets.get(cell.input);
         if (d == null) {
             throw openFailures.get(cell.input);
         }
-        String key = cell.input + "\u0000" + cell.field + "\u0000" + cell.step + "\u0000" + row;
-        Scene s = scenes.get(key);
-        if (s != null) {
-            return s;
-        }
         Volume v = d.read(cell.field, cell.step, LoadProgress.NONE);
         if (warnedEmpty.add(cell.input)) {
             RenderOptions.warnIfNothingToDraw(files.get(cell.input), v, spec.commandLine().getErr());
         }
-        GradientVolume gr = GradientVolume.of(v);
         Path tfPath = pick(tfs, row);
         Path tf2Path = pick(tf2ds, row);
-        TransferFunction t1 = tfPath != null ? RenderOptions.transferFunction(tfPath, v) : null;
-        TransferFunction2D t2 = tf2Path != null ? new TransferFunction2D(PresetIO.read2D(tf2Path)) : null;
-        if (t1 == null || t2 == null) {
-            // the field's defaults, over the steps the grid shows, so that a row of times shares them
-            List<Integer> over = timesOnAxis ? stepList : List.of(cell.step);
-            Histogram h = histogramOver(d, cell.field, over, v);
-            double[] sp = v.spacing();
-            double voxel = Math.min(sp[0], Math.min(sp[1], sp[2]));
-            if (t1 == null) {
-                t1 = DefaultTransferFunctions.forVolume(v, h, TransferFunction.unitDistance(v));
-            }
-            if (t2 == null) {
-                t2 = DefaultTransferFunctions.twoD(gr, JointHistogram.of(gr, 256, 128), h, voxel);
-            }
-        }
-        s = new Scene(v, gr, t1, t2);
-        scenes.put(key, s);
-        return s;
+        TransferFunction t1 = tfPath != null ? RenderOptions.transferFunction(tfPath, v)
+                : DefaultTransferFunctions.forVolume(v, histogram(d, cell, v, stepList, timesOnAxis), TransferFunction.unitDistance(v));
+        TransferFunction2D t2 = tf2Path != null ? new TransferFunction2D(PresetIO.read2D(tf2Path)) : new TransferFunction2D(List.of());
+        return new Scene(v, null, t1, t2);
     }
 
-    private Histogram histogramOver(Dataset d, String f, List<Integer> steps, Volume current) throws IOException {
-        if (steps.size() == 1) {
-            return current.histogram();
+    /** {@code base} with its volume's gradient, and where {@code twoD} the field's 2D default unless the row gives one. */
+    private Scene withGradient(Scene base, Cell cell, int row, List<Integer> stepList, boolean timesOnAxis, boolean twoD) throws IOException {
+        Volume v = base.volume();
+        GradientVolume gr;
+        try {
+            gr = GradientVolume.of(v);
+        } catch (volvis.volume.NotEnoughMemoryException e) {
+            throw new IOException(files.get(cell.input) + ": " + e.getMessage(), e);
         }
-        double lo = Double.POSITIVE_INFINITY;
-        double hi = Double.NEGATIVE_INFINITY;
-        List<Volume> vs = new ArrayList<>();
-        for (int s : steps) {
-            if (s < 0 || s >= d.steps()) {
-                continue;
+        TransferFunction2D t2 = base.transferFunction2D();
+        if (twoD && pick(tf2ds, row) == null) {
+            double[] sp = v.spacing();
+            Histogram h = histogram(datasets.get(cell.input), cell, v, stepList, timesOnAxis);
+            t2 = DefaultTransferFunctions.twoD(gr, JointHistogram.of(gr, 256, 128), h, Math.min(sp[0], Math.min(sp[1], sp[2])));
+        }
+        return new Scene(v, gr, base.transferFunction(), t2);
+    }
+
+    /** The histogram the field's defaults are placed over: over the steps the grid shows, so that a row of times shares them. */
+    private Histogram histogram(Dataset d, Cell cell, Volume v, List<Integer> stepList, boolean timesOnAxis) throws IOException {
+        if (!timesOnAxis || stepList.size() <= 1) {
+            return v.histogram();
+        }
+        try {
+            return overSteps.computeIfAbsent(cell.input + "\u0000" + cell.field, k -> histogramOver(d, cell.field, stepList));
+        } catch (java.io.UncheckedIOException e) {
+            throw e.getCause();
+        }
+    }
+
+    /**
+     * The histogram of field {@code f} over {@code steps} of {@code d}, in two passes that keep one step in memory at a
+     * time: the range, then the counts.
+     */
+    private static Histogram histogramOver(Dataset d, String f, List<Integer> steps) {
+        try {
+            double lo = Double.POSITIVE_INFINITY;
+            double hi = Double.NEGATIVE_INFINITY;
+            List<Integer> shown = steps.stream().filter(s -> s >= 0 && s < d.steps()).toList();
+            for (int s : shown) {
+                Volume v = d.read(f, s, LoadProgress.NONE);
+                lo = Math.min(lo, v.min());
+                hi = Math.max(hi, v.max());
             }
-            Volume v = d.read(f, s, LoadProgress.NONE);
-            vs.add(v);
-            lo = Math.min(lo, v.min());
-            hi = Math.max(hi, v.max());
+            Histogram total = null;
+            for (int s : shown) {
+                Histogram h = Histogram.combined(List.of(d.read(f, s, LoadProgress.NONE)), lo, hi, 256);
+                total = total == null ? h : total.plus(h);
+            }
+            return total;
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
         }
-        return Histogram.combined(vs, lo, hi, 256);
     }
 
     private void checkCount(String option, List<Path> list, int nRows) {

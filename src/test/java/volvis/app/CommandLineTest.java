@@ -566,6 +566,52 @@ class CommandLineTest {
     }
 
     /**
+     * A figure whose heap holds the volume but not its gradient: the MIP cell is drawn (figure makes the gradient only
+     * for the cells that need it) and the 2D cell says, in red and once on stderr, that the gradient does not fit,
+     * naming the file; exit 0. (figure made every scene's gradient: no cell could be drawn.)
+     */
+    @Test
+    void aFigureMakesTheGradientOnlyForTheCellsThatNeedIt() throws Exception {
+        int n = 160;
+        byte[] head = ("NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + n + " " + n + " " + n + "\nencoding: raw\n\n")
+                .getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        byte[] data = new byte[n * n * n];
+        for (int i = 0; i < data.length; i++) {
+            data[i] = (byte) ((i * 7) ^ (i >> 9));
+        }
+        Path big = tmp.resolve("big.nrrd");
+        Files.write(big, head);
+        Files.write(big, data, java.nio.file.StandardOpenOption.APPEND);
+        Path png = tmp.resolve("two.png");
+        String javaCommand = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        // 32 MB: the volume's 16 MB as floats fit, its gradient's 23 MB beside it do not
+        Process p = new ProcessBuilder(javaCommand, "-Xmx32m", "-cp", System.getProperty("java.class.path"), "volvis.app.Main", "figure",
+                big.toString(), "--modes", "mip,tf2d", "--size", "32", "--out", png.toString()).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        String err = new String(p.getErrorStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).strip();
+        assertTrue(p.waitFor(120, java.util.concurrent.TimeUnit.SECONDS));
+        assertEquals(0, p.exitValue(), err);
+        assertTrue(err.startsWith("volvis: " + big + ": the gradient needs "), err);
+        assertEquals(1, err.lines().count(), err);
+        BufferedImage img = ImageIO.read(png.toFile());
+        int lit = 0;
+        int red = 0;
+        for (int y = img.getHeight() - 32; y < img.getHeight(); y++) {
+            for (int x = img.getWidth() - 64; x < img.getWidth(); x++) {
+                int rgb = img.getRGB(x, y);
+                boolean mip = x < img.getWidth() - 32;
+                if (mip) {
+                    assertFalse(isErrorRed(rgb), "the MIP cell is drawn, not an error");
+                    lit += (rgb & 0xFF) > 30 ? 1 : 0;
+                } else {
+                    red += isErrorRed(rgb) ? 1 : 0;
+                }
+            }
+        }
+        assertTrue(lit > 100, "the MIP cell's pixels: " + lit);
+        assertTrue(red > 10, "the 2D cell's error text: " + red);
+    }
+
+    /**
      * A body in RAS, rendered by render and by figure: its sagittal plane (x) is faced with superior up, as the window
      * shows it, so the superior half of a volume bright above and dark below is the image's upper half; DESIGN.md's
      * camera would show it from +x with anterior up, the bright half on one side.
