@@ -282,6 +282,8 @@ public final class MainWindow extends JFrame {
         p.controller.setWaitingListener(why -> {
             if (p == selected) {
                 status.setText(why);
+                // no frame is shown: the last one's timing and stage would say otherwise
+                timing.setText("no image");
             }
         });
         p.controller.setRequestListener(full -> {

@@ -148,15 +148,15 @@ final class RenderController implements AutoCloseable {
                 withdraw();
                 synchronized (this) {
                     generation++;
-                    if (shownVolume != d.volume()) {
-                        // not the last dataset's image under this one's box and label: an empty view until the gradient comes
-                        Dimension size = view.frameSize();
-                        VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
-                        int[] black = new int[size.width * size.height];
-                        java.util.Arrays.fill(black, 0xFF000000);
-                        view.draw(view.takeFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam));
-                        shownVolume = d.volume();
-                    }
+                    // an empty view until the gradient comes, or for good where it does not fit: not the last dataset's
+                    // image, nor the last mode's under this one's name; drawn with the camera of each request, so that the
+                    // box turns with a drag
+                    Dimension size = view.frameSize();
+                    VolumeView.ShownFrame cam = view.cameraForFrame(size.width, size.height);
+                    int[] black = new int[size.width * size.height];
+                    java.util.Arrays.fill(black, 0xFF000000);
+                    view.draw(view.takeFrame(new RenderResult(black, size.width, size.height, false, 0, 1), cam));
+                    shownVolume = d.volume();
                 }
                 requestListener.accept(false);
                 return;

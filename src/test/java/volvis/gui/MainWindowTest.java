@@ -1071,4 +1071,30 @@ class MainWindowTest {
         RenderResult r = awaitFullFrame();
         assertTrue(nonBlack(r) > 100, "the CT once its gradient is there");
     }
+
+    /**
+     * A switch to the 2D mode on the volume shown, whose gradient is still to come (or does not fit: the same path), empties
+     * the view and says there is no image, instead of leaving the last mode's picture under the new mode's name.
+     */
+    @Test
+    void switchingToAModeThatNeedsTheGradientEmptiesTheViewOfTheLastModesImage() throws Exception {
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.MIP));
+        Path file = TestData.dataset("fld/headsq-ct.fld");
+        java.util.concurrent.CountDownLatch hold = holdGradientWorker();
+        try {
+            GuiActionRunner.execute(() -> window.load(file));
+            GuiTestSupport.waitFor("the CT's MIP", 120, () -> status().startsWith("headsq-ct.fld loaded"), this::status);
+            RenderResult mip = awaitFullFrame();
+            assertTrue(nonBlack(mip) > 100, "the CT's MIP");
+            GuiActionRunner.execute(() -> window.setMode(RenderMode.TF2D));
+            GuiTestSupport.waitFor("an empty view, not the MIP", 10, () -> nonBlack(window.view.currentFrame().result()) == 0,
+                    () -> nonBlack(window.view.currentFrame().result()) + " pixels not black");
+            assertEquals("no image", GuiActionRunner.execute(() -> fixture.label("timing").text()));
+            assertTrue(status().startsWith("computing the gradient for 2D transfer function"), status());
+        } finally {
+            hold.countDown();
+        }
+        RenderResult r = awaitFullFrame();
+        assertTrue(nonBlack(r) > 100, "the 2D mode's image once the gradient is there");
+    }
 }
