@@ -59,6 +59,10 @@ final class BenchCommand implements Callable<Integer> {
         s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
         options.vet(scene, s, spec.commandLine().getErr());
+        String tooBig = volvis.io.Png.refusal(options.size, options.size);
+        if (tooBig != null) {
+            throw new java.io.IOException("--size " + options.size + ": " + tooBig);
+        }
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {

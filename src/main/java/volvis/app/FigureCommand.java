@@ -255,7 +255,14 @@ final class FigureCommand implements Callable<Integer> {
             rowLabel = Math.max(rowLabel, pfm.stringWidth(s) + 16);
         }
         pg.dispose();
-        BufferedImage grid = new BufferedImage(rowLabel + nCols * size, label + nRows * size, BufferedImage.TYPE_INT_RGB);
+        // the grid (4 bytes a pixel) and one cell's frame beside it, before either is made
+        long gridW = rowLabel + (long) nCols * size;
+        long gridH = label + (long) nRows * size;
+        String tooBig = volvis.volume.MemoryBudget.refusal(4 * gridW * gridH + volvis.io.Png.BYTES_PER_PIXEL * (long) size * size);
+        if (tooBig != null) {
+            throw new IOException("a " + gridW + " x " + gridH + " figure of " + nRows + " x " + nCols + " cells " + tooBig);
+        }
+        BufferedImage grid = new BufferedImage((int) gridW, (int) gridH, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = grid.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setColor(new Color(0x18, 0x18, 0x1c));

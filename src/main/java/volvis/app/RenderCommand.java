@@ -37,6 +37,10 @@ final class RenderCommand implements Callable<Integer> {
         }
         Scene scene = options.scene(s);
         options.vet(scene, s, spec.commandLine().getErr());
+        String tooBig = Png.refusal(options.size, options.size);
+        if (tooBig != null) {
+            throw new java.io.IOException("--size " + options.size + ": " + tooBig);
+        }
         volvis.render.Camera camera = options.camera(scene.volume(), 0);
         options.warnIfEdgeOn(scene.volume(), s, camera, spec.commandLine().getErr());
         RenderResult r;

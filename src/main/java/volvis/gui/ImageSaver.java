@@ -76,6 +76,12 @@ final class ImageSaver {
             MainWindow.reportError(parent, "Save image", "the size must lie between 1 and 16384 pixels a side");
             return;
         }
+        // before the file is asked for and the still rendered: a size the heap cannot hold is said as such
+        String tooBig = Png.refusal(w, h);
+        if (tooBig != null) {
+            MainWindow.reportError(parent, "Save image", tooBig);
+            return;
+        }
         Path out = chooseFile(baseName(d) + "-" + p.state.settings().mode().label() + ".png");
         if (out != null) {
             save(out, w, h);

@@ -11,6 +11,19 @@ public final class Png {
     private Png() {
     }
 
+    /** Bytes a pixel of an image holds while it is rendered and written: the frame, its first and last hit, the image written. */
+    public static final int BYTES_PER_PIXEL = 16;
+
+    /**
+     * Null if a {@code w} x {@code h} image can be rendered and written in the heap as it is, otherwise why not: "a 16384 x
+     * 16384 image needs 4.0 GB but the heap has 0.4 GB free (raise -Xmx or make it smaller)". Asked before rendering, so
+     * that a size too large for the heap is said as such, not as a fault of the data.
+     */
+    public static String refusal(long w, long h) {
+        String why = volvis.volume.MemoryBudget.refusal(BYTES_PER_PIXEL * w * h);
+        return why == null ? null : "a " + w + " x " + h + " image " + why.replace("(raise -Xmx)", "(raise -Xmx or make it smaller)");
+    }
+
     public static BufferedImage image(RenderResult r) {
         BufferedImage img = new BufferedImage(r.width(), r.height(), BufferedImage.TYPE_INT_RGB);
         img.setRGB(0, 0, r.width(), r.height(), r.argb(), 0, r.width());

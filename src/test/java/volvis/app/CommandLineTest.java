@@ -565,6 +565,32 @@ class CommandLineTest {
         }
     }
 
+    /** An image too large for the heap is refused before it is rendered, as the image's fault, not the data's. */
+    @Test
+    void anImageTooLargeForTheHeapIsSaidBeforeItIsRendered() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        String javaCommand = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        String[][] commands = {
+            {"render", head, "--size", "4096", "--out", tmp.resolve("big.png").toString()},
+            {"bench", head, "--size", "4096", "--frames", "1"},
+            {"figure", head, "--modes", "mip,slicer", "--size", "4096", "--out", tmp.resolve("big.png").toString()},
+        };
+        for (String[] command : commands) {
+            java.util.List<String> args = new java.util.ArrayList<>(List.of(javaCommand, "-Xmx48m", "-cp", System.getProperty("java.class.path"),
+                    "volvis.app.Main"));
+            args.addAll(List.of(command));
+            Process p = new ProcessBuilder(args).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+            String err = new String(p.getErrorStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8).strip();
+            assertTrue(p.waitFor(120, java.util.concurrent.TimeUnit.SECONDS));
+            assertEquals(1, p.exitValue(), err);
+            assertTrue(err.matches(command[0].equals("figure")
+                    ? "volvis: a \\d+ x \\d+ figure of 1 x 2 cells needs [\\d.]+ MB but the heap has [\\d.]+ MB free \\(raise -Xmx\\)"
+                    : "volvis: --size 4096: a 4096 x 4096 image needs 256\\.0 MB but the heap has [\\d.]+ MB free \\(raise -Xmx or make it smaller\\)"),
+                    command[0] + ": " + err);
+        }
+        assertFalse(Files.exists(tmp.resolve("big.png")));
+    }
+
     /**
      * A figure whose heap holds the volume but not its gradient: the MIP cell is drawn (figure makes the gradient only
      * for the cells that need it) and the 2D cell says, in red and once on stderr, that the gradient does not fit,

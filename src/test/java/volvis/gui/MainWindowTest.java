@@ -386,6 +386,21 @@ class MainWindowTest {
         fixture.label("dataset-name").requireText("built-in head phantom");
     }
 
+    /** Save image at a size the heap cannot hold says so before a file is asked for, instead of "Java heap space" after. */
+    @Test
+    void savingAnImageTooLargeForTheHeapSaysSoFirst() {
+        awaitFullFrame();
+        javax.swing.SwingUtilities.invokeLater(window::askSaveImage);
+        JOptionPaneFixture ask = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        ask.textBox().setText("16384 x 16384");
+        ask.okButton().click();
+        JOptionPaneFixture error = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        error.requireErrorMessage();
+        // the tests' heap is 3 GB: an image of 16384² needs 4 GB
+        error.requireMessage(java.util.regex.Pattern.compile("a 16384 x 16384 image needs 4\\.0 GB but the heap has .* free \\(raise -Xmx or make it smaller\\)"));
+        error.okButton().click();
+    }
+
     /** The next dialog starts in the folder the user went to in the Open dialog, also when the file there would not open. */
     @Test
     void theOpenDialogsFolderIsTheNextDialogsEvenWhenItsFileFails() throws IOException {
