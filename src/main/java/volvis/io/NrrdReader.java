@@ -503,8 +503,9 @@ public final class NrrdReader {
     }
 
     /**
-     * The axis that is not spatial, from the kinds (anything but domain or space) or a {@code none} in
-     * the space directions; -1 for a 3D file; for a 4D file that says nothing, the first axis.
+     * The axis that is not spatial, from the kinds (anything but domain, space, ??? or none), a {@code none} in the
+     * space directions, or the one axis whose kind is ??? or none beside three of domain or space; -1 for a 3D file;
+     * for a 4D file that says nothing, the first axis.
      */
     private static int nonSpatialAxis(Path file, int dim, String[] kinds, String[] directions) throws FileFormatException {
         List<Integer> found = new ArrayList<>();
@@ -531,6 +532,20 @@ public final class NrrdReader {
                     + " are both non-spatial: a 4D file needs three spatial axes");
         }
         if (found.isEmpty()) {
+            if (kinds != null) {
+                // three axes named spatial (domain or space) and one left unnamed (??? or none, as unu join and make
+                // write it): that one is the other axis
+                List<Integer> unnamed = new ArrayList<>();
+                for (int a = 0; a < dim; a++) {
+                    String k = kinds[a].toLowerCase(Locale.ROOT);
+                    if (!(k.equals("domain") || k.equals("space"))) {
+                        unnamed.add(a);
+                    }
+                }
+                if (unnamed.size() == 1) {
+                    return unnamed.get(0);
+                }
+            }
             if (directions != null) {
                 throw new FileFormatException(file, "space directions give four spatial axes: one of a 4D file's axes must be 'none'");
             }

@@ -889,6 +889,20 @@ class NrrdReaderTest {
         Path unsaid = attached("unsaid.nrrd", "dimension: 4\ntype: uchar\nsizes: 2 2 2 2\nencoding: raw\nkinds: ??? domain domain domain\n",
                 new byte[16]);
         assertEquals(3, NrrdReader.open(unsaid).fields().size(), "two components and their magnitude");
+        // three axes named spatial and the last left unnamed, as unu join -incr and unu make -k write it: the last is
+        // the other axis, and a last one gives time steps (it was taken as four components of a 2 x 2 x 3 grid)
+        float[] all = new float[8 * 3];
+        for (int i = 0; i < all.length; i++) {
+            all[i] = i;
+        }
+        for (String kinds : new String[] {"domain domain domain ???", "space space space none"}) {
+            Path last = attached("unnamed-last.nrrd", header("ushort", "raw", "little", "2 2 2 3", 4) + "kinds: " + kinds + "\n",
+                    samples(DataType.USHORT, ByteOrder.LITTLE_ENDIAN, all));
+            Dataset d = NrrdReader.open(last);
+            assertArrayEquals(new int[] {2, 2, 2}, d.read("ImageScalars", 0, LoadProgress.NONE).dims(), kinds);
+            assertEquals(3, d.steps(), kinds);
+            assertArrayEquals(java.util.Arrays.copyOfRange(all, 16, 24), d.read("ImageScalars", 2, LoadProgress.NONE).values(), kinds);
+        }
     }
 
     @Test
