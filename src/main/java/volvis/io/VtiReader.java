@@ -189,8 +189,18 @@ public final class VtiReader {
         try {
             // a Direction whose columns are not orthonormal (scaled, sheared) is taken as VTK takes it, world = origin
             // + D (i sx, j sy, k sz), and made a grid as the other formats' affines are (Grid.fromAffine)
-            double[] spacing = h.spacing;
-            double[] direction = h.direction;
+            double[] spacing = h.spacing.clone();
+            double[] direction = h.direction.clone();
+            // a negative spacing (older pipelines flipped an axis so) is VTK's: the points run the other way along that
+            // axis, which is its direction's column turned round with the spacing's size
+            for (int a = 0; a < 3; a++) {
+                if (spacing[a] < 0) {
+                    spacing[a] = -spacing[a];
+                    for (int r = 0; r < 3; r++) {
+                        direction[3 * r + a] = 0.0 - direction[3 * r + a];
+                    }
+                }
+            }
             if (!Grid.isOrthonormal(direction) && spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0) {
                 double[] linear = new double[9];
                 for (int r = 0; r < 3; r++) {

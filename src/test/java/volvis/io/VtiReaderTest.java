@@ -229,6 +229,28 @@ class VtiReaderTest {
         assertTrue(e.getMessage().startsWith(singular + ": "), e.getMessage());
     }
 
+    /**
+     * A negative spacing, as VTK reads it: the points of that axis run the other way (VTK: spacing (2, -3, 4), point
+     * (0, 2, 0) at y = 20 - 6 = 14), here as a positive spacing along that axis's direction turned round; a zero one is
+     * still refused.
+     */
+    @Test
+    void aNegativeSpacingRunsThatAxisTheOtherWayAsVtkPlacesIt() throws IOException {
+        VtiWriter w = new VtiWriter();
+        w.extent = new long[] {0, 3, 0, 2, 0, 1};
+        w.spacing = new double[] {2, -3, 4};
+        w.origin = new double[] {10, 20, 30};
+        w.add("a", DataType.BYTE, 1, ramp(24, 1, 0));
+        Grid g = VolumeIO.open(w.write(tmp.resolve("negative.vti"))).grid();
+        assertArrayEquals(new double[] {2, 3, 4}, g.spacing(), 0);
+        assertArrayEquals(new double[] {10, 14, 30}, g.worldFromVoxel(0, 2, 0), 1e-12);
+        assertArrayEquals(new double[] {16, 20, 34}, g.worldFromVoxel(3, 0, 1), 1e-12);
+        w.spacing = new double[] {2, 0, 4};
+        Path zero = w.write(tmp.resolve("zero.vti"));
+        IOException e = org.junit.jupiter.api.Assertions.assertThrows(IOException.class, () -> VolumeIO.open(zero));
+        assertTrue(e.getMessage().startsWith(zero + ": "), e.getMessage());
+    }
+
     private static float[] floats(double[] d) {
         float[] f = new float[d.length];
         for (int i = 0; i < d.length; i++) {
