@@ -53,6 +53,8 @@ public final class VtiReader {
 
     /** What the XML before the data says. */
     private static final class Header {
+        /** Point-data arrays of VTK types that hold no numbers to render (Bit, String), left out: "mask (Bit)". */
+        final List<String> skipped = new ArrayList<>();
         String type;
         ByteOrder order = ByteOrder.LITTLE_ENDIAN;
         int wordSize = 4;
@@ -170,7 +172,7 @@ public final class VtiReader {
         }
         if (h.pieces != 1) {
             throw new FileFormatException(file, h.pieces == 0 ? "the image data has no Piece" : "the image data has " + h.pieces
-                    + " pieces; VolVis reads one (as VTK's writers make)");
+                    + " pieces; VolVis reads files of one piece (VTK's writers' default)");
         }
         if (h.pieceExtent != null && !java.util.Arrays.equals(h.pieceExtent, h.wholeExtent)) {
             throw new FileFormatException(file, "the piece's Extent differs from the WholeExtent");
@@ -184,7 +186,8 @@ public final class VtiReader {
             throw new FileFormatException(file, "extent too large");
         }
         if (h.arrays.isEmpty()) {
-            throw new FileFormatException(file, "the image data has no point-data arrays");
+            throw new FileFormatException(file, h.skipped.isEmpty() ? "the image data has no point-data arrays"
+                    : "the image data has no point-data arrays of numbers, only " + String.join(", ", h.skipped));
         }
         try {
             // a Direction whose columns are not orthonormal (scaled, sheared) is taken as VTK takes it, world = origin
@@ -282,7 +285,12 @@ public final class VtiReader {
                     case "PointData" -> inPointData = true;
                     case "DataArray" -> {
                         if (inPointData && h.pieces == 1) {
-                            h.arrays.add(arrayInfo(file, r, h.arrays.size()));
+                            ArrayInfo info = arrayInfo(file, r, h.arrays.size() + h.skipped.size());
+                            if (info != null) {
+                                h.arrays.add(info);
+                            } else {
+                                h.skipped.add(attr(r, "Name") + " (" + attr(r, "type") + ")");
+                            }
                         }
                         depthInArray = 1;
                     }
@@ -349,6 +357,10 @@ public final class VtiReader {
             case "Float64", "Double" -> DataType.DOUBLE;
             default -> null;
         };
+        if (type == null && ("Bit".equals(t) || "String".equals(t))) {
+            // VTK's own types that hold no values to render (a bit mask, labels): left out, the file's other arrays read
+            return null;
+        }
         if (type == null) {
             throw new FileFormatException(file, "array '" + name + "' has unknown type '" + t
                     + "' (Int8 .. UInt64, Float32, Float64)");

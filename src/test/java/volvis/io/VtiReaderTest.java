@@ -251,6 +251,23 @@ class VtiReaderTest {
         assertTrue(e.getMessage().startsWith(zero + ": "), e.getMessage());
     }
 
+    /** A bit mask or a string array beside the numbers (as VTK writes them) is left out and the numbers read; alone, said. */
+    @Test
+    void anArrayOfBitsOrStringsIsLeftOutAndTheOthersRead() throws IOException {
+        String head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+                + "<ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 1 0 1 0 1\">\n<PointData>\n";
+        String mask = "<DataArray type=\"Bit\" Name=\"mask\" format=\"ascii\">1 0 1 0 1 0 1 0</DataArray>\n";
+        String tail = "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+        Path both = java.nio.file.Files.writeString(tmp.resolve("bits.vti"), head + mask
+                + "<DataArray type=\"Float32\" Name=\"s\" format=\"ascii\">0 1 2 3 4 5 6 7</DataArray>\n" + tail);
+        Dataset d = VolumeIO.open(both);
+        assertEquals(List.of("s"), d.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new float[] {0, 1, 2, 3, 4, 5, 6, 7}, d.read("s", 0, LoadProgress.NONE).values());
+        Path only = java.nio.file.Files.writeString(tmp.resolve("only-bits.vti"), head + mask + tail);
+        IOException e = org.junit.jupiter.api.Assertions.assertThrows(IOException.class, () -> VolumeIO.open(only));
+        assertEquals(only + ": the image data has no point-data arrays of numbers, only mask (Bit)", e.getMessage());
+    }
+
     private static float[] floats(double[] d) {
         float[] f = new float[d.length];
         for (int i = 0; i < d.length; i++) {
