@@ -287,9 +287,8 @@ public final class NiftiReader {
         if (nd < 1 || nd > 7) {
             throw new FileFormatException(file, "dim[0] = " + nd + " is out of range (1 to 7)");
         }
-        if (nd < 3) {
-            throw new FileFormatException(file, "dim[0] = " + nd + ": " + nd + "D images are not supported (3D, or 4D for time steps)");
-        }
+        // a 1D or 2D image is a line or a sheet of voxels, one voxel thick along the axes it lacks (its header's
+        // geometry is 3D whatever dim[0] says): a sheet draws as a plane, a line as the warning says
         long[] n = new long[8];
         for (int i = 1; i < 8; i++) {
             n[i] = i <= nd ? dim[i] : 1;

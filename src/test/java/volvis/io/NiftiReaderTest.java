@@ -624,7 +624,7 @@ class NiftiReaderTest {
     }
 
     @Test
-    void dimZeroRunsFromThreeToSeven() throws IOException {
+    void dimZeroRunsFromOneToSeven() throws IOException {
         Nii seven = new Nii();
         seven.dims(4, 3, 2, 1, 1, 1, 1);
         assertEquals(7, seven.dim[0]);
@@ -638,7 +638,9 @@ class NiftiReaderTest {
         assertHas(fault(write("zero0.nii", zero.file(new byte[96]))), "dim[0] = 0 is out of range (1 to 7)");
         Nii one = new Nii();
         one.dim = new long[] {1, 24, 1, 1, 1, 1, 1, 1};
-        assertHas(fault(write("one.nii", one.file(new byte[96]))), "dim[0] = 1: 1D images are not supported");
+        // a 1D image opens as a line of voxels, which the command line and the window say has nothing to draw
+        Dataset line = NiftiReader.open(write("one.nii", one.file(new byte[96])));
+        assertArrayEquals(new int[] {24, 1, 1}, line.grid().dims());
     }
 
     @Test
@@ -726,7 +728,7 @@ class NiftiReaderTest {
     }
 
     @Test
-    void unsupportedDatatypesAndDimensions() throws IOException {
+    void unsupportedDatatypesAndDimensionsAndATwoDImageAsASheet() throws IOException {
         Nii h = new Nii();
         h.datatype = 128;
         assertHas(fault(write("rgb.nii", h.file(new byte[72]))), "datatype 128 (RGB24) is not supported");
@@ -734,9 +736,11 @@ class NiftiReaderTest {
         assertHas(fault(write("complex.nii", h.file(new byte[192]))), "complex64");
         h.datatype = 3;
         assertHas(fault(write("odd.nii", h.file(new byte[192]))), "datatype 3 (not a NIfTI datatype)");
+        // a 2D image opens as a sheet one voxel thick (the README: a sheet draws as a plane)
         Nii flat = new Nii();
         flat.dims(4, 3);
-        assertHas(fault(write("flat.nii", flat.file(new byte[48]))), "dim[0] = 2", "2D images are not supported");
+        Dataset sheet = NiftiReader.open(write("flat.nii", flat.file(new byte[48])));
+        assertArrayEquals(new int[] {4, 3, 1}, sheet.read(sheet.fields().get(0).name(), 0, LoadProgress.NONE).dims());
         Nii six = new Nii();
         six.dims(2, 2, 1, 1, 1, 2);
         assertHas(fault(write("six.nii", six.file(new byte[64]))), "dim[6] = 2");
