@@ -333,6 +333,15 @@ public final class NrrdReader {
                 }
                 directionWords = d.toArray(new String[0]);
             }
+            double[] timeFromSpace = null;
+            if (dim == 4 && directionWords != null && spaceDimension(file, f) == 4) {
+                // as ITK writes any 4D image: a space of four dimensions, the time axis's direction (0, 0, 0, dt), the
+                // others' with no time part, and a 4D origin; read as three spatial axes and time
+                f = new java.util.HashMap<>(f);
+                kinds = kinds != null ? kinds.clone() : null;
+                directionWords = directionWords.clone();
+                timeFromSpace = timeAsAFourthSpaceDimension(file, f, kinds, directionWords);
+            }
             int other = nonSpatialAxis(file, dim, kinds, directionWords);
             Role role = Role.NONE;
             int extra = 1;
@@ -362,7 +371,12 @@ public final class NrrdReader {
             }
             Grid grid = NrrdReader.grid(file, f, dim, spatial, dims, directionWords);
             double[] times = new double[] {0};
-            if (role == Role.TIME_FIRST || role == Role.TIME_LAST) {
+            if (timeFromSpace != null) {
+                times = new double[extra];
+                for (int t = 0; t < extra; t++) {
+                    times[t] = timeFromSpace[0] + t * timeFromSpace[1];
+                }
+            } else if (role == Role.TIME_FIRST || role == Role.TIME_LAST) {
                 times = NrrdReader.times(file, f, dim, other, extra);
             }
             String name = f.containsKey("content") && !f.get("content").isBlank() ? f.get("content").trim()
@@ -500,6 +514,54 @@ public final class NrrdReader {
             case "hex" -> Encoding.HEX;
             default -> throw new FileFormatException(file, "unknown encoding '" + s + "' (raw, gzip, bzip2, ascii or hex)");
         };
+    }
+
+    /**
+     * Rewrites a 4D file in a space of four dimensions (ITK's way) as three spatial axes in a space of three and a time
+     * axis: {@code directions} (4-vectors) become the spatial axes' first three components and 'none' for the one axis
+     * whose direction is (0, 0, 0, dt); {@code kinds} (if any) name that axis time; {@code f}'s space origin and space
+     * dimension become 3D. Returns {time of the first step, dt}.
+     */
+    private static double[] timeAsAFourthSpaceDimension(Path file, Map<String, String> f, String[] kinds, String[] directions)
+            throws FileFormatException {
+        int time = -1;
+        double[][] v = new double[4][];
+        for (int a = 0; a < 4; a++) {
+            v[a] = vector(file, "space directions", directions[a], 4);
+            boolean timeOnly = v[a][0] == 0 && v[a][1] == 0 && v[a][2] == 0 && v[a][3] != 0;
+            if (timeOnly) {
+                if (time >= 0) {
+                    throw new FileFormatException(file, "space directions: axes " + (time + 1) + " and " + (a + 1) + " both run along time alone");
+                }
+                time = a;
+            }
+        }
+        if (time < 0) {
+            throw new FileFormatException(file, "space directions in a space of four dimensions: no axis runs along the fourth alone,"
+                    + " as a time axis (0, 0, 0, dt) does");
+        }
+        for (int a = 0; a < 4; a++) {
+            if (a != time) {
+                if (v[a][3] != 0) {
+                    throw new FileFormatException(file, "space directions: spatial axis " + (a + 1) + " has a time part (" + v[a][3] + ")");
+                }
+                directions[a] = "(" + v[a][0] + "," + v[a][1] + "," + v[a][2] + ")";
+            }
+        }
+        directions[time] = "none";
+        if (kinds != null) {
+            kinds[time] = "time";
+        }
+        double t0 = 0;
+        String o = f.get("spaceorigin");
+        if (o != null && !o.trim().equalsIgnoreCase("none")) {
+            double[] origin = vector(file, "space origin", o.trim(), 4);
+            t0 = origin[3];
+            f.put("spaceorigin", "(" + origin[0] + "," + origin[1] + "," + origin[2] + ")");
+        }
+        f.remove("space");
+        f.put("spacedimension", "3");
+        return new double[] {t0, v[time][3]};
     }
 
     /**

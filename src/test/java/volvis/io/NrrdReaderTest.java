@@ -905,6 +905,34 @@ class NrrdReaderTest {
         }
     }
 
+    /**
+     * A 4D image as ITK writes it (itk::NrrdImageIO): a space of four dimensions, four 4-vectors with time's (0, 0, 0, dt),
+     * every kind domain, a 4D origin. Read as three spatial axes and time steps from the origin's fourth number by dt; a
+     * file whose fourth dimension no axis runs along alone is refused, naming it.
+     */
+    @Test
+    void aFourDimensionalImageAsItkWritesItGivesTimeSteps() throws IOException {
+        float[] all = new float[8 * 3];
+        for (int i = 0; i < all.length; i++) {
+            all[i] = i;
+        }
+        Path itk = attached("itk4d.nrrd", header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
+                + "space directions: (2,0,0,0) (0,3,0,0) (0,0,4,0) (0,0,0,0.5)\nkinds: domain domain domain domain\n"
+                + "space origin: (1,2,3,10)\n", samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, all));
+        Dataset d = NrrdReader.open(itk);
+        assertEquals(List.of("ImageScalars"), d.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new double[] {10, 10.5, 11}, d.times(), 1e-12);
+        Volume step1 = d.read("ImageScalars", 1, LoadProgress.NONE);
+        assertArrayEquals(new int[] {2, 2, 2}, step1.dims());
+        assertArrayEquals(new double[] {2, 3, 4}, step1.spacing(), 0);
+        assertArrayEquals(new double[] {1, 2, 3}, step1.grid().worldFromVoxel(0, 0, 0), 0);
+        assertArrayEquals(java.util.Arrays.copyOfRange(all, 8, 16), step1.values());
+        faultAttached(header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
+                + "space directions: (2,0,0,0) (0,3,0,0) (0,0,4,0) (0,0,1,0.5)\n", "no axis runs along the fourth alone");
+        faultAttached(header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
+                + "space directions: (2,0,0,0.1) (0,3,0,0) (0,0,4,0) (0,0,0,0.5)\n", "spatial axis 1 has a time part");
+    }
+
     @Test
     void spaceDirectionsInASpaceOfTwoDimensionsAreRefusedAsSuch() throws IOException {
         faultAttached(header("uchar", "raw", null, "2 1 1") + "space dimension: 2\nspace directions: (1,0) (0,1) (1,1)\n",
