@@ -200,8 +200,9 @@ public final class MetaImageReader {
         }
         long ndims = integer(file, "NDims", required(file, k, "ndims", "NDims"));
         int nd = (int) Math.max(-1, Math.min(ndims, 99));
-        if (nd < 3) {
-            throw new FileFormatException(file, "NDims = " + ndims + ": " + ndims + "D images are not supported (3D, or 4D for time steps)");
+        if (nd < 2) {
+            throw new FileFormatException(file, "NDims = " + ndims + ": " + ndims + "D images are not supported (2D as a sheet, 3D, or 4D for"
+                    + " time steps)");
         }
         if (nd > 4) {
             throw new FileFormatException(file, "NDims = " + ndims + " is not supported (3D, or 4D for time steps)");
@@ -212,7 +213,8 @@ public final class MetaImageReader {
                 throw new FileFormatException(file, "DimSize " + (a + 1) + " = " + size[a] + " is too large");
             }
         }
-        int[] dims = {(int) size[0], (int) size[1], (int) size[2]};
+        // a 2D image is a sheet one voxel thick along z (spacing 1, at z = 0, its 2 x 2 matrix in the x-y plane)
+        int[] dims = {(int) size[0], (int) size[1], nd > 2 ? (int) size[2] : 1};
         FieldDecoder.voxelCount(file, dims[0], dims[1], dims[2]);
         long steps = nd == 4 ? size[3] : 1;
         if (steps < 1 || steps > MAX_STEPS) {
@@ -221,6 +223,9 @@ public final class MetaImageReader {
         String sp = k.containsKey("elementspacing") ? "elementspacing" : k.containsKey("elementsize") ? "elementsize" : null;
         double[] spacing = sp != null ? numbers(file, sp.equals("elementspacing") ? "ElementSpacing" : "ElementSize", k.get(sp), nd)
                 : new double[] {1, 1, 1, 0};
+        if (spacing.length == 2) {
+            spacing = new double[] {spacing[0], spacing[1], 1};
+        }
         for (int a = 0; a < 3; a++) {
             if (!(spacing[a] > 0)) {
                 throw new FileFormatException(file, (sp.equals("elementspacing") ? "ElementSpacing" : "ElementSize") + " " + (a + 1)
@@ -229,13 +234,16 @@ public final class MetaImageReader {
         }
         String off = first(k, "offset", "position", "origin");
         double[] origin = off != null ? numbers(file, "Offset", k.get(off), nd) : new double[nd];
+        if (origin.length == 2) {
+            origin = new double[] {origin[0], origin[1], 0};
+        }
         String rot = first(k, "transformmatrix", "rotation", "orientation");
         double[] m = rot != null ? numbers(file, "TransformMatrix", k.get(rot), nd * nd) : null;
         double[] linear = new double[9];
         for (int a = 0; a < 3; a++) {
             for (int r = 0; r < 3; r++) {
                 // ITK's MetaImageIO: numbers a*N .. a*N+2 are the direction of axis a, a column of D
-                double d = m != null ? m[a * nd + r] : (a == r ? 1 : 0);
+                double d = m != null && a < nd && r < nd ? m[a * nd + r] : (a == r ? 1 : 0);
                 linear[3 * r + a] = d * spacing[a];
             }
         }

@@ -559,8 +559,8 @@ class MetaImageReaderTest {
                 "m.mhd", "missing data file 'nothere.raw'");
         assertHas(fault(write("p.mhd", ascii(DIMS + "ElementType = MET_FLOAT\nElementDataFile = gone%02d.raw 1 2 1\n"))),
                 "p.mhd", "missing data file 'gone01.raw'");
-        assertHas(fault(write("two.mha", ascii("NDims = 2\nDimSize = 4 3\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), new byte[48])),
-                "two.mha", "2D images are not supported");
+        assertHas(fault(write("one.mha", ascii("NDims = 1\nDimSize = 4\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), new byte[16])),
+                "one.mha", "1D images are not supported");
         assertHas(fault(write("wrap.mha", ascii("NDims = 4294967299\nDimSize = 4 3 2\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n"),
                 new byte[96])), "wrap.mha", "NDims = 4294967299 is not supported");
         assertHas(fault(write("many.mhd", ascii("NDims = 3\nDimSize = 1 1 2000000000\nElementType = MET_UCHAR\n"
@@ -731,5 +731,30 @@ class MetaImageReaderTest {
         Path f = write("hs.mhd", ascii(DIMS + "HeaderSize = 10\nElementType = MET_UCHAR\nElementDataFile = LIST\nh1.raw\nh2.raw\n"));
         assertEquals(f + ": data file " + tmp.resolve("h2.raw").toAbsolutePath() + ": truncated data: the header needs 12 bytes from offset 10, found 5",
                 fault(f));
+    }
+    /**
+     * A 2D image (NDims = 2) opens as a sheet one voxel thick along z: its spacing, offset and 2 x 2 matrix in the x-y plane,
+     * spacing 1 and z = 0 for the axis it lacks (the README: a sheet draws as a plane).
+     */
+    @Test
+    void aTwoDimensionalImageOpensAsASheet() throws IOException {
+        float[] v = new float[12];
+        for (int i = 0; i < v.length; i++) {
+            v[i] = i;
+        }
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.allocate(48).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        for (float x : v) {
+            b.putFloat(x);
+        }
+        Path f = write("two.mha", ascii("NDims = 2\nDimSize = 4 3\nElementSpacing = 0.5 2\nOffset = 10 20\nTransformMatrix = 0 1 -1 0\n"
+                + "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), b.array());
+        Dataset d = MetaImageReader.open(f);
+        Volume sheet = d.read(d.fields().get(0).name(), 0, LoadProgress.NONE);
+        assertArrayEquals(new int[] {4, 3, 1}, sheet.dims());
+        assertArrayEquals(v, sheet.values());
+        // axis 0 along world +y (0.5 a step), axis 1 along world -x (2 a step)
+        assertArrayEquals(new double[] {10, 20, 0}, sheet.grid().worldFromVoxel(0, 0, 0), 1e-12);
+        assertArrayEquals(new double[] {10, 21.5, 0}, sheet.grid().worldFromVoxel(3, 0, 0), 1e-12);
+        assertArrayEquals(new double[] {6, 20, 0}, sheet.grid().worldFromVoxel(0, 2, 0), 1e-12);
     }
 }
