@@ -64,8 +64,9 @@ public final class Png {
         }
         if (java.nio.file.Files.exists(file) && !java.nio.file.Files.isRegularFile(file)) {
             // a device or a pipe (/dev/stdout for a script's pipe): written as it is, never replaced by a file
-            try (javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(
-                    new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file)))) {
+            // the image stream leaves its destination open when it closes: the device's stream is closed here
+            try (java.io.OutputStream device = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file));
+                 javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(device)) {
                 encoder.encode(img, out);
             } catch (IOException e) {
                 throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);

@@ -184,6 +184,10 @@ class ColourLegendTest {
             int[] foot = bounds(img, text, box[0], mid + 1, bar[0] - 1, box[3]);
             assertTrue(top != null && foot != null, at + "a value at the bar's head and one at its foot");
             assertTrue(top[1] <= bar[1] + 2 && foot[3] >= bar[3] - 4, at + "level with the bar's ends");
+            assertTrue(top[1] >= bar[1] - 1 && foot[3] <= bar[3] + 1, at + "and not beyond them");
+            for (int[] t : new int[][] {top, foot}) {
+                assertTrue(t[0] >= box[0] + 3 - 1 && t[0] <= box[0] + 3 + 2, at + "text starts a pad into the box: " + t[0] + " in " + box[0]);
+            }
             if (w == 128) {
                 int covered = (box[2] - box[0] + 1) * (box[3] - box[1] + 1);
                 assertTrue(covered < w * h / 10, at + "covers " + covered + " of " + w * h + " pixels");
@@ -355,11 +359,28 @@ class ColourLegendTest {
         try (java.util.stream.Stream<Path> files = java.nio.file.Files.list(tmp)) {
             assertEquals(1, files.count(), "and leaves no part either");
         }
-        // a device (a script's /dev/stdout) is written to, not replaced by a file of that name
-        Path device = Path.of("/dev/null");
-        if (java.nio.file.Files.exists(device)) {
-            Png.write(second, device);
-            assertFalse(java.nio.file.Files.isRegularFile(device), "/dev/null is still a device");
+        // a pipe (a script's /dev/stdout) carries the image itself and is not replaced by a file of that name (a pipe in
+        // the test's folder: a fault here must not replace a device of the machine's)
+        Path fifo = tmp.resolve("pipe.png");
+        Process mk;
+        try {
+            mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        } catch (java.io.IOException noMkfifo) {
+            return;
         }
+        if (mk.waitFor() != 0 || !java.nio.file.Files.exists(fifo)) {
+            return;
+        }
+        java.util.concurrent.CompletableFuture<byte[]> read = java.util.concurrent.CompletableFuture.supplyAsync(() -> {
+            try {
+                return java.nio.file.Files.readAllBytes(fifo);
+            } catch (java.io.IOException failed) {
+                throw new java.io.UncheckedIOException(failed);
+            }
+        });
+        Png.write(second, fifo);
+        BufferedImage piped = ImageIO.read(new java.io.ByteArrayInputStream(read.get(20, java.util.concurrent.TimeUnit.SECONDS)));
+        assertEquals(0xFF123456, piped.getRGB(1, 1), "the image through the pipe");
+        assertFalse(java.nio.file.Files.isRegularFile(fifo), "the pipe is still a pipe");
     }
 }
