@@ -746,8 +746,15 @@ class MetaImageReaderTest {
         for (float x : v) {
             b.putFloat(x);
         }
-        Path f = write("two.mha", ascii("NDims = 2\nDimSize = 4 3\nElementSpacing = 0.5 2\nOffset = 10 20\nTransformMatrix = 0 1 -1 0\n"
-                + "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"), b.array());
+        Path f = write("two.mha", ascii("""
+                NDims = 2
+                DimSize = 4 3
+                ElementSpacing = 0.5 2
+                Offset = 10 20
+                TransformMatrix = 0 1 -1 0
+                ElementType = MET_FLOAT
+                ElementDataFile = LOCAL
+                """), b.array());
         Dataset d = MetaImageReader.open(f);
         Volume sheet = d.read(d.fields().get(0).name(), 0, LoadProgress.NONE);
         assertArrayEquals(new int[] {4, 3, 1}, sheet.dims());

@@ -254,8 +254,13 @@ class VtiReaderTest {
     /** A bit mask or a string array beside the numbers (as VTK writes them) is left out and the numbers read; alone, said. */
     @Test
     void anArrayOfBitsOrStringsIsLeftOutAndTheOthersRead() throws IOException {
-        String head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-                + "<ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 1 0 1 0 1\">\n<PointData>\n";
+        String head = """
+                <?xml version="1.0"?>
+                <VTKFile type="ImageData" version="1.0" byte_order="LittleEndian">
+                <ImageData WholeExtent="0 1 0 1 0 1" Origin="0 0 0" Spacing="1 1 1">
+                <Piece Extent="0 1 0 1 0 1">
+                <PointData>
+                """;
         String mask = "<DataArray type=\"Bit\" Name=\"mask\" format=\"ascii\">1 0 1 0 1 0 1 0</DataArray>\n";
         String tail = "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
         Path both = java.nio.file.Files.writeString(tmp.resolve("bits.vti"), head + mask
