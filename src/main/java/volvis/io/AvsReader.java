@@ -108,7 +108,7 @@ public final class AvsReader {
                     + Math.min(size, MAX_HEADER_BYTES) + " bytes");
         }
         Header h = parseHeader(file, new String(head, 0, cut, StandardCharsets.ISO_8859_1));
-        return new Header(h.dims, h.type, h.spacing, h.origin, h.label, cut + 2);
+        return new Header(h.dims, h.type, h.order, h.spacing, h.origin, h.label, cut + 2);
     }
 
     public static Volume read(Path file, LoadProgress progress) throws IOException {
@@ -132,7 +132,7 @@ public final class AvsReader {
             }
             float[] values = FieldDecoder.allocate(file, grid);
             ch.position(cut + 2);
-            long got = SampleDecoder.decode(ch, h.type, ByteOrder.LITTLE_ENDIAN, values, progress);
+            long got = SampleDecoder.decode(ch, h.type, h.order, values, progress);
             if (got < expected) {
                 throw new FileFormatException(file, "truncated data: expected " + expected + " bytes, found " + got);
             }
@@ -160,7 +160,7 @@ public final class AvsReader {
         return -1;
     }
 
-    private record Header(int[] dims, DataType type, double[] spacing, double[] origin, String label, long dataStart) {
+    private record Header(int[] dims, DataType type, ByteOrder order, double[] spacing, double[] origin, String label, long dataStart) {
     }
 
     private static Header parseHeader(Path file, String text) throws FileFormatException {
@@ -228,9 +228,19 @@ public final class AvsReader {
         if (data == null) {
             throw new FileFormatException(file, "missing data type (data=byte|short|ushort|int|float)");
         }
-        DataType type = DataType.fromLabel(data.toLowerCase(Locale.ROOT));
+        String d = data.toLowerCase(Locale.ROOT);
+        // AVS's own names too: integer and double, and the xdr_ types, which are big-endian (XDR); the rest little-endian,
+        // as the course's files are
+        ByteOrder order = d.startsWith("xdr_") ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
+        String bare = d.startsWith("xdr_") ? d.substring(4) : d;
+        DataType type = switch (bare) {
+            case "integer" -> DataType.INT;
+            case "double" -> DataType.DOUBLE;
+            default -> DataType.fromLabel(bare);
+        };
         if (type == null) {
-            throw new FileFormatException(file, "unknown data type '" + data + "' (known: byte, short, ushort, int, float)");
+            throw new FileFormatException(file, "unknown data type '" + data + "' (known: byte, short, ushort, int or integer, float,"
+                    + " double, and xdr_ of these for big-endian data)");
         }
         String field = kv.getOrDefault("field", "uniform");
         if (!field.equals("uniform")) {
@@ -257,7 +267,7 @@ public final class AvsReader {
                 }
             }
         }
-        return new Header(dims, type, spacing, origin, kv.get("label"), -1);
+        return new Header(dims, type, order, spacing, origin, kv.get("label"), -1);
     }
 
     private static double[] parseTriple(Path file, String key, String s) throws FileFormatException {

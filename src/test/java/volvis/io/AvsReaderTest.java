@@ -200,8 +200,35 @@ class AvsReaderTest {
 
     @Test
     void unknownDataType() throws IOException {
-        assertEquals("unknown data type 'double' (known: byte, short, ushort, int, float)",
-                message(avs(header(with("data", "data=double")), new byte[64])));
+        assertEquals("unknown data type 'complex' (known: byte, short, ushort, int or integer, float, double, and xdr_ of these for"
+                + " big-endian data)", message(avs(header(with("data", "data=complex")), new byte[64])));
+    }
+
+    /** AVS's own type names: integer and double little-endian, as the course's files are; the xdr_ types big-endian (XDR). */
+    @Test
+    void avsOwnTypeNamesAndTheXdrTypesInTheirByteOrder() throws IOException {
+        float[] want = {1, -2, 3, 40000, 5.5f, 6, -7, 8};
+        String[][] cases = {{"integer", "int"}, {"double", "double"}, {"xdr_integer", "int"}, {"xdr_float", "float"}, {"xdr_double", "double"},
+            {"xdr_short", "short"}};
+        for (String[] c : cases) {
+            boolean big = c[0].startsWith("xdr_");
+            int bytes = c[1].equals("double") ? 8 : c[1].equals("short") ? 2 : 4;
+            java.nio.ByteBuffer b = java.nio.ByteBuffer.allocate(8 * bytes).order(big ? java.nio.ByteOrder.BIG_ENDIAN : java.nio.ByteOrder.LITTLE_ENDIAN);
+            float[] expect = want.clone();
+            for (int i = 0; i < 8; i++) {
+                switch (c[1]) {
+                    case "int" -> b.putInt((int) want[i]);
+                    case "short" -> b.putShort((short) (expect[i] = (short) want[i]));
+                    case "float" -> b.putFloat(want[i]);
+                    default -> b.putDouble(want[i]);
+                }
+                if (c[1].equals("int")) {
+                    expect[i] = (int) want[i];
+                }
+            }
+            Volume v = VolumeIO.read(avs(header(with("data", "data=" + c[0])), b.array()));
+            assertArrayEquals(expect, v.values(), c[0]);
+        }
     }
 
     @Test
