@@ -49,10 +49,12 @@ public final class Png {
 
     /**
      * {@code img} as {@code file}, whole or not at all: encoded into a new file beside it, which then takes its name, so that
-     * a write that fails part way (a full disk) leaves no broken image and an older image of that name as it was. The
-     * stream is ours, on that file: ImageIO's own stream over an output stream caches in a temporary file of its own,
-     * whose failure on a full disk it reports as a stack trace from a thread of its own. A device or a pipe is written
-     * as it is.
+     * a write that fails part way (a full disk) leaves no broken image and an older image of that name as it was. The new
+     * file is made with the user's default permissions, and an older image's are kept. A link is followed: its target is
+     * replaced so, and the link stays. Written as it is, through its name, is anything else: a device or a pipe
+     * (/dev/stdout, a link to one), and a file in a folder where no new file may be made. The stream is ours, on that
+     * file: ImageIO's own stream over an output stream caches in a temporary file of its own, whose failure on a full disk
+     * it reports as a stack trace from a thread of its own.
      */
     static void write(BufferedImage img, Path file, Encoder encoder) throws IOException {
         Path parent = file.toAbsolutePath().getParent();
@@ -62,28 +64,45 @@ public final class Png {
         if (java.nio.file.Files.isDirectory(file)) {
             throw new IOException(file + ": is a folder; give a file name for the image");
         }
-        if (java.nio.file.Files.exists(file) && !java.nio.file.Files.isRegularFile(file)) {
-            // a device or a pipe (/dev/stdout for a script's pipe): written as it is, never replaced by a file
-            // the image stream leaves its destination open when it closes: the device's stream is closed here
-            try (java.io.OutputStream device = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file));
-                 javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(device)) {
-                encoder.encode(img, out);
+        // the file the name stands for: a link's target, or none where the link leads to no file (/proc/self/fd/1 of a pipe)
+        Path target = file;
+        if (java.nio.file.Files.isSymbolicLink(file)) {
+            try {
+                target = file.toRealPath();
             } catch (IOException e) {
-                throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+                target = null;
             }
+        }
+        if (target == null || (java.nio.file.Files.exists(target) && !java.nio.file.Files.isRegularFile(target))) {
+            writeThrough(img, file, encoder);
             return;
         }
-        Path part = null;
+        Path part;
         try {
-            part = java.nio.file.Files.createTempFile(parent, "." + file.getFileName(), ".part");
+            part = newPart(target);
+        } catch (java.nio.file.AccessDeniedException e) {
+            // a folder that takes no new file (the image itself may still be writable): written in place
+            writeThrough(img, file, encoder);
+            return;
+        } catch (IOException e) {
+            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+        }
+        try {
             try (javax.imageio.stream.FileImageOutputStream out = new javax.imageio.stream.FileImageOutputStream(part.toFile())) {
                 encoder.encode(img, out);
             }
+            if (java.nio.file.Files.exists(target)) {
+                try {
+                    java.nio.file.Files.setPosixFilePermissions(part, java.nio.file.Files.getPosixFilePermissions(target));
+                } catch (UnsupportedOperationException e) {
+                    // no POSIX permissions here: the new file's stand
+                }
+            }
             try {
-                java.nio.file.Files.move(part, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+                java.nio.file.Files.move(part, target, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
                         java.nio.file.StandardCopyOption.ATOMIC_MOVE);
             } catch (java.nio.file.AtomicMoveNotSupportedException e) {
-                java.nio.file.Files.move(part, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+                java.nio.file.Files.move(part, target, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
             }
             part = null;
         } catch (java.nio.file.AccessDeniedException e) {
@@ -94,6 +113,39 @@ public final class Png {
             if (part != null) {
                 java.nio.file.Files.deleteIfExists(part);
             }
+        }
+    }
+
+    /**
+     * A new empty file beside {@code target}, hidden and named after it (its first 32 characters, so that a long name
+     * still leaves room), with the permissions a new file of the user's gets.
+     */
+    private static Path newPart(Path target) throws IOException {
+        String name = target.getFileName().toString();
+        String stem = "." + (name.length() > 32 ? name.substring(0, 32) : name) + ".";
+        Path dir = target.toAbsolutePath().getParent();
+        for (int attempt = 0; ; attempt++) {
+            Path part = dir.resolve(stem + Long.toHexString(java.util.concurrent.ThreadLocalRandom.current().nextLong()) + ".part");
+            try {
+                return java.nio.file.Files.createFile(part);
+            } catch (java.nio.file.FileAlreadyExistsException e) {
+                if (attempt > 8) {
+                    throw e;
+                }
+            }
+        }
+    }
+
+    /** {@code img} written through {@code file}'s name as it is (a device, a pipe, a file in a folder that takes no new one). */
+    private static void writeThrough(BufferedImage img, Path file, Encoder encoder) throws IOException {
+        // the image stream leaves its destination open when it closes: the destination's stream is closed here
+        try (java.io.OutputStream device = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file));
+             javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(device)) {
+            encoder.encode(img, out);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new IOException(file + ": cannot write: permission denied", e);
+        } catch (IOException e) {
+            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
         }
     }
 }

@@ -383,4 +383,39 @@ class ColourLegendTest {
         assertEquals(0xFF123456, piped.getRGB(1, 1), "the image through the pipe");
         assertFalse(java.nio.file.Files.isRegularFile(fifo), "the pipe is still a pipe");
     }
+    /**
+     * What a user's file keeps when an image replaces it: a link stays a link (its target gets the image), an older
+     * image's permissions stay, a new image gets the permissions of a new file of the user's, and a long name still takes
+     * its image (the file beside it is named after only its start).
+     */
+    @Test
+    void anImageReplacingAFileKeepsItsLinkAndPermissionsAndALongNameIsTaken() throws Exception {
+        RenderResult img = new RenderResult(new int[] {0xFF102030, 0xFF405060, 0xFF708090, 0xFFA0B0C0}, 2, 2, false, 0, 1);
+        Path target = tmp.resolve("target.png");
+        Png.write(img, target);
+        Path link = java.nio.file.Files.createSymbolicLink(tmp.resolve("link.png"), target);
+        RenderResult other = new RenderResult(new int[] {0xFF000000, 0xFF000000, 0xFF000000, 0xFF00FF00}, 2, 2, false, 0, 1);
+        Png.write(other, link);
+        assertTrue(java.nio.file.Files.isSymbolicLink(link), "the link is still a link");
+        assertEquals(0xFF00FF00, ImageIO.read(target.toFile()).getRGB(1, 1), "its target has the image");
+        boolean posix = java.nio.file.FileSystems.getDefault().supportedFileAttributeViews().contains("posix");
+        if (posix) {
+            java.util.Set<java.nio.file.attribute.PosixFilePermission> kept = java.nio.file.attribute.PosixFilePermissions.fromString("rw-r-----");
+            java.nio.file.Files.setPosixFilePermissions(target, kept);
+            Png.write(img, target);
+            assertEquals(kept, java.nio.file.Files.getPosixFilePermissions(target), "an older image's permissions");
+            Path fresh = tmp.resolve("fresh.png");
+            Png.write(img, fresh);
+            Path plain = java.nio.file.Files.createFile(tmp.resolve("plain.txt"));
+            assertEquals(java.nio.file.Files.getPosixFilePermissions(plain), java.nio.file.Files.getPosixFilePermissions(fresh),
+                    "a new image's are a new file's");
+            java.nio.file.Files.delete(plain);
+        }
+        Path longName = tmp.resolve("a".repeat(240) + ".png");
+        Png.write(img, longName);
+        assertEquals(0xFFA0B0C0, ImageIO.read(longName.toFile()).getRGB(1, 1), "a long name");
+        try (java.util.stream.Stream<Path> files = java.nio.file.Files.list(tmp)) {
+            assertTrue(files.noneMatch(f -> f.getFileName().toString().endsWith(".part")), "no part left");
+        }
+    }
 }
