@@ -351,7 +351,7 @@ public final class NrrdReader {
                     throw new FileFormatException(file, "axis " + (other + 1) + " is not spatial: only the first or the last axis of a 4D file may be");
                 }
                 String kind = kinds == null ? "???" : kinds[other].toLowerCase(Locale.ROOT);
-                boolean time = kind.equals("time") || (other == 3 && (kind.equals("???") || kind.equals("none")));
+                boolean time = timeFromSpace != null || kind.equals("time") || (other == 3 && (kind.equals("???") || kind.equals("none")));
                 role = other == 0 ? (time ? Role.TIME_FIRST : Role.COMPONENTS_FIRST) : (time ? Role.TIME_LAST : Role.COMPONENTS_LAST);
                 long limit = time ? MAX_STEPS : MAX_COMPONENTS;
                 if (sizes[other] > limit) {

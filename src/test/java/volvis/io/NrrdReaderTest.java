@@ -927,6 +927,12 @@ class NrrdReaderTest {
         assertArrayEquals(new double[] {2, 3, 4}, step1.spacing(), 0);
         assertArrayEquals(new double[] {1, 2, 3}, step1.grid().worldFromVoxel(0, 0, 0), 0);
         assertArrayEquals(java.util.Arrays.copyOfRange(all, 8, 16), step1.values());
+        // time first and no kinds: still time steps, not components
+        Path first = attached("itk4d-first.nrrd", header("short", "raw", "little", "3 2 2 2", 4) + "space dimension: 4\n"
+                + "space directions: (0,0,0,2) (1,0,0,0) (0,1,0,0) (0,0,1,0)\n", samples(DataType.SHORT, ByteOrder.LITTLE_ENDIAN, all));
+        Dataset df = NrrdReader.open(first);
+        assertEquals(List.of("ImageScalars"), df.fields().stream().map(FieldInfo::name).toList());
+        assertArrayEquals(new double[] {0, 2, 4}, df.times(), 1e-12);
         faultAttached(header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
                 + "space directions: (2,0,0,0) (0,3,0,0) (0,0,4,0) (0,0,1,0.5)\n", "no axis runs along the fourth alone");
         faultAttached(header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
