@@ -278,7 +278,8 @@ final class RenderOptions {
     static Camera camera(Volume v, boolean slicer, volvis.render.Slice slice, Double azimuth, Double elevation, double extraAzimuth,
             String frame) {
         // the window's reset view: a body in RAS or LPS from the front, superior up; else DESIGN.md's camera
-        double[] home = Camera.home(frame);
+        // a sheet (a 2D image) face on (Camera.home)
+        double[] home = Camera.home(frame, v);
         double[] normal = azimuth == null && elevation == null && slicer ? slice.axis().worldDirection(v) : null;
         if (normal != null) {
             return Camera.facing(v, turned(Camera.planeSide(normal, frame), extraAzimuth, home), 1.0, home);

@@ -124,7 +124,8 @@ final class ViewCamera {
      * +y, so the eye is on +y; "LPS": anterior is −y. Other frames or null: DESIGN.md's camera.
      */
     void resetFacing(Volume v, String frame) {
-        home = Camera.home(frame);
+        // a sheet (a 2D image) face on (Camera.home)
+        home = Camera.home(frame, v);
         this.frame = frame;
         reset(v);
     }

@@ -365,6 +365,29 @@ public final class NiftiReader {
         };
     }
 
+    /**
+     * A 2D image's sform often leaves its third column zero (no third axis to place): for an axis one voxel thick whose
+     * column is zero, the unit normal of the other two, times its pixdim (or 1), so that the sheet is placed as given.
+     */
+    private static void sheetAxis(double[] linear, int[] dims, double[] pixdim) {
+        for (int a = 0; a < 3; a++) {
+            if (dims[a] == 1 && linear[a] == 0 && linear[3 + a] == 0 && linear[6 + a] == 0) {
+                int p = (a + 1) % 3;
+                int q = (a + 2) % 3;
+                double[] n = {linear[3 + p] * linear[6 + q] - linear[6 + p] * linear[3 + q],
+                    linear[6 + p] * linear[q] - linear[p] * linear[6 + q],
+                    linear[p] * linear[3 + q] - linear[3 + p] * linear[q]};
+                double len = Math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+                if (len > 0) {
+                    double s = size(pixdim[a + 1]) / len;
+                    linear[a] = n[0] * s;
+                    linear[3 + a] = n[1] * s;
+                    linear[6 + a] = n[2] * s;
+                }
+            }
+        }
+    }
+
     /** pixdim as nifti1_io reads a voxel size: a value that is not positive counts as 1. */
     private static double size(double p) {
         return p > 0 && Double.isFinite(p) ? p : 1;
@@ -375,6 +398,7 @@ public final class NiftiReader {
         try {
             if (sformCode > 0) {
                 double[] linear = {srow[0], srow[1], srow[2], srow[4], srow[5], srow[6], srow[8], srow[9], srow[10]};
+                sheetAxis(linear, dims, pixdim);
                 return Grid.fromAffine(dims, linear, new double[] {srow[3], srow[7], srow[11]});
             }
             double[] spacing = {size(pixdim[1]), size(pixdim[2]), size(pixdim[3])};

@@ -98,6 +98,48 @@ public final class Camera {
     }
 
     /**
+     * {@link #home(String)} for {@code v}: a sheet, one voxel thick along one axis (a 2D image), is seen face on from the
+     * side {@link #planeSide} gives, with the up of {@link #upFor}, where the frame's reset view would see it edge on or
+     * at a slant; otherwise, and for a sheet the reset view already faces, the frame's reset view unchanged.
+     */
+    public static double[] home(String frame, Volume v) {
+        double[] h = home(frame);
+        double[] n = sheetNormal(v);
+        if (n == null) {
+            return h;
+        }
+        double[] b = planeSide(n, frame);
+        double len = Math.sqrt(dot(b, b));
+        b = new double[] {b[0] / len, b[1] / len, b[2] / len};
+        double[] homeBack = {h[6], h[7], h[8]};
+        if (dot(b, homeBack) > 0.999999) {
+            return h;
+        }
+        double[] up = upFor(b, new double[] {h[3], h[4], h[5]}, homeBack);
+        double[] right = cross(up, b);
+        return new double[] {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
+    }
+
+    /** The world direction of the one axis along which {@code v} is a single voxel thick (a sheet), or null. */
+    static double[] sheetNormal(Volume v) {
+        int[] d = {v.nx(), v.ny(), v.nz()};
+        int flat = -1;
+        for (int a = 0; a < 3; a++) {
+            if (d[a] == 1) {
+                if (flat >= 0) {
+                    return null;
+                }
+                flat = a;
+            }
+        }
+        if (flat < 0) {
+            return null;
+        }
+        double[] m = v.direction();
+        return new double[] {m[flat], m[3 + flat], m[6 + flat]};
+    }
+
+    /**
      * The side a slice plane of normal {@code normal} (a world direction) is seen from: {@code normal} itself, the + side
      * of its grid axis, unless the body's world frame is "RAS" or "LPS"; then the side a radiologist sees that plane
      * from, whichever way the file stores its axes. A plane across left and right (sagittal) from the patient's left,

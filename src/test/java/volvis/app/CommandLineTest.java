@@ -565,6 +565,38 @@ class CommandLineTest {
         }
     }
 
+    /**
+     * A 2D image of a body (a MetaImage in LPS, a sheet across z) is seen face on, from the feet as an axial plane is, in
+     * every mode's default view; the body's front view would see it edge on and draw nothing. Without a frame, a sheet
+     * across y is faced too (from +y), and one across z keeps DESIGN.md's camera.
+     */
+    @Test
+    void aTwoDimensionalImageIsSeenFaceOn() throws Exception {
+        byte[] data = new byte[40 * 30];
+        java.util.Arrays.fill(data, (byte) 200);
+        for (String[] c : new String[][] {{"AnatomicalOrientation = RAI\n", "40 30", "2"}, {"", "40 1 30", "3"}}) {
+            Path raw = Files.write(tmp.resolve("sheet.raw"), data);
+            Path mhd = Files.writeString(tmp.resolve("sheet.mhd"), "NDims = " + c[2] + "\nDimSize = " + c[1] + "\n" + c[0]
+                    + "ElementType = MET_UCHAR\nElementDataFile = " + raw.getFileName() + "\n");
+            for (String mode : new String[] {"mip", "slicer", "average"}) {
+                Path png = tmp.resolve("sheet-" + mode + ".png");
+                Run r = run("render", mhd.toString(), "--mode", mode, "--size", "32", "--no-legend", "--out", png.toString());
+                assertEquals(0, r.code(), r.err());
+                BufferedImage img = ImageIO.read(png.toFile());
+                int lit = 0;
+                for (int y = 0; y < 32; y++) {
+                    for (int x = 0; x < 32; x++) {
+                        lit += (img.getRGB(x, y) & 0xFF) > 100 ? 1 : 0;
+                    }
+                }
+                assertTrue(lit > 200, c[1] + ", " + mode + ": the sheet is seen, " + lit + " pixels");
+            }
+        }
+        volvis.volume.Volume across = new volvis.volume.Volume("z", volvis.volume.DataType.BYTE, new int[] {4, 3, 1}, new double[] {1, 1, 1},
+                new double[3], new float[12]);
+        assertSameCamera(volvis.render.Camera.resetFor(across, 0, 0, 1), RenderOptions.camera(across, false, null, null, null, 0, null));
+    }
+
     /** An image too large for the heap is refused before it is rendered, as the image's fault, not the data's. */
     @Test
     void anImageTooLargeForTheHeapIsSaidBeforeItIsRendered() throws Exception {

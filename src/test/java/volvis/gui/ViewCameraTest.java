@@ -132,6 +132,20 @@ class ViewCameraTest {
         assertAxes(new double[][] {{0, 0, 1}, {0, 1, 0}, {-1, 0, 0}}, c);
     }
 
+    /** A sheet (a 2D image) is the window's reset view face on, as on the command line: an axial one of a body from the feet. */
+    @Test
+    void theResetViewOfASheetFacesIt() {
+        Volume sheet = new Volume("s", DataType.BYTE, new int[] {20, 30, 1}, new double[] {1, 1, 1}, new double[3], new float[600]);
+        ViewCamera c = new ViewCamera();
+        c.resetFacing(sheet, "LPS");
+        double[] m = c.modelview();
+        assertArrayEquals(new double[] {0, 0, -1}, new double[] {m[2], m[6], m[10]}, 1e-12, "from the feet");
+        assertSameRays(Camera.resetFor(sheet, 0, 0, 1, Camera.home("LPS", sheet)), c.camera(1), 64, 64);
+        c.rotate(new double[] {0, 1, 0}, 0.4);
+        c.reset();
+        assertArrayEquals(m, c.modelview(), 1e-12, "Reset view faces it again");
+    }
+
     @Test
     void theResetViewIsDesignsCamera() {
         ViewCamera c = new ViewCamera();

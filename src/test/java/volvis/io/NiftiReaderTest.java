@@ -741,6 +741,18 @@ class NiftiReaderTest {
         flat.dims(4, 3);
         Dataset sheet = NiftiReader.open(write("flat.nii", flat.file(new byte[48])));
         assertArrayEquals(new int[] {4, 3, 1}, sheet.read(sheet.fields().get(0).name(), 0, LoadProgress.NONE).dims());
+        // with an sform whose third column is zero (a 2D image has no third axis to place): the sheet where the sform puts
+        // it, its third axis the normal of the other two (x turned to world y, y to world -x: the normal +z), pixdim[3] long
+        Nii placed = new Nii();
+        placed.dims(4, 3);
+        placed.sform = 1;
+        placed.pixdim = new double[] {1, 0.5, 0.5, 2, 0, 0, 0, 0};
+        placed.srow = new double[] {0, -0.5, 0, 10, 0.5, 0, 0, 20, 0, 0, 0, 30};
+        Grid g = NiftiReader.open(write("placed.nii", placed.file(new byte[48]))).grid();
+        assertArrayEquals(new double[] {10, 20, 30}, g.worldFromVoxel(0, 0, 0), 1e-12);
+        assertArrayEquals(new double[] {10, 21.5, 30}, g.worldFromVoxel(3, 0, 0), 1e-12);
+        assertArrayEquals(new double[] {9, 20, 30}, g.worldFromVoxel(0, 2, 0), 1e-12);
+        assertArrayEquals(new double[] {10, 20, 32}, g.worldFromVoxel(0, 0, 1), 1e-12);
         Nii six = new Nii();
         six.dims(2, 2, 1, 1, 1, 2);
         assertHas(fault(write("six.nii", six.file(new byte[64]))), "dim[6] = 2");
