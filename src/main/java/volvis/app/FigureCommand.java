@@ -62,7 +62,7 @@ final class FigureCommand implements Callable<Integer> {
     String cols;
 
     @Option(names = "--modes", split = ",", completionCandidates = RenderMode.Labels.class,
-            description = "Modes of ${COMPLETION-CANDIDATES}, each optionally +shading (composite+shading); the first is used when modes are"
+            description = "Modes of ${COMPLETION-CANDIDATES}, composite and tf2d optionally +shading (composite+shading); the first is used when modes are"
                     + " on no axis (default: all, in this order).")
     List<String> modes;
 
@@ -93,10 +93,10 @@ final class FigureCommand implements Callable<Integer> {
     @Option(names = "--shading", description = "Phong shading in every cell whose mode can be lit.")
     boolean shading;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees, every cell (default: 0, or facing the slicer's x, y or z plane in its cells).")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees, every cell (default: 0). With neither angle given, a slicer cell faces its x, y or z plane and a 2D image is seen face on; an angle given, 0 too, turns from the reset view.")
     Double azimuth;
 
-    @Option(names = "--elevation", description = "Camera elevation in degrees, every cell (default: 0, or facing the slicer's x, y or z plane in its cells).")
+    @Option(names = "--elevation", description = "Camera elevation in degrees, every cell (default: 0; see --azimuth).")
     Double elevation;
 
     @Option(names = "--jitter", defaultValue = "1", description = "Jitter fraction (default: ${DEFAULT-VALUE}).")

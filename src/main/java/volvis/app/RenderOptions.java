@@ -48,7 +48,7 @@ final class RenderOptions {
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
-    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0); about +y, or about superior for a body in RAS or LPS, seen first from the front. In the slicer with neither angle given, its x, y or z plane is faced instead; an angle given, 0 too, turns from the reset view, which may see the plane edge on.")
+    @Option(names = "--azimuth", description = "Camera azimuth in degrees (default: 0); about +y, or about superior for a body in RAS or LPS, seen first from the front. With neither angle given, the slicer faces its x, y or z plane and a 2D image is seen face on; an angle given, 0 too, turns from the reset view, which may see them edge on.")
     Double azimuth;
 
     @Option(names = "--elevation", description = "Camera elevation in degrees (default: 0); towards +y, or towards superior for a body in RAS or LPS. The slicer's plane is faced only with neither angle given (see --azimuth).")

@@ -76,8 +76,9 @@ final class ImageSaver {
             MainWindow.reportError(parent, "Save image", "the size must lie between 1 and 16384 pixels a side");
             return;
         }
-        // before the file is asked for and the still rendered: a size the heap cannot hold is said as such
-        String tooBig = Png.refusal(w, h);
+        // before the file is asked for: a size the heap can never hold is said as such (no collection here, on the event
+        // thread; the worker checks the room there is before it renders)
+        String tooBig = Png.neverFits(w, h);
         if (tooBig != null) {
             MainWindow.reportError(parent, "Save image", tooBig);
             return;
@@ -135,6 +136,10 @@ final class ImageSaver {
         SwingWorker<Void, Void> worker = new SwingWorker<>() {
             @Override
             protected Void doInBackground() throws Exception {
+                String room = Png.refusal(w, h);
+                if (room != null) {
+                    throw new java.io.IOException(room);
+                }
                 RenderResult still = (current && w == r.width() && h == r.height()) ? r
                         : p.controller.renderStill(scene, settings, cam, w, h);
                 Png.write(volvis.io.ColourLegend.image(still, legend), out);

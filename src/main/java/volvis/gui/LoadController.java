@@ -119,10 +119,10 @@ final class LoadController {
                     target.onFullFrame(d.volume(),
                             ms -> host.status(String.format(Locale.ROOT, "%s shown unshaded; computing the gradient... (%s, first frame %.0f ms)",
                                     d.title(), times, ms)),
-                            ms -> host.status(String.format(Locale.ROOT, "%s loaded%s (%s%s, first frame %.0f ms)", d.title(),
+                            ms -> host.status(String.format(Locale.ROOT, "%s loaded%s (%s%s, first frame %.0f ms)%s", d.title(),
                                     empty != null ? "; " + empty.substring(0, empty.indexOf(':')) : "", times,
                                     d.derivatives().seconds() > 0 ? String.format(Locale.ROOT, ", gradient %.2f s", d.derivatives().seconds()) : "",
-                                    ms)));
+                                    ms, empty != null ? empty.substring(empty.indexOf(':')) : "")));
                     target.state.setDataset(d);
                     host.shown(target);
                     if (file != null) {

@@ -24,6 +24,17 @@ public final class Png {
         return why == null ? null : "a " + w + " x " + h + " image " + why.replace("(raise -Xmx)", "(raise -Xmx or make it smaller)");
     }
 
+    /**
+     * As {@link #refusal}, judged against the heap's largest size without a collection (so that the event thread may ask):
+     * null unless a {@code w} x {@code h} image can never fit, however much is freed.
+     */
+    public static String neverFits(long w, long h) {
+        long bytes = BYTES_PER_PIXEL * w * h;
+        long max = Runtime.getRuntime().maxMemory();
+        return bytes <= max ? null : "a " + w + " x " + h + " image needs " + volvis.volume.MemoryBudget.formatBytes(bytes)
+                + " but the heap holds at most " + volvis.volume.MemoryBudget.formatBytes(max) + " (raise -Xmx or make it smaller)";
+    }
+
     public static BufferedImage image(RenderResult r) {
         BufferedImage img = new BufferedImage(r.width(), r.height(), BufferedImage.TYPE_INT_RGB);
         img.setRGB(0, 0, r.width(), r.height(), r.argb(), 0, r.width());

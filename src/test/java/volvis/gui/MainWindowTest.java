@@ -397,7 +397,7 @@ class MainWindowTest {
         JOptionPaneFixture error = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
         error.requireErrorMessage();
         // the tests' heap is 3 GB: an image of 16384² needs 4 GB
-        error.requireMessage(java.util.regex.Pattern.compile("a 16384 x 16384 image needs 4\\.0 GB but the heap has .* free \\(raise -Xmx or make it smaller\\)"));
+        error.requireMessage(java.util.regex.Pattern.compile("a 16384 x 16384 image needs 4\\.0 GB but the heap holds at most .* \\(raise -Xmx or make it smaller\\)"));
         error.okButton().click();
     }
 

@@ -240,6 +240,10 @@ class WindowLayoutTest {
         GuiTestSupport.waitFor("the status to say loaded", 120, () -> fixture.label("status").text().startsWith("line.nrrd loaded"));
         assertTrue(fixture.label("status").text().startsWith("line.nrrd loaded; 1 x 1 x 6 voxels is a line, which has no area to draw (read"),
                 fixture.label("status").text());
+        // the rest of the note after the times, and in the tooltip, which holds the whole text
+        assertTrue(fixture.label("status").text().endsWith("): the image is empty (a volume needs two or more voxels along at least two axes)"),
+                fixture.label("status").text());
+        assertEquals(fixture.label("status").text(), GuiActionRunner.execute(() -> fixture.label("status").target().getToolTipText()));
         // in the window of the least documented size, the message is seen whole, the times after it may be cut
         fixture.resizeTo(new Dimension(1024, 700));
         robot.waitForIdle();
