@@ -218,7 +218,10 @@ class AvsReaderTest {
             for (int i = 0; i < 8; i++) {
                 switch (c[1]) {
                     case "int" -> b.putInt((int) want[i]);
-                    case "short" -> b.putShort((short) (expect[i] = (short) want[i]));
+                    case "short" -> {
+                        expect[i] = (short) want[i];
+                        b.putShort((short) want[i]);
+                    }
                     case "float" -> b.putFloat(want[i]);
                     default -> b.putDouble(want[i]);
                 }
