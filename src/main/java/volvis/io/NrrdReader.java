@@ -283,6 +283,11 @@ public final class NrrdReader {
         static Layout parse(Path file, RawHeader h) throws IOException {
             Map<String, String> f = h.fields();
             int dim = (int) parseLong(file, "dimension", required(file, f, "dimension"), 1, 16);
+            if (dim == 2) {
+                // a 2D image: a sheet one voxel thick along a third axis of its own
+                f = asSheet(file, f);
+                dim = 3;
+            }
             if (dim < 3) {
                 throw new FileFormatException(file, "dimension " + dim + " is not supported: VolVis shows 3D volumes (dimension 3, or 4 with one non-spatial axis)");
             }
@@ -514,6 +519,57 @@ public final class NrrdReader {
             case "hex" -> Encoding.HEX;
             default -> throw new FileFormatException(file, "unknown encoding '" + s + "' (raw, gzip, bzip2, ascii or hex)");
         };
+    }
+
+    /**
+     * A 2D file's fields as a 3D file's, one voxel thick along a third axis: one more entry for each per-axis field it
+     * gives (size 1, spacing 1, min and max 0, cell centring, kind domain), and in space directions a third axis of unit
+     * length, normal to the two (a 2D space's vectors and origin get a third component of 0 first).
+     */
+    private static Map<String, String> asSheet(Path file, Map<String, String> fields) throws FileFormatException {
+        Map<String, String> f = new java.util.HashMap<>(fields);
+        String[][] more = {{"sizes", "1"}, {"spacings", "1"}, {"axismins", "0"}, {"axismaxs", "0"}, {"centers", "cell"},
+            {"centerings", "cell"}, {"kinds", "domain"}, {"thicknesses", "nan"}};
+        for (String[] m : more) {
+            if (f.containsKey(m[0])) {
+                f.put(m[0], f.get(m[0]).trim() + " " + m[1]);
+            }
+        }
+        if (f.containsKey("spacedirections")) {
+            List<String> d = new ArrayList<>();
+            Matcher mt = VECTOR_OR_WORD.matcher(f.get("spacedirections"));
+            while (mt.find()) {
+                d.add(mt.group());
+            }
+            if (d.size() != 2) {
+                throw new FileFormatException(file, "space directions has " + d.size() + " entries, dimension is 2");
+            }
+            boolean plane = spaceDimension(file, fields) == 2;
+            double[][] v = new double[2][];
+            for (int a = 0; a < 2; a++) {
+                if (d.get(a).equalsIgnoreCase("none")) {
+                    throw new FileFormatException(file, "space directions: axis " + (a + 1) + " of a 2D file is 'none'");
+                }
+                double[] given = vector(file, "space directions", d.get(a), plane ? 2 : 3);
+                v[a] = plane ? new double[] {given[0], given[1], 0} : given;
+            }
+            double[] n = {v[0][1] * v[1][2] - v[0][2] * v[1][1], v[0][2] * v[1][0] - v[0][0] * v[1][2], v[0][0] * v[1][1] - v[0][1] * v[1][0]};
+            double len = Math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            if (!(len > 0)) {
+                throw new FileFormatException(file, "space directions: the two axes of a 2D file are parallel");
+            }
+            f.put("spacedirections", String.format(Locale.ROOT, "(%s,%s,%s) (%s,%s,%s) (%s,%s,%s)", v[0][0], v[0][1], v[0][2],
+                    v[1][0], v[1][1], v[1][2], n[0] / len, n[1] / len, n[2] / len));
+            if (plane) {
+                String o = f.get("spaceorigin");
+                if (o != null && !o.trim().equalsIgnoreCase("none")) {
+                    double[] origin = vector(file, "space origin", o.trim(), 2);
+                    f.put("spaceorigin", "(" + origin[0] + "," + origin[1] + ",0)");
+                }
+                f.put("spacedimension", "3");
+            }
+        }
+        return f;
     }
 
     /**

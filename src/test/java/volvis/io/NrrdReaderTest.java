@@ -477,7 +477,6 @@ class NrrdReaderTest {
         faultAttached(ok.replace("sizes: 2 2 2", "sizes: 100000 100000 100000"), "more voxels than a volume can hold");
         faultAttached(ok.replace("sizes: 2 2 2", "sizes: 4611686018427387904 4611686018427387904 4"), "more voxels than a volume can hold");
         faultAttached(ok.replace("dimension: 3", "dimension: 1").replace("sizes: 2 2 2", "sizes: 8"), "dimension 1 is not supported");
-        faultAttached(ok.replace("dimension: 3", "dimension: 2").replace("sizes: 2 2 2", "sizes: 2 4"), "dimension 2 is not supported");
         faultAttached(ok.replace("dimension: 3", "dimension: 5").replace("sizes: 2 2 2", "sizes: 2 2 2 2 2"), "dimension 5 is not supported");
         faultAttached(ok.replace("dimension: 3", "dimension: 4").replace("sizes: 2 2 2", "sizes: 2 2 2 2")
                 + "kinds: space list space space\n", "axis 2 is not spatial");
@@ -937,6 +936,35 @@ class NrrdReaderTest {
                 + "space directions: (2,0,0,0) (0,3,0,0) (0,0,4,0) (0,0,1,0.5)\n", "no axis runs along the fourth alone");
         faultAttached(header("short", "raw", "little", "2 2 2 3", 4) + "space dimension: 4\n"
                 + "space directions: (2,0,0,0.1) (0,3,0,0) (0,0,4,0) (0,0,0,0.5)\n", "spatial axis 1 has a time part");
+    }
+
+    /**
+     * A 2D image opens as a sheet one voxel thick (the README: a sheet draws as a plane): plain, with 3D space directions
+     * (its third axis the normal of the two, of unit length), and in a space of two dimensions (placed at z = 0).
+     */
+    @Test
+    void aTwoDimensionalImageOpensAsASheet() throws IOException {
+        byte[] data = new byte[12];
+        for (int i = 0; i < 12; i++) {
+            data[i] = (byte) i;
+        }
+        Path plain = attached("plain2d.nrrd", "dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspacings: 0.5 2\n", data);
+        Volume v = NrrdReader.open(plain).read("ImageScalars", 0, LoadProgress.NONE);
+        assertArrayEquals(new int[] {4, 3, 1}, v.dims());
+        assertArrayEquals(new double[] {0.5, 2, 1}, v.spacing(), 0);
+        assertEquals(11, v.values()[11]);
+        Path placed = attached("placed2d.nrrd", "dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace: RAS\n"
+                + "space directions: (0,0.5,0) (-0.5,0,0)\nspace origin: (10,20,30)\n", data);
+        Grid g = NrrdReader.open(placed).grid();
+        assertArrayEquals(new double[] {10, 21.5, 30}, g.worldFromVoxel(3, 0, 0), 1e-12);
+        assertArrayEquals(new double[] {9, 20, 30}, g.worldFromVoxel(0, 2, 0), 1e-12);
+        assertArrayEquals(new double[] {10, 20, 31}, g.worldFromVoxel(0, 0, 1), 1e-12);
+        Path flat = attached("flat2d.nrrd", "dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace dimension: 2\n"
+                + "space directions: (2,0) (0,3)\nspace origin: (5,6)\n", data);
+        Grid gf = NrrdReader.open(flat).grid();
+        assertArrayEquals(new double[] {11, 12, 0}, gf.worldFromVoxel(3, 2, 0), 1e-12);
+        faultAttached("dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace: RAS\nspace directions: (1,0,0) (2,0,0)\n",
+                "the two axes of a 2D file are parallel");
     }
 
     @Test
