@@ -59,10 +59,7 @@ final class BenchCommand implements Callable<Integer> {
         s = s.toBuilder().interactive(interactive).jump(jump).build();
         Scene scene = options.scene(s);
         options.vet(scene, s, spec.commandLine().getErr());
-        String tooBig = volvis.io.Png.refusal(options.size, options.size);
-        if (tooBig != null) {
-            throw new java.io.IOException("--size " + options.size + ": " + tooBig);
-        }
+        options.checkImageFits();
         PrintWriter out = spec.commandLine().getOut();
         double[] ms = new double[frames];
         try (RaycastRenderer renderer = new RaycastRenderer(options.threadCount())) {

@@ -129,6 +129,11 @@ final class FigureCommand implements Callable<Integer> {
 
     /** A mode with its shading. */
     record Look(RenderMode mode, boolean shading) {
+        /** True if the cell is lit, or classified by gradient magnitude, or needs the gradient otherwise. */
+        boolean needsGradient() {
+            return mode.needsGradient() || shading;
+        }
+
         String label() {
             return mode.label() + (shading ? " + shading" : "");
         }
@@ -297,7 +302,7 @@ final class FigureCommand implements Callable<Integer> {
                 int row = group.get(0)[0];
                 Cell head = cells[row][group.get(0)[1]];
                 // the gradient only where a cell is lit or classified by it, the 2D default only where a cell shows it
-                boolean gradient = group.stream().map(rc -> cells[rc[0]][rc[1]].look).anyMatch(l -> l.mode.needsGradient() || l.shading);
+                boolean gradient = group.stream().anyMatch(rc -> cells[rc[0]][rc[1]].look.needsGradient());
                 boolean twoD = group.stream().anyMatch(rc -> cells[rc[0]][rc[1]].look.mode == volvis.render.RenderMode.TF2D);
                 boolean timesOnAxis = rowAxis == Axis.TIMES || colAxis == Axis.TIMES;
                 Scene scene = null;
@@ -325,7 +330,7 @@ final class FigureCommand implements Callable<Integer> {
                     int x = rowLabel + rc[1] * size;
                     int y = label + rc[0] * size;
                     String fault = sceneFault != null ? sceneFault
-                            : cell.look.mode.needsGradient() || cell.look.shading ? gradientFault : null;
+                            : cell.look.needsGradient() ? gradientFault : null;
                     if (fault == null) {
                         try {
                             drawCell(g, renderer, scene, cell, shape, map, legends, cameras, x, y);
@@ -493,36 +498,13 @@ final class FigureCommand implements Callable<Integer> {
         if (!timesOnAxis || stepList.size() <= 1) {
             return v.histogram();
         }
-        try {
-            return overSteps.computeIfAbsent(cell.input + "\u0000" + cell.field, k -> histogramOver(d, cell.field, stepList));
-        } catch (java.io.UncheckedIOException e) {
-            throw e.getCause();
+        String key = cell.input + "\u0000" + cell.field;
+        Histogram h = overSteps.get(key);
+        if (h == null) {
+            h = d.histogramOver(cell.field, stepList, f -> { });
+            overSteps.put(key, h);
         }
-    }
-
-    /**
-     * The histogram of field {@code f} over {@code steps} of {@code d}, in two passes that keep one step in memory at a
-     * time: the range, then the counts.
-     */
-    private static Histogram histogramOver(Dataset d, String f, List<Integer> steps) {
-        try {
-            double lo = Double.POSITIVE_INFINITY;
-            double hi = Double.NEGATIVE_INFINITY;
-            List<Integer> shown = steps.stream().filter(s -> s >= 0 && s < d.steps()).toList();
-            for (int s : shown) {
-                Volume v = d.read(f, s, LoadProgress.NONE);
-                lo = Math.min(lo, v.min());
-                hi = Math.max(hi, v.max());
-            }
-            Histogram total = null;
-            for (int s : shown) {
-                Histogram h = Histogram.combined(List.of(d.read(f, s, LoadProgress.NONE)), lo, hi, 256);
-                total = total == null ? h : total.plus(h);
-            }
-            return total;
-        } catch (IOException e) {
-            throw new java.io.UncheckedIOException(e);
-        }
+        return h;
     }
 
     private void checkCount(String option, List<Path> list, int nRows) {

@@ -37,10 +37,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         Scene scene = options.scene(s);
         options.vet(scene, s, spec.commandLine().getErr());
-        String tooBig = Png.refusal(options.size, options.size);
-        if (tooBig != null) {
-            throw new java.io.IOException("--size " + options.size + ": " + tooBig);
-        }
+        options.checkImageFits();
         volvis.render.Camera camera = options.camera(scene.volume(), 0);
         options.warnIfEdgeOn(scene.volume(), s, camera, spec.commandLine().getErr());
         RenderResult r;

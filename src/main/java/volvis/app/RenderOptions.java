@@ -319,6 +319,14 @@ final class RenderOptions {
         }
     }
 
+    /** Refuses, before rendering, a --size whose image the heap cannot hold ({@link volvis.io.Png#refusal}). */
+    void checkImageFits() throws IOException {
+        String tooBig = volvis.io.Png.refusal(size, size);
+        if (tooBig != null) {
+            throw new IOException("--size " + size + ": " + tooBig);
+        }
+    }
+
     /**
      * Says on {@code err} when the slicer's plane of the grid is seen nearly edge on (within about 6 degrees) from the
      * angles given: a thin line or nothing, where leaving the angles out faces it.

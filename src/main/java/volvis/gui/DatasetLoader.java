@@ -85,27 +85,9 @@ final class DatasetLoader {
         }
     }
 
-    /** The histogram of {@code field} over every step of {@code source}, read one step at a time. */
+    /** The histogram of {@code field} over every step of {@code source}, read one step at a time ({@link volvis.io.Dataset#histogramOver}). */
     static Histogram histogramOverSteps(volvis.io.Dataset source, String field, DoubleConsumer progress) throws IOException {
-        int n = source.steps();
-        double lo = Double.POSITIVE_INFINITY;
-        double hi = Double.NEGATIVE_INFINITY;
-        // two passes keep one step in memory at a time: the range, then the counts
-        for (int s = 0; s < n; s++) {
-            Volume v = source.read(field, s, volvis.io.LoadProgress.NONE);
-            lo = Math.min(lo, v.min());
-            hi = Math.max(hi, v.max());
-            progress.accept(0.5 * (s + 1) / n);
-            checkCancelled();
-        }
-        Histogram total = null;
-        for (int s = 0; s < n; s++) {
-            Histogram h = Histogram.combined(List.of(source.read(field, s, volvis.io.LoadProgress.NONE)), lo, hi, 256);
-            total = total == null ? h : total.plus(h);
-            progress.accept(0.5 + 0.5 * (s + 1) / n);
-            checkCancelled();
-        }
-        return total;
+        return source.histogramOver(field, java.util.stream.IntStream.range(0, source.steps()).boxed().toList(), progress);
     }
 
     /** The built-in head phantom with transfer functions made for it. */

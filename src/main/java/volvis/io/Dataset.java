@@ -132,6 +132,40 @@ public interface Dataset {
     /** Reads field {@code field} of step {@code step} (0-based). */
     Volume read(String field, int step, LoadProgress progress) throws IOException;
 
+    /**
+     * The histogram of {@code field} over {@code steps} (those outside 0 .. steps() - 1 left out), 256 bins over their
+     * joint range, in two passes that keep one step in memory at a time: the range, then the counts. {@code progress}
+     * hears 0 to 1; a thread interrupted meanwhile stops with an {@link java.io.InterruptedIOException}.
+     */
+    default volvis.volume.Histogram histogramOver(String field, List<Integer> steps, java.util.function.DoubleConsumer progress)
+            throws IOException {
+        List<Integer> shown = steps.stream().filter(s -> s >= 0 && s < steps()).toList();
+        int n = shown.size();
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        for (int k = 0; k < n; k++) {
+            Volume v = read(field, shown.get(k), LoadProgress.NONE);
+            lo = Math.min(lo, v.min());
+            hi = Math.max(hi, v.max());
+            progress.accept(0.5 * (k + 1) / n);
+            stopIfInterrupted();
+        }
+        volvis.volume.Histogram total = null;
+        for (int k = 0; k < n; k++) {
+            volvis.volume.Histogram h = volvis.volume.Histogram.combined(List.of(read(field, shown.get(k), LoadProgress.NONE)), lo, hi, 256);
+            total = total == null ? h : total.plus(h);
+            progress.accept(0.5 + 0.5 * (k + 1) / n);
+            stopIfInterrupted();
+        }
+        return total;
+    }
+
+    private static void stopIfInterrupted() throws java.io.InterruptedIOException {
+        if (Thread.currentThread().isInterrupted()) {
+            throw new java.io.InterruptedIOException("load cancelled");
+        }
+    }
+
     /** Reads the default field of the first step. */
     default Volume readDefault(LoadProgress progress) throws IOException {
         return read(defaultField(), 0, progress);

@@ -328,11 +328,7 @@ public final class NrrdReader {
             String[] kinds = perAxis(file, f, "kinds", dim);
             String[] directionWords = null;
             if (f.containsKey("spacedirections")) {
-                List<String> d = new ArrayList<>();
-                Matcher m = VECTOR_OR_WORD.matcher(f.get("spacedirections"));
-                while (m.find()) {
-                    d.add(m.group());
-                }
+                List<String> d = directionEntries(f);
                 if (d.size() != dim) {
                     throw new FileFormatException(file, "space directions has " + d.size() + " entries, dimension is " + dim);
                 }
@@ -521,6 +517,16 @@ public final class NrrdReader {
         };
     }
 
+    /** The entries of {@code f}'s space directions: each a vector "(x,y,z)" or a word ("none"). */
+    private static List<String> directionEntries(Map<String, String> f) {
+        List<String> d = new ArrayList<>();
+        Matcher m = VECTOR_OR_WORD.matcher(f.get("spacedirections"));
+        while (m.find()) {
+            d.add(m.group());
+        }
+        return d;
+    }
+
     /**
      * A 2D file's fields as a 3D file's, one voxel thick along a third axis: one more entry for each per-axis field it
      * gives (size 1, spacing 1, min and max 0, cell centring, kind domain), and in space directions a third axis of unit
@@ -536,11 +542,7 @@ public final class NrrdReader {
             }
         }
         if (f.containsKey("spacedirections")) {
-            List<String> d = new ArrayList<>();
-            Matcher mt = VECTOR_OR_WORD.matcher(f.get("spacedirections"));
-            while (mt.find()) {
-                d.add(mt.group());
-            }
+            List<String> d = directionEntries(f);
             if (d.size() != 2) {
                 throw new FileFormatException(file, "space directions has " + d.size() + " entries, dimension is 2");
             }

@@ -96,7 +96,7 @@ public final class Png {
             writeThrough(img, file, encoder);
             return;
         } catch (IOException e) {
-            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+            throw cannotWrite(file, e);
         }
         try {
             try (javax.imageio.stream.FileImageOutputStream out = new javax.imageio.stream.FileImageOutputStream(part.toFile())) {
@@ -116,10 +116,8 @@ public final class Png {
                 java.nio.file.Files.move(part, target, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
             }
             part = null;
-        } catch (java.nio.file.AccessDeniedException e) {
-            throw new IOException(file + ": cannot write: permission denied", e);
         } catch (IOException e) {
-            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+            throw cannotWrite(file, e);
         } finally {
             if (part != null) {
                 java.nio.file.Files.deleteIfExists(part);
@@ -147,16 +145,20 @@ public final class Png {
         }
     }
 
+    /** "FILE: cannot write: " and why: "permission denied" where the system refused, else the fault's own words. */
+    private static IOException cannotWrite(Path file, IOException e) {
+        return new IOException(file + ": cannot write: " + (e instanceof java.nio.file.AccessDeniedException ? "permission denied"
+                : e.getMessage() != null ? e.getMessage() : e.toString()), e);
+    }
+
     /** {@code img} written through {@code file}'s name as it is (a device, a pipe, a file in a folder that takes no new one). */
     private static void writeThrough(BufferedImage img, Path file, Encoder encoder) throws IOException {
         // the image stream leaves its destination open when it closes: the destination's stream is closed here
         try (java.io.OutputStream device = new java.io.BufferedOutputStream(java.nio.file.Files.newOutputStream(file));
              javax.imageio.stream.ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(device)) {
             encoder.encode(img, out);
-        } catch (java.nio.file.AccessDeniedException e) {
-            throw new IOException(file + ": cannot write: permission denied", e);
         } catch (IOException e) {
-            throw new IOException(file + ": cannot write: " + (e.getMessage() != null ? e.getMessage() : e.toString()), e);
+            throw cannotWrite(file, e);
         }
     }
 }
