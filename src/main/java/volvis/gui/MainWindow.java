@@ -854,8 +854,16 @@ public final class MainWindow extends JFrame {
             stopPlaying();
             return;
         }
-        if (selected.stepLoading != null && !selected.stepLoading.isDone()) {
-            return; // the last step is still being read: wait rather than pile up
+        // the last step is still being read, or not yet drawn in a pane that plays: wait rather than pile up, so that the
+        // step the Explore tab names is the one on screen and no step is passed over unseen when frames are slower than
+        // the speed asks
+        List<Pane> waitFor = new ArrayList<>(playGroup);
+        waitFor.add(selected);
+        for (Pane p : waitFor) {
+            Dataset shown = p.state.dataset();
+            if (p.stepLoading != null && !p.stepLoading.isDone() || shown != null && !p.controller.hasShown(shown.volume())) {
+                return;
+            }
         }
         int next = d.step() + 1;
         if (next >= d.source().steps()) {

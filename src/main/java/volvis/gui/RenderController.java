@@ -233,6 +233,14 @@ final class RenderController implements AutoCloseable {
     /** The volume of the frame on screen (an empty frame counts as the dataset's it stands in for). */
     private volatile volvis.volume.Volume shownVolume;
 
+    /**
+     * True once a frame of {@code v} has been delivered (or the empty frame standing in for it), or a frame failed since
+     * it was asked for: what a run playing waits for before its next step, so that each step is seen.
+     */
+    boolean hasShown(volvis.volume.Volume v) {
+        return shownVolume == v || failedOnce;
+    }
+
     /** Called on the render thread with a finished frame. */
     void deliver(FrameScheduler.Request r, RenderResult result) {
         VolumeView.ShownFrame taken;

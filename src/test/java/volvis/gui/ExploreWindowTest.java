@@ -165,6 +165,43 @@ class ExploreWindowTest {
         assertFalse(awaitFull(p).interactive(), "the full frame when it stops");
     }
 
+    @Test
+    void playingFasterThanFramesComeShowsEveryStepBeforeTheNext() throws Exception {
+        selectTab("Explore");
+        Pane p = window.panes.get(0);
+        // frames far slower than the steps asked for: a budget of a second, a step of a twentieth of a voxel
+        GuiActionRunner.execute(() -> {
+            p.state.setFrameBudgetMillis(1000);
+            p.state.setSettings(p.state.settings().toBuilder().step(0.05).build());
+            explore().speed.setValue(60.0);
+        });
+        awaitFull(p);
+        java.util.List<String> unseen = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
+        Set<Integer> steps = java.util.Collections.synchronizedSet(new HashSet<>());
+        volvis.volume.Volume[] last = {GuiActionRunner.execute(() -> p.state.dataset().volume())};
+        int[] lastStep = {GuiActionRunner.execute(() -> p.state.dataset().step())};
+        GuiActionRunner.execute(() -> p.state.addListener(c -> {
+            if (c != ViewerState.Change.DATASET) {
+                return;
+            }
+            // the step being replaced was drawn first
+            if (!p.controller.hasShown(last[0])) {
+                unseen.add("step " + lastStep[0]);
+            }
+            last[0] = p.state.dataset().volume();
+            lastStep[0] = p.state.dataset().step();
+            steps.add(lastStep[0]);
+        }));
+        GuiTestSupport.click(fixture.toggleButton("explore-play"));
+        GuiTestSupport.waitFor("several steps played", 120, () -> steps.size() >= 3);
+        GuiTestSupport.click(fixture.toggleButton("explore-play"));
+        assertTrue(unseen.isEmpty(), "steps replaced before a frame of them was shown: " + unseen);
+        // and the Explore tab names the step on screen once it stops
+        awaitFull(p);
+        int shownStep = GuiActionRunner.execute(() -> p.state.dataset().step());
+        fixture.label("explore-time-label").requireText(java.util.regex.Pattern.compile("step " + shownStep + " of 5.*"));
+    }
+
     private ExplorePanel explore() {
         return window.explorePanel;
     }
