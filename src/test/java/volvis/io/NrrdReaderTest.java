@@ -953,14 +953,28 @@ class NrrdReaderTest {
         assertArrayEquals(new int[] {4, 3, 1}, v.dims());
         assertArrayEquals(new double[] {0.5, 2, 1}, v.spacing(), 0);
         assertEquals(11, v.values()[11]);
-        Path placed = attached("placed2d.nrrd", "dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace: RAS\n"
-                + "space directions: (0,0.5,0) (-0.5,0,0)\nspace origin: (10,20,30)\n", data);
+        Path placed = attached("placed2d.nrrd", """
+                dimension: 2
+                type: uchar
+                sizes: 4 3
+                encoding: raw
+                space: RAS
+                space directions: (0,0.5,0) (-0.5,0,0)
+                space origin: (10,20,30)
+                """, data);
         Grid g = NrrdReader.open(placed).grid();
         assertArrayEquals(new double[] {10, 21.5, 30}, g.worldFromVoxel(3, 0, 0), 1e-12);
         assertArrayEquals(new double[] {9, 20, 30}, g.worldFromVoxel(0, 2, 0), 1e-12);
         assertArrayEquals(new double[] {10, 20, 31}, g.worldFromVoxel(0, 0, 1), 1e-12);
-        Path flat = attached("flat2d.nrrd", "dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace dimension: 2\n"
-                + "space directions: (2,0) (0,3)\nspace origin: (5,6)\n", data);
+        Path flat = attached("flat2d.nrrd", """
+                dimension: 2
+                type: uchar
+                sizes: 4 3
+                encoding: raw
+                space dimension: 2
+                space directions: (2,0) (0,3)
+                space origin: (5,6)
+                """, data);
         Grid gf = NrrdReader.open(flat).grid();
         assertArrayEquals(new double[] {11, 12, 0}, gf.worldFromVoxel(3, 2, 0), 1e-12);
         faultAttached("dimension: 2\ntype: uchar\nsizes: 4 3\nencoding: raw\nspace: RAS\nspace directions: (1,0,0) (2,0,0)\n",
