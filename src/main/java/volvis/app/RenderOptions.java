@@ -317,6 +317,10 @@ final class RenderOptions {
         if (shading && !s.mode().shades() && !s.mode().alwaysLit()) {
             err.println("volvis: --shading does nothing in " + s.mode().label() + ": it lights " + litModes());
         }
+        if (Boolean.TRUE.equals(legend) && !s.mode().usesColourMap()) {
+            err.println("volvis: --legend does nothing in " + s.mode().label() + ", which colours through its transfer function: a legend is"
+                    + " drawn for " + modesList(volvis.render.RenderMode::usesColourMap));
+        }
     }
 
     /** Refuses, before rendering, a --size whose image the heap cannot hold ({@link volvis.io.Png#refusal}). */
@@ -350,9 +354,13 @@ final class RenderOptions {
 
     /** The modes that --shading lights, for messages: "composite and tf2d". */
     static String litModes() {
-        List<String> lit = java.util.Arrays.stream(volvis.render.RenderMode.values()).filter(volvis.render.RenderMode::shades)
-                .map(volvis.render.RenderMode::label).toList();
-        return lit.size() == 1 ? lit.get(0) : String.join(", ", lit.subList(0, lit.size() - 1)) + " and " + lit.get(lit.size() - 1);
+        return modesList(volvis.render.RenderMode::shades);
+    }
+
+    /** The labels of the modes that pass {@code which}, for messages: "a, b and c". */
+    private static String modesList(java.util.function.Predicate<volvis.render.RenderMode> which) {
+        List<String> m = java.util.Arrays.stream(volvis.render.RenderMode.values()).filter(which).map(volvis.render.RenderMode::label).toList();
+        return m.size() == 1 ? m.get(0) : String.join(", ", m.subList(0, m.size() - 1)) + " and " + m.get(m.size() - 1);
     }
 
     /**

@@ -131,6 +131,11 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
      * 1000000 and 4.010e+08), with four significant digits and no trailing zeros in the mantissa.
      */
     static String[] ends(double lo, double hi) {
+        // an end within a ten-thousandth of the range from zero is zero at the bar's precision: a field whose least value is
+        // 4.6e-15 of a range to 0.6 reads 0 to 0.5963, not 4.618e-15 to 5.963e-01
+        double zero = 1e-4 * (hi - lo);
+        lo = Math.abs(lo) < zero ? 0 : lo;
+        hi = Math.abs(hi) < zero ? 0 : hi;
         String a = number(lo);
         String b = number(hi);
         if (a.contains("e") == b.contains("e") && !a.contains("e")) {

@@ -2,6 +2,7 @@ package volvis.app;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -187,6 +188,48 @@ class CommandLineTest {
         assertEquals(2, fig.code(), fig.err());
         assertEquals("volvis: --modes: mip+shading: mip is not lit; +shading is for composite and tf2d\n", fig.err());
         assertFalse(Files.exists(tmp.resolve("f.png")));
+    }
+
+    /** --legend in a mode that colours through its transfer function says so on stderr; where it draws, nothing is said. */
+    @Test
+    void aLegendAskedForInAModeWithoutAColourMapIsSaidNotSilentlyDropped() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        Path png = tmp.resolve("l.png");
+        Run comp = run("render", head, "--mode", "composite", "--legend", "--size", "16", "--out", png.toString());
+        assertEquals(0, comp.code(), comp.err());
+        assertEquals("volvis: --legend does nothing in composite, which colours through its transfer function: a legend is drawn for"
+                + " slicer, mip, minip and average\n", comp.err());
+        Run mip = run("render", head, "--mode", "mip", "--legend", "--size", "16", "--out", png.toString());
+        assertEquals(0, mip.code(), mip.err());
+        assertEquals("", mip.err());
+        Run quiet = run("render", head, "--mode", "composite", "--size", "16", "--out", png.toString());
+        assertEquals("", quiet.err(), "no legend asked for: nothing said");
+    }
+
+    /**
+     * info's text gives a spacing an AVS file's extents divide into 3.1999999999999997 as 3.2 (headsq's), a float value to
+     * its own precision, and --json every digit.
+     */
+    @Test
+    void infoTextGivesNumbersToTheirPrecisionNotTheirLastBinaryDigit() throws Exception {
+        double spacing = (0.0 + 201.6) / 63;
+        assertNotEquals(3.2, spacing, "the case: the division does not give 3.2 exactly");
+        Path f = tmp.resolve("extents.fld");
+        byte[] head = ("# AVS field file\nndim=3\ndim1=64\ndim2=2\ndim3=2\nnspace=3\nveclen=1\ndata=byte\nfield=uniform\n"
+                + "min_ext=0 0 0\nmax_ext=201.6 1 1\n\f\f").getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        byte[] file = java.util.Arrays.copyOf(head, head.length + 64 * 2 * 2);
+        file[head.length + 5] = 1;
+        Files.write(f, file);
+        Run r = run("info", f.toString());
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("spacing:    3.2 1 1\n"), r.out());
+        JsonObject o = JsonParser.parseString(run("info", f.toString(), "--json").out()).getAsJsonObject();
+        assertEquals(spacing, o.getAsJsonArray("spacing").get(0).getAsDouble(), 0, "the JSON keeps every digit");
+        assertEquals("0.1", InfoCommand.num(0.1f));
+        assertEquals("0.333333333333", InfoCommand.num(1.0 / 3));
+        assertEquals("-2.5", InfoCommand.num(-2.5));
+        assertEquals("1E-20", InfoCommand.num(1e-20));
+        assertEquals("NaN", InfoCommand.num(Double.NaN));
     }
 
     @Test

@@ -291,6 +291,11 @@ class ColourLegendTest {
         org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"0", "255"}, ColourLegend.ends(0, 255));
         org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"1.234e+08", "1.235e+08"}, ColourLegend.ends(123_400_000.5, 123_500_000));
         assertEquals("100.5", ColourLegend.number(100.5));
+        // an end next to nothing beside the range is 0 (the asteroid's v03: 4.6e-15 to 0.596); a tiny range keeps its ends
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"0", "0.5963"}, ColourLegend.ends(4.618e-15, 0.5963));
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"-0.5963", "0"}, ColourLegend.ends(-0.5963, -4.618e-15));
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"1e-20", "3e-20"}, ColourLegend.ends(1e-20, 3e-20));
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new String[] {"6e-05", "5.963e-01"}, ColourLegend.ends(6e-5, 0.5963));
     }
 
     @Test
