@@ -110,6 +110,13 @@ final class FigureCommand implements Callable<Integer> {
             description = "A colour legend in each such cell (default: on for viridis, magma and cool-warm).")
     Boolean legend;
 
+    @Option(names = "--window", paramLabel = "LO,HI",
+            description = "The values at the colour map's two ends in every such cell (default: as render's: the slicer's from each"
+                    + " cell's data, the other modes' the whole range).")
+    String window;
+
+    private volvis.render.ColourWindow colourWindow = volvis.render.ColourWindow.AUTO;
+
     @Option(names = "--step", defaultValue = "0", description = "Sample step in world units (default: half the smallest spacing, or the least step that renders the volume where its spacings differ by thousands of times).")
     double step;
 
@@ -166,6 +173,7 @@ final class FigureCommand implements Callable<Integer> {
         volvis.render.ColourMap map;
         try {
             map = RenderOptions.colourMap(colourMap, false);
+            colourWindow = RenderOptions.parseWindow(window);
             rowAxis = axis("--rows", rows);
             colAxis = axis("--cols", cols);
             if (rowAxis == colAxis) {
@@ -443,7 +451,7 @@ final class FigureCommand implements Callable<Integer> {
     private void drawCell(Graphics2D g, RaycastRenderer renderer, Scene scene, Cell cell, RenderSettings shape, volvis.render.ColourMap map,
             boolean legends, Map<String, Camera> cameras, int x, int y) throws IOException {
         RenderSettings s = shape.toBuilder().jitter(jitter).mode(cell.look.mode).shading(cell.look.shading)
-                .colourMap(map).legend(legends).build();
+                .colourMap(map).window(colourWindow).legend(legends).build();
         // render's camera: a slicer cell of an x, y or z plane faces it unless an angle is given
         boolean slicer = cell.look.mode == volvis.render.RenderMode.SLICER;
         Camera camera = cameras.computeIfAbsent(cell.input + (slicer ? " slicer" : ""), k -> RenderOptions.camera(scene.volume(), slicer,

@@ -75,6 +75,12 @@ final class RenderOptions {
                     + " (tf: the transfer function's; default: grey).")
     String colourMap;
 
+    @Option(names = "--window", paramLabel = "LO,HI",
+            description = "The values at the colour map's two ends, below and above which it holds its end colours (a CT's soft"
+                    + " tissue in Hounsfield units: -160,240). Default: the slicer's window spans the values of interest (the 2nd"
+                    + " to the 99.5th percentile of the values outside the background), the other modes' the whole range.")
+    String window;
+
     @Option(names = "--colour", description = "The same as --colormap tf.")
     boolean colour;
 
@@ -107,7 +113,28 @@ final class RenderOptions {
         checkAngles(azimuth, elevation);
         ColourMap map = colourMap(colourMap, colour);
         return surfaces.apply(RenderSettings.builder()).slice(parseSlice(slice)).mode(m).interpolation(interp).step(step).shading(shading)
-                .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).legend(legend != null ? legend : map.legendByDefault()).build();
+                .phong(Phong.DEFAULT).jitter(jitter).colourMap(map).window(parseWindow(window))
+                .legend(legend != null ? legend : map.legendByDefault()).build();
+    }
+
+    /** {@code --window LO,HI} as a window; automatic without it. */
+    static volvis.render.ColourWindow parseWindow(String s) {
+        if (s == null) {
+            return volvis.render.ColourWindow.AUTO;
+        }
+        String[] parts = s.split(",", -1);
+        try {
+            if (parts.length == 2) {
+                double lo = Double.parseDouble(parts[0].trim());
+                double hi = Double.parseDouble(parts[1].trim());
+                if (Double.isFinite(lo) && Double.isFinite(hi) && hi > lo) {
+                    return new volvis.render.ColourWindow(lo, hi);
+                }
+            }
+        } catch (NumberFormatException e) {
+            // said below
+        }
+        throw new UsageException("--window must be two finite numbers LO,HI with LO below HI: " + s);
     }
 
     /** The map {@code --colormap} names, or the transfer function's for {@code --colour}; grey without either. */

@@ -215,6 +215,14 @@ public final class MainWindow extends JFrame {
                 case DATASET -> {
                     Dataset d = p.state.dataset();
                     p.remember(d);
+                    String windowFor = d.file() + "#" + d.field();
+                    if (!windowFor.equals(p.windowFor)) {
+                        // a window of values set on another file or field means nothing here: the new one's from its data
+                        p.windowFor = windowFor;
+                        if (!p.state.settings().window().automatic()) {
+                            p.state.setSettings(p.state.settings().toBuilder().window(volvis.render.ColourWindow.AUTO).build());
+                        }
+                    }
                     updateShownSources();
                     forgetDerivatives(p, d.derivatives());
                     if (d.gradient() == null) {

@@ -38,6 +38,8 @@ final class Pane {
     /** The last file shown, to tell a new dataset (camera reset) from another field or step of the same one. */
     java.nio.file.Path lastFile;
     boolean everShown;
+    /** The file and field ("FILE#FIELD") whose values the colour window was last set for: another one's starts from its data. */
+    String windowFor;
 
     private volvis.volume.Volume awaited;
     private java.util.function.DoubleConsumer onFullFrame;

@@ -47,6 +47,10 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
     /** The colour map of the modes that map one value per ray, enabled with such a mode. */
     final JComboBox<ColourMap> colourMap = new JComboBox<>(ColourMap.values());
     final JCheckBox legend = new JCheckBox("Colour legend");
+    /** The values at the colour map's ends, and whether they come from the data (the slicer's values of interest). */
+    final NumberSpinner windowLo = new NumberSpinner("window-lo", 6, 1);
+    final NumberSpinner windowHi = new NumberSpinner("window-hi", 6, 1);
+    final JCheckBox autoWindow = new JCheckBox("Window from the data");
     final JComboBox<volvis.render.Slice.Axis> sliceAxis = new JComboBox<>(volvis.render.Slice.Axis.values());
     final JSlider slicePosition = new JSlider(0, 1000, 500);
     final JLabel sliceWhere = new JLabel(" ");
@@ -87,7 +91,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         }
         c.gridwidth = 1;
         colourMap.setName("colour-map");
-        colourMap.setToolTipText("Colours of the modes that show one value per ray, over the volume's range");
+        colourMap.setToolTipText("Colours of the modes that show one value per ray, over the window below");
         colourMap.setRenderer(new javax.swing.DefaultListCellRenderer() {
             @Override
             public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index, boolean sel, boolean focus) {
@@ -100,6 +104,18 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         c.gridy++;
         c.gridx = 1;
         add(legend, c);
+        c.gridx = 0;
+        JPanel ends = new JPanel(new java.awt.GridLayout(1, 2, 4, 0));
+        ends.add(windowLo);
+        ends.add(windowHi);
+        windowLo.setToolTipText("The value shown as the colour map's bottom (black in grey), and every value below it");
+        windowHi.setToolTipText("The value shown as the colour map's top, and every value above it");
+        row(c, "Window (low, high)", ends);
+        autoWindow.setName("window-automatic");
+        autoWindow.setToolTipText("The slicer: the values of interest (2nd to 99.5th percentile outside the background); the other modes: the whole range");
+        c.gridy++;
+        c.gridx = 1;
+        add(autoWindow, c);
         c.gridx = 0;
         c.gridwidth = 2;
         c.gridy++;
@@ -185,6 +201,16 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             apply();
         });
         legend.addActionListener(e -> apply());
+        autoWindow.addActionListener(e -> apply());
+        for (NumberSpinner w : new NumberSpinner[] {windowLo, windowHi}) {
+            w.addChangeListener(e -> {
+                if (!updating) {
+                    // a value typed or stepped makes the window the user's own
+                    autoWindow.setSelected(false);
+                }
+                apply();
+            });
+        }
         sliceAxis.addActionListener(e -> apply());
         slicePosition.addChangeListener(e -> {
             followAdjusting(slicePosition, 0);
@@ -364,6 +390,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             legend.setSelected(s.legend());
             colourMap.setEnabled(s.mode().usesColourMap());
             legend.setEnabled(s.mode().usesColourMap());
+            showWindow(s);
             sliceAxis.setSelectedItem(s.slice().axis());
             slicePosition.setValue((int) Math.round(1000 * s.slice().position()));
             sliceWhere.setText(where(s.slice()));
@@ -374,6 +401,44 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             // a step of the user's own outside this volume's range (set on another file's grid): the one shown is the one used
             state.setSettings(s.toBuilder().step(refit).build());
         }
+    }
+
+    /**
+     * The window in force: the settings' own, or the one chosen from the data (shown, so that it can be edited from there);
+     * editable with a colour-mapped mode that colours through a map.
+     */
+    private void showWindow(RenderSettings s) {
+        Dataset d = state.dataset();
+        boolean mapped = s.mode().usesColourMap() && s.colourMap() != ColourMap.TRANSFER_FUNCTION;
+        autoWindow.setSelected(s.window().automatic());
+        autoWindow.setEnabled(mapped);
+        windowLo.setEnabled(mapped);
+        windowHi.setEnabled(mapped);
+        if (d == null) {
+            return;
+        }
+        float[] w = ColourMap.window(d.volume(), s);
+        windowLo.show(w[0]);
+        windowHi.show(w[1]);
+        // the arrows step a hundredth of the volume's range
+        double range = d.volume().max() - d.volume().min();
+        windowLo.setStep(range > 0 ? range / 100 : 1);
+        windowHi.setStep(range > 0 ? range / 100 : 1);
+    }
+
+    /** The window the controls say: from the data, or the two values when the low one is below the high one (else the last one, the refusal shown). */
+    private volvis.render.ColourWindow window() {
+        if (autoWindow.isSelected()) {
+            return volvis.render.ColourWindow.AUTO;
+        }
+        double lo = windowLo.number();
+        double hi = windowHi.number();
+        if (!(hi > lo) || !Double.isFinite(lo) || !Double.isFinite(hi)) {
+            windowHi.showError("The high end must be above the low end (" + NumberSpinner.format(lo) + ")");
+            return state.settings().window();
+        }
+        windowHi.clearError();
+        return new volvis.render.ColourWindow(lo, hi);
     }
 
     /** Whether each slider (the slice's position, the termination threshold) has marked the state adjusting. */
@@ -411,6 +476,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
                 .jitter(jitter.isSelected() ? 1 : 0)
                 .earlyTermination(Math.max(0.5, termination.getValue() / 100.0))
                 .colourMap((ColourMap) colourMap.getSelectedItem())
+                .window(window())
                 .legend(legend.isSelected())
                 .slice(new volvis.render.Slice((volvis.render.Slice.Axis) sliceAxis.getSelectedItem(), slicePosition.getValue() / 1000.0)).build();
         sliceWhere.setText(where(s.slice()));

@@ -39,8 +39,8 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
             return null;
         }
         ColourMap m = s.colourMap();
-        float[] w = ColourMap.window(v);
-        return new ColourLegend(m.legendColours(ENTRIES, v, tf), w[0], w[1], v.name());
+        float[] w = ColourMap.window(v, s);
+        return new ColourLegend(m.legendColours(ENTRIES, w, tf), w[0], w[1], v.name());
     }
 
     /** {@code r} as an image with {@code legend} drawn in (none if null). */

@@ -3,6 +3,7 @@ package volvis.render;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.Locale;
+import volvis.tf.DefaultTransferFunctions;
 import volvis.tf.TransferFunction;
 import volvis.volume.Volume;
 
@@ -104,7 +105,33 @@ public enum ColourMap {
     }
 
     /**
-     * The value range the colour-mapped modes map onto [0, 1]: the volume's [min, max], or [min − 1, max]
+     * The values a frame with settings {@code s} maps onto [0, 1]: the settings' {@link ColourWindow} if they give one;
+     * otherwise, for the slicer, the volume's values of interest ({@link DefaultTransferFunctions#interestingRange}, the
+     * percentiles its 1D default ramps over: a CT's padding and air below, its few brightest voxels above), as 3D
+     * Slicer's automatic window does, so that a scan's tissue is not a few grey levels of a range its metal sets; for the
+     * other modes, whose values are extremes or means along rays, the volume's whole range ({@link #window(Volume)}).
+     */
+    public static float[] window(Volume v, RenderSettings s) {
+        ColourWindow w = s.window();
+        if (!w.automatic()) {
+            float lo = (float) w.lo();
+            float hi = (float) w.hi();
+            // two values a float cannot tell apart still make a window (a step at lo)
+            return new float[] {lo, hi > lo ? hi : Math.nextUp(lo)};
+        }
+        if (s.mode() == RenderMode.SLICER && v.max() > v.min()) {
+            double[] r = DefaultTransferFunctions.interestingRange(v.histogram());
+            float lo = (float) r[0];
+            float hi = (float) r[1];
+            if (hi > lo) {
+                return new float[] {lo, hi};
+            }
+        }
+        return window(v);
+    }
+
+    /**
+     * The value range the colour-mapped modes map onto [0, 1] without a window of their own: the volume's [min, max], or [min − 1, max]
      * (or an ulp below min, where 1 is less than its ulp) for a constant volume, so that its value shows as the top of the map (every voxel is the maximum)
      * rather than as the bottom of an empty range.
      */
@@ -116,11 +143,15 @@ public enum ColourMap {
     }
 
     /**
-     * {@code n} colours (opaque ARGB) of this map evenly spaced over {@code v}'s {@link #window}, lowest
+     * {@code n} colours (opaque ARGB) of this map evenly spaced over {@code v}'s {@link #window(Volume)}, lowest
      * first: what a legend shows. For {@link #TRANSFER_FUNCTION}, the colours of {@code tf}.
      */
     public int[] legendColours(int n, Volume v, TransferFunction tf) {
-        float[] w = window(v);
+        return legendColours(n, window(v), tf);
+    }
+
+    /** As {@link #legendColours(int, Volume, TransferFunction)}, over window {@code w} ({lo, hi}). */
+    public int[] legendColours(int n, float[] w, TransferFunction tf) {
         int[] out = new int[n];
         TransferFunction.Table table = tabulated() ? null : tf.table();
         for (int i = 0; i < n; i++) {

@@ -65,7 +65,7 @@ public final class Frame {
     final float invFade;
     /** The colour map of the modes that map one value per ray. */
     final ColourMap colourMap;
-    /** Where a value lies in the colour map: t = (v − mapLo) · mapScale, over {@link ColourMap#window}. */
+    /** Where a value lies in the colour map: t = (v − mapLo) · mapScale, over {@link ColourMap#window(Volume, RenderSettings)}. */
     final float mapLo;
     final float mapScale;
     final float earlyTermination;
@@ -150,7 +150,7 @@ public final class Frame {
         this.invMaxGradient = maxGradient > 0 ? 1f / maxGradient : 0f;
         this.invFade = 1f / SHADING_FADE;
         this.colourMap = settings.colourMap();
-        float[] window = ColourMap.window(volume);
+        float[] window = ColourMap.window(volume, settings);
         this.mapLo = window[0];
         this.mapScale = 1f / (window[1] - window[0]);
         this.earlyTermination = (float) settings.earlyTermination();

@@ -14,6 +14,7 @@ package volvis.render;
  * @param colourMap        the colours of the modes that map one value per ray ({@link RenderMode#usesColourMap})
  * @param legend           whether whoever shows the frame draws a colour legend for it (with a mode that uses
  *                         the colour map); the renderer itself does not read it
+ * @param window           the values at the colour map's two ends ({@link ColourWindow#AUTO}: chosen from the data)
  * @param slice            the slicer's plane
  * @param isosurfaces      the isosurface mode's surfaces; empty means one opaque white surface at the middle of the
  *                         volume's value range ({@link Frame})
@@ -22,12 +23,12 @@ package volvis.render;
  */
 public record RenderSettings(RenderMode mode, Interpolation interpolation, double step, boolean shading, Phong phong,
                              double jitter, double earlyTermination, boolean interactive, int jump,
-                             double interactiveStepFactor, ColourMap colourMap, boolean legend, long seed, Slice slice,
+                             double interactiveStepFactor, ColourMap colourMap, ColourWindow window, boolean legend, long seed, Slice slice,
                              java.util.List<Isosurface> isosurfaces, CropBox crop, ClipPlane clip) {
     public RenderSettings {
-        if (mode == null || interpolation == null || phong == null || colourMap == null || slice == null || isosurfaces == null
-                || crop == null || clip == null) {
-            throw new IllegalArgumentException("mode, interpolation, phong, colour map, slice, isosurfaces, crop box and clipping plane are required");
+        if (mode == null || interpolation == null || phong == null || colourMap == null || window == null || slice == null
+                || isosurfaces == null || crop == null || clip == null) {
+            throw new IllegalArgumentException("mode, interpolation, phong, colour map, window, slice, isosurfaces, crop box and clipping plane are required");
         }
         isosurfaces = java.util.List.copyOf(isosurfaces);
         if (!(step >= 0) || Double.isInfinite(step)) {
@@ -47,7 +48,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         }
     }
 
-    /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3, grey, no legend. */
+    /** Compositing, trilinear, default step, shading off, no jitter, termination at 0.99, k = 3, grey over a window from the data, no legend. */
     public static RenderSettings defaults() {
         return builder().build();
     }
@@ -78,6 +79,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         private int jump = 3;
         private double interactiveStepFactor = 1;
         private ColourMap colourMap = ColourMap.GREY;
+        private ColourWindow window = ColourWindow.AUTO;
         private boolean legend;
         private long seed = 1;
         private Slice slice = Slice.CENTRE;
@@ -100,6 +102,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             jump = s.jump;
             interactiveStepFactor = s.interactiveStepFactor;
             colourMap = s.colourMap;
+            window = s.window;
             legend = s.legend;
             seed = s.seed;
             slice = s.slice;
@@ -163,6 +166,12 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
             return this;
         }
 
+        /** The values at the colour map's ends ({@link ColourWindow#AUTO}: chosen from the data). */
+        public Builder window(ColourWindow w) {
+            window = w;
+            return this;
+        }
+
         public Builder legend(boolean on) {
             legend = on;
             return this;
@@ -197,7 +206,7 @@ public record RenderSettings(RenderMode mode, Interpolation interpolation, doubl
         /** The settings, checked; throws IllegalArgumentException naming what is out of range. */
         public RenderSettings build() {
             return new RenderSettings(mode, interpolation, step, shading, phong, jitter, earlyTermination, interactive, jump,
-                    interactiveStepFactor, colourMap, legend, seed, slice, isosurfaces, crop, clip);
+                    interactiveStepFactor, colourMap, window, legend, seed, slice, isosurfaces, crop, clip);
         }
     }
 

@@ -232,6 +232,23 @@ class CommandLineTest {
         assertEquals("NaN", InfoCommand.num(Double.NaN));
     }
 
+    /** --window sets the values at the colour map's ends (the slicer's image changes with it); a bad one exits 2, named. */
+    @Test
+    void aWindowGivenOnTheCommandLineWindowsTheImageAndABadOneIsABadArgument() throws Exception {
+        String head = "datasets/shepp-logan-128.fld";
+        Path auto = tmp.resolve("auto.png");
+        Path narrow = tmp.resolve("narrow.png");
+        assertEquals(0, run("render", head, "--mode", "slicer", "--size", "32", "--out", auto.toString()).code());
+        Run r = run("render", head, "--mode", "slicer", "--size", "32", "--window", "200, 400", "--out", narrow.toString());
+        assertEquals(0, r.code(), r.err());
+        assertFalse(java.util.Arrays.equals(Files.readAllBytes(auto), Files.readAllBytes(narrow)), "the window changes the image");
+        for (String bad : new String[] {"1", "2,1", "1,1", "a,b", "0,Infinity", "1,2,3"}) {
+            Run b = run("render", head, "--mode", "slicer", "--size", "32", "--window", bad, "--out", tmp.resolve("b.png").toString());
+            assertEquals(2, b.code(), bad);
+            assertEquals("volvis: --window must be two finite numbers LO,HI with LO below HI: " + bad + "\n", b.err(), bad);
+        }
+    }
+
     @Test
     void infoOfABadFileIsOneLineAndExitOne() throws Exception {
         Path bad = Files.writeString(tmp.resolve("bad.fld"), "# AVS field file\nndim=3\ndim1=x\n\f\f");

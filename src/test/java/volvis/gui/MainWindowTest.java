@@ -229,6 +229,53 @@ class MainWindowTest {
         GuiTestSupport.waitFor("no legend", 30, () -> onEdt(() -> !window.state.settings().legend() && window.view.legend() == null));
     }
 
+    /**
+     * The slicer's window shows the values it takes from the data; typing an end makes it the user's own and changes the
+     * image; "from the data" gives it back; another file starts from its own data again.
+     */
+    @Test
+    void theSlicersWindowIsShownEditedAndStartsFromTheDataForAnotherFile() throws Exception {
+        selectTab("Raycaster");
+        GuiTestSupport.click(fixture.radioButton("mode-slicer"));
+        GuiTestSupport.waitFor("the slicer", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.SLICER));
+        selectTab("Raycaster");
+        int[] auto = awaitFullFrame().argb();
+        float[] w = GuiActionRunner.execute(() -> volvis.render.ColourMap.window(window.state.dataset().volume(), window.state.settings()));
+        fixture.checkBox("window-automatic").requireSelected();
+        assertEquals(w[0], GuiActionRunner.execute(() -> window.raycasterPanel.windowLo.number()), 1e-3 * Math.abs(w[0]) + 1e-6);
+        assertEquals(w[1], GuiActionRunner.execute(() -> window.raycasterPanel.windowHi.number()), 1e-3 * Math.abs(w[1]) + 1e-6);
+        double hi = w[0] + 0.5 * (w[1] - w[0]);
+        fixture.spinner("window-hi").enterTextAndCommit(NumberSpinner.format(hi));
+        GuiTestSupport.waitFor("the user's window", 30, () -> onEdt(() -> !window.state.settings().window().automatic()));
+        fixture.checkBox("window-automatic").requireNotSelected();
+        assertEquals(hi, GuiActionRunner.execute(() -> window.state.settings().window().hi()), 1e-3 * Math.abs(hi));
+        int[] narrow = awaitFullFrame().argb();
+        assertTrue(Arrays.stream(narrow).filter(p -> p == 0xFFFFFFFF).count() > Arrays.stream(auto).filter(p -> p == 0xFFFFFFFF).count(),
+                "half the window: more of the slice is white");
+        // a high end below the low one is refused, the window kept
+        fixture.spinner("window-hi").enterTextAndCommit(NumberSpinner.format(w[0] - 1));
+        GuiTestSupport.waitFor("the refusal", 30, () -> onEdt(() -> window.raycasterPanel.windowHi.error() != null));
+        assertEquals(hi, GuiActionRunner.execute(() -> window.state.settings().window().hi()), 1e-3 * Math.abs(hi));
+        GuiTestSupport.click(fixture.checkBox("window-automatic"));
+        GuiTestSupport.waitFor("from the data again", 30, () -> onEdt(() -> window.state.settings().window().automatic()));
+        // the user's window again, then another file: its own window from its data
+        fixture.spinner("window-hi").enterTextAndCommit(NumberSpinner.format(hi));
+        GuiTestSupport.waitFor("the user's window", 30, () -> onEdt(() -> !window.state.settings().window().automatic()));
+        Path other = TestData.dataset("fld/headsq-ct.fld");
+        GuiActionRunner.execute(() -> window.load(other));
+        GuiTestSupport.waitFor("headsq", 120, () -> onEdt(() -> window.state.dataset() != null && other.equals(window.state.dataset().file())));
+        awaitFullFrame();
+        assertTrue(onEdt(() -> window.state.settings().window().automatic()), "another file's window is from its data");
+        fixture.checkBox("window-automatic").requireSelected();
+        float[] hw = GuiActionRunner.execute(() -> volvis.render.ColourMap.window(window.state.dataset().volume(), window.state.settings()));
+        assertEquals(hw[1], GuiActionRunner.execute(() -> window.raycasterPanel.windowHi.number()), 1e-3 * Math.abs(hw[1]));
+        // a mode without a colour map has nothing to window
+        GuiTestSupport.click(fixture.radioButton("mode-composite"));
+        GuiTestSupport.waitFor("compositing", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.COMPOSITE));
+        selectTab("Raycaster");
+        fixture.checkBox("window-automatic").requireDisabled();
+    }
+
     @Test
     void addingAndDraggingAControlPointChangesTheImage() throws Exception {
         selectTab("Transfer function");

@@ -319,6 +319,16 @@ class ColourLegendTest {
         for (RenderMode m : List.of(RenderMode.COMPOSITE, RenderMode.TF2D, RenderMode.ISO)) {
             assertNull(ColourLegend.of(v, tf, mip.toBuilder().mode(m).build()), m + " has no colour map");
         }
+        // the legend spans the frame's window: one given, and the slicer's own
+        RenderSettings windowed = mip.toBuilder().window(new volvis.render.ColourWindow(12, 20)).build();
+        ColourLegend g = ColourLegend.of(v, tf, windowed);
+        assertEquals(12, g.lo());
+        assertEquals(20, g.hi());
+        assertArrayEquals(ColourMap.VIRIDIS.legendColours(256, new float[] {12, 20}, tf), g.colours());
+        RenderSettings slicer = mip.toBuilder().mode(RenderMode.SLICER).build();
+        float[] sw = ColourMap.window(v, slicer);
+        assertEquals(sw[0], ColourLegend.of(v, tf, slicer).lo());
+        assertEquals(sw[1], ColourLegend.of(v, tf, slicer).hi());
     }
 
     @Test

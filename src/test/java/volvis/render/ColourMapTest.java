@@ -83,9 +83,13 @@ class ColourMapTest {
     private static final Camera DOWN_Z = Camera.resetFor(RAMP, 0, 0, 1);
 
     private static RenderResult renderRamp(RenderMode m, ColourMap map) {
+        return renderRamp(m, map, new ColourWindow(RAMP.min(), RAMP.max()));
+    }
+
+    private static RenderResult renderRamp(RenderMode m, ColourMap map, ColourWindow w) {
         Scene scene = RenderTestSupport.scene(RAMP, TransferFunction.greyRamp(0, 100), false);
         try (RaycastRenderer r = new RaycastRenderer(2)) {
-            return r.render(scene, DOWN_Z, SIZE, SIZE, RenderSettings.builder().mode(m).colourMap(map)
+            return r.render(scene, DOWN_Z, SIZE, SIZE, RenderSettings.builder().mode(m).colourMap(map).window(w)
                     .interpolation(Interpolation.NEAREST).slice(new Slice(Slice.Axis.Z, 0.5)).build());
         }
     }
@@ -139,6 +143,53 @@ class ColourMapTest {
                 int want = map.argb(i / 40f);
                 assertArrayEquals(new int[] {Pixels.red(want), Pixels.green(want), Pixels.blue(want)},
                         new int[] {Pixels.red(px), Pixels.green(px), Pixels.blue(px)}, map + " over column " + i);
+            }
+        }
+    }
+
+    /**
+     * Without a window of its own the slicer spans the values of interest (the 1D default's percentiles: a background spike
+     * and a few bright voxels outside), the other colour-mapped modes the whole range; a window given holds in every mode.
+     */
+    @Test
+    void theSlicersWindowSpansTheValuesOfInterestAndAWindowGivenHoldsInEveryMode() {
+        // a scan: 60 % background at 0, tissue spread over 100..300, a few voxels of metal at 3000
+        int n = 40;
+        float[] values = new float[n * n * n];
+        java.util.Random random = new java.util.Random(5);
+        for (int p = 0; p < values.length; p++) {
+            double u = random.nextDouble();
+            values[p] = u < 0.6 ? 0 : u < 0.999 ? (float) (100 + 200 * random.nextDouble()) : 3000;
+        }
+        Volume scan = new Volume("scan", DataType.SHORT, new int[] {n, n, n}, new double[] {1, 1, 1}, new double[] {0, 0, 0}, values);
+        RenderSettings slicer = RenderSettings.builder().mode(RenderMode.SLICER).build();
+        float[] w = ColourMap.window(scan, slicer);
+        double[] interest = volvis.tf.DefaultTransferFunctions.interestingRange(scan.histogram());
+        assertArrayEquals(new float[] {(float) interest[0], (float) interest[1]}, w);
+        assertTrue(w[0] > 90 && w[0] < 120 && w[1] > 280 && w[1] < 320, "the tissue's values, not the background or the metal: " + w[0] + ", " + w[1]);
+        for (RenderMode m : RenderMode.values()) {
+            if (m.usesColourMap() && m != RenderMode.SLICER) {
+                assertArrayEquals(new float[] {0, 3000}, ColourMap.window(scan, slicer.toBuilder().mode(m).build()), m + ": the whole range");
+            }
+            RenderSettings given = slicer.toBuilder().mode(m).window(new ColourWindow(-160, 240)).build();
+            assertArrayEquals(new float[] {-160, 240}, ColourMap.window(scan, given), m + ": the window given");
+        }
+        // a constant volume keeps the rule of the whole range: its one value at the top
+        assertArrayEquals(ColourMap.window(RenderTestSupport.constant(4, 7)), ColourMap.window(RenderTestSupport.constant(4, 7), slicer));
+    }
+
+    /** A window given maps its ends to the map's ends, clamps outside it and is linear inside, in the slicer and in MIP. */
+    @Test
+    void aWindowGivenMapsItsEndsAndClampsOutsideThem() {
+        for (RenderMode m : new RenderMode[] {RenderMode.SLICER, RenderMode.MIP}) {
+            // the ramp is 10 + 2 i along x; the window [30, 50] is columns 10 to 20
+            RenderResult img = renderRamp(m, ColourMap.GREY, new ColourWindow(30, 50));
+            for (int i : new int[] {3, 10, 15, 20, 37}) {
+                double[] p = DOWN_Z.project(new double[] {i, 20, 4}, SIZE, SIZE);
+                int px = img.pixel((int) p[0], (int) p[1]);
+                double value = 10 + 2 * i;
+                int want = Pixels.channel((float) Math.max(0, Math.min(1, (value - 30) / 20)));
+                assertEquals(want, Pixels.green(px), 1, m + " over column " + i);
             }
         }
     }

@@ -81,7 +81,7 @@ class DegenerateInputTest {
             Camera cam = Camera.resetFor(v, 0, 0, 1);
             int size = 48;
             RenderResult img = r.render(scene, cam, size, size, RenderSettings.builder().mode(RenderMode.SLICER)
-                    .interpolation(Interpolation.NEAREST).build());
+                    .interpolation(Interpolation.NEAREST).window(new ColourWindow(v.min(), v.max())).build());
             for (int[] voxel : new int[][] {{2, 3}, {9, 9}, {5, 10}}) {
                 double[] p = cam.project(new double[] {voxel[0], voxel[1], 0}, size, size);
                 int px = img.pixel((int) p[0], (int) p[1]);

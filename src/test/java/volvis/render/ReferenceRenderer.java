@@ -447,14 +447,16 @@ final class ReferenceRenderer {
         return new double[] {sr / sa, sg / sa, sb / sa, 1 - transparency};
     }
 
-    private double grey(double value) {
-        double lo = v.min();
-        double hi = v.max();
-        if (!(hi > lo)) {
-            lo = hi - 1;
-        }
+    /**
+     * The grey of {@code value} in the frame's window: which values the window spans is a choice of the data's values
+     * (ColourMapTest tests it), not of the rays, so the reference takes the renderer's; the mapping and its clamp are its own.
+     */
+    private double grey(double value, RenderSettings s) {
+        float[] w = ColourMap.window(v, s);
+        double lo = w[0];
+        double hi = w[1];
         double g = (value - lo) / (hi - lo);
-        return g;
+        return Math.max(0, Math.min(1, g));
     }
 
     private double[] slicer(TransferFunction tf, RenderSettings s, double[] eye, double[] dir, double[] span,
@@ -478,7 +480,7 @@ final class ReferenceRenderer {
             double[] c = classify1D(tf, value);
             return new double[] {c[3] * c[0], c[3] * c[1], c[3] * c[2]};
         }
-        double g = grey(value);
+        double g = grey(value, s);
         return new double[] {g, g, g};
     }
 
@@ -520,7 +522,7 @@ final class ReferenceRenderer {
             double[] c = classify1D(tf, value);
             return new double[] {c[0], c[1], c[2]};
         }
-        double g = grey(value);
+        double g = grey(value, s);
         return new double[] {g, g, g};
     }
 

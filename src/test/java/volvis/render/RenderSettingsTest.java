@@ -33,6 +33,14 @@ class RenderSettingsTest {
         assertThrows(IllegalArgumentException.class, () -> D.toBuilder().mode(null).build());
         assertThrows(IllegalArgumentException.class, () -> D.toBuilder().interpolation(null).build());
         assertThrows(IllegalArgumentException.class, () -> D.toBuilder().phong(null).build());
+        assertThrows(IllegalArgumentException.class, () -> D.toBuilder().window(null).build());
+        // a window is two finite values, the first below the second, or AUTO
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(2, 2));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(3, 2));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(Double.NaN, 2));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(0, Double.POSITIVE_INFINITY));
+        assertTrue(ColourWindow.AUTO.automatic());
+        assertFalse(new ColourWindow(0, 1).automatic());
     }
 
     @Test
@@ -40,19 +48,19 @@ class RenderSettingsTest {
         Phong p = new Phong(0.2, 0.5, 0.3, 20);
         RenderSettings s = D.toBuilder().mode(RenderMode.MIP).interpolation(Interpolation.NEAREST).step(0.25).shading(true)
                 .phong(p).jitter(0.5).earlyTermination(0.9).interactive(true).jump(4)
-                .interactiveStepFactor(2).colourMap(ColourMap.MAGMA).legend(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25))
+                .interactiveStepFactor(2).colourMap(ColourMap.MAGMA).window(new ColourWindow(-1, 2.5)).legend(true).seed(7).slice(new Slice(Slice.Axis.Z, 0.25))
                 .isosurfaces(List.of(new Isosurface(3, 1, 0, 0, 0.5))).crop(new CropBox(0, 0.5, 0.1, 1, 0, 1))
                 .clip(new ClipPlane(true, 0, 2, 0, 1)).build();
-        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, ColourMap.MAGMA, true, 7,
+        assertEquals(new RenderSettings(RenderMode.MIP, Interpolation.NEAREST, 0.25, true, p, 0.5, 0.9, true, 4, 2, ColourMap.MAGMA, new ColourWindow(-1, 2.5), true, 7,
                 new Slice(Slice.Axis.Z, 0.25), List.of(new Isosurface(3, 1, 0, 0, 0.5)), new CropBox(0, 0.5, 0.1, 1, 0, 1),
                 new ClipPlane(true, 0, 1, 0, 1)), s);
         assertEquals(new RenderSettings(RenderMode.COMPOSITE, Interpolation.TRILINEAR, 0, false, Phong.DEFAULT, 0, 0.99, false, 3, 1,
-                ColourMap.GREY, false, 1, Slice.CENTRE, List.of(), CropBox.FULL, ClipPlane.NONE), D, "the documented defaults");
+                ColourMap.GREY, ColourWindow.AUTO, false, 1, Slice.CENTRE, List.of(), CropBox.FULL, ClipPlane.NONE), D, "the documented defaults");
         // a builder made from settings that differ from the defaults in every field gives them back whole
         assertEquals(s, s.toBuilder().build());
         assertEquals(D, s.toBuilder().mode(RenderMode.COMPOSITE).interpolation(Interpolation.TRILINEAR).step(0).shading(false)
                 .phong(Phong.DEFAULT).jitter(0).earlyTermination(0.99).interactive(false).jump(3).interactiveStepFactor(1)
-                .colourMap(ColourMap.GREY).legend(false).seed(1).slice(Slice.CENTRE).isosurfaces(List.of()).crop(CropBox.FULL)
+                .colourMap(ColourMap.GREY).window(ColourWindow.AUTO).legend(false).seed(1).slice(Slice.CENTRE).isosurfaces(List.of()).crop(CropBox.FULL)
                 .clip(ClipPlane.NONE).build());
     }
 

@@ -35,7 +35,9 @@ class SliceTest {
         Scene scene = new Scene(v, null, RenderTestSupport.flat(1, 1, 1, 1), new TransferFunction2D(List.of()));
         try (RaycastRenderer r = new RaycastRenderer(2)) {
             return r.render(scene, cam, size, size,
-                    RenderSettings.builder().mode(RenderMode.SLICER).interpolation(in).slice(s).build()).argb();
+                    RenderSettings.builder().mode(RenderMode.SLICER).interpolation(in).slice(s)
+                            // the volume's whole range, which grey() inverts: these tests are of the plane, not the window
+                            .window(new ColourWindow(v.min(), v.max())).build()).argb();
         }
     }
 
