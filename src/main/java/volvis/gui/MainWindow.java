@@ -214,6 +214,10 @@ public final class MainWindow extends JFrame {
             switch (change) {
                 case DATASET -> {
                     Dataset d = p.state.dataset();
+                    if (playing && playGroup.contains(p) && p.everShown && !java.util.Objects.equals(d.file(), p.lastFile)) {
+                        // another file opened into a pane that plays (Play pressed while it loaded): the run it played is gone
+                        stopPlaying();
+                    }
                     p.remember(d);
                     String windowFor = d.file() + "#" + d.field();
                     if (!windowFor.equals(p.windowFor)) {
@@ -521,7 +525,9 @@ public final class MainWindow extends JFrame {
             gone.state.release();
             gone.controller.withdraw();
             updateShownSources();
-            if (playGroup.contains(gone)) {
+            if (gone == playLead) {
+                stopPlaying();
+            } else if (playGroup.contains(gone)) {
                 List<Pane> rest = new ArrayList<>(playGroup);
                 rest.remove(gone);
                 playGroup = rest;
@@ -747,13 +753,18 @@ public final class MainWindow extends JFrame {
 
     /** The other panes follow the selected pane's step, by index or by time value. */
     private void followTime(int step) {
-        Dataset d = selected.state.dataset();
+        followTime(selected, step);
+    }
+
+    /** The panes other than {@code lead} follow its step {@code step}, by index or by time value. */
+    private void followTime(Pane lead, int step) {
+        Dataset d = lead.state.dataset();
         if (linkTime == ExplorePanel.TimeLink.OFF || d == null || d.source() == null) {
             return;
         }
         for (Pane p : panes) {
             Dataset q = p.state.dataset();
-            if (p == selected || q == null || q.source() == null) {
+            if (p == lead || q == null || q.source() == null) {
                 continue;
             }
             showFieldStep(p, q.field(), linkedStep(d, step, q));
@@ -810,6 +821,7 @@ public final class MainWindow extends JFrame {
         // interactive frames while the steps go by, the full frame when they stop: in the panes marked at the start,
         // whichever is selected or linked by then
         if (on) {
+            playLead = selected;
             playGroup = linkTime == ExplorePanel.TimeLink.OFF ? List.of(selected) : new ArrayList<>(panes);
         }
         for (Pane p : playGroup) {
@@ -817,6 +829,7 @@ public final class MainWindow extends JFrame {
         }
         if (!on) {
             playGroup = List.of();
+            playLead = null;
         }
         if (on) {
             player.setDelay(playDelay());
@@ -849,6 +862,11 @@ public final class MainWindow extends JFrame {
 
     /** The panes that show interactive frames while the steps play. */
     private List<Pane> playGroup = List.of();
+    /**
+     * The pane whose steps play, the one selected when Play was pressed: selecting another one meanwhile (to look at its
+     * settings) does not hand the playing over to it; null when nothing plays.
+     */
+    private Pane playLead;
 
     private void stopPlaying() {
         if (playing) {
@@ -857,17 +875,17 @@ public final class MainWindow extends JFrame {
     }
 
     private void playTick() {
-        Dataset d = selected.state.dataset();
-        if (d == null || d.source() == null) {
+        Pane lead = playLead;
+        Dataset d = lead != null ? lead.state.dataset() : null;
+        if (d == null || d.source() == null || d.source().steps() < 2) {
+            // nothing left to play: a file of one step opened into the pane, or the pane gone
             stopPlaying();
             return;
         }
         // the last step is still being read, or not yet drawn in a pane that plays: wait rather than pile up, so that the
         // step the Explore tab names is the one on screen and no step is passed over unseen when frames are slower than
         // the speed asks
-        List<Pane> waitFor = new ArrayList<>(playGroup);
-        waitFor.add(selected);
-        for (Pane p : waitFor) {
+        for (Pane p : playGroup) {
             Dataset shown = p.state.dataset();
             if (p.stepLoading != null && !p.stepLoading.isDone() || shown != null && !p.controller.hasShown(shown.volume())) {
                 return;
@@ -881,8 +899,8 @@ public final class MainWindow extends JFrame {
             }
             next = 0;
         }
-        showFieldStep(selected, d.field(), next);
-        followTime(next);
+        showFieldStep(lead, d.field(), next);
+        followTime(lead, next);
     }
 
     /** What the Explore tab asks of the window, for the selected pane. */

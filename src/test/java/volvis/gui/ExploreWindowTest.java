@@ -632,6 +632,54 @@ class ExploreWindowTest {
         assertFalse(awaitFull(left).interactive(), "the played pane ends at full quality");
     }
 
+    /** Selecting another pane while a run plays (time unlinked) leaves the playing to the pane it started in. */
+    @Test
+    void selectingAnotherPaneWhileARunPlaysKeepsThePlayInThePaneItStartedIn() throws Exception {
+        sideBySide();
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        GuiActionRunner.execute(() -> {
+            explore().speed.setValue(20.0);
+            window.select(left);
+            window.setPlaying(true);
+            window.select(right);
+        });
+        int rightStep = GuiActionRunner.execute(() -> right.state.dataset().step());
+        Set<Integer> leftSteps = java.util.Collections.synchronizedSet(new HashSet<>());
+        GuiActionRunner.execute(() -> left.state.addListener(c -> {
+            if (c == ViewerState.Change.DATASET) {
+                leftSteps.add(left.state.dataset().step());
+            }
+        }));
+        GuiTestSupport.waitFor("the left pane playing on", 60, () -> leftSteps.size() >= 3);
+        GuiActionRunner.execute(() -> window.setPlaying(false));
+        assertEquals(rightStep, GuiActionRunner.execute(() -> right.state.dataset().step()), "the pane selected later did not play");
+        assertFalse(awaitFull(left).interactive(), "the played pane ends at full quality");
+        assertFalse(GuiActionRunner.execute(() -> right.state.isAdjusting()));
+    }
+
+    /**
+     * A file of one step opened into a pane while its run plays (Play pressed during the load) stops the playing: the
+     * pane ends at full quality, and Play is off, not stuck on Pause.
+     */
+    @Test
+    void aFileOpenedIntoAPlayingPaneStopsThePlay() throws Exception {
+        Pane p = window.panes.get(0);
+        GuiActionRunner.execute(() -> window.setPlaying(true));
+        assertTrue(GuiActionRunner.execute(() -> window.isPlaying()));
+        Path one = TestData.dataset("fld/mri-head.fld");
+        GuiActionRunner.execute(() -> {
+            window.load(one);
+            // Play again while it loads: the run still shows, so the button is there to press
+            window.setPlaying(true);
+        });
+        GuiTestSupport.waitFor("the file", 120, () -> onEdt(() -> one.equals(p.state.dataset().file())));
+        GuiTestSupport.waitFor("play stopped", 30, () -> onEdt(() -> !window.isPlaying()));
+        assertFalse(awaitFull(p).interactive(), "full quality once it stopped");
+        assertFalse(GuiActionRunner.execute(() -> p.state.isAdjusting()));
+        assertFalse(GuiActionRunner.execute(() -> explore().play.isSelected()), "Play is off");
+    }
+
     @Test
     void aSliceSetWhilePlayingDoesNotEndThePlaysInteractiveFrames() throws Exception {
         Pane p = window.panes.get(0);
