@@ -98,6 +98,19 @@ final class LoadController {
                 if (loading != this) {
                     return;
                 }
+                try {
+                    finish();
+                } finally {
+                    if (loading == this) {
+                        // a load done keeps nothing: its result (the volume, its source's cache, its gradient) stays alive only
+                        // while a pane shows it, not after the pane is closed or has gone on to another step
+                        loading = null;
+                        LoadController.this.target = null;
+                    }
+                }
+            }
+
+            private void finish() {
                 panel.showIdle();
                 // read now: the pane it was for may have been removed meanwhile (paneRemoved)
                 Pane target = LoadController.this.target;

@@ -523,7 +523,7 @@ public final class MainWindow extends JFrame {
             // gradient stop if no other pane shows it, and hands a file still loading for it to the selected pane
             gone.cancelReads();
             gone.state.release();
-            gone.controller.withdraw();
+            gone.controller.retire();
             updateShownSources();
             if (gone == playLead) {
                 stopPlaying();
@@ -680,6 +680,8 @@ public final class MainWindow extends JFrame {
                 if (p.stepLoading != this) {
                     return;
                 }
+                // done: its result is the pane's to keep, not the worker's (a step left behind would keep its gradient alive)
+                p.stepLoading = null;
                 try {
                     Dataset d = get();
                     if (overSteps) {

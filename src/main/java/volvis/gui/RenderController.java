@@ -119,7 +119,7 @@ final class RenderController implements AutoCloseable {
 
     private void submit(int jump, double stepMultiplier, boolean interactive, boolean refinement) {
         Dataset d = state.dataset();
-        if (d == null) {
+        if (d == null || retired) {
             return;
         }
         if (interactive && !refinement) {
@@ -212,18 +212,21 @@ final class RenderController implements AutoCloseable {
         if (dv.failure() != null) {
             // once per file: the steps of a run played with shading would each fail alike, a modal dialog apiece
             Object file = d.source() != null ? d.source() : d.volume();
-            if (file == failureSaidFor) {
+            if (file == failureSaidFor.get()) {
                 return;
             }
-            failureSaidFor = file;
+            failureSaidFor = new java.lang.ref.WeakReference<>(file);
             String why = dv.failure();
             SwingUtilities.invokeLater(() -> MainWindow.reportError(view, "Shown without the gradient", why
                     + ". Shading and the 2D transfer function need it; MIP, the slicer and unshaded compositing do not."));
         }
     }
 
-    /** The file (its source, or the volume of one without) whose gradient's failure was last said, on the event thread. */
-    private Object failureSaidFor;
+    /**
+     * The file (its source, or the volume of one without) whose gradient's failure was last said, on the event thread; weakly,
+     * so that it does not keep a file no pane shows (its cache of steps) alive.
+     */
+    private java.lang.ref.WeakReference<Object> failureSaidFor = new java.lang.ref.WeakReference<>(null);
 
     /** Marks this pane as the one being dragged (its frames go first), or not. */
     void setPriority(boolean on) {
@@ -245,7 +248,7 @@ final class RenderController implements AutoCloseable {
     void deliver(FrameScheduler.Request r, RenderResult result) {
         VolumeView.ShownFrame taken;
         synchronized (this) {
-            if (r.generation() != generation) {
+            if (r.generation() != generation || retired) {
                 // asked for before the view was emptied to wait for a gradient: not shown over it
                 return;
             }
@@ -267,6 +270,9 @@ final class RenderController implements AutoCloseable {
                 r.awaitingGradient(), r.withoutGradient());
         failedOnce = false;
         SwingUtilities.invokeLater(() -> {
+            if (retired) {
+                return;
+            }
             Dataset shown = state.dataset();
             if (r.awaitingGradient() && shown != null && shown.volume() == r.scene().volume() && shown.gradient() == null
                     && shown.derivatives().failure() == null) {
@@ -328,6 +334,18 @@ final class RenderController implements AutoCloseable {
     /** Drops this pane's frame that waits to be rendered (a pane taken away); one that renders ends unseen. */
     void withdraw() {
         scheduler.withdraw(this);
+    }
+
+    /** True once the pane is gone ({@link #retire}): no frame is asked for, delivered or refined for it any more. */
+    private volatile boolean retired;
+
+    /**
+     * The pane is gone: its waiting frames are dropped, and a frame still rendering is neither shown nor followed by the
+     * refinement stages and full frame nobody would see. Event thread.
+     */
+    void retire() {
+        retired = true;
+        withdraw();
     }
 
     /** True when no frame of this pane waits or renders (whatever its gradient does). */

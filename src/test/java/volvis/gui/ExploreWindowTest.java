@@ -680,6 +680,47 @@ class ExploreWindowTest {
         assertFalse(GuiActionRunner.execute(() -> explore().play.isSelected()), "Play is off");
     }
 
+    /**
+     * A step left behind is not kept alive: with shading, step 0's gradient can be collected once step 2 is shown (the
+     * finished load that opened the run held step 0 whole, and each finished step read held its step).
+     */
+    @Test
+    void aStepLeftBehindLetsItsGradientGo() throws Exception {
+        Pane p = window.panes.get(0);
+        GuiActionRunner.execute(() -> p.state.setSettings(p.state.settings().toBuilder().shading(true).build()));
+        GuiTestSupport.waitFor("step 0's gradient", 120, () -> onEdt(() -> p.state.dataset().gradient() != null));
+        awaitFull(p);
+        java.lang.ref.WeakReference<Object> gradient0 = new java.lang.ref.WeakReference<>(GuiActionRunner.execute(() -> p.state.dataset().gradient()));
+        for (int step : new int[] {1, 2}) {
+            GuiActionRunner.execute(() -> window.showFieldStep(p, p.state.dataset().field(), step));
+            GuiTestSupport.waitFor("step " + step, 60, () -> onEdt(() -> p.state.dataset().step() == step && p.state.dataset().gradient() != null));
+            awaitFull(p);
+        }
+        for (int i = 0; i < 20 && gradient0.get() != null; i++) {
+            System.gc();
+            Thread.sleep(50);
+        }
+        assertTrue(gradient0.get() == null, "step 0's gradient is still reachable while step 2 is shown");
+    }
+
+    /** A pane closed asks for no frames and shows none: a frame of it still rendering brings no refinement nobody sees. */
+    @Test
+    void aClosedPaneRendersNoMoreFrames() throws Exception {
+        sideBySide();
+        Pane right = window.panes.get(1);
+        awaitFull(right);
+        VolumeView.ShownFrame last = right.view.currentFrame();
+        GuiActionRunner.execute(() -> {
+            // an interactive frame asked for just before the pane goes, as a drag's last would be
+            right.controller.requestFrame(true);
+            window.setPaneCount(1);
+            right.controller.requestFrame(false);
+        });
+        Thread.sleep(1500);
+        assertTrue(onEdt(() -> right.controller.framesIdle()), "nothing waits or renders for the closed pane");
+        assertSame(last, right.view.currentFrame(), "no frame was shown in the closed pane");
+    }
+
     @Test
     void aSliceSetWhilePlayingDoesNotEndThePlaysInteractiveFrames() throws Exception {
         Pane p = window.panes.get(0);
