@@ -60,28 +60,33 @@ final class ImageSaver {
             return;
         }
         RenderResult r = shown.result();
-        String answer = (String) JOptionPane.showInputDialog(parent, "Image size in pixels (width x height):", "Save image",
-                JOptionPane.QUESTION_MESSAGE, null, null, r.width() + " x " + r.height());
-        if (answer == null) {
-            return;
-        }
-        int[] size = parseSize(answer);
-        if (size == null) {
-            MainWindow.reportError(parent, "Save image", "'" + answer + "' is not a size such as 1024 x 768");
-            return;
-        }
-        int w = size[0];
-        int h = size[1];
-        if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-            MainWindow.reportError(parent, "Save image", "the size must lie between 1 and 16384 pixels a side");
-            return;
-        }
-        // before the file is asked for: a size the heap can never hold is said as such (no collection here, on the event
-        // thread; the worker checks the room there is before it renders)
-        String tooBig = Png.neverFits(w, h);
-        if (tooBig != null) {
-            MainWindow.reportError(parent, "Save image", tooBig);
-            return;
+        String answer = r.width() + " x " + r.height();
+        int w;
+        int h;
+        // a size refused is said, and the question comes back with what was typed, to be mended or cancelled
+        while (true) {
+            answer = (String) JOptionPane.showInputDialog(parent, "Image size in pixels (width x height):", "Save image",
+                    JOptionPane.QUESTION_MESSAGE, null, null, answer);
+            if (answer == null) {
+                return;
+            }
+            int[] size = parseSize(answer);
+            String why;
+            if (size == null) {
+                why = "'" + answer + "' is not a size such as 1024 x 768";
+            } else if (size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384) {
+                why = "the size must lie between 1 and 16384 pixels a side";
+            } else {
+                // before the file is asked for: a size the heap can never hold is said as such (no collection here, on the
+                // event thread; the worker checks the room there is before it renders)
+                why = Png.neverFits(size[0], size[1]);
+            }
+            if (why == null) {
+                w = size[0];
+                h = size[1];
+                break;
+            }
+            MainWindow.reportError(parent, "Save image", why);
         }
         Path out = chooseFile(baseName(d) + "-" + p.state.settings().mode().label() + ".png");
         if (out != null) {

@@ -153,6 +153,8 @@ public final class MainWindow extends JFrame {
         raycasterPanel.setPlaneListener(this::facePlane);
         tfPanel = new TransferFunctionPanel(state);
         tf2dPanel = new TransferFunction2DPanel(state);
+        tfPanel.setStatus(status::setText);
+        tf2dPanel.setStatus(status::setText);
         explorePanel = new ExplorePanel(state, new Explorer());
         // a new speed takes effect while the steps play, not only at the next Play
         explorePanel.speed.addChangeListener(e -> player.setDelay(playDelay()));
@@ -200,8 +202,13 @@ public final class MainWindow extends JFrame {
         wire(first);
         updateRecentMenu();
         pack();
-        setSize(new Dimension(1240, 780));
+        setSize(initialSize(java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds()));
         setLocationByPlatform(true);
+    }
+
+    /** The size the window opens at: 1240 x 780, or the screen's usable area where that is smaller (a 1366 x 768 laptop). */
+    static Dimension initialSize(java.awt.Rectangle usable) {
+        return new Dimension(Math.min(1240, usable.width), Math.min(780, usable.height));
     }
 
     /** Listens to a pane: its state, its camera, its frames' timing, clicks that select it, its keys. */

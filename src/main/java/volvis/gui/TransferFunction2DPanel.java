@@ -332,16 +332,25 @@ final class TransferFunction2DPanel extends JPanel {
             tf.setWidgets(ws);
             tf.history().markSaved();
             view.select(tf.size() > 0 ? 0 : -1);
+            status.accept("Loaded " + ws.size() + (ws.size() == 1 ? " widget" : " widgets") + " from " + f.getFileName());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load 2D transfer function", ex.getMessage());
         }
     }
 
     private void chooseSaveFile() {
-        Path f = JsonFileDialog.save(this, "2D transfer functions");
+        Dataset d = state.dataset();
+        Path f = JsonFileDialog.save(this, "2D transfer functions", d != null ? ImageSaver.baseName(d) + "-tf2d" : "tf2d");
         if (f != null) {
             save(f);
         }
+    }
+
+    /** Told what a load or save did, for the status bar. */
+    private java.util.function.Consumer<String> status = s -> { };
+
+    void setStatus(java.util.function.Consumer<String> s) {
+        status = s;
     }
 
     void save(Path f) {
@@ -352,6 +361,7 @@ final class TransferFunction2DPanel extends JPanel {
         try {
             PresetIO.write2D(tf.widgets(), f);
             tf.history().markSaved();
+            status.accept("Saved the 2D transfer function as " + f);
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot save 2D transfer function", f + ": " + ex.getMessage());
         }

@@ -416,16 +416,29 @@ final class TransferFunctionPanel extends JPanel {
                 p = PresetIO.read1D(f);
             }
             replace(p, p.name());
+            status.accept("Loaded the preset " + p.name() + " from " + f.getFileName());
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot load preset", ex.getMessage());
         }
     }
 
     private void chooseSaveFile() {
-        Path f = JsonFileDialog.save(this, "Transfer-function presets");
+        Dataset d = state.dataset();
+        TransferFunction tf = tf();
+        // the preset's own name where it has one, else the dataset's
+        String proposed = tf != null && tf.name() != null && !tf.name().isBlank() && !DefaultTransferFunctions.NAME.equals(tf.name())
+                ? tf.name() : d != null ? ImageSaver.baseName(d) + "-tf" : "transfer-function";
+        Path f = JsonFileDialog.save(this, "Transfer-function presets", proposed);
         if (f != null) {
             savePreset(f);
         }
+    }
+
+    /** Told what a preset load or save did, for the status bar. */
+    private java.util.function.Consumer<String> status = s -> { };
+
+    void setStatus(java.util.function.Consumer<String> s) {
+        status = s;
     }
 
     /** Saves the function shown as a ParaView JSON preset named for the file. */
@@ -440,6 +453,7 @@ final class TransferFunctionPanel extends JPanel {
             // named as the preset it now is, as a load of the file would name it (not an edit to undo)
             tf.savedAs(name);
             showName();
+            status.accept("Saved the transfer function as " + f);
         } catch (java.io.IOException ex) {
             MainWindow.reportError(this, "Cannot save preset", f + ": " + ex.getMessage());
         }

@@ -795,9 +795,12 @@ class ExploreWindowTest {
     void savingAPresetOverAFileAsksFirstAndNoChoosesAgain() throws Exception {
         Path existing = Files.writeString(tmp.resolve("mine.json"), "[]");
         java.util.concurrent.atomic.AtomicReference<Path> chosen = new java.util.concurrent.atomic.AtomicReference<>(Path.of("unset"));
-        SwingUtilities.invokeLater(() -> chosen.set(JsonFileDialog.save(window, "Transfer-function presets")));
+        SwingUtilities.invokeLater(() -> chosen.set(JsonFileDialog.save(window, "Transfer-function presets", "head: bone/soft")));
         // the name without .json: the dialog adds it, and asks about the file it would write
         javax.swing.JFileChooser chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).target();
+        // a name is proposed, made fit for a file, in the folder the dialogs last used
+        assertEquals("head_ bone_soft.json", GuiActionRunner.execute(() -> chooser.getSelectedFile().getName()));
+        assertEquals(RecentFiles.forUser().lastFolder().getAbsoluteFile(), GuiActionRunner.execute(() -> chooser.getCurrentDirectory().getAbsoluteFile()));
         GuiActionRunner.execute(() -> {
             chooser.setSelectedFile(tmp.resolve("mine").toFile());
             chooser.approveSelection();
@@ -809,6 +812,40 @@ class ExploreWindowTest {
         GuiTestSupport.waitFor("the dialog to return", 20, () -> !Path.of("unset").equals(chosen.get()));
         assertEquals(null, chosen.get());
         assertEquals("[]", Files.readString(existing), "the file is untouched");
+    }
+
+    /** A preset saved in a folder makes it where the next preset dialog (and the others) start. */
+    @Test
+    void aPresetSavedInAFolderIsWhereTheNextDialogStarts() throws Exception {
+        Path folder = Files.createDirectories(tmp.resolve("presets"));
+        java.util.concurrent.atomic.AtomicReference<Path> chosen = new java.util.concurrent.atomic.AtomicReference<>(Path.of("unset"));
+        SwingUtilities.invokeLater(() -> chosen.set(JsonFileDialog.save(window, "Transfer-function presets", "p")));
+        javax.swing.JFileChooser chooser = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).target();
+        GuiActionRunner.execute(() -> {
+            chooser.setSelectedFile(folder.resolve("mine").toFile());
+            chooser.approveSelection();
+        });
+        GuiTestSupport.waitFor("the dialog to return", 20, () -> !Path.of("unset").equals(chosen.get()));
+        assertEquals(folder.resolve("mine.json"), chosen.get());
+        assertEquals(folder.toFile().getAbsoluteFile(), RecentFiles.forUser().lastFolder().getAbsoluteFile());
+        java.util.concurrent.atomic.AtomicReference<Path> opened = new java.util.concurrent.atomic.AtomicReference<>(Path.of("unset"));
+        SwingUtilities.invokeLater(() -> opened.set(JsonFileDialog.open(window, "Transfer-function presets")));
+        javax.swing.JFileChooser next = fixture.fileChooser(org.assertj.swing.timing.Timeout.timeout(20_000)).target();
+        assertEquals(folder.toFile().getAbsoluteFile(), GuiActionRunner.execute(() -> next.getCurrentDirectory().getAbsoluteFile()));
+        GuiActionRunner.execute(next::cancelSelection);
+        GuiTestSupport.waitFor("the open dialog to return", 20, () -> !Path.of("unset").equals(opened.get()));
+        // what a save or a load did is said in the status bar (an earlier failure's message lingered there)
+        Path saved = folder.resolve("x.json");
+        GuiActionRunner.execute(() -> window.tfPanel.savePreset(saved));
+        assertEquals("Saved the transfer function as " + saved, GuiActionRunner.execute(() -> window.statusText()));
+        GuiActionRunner.execute(() -> window.tfPanel.loadPreset(saved));
+        assertEquals("Loaded the preset x from x.json", GuiActionRunner.execute(() -> window.statusText()));
+        Path widgets = folder.resolve("w.json");
+        GuiActionRunner.execute(() -> window.tf2dPanel.save(widgets));
+        assertEquals("Saved the 2D transfer function as " + widgets, GuiActionRunner.execute(() -> window.statusText()));
+        int n = GuiActionRunner.execute(() -> window.state.dataset().transferFunction2D().size());
+        GuiActionRunner.execute(() -> window.tf2dPanel.load(widgets));
+        assertEquals("Loaded " + n + (n == 1 ? " widget" : " widgets") + " from w.json", GuiActionRunner.execute(() -> window.statusText()));
     }
 
     @Test

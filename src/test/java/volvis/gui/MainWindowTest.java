@@ -446,6 +446,19 @@ class MainWindowTest {
         // the tests' heap is 3 GB: an image of 16384² needs 4 GB
         error.requireMessage(java.util.regex.Pattern.compile("a 16384 x 16384 image needs 4\\.0 GB but the heap holds at most .* \\(raise -Xmx or make it smaller\\)"));
         error.okButton().click();
+        // the question comes back with the size typed, to be mended; a size that is no size is said too, and asked again
+        JOptionPaneFixture again = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        again.textBox().requireText("16384 x 16384");
+        again.textBox().setText("0 x 0");
+        again.okButton().click();
+        JOptionPaneFixture range = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        range.requireMessage("the size must lie between 1 and 16384 pixels a side");
+        range.okButton().click();
+        JOptionPaneFixture third = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        third.textBox().requireText("0 x 0");
+        third.cancelButton().click();
+        GuiTestSupport.waitFor("no dialog left", 20, () -> onEdt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
+                .noneMatch(w -> w instanceof javax.swing.JDialog && w.isShowing())));
     }
 
     /** The next dialog starts in the folder the user went to in the Open dialog, also when the file there would not open. */

@@ -97,6 +97,17 @@ class WindowLayoutTest {
         GuiTestSupport.waitFor("the panel back at its width", 10, () -> Math.abs(panelWidth() - panel) <= 2);
     }
 
+    /** The window opens at 1240 x 780, or within a smaller screen's usable area (it opened past a 1366 x 768 laptop's). */
+    @Test
+    void theWindowOpensWithinTheScreen() {
+        assertEquals(new java.awt.Dimension(1240, 780), MainWindow.initialSize(new java.awt.Rectangle(0, 0, 1920, 1050)));
+        assertEquals(new java.awt.Dimension(1240, 728), MainWindow.initialSize(new java.awt.Rectangle(0, 40, 1366, 728)));
+        assertEquals(new java.awt.Dimension(1024, 700), MainWindow.initialSize(new java.awt.Rectangle(0, 0, 1024, 700)));
+        java.awt.Rectangle usable = GuiActionRunner.execute(() -> java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds());
+        java.awt.Dimension size = GuiActionRunner.execute(() -> window.getSize());
+        assertTrue(size.width <= usable.width && size.height <= usable.height, size + " within " + usable);
+    }
+
     @Test
     void theTabsStayWhereTheyAreWhenOneOnAnotherRowIsChosen() {
         // the panel's five titles take two rows; Swing's default moves the chosen tab's row next to the page,
