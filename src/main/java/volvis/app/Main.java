@@ -7,7 +7,7 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
 /** The entry point: no arguments open the window; subcommands render without one. */
-@Command(name = "volvis", mixinStandardHelpOptions = true, version = "VolVis 0.1",
+@Command(name = "volvis", mixinStandardHelpOptions = true, version = "VolVis " + volvis.Version.NUMBER,
         description = "A volume ray-caster for CT, MRI and simulation volumes.",
         subcommands = {ViewCommand.class, InfoCommand.class, RenderCommand.class, BenchCommand.class,
             GenerateCommand.class, FigureCommand.class})

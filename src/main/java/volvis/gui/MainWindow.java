@@ -1205,7 +1205,7 @@ public final class MainWindow extends JFrame {
             String name = String.valueOf(p.getFileName());
             boolean twin = files.stream().filter(q -> name.equals(String.valueOf(q.getFileName()))).count() > 1;
             javax.swing.JMenuItem item = WindowActions.item(twin && p.getParent() != null ? name + "  (" + p.getParent() + ")" : name,
-                    null, () -> load(p));
+                    0, null, () -> load(p));
             item.setToolTipText(p.toString());
             recentMenu.add(item);
         }

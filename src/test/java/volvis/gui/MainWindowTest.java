@@ -276,6 +276,41 @@ class MainWindowTest {
         fixture.checkBox("window-automatic").requireDisabled();
     }
 
+    /**
+     * The menus keep desktop habits: File > Quit on Ctrl+Q (asking about unsaved edits as Close does), underlined letters,
+     * the View menu's modes marked with the one shown, Help with the keys and an About box.
+     */
+    @Test
+    void theMenusHaveQuitMnemonicsTheShownModeMarkedAndHelp() {
+        int mod = java.awt.Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
+        javax.swing.JMenuBar bar = GuiActionRunner.execute(() -> window.getJMenuBar());
+        javax.swing.JMenuItem quit = fixture.menuItem("menu-quit").target();
+        assertEquals(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_Q, mod), quit.getAccelerator());
+        assertEquals(java.awt.event.KeyEvent.VK_Q, quit.getMnemonic());
+        for (int m = 0; m < bar.getMenuCount(); m++) {
+            javax.swing.JMenu menu = bar.getMenu(m);
+            assertNotEquals(0, menu.getMnemonic(), menu.getText() + " has a mnemonic");
+        }
+        assertEquals(List.of("File", "Edit", "View", "Help"), GuiActionRunner.execute(() -> {
+            List<String> names = new ArrayList<>();
+            for (int m = 0; m < bar.getMenuCount(); m++) {
+                names.add(bar.getMenu(m).getText());
+            }
+            return names;
+        }));
+        GuiActionRunner.execute(() -> window.setMode(RenderMode.MIP));
+        fixture.menuItemWithPath("View").click();
+        assertTrue(GuiActionRunner.execute(() -> ((javax.swing.JRadioButtonMenuItem) fixture.menuItem("menu-mode-mip").target()).isSelected()));
+        assertFalse(GuiActionRunner.execute(() -> ((javax.swing.JRadioButtonMenuItem) fixture.menuItem("menu-mode-slicer").target()).isSelected()));
+        fixture.menuItem("menu-mode-slicer").click();
+        GuiTestSupport.waitFor("the slicer from the menu", 30, () -> onEdt(() -> window.state.settings().mode() == RenderMode.SLICER));
+        fixture.menuItemWithPath("Help").click();
+        fixture.menuItem("menu-about").click();
+        JOptionPaneFixture about = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        about.requireMessage(java.util.regex.Pattern.compile("VolVis " + java.util.regex.Pattern.quote(volvis.Version.NUMBER) + ": .*Java .*", java.util.regex.Pattern.DOTALL));
+        about.okButton().click();
+    }
+
     @Test
     void addingAndDraggingAControlPointChangesTheImage() throws Exception {
         selectTab("Transfer function");
