@@ -2,11 +2,17 @@ package volvis.gui;
 
 import java.awt.Color;
 import java.awt.Insets;
+import java.awt.event.FocusAdapter;
+import java.awt.event.FocusEvent;
+import java.awt.event.KeyEvent;
 import java.text.ParseException;
 import java.util.Locale;
+import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
+import javax.swing.JComponent;
 import javax.swing.JFormattedTextField;
 import javax.swing.JSpinner;
+import javax.swing.KeyStroke;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.UIManager;
 import javax.swing.border.Border;
@@ -17,7 +23,8 @@ import javax.swing.text.DefaultFormatterFactory;
  * A spinner for one number of a transfer function, a few columns wide whatever the range (a
  * SpinnerNumberModel's bounds would otherwise size the field for ±1e12). It has no bounds of its own:
  * the panel checks each value and, if it is refused, {@link #showError} marks the field red with the
- * reason as its tooltip until a valid value or a new selection replaces it.
+ * reason as its tooltip until a valid value or a new selection replaces it, or Escape or leaving the field puts
+ * back the value in force ({@link #revert}).
  */
 final class NumberSpinner extends JSpinner {
     private static final Color ERROR_BACKGROUND = new Color(0xff, 0xd8, 0xd8);
@@ -59,6 +66,37 @@ final class NumberSpinner extends JSpinner {
         text.setColumns(columns);
         text.setHorizontalAlignment(JFormattedTextField.RIGHT);
         normal = getBorder();
+        // Escape, or leaving the field, while it shows a value refused puts back the value in force, as a text field's
+        // Escape puts back its text: the refused one stayed, red, beside a point that kept the other
+        text.getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "volvis-revert");
+        text.getActionMap().put("volvis-revert", new AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                revert();
+            }
+        });
+        text.addFocusListener(new FocusAdapter() {
+            @Override
+            public void focusLost(FocusEvent e) {
+                // after the field's own commit or revert of its text
+                javax.swing.SwingUtilities.invokeLater(NumberSpinner.this::revert);
+            }
+        });
+    }
+
+    /** The last value shown or accepted (NaN while blank): what {@link #revert} puts back. */
+    private double inForce = Double.NaN;
+
+    /** While a refused value is shown, shows the value in force again, without the mark; otherwise nothing. */
+    void revert() {
+        if (error == null) {
+            return;
+        }
+        if (Double.isNaN(inForce)) {
+            blank();
+        } else {
+            show(inForce);
+        }
     }
 
     /** Up to six significant digits, without trailing zeros or a thousands separator. */
@@ -79,6 +117,7 @@ final class NumberSpinner extends JSpinner {
 
     /** Shows {@code v} (a new selection's): any error shown goes. */
     void show(double v) {
+        inForce = v;
         setValue(v);
         // set the field too: after blank() the model may already hold v, and then no event refills it
         text.setValue(getValue());
@@ -88,6 +127,7 @@ final class NumberSpinner extends JSpinner {
 
     /** Shows nothing (no point selected), and no error. */
     void blank() {
+        inForce = Double.NaN;
         text.setText("");
         blank = true;
         clearError();
@@ -114,7 +154,11 @@ final class NumberSpinner extends JSpinner {
         text.setToolTipText(message);
     }
 
+    /** The value shown is accepted (its owner took it): the mark goes, and it is the value in force. */
     void clearError() {
+        if (!blank) {
+            inForce = number();
+        }
         if (error == null) {
             return;
         }

@@ -185,6 +185,86 @@ final class TransferFunctionView extends JComponent {
                 deleteSelected();
             }
         });
+        // the keyboard: Left and Right select the point before or after, Up and Down raise or lower its opacity (by a
+        // hundredth, a tenth with Shift), Shift+Left and Shift+Right move it by a hundredth of the range, Insert adds a
+        // point after it; each change one step to undo. The focus shows as a frame.
+        key(KeyEvent.VK_LEFT, 0, () -> select(selected <= 0 ? (tf != null ? tf.size() - 1 : -1) : selected - 1));
+        key(KeyEvent.VK_RIGHT, 0, () -> select(tf == null ? -1 : selected < 0 || selected >= tf.size() - 1 ? 0 : selected + 1));
+        key(KeyEvent.VK_UP, 0, () -> nudgeOpacity(0.01));
+        key(KeyEvent.VK_DOWN, 0, () -> nudgeOpacity(-0.01));
+        key(KeyEvent.VK_UP, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(0.1));
+        key(KeyEvent.VK_DOWN, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(-0.1));
+        key(KeyEvent.VK_LEFT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(-0.01));
+        key(KeyEvent.VK_RIGHT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(0.01));
+        key(KeyEvent.VK_INSERT, 0, this::insertAfterSelected);
+        addFocusListener(new java.awt.event.FocusAdapter() {
+            @Override
+            public void focusGained(java.awt.event.FocusEvent e) {
+                repaint();
+            }
+
+            @Override
+            public void focusLost(java.awt.event.FocusEvent e) {
+                repaint();
+            }
+        });
+    }
+
+    private void key(int code, int modifiers, Runnable r) {
+        String name = "key-" + code + "-" + modifiers;
+        getInputMap().put(KeyStroke.getKeyStroke(code, modifiers), name);
+        getActionMap().put(name, new AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                r.run();
+            }
+        });
+    }
+
+    /** Raises the selected point's opacity by {@code d} (lowers it for d < 0), within [0, 1]. */
+    void nudgeOpacity(double d) {
+        if (tf == null || selected < 0 || selected >= tf.size()) {
+            return;
+        }
+        ControlPoint p = tf.point(selected);
+        double a = Math.max(0, Math.min(1, p.color().a() + d));
+        if (a != p.color().a()) {
+            tf.set(selected, new ControlPoint(p.value(), p.color().withAlpha(a)));
+        }
+    }
+
+    /** Moves the selected point by {@code share} of the plot's range, short of its neighbours; an end pinned to the data stays. */
+    void nudgeValue(double share) {
+        if (tf == null || selected < 0 || selected >= tf.size() || pinned(selected)) {
+            return;
+        }
+        ControlPoint p = tf.point(selected);
+        double step = share * (hi() - lo());
+        double below = selected > 0 ? tf.point(selected - 1).value() : Double.NEGATIVE_INFINITY;
+        double above = selected < tf.size() - 1 ? tf.point(selected + 1).value() : Double.POSITIVE_INFINITY;
+        double v = p.value() + step;
+        // short of a neighbour by a thousandth of the range: points keep their order
+        double gap = 1e-3 * (hi() - lo());
+        v = Math.max(below + gap, Math.min(above - gap, v));
+        if (v != p.value() && v > below && v < above) {
+            tf.set(selected, new ControlPoint(v, p.color()));
+        }
+    }
+
+    /** Adds a point halfway to the next (after the last: halfway to the range's end; none selected: the middle), selected. */
+    void insertAfterSelected() {
+        if (tf == null) {
+            return;
+        }
+        double v;
+        if (selected < 0 || selected >= tf.size()) {
+            v = 0.5 * (lo() + hi());
+        } else if (selected < tf.size() - 1) {
+            v = 0.5 * (tf.point(selected).value() + tf.point(selected + 1).value());
+        } else {
+            v = 0.5 * (tf.point(selected).value() + hi());
+        }
+        select(tf.add(new ControlPoint(v, tf.evaluate(v))));
     }
 
     void setSelectionListener(SelectionListener l) {
@@ -518,6 +598,14 @@ final class TransferFunctionView extends JComponent {
             }
         }
         g.setClip(clip);
+        if (isFocusOwner()) {
+            // the keys reach the editor: a frame round it says so
+            g.setColor(FOCUS);
+            g.setStroke(new BasicStroke(1.5f));
+            g.drawRect(1, 1, getWidth() - 3, getHeight() - 3);
+        }
         g.dispose();
     }
+
+    private static final Color FOCUS = new Color(0x4a, 0x9e, 0xff);
 }

@@ -468,6 +468,25 @@ class MainWindowTest {
         fixture.label("dataset-name").requireText("built-in head phantom");
     }
 
+    /**
+     * The option pane showing {@code message}, once it shows: the one found first may be the dialog just answered, still
+     * closing, rather than the one its answer opened.
+     */
+    private JOptionPaneFixture paneSaying(String message) {
+        javax.swing.JOptionPane[] found = new javax.swing.JOptionPane[1];
+        GuiTestSupport.waitFor("a dialog saying " + message, 20, () -> onEdt(() -> {
+            for (java.awt.Window w : java.awt.Window.getWindows()) {
+                if (w instanceof javax.swing.JDialog d && d.isShowing() && d.getContentPane().getComponentCount() > 0
+                        && d.getContentPane().getComponent(0) instanceof javax.swing.JOptionPane o && message.equals(String.valueOf(o.getMessage()))) {
+                    found[0] = o;
+                    return true;
+                }
+            }
+            return false;
+        }));
+        return new JOptionPaneFixture(robot, found[0]);
+    }
+
     /** Save image at a size the heap cannot hold says so before a file is asked for, instead of "Java heap space" after. */
     @Test
     void savingAnImageTooLargeForTheHeapSaysSoFirst() {
@@ -482,14 +501,13 @@ class MainWindowTest {
         error.requireMessage(java.util.regex.Pattern.compile("a 16384 x 16384 image needs 4\\.0 GB but the heap holds at most .* \\(raise -Xmx or make it smaller\\)"));
         error.okButton().click();
         // the question comes back with the size typed, to be mended; a size that is no size is said too, and asked again
-        JOptionPaneFixture again = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        JOptionPaneFixture again = paneSaying("Image size in pixels (width x height):");
         again.textBox().requireText("16384 x 16384");
         again.textBox().setText("0 x 0");
         again.okButton().click();
-        JOptionPaneFixture range = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
-        range.requireMessage("the size must lie between 1 and 16384 pixels a side");
+        JOptionPaneFixture range = paneSaying("the size must lie between 1 and 16384 pixels a side");
         range.okButton().click();
-        JOptionPaneFixture third = fixture.optionPane(org.assertj.swing.timing.Timeout.timeout(20000));
+        JOptionPaneFixture third = paneSaying("Image size in pixels (width x height):");
         third.textBox().requireText("0 x 0");
         third.cancelButton().click();
         GuiTestSupport.waitFor("no dialog left", 20, () -> onEdt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())

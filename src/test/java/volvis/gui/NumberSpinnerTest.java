@@ -30,4 +30,39 @@ class NumberSpinnerTest {
             assertEquals("0.25", shown(s));
         });
     }
+
+    /** A refused value is put back by Escape (or by leaving the field): the value in force again, unmarked. */
+    @Test
+    void escapeOnARefusedValuePutsBackTheValueInForce() throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            NumberSpinner s = new NumberSpinner("opacity", 6, 0.01);
+            s.show(0.306);
+            // the owner refuses 2 (an opacity above 1): the field shows it, marked
+            s.setValue(2.0);
+            s.showError("Refused: the opacity must lie between 0 and 1");
+            assertEquals("2", shown(s));
+            JFormattedTextField f = ((JSpinner.DefaultEditor) s.getEditor()).getTextField();
+            f.getActionMap().get(f.getInputMap(javax.swing.JComponent.WHEN_FOCUSED)
+                    .get(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_ESCAPE, 0)))
+                    .actionPerformed(new java.awt.event.ActionEvent(f, 0, "escape"));
+            assertEquals("0.306", shown(s));
+            assertEquals(null, s.error());
+            // a value the owner accepts is the one in force from then on
+            s.setValue(0.5);
+            s.clearError();
+            s.setValue(3.0);
+            s.showError("Refused");
+            s.revert();
+            assertEquals("0.5", shown(s));
+            // a blank field refused goes back to blank; without a refusal, revert changes nothing
+            s.blank();
+            s.showError("Not a number: x");
+            s.revert();
+            assertEquals("", shown(s));
+            s.show(0.25);
+            s.setValue(0.75);
+            s.revert();
+            assertEquals("0.75", shown(s), "nothing refused: the value typed stays");
+        });
+    }
 }

@@ -872,4 +872,48 @@ class TransferFunctionEditorTest {
             Thread.currentThread().interrupt();
         }
     }
+
+    /**
+     * The 1D editor without a mouse: Left and Right select points, Up and Down change the opacity, Shift+Right moves the
+     * point, Insert adds one; each one step to undo; the focus shows.
+     */
+    @Test
+    void theOneDEditorWorksFromTheKeyboard() {
+        selectTab("Transfer function");
+        TransferFunctionView editor = window.tfPanel.view;
+        robot.focusAndWaitForFocusGain(editor);
+        GuiActionRunner.execute(() -> editor.select(-1));
+        TransferFunction tf = tf();
+        int n = on(tf::size);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(0, (int) on(editor::selected), "Right from no selection: the first point");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(1, (int) on(editor::selected));
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_LEFT, java.awt.event.KeyEvent.VK_LEFT);
+        assertEquals(n - 1, (int) on(editor::selected), "Left from the first: the last");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(1, (int) on(editor::selected));
+        ControlPoint before = on(() -> tf.point(1));
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_DOWN);
+        double down = before.color().a() >= 0.01 ? before.color().a() - 0.01 : 0;
+        assertEquals(down, on(() -> tf.point(1).color().a()), 1e-9, "Down: a hundredth less opacity");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_UP);
+        assertEquals(Math.min(1, down + 0.01), on(() -> tf.point(1).color().a()), 1e-9);
+        robot.pressKey(java.awt.event.KeyEvent.VK_SHIFT);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_SHIFT);
+        double moved = on(() -> tf.point(1).value());
+        assertTrue(moved > before.value(), "Shift+Right moves the point on: " + before.value() + " -> " + moved);
+        assertTrue(moved < on(() -> tf.point(2).value()), "and keeps it before the next");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_INSERT);
+        assertEquals(n + 1, (int) on(tf::size), "Insert adds a point");
+        assertEquals(2, (int) on(editor::selected), "after the one selected, and selects it");
+        // each of the four edits is a step of its own to undo
+        for (int k = 0; k < 4; k++) {
+            GuiActionRunner.execute(() -> window.tfPanel.undo());
+        }
+        assertEquals(before, on(() -> tf.point(1)), "undone back to the point as it was");
+        assertEquals(n, (int) on(tf::size));
+        assertTrue(on(editor::isFocusOwner), "the editor keeps the keys");
+    }
 }
