@@ -247,9 +247,10 @@ public final class MainWindow extends JFrame {
                         // a new dataset: its default view (another field or step of the same one keeps the camera)
                         p.view.resetCamera(d.volume(), d.source() != null ? d.source().anatomicalFrame() : null);
                         volvis.render.Slice.Axis plane = p.state.settings().slicerGridPlane();
-                        if (plane != null) {
-                            // the slicer on a grid plane: the new file's view faces it (the frame is asked for below)
-                            p.view.turnToPlane(plane, d.volume());
+                        if (plane != null && p.view.turnToPlane(plane, d.volume())) {
+                            // the slicer on a grid plane: the new file's view faces it (the frame is asked for below), and linked
+                            // views each face that plane of their own file
+                            alsoFacing(p, plane);
                         }
                         p.everShown = true;
                         p.lastFile = d.file();
@@ -1083,9 +1084,30 @@ public final class MainWindow extends JFrame {
         if (d == null) {
             return;
         }
-        selected.view.facePlane(axis, d.volume());
+        if (!selected.view.turnToPlane(axis, d.volume())) {
+            return;
+        }
+        alsoFacing(selected, axis);
+        selected.view.cameraTurned();
         if (linkCameras) {
             panes.forEach(p -> p.controller.requestFrame(false));
+        }
+    }
+
+    /**
+     * With cameras linked, the panes other than {@code p}, which has just faced plane {@code axis} of its file, face that
+     * plane of theirs: files stored in other frames (a head in RAS beside a simulation) are each seen face on, where the
+     * turn shared from each one's reset view left all but one edge on.
+     */
+    private void alsoFacing(Pane p, volvis.render.Slice.Axis axis) {
+        if (!linkCameras) {
+            return;
+        }
+        for (Pane q : panes) {
+            Dataset o = q.state.dataset();
+            if (q != p && o != null) {
+                q.view.turnToPlaneAlso(axis, o.volume());
+            }
         }
     }
 

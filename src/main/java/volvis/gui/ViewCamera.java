@@ -20,8 +20,9 @@ final class ViewCamera {
      */
     private static final class Pose {
         /**
-         * The turn from each view's reset view, row-major: a view's rotation is this times its own {@link #home}, so
-         * that linked views turn alike from their own reset views (a body in RAS from the front, a simulation from +z).
+         * The turn from each view's reset view, row-major: a view's rotation is this times its own {@link #home} (or its
+         * own faced plane, {@link ViewCamera#faced}), so that linked views turn alike from their own reset views (a body in
+         * RAS from the front, a simulation from +z).
          */
         final double[] turn = IDENTITY.clone();
         /** The eye's distance over the fitted distance. */
@@ -29,6 +30,11 @@ final class ViewCamera {
         /** The pan, in fitted distances. */
         double panX;
         double panY;
+        /**
+         * Counts the times the linked views were turned to face a plane or reset: a view's {@link #faced} start holds only
+         * while this is the count it was set at.
+         */
+        int facings;
 
         Pose copy() {
             Pose p = new Pose();
@@ -36,6 +42,7 @@ final class ViewCamera {
             p.zoom = zoom;
             p.panX = panX;
             p.panY = panY;
+            p.facings = facings;
             return p;
         }
     }
@@ -51,10 +58,22 @@ final class ViewCamera {
     private double[] home = IDENTITY.clone();
     /** The body's world frame that {@link #resetFacing} was given ("RAS", "LPS", or null): the side planes are faced from. */
     private String frame;
+    /**
+     * The rotation facing this view's own plane, where the linked views last turned to face one ({@link #face},
+     * {@link #faceAlso}): the turn applies to it instead of the home while {@link #facedAt} is the pose's count, so that linked
+     * views of files in other frames each face their own plane and turn alike from there; null before any.
+     */
+    private double[] faced;
+    private int facedAt = -1;
 
-    /** Camera from world rotation, row-major (row r is camera axis r in world coordinates): the turn times the home. */
+    /** Where this view's turn starts from: its faced plane while that holds, else its reset view. */
+    private double[] start() {
+        return faced != null && facedAt == pose.facings ? faced : home;
+    }
+
+    /** Camera from world rotation, row-major (row r is camera axis r in world coordinates): the turn times the start. */
     private double[] rotation() {
-        return multiply(pose.turn, home);
+        return multiply(pose.turn, start());
     }
 
     private static double[] multiply(double[] a, double[] b) {
@@ -65,10 +84,6 @@ final class ViewCamera {
             }
         }
         return out;
-    }
-
-    private static double[] transpose(double[] a) {
-        return new double[] {a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]};
     }
 
     ViewCamera() {
@@ -89,16 +104,22 @@ final class ViewCamera {
      * what a linked view of another file uses.
      */
     ViewCamera linkedTo(ViewCamera other) {
-        return framedAsThis(other.pose);
+        ViewCamera c = framedAsThis(other.pose);
+        // a plane faced under another pose's count means nothing under this one's
+        c.faced = null;
+        c.facedAt = -1;
+        return c;
     }
 
-    /** A camera of {@code p} with this one's frame: its centre, fitted distance and reset view. */
+    /** A camera of {@code p} with this one's frame: its centre, fitted distance, reset view and faced plane. */
     private ViewCamera framedAsThis(Pose p) {
         ViewCamera c = new ViewCamera(p);
         c.centre = centre.clone();
         c.fitDistance = fitDistance;
         c.home = home.clone();
         c.frame = frame;
+        c.faced = faced;
+        c.facedAt = facedAt;
         return c;
     }
 
@@ -139,20 +160,37 @@ final class ViewCamera {
     }
 
     /**
+     * After a linked view has faced a plane ({@link #facePlane}), faces this view's own plane of world normal
+     * {@code normal} as that one did (the same pose, unturned): linked views of files in other frames each face their
+     * own plane, and turn, zoom and pan together from there. Nothing happens to an unlinked view's pose.
+     */
+    void facePlaneAlso(double[] normal) {
+        faceAlso(Camera.planeSide(normal, frame));
+    }
+
+    /**
      * Turns to look along {@code -back} (a world direction: the eye on its + side), at the fitted distance, unpanned: a
      * plane of normal {@code back} is then seen face on. Up is the reset view's up where it is not along {@code back}
      * (superior for a body in RAS or LPS, +y otherwise), else the reset view's back (anterior, or +z).
      */
     void face(double[] back) {
-        double[] b = unit(back);
-        double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
-        double[] right = cross(up, b);
-        double[] facing = {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
-        // the turn that takes this view's home there (a rotation's inverse is its transpose); linked views turn alike
-        System.arraycopy(multiply(facing, transpose(home)), 0, pose.turn, 0, 9);
+        // the linked views' faced planes so far no longer hold (a view not turned to its own as well, faceAlso, takes this
+        // one's turn from its own reset view, as before planes were faced per view)
+        pose.facings++;
+        faceAlso(back);
+        System.arraycopy(IDENTITY, 0, pose.turn, 0, 9);
         pose.zoom = 1;
         pose.panX = 0;
         pose.panY = 0;
+    }
+
+    /** This view's start facing {@code -back}, under the pose's current count: the turn then applies from there. */
+    private void faceAlso(double[] back) {
+        double[] b = unit(back);
+        double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
+        double[] right = cross(up, b);
+        faced = new double[] {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
+        facedAt = pose.facings;
     }
 
     private static double[] cross(double[] a, double[] b) {
@@ -165,6 +203,8 @@ final class ViewCamera {
     }
 
     void reset() {
+        // every linked view back to its own reset view
+        pose.facings++;
         System.arraycopy(IDENTITY, 0, pose.turn, 0, 9);
         pose.zoom = 1;
         pose.panX = 0;

@@ -263,17 +263,16 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         listener.cameraChanged(false);
     }
 
-    /**
-     * Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis, or for a body in
-     * RAS or LPS from the side a radiologist sees it ({@link Camera#planeSide}), and asks for a frame.
-     */
-    void facePlane(volvis.render.Slice.Axis axis, Volume v) {
-        if (turnToPlane(axis, v)) {
-            listener.cameraChanged(false);
-        }
+    /** Tells the camera's listener that the window turned the camera ({@link #turnToPlane}): a frame is asked for. */
+    void cameraTurned() {
+        listener.cameraChanged(false);
     }
 
-    /** As {@link #facePlane}, without asking for a frame (a new dataset asks for its own); whether it turned. */
+    /**
+     * Faces the slicer's plane {@code axis} (x, y or z of {@code v}'s grid) from the + side of that axis, or for a body in
+     * RAS or LPS from the side a radiologist sees it ({@link Camera#planeSide}), without asking for a frame (a new dataset
+     * asks for its own; the window calls {@link #cameraTurned}); whether it turned.
+     */
     boolean turnToPlane(volvis.render.Slice.Axis axis, Volume v) {
         double[] normal = axis.worldDirection(v);
         if (normal == null) {
@@ -281,6 +280,17 @@ final class VolumeView extends GLJPanel implements GLEventListener {
         }
         camera.facePlane(normal);
         return true;
+    }
+
+    /**
+     * After a linked view turned to face plane {@code axis} ({@link #turnToPlane}), this one faces the same plane of its own
+     * volume {@code v} ({@link ViewCamera#facePlaneAlso}); no frame is asked for.
+     */
+    void turnToPlaneAlso(volvis.render.Slice.Axis axis, Volume v) {
+        double[] normal = axis.worldDirection(v);
+        if (normal != null) {
+            camera.facePlaneAlso(normal);
+        }
     }
 
     /** The camera for a frame of the current size, with its matrices. */

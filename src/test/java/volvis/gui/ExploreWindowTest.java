@@ -632,6 +632,41 @@ class ExploreWindowTest {
         assertFalse(awaitFull(left).interactive(), "the played pane ends at full quality");
     }
 
+    /**
+     * Linked panes of files in other frames (the run beside a head in RAS) in the slicer's axial plane each face their own
+     * plane, after the second file opens and after Reset view in either (one of them was seen edge on).
+     */
+    @Test
+    void linkedPanesOfFilesInOtherFramesEachFaceTheirOwnSlicerPlane() throws Exception {
+        GuiActionRunner.execute(() -> window.setMode(volvis.render.RenderMode.SLICER));
+        GuiActionRunner.execute(() -> window.state.setSettings(window.state.settings().toBuilder()
+                .slice(new volvis.render.Slice(volvis.render.Slice.Axis.Z, 0.5)).build()));
+        sideBySide();
+        Pane left = window.panes.get(0);
+        Pane right = window.panes.get(1);
+        openInto(right, TestData.dataset("nifti/mni-t1.nii.gz"));
+        awaitFull(right);
+        assertFacesItsAxialPlane(left, "the run, after the head opened beside it");
+        assertFacesItsAxialPlane(right, "the head");
+        for (Pane p : List.of(right, left)) {
+            GuiActionRunner.execute(() -> {
+                window.select(p);
+                window.resetView();
+            });
+            assertFacesItsAxialPlane(left, "the run, after Reset view in the " + (p == left ? "left" : "right") + " pane");
+            assertFacesItsAxialPlane(right, "the head, after Reset view in the " + (p == left ? "left" : "right") + " pane");
+        }
+    }
+
+    /** The pane's view looks along its volume's z axis (its axial plane face on). */
+    private void assertFacesItsAxialPlane(Pane p, String what) {
+        double[] m = GuiActionRunner.execute(() -> p.view.camera().modelview());
+        double[] n = GuiActionRunner.execute(() -> volvis.render.Slice.Axis.Z.worldDirection(p.state.dataset().volume()));
+        // the view's back axis (the modelview's third row) along the plane's normal
+        double cos = (m[2] * n[0] + m[6] * n[1] + m[10] * n[2]) / Math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        assertEquals(1, Math.abs(cos), 1e-9, what + " faces its axial plane");
+    }
+
     /** Selecting another pane while a run plays (time unlinked) leaves the playing to the pane it started in. */
     @Test
     void selectingAnotherPaneWhileARunPlaysKeepsThePlayInThePaneItStartedIn() throws Exception {

@@ -2,6 +2,7 @@ package volvis.gui;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
@@ -286,5 +287,47 @@ class ViewCameraTest {
         ViewCamera ownReset = new ViewCamera();
         ownReset.reset(big);
         assertArrayEquals(ownReset.modelview(), relinked.modelview(), 1e-9, "the brain's pose is at its reset; the frame is big's own");
+    }
+
+    /**
+     * Linked views of files in other frames (a brain in RAS beside a simulation) each face the plane asked for, of their own
+     * file, and turn together from there; Reset view takes each back to its own reset view.
+     */
+    @Test
+    void linkedViewsOfFilesInOtherFramesEachFaceTheirOwnPlane() {
+        ViewCamera brain = new ViewCamera();
+        brain.resetFacing(V, "RAS");
+        ViewCamera sim = new ViewCamera().linkedTo(brain);
+        sim.resetFacing(V, null);
+        // the axial plane (normal z in both): the brain from the feet, the simulation from +z, each face on
+        brain.facePlane(new double[] {0, 0, 1});
+        sim.facePlaneAlso(new double[] {0, 0, 1});
+        ViewCamera wantBrain = new ViewCamera();
+        wantBrain.resetFacing(V, "RAS");
+        wantBrain.facePlane(new double[] {0, 0, 1});
+        ViewCamera wantSim = new ViewCamera();
+        wantSim.resetFacing(V, null);
+        wantSim.facePlane(new double[] {0, 0, 1});
+        assertArrayEquals(wantBrain.modelview(), brain.modelview(), 1e-12, "the brain faces its axial plane");
+        assertArrayEquals(wantSim.modelview(), sim.modelview(), 1e-12, "and the simulation its own, not edge on");
+        double[] back = {sim.modelview()[2], sim.modelview()[6], sim.modelview()[10]};
+        assertEquals(1, Math.abs(back[2]), 1e-12, "the simulation is seen along z");
+        // a turn of one turns both alike from their faced planes
+        sim.rotate(new double[] {1, 0, 0}, 0.4);
+        wantBrain.rotate(new double[] {1, 0, 0}, 0.4);
+        wantSim.rotate(new double[] {1, 0, 0}, 0.4);
+        assertArrayEquals(wantBrain.modelview(), brain.modelview(), 1e-12);
+        assertArrayEquals(wantSim.modelview(), sim.modelview(), 1e-12);
+        // a plane faced by one alone (the other not told): the other turns as before from its own reset view
+        brain.facePlane(new double[] {1, 0, 0});
+        ViewCamera simReset = new ViewCamera();
+        simReset.resetFacing(V, null);
+        assertFalse(java.util.Arrays.equals(wantSim.modelview(), sim.modelview()), "the old faced plane holds no more");
+        // Reset view: each to its own reset view
+        brain.reset();
+        ViewCamera front = new ViewCamera();
+        front.resetFacing(V, "RAS");
+        assertArrayEquals(front.modelview(), brain.modelview(), 1e-12);
+        assertArrayEquals(simReset.modelview(), sim.modelview(), 1e-12);
     }
 }
