@@ -111,11 +111,10 @@ final class InfoCommand implements Callable<Integer> {
         return 0;
     }
 
-    /** Whole numbers without a decimal point, others in the shortest form that reads back the same. */
     /**
-     * {@code d} for a reader: a whole number as such, otherwise to 12 significant digits (7 for a value a float holds
-     * exactly, the values' own precision), without trailing zeros: a spacing of (max_ext − min_ext) / (n − 1) reads 3.2,
-     * not 3.1999999999999997. {@code --json} keeps every digit.
+     * {@code d} for a reader: a whole number as such; a value a float holds exactly (the values) in the shortest form that
+     * reads back as that float (1.0000001 and 1 stay apart); others to 12 significant digits, so that a spacing of
+     * (max_ext − min_ext) / (n − 1) reads 3.2, not 3.1999999999999997. No trailing zeros. {@code --json} keeps every digit.
      */
     static String num(double d) {
         if (d == Math.rint(d) && Math.abs(d) < 1e15) {
@@ -124,7 +123,8 @@ final class InfoCommand implements Callable<Integer> {
         if (!Double.isFinite(d)) {
             return Double.toString(d);
         }
-        java.math.BigDecimal b = new java.math.BigDecimal(d).round(new java.math.MathContext(d == (float) d ? 7 : 12)).stripTrailingZeros();
+        java.math.BigDecimal b = (d == (float) d ? new java.math.BigDecimal(Float.toString((float) d))
+                : new java.math.BigDecimal(d).round(new java.math.MathContext(12))).stripTrailingZeros();
         double m = Math.abs(d);
         return m >= 1e-6 && m < 1e15 ? b.toPlainString() : b.toString();
     }

@@ -125,16 +125,12 @@ final class RenderOptions {
         String[] parts = s.split(",", -1);
         try {
             if (parts.length == 2) {
-                double lo = Double.parseDouble(parts[0].trim());
-                double hi = Double.parseDouble(parts[1].trim());
-                if (Double.isFinite(lo) && Double.isFinite(hi) && hi > lo) {
-                    return new volvis.render.ColourWindow(lo, hi);
-                }
+                return new volvis.render.ColourWindow(Double.parseDouble(parts[0].trim()), Double.parseDouble(parts[1].trim()));
             }
-        } catch (NumberFormatException e) {
-            // said below
+        } catch (IllegalArgumentException e) {
+            // a number that is none (NumberFormatException is one) or a window refused: said below
         }
-        throw new UsageException("--window must be two finite numbers LO,HI with LO below HI: " + s);
+        throw new UsageException("--window must be two numbers LO,HI within a float's range, LO below HI: " + s);
     }
 
     /** The map {@code --colormap} names, or the transfer function's for {@code --colour}; grey without either. */
@@ -343,6 +339,11 @@ final class RenderOptions {
         warnIfNothingToDraw(file, scene.volume(), err);
         if (shading && !s.mode().shades() && !s.mode().alwaysLit()) {
             err.println("volvis: --shading does nothing in " + s.mode().label() + ": it lights " + litModes());
+        }
+        if (window != null && (!s.mode().usesColourMap() || s.colourMap() == volvis.render.ColourMap.TRANSFER_FUNCTION)) {
+            err.println("volvis: --window does nothing in " + s.mode().label() + (s.mode().usesColourMap() ? " with --colormap tf" : "")
+                    + ", which colours through its transfer function: a window is for the colour maps of "
+                    + modesList(volvis.render.RenderMode::usesColourMap));
         }
         if (Boolean.TRUE.equals(legend) && !s.mode().usesColourMap()) {
             err.println("volvis: --legend does nothing in " + s.mode().label() + ", which colours through its transfer function: a legend is"

@@ -226,14 +226,6 @@ public final class MainWindow extends JFrame {
                         stopPlaying();
                     }
                     p.remember(d);
-                    String windowFor = d.file() + "#" + d.field();
-                    if (!windowFor.equals(p.windowFor)) {
-                        // a window of values set on another file or field means nothing here: the new one's from its data
-                        p.windowFor = windowFor;
-                        if (!p.state.settings().window().automatic()) {
-                            p.state.setSettings(p.state.settings().toBuilder().window(volvis.render.ColourWindow.AUTO).build());
-                        }
-                    }
                     updateShownSources();
                     forgetDerivatives(p, d.derivatives());
                     if (d.gradient() == null) {
@@ -259,6 +251,15 @@ public final class MainWindow extends JFrame {
                         }
                     } else {
                         p.view.showBox(d.volume());
+                    }
+                    String windowFor = d.file() + "#" + d.field();
+                    if (!windowFor.equals(p.windowFor)) {
+                        // a window of values set on another file or field means nothing here: the new one's from its data (set
+                        // once the camera is the new file's, so that the frame it asks for is of the view that stays)
+                        p.windowFor = windowFor;
+                        if (!p.state.settings().window().automatic()) {
+                            p.state.setSettings(p.state.settings().toBuilder().window(volvis.render.ColourWindow.AUTO).build());
+                        }
                     }
                     // interactive while the steps play, full quality otherwise
                     p.controller.requestFrame(p.state.isAdjusting());

@@ -72,7 +72,12 @@ final class NumberSpinner extends JSpinner {
         text.getActionMap().put("volvis-revert", new AbstractAction() {
             @Override
             public void actionPerformed(java.awt.event.ActionEvent e) {
-                revert();
+                if (error != null) {
+                    revert();
+                } else if (!blank) {
+                    // nothing refused: Escape drops the edit not yet committed, as a formatted field's own Escape does
+                    text.setValue(text.getValue());
+                }
             }
         });
         text.addFocusListener(new FocusAdapter() {
@@ -87,15 +92,33 @@ final class NumberSpinner extends JSpinner {
     /** The last value shown or accepted (NaN while blank): what {@link #revert} puts back. */
     private double inForce = Double.NaN;
 
-    /** While a refused value is shown, shows the value in force again, without the mark; otherwise nothing. */
+    /**
+     * While a refused value is shown, shows the value in force again, without the mark; otherwise nothing. Its listeners
+     * are not told: the value in force is the owner's already, and putting it back is no edit.
+     */
     void revert() {
         if (error == null) {
             return;
         }
-        if (Double.isNaN(inForce)) {
-            blank();
-        } else {
-            show(inForce);
+        quiet = true;
+        try {
+            if (Double.isNaN(inForce)) {
+                blank();
+            } else {
+                show(inForce);
+            }
+        } finally {
+            quiet = false;
+        }
+    }
+
+    /** True while {@link #revert} puts back the value in force: no change is told. */
+    private boolean quiet;
+
+    @Override
+    protected void fireStateChanged() {
+        if (!quiet) {
+            super.fireStateChanged();
         }
     }
 
@@ -152,6 +175,13 @@ final class NumberSpinner extends JSpinner {
         text.setBackground(ERROR_BACKGROUND);
         setToolTipText(message);
         text.setToolTipText(message);
+    }
+
+    /** The mark goes, the value shown not taken as the one in force (it is about to be replaced). */
+    void clearMark() {
+        double keep = inForce;
+        clearError();
+        inForce = keep;
     }
 
     /** The value shown is accepted (its owner took it): the mark goes, and it is the value in force. */

@@ -201,14 +201,25 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
             apply();
         });
         legend.addActionListener(e -> apply());
-        autoWindow.addActionListener(e -> apply());
+        autoWindow.addActionListener(e -> {
+            apply();
+            // the window in force shown again: from the data, where a refused end may still show
+            windowLo.clearMark();
+            windowHi.clearMark();
+            showWindow(state.settings());
+        });
         for (NumberSpinner w : new NumberSpinner[] {windowLo, windowHi}) {
             w.addChangeListener(e -> {
-                if (!updating) {
-                    // a value typed or stepped makes the window the user's own
-                    autoWindow.setSelected(false);
+                if (updating) {
+                    return;
                 }
+                // a value typed or stepped makes the window the user's own
+                windowEdited = w;
+                autoWindow.setSelected(false);
                 apply();
+                windowEdited = null;
+                // refused: the box says the window in force, which stayed
+                autoWindow.setSelected(state.settings().window().automatic());
             });
         }
         sliceAxis.addActionListener(e -> apply());
@@ -426,19 +437,31 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         windowHi.setStep(range > 0 ? range / 100 : 1);
     }
 
-    /** The window the controls say: from the data, or the two values when the low one is below the high one (else the last one, the refusal shown). */
+    /** The end of the window being edited (its change is being applied), or null. */
+    private NumberSpinner windowEdited;
+
+    /**
+     * The window the controls say: from the data, or the two values when the low one is below the high one and both fit
+     * a float; else the window in force, the refusal shown on the end edited.
+     */
     private volvis.render.ColourWindow window() {
         if (autoWindow.isSelected()) {
             return volvis.render.ColourWindow.AUTO;
         }
         double lo = windowLo.number();
         double hi = windowHi.number();
-        if (!(hi > lo) || !Double.isFinite(lo) || !Double.isFinite(hi)) {
-            windowHi.showError("The high end must be above the low end (" + NumberSpinner.format(lo) + ")");
+        NumberSpinner edited = windowEdited != null ? windowEdited : windowHi;
+        NumberSpinner other = edited == windowLo ? windowHi : windowLo;
+        try {
+            volvis.render.ColourWindow w = new volvis.render.ColourWindow(lo, hi);
+            edited.clearError();
+            other.clearError();
+            return w;
+        } catch (IllegalArgumentException e) {
+            edited.showError(edited == windowLo ? "Refused: the low end must lie below the high end (" + NumberSpinner.format(hi) + ")"
+                    : "Refused: the high end must lie above the low end (" + NumberSpinner.format(lo) + ")");
             return state.settings().window();
         }
-        windowHi.clearError();
-        return new volvis.render.ColourWindow(lo, hi);
     }
 
     /** Whether each slider (the slice's position, the termination threshold) has marked the state adjusting. */

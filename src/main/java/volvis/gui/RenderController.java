@@ -67,6 +67,11 @@ final class RenderController implements AutoCloseable {
         statsListener = l;
     }
 
+    /** Who is told of each frame shown (tests wrap it to see the frames as the window does). */
+    Consumer<Stats> statsListener() {
+        return statsListener;
+    }
+
     /** Asks for a new frame at the quality the state calls for (interactive while adjusting). Event thread only. */
     void requestFrame() {
         requestFrame(state.isAdjusting());

@@ -262,7 +262,10 @@ final class TransferFunction2DPanel extends JPanel {
             return;
         }
         base.clearError();
-        tf().set(view.selected(), w.withBase(v));
+        if (v != w.baseIntensity()) {
+            // the same intensity again (the field put back, or re-entered) is no edit
+            tf().set(view.selected(), w.withBase(v));
+        }
     }
 
     private void applyRadius() {
@@ -276,7 +279,9 @@ final class TransferFunction2DPanel extends JPanel {
             return;
         }
         radius.clearError();
-        tf().set(view.selected(), w.withRadius(r));
+        if (r != w.radius()) {
+            tf().set(view.selected(), w.withRadius(r));
+        }
     }
 
     private void applyOpacity(double a, boolean typed) {
@@ -297,7 +302,9 @@ final class TransferFunction2DPanel extends JPanel {
                 updating = false;
             }
         }
-        tf().set(view.selected(), w.withOpacity(a));
+        if (a != w.opacity()) {
+            tf().set(view.selected(), w.withOpacity(a));
+        }
     }
 
     private void chooseColour() {

@@ -268,7 +268,10 @@ final class TransferFunctionPanel extends JPanel {
         }
         value.clearError();
         ControlPoint p = tf.point(i);
-        tf.set(i, new ControlPoint(v, p.color()));
+        if (v != p.value()) {
+            // the same value again (the field put back, or re-entered) is no edit
+            tf.set(i, new ControlPoint(v, p.color()));
+        }
     }
 
     private void applyOpacity() {
@@ -284,7 +287,9 @@ final class TransferFunctionPanel extends JPanel {
         }
         opacity.clearError();
         ControlPoint p = tf.point(i);
-        tf.set(i, new ControlPoint(p.value(), p.color().withAlpha(a)));
+        if (a != p.color().a()) {
+            tf.set(i, new ControlPoint(p.value(), p.color().withAlpha(a)));
+        }
     }
 
     /** Shows the preset {@code name} of the list (built-in, bundled, or the data's default). */

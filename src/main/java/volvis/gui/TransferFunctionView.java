@@ -242,10 +242,11 @@ final class TransferFunctionView extends JComponent {
         double step = share * (hi() - lo());
         double below = selected > 0 ? tf.point(selected - 1).value() : Double.NEGATIVE_INFINITY;
         double above = selected < tf.size() - 1 ? tf.point(selected + 1).value() : Double.POSITIVE_INFINITY;
-        double v = p.value() + step;
-        // short of a neighbour by a thousandth of the range: points keep their order
+        // short of a neighbour by a thousandth of the range, so that points keep their order; never the other way (a
+        // point already nearer its neighbour than that stays)
         double gap = 1e-3 * (hi() - lo());
-        v = Math.max(below + gap, Math.min(above - gap, v));
+        double v = step < 0 ? Math.max(p.value() + step, Math.min(p.value(), below + gap))
+                : Math.min(p.value() + step, Math.max(p.value(), above - gap));
         if (v != p.value() && v > below && v < above) {
             tf.set(selected, new ControlPoint(v, p.color()));
         }
@@ -256,13 +257,24 @@ final class TransferFunctionView extends JComponent {
         if (tf == null) {
             return;
         }
+        int i = selected >= 0 && selected < tf.size() ? selected : -1;
         double v;
-        if (selected < 0 || selected >= tf.size()) {
+        if (i < 0) {
             v = 0.5 * (lo() + hi());
-        } else if (selected < tf.size() - 1) {
-            v = 0.5 * (tf.point(selected).value() + tf.point(selected + 1).value());
+        } else if (i < tf.size() - 1) {
+            v = 0.5 * (tf.point(i).value() + tf.point(i + 1).value());
         } else {
-            v = 0.5 * (tf.point(selected).value() + hi());
+            v = 0.5 * (tf.point(i).value() + hi());
+        }
+        if (i >= 0 && !(v > tf.point(i).value()) && i > 0) {
+            // the last point at the range's end: no room after it, so halfway to the one before
+            v = 0.5 * (tf.point(i - 1).value() + tf.point(i).value());
+        }
+        for (int k = 0; k < tf.size(); k++) {
+            if (tf.point(k).value() == v) {
+                // no room between the two (or at the middle): no point on top of another
+                return;
+            }
         }
         select(tf.add(new ControlPoint(v, tf.evaluate(v))));
     }

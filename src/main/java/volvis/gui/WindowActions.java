@@ -100,11 +100,20 @@ final class WindowActions {
     static final String KEYS = String.join("\n",
             "Left drag: turn     Right or middle drag: pan     Wheel: zoom",
             "R or Home (Ctrl+R anywhere): reset the view",
-            "1 to 7 (Ctrl+1 to Ctrl+7 anywhere): slicer, MIP, compositing, 2D transfer function, MinIP, average, isosurfaces",
+            modeKeys(),
             "[ and ]: move the slice back and on",
             "Space: play or pause the steps     Page Up, Page Down: the step before, the next",
             "Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y: undo, redo a transfer-function edit",
             "Ctrl+O: open     Ctrl+S: save image     F9: the side panel     Ctrl+W or Ctrl+Q: close");
+
+    /** "1 to 7 (Ctrl+1 to Ctrl+7 anywhere): slicer, MIP, ...": the modes' keys, from the registry. */
+    static String modeKeys() {
+        java.util.List<RenderMode> keyed = java.util.Arrays.stream(RenderMode.values()).filter(m -> m.key() <= 9).toList();
+        int first = keyed.get(0).key();
+        int last = keyed.get(keyed.size() - 1).key();
+        return first + " to " + last + " (Ctrl+" + first + " to Ctrl+" + last + " anywhere): "
+                + String.join(", ", keyed.stream().map(RenderMode::displayName).toList());
+    }
 
     private static void showKeys(MainWindow w) {
         javax.swing.JOptionPane.showMessageDialog(w, KEYS, "Keys and mouse", javax.swing.JOptionPane.INFORMATION_MESSAGE);

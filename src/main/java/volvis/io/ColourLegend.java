@@ -39,7 +39,8 @@ public record ColourLegend(int[] colours, double lo, double hi, String name) {
             return null;
         }
         ColourMap m = s.colourMap();
-        float[] w = ColourMap.window(v, s);
+        // the transfer function's colours are of the values themselves, not of a window
+        float[] w = m == ColourMap.TRANSFER_FUNCTION ? ColourMap.window(v) : ColourMap.window(v, s);
         return new ColourLegend(m.legendColours(ENTRIES, w, tf), w[0], w[1], v.name());
     }
 

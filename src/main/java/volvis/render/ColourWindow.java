@@ -14,8 +14,10 @@ public record ColourWindow(double lo, double hi) {
 
     public ColourWindow {
         boolean auto = Double.isNaN(lo) && Double.isNaN(hi);
-        if (!auto && !(Double.isFinite(lo) && Double.isFinite(hi) && hi > lo)) {
-            throw new IllegalArgumentException("a colour window needs two finite values, the first below the second: " + lo + ", " + hi);
+        // the frames map values as floats: ends past a float's range would map every value to NaN
+        if (!auto && !(Math.abs(lo) <= Float.MAX_VALUE && Math.abs(hi) <= Float.MAX_VALUE && hi > lo)) {
+            throw new IllegalArgumentException("a colour window needs two values within a float's range, the first below the second: "
+                    + lo + ", " + hi);
         }
     }
 

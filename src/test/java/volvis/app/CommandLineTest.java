@@ -226,6 +226,8 @@ class CommandLineTest {
         JsonObject o = JsonParser.parseString(run("info", f.toString(), "--json").out()).getAsJsonObject();
         assertEquals(spacing, o.getAsJsonArray("spacing").get(0).getAsDouble(), 0, "the JSON keeps every digit");
         assertEquals("0.1", InfoCommand.num(0.1f));
+        // two floats a digit apart stay apart
+        assertEquals("1.0000001", InfoCommand.num(Math.nextUp(1f)));
         assertEquals("0.333333333333", InfoCommand.num(1.0 / 3));
         assertEquals("-2.5", InfoCommand.num(-2.5));
         assertEquals("1E-20", InfoCommand.num(1e-20));
@@ -242,11 +244,20 @@ class CommandLineTest {
         Run r = run("render", head, "--mode", "slicer", "--size", "32", "--window", "200, 400", "--out", narrow.toString());
         assertEquals(0, r.code(), r.err());
         assertFalse(java.util.Arrays.equals(Files.readAllBytes(auto), Files.readAllBytes(narrow)), "the window changes the image");
-        for (String bad : new String[] {"1", "2,1", "1,1", "a,b", "0,Infinity", "1,2,3"}) {
+        for (String bad : new String[] {"1", "2,1", "1,1", "a,b", "0,Infinity", "1,2,3", "-1e40,1e40", "1e39,1e40"}) {
             Run b = run("render", head, "--mode", "slicer", "--size", "32", "--window", bad, "--out", tmp.resolve("b.png").toString());
             assertEquals(2, b.code(), bad);
-            assertEquals("volvis: --window must be two finite numbers LO,HI with LO below HI: " + bad + "\n", b.err(), bad);
+            assertEquals("volvis: --window must be two numbers LO,HI within a float's range, LO below HI: " + bad + "\n", b.err(), bad);
         }
+        // where nothing uses a window, stderr says so: a mode without a colour map, or the transfer function's colours
+        Run comp = run("render", head, "--mode", "composite", "--size", "16", "--window", "0,100", "--out", tmp.resolve("c.png").toString());
+        assertEquals(0, comp.code(), comp.err());
+        assertEquals("volvis: --window does nothing in composite, which colours through its transfer function: a window is for the"
+                + " colour maps of slicer, mip, minip and average\n", comp.err());
+        Run tf = run("render", head, "--mode", "slicer", "--colormap", "tf", "--size", "16", "--window", "0,100", "--out",
+                tmp.resolve("t.png").toString());
+        assertEquals("volvis: --window does nothing in slicer with --colormap tf, which colours through its transfer function: a window"
+                + " is for the colour maps of slicer, mip, minip and average\n", tf.err());
     }
 
     @Test

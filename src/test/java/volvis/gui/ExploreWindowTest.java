@@ -178,14 +178,26 @@ class ExploreWindowTest {
         awaitFull(p);
         java.util.List<String> unseen = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
         Set<Integer> steps = java.util.Collections.synchronizedSet(new HashSet<>());
+        // the volumes of the frames shown, as the window hears of them (its status bar's timing)
+        Set<volvis.volume.Volume> shown = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+        GuiActionRunner.execute(() -> {
+            java.util.function.Consumer<RenderController.Stats> window = p.controller.statsListener();
+            p.controller.setStatsListener(st -> {
+                if (st != null) {
+                    shown.add(st.volume());
+                }
+                window.accept(st);
+            });
+        });
         volvis.volume.Volume[] last = {GuiActionRunner.execute(() -> p.state.dataset().volume())};
+        shown.add(last[0]);
         int[] lastStep = {GuiActionRunner.execute(() -> p.state.dataset().step())};
         GuiActionRunner.execute(() -> p.state.addListener(c -> {
             if (c != ViewerState.Change.DATASET) {
                 return;
             }
-            // the step being replaced was drawn first
-            if (!p.controller.hasShown(last[0])) {
+            // the step being replaced was shown first
+            if (!shown.contains(last[0])) {
                 unseen.add("step " + lastStep[0]);
             }
             last[0] = p.state.dataset().volume();

@@ -258,6 +258,15 @@ class MainWindowTest {
         assertEquals(hi, GuiActionRunner.execute(() -> window.state.settings().window().hi()), 1e-3 * Math.abs(hi));
         GuiTestSupport.click(fixture.checkBox("window-automatic"));
         GuiTestSupport.waitFor("from the data again", 30, () -> onEdt(() -> window.state.settings().window().automatic()));
+        // the fields show the window in force again, not the refused end
+        assertEquals(w[1], GuiActionRunner.execute(() -> window.raycasterPanel.windowHi.number()), 1e-3 * Math.abs(w[1]) + 1e-6);
+        assertEquals(null, GuiActionRunner.execute(() -> window.raycasterPanel.windowHi.error()));
+        // from the data, a low end above the high one: refused on the low end, the window still from the data, and so says the box
+        fixture.spinner("window-lo").enterTextAndCommit(NumberSpinner.format(w[1] + 10));
+        GuiTestSupport.waitFor("the low end refused", 30, () -> onEdt(() -> window.raycasterPanel.windowLo.error() != null));
+        assertEquals(null, GuiActionRunner.execute(() -> window.raycasterPanel.windowHi.error()), "the refusal is on the end edited");
+        assertTrue(onEdt(() -> window.state.settings().window().automatic()));
+        fixture.checkBox("window-automatic").requireSelected();
         // the user's window again, then another file: its own window from its data
         fixture.spinner("window-hi").enterTextAndCommit(NumberSpinner.format(hi));
         GuiTestSupport.waitFor("the user's window", 30, () -> onEdt(() -> !window.state.settings().window().automatic()));

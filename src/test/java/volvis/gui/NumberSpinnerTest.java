@@ -63,6 +63,31 @@ class NumberSpinnerTest {
             s.setValue(0.75);
             s.revert();
             assertEquals("0.75", shown(s), "nothing refused: the value typed stays");
+            // putting back tells no listener: the value in force is its owner's already, and no edit
+            int[] told = {0};
+            s.addChangeListener(e -> told[0]++);
+            s.setValue(5.0);
+            s.showError("Refused");
+            int before = told[0];
+            s.revert();
+            assertEquals(before, told[0], "revert told the owner of a change");
+            assertEquals("0.25", shown(s), "the value last accepted (0.75 was never accepted by an owner)");
+        });
+    }
+
+    /** With nothing refused, Escape drops an edit not yet committed, as a formatted field's own Escape does. */
+    @Test
+    void escapeWithNothingRefusedDropsTheEditNotCommitted() throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            NumberSpinner s = new NumberSpinner("opacity", 6, 0.01);
+            s.show(0.004);
+            JFormattedTextField f = ((JSpinner.DefaultEditor) s.getEditor()).getTextField();
+            f.setText("0.9");
+            f.getActionMap().get(f.getInputMap(javax.swing.JComponent.WHEN_FOCUSED)
+                    .get(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_ESCAPE, 0)))
+                    .actionPerformed(new java.awt.event.ActionEvent(f, 0, "escape"));
+            assertEquals("0.004", shown(s));
+            assertEquals(0.004, s.number(), 0);
         });
     }
 }

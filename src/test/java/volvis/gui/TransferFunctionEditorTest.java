@@ -915,5 +915,47 @@ class TransferFunctionEditorTest {
         assertEquals(before, on(() -> tf.point(1)), "undone back to the point as it was");
         assertEquals(n, (int) on(tf::size));
         assertTrue(on(editor::isFocusOwner), "the editor keeps the keys");
+        // Insert on the last point, at the range's end: a point halfway to the one before, none on top of it
+        GuiActionRunner.execute(() -> editor.select(n - 1));
+        double last = on(() -> tf.point(n - 1).value());
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_INSERT, java.awt.event.KeyEvent.VK_INSERT);
+        for (int k = 1; k < on(tf::size); k++) {
+            int kk = k;
+            assertTrue(on(() -> tf.point(kk).value() > tf.point(kk - 1).value()), "points in order, none on another: " + on(tf::points));
+        }
+        assertEquals(last, on(() -> tf.point(tf.size() - 1).value()), "the last stays last");
+        // Shift+Left on a point nearer its neighbour than the step keeps it where it is, never moving it the other way
+        GuiActionRunner.execute(() -> {
+            double lo = tf.point(0).value();
+            tf.set(1, new ControlPoint(lo + 1e-6 * (tf.point(tf.size() - 1).value() - lo), tf.point(1).color()));
+            editor.select(1);
+        });
+        double near = on(() -> tf.point(1).value());
+        robot.pressKey(java.awt.event.KeyEvent.VK_SHIFT);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_LEFT);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_SHIFT);
+        assertTrue(on(() -> tf.point(1).value()) <= near, "Shift+Left moved the point right: " + near + " -> " + on(() -> tf.point(1).value()));
+    }
+
+    /** A refused opacity put back by Escape is no edit: the preset keeps its name, and nothing is to undo or save. */
+    @Test
+    void aRefusedValuePutBackIsNoEdit() {
+        selectTab("Transfer function");
+        TransferFunction tf = tf();
+        GuiActionRunner.execute(() -> window.tfPanel.view.select(1));
+        String name = on(tf::name);
+        boolean undoable = on(() -> tf.history().canUndo());
+        NumberSpinner opacity = window.tfPanel.opacity;
+        GuiActionRunner.execute(() -> opacity.setValue(2.0));
+        assertTrue(on(() -> opacity.error() != null), "2 is refused");
+        GuiActionRunner.execute(opacity::revert);
+        assertEquals(null, on(opacity::error));
+        assertEquals(name, on(tf::name), "the preset's name stays");
+        assertEquals(undoable, on(() -> tf.history().canUndo()), "nothing new to undo");
+        // the same value entered again is no edit either
+        double a = on(() -> tf.point(1).color().a());
+        GuiActionRunner.execute(() -> opacity.setValue(a));
+        assertEquals(name, on(tf::name));
+        assertEquals(undoable, on(() -> tf.history().canUndo()));
     }
 }

@@ -325,6 +325,10 @@ class ColourLegendTest {
         assertEquals(12, g.lo());
         assertEquals(20, g.hi());
         assertArrayEquals(ColourMap.VIRIDIS.legendColours(256, new float[] {12, 20}, tf), g.colours());
+        // the transfer function's colours are of the values: its legend spans the range, whatever the window
+        ColourLegend tfLegend = ColourLegend.of(v, tf, windowed.toBuilder().colourMap(ColourMap.TRANSFER_FUNCTION).build());
+        assertEquals(ColourMap.window(v)[0], tfLegend.lo());
+        assertEquals(ColourMap.window(v)[1], tfLegend.hi());
         RenderSettings slicer = mip.toBuilder().mode(RenderMode.SLICER).build();
         float[] sw = ColourMap.window(v, slicer);
         assertEquals(sw[0], ColourLegend.of(v, tf, slicer).lo());
