@@ -165,6 +165,7 @@ public final class MainWindow extends JFrame {
         tabs.addTab("Raycaster", new JScrollPane(raycasterPanel));
         tabs.addTab("Transfer function", tfPanel);
         tabs.addTab("2D transfer function", tf2dPanel);
+        cycleTabsInOrder(tabs);
         tabs.setPreferredSize(new Dimension(PANEL_WIDTH, 640));
         tabs.setMinimumSize(new Dimension(300, 200));
         paneGrid.setMinimumSize(new Dimension(200, 200));
@@ -204,6 +205,37 @@ public final class MainWindow extends JFrame {
         pack();
         setSize(initialSize(java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds()));
         setLocationByPlatform(true);
+    }
+
+    /**
+     * Ctrl+Page Down and Ctrl+Page Up (anywhere in the panel), and Right and Left on the tab titles, go to the next and
+     * the previous tab through all five in order, round again after the last: with the titles on two rows, Swing's own
+     * keys stayed in the row of the tab shown.
+     */
+    static void cycleTabsInOrder(JTabbedPane t) {
+        int mod = java.awt.event.InputEvent.CTRL_DOWN_MASK;
+        javax.swing.Action next = new javax.swing.AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                t.setSelectedIndex((t.getSelectedIndex() + 1) % t.getTabCount());
+            }
+        };
+        javax.swing.Action previous = new javax.swing.AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                t.setSelectedIndex((t.getSelectedIndex() + t.getTabCount() - 1) % t.getTabCount());
+            }
+        };
+        t.getActionMap().put("volvis-next-tab", next);
+        t.getActionMap().put("volvis-previous-tab", previous);
+        javax.swing.InputMap ancestor = t.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+        javax.swing.InputMap focused = t.getInputMap(javax.swing.JComponent.WHEN_FOCUSED);
+        for (javax.swing.InputMap m : new javax.swing.InputMap[] {ancestor, focused}) {
+            m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_DOWN, mod), "volvis-next-tab");
+            m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_UP, mod), "volvis-previous-tab");
+        }
+        focused.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_RIGHT, 0), "volvis-next-tab");
+        focused.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_LEFT, 0), "volvis-previous-tab");
     }
 
     /** The size the window opens at: 1240 x 780, or the screen's usable area where that is smaller (a 1366 x 768 laptop). */

@@ -95,6 +95,7 @@ final class UndoKeys {
         edit.setMnemonic(KeyEvent.VK_E);
         JMenuItem undo = new JMenuItem("Undo transfer-function edit");
         undo.setName("menu-undo");
+        undo.setMnemonic(KeyEvent.VK_U);
         undo.setAccelerator(UNDO);
         undo.addActionListener(e -> {
             if (target(tabs, oneD, twoD) == oneD) {
@@ -105,6 +106,7 @@ final class UndoKeys {
         });
         JMenuItem redo = new JMenuItem("Redo transfer-function edit");
         redo.setName("menu-redo");
+        redo.setMnemonic(KeyEvent.VK_R);
         redo.setAccelerator(REDO);
         Runnable redoShown = () -> {
             if (target(tabs, oneD, twoD) == oneD) {

@@ -49,6 +49,10 @@ final class WindowActions {
         for (RenderMode m : RenderMode.values()) {
             javax.swing.JRadioButtonMenuItem it = new javax.swing.JRadioButtonMenuItem(m.displayName());
             it.setName("menu-mode-" + m.label());
+            // the mode's digit as its letter too, as its key in the view
+            if (m.key() <= 9) {
+                it.setMnemonic(KeyEvent.VK_0 + m.key());
+            }
             it.setAccelerator(modeKey(m, mod));
             it.addActionListener(e -> w.setMode(m));
             modes.add(it);
@@ -62,9 +66,11 @@ final class WindowActions {
         // one mark, on the layout shown: set as the menu opens, so that the Explore tab's choice shows here too
         javax.swing.ButtonGroup layouts = new javax.swing.ButtonGroup();
         java.util.Map<Integer, javax.swing.JRadioButtonMenuItem> byCount = new java.util.LinkedHashMap<>();
-        for (Object[] l : new Object[][] {{1, "Single view"}, {2, "Side by side (1 x 2)"}, {4, "Four panes (2 x 2)"}}) {
+        for (Object[] l : new Object[][] {{1, "Single view", KeyEvent.VK_S}, {2, "Side by side (1 x 2)", KeyEvent.VK_B},
+            {4, "Four panes (2 x 2)", KeyEvent.VK_F}}) {
             int n = (Integer) l[0];
             javax.swing.JRadioButtonMenuItem it = new javax.swing.JRadioButtonMenuItem((String) l[1]);
+            it.setMnemonic((Integer) l[2]);
             it.addActionListener(e -> w.choosePaneCount(n));
             layouts.add(it);
             byCount.put(n, it);
@@ -78,6 +84,7 @@ final class WindowActions {
         }));
         compare.addSeparator();
         javax.swing.JCheckBoxMenuItem link = new javax.swing.JCheckBoxMenuItem("Link cameras", true);
+        link.setMnemonic(KeyEvent.VK_L);
         link.addActionListener(e -> {
             w.explorePanel.linkCameras.setSelected(link.isSelected());
             w.setLinkCameras(link.isSelected());

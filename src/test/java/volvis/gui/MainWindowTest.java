@@ -299,6 +299,13 @@ class MainWindowTest {
         for (int m = 0; m < bar.getMenuCount(); m++) {
             javax.swing.JMenu menu = bar.getMenu(m);
             assertNotEquals(0, menu.getMnemonic(), menu.getText() + " has a mnemonic");
+            // and every item of it, but the recent files (named by the files)
+            for (int i = 0; i < menu.getItemCount(); i++) {
+                javax.swing.JMenuItem it = menu.getItem(i);
+                if (it != null && it != window.recentMenu) {
+                    assertNotEquals(0, it.getMnemonic(), menu.getText() + " > " + it.getText() + " has a mnemonic");
+                }
+            }
         }
         assertEquals(List.of("File", "Edit", "View", "Help"), GuiActionRunner.execute(() -> {
             List<String> names = new ArrayList<>();

@@ -10,6 +10,7 @@ import java.awt.Dimension;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
+import java.util.List;
 import javax.imageio.ImageIO;
 import org.assertj.swing.core.BasicRobot;
 import org.assertj.swing.core.Robot;
@@ -106,6 +107,35 @@ class WindowLayoutTest {
         java.awt.Rectangle usable = GuiActionRunner.execute(() -> java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds());
         java.awt.Dimension size = GuiActionRunner.execute(() -> window.getSize());
         assertTrue(size.width <= usable.width && size.height <= usable.height, size + " within " + usable);
+    }
+
+    /** Ctrl+Page Down goes through all five tabs in order and round again, Ctrl+Page Up back; Right and Left on the titles too. */
+    @Test
+    void theTabKeysGoThroughEveryTabInOrder() {
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(0));
+        robot.focusAndWaitForFocusGain(window.tabs);
+        int n = GuiActionRunner.execute(() -> window.tabs.getTabCount());
+        List<Integer> seen = new java.util.ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
+            robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_PAGE_DOWN);
+            robot.releaseKey(java.awt.event.KeyEvent.VK_CONTROL);
+            seen.add(GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()));
+        }
+        List<Integer> want = new java.util.ArrayList<>();
+        for (int i = 1; i <= n; i++) {
+            want.add(i % n);
+        }
+        assertEquals(want, seen, "every tab in order, then the first again");
+        robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_PAGE_UP);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_CONTROL);
+        assertEquals(n - 1, (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "back from the first: the last");
+        robot.focusAndWaitForFocusGain(window.tabs);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(0, (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "Right on the titles: round to the first");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(3, (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "across the rows");
     }
 
     @Test
