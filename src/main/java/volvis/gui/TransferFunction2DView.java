@@ -143,6 +143,71 @@ final class TransferFunction2DView extends JComponent {
         };
         addMouseListener(m);
         addMouseMotionListener(m);
+        // the keyboard, as the 1D editor's: Left and Right select the widget before or after, Shift+Left and Shift+Right
+        // move its base by a hundredth of the value range, Up and Down change its opacity by 0.01 (0.1 with Shift),
+        // Page Up and Page Down widen or narrow it by a tenth; each change one step to undo. The focus shows as a frame.
+        setFocusable(true);
+        addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                requestFocusInWindow();
+            }
+        });
+        int shift = java.awt.event.InputEvent.SHIFT_DOWN_MASK;
+        key(java.awt.event.KeyEvent.VK_LEFT, 0, () -> select(tf == null || tf.size() == 0 ? -1 : selected <= 0 ? tf.size() - 1 : selected - 1));
+        key(java.awt.event.KeyEvent.VK_RIGHT, 0, () -> select(tf == null || tf.size() == 0 ? -1 : selected < 0 || selected >= tf.size() - 1 ? 0 : selected + 1));
+        key(java.awt.event.KeyEvent.VK_LEFT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() - 0.01 * valueRange()))));
+        key(java.awt.event.KeyEvent.VK_RIGHT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() + 0.01 * valueRange()))));
+        key(java.awt.event.KeyEvent.VK_UP, 0, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.01))));
+        key(java.awt.event.KeyEvent.VK_DOWN, 0, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.01))));
+        key(java.awt.event.KeyEvent.VK_UP, shift, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.1))));
+        key(java.awt.event.KeyEvent.VK_DOWN, shift, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.1))));
+        key(java.awt.event.KeyEvent.VK_PAGE_UP, 0, () -> nudge(w -> w.withRadius(w.radius() * 1.1)));
+        key(java.awt.event.KeyEvent.VK_PAGE_DOWN, 0, () -> nudge(w -> w.withRadius(w.radius() / 1.1)));
+        addFocusListener(new java.awt.event.FocusAdapter() {
+            @Override
+            public void focusGained(java.awt.event.FocusEvent e) {
+                repaint();
+            }
+
+            @Override
+            public void focusLost(java.awt.event.FocusEvent e) {
+                repaint();
+            }
+        });
+    }
+
+    private void key(int code, int modifiers, Runnable r) {
+        String name = "key-" + code + "-" + modifiers;
+        getInputMap().put(javax.swing.KeyStroke.getKeyStroke(code, modifiers), name);
+        getActionMap().put(name, new javax.swing.AbstractAction() {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                r.run();
+            }
+        });
+    }
+
+    /** {@code v} within the data's values, where the panel's field takes a base (as it is, before there is a histogram). */
+    private double inRange(double v) {
+        return histogram != null ? Math.max(histogram.minValue(), Math.min(histogram.maxValue(), v)) : v;
+    }
+
+    /** The value axis's span (1 before there is a histogram). */
+    private double valueRange() {
+        return histogram != null && histogram.maxValue() > histogram.minValue() ? histogram.maxValue() - histogram.minValue() : 1;
+    }
+
+    /** The selected widget changed by {@code change}, one step to undo; nothing without one, or if it stays the same. */
+    void nudge(java.util.function.UnaryOperator<TriangleWidget> change) {
+        if (tf == null || selected < 0 || selected >= tf.size()) {
+            return;
+        }
+        TriangleWidget w = tf.widget(selected);
+        TriangleWidget n = change.apply(w);
+        if (!n.equals(w)) {
+            tf.set(selected, n);
+        }
     }
 
     void setSelectionListener(SelectionListener l) {
@@ -335,6 +400,12 @@ final class TransferFunction2DView extends JComponent {
         double hi = histogram.maxValue() > lo ? histogram.maxValue() : lo + 1;
         Axes.drawHorizontal(g, p, p.y + p.height + 1, lo, hi, this::xOf, xTitle);
         Axes.drawVertical(g, p, 0, maxGradient(), this::yOf, yTitle);
+        if (isFocusOwner()) {
+            // the keys reach the editor: a frame round it says so, as round the 1D editor
+            g.setColor(new Color(0x4a, 0x9e, 0xff));
+            g.setStroke(new java.awt.BasicStroke(1.5f));
+            g.drawRect(1, 1, getWidth() - 3, getHeight() - 3);
+        }
         g.dispose();
     }
 }

@@ -937,6 +937,47 @@ class TransferFunctionEditorTest {
         assertTrue(on(() -> tf.point(1).value()) <= near, "Shift+Left moved the point right: " + near + " -> " + on(() -> tf.point(1).value()));
     }
 
+    /**
+     * The 2D editor without a mouse, as the 1D one: Left and Right select widgets, Shift+Right moves the base, Up and Down
+     * the opacity, Page Up widens; each one step to undo.
+     */
+    @Test
+    void theTwoDEditorWorksFromTheKeyboard() {
+        selectTab("2D transfer function");
+        TransferFunction2DView editor = window.tf2dPanel.view;
+        GuiTestSupport.waitFor("the 2D histogram", 120, () -> on(() -> editor.histogram() != null));
+        TransferFunction2D tf = tf2();
+        GuiActionRunner.execute(() -> tf.setWidgets(List.of(new TriangleWidget(300, 2, 0.5, 1, 1, 1), new TriangleWidget(900, 2, 0.5, 1, 1, 1))));
+        robot.focusAndWaitForFocusGain(editor);
+        GuiActionRunner.execute(() -> editor.select(-1));
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(1, (int) on(editor::selected));
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        assertEquals(0, (int) on(editor::selected), "round to the first");
+        TriangleWidget before = on(() -> tf.widget(0));
+        robot.pressKey(java.awt.event.KeyEvent.VK_SHIFT);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_SHIFT);
+        assertTrue(on(() -> tf.widget(0).baseIntensity()) > before.baseIntensity(), "Shift+Right moves the base on");
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_UP);
+        assertEquals(0.51, on(() -> tf.widget(0).opacity()), 1e-9);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_PAGE_UP);
+        assertEquals(2.2, on(() -> tf.widget(0).radius()), 1e-9, "Page Up widens it by a tenth");
+        for (int k = 0; k < 3; k++) {
+            GuiActionRunner.execute(() -> window.tf2dPanel.undo());
+        }
+        assertEquals(before, on(() -> tf.widget(0)), "three steps undone");
+        // the base stays within the data's values however far it is moved
+        double max = on(() -> editor.histogram().maxValue());
+        for (int k = 0; k < 120; k++) {
+            GuiActionRunner.execute(() -> editor.nudge(w -> w.withBase(Math.min(max, w.baseIntensity() + 0.01 * max))));
+        }
+        robot.pressKey(java.awt.event.KeyEvent.VK_SHIFT);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_SHIFT);
+        assertTrue(on(() -> tf.widget(0).baseIntensity()) <= max, "within the data");
+    }
+
     /** A refused opacity put back by Escape is no edit: the preset keeps its name, and nothing is to undo or save. */
     @Test
     void aRefusedValuePutBackIsNoEdit() {
