@@ -115,7 +115,8 @@ final class TransferFunctionPanel extends JPanel {
         undoButtons = new UndoKeys.Buttons("tf", () -> tf() != null ? tf().history() : null, () -> undo(), () -> redo(), view);
         south.add(row(load, save, new JLabel("ParaView JSON"), undoButtons.undo, undoButtons.redo));
         JLabel help = new JLabel("<html>Click: add a point · drag: move · double click: colour<br>"
-                + "Right click or Delete: remove · wheel on the axis: zoom<br>Ctrl+Z, Ctrl+Shift+Z: undo, redo</html>");
+                + "Right click or Delete: remove · wheel on the axis: zoom<br>Ctrl+Z, Ctrl+Shift+Z: undo, redo<br>"
+                + "Keys: \u2190 \u2192 select · \u2191 \u2193 opacity · Shift+\u2190 \u2192 move · Insert: add</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
         south.add(row(help));
         add(south, BorderLayout.SOUTH);
