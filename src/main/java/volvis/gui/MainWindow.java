@@ -930,7 +930,8 @@ public final class MainWindow extends JFrame {
         // the speed asks
         for (Pane p : playGroup) {
             Dataset shown = p.state.dataset();
-            if (p.stepLoading != null && !p.stepLoading.isDone() || shown != null && !p.controller.hasShown(shown.volume())) {
+            boolean reading = p.stepLoading != null && !p.stepLoading.isDone();
+            if (reading || (shown != null && !p.controller.hasShown(shown.volume()))) {
                 return;
             }
         }

@@ -101,10 +101,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         row(c, "Colour map", colourMap);
         legend.setName("legend");
         legend.setToolTipText("A bar of the colour map with the range and the field, in the view and in saved images");
-        c.gridy++;
-        c.gridx = 1;
-        add(legend, c);
-        c.gridx = 0;
+        underField(c, legend);
         JPanel ends = new JPanel(new java.awt.GridLayout(1, 2, 4, 0));
         ends.add(windowLo);
         ends.add(windowHi);
@@ -113,10 +110,7 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         row(c, "Window (low, high)", ends);
         autoWindow.setName("window-automatic");
         autoWindow.setToolTipText("The slicer: the values of interest (2nd to 99.5th percentile outside the background); the other modes: the whole range");
-        c.gridy++;
-        c.gridx = 1;
-        add(autoWindow, c);
-        c.gridx = 0;
+        underField(c, autoWindow);
         c.gridwidth = 2;
         c.gridy++;
         add(section("Slice"), c);
@@ -166,11 +160,8 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         row(c, "Step while dragging (x)", interactiveStep);
         interactiveStep.setToolTipText("While you drag, multiply the sample step by this as well (1 keeps full depth quality)");
         row(c, "Step (world units)", step);
-        c.gridy++;
-        c.gridx = 1;
         autoStep.setToolTipText("Half the smallest spacing, or the least step that renders where the spacings differ by thousands of times");
-        add(autoStep, c);
-        c.gridx = 0;
+        underField(c, autoStep);
         interpolation.setName("interpolation");
         row(c, "Interpolation", interpolation);
         termination.setMajorTickSpacing(10);
@@ -269,6 +260,14 @@ final class RaycasterPanel extends JPanel implements javax.swing.Scrollable {
         l.setFont(l.getFont().deriveFont(java.awt.Font.BOLD));
         l.setBorder(BorderFactory.createEmptyBorder(8, 0, 2, 0));
         return l;
+    }
+
+    /** {@code box} on the next row, under the fields' column (a choice that belongs to the field above). */
+    private void underField(GridBagConstraints c, JComponent box) {
+        c.gridy++;
+        c.gridx = 1;
+        add(box, c);
+        c.gridx = 0;
     }
 
     private void row(GridBagConstraints c, String label, JComponent field) {

@@ -77,7 +77,7 @@ final class TransferFunction2DPanel extends JPanel {
         south.add(row(add, remove, load, save, undoButtons.undo, undoButtons.redo));
         JLabel help = new JLabel("<html>Drag a base to move its intensity, a top corner<br>"
                 + "to change its radius · Ctrl+Z, Ctrl+Shift+Z: undo, redo<br>"
-                + "Keys: \u2190 \u2192 select · Shift+\u2190 \u2192 move · \u2191 \u2193 opacity · Page Up, Down: width</html>");
+                + "Keys: \u2190 \u2192 select · Shift+\u2190 \u2192 move<br>\u2191 \u2193 opacity · Page Up, Down: width</html>");
         help.setFont(help.getFont().deriveFont(java.awt.Font.PLAIN, 11f));
         south.add(row(help));
         add(south, BorderLayout.SOUTH);

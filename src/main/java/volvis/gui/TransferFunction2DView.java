@@ -154,38 +154,17 @@ final class TransferFunction2DView extends JComponent {
             }
         });
         int shift = java.awt.event.InputEvent.SHIFT_DOWN_MASK;
-        key(java.awt.event.KeyEvent.VK_LEFT, 0, () -> select(tf == null || tf.size() == 0 ? -1 : selected <= 0 ? tf.size() - 1 : selected - 1));
-        key(java.awt.event.KeyEvent.VK_RIGHT, 0, () -> select(tf == null || tf.size() == 0 ? -1 : selected < 0 || selected >= tf.size() - 1 ? 0 : selected + 1));
-        key(java.awt.event.KeyEvent.VK_LEFT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() - 0.01 * valueRange()))));
-        key(java.awt.event.KeyEvent.VK_RIGHT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() + 0.01 * valueRange()))));
-        key(java.awt.event.KeyEvent.VK_UP, 0, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.01))));
-        key(java.awt.event.KeyEvent.VK_DOWN, 0, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.01))));
-        key(java.awt.event.KeyEvent.VK_UP, shift, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.1))));
-        key(java.awt.event.KeyEvent.VK_DOWN, shift, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.1))));
-        key(java.awt.event.KeyEvent.VK_PAGE_UP, 0, () -> nudge(w -> w.withRadius(w.radius() * 1.1)));
-        key(java.awt.event.KeyEvent.VK_PAGE_DOWN, 0, () -> nudge(w -> w.withRadius(w.radius() / 1.1)));
-        addFocusListener(new java.awt.event.FocusAdapter() {
-            @Override
-            public void focusGained(java.awt.event.FocusEvent e) {
-                repaint();
-            }
-
-            @Override
-            public void focusLost(java.awt.event.FocusEvent e) {
-                repaint();
-            }
-        });
-    }
-
-    private void key(int code, int modifiers, Runnable r) {
-        String name = "key-" + code + "-" + modifiers;
-        getInputMap().put(javax.swing.KeyStroke.getKeyStroke(code, modifiers), name);
-        getActionMap().put(name, new javax.swing.AbstractAction() {
-            @Override
-            public void actionPerformed(java.awt.event.ActionEvent e) {
-                r.run();
-            }
-        });
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_LEFT, 0, () -> select(EditorKeys.previous(selected, tf != null ? tf.size() : 0)));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_RIGHT, 0, () -> select(EditorKeys.next(selected, tf != null ? tf.size() : 0)));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_LEFT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() - 0.01 * valueRange()))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_RIGHT, shift, () -> nudge(w -> w.withBase(inRange(w.baseIntensity() + 0.01 * valueRange()))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_UP, 0, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.01))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_DOWN, 0, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.01))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_UP, shift, () -> nudge(w -> w.withOpacity(Math.min(1, w.opacity() + 0.1))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_DOWN, shift, () -> nudge(w -> w.withOpacity(Math.max(0, w.opacity() - 0.1))));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_PAGE_UP, 0, () -> nudge(w -> w.withRadius(w.radius() * 1.1)));
+        EditorKeys.bind(this, java.awt.event.KeyEvent.VK_PAGE_DOWN, 0, () -> nudge(w -> w.withRadius(w.radius() / 1.1)));
+        EditorKeys.repaintOnFocus(this);
     }
 
     /** {@code v} within the data's values, where the panel's field takes a base (as it is, before there is a histogram). */
@@ -400,12 +379,7 @@ final class TransferFunction2DView extends JComponent {
         double hi = histogram.maxValue() > lo ? histogram.maxValue() : lo + 1;
         Axes.drawHorizontal(g, p, p.y + p.height + 1, lo, hi, this::xOf, xTitle);
         Axes.drawVertical(g, p, 0, maxGradient(), this::yOf, yTitle);
-        if (isFocusOwner()) {
-            // the keys reach the editor: a frame round it says so, as round the 1D editor
-            g.setColor(new Color(0x4a, 0x9e, 0xff));
-            g.setStroke(new java.awt.BasicStroke(1.5f));
-            g.drawRect(1, 1, getWidth() - 3, getHeight() - 3);
-        }
+        EditorKeys.paintFrame(g, this);
         g.dispose();
     }
 }

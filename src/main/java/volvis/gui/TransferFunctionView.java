@@ -188,37 +188,16 @@ final class TransferFunctionView extends JComponent {
         // the keyboard: Left and Right select the point before or after, Up and Down raise or lower its opacity (by a
         // hundredth, a tenth with Shift), Shift+Left and Shift+Right move it by a hundredth of the range, Insert adds a
         // point after it; each change one step to undo. The focus shows as a frame.
-        key(KeyEvent.VK_LEFT, 0, () -> select(selected <= 0 ? (tf != null ? tf.size() - 1 : -1) : selected - 1));
-        key(KeyEvent.VK_RIGHT, 0, () -> select(tf == null ? -1 : selected < 0 || selected >= tf.size() - 1 ? 0 : selected + 1));
-        key(KeyEvent.VK_UP, 0, () -> nudgeOpacity(0.01));
-        key(KeyEvent.VK_DOWN, 0, () -> nudgeOpacity(-0.01));
-        key(KeyEvent.VK_UP, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(0.1));
-        key(KeyEvent.VK_DOWN, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(-0.1));
-        key(KeyEvent.VK_LEFT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(-0.01));
-        key(KeyEvent.VK_RIGHT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(0.01));
-        key(KeyEvent.VK_INSERT, 0, this::insertAfterSelected);
-        addFocusListener(new java.awt.event.FocusAdapter() {
-            @Override
-            public void focusGained(java.awt.event.FocusEvent e) {
-                repaint();
-            }
-
-            @Override
-            public void focusLost(java.awt.event.FocusEvent e) {
-                repaint();
-            }
-        });
-    }
-
-    private void key(int code, int modifiers, Runnable r) {
-        String name = "key-" + code + "-" + modifiers;
-        getInputMap().put(KeyStroke.getKeyStroke(code, modifiers), name);
-        getActionMap().put(name, new AbstractAction() {
-            @Override
-            public void actionPerformed(java.awt.event.ActionEvent e) {
-                r.run();
-            }
-        });
+        EditorKeys.bind(this, KeyEvent.VK_LEFT, 0, () -> select(EditorKeys.previous(selected, tf != null ? tf.size() : 0)));
+        EditorKeys.bind(this, KeyEvent.VK_RIGHT, 0, () -> select(EditorKeys.next(selected, tf != null ? tf.size() : 0)));
+        EditorKeys.bind(this, KeyEvent.VK_UP, 0, () -> nudgeOpacity(0.01));
+        EditorKeys.bind(this, KeyEvent.VK_DOWN, 0, () -> nudgeOpacity(-0.01));
+        EditorKeys.bind(this, KeyEvent.VK_UP, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(0.1));
+        EditorKeys.bind(this, KeyEvent.VK_DOWN, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeOpacity(-0.1));
+        EditorKeys.bind(this, KeyEvent.VK_LEFT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(-0.01));
+        EditorKeys.bind(this, KeyEvent.VK_RIGHT, java.awt.event.InputEvent.SHIFT_DOWN_MASK, () -> nudgeValue(0.01));
+        EditorKeys.bind(this, KeyEvent.VK_INSERT, 0, this::insertAfterSelected);
+        EditorKeys.repaintOnFocus(this);
     }
 
     /** Raises the selected point's opacity by {@code d} (lowers it for d < 0), within [0, 1]. */
@@ -610,14 +589,8 @@ final class TransferFunctionView extends JComponent {
             }
         }
         g.setClip(clip);
-        if (isFocusOwner()) {
-            // the keys reach the editor: a frame round it says so
-            g.setColor(FOCUS);
-            g.setStroke(new BasicStroke(1.5f));
-            g.drawRect(1, 1, getWidth() - 3, getHeight() - 3);
-        }
+        EditorKeys.paintFrame(g, this);
         g.dispose();
     }
 
-    private static final Color FOCUS = new Color(0x4a, 0x9e, 0xff);
 }
