@@ -174,8 +174,12 @@ class ColourMapTest {
             RenderSettings given = slicer.toBuilder().mode(m).window(new ColourWindow(-160, 240)).build();
             assertArrayEquals(new float[] {-160, 240}, ColourMap.window(scan, given), m + ": the window given");
         }
-        // a constant volume keeps the rule of the whole range: its one value at the top
-        assertArrayEquals(ColourMap.window(RenderTestSupport.constant(4, 7)), ColourMap.window(RenderTestSupport.constant(4, 7), slicer));
+        // a constant volume keeps the rule of the whole range: its one value at the top, at any magnitude
+        for (float c : new float[] {7, 1e30f}) {
+            assertArrayEquals(ColourMap.window(RenderTestSupport.constant(4, c)), ColourMap.window(RenderTestSupport.constant(4, c), slicer), "" + c);
+        }
+        // two ends a float cannot tell apart are still a window: a step at the low end
+        assertArrayEquals(new float[] {1, Math.nextUp(1f)}, ColourMap.window(scan, slicer.toBuilder().window(new ColourWindow(1, 1 + 1e-12)).build()));
     }
 
     /** A window given maps its ends to the map's ends, clamps outside it and is linear inside, in the slicer and in MIP. */

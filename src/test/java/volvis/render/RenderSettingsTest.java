@@ -38,6 +38,10 @@ class RenderSettingsTest {
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(2, 2));
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(3, 2));
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(Double.NaN, 2));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(2, Double.NaN));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(-1e39, 1));
+        // a float's whole range is a window; past it the frames' floats would be infinite
+        assertEquals(Float.MAX_VALUE, new ColourWindow(-Float.MAX_VALUE, Float.MAX_VALUE).hi());
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(0, Double.POSITIVE_INFINITY));
         assertTrue(ColourWindow.AUTO.automatic());
         assertFalse(new ColourWindow(0, 1).automatic());
