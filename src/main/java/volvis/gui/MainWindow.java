@@ -166,6 +166,15 @@ public final class MainWindow extends JFrame {
         tabs.addTab("Transfer function", tfPanel);
         tabs.addTab("2D transfer function", tf2dPanel);
         cycleTabsInOrder(tabs);
+        for (int i = 0; i < tabs.getTabCount(); i++) {
+            if (tabs.getComponentAt(i) instanceof JScrollPane sp) {
+                // a scroll pane's own Ctrl+Page Down and Up (scrolling sideways) would keep the tab keys from its controls
+                javax.swing.InputMap m = sp.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+                int ctrl = java.awt.event.InputEvent.CTRL_DOWN_MASK;
+                m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_DOWN, ctrl), "none");
+                m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_UP, ctrl), "none");
+            }
+        }
         tabs.setPreferredSize(new Dimension(PANEL_WIDTH, 640));
         tabs.setMinimumSize(new Dimension(300, 200));
         paneGrid.setMinimumSize(new Dimension(200, 200));
@@ -622,6 +631,11 @@ public final class MainWindow extends JFrame {
                 p.view.useCamera(on ? p.view.camera().linkedTo(shared) : p.view.camera().copy());
                 p.controller.requestFrame(false);
             }
+        }
+        volvis.render.Slice.Axis plane = selected.state.settings().slicerGridPlane();
+        if (on && plane != null) {
+            // linked again in the slicer on a grid plane: each pane faces that plane of its own file, as when it was chosen
+            alsoFacing(selected, plane);
         }
     }
 

@@ -105,10 +105,19 @@ final class ViewCamera {
      */
     ViewCamera linkedTo(ViewCamera other) {
         ViewCamera c = framedAsThis(other.pose);
-        // a plane faced under another pose's count means nothing under this one's
-        c.faced = null;
-        c.facedAt = -1;
+        if (other.pose != pose) {
+            // a plane this view faced under its own pose's count means nothing under the other's; where the other faces a
+            // plane, this one starts as turned from its own reset view as the other's start is from its (the same plane, for
+            // a view of the same file; the window then turns views of other files to their own, MainWindow.alsoFacing)
+            boolean holds = other.faced != null && other.facedAt == other.pose.facings;
+            c.faced = holds ? multiply(multiply(other.faced, transpose(other.home)), home) : null;
+            c.facedAt = holds ? other.pose.facings : -1;
+        }
         return c;
+    }
+
+    private static double[] transpose(double[] a) {
+        return new double[] {a[0], a[3], a[6], a[1], a[4], a[7], a[2], a[5], a[8]};
     }
 
     /** A camera of {@code p} with this one's frame: its centre, fitted distance, reset view and faced plane. */

@@ -14,8 +14,9 @@ public record ColourWindow(double lo, double hi) {
 
     public ColourWindow {
         boolean auto = Double.isNaN(lo) && Double.isNaN(hi);
-        // the frames map values as floats: ends past a float's range would map every value to NaN
-        if (!auto && !(Math.abs(lo) <= Float.MAX_VALUE && Math.abs(hi) <= Float.MAX_VALUE && hi > lo)) {
+        // the frames map values as floats: ends past a float's range, or a width past it, would map every value to 0 or NaN
+        if (!auto && !(Math.abs(lo) <= Float.MAX_VALUE && Math.abs(hi) <= Float.MAX_VALUE && hi > lo
+                && Float.isFinite((float) hi - (float) lo))) {
             throw new IllegalArgumentException("a colour window needs two values within a float's range, the first below the second: "
                     + lo + ", " + hi);
         }

@@ -244,7 +244,7 @@ class CommandLineTest {
         Run r = run("render", head, "--mode", "slicer", "--size", "32", "--window", "200, 400", "--out", narrow.toString());
         assertEquals(0, r.code(), r.err());
         assertFalse(java.util.Arrays.equals(Files.readAllBytes(auto), Files.readAllBytes(narrow)), "the window changes the image");
-        for (String bad : new String[] {"1", "2,1", "1,1", "a,b", "0,Infinity", "1,2,3", "-1e40,1e40", "1e39,1e40"}) {
+        for (String bad : new String[] {"1", "2,1", "1,1", "a,b", "0,Infinity", "1,2,3", "-1e40,1e40", "1e39,1e40", "-3e38,3e38"}) {
             Run b = run("render", head, "--mode", "slicer", "--size", "32", "--window", bad, "--out", tmp.resolve("b.png").toString());
             assertEquals(2, b.code(), bad);
             assertEquals("volvis: --window must be two numbers LO,HI within a float's range, LO below HI: " + bad + "\n", b.err(), bad);

@@ -668,6 +668,21 @@ class ExploreWindowTest {
             assertFacesItsAxialPlane(left, "the run, after Reset view in the " + (p == left ? "left" : "right") + " pane");
             assertFacesItsAxialPlane(right, "the head, after Reset view in the " + (p == left ? "left" : "right") + " pane");
         }
+        // unlinked and linked again, from either pane: each still faces its own
+        for (Pane p : List.of(right, left)) {
+            GuiActionRunner.execute(() -> {
+                window.select(p);
+                window.setLinkCameras(false);
+                window.setLinkCameras(true);
+            });
+            assertFacesItsAxialPlane(left, "the run, relinked from the " + (p == left ? "left" : "right") + " pane");
+            assertFacesItsAxialPlane(right, "the head, relinked from the " + (p == left ? "left" : "right") + " pane");
+        }
+        // two more panes: they show the selected pane's file, facing its plane too
+        GuiActionRunner.execute(() -> window.setPaneCount(4));
+        for (Pane p : GuiActionRunner.execute(() -> List.copyOf(window.panes))) {
+            assertFacesItsAxialPlane(p, "pane " + window.panes.indexOf(p) + " of four");
+        }
     }
 
     /** The pane's view looks along its volume's z axis (its axial plane face on). */

@@ -323,6 +323,15 @@ class ViewCameraTest {
         ViewCamera simReset = new ViewCamera();
         simReset.resetFacing(V, null);
         assertFalse(java.util.Arrays.equals(wantSim.modelview(), sim.modelview()), "the old faced plane holds no more");
+        // a view linked to a pose facing a plane starts from that plane too: a new pane of the same file, and a pane
+        // relinked from a pose of its own (a file of another frame is then turned to its own plane by the window)
+        sim.facePlaneAlso(new double[] {1, 0, 0});
+        ViewCamera newPane = brain.linkedTo(brain);
+        assertArrayEquals(brain.modelview(), newPane.modelview(), 1e-12, "a new pane of the same file faces the plane with it");
+        ViewCamera ownPose = brain.copy();
+        ownPose.reset();
+        ViewCamera relinked = ownPose.linkedTo(brain);
+        assertArrayEquals(brain.modelview(), relinked.modelview(), 1e-12, "relinked: the plane the others face");
         // Reset view: each to its own reset view
         brain.reset();
         ViewCamera front = new ViewCamera();

@@ -136,6 +136,15 @@ class WindowLayoutTest {
         assertEquals(0, (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "Right on the titles: round to the first");
         robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT, java.awt.event.KeyEvent.VK_RIGHT);
         assertEquals(3, (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "across the rows");
+        // from a control inside a tab that scrolls (the Raycaster's), whose scroll pane has keys of its own for them
+        GuiActionRunner.execute(() -> window.tabs.setSelectedIndex(window.tabs.indexOfTab("Raycaster")));
+        javax.swing.JComponent field = ((javax.swing.JSpinner.DefaultEditor) window.raycasterPanel.windowLo.getEditor()).getTextField();
+        robot.focusAndWaitForFocusGain(field);
+        robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
+        robot.pressAndReleaseKeys(java.awt.event.KeyEvent.VK_PAGE_DOWN);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_CONTROL);
+        assertEquals(GuiActionRunner.execute(() -> window.tabs.indexOfTab("Raycaster")) + 1,
+                (int) GuiActionRunner.execute(() -> window.tabs.getSelectedIndex()), "from the Raycaster tab's field to the next tab");
     }
 
     @Test

@@ -40,8 +40,12 @@ class RenderSettingsTest {
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(Double.NaN, 2));
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(2, Double.NaN));
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(-1e39, 1));
-        // a float's whole range is a window; past it the frames' floats would be infinite
-        assertEquals(Float.MAX_VALUE, new ColourWindow(-Float.MAX_VALUE, Float.MAX_VALUE).hi());
+        // ends up to a float's largest are a window, as long as the width is a float too; past them the frames' floats
+        // would be infinite
+        assertEquals(Float.MAX_VALUE, new ColourWindow(0.5 * Float.MAX_VALUE, Float.MAX_VALUE).hi());
+        assertEquals(-Float.MAX_VALUE, new ColourWindow(-Float.MAX_VALUE, -0.5 * Float.MAX_VALUE).lo());
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(-Float.MAX_VALUE, Float.MAX_VALUE));
+        assertThrows(IllegalArgumentException.class, () -> new ColourWindow(-3e38, 3e38));
         assertThrows(IllegalArgumentException.class, () -> new ColourWindow(0, Double.POSITIVE_INFINITY));
         assertTrue(ColourWindow.AUTO.automatic());
         assertFalse(new ColourWindow(0, 1).automatic());
