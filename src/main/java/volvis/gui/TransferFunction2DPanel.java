@@ -263,10 +263,7 @@ final class TransferFunction2DPanel extends JPanel {
             return;
         }
         base.clearError();
-        if (v != w.baseIntensity()) {
-            // the same intensity again (the field put back, or re-entered) is no edit
-            tf().set(view.selected(), w.withBase(v));
-        }
+        tf().set(view.selected(), w.withBase(v));
     }
 
     private void applyRadius() {
@@ -280,9 +277,7 @@ final class TransferFunction2DPanel extends JPanel {
             return;
         }
         radius.clearError();
-        if (r != w.radius()) {
-            tf().set(view.selected(), w.withRadius(r));
-        }
+        tf().set(view.selected(), w.withRadius(r));
     }
 
     private void applyOpacity(double a, boolean typed) {
@@ -303,9 +298,7 @@ final class TransferFunction2DPanel extends JPanel {
                 updating = false;
             }
         }
-        if (a != w.opacity()) {
-            tf().set(view.selected(), w.withOpacity(a));
-        }
+        tf().set(view.selected(), w.withOpacity(a));
     }
 
     private void chooseColour() {

@@ -177,16 +177,12 @@ final class TransferFunction2DView extends JComponent {
         return histogram != null && histogram.maxValue() > histogram.minValue() ? histogram.maxValue() - histogram.minValue() : 1;
     }
 
-    /** The selected widget changed by {@code change}, one step to undo; nothing without one, or if it stays the same. */
+    /** The selected widget changed by {@code change}, one step to undo (none if it stays the same); nothing without one. */
     void nudge(java.util.function.UnaryOperator<TriangleWidget> change) {
         if (tf == null || selected < 0 || selected >= tf.size()) {
             return;
         }
-        TriangleWidget w = tf.widget(selected);
-        TriangleWidget n = change.apply(w);
-        if (!n.equals(w)) {
-            tf.set(selected, n);
-        }
+        tf.set(selected, change.apply(tf.widget(selected)));
     }
 
     void setSelectionListener(SelectionListener l) {

@@ -269,10 +269,7 @@ final class TransferFunctionPanel extends JPanel {
         }
         value.clearError();
         ControlPoint p = tf.point(i);
-        if (v != p.value()) {
-            // the same value again (the field put back, or re-entered) is no edit
-            tf.set(i, new ControlPoint(v, p.color()));
-        }
+        tf.set(i, new ControlPoint(v, p.color()));
     }
 
     private void applyOpacity() {
@@ -288,9 +285,7 @@ final class TransferFunctionPanel extends JPanel {
         }
         opacity.clearError();
         ControlPoint p = tf.point(i);
-        if (a != p.color().a()) {
-            tf.set(i, new ControlPoint(p.value(), p.color().withAlpha(a)));
-        }
+        tf.set(i, new ControlPoint(p.value(), p.color().withAlpha(a)));
     }
 
     /** Shows the preset {@code name} of the list (built-in, bundled, or the data's default). */

@@ -206,10 +206,7 @@ final class TransferFunctionView extends JComponent {
             return;
         }
         ControlPoint p = tf.point(selected);
-        double a = Math.max(0, Math.min(1, p.color().a() + d));
-        if (a != p.color().a()) {
-            tf.set(selected, new ControlPoint(p.value(), p.color().withAlpha(a)));
-        }
+        tf.set(selected, new ControlPoint(p.value(), p.color().withAlpha(Math.max(0, Math.min(1, p.color().a() + d)))));
     }
 
     /** Moves the selected point by {@code share} of the plot's range, short of its neighbours; an end pinned to the data stays. */
@@ -226,7 +223,7 @@ final class TransferFunctionView extends JComponent {
         double gap = 1e-3 * (hi() - lo());
         double v = step < 0 ? Math.max(p.value() + step, Math.min(p.value(), below + gap))
                 : Math.min(p.value() + step, Math.max(p.value(), above - gap));
-        if (v != p.value() && v > below && v < above) {
+        if (v > below && v < above) {
             tf.set(selected, new ControlPoint(v, p.color()));
         }
     }

@@ -262,7 +262,12 @@ public final class TransferFunction {
         if (i < points.size() - 1) {
             v = Math.min(v, points.get(i + 1).value());
         }
-        points.set(i, new ControlPoint(v, p.color()));
+        ControlPoint q = new ControlPoint(v, p.color());
+        if (q.equals(points.get(i))) {
+            // the point as it is (a field put back, a value entered again): no edit, and the preset keeps its name
+            return;
+        }
+        points.set(i, q);
         name = null;
         changed();
     }

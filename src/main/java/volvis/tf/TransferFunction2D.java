@@ -67,6 +67,10 @@ public final class TransferFunction2D {
     }
 
     public void set(int i, TriangleWidget w) {
+        if (w.equals(widgets.get(i))) {
+            // the widget as it is (a field put back, a value entered again): no edit
+            return;
+        }
         widgets.set(i, w);
         changed();
     }

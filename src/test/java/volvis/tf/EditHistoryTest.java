@@ -84,6 +84,23 @@ class EditHistoryTest {
         assertFalse(f.history().canUndo());
         f.resetTo(f.widgets());
         assertEquals(List.of(widget(10), widget(20)), f.widgets());
+        // a point or a widget set as it is (a field put back, a value entered again): no edit, the preset keeps its name,
+        // and no listener is told
+        int[] told = {0};
+        tf.addListener(t -> told[0]++);
+        tf.set(1, tf.point(1));
+        assertEquals("Ramp", tf.name());
+        assertFalse(tf.history().canUndo());
+        assertFalse(tf.hasUnsavedEdits());
+        f.addListener(t -> told[0]++);
+        f.set(0, f.widget(0));
+        assertFalse(f.history().canUndo());
+        assertEquals(0, told[0], "a change that changes nothing was told");
+        // a set that does change still is one
+        tf.set(1, p(100, 0.5));
+        assertNull(tf.name());
+        assertTrue(tf.history().canUndo());
+        assertEquals(1, told[0]);
     }
 
     @Test
