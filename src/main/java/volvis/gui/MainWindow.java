@@ -166,15 +166,6 @@ public final class MainWindow extends JFrame {
         tabs.addTab("Transfer function", tfPanel);
         tabs.addTab("2D transfer function", tf2dPanel);
         cycleTabsInOrder(tabs);
-        for (int i = 0; i < tabs.getTabCount(); i++) {
-            if (tabs.getComponentAt(i) instanceof JScrollPane sp) {
-                // a scroll pane's own Ctrl+Page Down and Up (scrolling sideways) would keep the tab keys from its controls
-                javax.swing.InputMap m = sp.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
-                int ctrl = java.awt.event.InputEvent.CTRL_DOWN_MASK;
-                m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_DOWN, ctrl), "none");
-                m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_UP, ctrl), "none");
-            }
-        }
         tabs.setPreferredSize(new Dimension(PANEL_WIDTH, 640));
         tabs.setMinimumSize(new Dimension(300, 200));
         paneGrid.setMinimumSize(new Dimension(200, 200));
@@ -219,10 +210,12 @@ public final class MainWindow extends JFrame {
     /**
      * Ctrl+Page Down and Ctrl+Page Up (anywhere in the panel), and Right and Left on the tab titles, go to the next and
      * the previous tab through all five in order, round again after the last: with the titles on two rows, Swing's own
-     * keys stayed in the row of the tab shown.
+     * keys stayed in the row of the tab shown. Call it once the tabs are added.
      */
     static void cycleTabsInOrder(JTabbedPane t) {
         int mod = java.awt.event.InputEvent.CTRL_DOWN_MASK;
+        javax.swing.KeyStroke nextKey = javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_DOWN, mod);
+        javax.swing.KeyStroke previousKey = javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_UP, mod);
         javax.swing.Action next = new javax.swing.AbstractAction() {
             @Override
             public void actionPerformed(java.awt.event.ActionEvent e) {
@@ -240,11 +233,19 @@ public final class MainWindow extends JFrame {
         javax.swing.InputMap ancestor = t.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
         javax.swing.InputMap focused = t.getInputMap(javax.swing.JComponent.WHEN_FOCUSED);
         for (javax.swing.InputMap m : new javax.swing.InputMap[] {ancestor, focused}) {
-            m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_DOWN, mod), "volvis-next-tab");
-            m.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_PAGE_UP, mod), "volvis-previous-tab");
+            m.put(nextKey, "volvis-next-tab");
+            m.put(previousKey, "volvis-previous-tab");
         }
         focused.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_RIGHT, 0), "volvis-next-tab");
         focused.put(javax.swing.KeyStroke.getKeyStroke(java.awt.event.KeyEvent.VK_LEFT, 0), "volvis-previous-tab");
+        for (int i = 0; i < t.getTabCount(); i++) {
+            if (t.getComponentAt(i) instanceof JScrollPane sp) {
+                // a scroll pane's own Ctrl+Page Down and Up (scrolling sideways) would keep the tab keys from its controls
+                javax.swing.InputMap m = sp.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+                m.put(nextKey, "none");
+                m.put(previousKey, "none");
+            }
+        }
     }
 
     /** The size the window opens at: 1240 x 780, or the screen's usable area where that is smaller (a 1366 x 768 laptop). */

@@ -195,20 +195,8 @@ final class ViewCamera {
 
     /** This view's start facing {@code -back}, under the pose's current count: the turn then applies from there. */
     private void faceAlso(double[] back) {
-        double[] b = unit(back);
-        double[] up = Camera.upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
-        double[] right = cross(up, b);
-        faced = new double[] {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
+        faced = Camera.facingRotation(back, home);
         facedAt = pose.facings;
-    }
-
-    private static double[] cross(double[] a, double[] b) {
-        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-    }
-
-    private static double[] unit(double[] a) {
-        double n = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-        return new double[] {a[0] / n, a[1] / n, a[2] / n};
     }
 
     void reset() {

@@ -108,14 +108,20 @@ public final class Camera {
         if (n == null) {
             return h;
         }
-        double[] b = planeSide(n, frame);
-        double len = Math.sqrt(dot(b, b));
-        b = new double[] {b[0] / len, b[1] / len, b[2] / len};
-        double[] homeBack = {h[6], h[7], h[8]};
-        if (dot(b, homeBack) > 0.999999) {
+        double[] side = planeSide(n, frame);
+        if (dot(normalize(side), new double[] {h[6], h[7], h[8]}) > 0.999999) {
             return h;
         }
-        double[] up = upFor(b, new double[] {h[3], h[4], h[5]}, homeBack);
+        return facingRotation(side, h);
+    }
+
+    /**
+     * The rotation (rows right, up, back in world coordinates) of a view looking along {@code -back} (any length), with
+     * the up of {@link #upFor} for the reset view {@code home}: how the window and a sheet's reset view face a plane.
+     */
+    public static double[] facingRotation(double[] back, double[] home) {
+        double[] b = normalize(back);
+        double[] up = upFor(b, new double[] {home[3], home[4], home[5]}, new double[] {home[6], home[7], home[8]});
         double[] right = cross(up, b);
         return new double[] {right[0], right[1], right[2], up[0], up[1], up[2], b[0], b[1], b[2]};
     }
