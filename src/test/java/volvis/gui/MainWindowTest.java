@@ -520,12 +520,12 @@ class MainWindowTest {
         JOptionPaneFixture again = paneSaying("Image size in pixels (width x height):");
         again.textBox().requireText("16384 x 16384");
         again.textBox().setText("0 x 0");
-        again.okButton().click();
+        GuiTestSupport.click(again.okButton());
         JOptionPaneFixture range = paneSaying("the size must lie between 1 and 16384 pixels a side");
-        range.okButton().click();
+        GuiTestSupport.click(range.okButton());
         JOptionPaneFixture third = paneSaying("Image size in pixels (width x height):");
         third.textBox().requireText("0 x 0");
-        third.cancelButton().click();
+        GuiTestSupport.click(third.cancelButton());
         GuiTestSupport.waitFor("no dialog left", 20, () -> onEdt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
                 .noneMatch(w -> w instanceof javax.swing.JDialog && w.isShowing())));
     }
